@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(hallway VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  message(STATUS "No build type given; hallway is meant to be built with -DCMAKE_BUILD_TYPE=Release")
+endif()
+
+option(HALLWAY_WERROR "Treat compiler warnings as errors" OFF)
+option(HALLWAY_BUILD_TESTS "Build the Catch2 tests" ON)
+
+# Warnings are set per target, never globally.
+function(hallway_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(HALLWAY_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(box2d CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_subdirectory(localizer)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(harness)
+
+if(HALLWAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

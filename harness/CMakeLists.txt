@@ -1,0 +1,25 @@
+add_library(hallway_harness
+  bench.cpp
+  carmen_log.cpp
+  cli.cpp
+  dataset.cpp
+  figures.cpp
+  json.cpp
+  metrics.cpp
+  relation_metric.cpp
+  report.cpp
+  run_loop.cpp
+  scenario.cpp
+  scenario_runner.cpp
+  staged_dir.cpp
+  trajectory_io.cpp
+)
+add_library(hallway::harness ALIAS hallway_harness)
+target_include_directories(hallway_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render)
+hallway_warnings(hallway_harness)
+
+add_executable(hallway main.cpp)
+target_link_libraries(hallway PRIVATE hallway::harness)
+hallway_warnings(hallway)

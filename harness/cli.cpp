@@ -1,0 +1,226 @@
+#include "harness/cli.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "harness/bench.h"
+#include "harness/figures.h"
+#include "harness/scenario.h"
+#include "harness/scenario_runner.h"
+#include "localizer/variants.h"
+#include "sim/config_error.h"
+
+#ifndef HALLWAY_VERSION
+#define HALLWAY_VERSION "0.0.0"
+#endif
+
+namespace hallway::harness {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kOk = 0, kBoundFailed = 1, kBadInput = 2;
+
+const char* kUsage =
+    "hallway: a simulation-in-the-loop test bed for 2D-lidar localization in long corridors\n"
+    "\n"
+    "usage:\n"
+    "  hallway run SCENARIO.yaml|DIR ... [--out DIR] [--seed N] [--seeds N] [--variants a,b,...] [--no-figures]\n"
+    "      Simulates each scenario (every *.yaml of a DIR), runs the localizer variants on the same readings\n"
+    "      and writes <out>/<scenario>/ (default out: results). --seed N runs seed N (with --seeds K:\n"
+    "      seeds N..N+K-1); --seeds K alone runs K seeds from the scenario's seed.\n"
+    "  hallway figures RESULTS_DIR [--width PX]   redraws the PNGs of a results folder from its files\n"
+    "  hallway figures --world WORLD.yaml [--out DIR] [--width PX]   draws world.png of a world file\n"
+    "  hallway bench [csm] [--scenario FILE] [--scans N] [--repeat N] [--out FILE.json]\n"
+    "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
+    "      exhaustive oracle.\n"
+    "  hallway --help | --version\n"
+    "\n"
+    "variants: odometry, csm\n"
+    "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr)\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Splits "--key value" options from positional arguments; flags take no value.
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  std::vector<std::string> flags;
+
+  bool flag(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
+  std::optional<std::string> option(const std::string& k) const {
+    const auto it = options.find(k);
+    return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+};
+
+Args parse(const std::vector<std::string>& args, std::size_t from, const std::vector<std::string>& valued,
+           const std::vector<std::string>& flags) {
+  Args a;
+  for (std::size_t i = from; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    if (s.rfind("--", 0) != 0) {
+      a.positional.push_back(s);
+      continue;
+    }
+    if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
+      a.flags.push_back(s);
+      continue;
+    }
+    if (std::find(valued.begin(), valued.end(), s) == valued.end()) {
+      std::string allowed;
+      for (const auto& v : valued) allowed += " " + v;
+      for (const auto& f : flags) allowed += " " + f;
+      throw UsageError("unknown option '" + s + "'; allowed here:" + allowed);
+    }
+    if (i + 1 >= args.size()) throw UsageError("option " + s + " needs a value");
+    a.options[s] = args[++i];
+  }
+  return a;
+}
+
+long long parse_int(const std::string& option, const std::string& text, long long lo, long long hi) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || v < lo || v > hi)
+    throw UsageError("option " + option + ": expected a whole number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + text + "'");
+  return v;
+}
+
+std::vector<std::string> parse_variants(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string name; std::getline(s, name, ',');) {
+    if (!localizer::is_variant_name(name)) {
+      std::string list;
+      for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
+      throw UsageError("option --variants: unknown variant '" + name + "'; expected one of " + list);
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty()) throw UsageError("option --variants: expected a comma-separated list of variants");
+  return out;
+}
+
+std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const auto& p : paths) {
+    if (fs::is_directory(p)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(p))
+        if (e.is_regular_file() && e.path().extension() == ".yaml") in_dir.push_back(e.path().string());
+      std::sort(in_dir.begin(), in_dir.end());
+      if (in_dir.empty()) throw UsageError(p + ": no *.yaml scenario in this folder");
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else if (fs::exists(p)) {
+      files.push_back(p);
+    } else {
+      throw UsageError(p + ": no such scenario file or folder");
+    }
+  }
+  if (files.empty()) throw UsageError("run: give at least one SCENARIO.yaml or folder (see hallway --help)");
+  return files;
+}
+
+int cmd_run(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 1, {"--out", "--seed", "--seeds", "--variants"}, {"--no-figures"});
+  RunOptions options;
+  if (auto o = a.option("--out")) options.out = *o;
+  if (auto s = a.option("--seed")) options.seed = std::uint64_t(parse_int("--seed", *s, 0, 2147483647));
+  if (auto s = a.option("--seeds")) options.seeds = int(parse_int("--seeds", *s, 1, 1000));
+  if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
+  options.figures = !a.flag("--no-figures");
+  options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  // Load and check every scenario before anything is run or written.
+  std::vector<Scenario> scenarios;
+  std::map<std::string, std::string> names;
+  for (const auto& f : scenario_files(a.positional)) {
+    scenarios.push_back(load_scenario(f));
+    if (names.count(scenarios.back().name))
+      throw UsageError(f + ": same scenario name as " + names[scenarios.back().name] + " (outputs would collide)");
+    names[scenarios.back().name] = f;
+  }
+  bool all_passed = true;
+  for (const auto& sc : scenarios) {
+    std::cerr << "running " << sc.name << " (" << sc.file << ")\n";
+    const ScenarioResult r = run_scenario(sc, options);
+    for (const auto& name : r.variants) {
+      const auto& m = r.mean.at(name);
+      std::fprintf(stdout, "%-14s %-14s rmse %.4f m %.3f deg  %.3f ms/scan (median %.3f)  matching %.1f %%\n",
+                   sc.name.c_str(), name.c_str(), m.rmse_translation_m, m.rmse_rotation_deg, m.mean_ms_per_scan,
+                   m.median_ms_per_scan, 100.0 * m.matching_rate);
+    }
+    for (const auto& c : r.checks)
+      if (!c.passed) std::fprintf(stdout, "%-14s bound FAILED: %s = %.4f > %.4f\n", sc.name.c_str(), c.what.c_str(), c.value, c.bound);
+    std::fprintf(stdout, "%-14s %s -> %s\n", sc.name.c_str(), r.passed ? "passed" : "FAILED",
+                 (options.out / sc.name).string().c_str());
+    std::fflush(stdout);
+    all_passed = all_passed && r.passed;
+  }
+  return all_passed ? kOk : kBoundFailed;
+}
+
+int cmd_figures(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 1, {"--world", "--out", "--width"}, {});
+  const int width = a.option("--width") ? int(parse_int("--width", *a.option("--width"), 200, 10000)) : 1600;
+  if (auto world = a.option("--world")) {
+    const fs::path out = a.option("--out") ? fs::path(*a.option("--out")) : fs::path(".");
+    const std::string file = draw_world_figure(*world, out, width);
+    std::cout << file << "\n";
+    return kOk;
+  }
+  if (a.positional.size() != 1) throw UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
+  const fs::path dir = a.positional[0];
+  if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": not a results folder");
+  for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args) {
+  try {
+    if (args.empty()) throw UsageError("no command given; see hallway --help");
+    const std::string& cmd = args[0];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::cout << kUsage;
+      return kOk;
+    }
+    if (cmd == "--version") {
+      std::cout << "hallway " << HALLWAY_VERSION << "\n";
+      return kOk;
+    }
+    if (args.size() > 1 && (args[1] == "--help" || args[1] == "-h")) {
+      if (cmd == "run" || cmd == "figures" || cmd == "bench") {
+        std::cout << kUsage;
+        return kOk;
+      }
+    }
+    if (cmd == "run") return cmd_run(args);
+    if (cmd == "figures") return cmd_figures(args);
+    if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
+    throw UsageError("unknown command '" + cmd + "'; expected run, figures, bench, --help or --version");
+  } catch (const UsageError& e) {
+    std::cerr << "hallway: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const sim::ConfigError& e) {
+    std::cerr << "hallway: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hallway: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+}
+
+}  // namespace hallway::harness

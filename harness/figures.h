@@ -1,0 +1,30 @@
+// The figures of a results folder, drawn from its saved files alone (map.yaml/map.pgm,
+// ground_truth.tum, per_scan.csv), so `hallway figures DIR` redraws exactly what a run drew.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/figures.h"
+
+namespace hallway::harness {
+
+// The colour of a trajectory in every figure: ground truth red, csm blue, csm_linefit indigo
+// (the paper's figs 8-9), the others distinct.
+render::Color variant_color(const std::string& name);
+
+// Draws trajectory.png, translation_error.png, rotation_error.png, environment.png and, where
+// both CSM- and ICP-based fusion ran, fusion_comparison.png. Returns the file names written.
+// Throws std::runtime_error naming the file when a saved file is missing or malformed.
+std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600);
+
+}  // namespace hallway::harness
+
+namespace hallway::harness {
+
+// world.png of a world file: its rasterized map at 0.05 m, for checking a world by eye. Returns
+// the path written: out_dir/world.png.
+std::string draw_world_figure(const std::string& world_yaml, const std::filesystem::path& out_dir, int width_px = 1600);
+
+}  // namespace hallway::harness

@@ -1,0 +1,131 @@
+#include "harness/report.h"
+
+#include <cstdio>
+
+namespace hallway::harness {
+
+Json variant_json(const VariantMetrics& m) {
+  Json j = Json::object();
+  j["rmse_translation_m"] = m.rmse_translation_m;
+  j["rmse_rotation_deg"] = m.rmse_rotation_deg;
+  j["mean_ms_per_scan"] = m.mean_ms_per_scan;
+  j["median_ms_per_scan"] = m.median_ms_per_scan;
+  j["matching_rate"] = m.matching_rate;
+  j["long_straight_rate"] = m.long_straight_rate;
+  if (m.eq13_translation_percent) {
+    Json e = Json::object();
+    e["baseline"] = "csm";
+    e["translation_percent"] = *m.eq13_translation_percent;
+    e["rotation_percent"] = m.eq13_rotation_percent ? Json(*m.eq13_rotation_percent) : Json();
+    e["translation_change_percent"] = *m.eq13_translation_percent - 100.0;
+    e["rotation_change_percent"] = m.eq13_rotation_percent ? Json(*m.eq13_rotation_percent - 100.0) : Json();
+    j["eq13"] = e;
+  }
+  return j;
+}
+
+namespace {
+
+Json expect_json(const Expectations& expect, const std::vector<Check>& checks) {
+  Json e = Json::object();
+  e["margin"] = expect.margin_note;
+  Json list = Json::array();
+  for (const auto& c : checks) {
+    Json j = Json::object();
+    j["what"] = c.what;
+    j["value"] = c.ran ? Json(c.value) : Json();
+    j["bound"] = c.bound;
+    j["ran"] = c.ran;
+    j["passed"] = c.passed;
+    list.push_back(j);
+  }
+  e["checks"] = list;
+  return e;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+Json metrics_json(const ScenarioResult& r, const Expectations& expect) {
+  Json j = Json::object();
+  j["scenario"] = r.name;
+  j["source"] = "simulation";
+  j["scans"] = r.seeds.empty() ? 0ul : r.seeds.front().scans;
+  Json seeds = Json::array();
+  for (const auto& s : r.seeds) seeds.push_back(Json(static_cast<unsigned long long>(s.seed)));
+  j["seeds"] = seeds;
+  Json variants = Json::object();
+  for (const auto& name : r.variants)
+    if (const auto it = r.mean.find(name); it != r.mean.end()) variants[name] = variant_json(it->second);
+  j["variants"] = variants;
+  Json per_seed = Json::object();
+  for (std::size_t i = 0; i < r.seeds.size(); ++i) {
+    Json s = Json::object();
+    s["scans"] = r.seeds[i].scans;
+    Json v = Json::object();
+    for (const auto& name : r.variants) v[name] = variant_json(r.seeds[i].variants.at(name));
+    s["variants"] = v;
+    if (i < r.runs.size()) {
+      const RunRecord& run = r.runs[i];
+      Json sim = Json::object();
+      sim["simulated_s"] = run.sim_time_s;
+      sim["route_finished"] = run.route_finished;
+      sim["waypoints_reached"] = run.waypoints_reached;
+      sim["waypoints"] = run.waypoint_count;
+      sim["source_wall_s"] = run.source_wall_time_s;
+      sim["wall_s"] = run.wall_time_s;
+      s["simulation"] = sim;
+    }
+    per_seed[std::to_string(r.seeds[i].seed)] = s;
+  }
+  j["per_seed"] = per_seed;
+  j["expect"] = expect_json(expect, r.checks);
+  j["passed"] = r.passed;
+  return j;
+}
+
+std::string report_markdown(const ScenarioResult& r, const Expectations& expect) {
+  std::string md = "# " + r.name + "\n\n";
+  if (!r.description.empty()) md += r.description + "\n\n";
+  md += "Seeds:";
+  for (const auto& s : r.seeds) md += " " + std::to_string(s.seed);
+  md += "; scans per run: " + std::to_string(r.seeds.empty() ? 0 : r.seeds.front().scans);
+  md += r.seeds.size() > 1 ? ". Figures below are means over the seeds.\n\n" : ".\n\n";
+  md += "## Accuracy and cost (eqs 11-13; Tables 4 and 5 of the paper)\n\n";
+  md += "| variant | RMSE translation [m] (eq 11) | RMSE rotation [deg] (eq 12) | eq 13 translation vs csm | "
+        "eq 13 rotation vs csm | mean ms/scan | median ms/scan | matching rate | long straight |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& name : r.variants) {
+    const auto it = r.mean.find(name);
+    if (it == r.mean.end()) continue;
+    const VariantMetrics& m = it->second;
+    md += "| " + name + " | " + fmt("%.4f", m.rmse_translation_m) + " | " + fmt("%.3f", m.rmse_rotation_deg) + " | " +
+          (m.eq13_translation_percent ? fmt("%.1f %%", *m.eq13_translation_percent) : "-") + " | " +
+          (m.eq13_rotation_percent ? fmt("%.1f %%", *m.eq13_rotation_percent) : "-") + " | " +
+          fmt("%.3f", m.mean_ms_per_scan) + " | " + fmt("%.3f", m.median_ms_per_scan) + " | " +
+          fmt("%.1f %%", 100.0 * m.matching_rate) + " | " + fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
+  }
+  md += "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
+        "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).\n\n";
+  if (!r.checks.empty()) {
+    md += "## Expectations (" + std::string(r.passed ? "all held" : "FAILED") + ")\n\n";
+    if (!expect.margin_note.empty()) md += expect.margin_note + "\n\n";
+    md += "| check | value | bound | result |\n|---|---:|---:|---|\n";
+    for (const auto& c : r.checks)
+      md += "| " + c.what + " | " + (c.ran ? fmt("%.4f", c.value) : "not run") + " | " + fmt("%.4f", c.bound) + " | " +
+            (!c.ran ? "skipped" : c.passed ? "ok" : "FAILED") + " |\n";
+    md += "\n";
+  }
+  if (!r.figures.empty()) {
+    md += "## Figures\n\n";
+    for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";
+  }
+  return md;
+}
+
+}  // namespace hallway::harness

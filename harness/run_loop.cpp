@@ -1,0 +1,64 @@
+#include "harness/run_loop.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "localizer/variants.h"
+
+namespace hallway::harness {
+
+using Clock = std::chrono::steady_clock;
+
+RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
+                         const localizer::LikelihoodField& field, const RunHooks& hooks) {
+  const auto t_start = Clock::now();
+  RunRecord run;
+  run.seed = seed;
+  sim::Simulation simulation(scenario.world, scenario.sim, seed);
+  std::vector<std::unique_ptr<localizer::Localizer>> localizers;
+  for (const auto& name : variants) {
+    localizers.push_back(localizer::make_localizer(name, scenario.localizer, field));
+    localizers.back()->reset(scenario.sim.start, localizer::Pose2{});
+    run.variants.push_back({name, {}});
+  }
+  double source_s = 0.0;
+  auto last_progress = Clock::now();
+  sim::Reading reading;
+  while (true) {
+    const auto t0 = Clock::now();
+    const bool more = simulation.next(reading);
+    source_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!more) break;
+    if (hooks.on_reading) hooks.on_reading(reading);
+    if (reading.kind != sim::Reading::Kind::kScan) continue;
+    run.stamps_s.push_back(reading.stamp_s);
+    run.truth.push_back(reading.truth);
+    run.odometry.push_back(reading.odom);
+    for (std::size_t v = 0; v < localizers.size(); ++v) {
+      const auto u0 = Clock::now();
+      ScanRecord rec;
+      rec.estimate = localizers[v]->update(*reading.scan, reading.odom);
+      rec.ms = std::chrono::duration<double, std::milli>(Clock::now() - u0).count();
+      rec.matching_rate = localizer::matching_rate(field, *reading.scan, rec.estimate.pose);
+      run.variants[v].scans.push_back(rec);
+    }
+    if (hooks.on_progress && Clock::now() - last_progress > std::chrono::seconds(5)) {
+      last_progress = Clock::now();
+      char line[200];
+      std::snprintf(line, sizeof line, "%s seed %llu: t = %.1f s simulated, %zu scans, %zu/%zu waypoints",
+                    scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s,
+                    run.stamps_s.size(), simulation.waypoints_reached(), scenario.sim.waypoints.size());
+      hooks.on_progress(line);
+    }
+  }
+  run.sim_time_s = simulation.time_s();
+  run.route_finished = simulation.route_finished() && simulation.time_s() < scenario.sim.max_duration_s;
+  run.waypoints_reached = simulation.waypoints_reached();
+  run.waypoint_count = scenario.sim.waypoints.size();
+  run.source_wall_time_s = source_s;
+  run.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return run;
+}
+
+}  // namespace hallway::harness

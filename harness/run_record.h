@@ -1,0 +1,40 @@
+// What one run of a source records: per scan, the ground truth (where known), the odometry and
+// every variant's estimate with its cost. Plain data; metrics and writers read it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "localizer/localizer.h"
+#include "localizer/pose2.h"
+
+namespace hallway::harness {
+
+struct ScanRecord {
+  localizer::Estimate estimate;
+  double ms = 0.0;             // wall time of update()
+  double matching_rate = 0.0;  // at the estimate, on the localizer's map
+};
+
+struct VariantTrack {
+  std::string name;
+  std::vector<ScanRecord> scans;
+};
+
+struct RunRecord {
+  std::uint64_t seed = 0;
+  std::vector<double> stamps_s;                // per scan
+  std::vector<localizer::Pose2> truth;         // per scan, T_map_base (empty when unknown)
+  std::vector<localizer::Pose2> odometry;      // per scan, odometry frame
+  std::vector<VariantTrack> variants;          // in the order they ran
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double source_wall_time_s = 0.0;             // spent producing readings (simulation)
+  std::size_t waypoints_reached = 0;
+  std::size_t waypoint_count = 0;
+  bool route_finished = false;
+};
+
+}  // namespace hallway::harness

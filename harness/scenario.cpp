@@ -1,0 +1,193 @@
+#include "harness/scenario.h"
+
+#include <filesystem>
+
+#include "localizer/pose2.h"
+#include "sim/world_loader.h"
+#include "sim/yaml_reader.h"
+
+namespace hallway::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using localizer::deg_to_rad;
+using sim::YamlMap;
+
+void read_robot(YamlMap y, sim::KobukiDef& r) {
+  r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps, 0.0, 0.7, true);
+  r.max_turn_rate_rad_s = deg_to_rad(y.number("max_turn_rate_deg_s", 180.0, 0.0, 180.0, true));
+  r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2, 0.0, 10.0, true);
+  r.max_turn_accel_rad_s2 = deg_to_rad(y.number("max_turn_accel_deg_s2", localizer::rad_to_deg(r.max_turn_accel_rad_s2), 0.0, 3600.0, true));
+  y.finish();
+}
+
+void read_encoders(YamlMap y, sim::EncoderDef& e) {
+  e.scale_sigma = y.number("scale_sigma", e.scale_sigma, 0.0, 0.2);
+  e.slip_sigma_sqrt_m = y.number("slip_sigma_sqrt_m", e.slip_sigma_sqrt_m, 0.0, 0.5);
+  y.finish();
+}
+
+void read_gyro(YamlMap y, sim::GyroDef& g) {
+  g.noise_sigma_rad_s = deg_to_rad(y.number("noise_sigma_deg_s", localizer::rad_to_deg(g.noise_sigma_rad_s), 0.0, 10.0));
+  g.bias_rad_s = deg_to_rad(y.number("bias_deg_s", 0.0, -10.0, 10.0));
+  g.bias_sigma_rad_s = deg_to_rad(y.number("bias_sigma_deg_s", localizer::rad_to_deg(g.bias_sigma_rad_s), 0.0, 10.0));
+  y.finish();
+}
+
+void read_lidar(YamlMap y, sim::LidarDef& l) {
+  const double res = y.number("resolution_deg", 0.5, 0.25, 0.5);
+  if (res != 0.25 && res != 0.5) y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
+  l.resolution_rad = deg_to_rad(res);
+  l.fov_rad = deg_to_rad(y.number("fov_deg", 270.0, 1.0, 270.0));
+  const double rate = y.number("rate_hz", 25.0, 25.0, 50.0);
+  if (rate != 25.0 && rate != 50.0) y.fail("rate_hz", "the LMS111 scans at 25 or 50 Hz, got " + std::to_string(rate));
+  l.rate_hz = rate;
+  l.range_min_m = y.number("range_min_m", 0.5, 0.0, 20.0);
+  l.range_max_m = y.number("range_max_m", 20.0, 0.0, 20.0, true);
+  if (l.range_min_m >= l.range_max_m) y.fail("range_min_m", "must be below range_max_m");
+  l.range_sigma_m = y.number("range_sigma_m", l.range_sigma_m, 0.0, 1.0);
+  l.bearing_sigma_rad = deg_to_rad(y.number("bearing_sigma_deg", localizer::rad_to_deg(l.bearing_sigma_rad), 0.0, 5.0));
+  l.systematic_m = y.number("systematic_m", 0.0, 0.0, 0.1);
+  if (y.has("mount")) {
+    const auto m = y.numbers("mount", 3);
+    l.T_base_laser = {m[0], m[1], deg_to_rad(m[2])};
+  }
+  y.finish();
+}
+
+void read_route(YamlMap y, sim::SimConfig& s) {
+  const double limit = s.robot.max_speed_mps;
+  s.tracker.cruise_speed_mps = y.number("speed_mps", 0.5, 0.0, 1e9, true);
+  if (s.tracker.cruise_speed_mps > limit)
+    y.fail("speed_mps", "above the robot's top speed; expected a number in (0, " + std::to_string(limit) + "]");
+  s.tracker.turn_rate_rad_s = deg_to_rad(y.number("turn_rate_deg_s", 57.3, 0.0, 1e9, true));
+  if (s.tracker.turn_rate_rad_s > s.robot.max_turn_rate_rad_s + 1e-12)
+    y.fail("turn_rate_deg_s", "above the robot's top turn rate (" + std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
+  s.tracker.reach_tolerance_m = y.number("reach_tolerance_m", s.tracker.reach_tolerance_m, 0.01, 5.0);
+  if (const YAML::Node w = y.node("waypoints")) {
+    if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
+    for (const auto& p : w) {
+      const auto v = sim::read_numbers(y, p, "waypoints", 2);
+      s.waypoints.emplace_back(v[0], v[1]);
+    }
+  }
+  for (auto& c : y.maps("commands")) {
+    sim::VelocityCommand cmd;
+    cmd.duration_s = c.required_number("duration_s", 0.0, 1e5, true);
+    cmd.v_mps = c.number("v_mps", 0.0, -limit, limit);
+    cmd.w_rad_s = deg_to_rad(c.number("w_deg_s", 0.0, -localizer::rad_to_deg(s.robot.max_turn_rate_rad_s),
+                                      localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)));
+    c.finish();
+    s.commands.push_back(cmd);
+  }
+  if (s.waypoints.empty() == s.commands.empty()) y.fail("waypoints", "a route gives either waypoints or commands (exactly one of them)");
+  y.finish();
+}
+
+void read_localizer(YamlMap y, Scenario& sc) {
+  sc.map_resolution_m = y.number("map_resolution_m", 0.05, 0.005, 1.0);
+  sc.localizer.field.sigma_m = y.number("likelihood_sigma_m", sc.localizer.field.sigma_m, 0.0, 2.0, true);
+  if (auto m = y.optional_map("csm")) {
+    YamlMap& c = *m;
+    auto& csm = sc.localizer.csm;
+    csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
+    csm.angular_window_rad = deg_to_rad(c.number("angular_window_deg", localizer::rad_to_deg(csm.angular_window_rad), 0.0, 180.0));
+    csm.angular_step_rad = deg_to_rad(c.number("angular_step_deg", 0.0, 0.0, 10.0));
+    csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
+    csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
+    c.finish();
+  }
+  y.finish();
+}
+
+std::optional<double> optional_bound(YamlMap& y, const std::string& key, double hi) {
+  if (!y.has(key)) {
+    y.number(key, 0.0, 0.0, hi);  // marks the key as known
+    return std::nullopt;
+  }
+  return y.required_number(key, 0.0, hi, true);
+}
+
+void check_variant(YamlMap& y, const std::string& key, const std::string& name) {
+  if (localizer::is_variant_name(name)) return;
+  std::string list;
+  for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
+  y.fail(key, "unknown variant '" + name + "'; expected one of " + list);
+}
+
+Expectations read_expect(YamlMap y) {
+  Expectations e;
+  e.margin_note = y.string("margin", "");
+  for (auto& r : y.maps("ratios")) {
+    RatioBound b;
+    b.variant = r.required_string("variant");
+    check_variant(r, "variant", b.variant);
+    b.over = r.required_string("over");
+    check_variant(r, "over", b.over);
+    b.max_translation = optional_bound(r, "max_translation", 100.0);
+    b.max_rotation = optional_bound(r, "max_rotation", 100.0);
+    r.finish();
+    e.ratios.push_back(b);
+  }
+  for (const auto& name : localizer::variant_names()) {
+    auto m = y.optional_map(name);
+    if (!m) continue;
+    YamlMap& v = *m;
+    VariantBound b;
+    b.variant = name;
+    b.max_rmse_translation_m = optional_bound(v, "max_rmse_translation_m", 1e3);
+    b.max_rmse_rotation_deg = optional_bound(v, "max_rmse_rotation_deg", 360.0);
+    v.finish();
+    e.variants.push_back(b);
+  }
+  y.finish();
+  return e;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  YamlMap y(sim::load_yaml_file(path), path);
+  Scenario sc;
+  sc.file = path;
+  sc.name = fs::path(path).stem().string();
+  sc.description = y.string("description", "");
+  const std::string world = y.required_string("world");
+  const fs::path world_path = fs::path(path).parent_path() / world;
+  try {
+    sc.world = sim::load_world(world_path.lexically_normal().string());
+  } catch (const sim::ConfigError& e) {
+    // Keep the world's own message (its file and line) and say which scenario referred to it.
+    y.fail("world", std::string(e.what()));
+  }
+  const int seed = y.integer("seed", 1, 0, 2147483647);
+  const int seeds = y.integer("seeds", 1, 1, 1000);
+  for (int i = 0; i < seeds; ++i) sc.seeds.push_back(std::uint64_t(seed + i));
+  if (auto m = y.optional_map("robot")) read_robot(*m, sc.sim.robot);
+  if (auto m = y.optional_map("encoders")) read_encoders(*m, sc.sim.encoders);
+  if (auto m = y.optional_map("gyro")) read_gyro(*m, sc.sim.gyro);
+  const std::string heading = y.choice("odometry_heading", "gyro", {"gyro", "wheels"});
+  sc.sim.heading = heading == "gyro" ? sim::HeadingSource::kGyro : sim::HeadingSource::kWheels;
+  if (auto m = y.optional_map("lidar")) read_lidar(*m, sc.sim.lidar);
+  const auto start = y.numbers("start", 3);
+  sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
+  read_route(y.map("route"), sc.sim);
+  sc.sim.max_duration_s = y.number("max_duration_s", 1800.0, 0.0, 86400.0, true);
+  if (auto m = y.optional_map("localizer")) read_localizer(*m, sc);
+  const YAML::Node variants = y.node("variants");
+  if (variants) {
+    if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");
+    for (const auto& v : variants) {
+      const std::string name = v.IsScalar() ? v.Scalar() : "";
+      check_variant(y, "variants", name);
+      sc.variants.push_back(name);
+    }
+  } else {
+    sc.variants = {"odometry", "csm"};
+  }
+  if (auto m = y.optional_map("expect")) sc.expect = read_expect(*m);
+  y.finish();
+  return sc;
+}
+
+}  // namespace hallway::harness

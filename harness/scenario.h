@@ -1,0 +1,54 @@
+// A scenario: what is simulated (world, robot, sensors), how the robot drives, which localizer
+// variants run with which settings, and the bounds CI asserts (`expect:`).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "localizer/variants.h"
+#include "sim/simulation.h"
+#include "sim/world.h"
+
+namespace hallway::harness {
+
+struct VariantBound {
+  std::string variant;
+  std::optional<double> max_rmse_translation_m;
+  std::optional<double> max_rmse_rotation_deg;
+};
+
+// variant's RMSE over baseline's must not exceed the given ratios.
+struct RatioBound {
+  std::string variant;
+  std::string over;
+  std::optional<double> max_translation;
+  std::optional<double> max_rotation;
+};
+
+struct Expectations {
+  std::vector<VariantBound> variants;
+  std::vector<RatioBound> ratios;
+  std::string margin_note;  // how the bounds were set (from measurement, with what margin)
+  bool empty() const { return variants.empty() && ratios.empty(); }
+};
+
+struct Scenario {
+  std::string name;  // file name without .yaml
+  std::string file;
+  std::string description;
+  sim::WorldDef world;
+  sim::SimConfig sim;
+  std::vector<std::uint64_t> seeds;  // default seeds, --seed/--seeds override
+  double map_resolution_m = 0.05;
+  localizer::LocalizerConfig localizer;
+  std::vector<std::string> variants;
+  Expectations expect;
+};
+
+// Throws sim::ConfigError naming file, line and key on any bad input. Paths in the file (the
+// world) are relative to the scenario's folder.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace hallway::harness

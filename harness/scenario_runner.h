@@ -1,0 +1,32 @@
+// Runs one scenario for its seeds and writes its results folder (design: "Outputs of hallway run").
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/report.h"
+#include "harness/scenario.h"
+
+namespace hallway::harness {
+
+struct RunOptions {
+  std::filesystem::path out = "results";
+  std::optional<std::uint64_t> seed;   // --seed N: this one seed
+  std::optional<int> seeds;            // --seeds N: N seeds from the scenario's seed on
+  std::vector<std::string> variants;   // --variants: overrides the scenario's list
+  bool figures = true;
+  std::function<void(const std::string&)> progress;
+};
+
+// The seeds and variants a scenario runs with under the options.
+std::vector<std::uint64_t> seeds_for(const Scenario& scenario, const RunOptions& options);
+std::vector<std::string> variants_for(const Scenario& scenario, const RunOptions& options);
+
+// Writes <out>/<name>/ whole (or nothing, when it throws). Returns the result, with `passed`.
+ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace hallway::harness

@@ -1,0 +1,103 @@
+#include "harness/trajectory_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/staged_dir.h"
+
+namespace hallway::harness {
+
+std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses) {
+  std::string out = "# t x y z qx qy qz qw\n";
+  char line[256];
+  for (std::size_t i = 0; i < poses.size() && i < stamps_s.size(); ++i) {
+    const auto& p = poses[i];
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamps_s[i], p.x, p.y,
+                  std::sin(0.5 * p.theta), std::cos(0.5 * p.theta));
+    out += line;
+  }
+  return out;
+}
+
+void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    if (!(s >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": expected 8 numbers (t x y z qx qy qz qw)");
+    stamps_s.push_back(t);
+    poses.push_back({x, y, 2.0 * std::atan2(qz, qw)});
+    poses.back().theta = localizer::wrap_angle(poses.back().theta);
+  }
+}
+
+void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid) {
+  std::string pgm = "P5\n" + std::to_string(grid.width) + " " + std::to_string(grid.height) + "\n255\n";
+  pgm.reserve(pgm.size() + grid.cells.size());
+  for (int iy = grid.height - 1; iy >= 0; --iy) {
+    for (int ix = 0; ix < grid.width; ++ix) {
+      const auto c = grid.at(ix, iy);
+      pgm += char(c == localizer::kOccupied ? 0 : c == localizer::kFree ? 254 : 205);
+    }
+  }
+  write_text_file(dir / "map.pgm", pgm);
+  char yaml[512];
+  std::snprintf(yaml, sizeof yaml,
+                "image: map.pgm\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
+                "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                grid.resolution_m, grid.origin_m.x(), grid.origin_m.y());
+  write_text_file(dir / "map.yaml", yaml);
+}
+
+std::string per_scan_csv(const RunRecord& run) {
+  std::string out = "index,stamp_s";
+  for (const auto& v : run.variants)
+    for (const char* f : {"x", "y", "theta", "matching_rate", "long_straight", "env_measure", "env_distance"})
+      out += "," + v.name + "." + f;
+  out += "\n";
+  char buf[128];
+  for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%zu,%.6f", i, run.stamps_s[i]);
+    out += buf;
+    for (const auto& v : run.variants) {
+      const ScanRecord& r = v.scans[i];
+      const auto& e = r.estimate;
+      std::snprintf(buf, sizeof buf, ",%.6f,%.6f,%.6f,%.4f,%d,%.5f,%.5f", e.pose.x, e.pose.y, e.pose.theta,
+                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hallway::harness
+
+namespace hallway::harness {
+
+std::string timing_csv(const RunRecord& run) {
+  std::string out = "index";
+  for (const auto& v : run.variants) out += "," + v.name + ".ms";
+  out += "\n";
+  char buf[64];
+  for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
+    out += std::to_string(i);
+    for (const auto& v : run.variants) {
+      std::snprintf(buf, sizeof buf, ",%.4f", v.scans[i].ms);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hallway::harness

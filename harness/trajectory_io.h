@@ -1,0 +1,29 @@
+// Trajectory and map files of the results folder: TUM trajectories ("t x y z qx qy qz qw", z = 0,
+// yaw as a quaternion about z), the localizer's map as a map_server pair (map.pgm + map.yaml), and
+// the per-scan table (per_scan.csv) that figures are redrawn from.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "harness/run_record.h"
+#include "localizer/occupancy_grid.h"
+#include "localizer/pose2.h"
+
+namespace hallway::harness {
+
+std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses);
+// Throws std::runtime_error naming the file and line on a malformed line.
+void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses);
+
+// map.pgm (P5, row 0 at the top, 0 occupied, 254 free, 205 unknown) and map.yaml beside it.
+void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid);
+
+// One row per scan: index, stamp, and per variant x, y, theta, matching rate, long_straight,
+// ℑ (env_measure) and D (env_distance).
+std::string per_scan_csv(const RunRecord& run);
+// Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
+std::string timing_csv(const RunRecord& run);
+
+}  // namespace hallway::harness

@@ -1,0 +1,13 @@
+add_library(hallway_localizer
+  correlative_scan_matcher.cpp
+  geometry.cpp
+  laser_scan.cpp
+  likelihood_field.cpp
+  occupancy_grid.cpp
+  variants.cpp
+)
+add_library(hallway::localizer ALIAS hallway_localizer)
+target_include_directories(hallway_localizer PUBLIC ${PROJECT_SOURCE_DIR})
+# The unit under test depends on Eigen and OpenCV's imgproc (distance transform) only.
+target_link_libraries(hallway_localizer PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
+hallway_warnings(hallway_localizer)

@@ -1,0 +1,82 @@
+// Correlative scan matching against a known map (the paper's Algorithm 1; Olson, "Real-time
+// correlative scan matching", ICRA 2009).
+//
+// The scan's endpoints are scored on the likelihood field (Algorithm 1 line 3) for every pose of a
+// window around the prediction: translations on the map's cell lattice (offsets of whole cells
+// from the predicted pose) and rotations in steps small enough that the farthest endpoint moves
+// about one cell. The score of a pose is the mean likelihood of its endpoints (eq 4 with the
+// smeared field as p(z_i | x, m)).
+//
+// Algorithm 1 draws a low- and a high-resolution pass. We read it as Olson's exact two-level
+// search: the low-resolution table is the max-pool of the high-resolution one over blocks of
+// coarse_cells x coarse_cells offsets, so a low-resolution score is an upper bound of every
+// high-resolution score in its block; blocks are refined best-first until no remaining bound can
+// reach the best high-resolution score. The result therefore equals the exhaustive search at the
+// finest resolution (match_exhaustive, kept as the test oracle), ties included: among equal scores
+// both prefer the candidate closest to the prediction (then the smaller indices).
+//
+// Covariance (Olson 2009, sec. IV-C): the score distribution over the window is read as a
+// likelihood, p ∝ exp(score_to_log_likelihood · (score − best)); its second moments over the x-y
+// lattice at the best rotation give the translation block, over the rotations at the best
+// translation the rotation variance. Each is floored by the lattice's quantization variance.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "localizer/laser_scan.h"
+#include "localizer/likelihood_field.h"
+#include "localizer/pose2.h"
+
+namespace hallway::localizer {
+
+struct CsmConfig {
+  double linear_window_m = 0.30;          // ± in x and in y around the prediction
+  double angular_window_rad = 0.10472;    // ± around the predicted heading (6 deg)
+  double angular_step_rad = 0.0;          // 0: resolution / farthest endpoint range (one cell)
+  double min_angular_step_rad = 0.00087;  // clamp of the automatic step (0.05 deg)
+  double max_angular_step_rad = 0.01745;  // (1 deg)
+  int coarse_cells = 8;                   // block edge of the low-resolution table, in cells
+  double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
+};
+
+struct CsmResult {
+  bool ok = false;                  // false when the scan has no valid endpoint
+  Pose2 pose;                       // best pose, T_map_base
+  double score = 0.0;               // mean likelihood of the endpoints at pose, in [0, 1]
+  double matching_rate = 0.0;       // endpoints within one cell of an occupied cell
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, θ), m² and rad²
+  std::int64_t candidates = 0;      // poses scored at the finest resolution
+  std::int64_t bounds = 0;          // low-resolution blocks scored
+  int points = 0;                   // endpoints used
+  double angular_step_rad = 0.0;
+  double elapsed_ms = 0.0;
+};
+
+class CorrelativeScanMatcher {
+ public:
+  // Keeps a reference to field: it must outlive the matcher.
+  CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config);
+
+  CsmResult match(const LaserScan& scan, const Pose2& T_map_base_predicted) const;
+  CsmResult match_exhaustive(const LaserScan& scan, const Pose2& T_map_base_predicted) const;
+
+  const CsmConfig& config() const { return config_; }
+  const LikelihoodField& field() const { return field_; }
+
+ private:
+  struct Search;
+  CsmResult run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const;
+
+  const LikelihoodField& field_;
+  CsmConfig config_;
+  std::vector<float> coarse_;  // max of the likelihood over [x, x+k) x [y, y+k)
+};
+
+// The low-resolution table: coarse(x, y) = max of fine over the k x k cells from (x, y) upward;
+// cells beyond the grid count as 0.
+std::vector<float> max_pool_forward(const std::vector<float>& fine, int width, int height, int k);
+
+}  // namespace hallway::localizer

@@ -1,0 +1,53 @@
+#include "localizer/likelihood_field.h"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace hallway::localizer {
+
+LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const LikelihoodFieldConfig& config) {
+  LikelihoodField field;
+  field.width = grid.width;
+  field.height = grid.height;
+  field.resolution_m = grid.resolution_m;
+  field.origin_m = grid.origin_m;
+  if (grid.empty()) return field;
+  // distanceTransform measures the distance to the nearest zero pixel: occupied cells are the zeros.
+  cv::Mat src(grid.height, grid.width, CV_8UC1);
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix) src.at<std::uint8_t>(iy, ix) = grid.at(ix, iy) == kOccupied ? 0 : 255;
+  cv::Mat dist;
+  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const std::size_t n = std::size_t(grid.width) * grid.height;
+  field.distance_m.resize(n);
+  field.likelihood.resize(n);
+  const double inv_two_sigma2 = 1.0 / (2.0 * config.sigma_m * config.sigma_m);
+  const bool any_occupied = grid.occupied_count() > 0;
+  for (int iy = 0; iy < grid.height; ++iy) {
+    for (int ix = 0; ix < grid.width; ++ix) {
+      const std::size_t i = std::size_t(iy) * grid.width + ix;
+      const double d = any_occupied ? dist.at<float>(iy, ix) * grid.resolution_m
+                                    : std::numeric_limits<double>::infinity();
+      field.distance_m[i] = float(d);
+      field.likelihood[i] = float(std::exp(-d * d * inv_two_sigma2));
+    }
+  }
+  return field;
+}
+
+double matching_rate(const LikelihoodField& field, const LaserScan& scan, const Pose2& T_map_base) {
+  std::size_t total = 0, matched = 0;
+  const double tolerance = field.resolution_m * (1.0 + 1e-6);
+  for (const auto& p : scan_points_in_base(scan)) {
+    const Eigen::Vector2d q = T_map_base.transform(p);
+    const int ix = int(std::floor((q.x() - field.origin_m.x()) / field.resolution_m));
+    const int iy = int(std::floor((q.y() - field.origin_m.y()) / field.resolution_m));
+    ++total;
+    if (field.inside(ix, iy) && field.distance_at(ix, iy) <= tolerance) ++matched;
+  }
+  return total == 0 ? 0.0 : double(matched) / double(total);
+}
+
+}  // namespace hallway::localizer

@@ -1,0 +1,37 @@
+// The Gaussian smear of Algorithm 1, line 3: every cell scores exp(-d²/2σ²), d the distance from
+// the cell centre to the nearest occupied cell centre. The distance comes from OpenCV's exact
+// Euclidean distance transform; the raw distance is kept too (matching rate, ICP data association).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "localizer/occupancy_grid.h"
+
+namespace hallway::localizer {
+
+struct LikelihoodFieldConfig {
+  double sigma_m = 0.10;  // σ of the Gaussian smear; about two cells of a 0.05 m map
+};
+
+struct LikelihoodField {
+  int width = 0;
+  int height = 0;
+  double resolution_m = 0.05;
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
+  std::vector<float> likelihood;  // row-major like OccupancyGrid, in [0, 1]
+  std::vector<float> distance_m;  // distance to the nearest occupied cell
+
+  bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
+  float likelihood_at(int ix, int iy) const { return likelihood[std::size_t(iy) * width + ix]; }
+  float distance_at(int ix, int iy) const { return distance_m[std::size_t(iy) * width + ix]; }
+};
+
+LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const LikelihoodFieldConfig& config);
+
+// Fraction of the scan's valid endpoints, placed at T_map_base, whose cell is within one cell
+// (resolution) of an occupied cell. The design's per-scan "matching rate"; 0 for an empty scan.
+double matching_rate(const LikelihoodField& field, const LaserScan& scan, const Pose2& T_map_base);
+
+}  // namespace hallway::localizer

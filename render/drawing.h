@@ -1,0 +1,24 @@
+// The figure drawers behind the write_*_png functions: each returns the finished BGR image (GL
+// drawing, then text), or why it could not be drawn.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "render/figures.h"
+
+namespace hallway::render {
+
+struct Drawn {
+  cv::Mat bgr;
+  std::string error;
+};
+
+Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels,
+                             const FigureOptions& opt);
+Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt);
+Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt);
+
+}  // namespace hallway::render

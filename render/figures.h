@@ -1,0 +1,178 @@
+// Headless figures (OSMesa + OpenCV) drawn from plain data: no Box2D, no localizer internals.
+// Every function renders off-screen on the CPU (Mesa llvmpipe) and writes one PNG.
+// Same input gives byte-identical PNGs.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hallway::render {
+
+struct Color {
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+// An occupancy grid in map coordinates. cells is row-major, row 0 at the lowest y (map frame),
+// values: 0 free ... 100 occupied, 255 unknown (the ROS OccupancyGrid convention).
+struct GridLayer {
+  int width = 0;
+  int height = 0;
+  double resolution_m = 0.05;
+  double origin_x_m = 0.0;  // map coordinates of the lower-left corner of cell (0, 0)
+  double origin_y_m = 0.0;
+  std::vector<std::uint8_t> cells;
+};
+
+struct Polyline {
+  std::string label;
+  Color color;
+  std::vector<std::array<double, 2>> points_m;  // (x, y) in metres, map frame
+  float width_px = 2.0f;
+};
+
+// A set of points drawn as small discs (e.g. keyframes, or poses judged "long straight").
+struct PointSet {
+  std::string label;
+  Color color;
+  std::vector<std::array<double, 2>> points_m;
+  float radius_px = 3.0f;
+};
+
+struct TrajectoryFigure {
+  std::string title;
+  GridLayer map;                 // may be empty (width 0): then the extent of the lines is used
+  std::vector<Polyline> lines;   // drawn in order, later on top; start and end markers on each
+  std::vector<PointSet> points;
+};
+
+// Points (x[i], y[i]) for i below the shorter of the two; with x empty, x is the index of y.
+// Non-finite values break the line; a point without finite neighbours is drawn as a dot.
+struct Series {
+  std::string label;
+  Color color;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+struct PlotFigure {
+  std::string title;
+  std::string x_label;  // with units, e.g. "pose index"
+  std::string y_label;  // with units, e.g. "translation error [m]"
+  std::vector<Series> series;
+};
+
+// One row per variant along the pose index: cell i is coloured when flags[i] is non-zero.
+struct StripRow {
+  std::string label;
+  Color color;
+  std::vector<std::uint8_t> flags;
+};
+
+struct StripFigure {
+  std::string title;
+  std::string x_label;  // e.g. "pose index"
+  std::vector<StripRow> rows;
+};
+
+struct FigureOptions {
+  int width_px = 1600;  // total width; height follows the content (map aspect ratio kept)
+  int font_px = 16;     // text height, at least 12
+  // Added beyond the first API: colours, so tests and users can locate them in the output.
+  // width_px outside [kMinWidthPx, kMaxWidthPx] is rejected; font_px is clamped to [12, 64].
+  Color background{255, 255, 255};
+  Color map_free{250, 250, 250};      // cell value 0; values 1..100 blend towards map_occupied
+  Color map_occupied{40, 40, 40};     // cell value 100
+  Color map_unknown{205, 205, 205};   // cell value 255 (and any value above 100)
+  Color text{30, 30, 30};
+};
+
+constexpr int kMinWidthPx = 200;
+constexpr int kMaxWidthPx = 8000;
+
+struct RenderResult {
+  bool ok = false;
+  std::string error;  // why, when !ok (e.g. the PNG could not be written)
+  int width_px = 0;
+  int height_px = 0;
+  double elapsed_ms = 0.0;
+};
+
+// ---- Layouts: where things land in the image, so that callers and tests can locate them. ----
+// All in image pixels, column to the right and row 0 at the top. A continuous coordinate c lies
+// in pixel floor(c), pixel (c, r) covering [c, c + 1) x [r, r + 1).
+
+struct PixelRect {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+// The parts of an axes figure. Bands that a figure does not use have zero size.
+struct FigureBands {
+  PixelRect panel;          // the whole figure (one panel of a panel figure)
+  PixelRect title;
+  PixelRect legend;         // entries flow left to right; a trajectory's scale bar comes last
+  PixelRect plot;           // data area inside the axes frame
+  PixelRect x_tick_labels;
+  PixelRect x_title;
+  PixelRect y_tick_labels;  // row labels of a strip figure
+  PixelRect y_title;
+};
+
+struct TrajectoryLayout {
+  int width_px = 0;
+  int height_px = 0;
+  FigureBands bands;
+  // The metres visible in bands.plot; equal metres per pixel on x and y.
+  double min_x_m = 0.0, max_x_m = 1.0, min_y_m = 0.0, max_y_m = 1.0;
+  double px_per_m = 1.0;
+  double x_tick_step_m = 1.0, y_tick_step_m = 1.0;
+  double scale_bar_m = 1.0;
+  // Map frame metres to continuous image coordinates {column, row}.
+  std::array<double, 2> to_pixel(double x_m, double y_m) const;
+};
+
+struct PlotLayout {
+  int width_px = 0;
+  int height_px = 0;
+  FigureBands bands;
+  double min_x = 0.0, max_x = 1.0, min_y = 0.0, max_y = 1.0;  // the values at the plot's edges
+  double x_tick_step = 1.0, y_tick_step = 1.0;
+  std::array<double, 2> to_pixel(double x, double y) const;  // {column, row}
+};
+
+struct StripLayout {
+  int width_px = 0;
+  int height_px = 0;
+  FigureBands bands;         // plot = union of the strips
+  std::vector<PixelRect> rows;  // one strip per StripRow, top to bottom
+  int cells = 0;             // pose indices 0 .. cells - 1 along x
+  double x_tick_step = 1.0;
+  double to_column(double index) const;  // continuous column of the centre of cell `index`
+};
+
+// Layouts use font_px clamped as above and width_px clamped to [kMinWidthPx, kMaxWidthPx].
+TrajectoryLayout trajectory_layout(const TrajectoryFigure& fig, const FigureOptions& opt);
+// One layout per panel, panels side by side in one image of opt.width_px, all of equal height.
+std::vector<TrajectoryLayout> trajectory_panels_layout(const std::vector<TrajectoryFigure>& panels,
+                                                       const FigureOptions& opt);
+PlotLayout plot_layout(const PlotFigure& fig, const FigureOptions& opt);
+StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt);
+
+// Map in grey, lines in their colours, legend, start/end markers, scale bar, metre axes.
+RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt,
+                                  const std::string& png_path);
+
+// Several trajectory panels side by side (fig 14 of the paper), each with its own title.
+RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels,
+                                         const FigureOptions& opt, const std::string& png_path);
+
+// Line plot: axes, ticks, tick labels, axis titles, legend.
+RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt,
+                            const std::string& png_path);
+
+// Strips along the pose index, one per row, with labels and an x axis.
+RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt,
+                             const std::string& png_path);
+
+}  // namespace hallway::render

@@ -1,0 +1,165 @@
+// Trajectory figure drawing (the paper's figs 8, 9, 14, 16): map, lines, points, start and end
+// markers, then axes, scale bar and legend over them, then text.
+#include <algorithm>
+#include <cmath>
+
+#include "render/axes.h"
+#include "render/drawing.h"
+#include "render/gl_canvas.h"
+#include "render/map_image.h"
+#include "render/markers.h"
+#include "render/text.h"
+#include "render/trajectory_parts.h"
+
+namespace hallway::render {
+
+namespace {
+
+Vec2 pixel(const TrajectoryLayout& l, const std::array<double, 2>& p) {
+  const auto px = l.to_pixel(p[0], p[1]);
+  return {px[0], px[1]};
+}
+
+void draw_map(GlCanvas& canvas, const TrajectoryLayout& l, const GridLayer& map,
+              const FigureOptions& opt) {
+  if (!has_map(map)) return;
+  // Cells smaller than a rendered pixel are pooled first; see map_image.
+  const double cell_px = map.resolution_m * l.px_per_m * kSupersample;
+  const int pool = cell_px >= 1.0 ? 1 : int(std::ceil(1.0 / cell_px));
+  const RgbImage img = map_image(map, opt, pool);
+  const double span = pool * map.resolution_m;
+  const Vec2 lo = pixel(l, {map.origin_x_m, map.origin_y_m});
+  const Vec2 hi = pixel(l, {map.origin_x_m + img.width * span, map.origin_y_m + img.height * span});
+  canvas.image(img, {lo.x, hi.y, hi.x, lo.y});
+}
+
+std::vector<Vec2> pixels(const TrajectoryLayout& l, const std::vector<std::array<double, 2>>& pts) {
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  for (const auto& p : pts) out.push_back(pixel(l, p));
+  return out;
+}
+
+const std::array<double, 2>* first_finite(const std::vector<std::array<double, 2>>& pts,
+                                          bool from_end) {
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[from_end ? pts.size() - 1 - i : i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1])) return &p;
+  }
+  return nullptr;
+}
+
+void draw_lines(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig) {
+  for (const Polyline& line : fig.lines) {
+    const double w = std::clamp(double(line.width_px), 0.5, 20.0);
+    const Box clip = grown(to_box(l.bands.plot), w + 2.0);
+    for (const auto& piece : clip_polyline(pixels(l, line.points_m), clip)) {
+      canvas.polyline(piece, line.color, w);
+    }
+  }
+}
+
+void draw_points(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig) {
+  for (const PointSet& set : fig.points) {
+    const double r = std::clamp(double(set.radius_px), 0.5, 30.0);
+    const Box clip = grown(to_box(l.bands.plot), r);
+    for (const Vec2& p : pixels(l, set.points_m)) {
+      if (contains(clip, p)) canvas.disc(p, r, set.color);
+    }
+  }
+}
+
+void draw_markers(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig,
+                  const Style& style) {
+  for (const Polyline& line : fig.lines) {
+    const double r = marker_radius_px(std::clamp(double(line.width_px), 0.5, 20.0), style);
+    const Box clip = grown(to_box(l.bands.plot), r + 2.0);
+    const auto* start = first_finite(line.points_m, false);
+    const auto* end = first_finite(line.points_m, true);
+    if (end != nullptr && contains(clip, pixel(l, *end))) {
+      draw_end_marker(canvas, pixel(l, *end), line.color, r, style);
+    }
+    if (start != nullptr && contains(clip, pixel(l, *start))) {
+      draw_start_marker(canvas, pixel(l, *start), line.color, r, style);
+    }
+  }
+}
+
+Axes trajectory_axes(const TrajectoryLayout& l) {
+  Axes a;
+  a.bands = l.bands;
+  const PixelRect& p = l.bands.plot;
+  a.x = {l.min_x_m, l.max_x_m, double(p.x), double(p.x + p.w)};
+  a.y = {l.min_y_m, l.max_y_m, double(p.y + p.h), double(p.y)};
+  a.x_ticks = make_ticks(l.min_x_m, l.max_x_m, l.x_tick_step_m);
+  a.y_ticks = make_ticks(l.min_y_m, l.max_y_m, l.y_tick_step_m);
+  a.x_title = "x [m]";
+  a.y_title = "y [m]";
+  return a;
+}
+
+bool has_data(const TrajectoryFigure& fig) {
+  for (const Polyline& l : fig.lines)
+    if (first_finite(l.points_m, false) != nullptr) return true;
+  for (const PointSet& p : fig.points)
+    if (first_finite(p.points_m, false) != nullptr) return true;
+  return has_map(fig.map);
+}
+
+void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig,
+                const FigureOptions& opt, std::vector<TextItem>& texts) {
+  const Style style(opt);
+  canvas.set_clip(l.bands.plot);
+  draw_map(canvas, l, fig.map, opt);
+  draw_lines(canvas, l, fig);
+  draw_points(canvas, l, fig);
+  draw_markers(canvas, l, fig, style);
+  canvas.reset_clip();
+  draw_axes(canvas, trajectory_axes(l), style, texts);
+  const PixelRect& leg = l.bands.legend;
+  draw_legend(canvas, layout_legend(trajectory_legend(fig, l, style), leg.x, leg.y, leg.w, style),
+              style, texts);
+  const PixelRect& t = l.bands.title;
+  texts.push_back({fig.title, {t.x + t.w / 2.0, t.y + t.h / 2.0}, HAlign::kCentre,
+                   VAlign::kMiddle, style.title()});
+  const PixelRect& p = l.bands.plot;
+  if (!has_data(fig)) {
+    texts.push_back({"no data", {p.x + p.w / 2.0, p.y + p.h / 2.0}, HAlign::kCentre,
+                     VAlign::kMiddle, style.label()});
+  }
+}
+
+std::string check_panels(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt) {
+  if (panels.empty()) return "no trajectory panels to draw";
+  for (const TrajectoryFigure& f : panels) {
+    const std::string why = check_map(f.map);
+    if (!why.empty()) return "figure '" + f.title + "': " + why;
+  }
+  if (opt.width_px / int(panels.size()) < kMinWidthPx) {
+    return std::to_string(panels.size()) + " panels need width_px >= " +
+           std::to_string(kMinWidthPx * int(panels.size()));
+  }
+  return "";
+}
+
+}  // namespace
+
+Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels,
+                             const FigureOptions& opt) {
+  Drawn d;
+  d.error = check_panels(panels, opt);
+  if (!d.error.empty()) return d;
+  const std::vector<TrajectoryLayout> layouts = trajectory_panels_layout(panels, opt);
+  int height = 0;
+  for (const TrajectoryLayout& l : layouts) height = std::max(height, l.height_px);
+  GlCanvas canvas(opt.width_px, height, kSupersample);
+  if (!canvas.ok()) return {{}, canvas.error()};
+  canvas.clear(opt.background);
+  std::vector<TextItem> texts;
+  for (size_t i = 0; i < panels.size(); ++i) draw_panel(canvas, layouts[i], panels[i], opt, texts);
+  d.bgr = canvas.to_bgr();
+  draw_texts(d.bgr, texts);
+  return d;
+}
+
+}  // namespace hallway::render

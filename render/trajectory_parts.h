@@ -1,0 +1,22 @@
+// Pieces shared by the trajectory layout and its drawing.
+#pragma once
+
+#include <vector>
+
+#include "render/figures.h"
+#include "render/legend.h"
+#include "render/style.h"
+
+namespace hallway::render {
+
+// Lines and point sets with a label, "start" and "end" when any line has a point, and the scale
+// bar (l.scale_bar_m at l.px_per_m) last.
+std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const TrajectoryLayout& l,
+                                           const Style& style);
+
+// Lays out one panel of x-extent [x, x + w) starting at row 0. With min_height_px > 0 the plot
+// grows (letterboxed) so that the panel is at least that tall.
+TrajectoryLayout layout_trajectory_panel(const TrajectoryFigure& fig, const Style& style, int x,
+                                         int w, int min_height_px);
+
+}  // namespace hallway::render

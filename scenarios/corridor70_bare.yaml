@@ -1,0 +1,10 @@
+# The degenerate case: the same drive in the corridor with plain walls.
+description: The corridor70 drive between plain walls, where scan matching has no along-axis constraint.
+world: ../worlds/corridor70_bare.yaml
+seed: 1
+seeds: 5
+start: [1.0, 0.0, 0.0]
+route:
+  speed_mps: 0.5
+  waypoints: [[68.5, 0.0], [1.5, 0.0], [68.5, 0.0], [60.0, 0.0]]
+variants: [odometry, csm]

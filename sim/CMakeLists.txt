@@ -1,0 +1,16 @@
+add_library(hallway_sim
+  kobuki.cpp
+  lidar.cpp
+  path_tracker.cpp
+  simulation.cpp
+  wheel_odometry.cpp
+  world.cpp
+  world_loader.cpp
+  yaml_reader.cpp
+)
+add_library(hallway::sim ALIAS hallway_sim)
+target_include_directories(hallway_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# OpenCV's imgcodecs reads map_server images (PGM/PNG) for map worlds.
+target_link_libraries(hallway_sim PUBLIC hallway::localizer box2d::box2d yaml-cpp Eigen3::Eigen
+                                  PRIVATE opencv_core opencv_imgcodecs)
+hallway_warnings(hallway_sim)

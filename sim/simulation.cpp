@@ -1,0 +1,86 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+
+namespace hallway::sim {
+
+void add_static_geometry(b2World& world, const localizer::Geometry& geometry) {
+  b2BodyDef bd;
+  bd.type = b2_staticBody;
+  b2Body* body = world.CreateBody(&bd);
+  for (const auto& poly : geometry.polygons) {
+    std::vector<b2Vec2> v;
+    for (const auto& p : poly.vertices) v.emplace_back(float(p.x()), float(p.y()));
+    b2PolygonShape shape;
+    shape.Set(v.data(), int(v.size()));
+    body->CreateFixture(&shape, 0.0f);
+  }
+  for (const auto& c : geometry.circles) {
+    b2CircleShape shape;
+    shape.m_p.Set(float(c.center.x()), float(c.center.y()));
+    shape.m_radius = float(c.radius_m);
+    body->CreateFixture(&shape, 0.0f);
+  }
+}
+
+namespace {
+
+PathTracker make_tracker(const SimConfig& c) {
+  return c.waypoints.empty() ? PathTracker(c.commands) : PathTracker(c.waypoints, c.tracker);
+}
+
+}  // namespace
+
+Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint64_t seed)
+    : config_(config), rng_(seed), world_(b2Vec2(0.0f, 0.0f)), tracker_(make_tracker(config)) {
+  add_static_geometry(world_, world.geometry);
+  robot_ = std::make_unique<Kobuki>(world_, config_.robot, config_.start);
+  odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.encoders, config_.gyro, config_.heading, rng_);
+  lidar_ = std::make_unique<Lidar>(config_.lidar, rng_);
+  odom_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.odometry_rate_hz)));
+  scan_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.lidar.rate_hz)));
+}
+
+void Simulation::step() {
+  const double dt = 1.0 / config_.physics_rate_hz;
+  const double t = time_s();
+  const Command cmd = tracker_.update(robot_->pose(), t);
+  if (cmd.done || t >= config_.max_duration_s) finished_ = true;
+  const WheelSpeeds wheels = robot_->command(cmd.done ? 0.0 : cmd.v_mps, cmd.done ? 0.0 : cmd.w_rad_s, dt);
+  const double before = robot_->pose().theta;
+  world_.Step(float(dt), 8, 3);
+  const double yaw_rate = localizer::wrap_angle(robot_->pose().theta - before) / dt;
+  odometry_->step(wheels, yaw_rate, dt);
+  ++step_;
+  const double stamp = time_s();
+  if (step_ % odom_every_ == 0) {
+    Reading r;
+    r.kind = Reading::Kind::kOdometry;
+    r.stamp_s = stamp;
+    r.odom = odometry_->sample();
+    r.truth = robot_->pose();
+    r.gyro_rate_rad_s = odometry_->last_gyro_rate_rad_s();
+    queue_.push_back(r);
+  }
+  if (step_ % scan_every_ == 0) {
+    Reading r;
+    r.kind = Reading::Kind::kScan;
+    r.stamp_s = stamp;
+    r.odom = odometry_->pose();
+    r.truth = robot_->pose();
+    r.scan = lidar_->scan(world_, r.truth, stamp);
+    queue_.push_back(std::move(r));
+  }
+}
+
+bool Simulation::next(Reading& out) {
+  while (queue_.empty()) {
+    if (finished_) return false;
+    step();
+  }
+  out = std::move(queue_.front());
+  queue_.pop_front();
+  return true;
+}
+
+}  // namespace hallway::sim

@@ -1,0 +1,82 @@
+// The simulator as a source of readings: a fixed-step Box2D world with the robot, its wheel
+// odometry and gyro, and the lidar, driven along a route. Seeded and deterministic: the same
+// world, config and seed give the same readings, bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <box2d/box2d.h>
+
+#include "localizer/laser_scan.h"
+#include "localizer/pose2.h"
+#include "sim/kobuki.h"
+#include "sim/lidar.h"
+#include "sim/path_tracker.h"
+#include "sim/wheel_odometry.h"
+#include "sim/world.h"
+
+namespace hallway::sim {
+
+struct SimConfig {
+  KobukiDef robot;
+  EncoderDef encoders;
+  GyroDef gyro;
+  HeadingSource heading = HeadingSource::kGyro;
+  LidarDef lidar;
+  TrackerDef tracker;
+  double physics_rate_hz = 100.0;   // Box2D steps per second
+  double odometry_rate_hz = 50.0;   // odometry and gyro samples per second
+  double max_duration_s = 3600.0;   // the run stops here even if the route is not finished
+  localizer::Pose2 start;           // T_world_base at t = 0
+  std::vector<Eigen::Vector2d> waypoints;
+  std::vector<VelocityCommand> commands;  // used when there are no waypoints
+};
+
+struct Reading {
+  enum class Kind { kOdometry, kScan } kind = Kind::kOdometry;
+  double stamp_s = 0.0;
+  localizer::Pose2 odom;   // odometry pose (odometry frame, starts at the origin)
+  localizer::Pose2 truth;  // ground truth T_world_base
+  double gyro_rate_rad_s = 0.0;
+  std::optional<localizer::LaserScan> scan;
+};
+
+// Adds the world's shapes as static fixtures of one static body.
+void add_static_geometry(b2World& world, const localizer::Geometry& geometry);
+
+class Simulation {
+ public:
+  Simulation(const WorldDef& world, const SimConfig& config, std::uint64_t seed);
+
+  // The next reading in time order; false when the route is finished or time is up.
+  bool next(Reading& out);
+
+  bool route_finished() const { return finished_; }
+  std::size_t waypoints_reached() const { return tracker_.reached(); }
+  double time_s() const { return double(step_) / config_.physics_rate_hz; }
+  localizer::Pose2 truth() const { return robot_->pose(); }
+  const WheelOdometry& odometry() const { return *odometry_; }
+
+ private:
+  void step();
+
+  SimConfig config_;
+  std::mt19937_64 rng_;
+  b2World world_;
+  std::unique_ptr<Kobuki> robot_;
+  std::unique_ptr<WheelOdometry> odometry_;
+  std::unique_ptr<Lidar> lidar_;
+  PathTracker tracker_;
+  std::int64_t step_ = 0;
+  int odom_every_ = 2;
+  int scan_every_ = 4;
+  bool finished_ = false;
+  std::deque<Reading> queue_;
+};
+
+}  // namespace hallway::sim

@@ -1,0 +1,160 @@
+#include "sim/world_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <box2d/b2_settings.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "localizer/pose2.h"
+#include "sim/yaml_reader.h"
+
+namespace hallway::sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kMaxExtent = 10000.0;  // metres; keeps a typo from allocating a huge map
+
+localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) {
+  const std::string image = y.required_string("image");
+  const double resolution = y.required_number("resolution", 0.001, 10.0);
+  const std::vector<double> origin = y.numbers("origin", 3);
+  const double occupied_thresh = y.number("occupied_thresh", 0.65, 0.0, 1.0);
+  const double free_thresh = y.number("free_thresh", 0.196, 0.0, 1.0);
+  const bool negate = y.integer("negate", 0, 0, 1) == 1;
+  y.choice("mode", "trinary", {"trinary", "scale", "raw"});
+  if (free_thresh > occupied_thresh) y.fail("free_thresh", "must not exceed occupied_thresh");
+  if (origin[2] != 0.0) y.fail("origin", "a rotated map origin (yaw != 0) is not supported; got yaw " + std::to_string(origin[2]));
+  const fs::path image_path = fs::path(yaml_path).parent_path() / image;
+  const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_GRAYSCALE);
+  if (img.empty()) y.fail("image", "cannot read image '" + image_path.string() + "' (PGM or PNG expected)");
+  localizer::OccupancyGrid grid;
+  grid.width = img.cols;
+  grid.height = img.rows;
+  grid.resolution_m = resolution;
+  grid.origin_m = {origin[0], origin[1]};
+  grid.cells.resize(std::size_t(img.cols) * img.rows);
+  // map_server: occupancy p = (255 - v) / 255, or v / 255 when negated; image row 0 is the top.
+  for (int r = 0; r < img.rows; ++r) {
+    for (int c = 0; c < img.cols; ++c) {
+      const int v = img.at<std::uint8_t>(r, c);
+      const double p = negate ? v / 255.0 : (255 - v) / 255.0;
+      grid.at(c, img.rows - 1 - r) = p > occupied_thresh ? localizer::kOccupied
+                                     : p < free_thresh   ? localizer::kFree
+                                                         : localizer::kUnknown;
+    }
+  }
+  return grid;
+}
+
+Eigen::Vector2d checked_point(YamlMap& y, const std::string& key) {
+  const Eigen::Vector2d p = y.vec2(key);
+  if (p.cwiseAbs().maxCoeff() > kMaxExtent) y.fail(key, "coordinates must be within ±10000 m");
+  return p;
+}
+
+WallDef read_wall(YamlMap& y) {
+  WallDef w;
+  w.from = checked_point(y, "from");
+  w.to = checked_point(y, "to");
+  if ((w.to - w.from).norm() < 1e-6) y.fail("to", "a wall needs two distinct end points");
+  w.thickness_m = y.number("thickness", 0.2, 0.0, 5.0, true);
+  const std::string side = y.choice("side", "center", {"left", "right", "center"});
+  w.side = side == "left" ? WallDef::Side::kLeft : side == "right" ? WallDef::Side::kRight : WallDef::Side::kCenter;
+  const double length = (w.to - w.from).norm();
+  for (auto& o : y.maps("openings")) {
+    OpeningDef d;
+    d.at_m = o.required_number("at", 0.0, length);
+    d.width_m = o.number("width", 0.9, 0.0, length, true);
+    d.recess_m = o.number("recess", 0.0, 0.0, 5.0);
+    d.leaf_thickness_m = o.number("leaf_thickness", 0.05, 0.0, 1.0, true);
+    if (d.at_m - 0.5 * d.width_m < -1e-9 || d.at_m + 0.5 * d.width_m > length + 1e-9)
+      o.fail("at", "the opening must lie within the wall (length " + std::to_string(length) + " m)");
+    if (d.recess_m > 0.0 && w.side == WallDef::Side::kCenter)
+      o.fail("recess", "a recessed door needs the wall's side (left or right) to know which way is back");
+    o.finish();
+    w.openings.push_back(d);
+  }
+  std::vector<OpeningDef> sorted = w.openings;
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.at_m < b.at_m; });
+  for (std::size_t i = 1; i < sorted.size(); ++i) {
+    if (sorted[i].at_m - 0.5 * sorted[i].width_m < sorted[i - 1].at_m + 0.5 * sorted[i - 1].width_m)
+      y.fail("openings", "openings overlap near " + std::to_string(sorted[i].at_m) + " m");
+  }
+  y.finish();
+  return w;
+}
+
+localizer::ConvexPolygon read_polygon(YamlMap& y) {
+  const YAML::Node pts = y.node("points");
+  if (!pts || !pts.IsSequence() || pts.size() < 3 || pts.size() > std::size_t(b2_maxPolygonVertices))
+    y.fail("points", "expected a list of 3 to " + std::to_string(b2_maxPolygonVertices) + " [x, y] points");
+  localizer::ConvexPolygon poly;
+  for (const auto& p : pts) {
+    const auto v = read_numbers(y, p, "points", 2);
+    poly.vertices.emplace_back(v[0], v[1]);
+  }
+  // Orient counter-clockwise and require convexity.
+  double area = 0.0;
+  const auto& v = poly.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& a = v[i];
+    const auto& b = v[(i + 1) % v.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  if (std::abs(area) < 1e-9) y.fail("points", "the polygon has no area");
+  if (area < 0) std::reverse(poly.vertices.begin(), poly.vertices.end());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d e1 = v[(i + 1) % v.size()] - v[i], e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
+    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) y.fail("points", "the polygon must be convex (split it into several)");
+  }
+  y.finish();
+  return poly;
+}
+
+}  // namespace
+
+localizer::OccupancyGrid load_ros_map(const std::string& yaml_path) {
+  YamlMap y(load_yaml_file(yaml_path), yaml_path);
+  auto grid = read_ros_map(y, yaml_path);
+  y.finish();
+  return grid;
+}
+
+WorldDef load_world(const std::string& path) {
+  YamlMap y(load_yaml_file(path), path);
+  WorldDef world;
+  world.file = path;
+  world.name = y.string("name", fs::path(path).stem().string());
+  if (y.has("image")) {
+    world.grid = read_ros_map(y, path);
+    world.geometry = geometry_from_grid(*world.grid);
+    if (world.grid->occupied_count() == 0) y.fail("image", "the map has no occupied cell");
+    y.finish();
+    return world;
+  }
+  for (auto& w : y.maps("walls")) add_wall(read_wall(w), world.geometry);
+  for (auto& b : y.maps("boxes")) {
+    const Eigen::Vector2d c = checked_point(b, "center");
+    const Eigen::Vector2d size = b.vec2("size");
+    if (size.minCoeff() <= 0.0) b.fail("size", "both sides must be positive");
+    const double yaw = localizer::deg_to_rad(b.number("yaw_deg", 0.0, -360.0, 360.0));
+    b.finish();
+    world.geometry.polygons.push_back(localizer::make_box(c, size, yaw));
+  }
+  for (auto& c : y.maps("cylinders")) {
+    localizer::Circle circle;
+    circle.center = checked_point(c, "center");
+    circle.radius_m = c.required_number("radius", 0.0, 100.0, true);
+    c.finish();
+    world.geometry.circles.push_back(circle);
+  }
+  for (auto& p : y.maps("polygons")) world.geometry.polygons.push_back(read_polygon(p));
+  y.finish();
+  if (world.geometry.polygons.empty() && world.geometry.circles.empty())
+    throw ConfigError(path + ":1: the world has no geometry (walls, boxes, cylinders, polygons or image)");
+  return world;
+}
+
+}  // namespace hallway::sim

@@ -1,0 +1,17 @@
+// Loads a world YAML: either primitives (walls, boxes, cylinders, polygons) or a ROS map_server
+// map (a YAML with image, resolution, origin, occupied_thresh, free_thresh, negate).
+#pragma once
+
+#include <string>
+
+#include "sim/world.h"
+
+namespace hallway::sim {
+
+// Throws ConfigError naming file, line and key on any bad input.
+WorldDef load_world(const std::string& path);
+
+// The map_server part alone: image path relative to the YAML's folder; PGM or PNG.
+localizer::OccupancyGrid load_ros_map(const std::string& yaml_path);
+
+}  // namespace hallway::sim

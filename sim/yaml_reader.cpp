@@ -1,0 +1,214 @@
+#include "sim/yaml_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace hallway::sim {
+namespace {
+
+std::string range_text(double lo, double hi, bool lo_open) {
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  return s.str();
+}
+
+std::string show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  try {
+    YAML::Node root = YAML::Load(in);
+    if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string where)
+    : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)) {
+  if (!node_.IsMap()) {
+    throw ConfigError(file_ + ":" + std::to_string(node_.Mark().line + 1) + ": " +
+                      (where_.empty() ? "document" : "key '" + where_ + "'") + ": expected a map, got " +
+                      show(node_));
+  }
+}
+
+int YamlMap::line() const { return node_.Mark().line + 1; }
+
+std::string YamlMap::key_path(const std::string& key) const {
+  return where_.empty() ? key : where_ + "." + key;
+}
+
+void YamlMap::fail(const std::string& key, const std::string& what) const {
+  const YAML::Node n = node_[key];
+  fail_at(n ? n : node_, key, what);
+}
+
+void YamlMap::fail_at(const YAML::Node& at, const std::string& key, const std::string& what) const {
+  const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : this->line();
+  throw ConfigError(file_ + ":" + std::to_string(line) + ": key '" + key_path(key) + "': " + what);
+}
+
+bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
+
+YAML::Node YamlMap::node(const std::string& key) {
+  used_.insert(key);
+  return node_[key];
+}
+
+double YamlMap::to_number(const YAML::Node& n, const std::string& key) const {
+  if (!n.IsScalar()) fail_at(n, key, "expected a number, got " + show(n));
+  const std::string& text = n.Scalar();
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) fail_at(n, key, "expected a number, got " + show(n));
+  return v;
+}
+
+double YamlMap::number(const std::string& key, double fallback, double lo, double hi, bool lo_open) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  return required_number(key, lo, hi, lo_open);
+}
+
+double YamlMap::required_number(const std::string& key, double lo, double hi, bool lo_open) {
+  const YAML::Node n = node(key);
+  if (!n) fail(key, "missing; expected a number in " + range_text(lo, hi, lo_open));
+  const double v = to_number(n, key);
+  if (v < lo || v > hi || (lo_open && v == lo)) {
+    std::ostringstream s;
+    s << "expected a number in " << range_text(lo, hi, lo_open) << ", got " << n.Scalar();
+    fail_at(n, key, s.str());
+  }
+  return v;
+}
+
+int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  const YAML::Node n = node(key);
+  const double v = to_number(n, key);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    fail_at(n, key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                        "], got " + n.Scalar());
+  }
+  return int(v);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  const YAML::Node n = node(key);
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "yes") return true;
+    if (s == "false" || s == "False" || s == "no") return false;
+  }
+  fail_at(n, key, "expected true or false, got " + show(n));
+}
+
+std::string YamlMap::string(const std::string& key, const std::string& fallback) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  return required_string(key);
+}
+
+std::string YamlMap::required_string(const std::string& key) {
+  const YAML::Node n = node(key);
+  if (!n) fail(key, "missing; expected a text value");
+  if (!n.IsScalar()) fail_at(n, key, "expected a text value, got " + show(n));
+  return n.Scalar();
+}
+
+std::string YamlMap::choice(const std::string& key, const std::string& fallback,
+                            const std::vector<std::string>& allowed) {
+  const std::string v = string(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "expected one of " + list + ", got '" + v + "'");
+}
+
+std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key,
+                                 std::size_t count) {
+  if (!n.IsSequence() || n.size() != count) {
+    ctx.fail_at(n, key, "expected a list of " + std::to_string(count) + " numbers, got " + show(n));
+  }
+  std::vector<double> out;
+  for (const auto& item : n) {
+    char* end = nullptr;
+    const std::string text = item.IsScalar() ? item.Scalar() : "";
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+      ctx.fail_at(n, key, "expected a list of " + std::to_string(count) + " numbers, got " + show(item));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) {
+  const YAML::Node n = node(key);
+  if (!n) fail(key, "missing; expected a list of " + std::to_string(count) + " numbers");
+  return read_numbers(*this, n, key, count);
+}
+
+Eigen::Vector2d YamlMap::vec2(const std::string& key) {
+  const auto v = numbers(key, 2);
+  return {v[0], v[1]};
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  const YAML::Node n = node(key);
+  if (!n) fail(key, "missing; expected a map");
+  return YamlMap(n, file_, key_path(key));
+}
+
+std::optional<YamlMap> YamlMap::optional_map(const std::string& key) {
+  if (!has(key)) {
+    used_.insert(key);
+    return std::nullopt;
+  }
+  return map(key);
+}
+
+std::vector<YamlMap> YamlMap::maps(const std::string& key) {
+  std::vector<YamlMap> out;
+  const YAML::Node n = node(key);
+  if (!n) return out;
+  if (!n.IsSequence()) fail_at(n, key, "expected a list of maps, got " + show(n));
+  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], file_, key_path(key) + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+void YamlMap::finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_.count(key)) {
+      std::string allowed;
+      for (const auto& u : used_) allowed += (allowed.empty() ? "" : ", ") + u;
+      fail_at(kv.first, key, "unknown key; allowed here: " + allowed);
+    }
+  }
+}
+
+}  // namespace hallway::sim

@@ -1,0 +1,67 @@
+// Strict YAML reading for the loaders: every map is read through a YamlMap, which knows its file
+// and line, converts and range-checks values, and fails on any key that was never asked for
+// (a misspelled key is an error, not a silent default). Errors read
+//   worlds/corridor70.yaml:12: key 'thickness': expected a number in (0, 5], got -0.2
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "sim/config_error.h"
+
+namespace hallway::sim {
+
+// Parses a file; a syntax error or a missing file is a ConfigError naming the file (and line).
+YAML::Node load_yaml_file(const std::string& path);
+
+class YamlMap {
+ public:
+  // node must be a map; context is the path of the file (and the key path, for messages).
+  YamlMap(YAML::Node node, std::string file, std::string where = "");
+
+  bool has(const std::string& key) const;
+  YAML::Node node(const std::string& key);  // marks the key as used; null node when absent
+
+  double number(const std::string& key, double fallback, double lo, double hi, bool lo_open = false);
+  double required_number(const std::string& key, double lo, double hi, bool lo_open = false);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  std::string required_string(const std::string& key);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  Eigen::Vector2d vec2(const std::string& key);  // required [x, y]
+  std::vector<double> numbers(const std::string& key, std::size_t count);  // required list
+  YamlMap map(const std::string& key);          // required sub-map
+  std::optional<YamlMap> optional_map(const std::string& key);  // sub-map when present
+  std::vector<YamlMap> maps(const std::string& key);  // optional list of maps (empty when absent)
+
+  // Throws for the first key present in the map but never read. Call after reading everything.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  [[noreturn]] void fail_at(const YAML::Node& at, const std::string& key, const std::string& what) const;
+  const std::string& file() const { return file_; }
+  int line() const;  // 1-based line of the map
+
+ private:
+  std::string key_path(const std::string& key) const;
+  double to_number(const YAML::Node& n, const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string where_;
+  std::set<std::string> used_;
+};
+
+// A list [x, y] (or a longer fixed-size list) of numbers, with a message naming key on failure.
+std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key,
+                                 std::size_t count);
+
+}  // namespace hallway::sim

@@ -1,0 +1,22 @@
+find_package(Catch2 2.13 CONFIG REQUIRED)
+include(Catch)
+
+add_library(hallway_test_main STATIC test_main.cpp)
+target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
+
+# One test executable per library, plus the scenario tests of the harness.
+function(hallway_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE hallway_test_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    HALLWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HALLWAY_BINARY="$<TARGET_FILE:hallway>")
+  hallway_warnings(${name})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+hallway_test(test_render
+  SOURCES test_render.cpp
+  LIBS hallway::render opencv_core opencv_imgcodecs)
