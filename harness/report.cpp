@@ -96,10 +96,10 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
   for (const auto& s : r.seeds) md += " " + std::to_string(s.seed);
   md += "; scans per run: " + std::to_string(r.seeds.empty() ? 0 : r.seeds.front().scans);
   md += r.seeds.size() > 1 ? ". Figures below are means over the seeds.\n\n" : ".\n\n";
-  md += "## Accuracy and cost (eqs 11-13; Tables 4 and 5 of the paper)\n\n";
+  md += "## Accuracy (eqs 11-13; the paper's Table 4)\n\n";
   md += "| variant | RMSE translation [m] (eq 11) | RMSE rotation [deg] (eq 12) | eq 13 translation vs csm | "
-        "eq 13 rotation vs csm | mean ms/scan | median ms/scan | matching rate | long straight |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "eq 13 rotation vs csm | judged long straight |\n";
+  md += "|---|---:|---:|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
     const auto it = r.mean.find(name);
     if (it == r.mean.end()) continue;
@@ -107,11 +107,21 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
     md += "| " + name + " | " + fmt("%.4f", m.rmse_translation_m) + " | " + fmt("%.3f", m.rmse_rotation_deg) + " | " +
           (m.eq13_translation_percent ? fmt("%.1f %%", *m.eq13_translation_percent) : "-") + " | " +
           (m.eq13_rotation_percent ? fmt("%.1f %%", *m.eq13_rotation_percent) : "-") + " | " +
-          fmt("%.3f", m.mean_ms_per_scan) + " | " + fmt("%.3f", m.median_ms_per_scan) + " | " +
-          fmt("%.1f %%", 100.0 * m.matching_rate) + " | " + fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
+          fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
   }
   md += "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
         "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).\n\n";
+  md += "## Cost (the paper's Table 5)\n\n";
+  md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
+  for (const auto& name : r.variants) {
+    const auto it = r.mean.find(name);
+    if (it == r.mean.end()) continue;
+    const VariantMetrics& m = it->second;
+    md += "| " + name + " | " + fmt("%.3f ms", m.mean_ms_per_scan) + " | " + fmt("%.3f ms", m.median_ms_per_scan) +
+          " | " + fmt("%.2f %%", 100.0 * m.matching_rate) + " |\n";
+  }
+  md += "\nTime per pose is the wall time of the variant's update on one core; the matching rate is the share of "
+        "scan endpoints within one cell of an occupied cell at the estimate.\n\n";
   if (!r.checks.empty()) {
     md += "## Expectations (" + std::string(r.passed ? "all held" : "FAILED") + ")\n\n";
     if (!expect.margin_note.empty()) md += expect.margin_note + "\n\n";

@@ -7,13 +7,17 @@
 // about one cell. The score of a pose is the mean likelihood of its endpoints (eq 4 with the
 // smeared field as p(z_i | x, m)).
 //
-// Algorithm 1 draws a low- and a high-resolution pass. We read it as Olson's exact two-level
+// Algorithm 1 draws a low- and a high-resolution pass. We read it as Olson's exact multi-resolution
 // search: the low-resolution table is the max-pool of the high-resolution one over blocks of
 // coarse_cells x coarse_cells offsets, so a low-resolution score is an upper bound of every
 // high-resolution score in its block; blocks are refined best-first until no remaining bound can
-// reach the best high-resolution score. The result therefore equals the exhaustive search at the
+// reach the best high-resolution score. Between the two, intermediate tables (blocks of 2^l cells,
+// as in the branch and bound of Hess et al. 2016, the paper's ref [27]) split each block into four,
+// which prunes far more than refining a coarse block cell by cell. The result therefore equals the exhaustive search at the
 // finest resolution (match_exhaustive, kept as the test oracle), ties included: among equal scores
-// both prefer the candidate closest to the prediction (then the smaller indices).
+// both prefer the candidate closest to the prediction (then the smaller indices). The tables hold
+// the likelihood quantized to 16 bits and scores are integer sums, so every bound is exact (no
+// rounding) and the tables stay small enough for the cache.
 //
 // Covariance (Olson 2009, sec. IV-C): the score distribution over the window is read as a
 // likelihood, p ∝ exp(score_to_log_likelihood · (score − best)); its second moments over the x-y
@@ -38,7 +42,7 @@ struct CsmConfig {
   double angular_step_rad = 0.0;          // 0: resolution / farthest endpoint range (one cell)
   double min_angular_step_rad = 0.00087;  // clamp of the automatic step (0.05 deg)
   double max_angular_step_rad = 0.01745;  // (1 deg)
-  int coarse_cells = 8;                   // block edge of the low-resolution table, in cells
+  int coarse_cells = 8;                   // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
   double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
 };
 
@@ -66,17 +70,34 @@ class CorrelativeScanMatcher {
   const CsmConfig& config() const { return config_; }
   const LikelihoodField& field() const { return field_; }
 
+  struct Search;     // the rotated scan of one match call (defined in the .cpp)
+  struct Candidate;  // a pose or a block of poses of the window (defined in the .cpp)
+
  private:
-  struct Search;
   CsmResult run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const;
+  template <typename Consider>
+  void branch_and_bound(const Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
+  template <typename Consider>
+  void refine(const Search& s, const Candidate& block, int level, Consider& consider, const Candidate& best,
+              CsmResult& result) const;
+  Eigen::Matrix3d covariance(const Search& s, int k, int i, int j, std::int64_t best_sum) const;
 
   const LikelihoodField& field_;
   CsmConfig config_;
-  std::vector<float> coarse_;  // max of the likelihood over [x, x+k) x [y, y+k)
+  // tables_[0] is the quantized likelihood; tables_[l] its max over [x, x+2^l) x [y, y+2^l).
+  std::vector<std::vector<std::uint16_t>> tables_;
 };
 
+using ScoreTable = std::vector<std::uint16_t>;
+constexpr double kScoreScale = 65535.0;  // likelihood 1 is stored as 65535
+
+// The likelihood field quantized to 16 bits (rounded to nearest).
+ScoreTable quantize(const std::vector<float>& likelihood);
 // The low-resolution table: coarse(x, y) = max of fine over the k x k cells from (x, y) upward;
-// cells beyond the grid count as 0.
-std::vector<float> max_pool_forward(const std::vector<float>& fine, int width, int height, int k);
+// cells beyond the grid count as 0. (Reference definition, used by the tests.)
+ScoreTable max_pool_forward(const ScoreTable& fine, int width, int height, int k);
+// One level up: max of table over {x, x+half} x {y, y+half}; applied to the 2^l table with half =
+// 2^l it gives the 2^(l+1) table.
+ScoreTable max_pool_step(const ScoreTable& table, int width, int height, int half);
 
 }  // namespace hallway::localizer

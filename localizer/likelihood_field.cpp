@@ -15,9 +15,19 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   field.origin_m = grid.origin_m;
   if (grid.empty()) return field;
   // distanceTransform measures the distance to the nearest zero pixel: occupied cells are the zeros.
+  // The sources are the surface cells: occupied cells with a non-occupied 4-neighbour. Inside a
+  // thick obstacle the likelihood falls off again, so a scan pushed into a wall scores less than
+  // one lying on its face (filled obstacles would otherwise be a plateau of likelihood 1 that
+  // pulls endpoints behind the surfaces).
   cv::Mat src(grid.height, grid.width, CV_8UC1);
-  for (int iy = 0; iy < grid.height; ++iy)
-    for (int ix = 0; ix < grid.width; ++ix) src.at<std::uint8_t>(iy, ix) = grid.at(ix, iy) == kOccupied ? 0 : 255;
+  auto occupied = [&](int ix, int iy) { return !grid.inside(ix, iy) || grid.at(ix, iy) == kOccupied; };
+  for (int iy = 0; iy < grid.height; ++iy) {
+    for (int ix = 0; ix < grid.width; ++ix) {
+      const bool surface = grid.at(ix, iy) == kOccupied &&
+                           !(occupied(ix - 1, iy) && occupied(ix + 1, iy) && occupied(ix, iy - 1) && occupied(ix, iy + 1));
+      src.at<std::uint8_t>(iy, ix) = surface ? 0 : 255;
+    }
+  }
   cv::Mat dist;
   cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   const std::size_t n = std::size_t(grid.width) * grid.height;

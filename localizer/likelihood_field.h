@@ -1,5 +1,5 @@
 // The Gaussian smear of Algorithm 1, line 3: every cell scores exp(-d²/2σ²), d the distance from
-// the cell centre to the nearest occupied cell centre. The distance comes from OpenCV's exact
+// the cell centre to the nearest surface cell centre (an occupied cell next to a non-occupied one). The distance comes from OpenCV's exact
 // Euclidean distance transform; the raw distance is kept too (matching rate, ICP data association).
 #pragma once
 
@@ -21,7 +21,7 @@ struct LikelihoodField {
   double resolution_m = 0.05;
   Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
   std::vector<float> likelihood;  // row-major like OccupancyGrid, in [0, 1]
-  std::vector<float> distance_m;  // distance to the nearest occupied cell
+  std::vector<float> distance_m;  // distance to the nearest surface cell
 
   bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
   float likelihood_at(int ix, int iy) const { return likelihood[std::size_t(iy) * width + ix]; }

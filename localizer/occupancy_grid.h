@@ -39,7 +39,8 @@ struct OccupancyGrid {
   std::size_t occupied_count() const;
 };
 
-// An empty (free) grid covering [lo, hi] plus a margin, with the origin on a cell boundary.
+// An empty (free) grid covering [lo, hi] plus a margin, with cell centres on multiples of the
+// resolution.
 OccupancyGrid make_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution_m,
                         double margin_m);
 

@@ -47,4 +47,10 @@ void draw_axes(GlCanvas& canvas, const Axes& axes, const Style& style,
 void draw_x_axis(GlCanvas& canvas, const Axes& axes, const Style& style,
                  std::vector<TextItem>& texts);
 
+// The figure's title, centred in its band and shortened to fit.
+void add_title(const std::string& title, const FigureBands& bands, const Style& style,
+               std::vector<TextItem>& texts);
+// "no data" in the middle of the plot, so an empty figure is not mistaken for a broken one.
+void add_no_data(const FigureBands& bands, const Style& style, std::vector<TextItem>& texts);
+
 }  // namespace hallway::render

@@ -25,14 +25,13 @@ int layout_rows(const BandSpec& spec, int plot_h, const Style& style, FigureBand
   bands.title = {bands.panel.x, y, bands.panel.w, title_h};
   y += title_h + (spec.title ? style.gap() : 0);
   bands.legend = {bands.plot.x, y, bands.plot.w, spec.legend_h};
-  y += spec.legend_h + (spec.legend_h > 0 ? style.gap() : 0);
   // The top y tick label is centred on the plot's top edge: keep half a line clear above it.
-  y = std::max(y, spec.panel.y + style.pad() + style.line() / 2);
+  y += spec.legend_h + style.line() / 2;
   bands.plot.y = y;
   bands.plot.h = std::max(1, plot_h);
   bands.y_title.y = bands.y_tick_labels.y = bands.plot.y - style.line() / 2;
   bands.y_title.h = bands.y_tick_labels.h = bands.plot.h + style.line();
-  y += bands.plot.h + style.tick() + style.gap() / 2;
+  y += bands.plot.h + style.tick() + style.gap();
   const int row_h = spec.x_axis ? style.line() : 0;
   bands.x_tick_labels = {bands.plot.x, y, bands.plot.w, row_h};
   y += row_h;

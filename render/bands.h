@@ -10,11 +10,11 @@
 namespace hallway::render {
 
 struct BandSpec {
-  PixelRect panel;      // x, y and w are used; the height is the result of layout_rows
+  PixelRect panel;  // x, y and w are used; the height is the result of layout_rows
   bool title = false;
   bool y_title = true;
-  bool x_axis = true;   // x tick labels and x title rows
-  int y_labels_w = 0;   // widest y tick label (or row label)
+  bool x_axis = true;  // x tick labels and x title rows
+  int y_labels_w = 0;  // widest y tick label (or row label)
   int legend_h = 0;
 };
 

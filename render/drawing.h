@@ -2,10 +2,9 @@
 // drawing, then text), or why it could not be drawn.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "render/figures.h"
 
@@ -16,8 +15,7 @@ struct Drawn {
   std::string error;
 };
 
-Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels,
-                             const FigureOptions& opt);
+Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt);
 Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt);
 Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt);
 

@@ -42,8 +42,8 @@ struct PointSet {
 
 struct TrajectoryFigure {
   std::string title;
-  GridLayer map;                 // may be empty (width 0): then the extent of the lines is used
-  std::vector<Polyline> lines;   // drawn in order, later on top; start and end markers on each
+  GridLayer map;                // may be empty (width 0): then the extent of the lines is used
+  std::vector<Polyline> lines;  // drawn in order, later on top; start and end markers on each
   std::vector<PointSet> points;
 };
 
@@ -79,12 +79,12 @@ struct StripFigure {
 struct FigureOptions {
   int width_px = 1600;  // total width; height follows the content (map aspect ratio kept)
   int font_px = 16;     // text height, at least 12
-  // Added beyond the first API: colours, so tests and users can locate them in the output.
   // width_px outside [kMinWidthPx, kMaxWidthPx] is rejected; font_px is clamped to [12, 64].
+  // The colours are options so that callers (and tests) know what to expect in the pixels.
   Color background{255, 255, 255};
-  Color map_free{250, 250, 250};      // cell value 0; values 1..100 blend towards map_occupied
-  Color map_occupied{40, 40, 40};     // cell value 100
-  Color map_unknown{205, 205, 205};   // cell value 255 (and any value above 100)
+  Color map_free{250, 250, 250};     // cell value 0; values 1..100 blend towards map_occupied
+  Color map_occupied{40, 40, 40};    // cell value 100
+  Color map_unknown{205, 205, 205};  // cell value 255 (and any value above 100)
   Color text{30, 30, 30};
 };
 
@@ -109,10 +109,10 @@ struct PixelRect {
 
 // The parts of an axes figure. Bands that a figure does not use have zero size.
 struct FigureBands {
-  PixelRect panel;          // the whole figure (one panel of a panel figure)
+  PixelRect panel;  // the whole figure (one panel of a panel figure)
   PixelRect title;
-  PixelRect legend;         // entries flow left to right; a trajectory's scale bar comes last
-  PixelRect plot;           // data area inside the axes frame
+  PixelRect legend;  // entries flow left to right; a trajectory's scale bar comes last
+  PixelRect plot;    // data area inside the axes frame
   PixelRect x_tick_labels;
   PixelRect x_title;
   PixelRect y_tick_labels;  // row labels of a strip figure
@@ -144,9 +144,9 @@ struct PlotLayout {
 struct StripLayout {
   int width_px = 0;
   int height_px = 0;
-  FigureBands bands;         // plot = union of the strips
+  FigureBands bands;            // plot = union of the strips
   std::vector<PixelRect> rows;  // one strip per StripRow, top to bottom
-  int cells = 0;             // pose indices 0 .. cells - 1 along x
+  int cells = 0;                // pose indices 0 .. cells - 1 along x
   double x_tick_step = 1.0;
   double to_column(double index) const;  // continuous column of the centre of cell `index`
 };

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace hallway::render {
@@ -18,7 +17,7 @@ void set_color(Color c) { glColor4ub(c.r, c.g, c.b, 255); }
 
 void set_fixed_state() {
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_DITHER);  // dithering would add a pattern that changes nothing but bytes
+  glDisable(GL_DITHER);  // flat colours must stay exact: tests and readers compare them
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_LINE_SMOOTH);
@@ -168,17 +167,17 @@ void GlCanvas::image_tile(const RgbImage& img, int col0, int row0, int cols, int
 cv::Mat GlCanvas::to_bgr() const {
   glFinish();
   const int s = supersample_;
-  // The Mat header only views pixels_; flip copies.
-  cv::Mat rgba(height_px_ * s, width_px_ * s, CV_8UC4,
-               const_cast<std::uint8_t*>(pixels_.data()));
-  cv::Mat flipped, small, bgr;
-  cv::flip(rgba, flipped, 0);
+  // A view of pixels_, no copy. Averaging down before flipping keeps the full-size passes to one.
+  const cv::Mat rgba(height_px_ * s, width_px_ * s, CV_8UC4,
+                     const_cast<std::uint8_t*>(pixels_.data()));
+  cv::Mat small, flipped, bgr;
   if (s > 1) {
-    cv::resize(flipped, small, cv::Size(width_px_, height_px_), 0, 0, cv::INTER_AREA);
+    cv::resize(rgba, small, cv::Size(width_px_, height_px_), 0, 0, cv::INTER_AREA);
   } else {
-    small = flipped;
+    small = rgba;
   }
-  cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
+  cv::flip(small, flipped, 0);
+  cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);
   return bgr;
 }
 

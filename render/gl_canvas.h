@@ -5,10 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "render/figures.h"
 #include "render/geometry.h"
@@ -33,6 +32,7 @@ class GlCanvas {
 
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
+  int supersample() const { return supersample_; }
 
   void clear(Color c);
   // Restricts drawing to r (GL scissor); reset_clip() lifts it.

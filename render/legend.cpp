@@ -9,14 +9,6 @@ namespace hallway::render {
 
 namespace {
 
-// Shortens a label with "..." until it fits max_w (a legend row is never wider than its band).
-std::string fitted(const std::string& label, int max_w, const TextStyle& ts) {
-  if (measure_text(label, ts).w <= max_w) return label;
-  std::string s = label;
-  while (!s.empty() && measure_text(s + "...", ts).w > max_w) s.pop_back();
-  return s + "...";
-}
-
 void draw_swatch(GlCanvas& canvas, const LegendPlace& p, const Style& style) {
   const Box& b = p.swatch;
   const Vec2 mid{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
@@ -56,7 +48,7 @@ LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y
   int cx = x, cy = y;
   for (const LegendEntry& e : entries) {
     LegendEntry placed = e;
-    placed.label = fitted(e.label, label_max, style.label());
+    placed.label = fit_text(e.label, label_max, style.label());
     const int sw = e.glyph == Glyph::kScaleBar ? int(std::lround(e.size_px)) : swatch_w;
     const int w = sw + inner + measure_text(placed.label, style.label()).w;
     if (cx > x && cx + w > x + width) {
@@ -65,7 +57,8 @@ LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y
     }
     const double mid = cy + row_h / 2.0;
     const double half = 0.35 * row_h;
-    legend.places.push_back({placed, {double(cx), mid - half, double(cx + sw), mid + half},
+    legend.places.push_back({placed,
+                             {double(cx), mid - half, double(cx + sw), mid + half},
                              {double(cx + sw + inner), mid}});
     cx += w + spacing;
   }
@@ -77,7 +70,7 @@ void draw_legend(GlCanvas& canvas, const LegendLayout& legend, const Style& styl
                  std::vector<TextItem>& texts) {
   for (const LegendPlace& p : legend.places) {
     draw_swatch(canvas, p, style);
-    texts.push_back({p.entry.label, p.text_anchor, HAlign::kLeft, VAlign::kMiddle, style.label()});
+    add_text(texts, p.entry.label, p.text_anchor, HAlign::kLeft, VAlign::kMiddle, style.label());
   }
 }
 

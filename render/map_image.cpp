@@ -35,8 +35,8 @@ std::string check_map(const GridLayer& map) {
   }
   const size_t expected = size_t(map.width) * size_t(map.height);
   if (map.cells.size() != expected) {
-    return "map has " + std::to_string(map.cells.size()) + " cells, expected width x height = " +
-           std::to_string(expected);
+    return "map has " + std::to_string(map.cells.size()) +
+           " cells, expected width x height = " + std::to_string(expected);
   }
   return "";
 }

@@ -20,7 +20,9 @@ constexpr double kHeadroom = 0.05;
 constexpr double kAspect = 0.42;
 
 double x_of(const Series& s, size_t i) { return s.x.empty() ? double(i) : s.x[i]; }
-size_t count(const Series& s) { return s.x.empty() ? s.y.size() : std::min(s.x.size(), s.y.size()); }
+size_t count(const Series& s) {
+  return s.x.empty() ? s.y.size() : std::min(s.x.size(), s.y.size());
+}
 
 Extent data_extent(const PlotFigure& fig) {
   Extent e;
@@ -137,7 +139,7 @@ PlotLayout plot_layout(const PlotFigure& fig, const FigureOptions& opt) {
 Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt) {
   const Style style(opt);
   const PlotLayout l = plot_layout(fig, opt);
-  GlCanvas canvas(l.width_px, l.height_px, kSupersample);
+  GlCanvas canvas(l.width_px, l.height_px, supersample_for(l.width_px, l.height_px));
   if (!canvas.ok()) return {{}, canvas.error()};
   canvas.clear(opt.background);
   const Axes axes = plot_axes(l, fig);
@@ -150,14 +152,8 @@ Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt) {
   const PixelRect& leg = l.bands.legend;
   draw_legend(canvas, layout_legend(plot_legend(fig, style), leg.x, leg.y, leg.w, style), style,
               texts);
-  const PixelRect& t = l.bands.title;
-  texts.push_back({fig.title, {t.x + t.w / 2.0, t.y + t.h / 2.0}, HAlign::kCentre,
-                   VAlign::kMiddle, style.title()});
-  const PixelRect& p = l.bands.plot;
-  if (!data_extent(fig).valid()) {
-    texts.push_back({"no data", {p.x + p.w / 2.0, p.y + p.h / 2.0}, HAlign::kCentre,
-                     VAlign::kMiddle, style.label()});
-  }
+  add_title(fig.title, l.bands, style, texts);
+  if (!data_extent(fig).valid()) add_no_data(l.bands, style, texts);
   Drawn d;
   d.bgr = canvas.to_bgr();
   draw_texts(d.bgr, texts);

@@ -3,16 +3,17 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 namespace hallway::render {
 
 std::string write_png(const cv::Mat& bgr, const std::string& path) {
   std::vector<uchar> bytes;
+  // Run-length strategy: figures are flat colour, and it encodes a third faster than the default
+  // for about 5 % more bytes.
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
-                                   cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+                                   cv::IMWRITE_PNG_STRATEGY_RLE};
   if (!cv::imencode(".png", bgr, bytes, params)) return "could not encode PNG for '" + path + "'";
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) {

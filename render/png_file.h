@@ -1,9 +1,8 @@
 // PNG output with fixed encoder parameters (same image, same bytes; OpenCV writes no time chunk).
 #pragma once
 
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace hallway::render {
 

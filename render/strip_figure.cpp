@@ -78,8 +78,8 @@ StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt) {
   const int rows = std::max<int>(1, int(fig.rows.size()));
   l.height_px = layout_rows(spec, rows * row_h + (rows - 1) * gap, style, l.bands);
   for (size_t i = 0; i < fig.rows.size(); ++i) {
-    l.rows.push_back({l.bands.plot.x, l.bands.plot.y + int(i) * (row_h + gap), l.bands.plot.w,
-                      row_h});
+    l.rows.push_back(
+        {l.bands.plot.x, l.bands.plot.y + int(i) * (row_h + gap), l.bands.plot.w, row_h});
   }
   const double px_per_cell = double(l.bands.plot.w) / std::max(1, l.cells);
   l.x_tick_step = std::max(1.0, x_tick_step(0.0, std::max(1, l.cells - 1), px_per_cell, style));
@@ -89,7 +89,7 @@ StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt) {
 Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt) {
   const Style style(opt);
   const StripLayout l = strip_layout(fig, opt);
-  GlCanvas canvas(l.width_px, l.height_px, kSupersample);
+  GlCanvas canvas(l.width_px, l.height_px, supersample_for(l.width_px, l.height_px));
   if (!canvas.ok()) return {{}, canvas.error()};
   canvas.clear(opt.background);
   std::vector<TextItem> texts;
@@ -99,18 +99,13 @@ Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt) {
     canvas.fill_rect(to_box(strip), kCellOff);
     draw_runs(canvas, l, strip, fig.rows[i]);
     canvas.outline_rect(to_box(strip), kStripRim, 1.0);
-    texts.push_back({fig.rows[i].label, {label_right, strip.y + strip.h / 2.0}, HAlign::kRight,
-                     VAlign::kMiddle, style.label()});
+    add_text(texts, fit_text(fig.rows[i].label, l.bands.y_tick_labels.w, style.label()),
+             {label_right, strip.y + strip.h / 2.0}, HAlign::kRight, VAlign::kMiddle,
+             style.label());
   }
   draw_x_axis(canvas, strip_axes(l, fig), style, texts);
-  const PixelRect& t = l.bands.title;
-  texts.push_back({fig.title, {t.x + t.w / 2.0, t.y + t.h / 2.0}, HAlign::kCentre,
-                   VAlign::kMiddle, style.title()});
-  const PixelRect& p = l.bands.plot;
-  if (fig.rows.empty()) {
-    texts.push_back({"no data", {p.x + p.w / 2.0, p.y + p.h / 2.0}, HAlign::kCentre,
-                     VAlign::kMiddle, style.label()});
-  }
+  add_title(fig.title, l.bands, style, texts);
+  if (fig.rows.empty()) add_no_data(l.bands, style, texts);
   Drawn d;
   d.bgr = canvas.to_bgr();
   draw_texts(d.bgr, texts);

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
-
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace hallway::render {
 
@@ -43,8 +42,8 @@ cv::Point box_origin(const TextItem& item, int w, int h, double middle) {
 void put_line(cv::Mat& img, const std::string& text, cv::Point top_left, const TextStyle& style) {
   const FontParams f = font_params(style);
   const cv::Point baseline(top_left.x, top_left.y + f.cap_px);
-  cv::putText(img, text, baseline, kFace, f.scale, cv::Scalar(style.color.b, style.color.g, style.color.r),
-              f.thickness, cv::LINE_AA);
+  cv::putText(img, text, baseline, kFace, f.scale,
+              cv::Scalar(style.color.b, style.color.g, style.color.r), f.thickness, cv::LINE_AA);
 }
 
 // Rotates the image region under the text to horizontal, writes, and rotates it back, so the
@@ -64,7 +63,7 @@ void put_vertical(cv::Mat& img, const std::string& text, cv::Rect box, const Tex
 
 std::string ascii_text(const std::string& text) {
   static const std::pair<const char*, const char*> kWords[] = {
-      {"\xC2\xB0", "deg"}, {"\xCE\xB8", "theta"}, {"\xC2\xB5", "u"}, {"\xCE\xBC", "u"},
+      {"\xC2\xB0", "deg"},   {"\xCE\xB8", "theta"}, {"\xC2\xB5", "u"}, {"\xCE\xBC", "u"},
       {"\xE2\x80\x93", "-"}, {"\xE2\x80\x94", "-"}, {"\xC2\xB2", "^2"}};
   std::string out;
   for (size_t i = 0; i < text.size();) {
@@ -97,6 +96,13 @@ TextSize measure_text(const std::string& text, const TextStyle& style) {
   int baseline = 0;
   const cv::Size s = cv::getTextSize(ascii_text(text), kFace, f.scale, f.thickness, &baseline);
   return {s.width, f.cap_px + f.descent_px, f.cap_px};
+}
+
+std::string fit_text(const std::string& text, int max_w, const TextStyle& style) {
+  if (measure_text(text, style).w <= max_w) return text;
+  std::string s = ascii_text(text);
+  while (!s.empty() && measure_text(s + "...", style).w > max_w) s.pop_back();
+  return s + "...";
 }
 
 void draw_texts(cv::Mat& bgr, const std::vector<TextItem>& items) {

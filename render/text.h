@@ -3,10 +3,10 @@
 // descender bottom, so layouts can stack boxes without overlap.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "render/figures.h"
 #include "render/geometry.h"
@@ -37,7 +37,14 @@ struct TextSize {
   int cap = 0;  // cap height
 };
 
+inline void add_text(std::vector<TextItem>& texts, std::string text, Vec2 anchor, HAlign h,
+                     VAlign v, const TextStyle& style, bool vertical = false) {
+  texts.push_back({std::move(text), anchor, h, v, style, vertical});
+}
+
 TextSize measure_text(const std::string& text, const TextStyle& style);
+// The text, shortened with "..." if needed to fit max_w pixels.
+std::string fit_text(const std::string& text, int max_w, const TextStyle& style);
 // Hershey fonts are ASCII only: a few common symbols become words, other bytes '?'.
 std::string ascii_text(const std::string& text);
 void draw_texts(cv::Mat& bgr, const std::vector<TextItem>& items);

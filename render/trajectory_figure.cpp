@@ -24,7 +24,7 @@ void draw_map(GlCanvas& canvas, const TrajectoryLayout& l, const GridLayer& map,
               const FigureOptions& opt) {
   if (!has_map(map)) return;
   // Cells smaller than a rendered pixel are pooled first; see map_image.
-  const double cell_px = map.resolution_m * l.px_per_m * kSupersample;
+  const double cell_px = map.resolution_m * l.px_per_m * canvas.supersample();
   const int pool = cell_px >= 1.0 ? 1 : int(std::ceil(1.0 / cell_px));
   const RgbImage img = map_image(map, opt, pool);
   const double span = pool * map.resolution_m;
@@ -119,14 +119,8 @@ void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFig
   const PixelRect& leg = l.bands.legend;
   draw_legend(canvas, layout_legend(trajectory_legend(fig, l, style), leg.x, leg.y, leg.w, style),
               style, texts);
-  const PixelRect& t = l.bands.title;
-  texts.push_back({fig.title, {t.x + t.w / 2.0, t.y + t.h / 2.0}, HAlign::kCentre,
-                   VAlign::kMiddle, style.title()});
-  const PixelRect& p = l.bands.plot;
-  if (!has_data(fig)) {
-    texts.push_back({"no data", {p.x + p.w / 2.0, p.y + p.h / 2.0}, HAlign::kCentre,
-                     VAlign::kMiddle, style.label()});
-  }
+  add_title(fig.title, l.bands, style, texts);
+  if (!has_data(fig)) add_no_data(l.bands, style, texts);
 }
 
 std::string check_panels(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt) {
@@ -136,8 +130,8 @@ std::string check_panels(const std::vector<TrajectoryFigure>& panels, const Figu
     if (!why.empty()) return "figure '" + f.title + "': " + why;
   }
   if (opt.width_px / int(panels.size()) < kMinWidthPx) {
-    return std::to_string(panels.size()) + " panels need width_px >= " +
-           std::to_string(kMinWidthPx * int(panels.size()));
+    return std::to_string(panels.size()) +
+           " panels need width_px >= " + std::to_string(kMinWidthPx * int(panels.size()));
   }
   return "";
 }
@@ -152,7 +146,7 @@ Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels,
   const std::vector<TrajectoryLayout> layouts = trajectory_panels_layout(panels, opt);
   int height = 0;
   for (const TrajectoryLayout& l : layouts) height = std::max(height, l.height_px);
-  GlCanvas canvas(opt.width_px, height, kSupersample);
+  GlCanvas canvas(opt.width_px, height, supersample_for(opt.width_px, height));
   if (!canvas.ok()) return {{}, canvas.error()};
   canvas.clear(opt.background);
   std::vector<TextItem> texts;

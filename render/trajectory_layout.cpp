@@ -125,7 +125,8 @@ std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const Tr
     Extent e;
     e.add(line.points_m);
     any_line = any_line || e.valid();
-    if (!line.label.empty()) entries.push_back({line.label, line.color, Glyph::kLine, line.width_px});
+    if (!line.label.empty())
+      entries.push_back({line.label, line.color, Glyph::kLine, line.width_px});
   }
   for (const PointSet& p : fig.points) {
     if (!p.label.empty()) entries.push_back({p.label, p.color, Glyph::kDisc, p.radius_px});

@@ -20,3 +20,19 @@ endfunction()
 hallway_test(test_render
   SOURCES test_render.cpp
   LIBS hallway::render opencv_core opencv_imgcodecs)
+
+hallway_test(test_logs
+  SOURCES test_logs.cpp
+  LIBS hallway::harness)
+
+hallway_test(test_sim
+  SOURCES test_sim.cpp
+  LIBS hallway::sim hallway::harness)
+
+hallway_test(test_harness
+  SOURCES test_harness.cpp
+  LIBS hallway::harness)
+
+hallway_test(test_localizer
+  SOURCES test_localizer.cpp
+  LIBS hallway::localizer hallway::sim hallway::harness)

@@ -2,17 +2,16 @@
 // deterministic and honest about failures.
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <string>
-#include <vector>
-
-#include <catch2/catch.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "render/figures.h"
 #include "render/ticks.h"
@@ -229,7 +228,8 @@ TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
   for (size_t i = 0; i < cases.size(); ++i) {
     PlotFigure fig;
     fig.series = cases[i];
-    const RenderResult r = write_plot_png(fig, FigureOptions{}, dir.file(std::to_string(i) + ".png"));
+    const RenderResult r =
+        write_plot_png(fig, FigureOptions{}, dir.file(std::to_string(i) + ".png"));
     INFO("case " << i << ": " << r.error);
     CHECK(r.ok);
     const PlotLayout l = plot_layout(fig, FigureOptions{});

@@ -1,0 +1,195 @@
+// The glue: scenario loading and its errors, the run loop's outputs, metrics (eqs 11-13),
+// determinism of whole runs, and the command line's exit codes.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include "harness/cli.h"
+#include "harness/json.h"
+#include "harness/metrics.h"
+#include "harness/scenario.h"
+#include "sim/config_error.h"
+#include "test_support.h"
+
+using namespace hallway;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs the command line in-process; returns the exit code and what it printed on stderr.
+std::pair<int, std::string> cli(const std::vector<std::string>& args) {
+  std::ostringstream err, out;
+  auto* old_err = std::cerr.rdbuf(err.rdbuf());
+  auto* old_out = std::cout.rdbuf(out.rdbuf());
+  const int code = harness::run_cli(args);
+  std::cerr.rdbuf(old_err);
+  std::cout.rdbuf(old_out);
+  return {code, err.str()};
+}
+
+// A short scenario in the office loop, written into dir; extra lines are appended.
+std::string short_scenario(const test::TempDir& dir, const std::string& name, const std::string& extra = "",
+                           const std::string& route = "  speed_mps: 0.5\n  waypoints: [[8.0, 2.0], [8.0, 2.5]]\n") {
+  const std::string world = test::source_path("worlds/office_loop.yaml");
+  const std::string text = "world: " + world + "\nstart: [2.0, 2.0, 0.0]\nroute:\n" + route +
+                           "variants: [odometry, csm]\n" + extra;
+  const std::string path = dir.file(name + ".yaml");
+  test::write_file(path, text);
+  return path;
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    harness::load_scenario(path);
+  } catch (const sim::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, line and key, and nothing written",
+          "[harness][loader]") {
+  test::TempDir dir("loader");
+  struct Case {
+    std::string name, extra, route, expect_in_message;
+  };
+  const std::string ok_route = "  speed_mps: 0.5\n  waypoints: [[8.0, 2.0]]\n";
+  const std::vector<Case> cases{
+      {"unknown_key", "no_such_key_here: 1\n", ok_route, "no_such_key_here"},
+      {"malformed", "localizer: {csm: [1, 2\n", ok_route, "YAML syntax error"},
+      {"wrong_type", "seeds: many\n", ok_route, "seeds"},
+      {"negative_resolution", "localizer:\n  map_resolution_m: -0.05\n", ok_route, "map_resolution_m"},
+      {"zero_beams", "lidar:\n  fov_deg: 0\n", ok_route, "fov_deg"},
+      {"bad_rate", "lidar:\n  rate_hz: 30\n", ok_route, "rate_hz"},
+      {"speed_above_limit", "", "  speed_mps: 1.5\n  waypoints: [[8.0, 2.0]]\n", "speed_mps"},
+      {"unknown_variant", "expect:\n  ratios:\n    - {variant: magic, over: csm, max_translation: 1}\n", ok_route,
+       "magic"},
+      {"nested_unknown_key", "localizer:\n  csm:\n    linear_windw_m: 0.3\n", ok_route, "linear_windw_m"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    const std::string path = short_scenario(dir, c.name, c.extra, c.route);
+    const std::string message = load_error(path);
+    CHECK_THAT(message, Catch::Contains(c.expect_in_message));
+    CHECK_THAT(message, Catch::Contains(path));
+    CHECK(std::regex_search(message, std::regex("\\.yaml:[0-9]+:")));
+    const fs::path out = dir.path() / ("out_" + c.name);
+    const auto [code, err] = cli({"run", path, "--out", out.string(), "--no-figures"});
+    CHECK(code == 2);
+    CHECK_THAT(err, Catch::Contains(c.expect_in_message));
+    CHECK((!fs::exists(out) || fs::is_empty(out)));
+  }
+  SECTION("a missing world file is named") {
+    const std::string path = dir.file("missing_world.yaml");
+    test::write_file(path, "world: nowhere.yaml\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
+    CHECK_THAT(load_error(path), Catch::Contains("nowhere.yaml") && Catch::Contains("cannot open"));
+  }
+  SECTION("a bad world key is named with the world's file and line") {
+    const std::string world = dir.file("bad_world.yaml");
+    test::write_file(world, "walls:\n  - {from: [0, 0], to: [1, 0], thickness: -0.2}\n");
+    const std::string path = dir.file("uses_bad_world.yaml");
+    test::write_file(path, "world: bad_world.yaml\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
+    const std::string message = load_error(path);
+    CHECK_THAT(message, Catch::Contains("bad_world.yaml:2:") && Catch::Contains("thickness"));
+  }
+  SECTION("command-line errors exit 2") {
+    CHECK(cli({"run"}).first == 2);
+    CHECK(cli({"run", dir.file("nope.yaml")}).first == 2);
+    CHECK(cli({"run", short_scenario(dir, "fine"), "--seeds", "zero"}).first == 2);
+    CHECK(cli({"run", short_scenario(dir, "fine"), "--variants", "csm,warp"}).first == 2);
+    CHECK(cli({"frobnicate"}).first == 2);
+    CHECK(cli({"--help"}).first == 0);
+    CHECK(cli({"--version"}).first == 0);
+  }
+}
+
+TEST_CASE("eq 11-13: RMSE with wrapped angles and the error-sum ratio against the baseline", "[harness][metrics]") {
+  harness::RunRecord run;
+  using localizer::Pose2;
+  for (int i = 0; i < 4; ++i) {
+    run.stamps_s.push_back(i);
+    run.truth.push_back({double(i), 0.0, localizer::kPi - 0.01});
+  }
+  harness::VariantTrack a{"csm", {}}, b{"better", {}};
+  for (int i = 0; i < 4; ++i) {
+    harness::ScanRecord r;
+    r.estimate.pose = {double(i) + 0.3, 0.4, -localizer::kPi + 0.01};  // 0.5 m off, 0.02 rad across ±pi
+    r.ms = i + 1.0;
+    a.scans.push_back(r);
+    r.estimate.pose = {double(i) + 0.15, 0.2, localizer::kPi - 0.01};  // 0.25 m off, no rotation error
+    b.scans.push_back(r);
+  }
+  run.variants = {a, b};
+  const harness::SeedMetrics m = harness::score_run(run);
+  CHECK(m.variants.at("csm").rmse_translation_m == Approx(0.5));
+  CHECK(m.variants.at("csm").rmse_rotation_deg == Approx(localizer::rad_to_deg(0.02)));
+  CHECK(m.variants.at("csm").median_ms_per_scan == Approx(2.5));
+  CHECK(*m.variants.at("better").eq13_translation_percent == Approx(50.0));
+  CHECK(*m.variants.at("better").eq13_rotation_percent == Approx(0.0).margin(1e-9));
+  harness::Expectations e;
+  e.ratios.push_back({"better", "csm", 0.49, std::nullopt});
+  const auto checks = harness::check_expectations(e, harness::mean_over_seeds({m}, {"csm", "better"}));
+  REQUIRE(checks.size() == 1);
+  CHECK_FALSE(checks[0].passed);
+  CHECK(checks[0].value == Approx(0.5));
+}
+
+TEST_CASE("a run writes the design's files; same seed gives byte-identical outputs, another seed differs",
+          "[harness][determinism]") {
+  test::TempDir dir("determinism");
+  const std::string sc = short_scenario(dir, "det");
+  auto run = [&](const std::string& tag, const std::string& seed) {
+    const fs::path out = dir.path() / tag;
+    const auto [code, err] = cli({"run", sc, "--out", out.string(), "--seed", seed});
+    INFO(err);
+    REQUIRE(code == 0);
+    return out / "det";
+  };
+  const fs::path a = run("a", "5"), b = run("b", "5"), c = run("c", "6");
+  for (const char* f : {"metrics.json", "ground_truth.tum", "odometry.tum", "csm.tum", "sensors.clf", "report.md",
+                        "per_scan.csv", "map.pgm", "map.yaml", "trajectory.png", "translation_error.png",
+                        "rotation_error.png", "environment.png"}) {
+    INFO(f);
+    CHECK(fs::file_size(a / f) > 0);
+  }
+  // Wall-clock figures (ms per scan) are the only thing allowed to differ between equal runs.
+  auto masked = [](const std::string& text) {
+    const std::string json = std::regex_replace(text, std::regex("(_ms_per_scan|wall_s)\": [-0-9.e+]+"), "$1\": X");
+    return std::regex_replace(json, std::regex("[0-9.]+ ms"), "X ms");
+  };
+  for (const auto& entry : fs::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "timing.csv") continue;
+    INFO(name);
+    const std::string ta = test::read_file((a / name).string()), tb = test::read_file((b / name).string());
+    if (name == "metrics.json" || name == "report.md") CHECK(masked(ta) == masked(tb));
+    else CHECK(ta == tb);
+  }
+  // The route is tracked on the true pose, so the ground truth is the same for every seed; the
+  // sensors and what the variants make of them are not.
+  CHECK(test::read_file((a / "odometry.tum").string()) != test::read_file((c / "odometry.tum").string()));
+  CHECK(test::read_file((a / "csm.tum").string()) != test::read_file((c / "csm.tum").string()));
+  CHECK(test::read_file((a / "sensors.clf").string()) != test::read_file((c / "sensors.clf").string()));
+}
+
+TEST_CASE("a failed expect bound gives exit 1 and passed: false", "[harness][expect]") {
+  test::TempDir dir("expect");
+  const std::string sc = short_scenario(dir, "strict", "expect:\n  odometry: {max_rmse_translation_m: 0.000001}\n");
+  const auto [code, err] = cli({"run", sc, "--out", dir.file("out"), "--no-figures"});
+  CHECK(code == 1);
+  const std::string metrics = test::read_file(dir.file("out/strict/metrics.json"));
+  CHECK_THAT(metrics, Catch::Contains("\"passed\": false"));
+}
+
+TEST_CASE("json output escapes text and writes non-finite numbers as null", "[harness][json]") {
+  harness::Json j = harness::Json::object();
+  j["a"] = "quote\" and \\ backslash\n";
+  j["b"] = std::nan("");
+  j["c"] = 0.125;
+  CHECK(j.dump() == "{\n  \"a\": \"quote\\\" and \\\\ backslash\\n\",\n  \"b\": null,\n  \"c\": 0.125\n}\n");
+}

@@ -1,0 +1,254 @@
+// The simulator: lidar geometry and noise (eq 6), drive and odometry, path tracking, determinism.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <numeric>
+
+#include "harness/scenario.h"
+#include "localizer/geometry.h"
+#include "sim/lidar.h"
+#include "sim/simulation.h"
+#include "sim/world.h"
+#include "test_support.h"
+
+using namespace hallway;
+using localizer::deg_to_rad;
+using localizer::Pose2;
+
+namespace {
+
+// A closed room whose wall faces are x = ±hx and y = ±hy.
+sim::WorldDef box_world(double hx, double hy) {
+  sim::WorldDef w;
+  w.name = "box";
+  using Side = sim::WallDef::Side;
+  sim::add_wall({{-hx, -hy}, {hx, -hy}, 0.2, Side::kRight, {}}, w.geometry);
+  sim::add_wall({{hx, -hy - 0.2}, {hx, hy + 0.2}, 0.2, Side::kRight, {}}, w.geometry);
+  sim::add_wall({{hx, hy}, {-hx, hy}, 0.2, Side::kRight, {}}, w.geometry);
+  sim::add_wall({{-hx, hy + 0.2}, {-hx, -hy - 0.2}, 0.2, Side::kRight, {}}, w.geometry);
+  return w;
+}
+
+// Distance from p along direction a to the faces of the box room.
+double box_distance(const Eigen::Vector2d& p, double a, double hx, double hy) {
+  const double c = std::cos(a), s = std::sin(a);
+  double t = 1e9;
+  if (c > 1e-12) t = std::min(t, (hx - p.x()) / c);
+  if (c < -1e-12) t = std::min(t, (-hx - p.x()) / c);
+  if (s > 1e-12) t = std::min(t, (hy - p.y()) / s);
+  if (s < -1e-12) t = std::min(t, (-hy - p.y()) / s);
+  return t;
+}
+
+struct Rig {
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  std::mt19937_64 rng{1};
+  explicit Rig(const sim::WorldDef& w) { sim::add_static_geometry(world, w.geometry); }
+};
+
+sim::SimConfig noise_free_config() {
+  sim::SimConfig c;
+  c.encoders.scale_sigma = 0.0;
+  c.encoders.slip_sigma_sqrt_m = 0.0;
+  c.gyro.noise_sigma_rad_s = 0.0;
+  c.gyro.bias_sigma_rad_s = 0.0;
+  c.lidar.range_sigma_m = 0.0;
+  c.lidar.bearing_sigma_rad = 0.0;
+  return c;
+}
+
+// Runs a simulation to its end; returns the last ground truth and odometry.
+std::pair<Pose2, Pose2> drive(const sim::WorldDef& world, const sim::SimConfig& config, std::uint64_t seed) {
+  sim::Simulation s(world, config, seed);
+  sim::Reading r;
+  Pose2 truth, odom;
+  while (s.next(r)) {
+    truth = r.truth;
+    odom = r.odom;
+  }
+  return {truth, odom};
+}
+
+}  // namespace
+
+TEST_CASE("noise-free lidar ranges equal the analytic distance to the walls within 1e-4 m", "[sim][lidar]") {
+  const double hx = 6.0, hy = 4.0;
+  Rig rig(box_world(hx, hy));
+  sim::LidarDef def;
+  def.range_sigma_m = 0.0;
+  def.bearing_sigma_rad = 0.0;
+  def.range_max_m = 20.0;
+  sim::Lidar lidar(def, rig.rng);
+  for (const Pose2& pose : {Pose2{0.3, -0.2, deg_to_rad(20.0)}, Pose2{-4.0, 2.5, deg_to_rad(-135.0)}}) {
+    const localizer::LaserScan scan = lidar.scan(rig.world, pose, 0.0);
+    REQUIRE(scan.ranges_m.size() == 541);
+    const Pose2 laser = pose * def.T_base_laser;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+      const double expected = box_distance(laser.translation(), laser.theta + scan.bearing(i), hx, hy);
+      worst = std::max(worst, std::abs(scan.ranges_m[i] - expected));
+    }
+    CHECK(worst < 1e-4);
+  }
+}
+
+TEST_CASE("lidar range and bearing noise have the configured standard deviations (eq 6)", "[sim][lidar]") {
+  const double hx = 5.0, hy = 50.0;  // the wall x = 5 is the only one within range of the beams used
+  Rig rig(box_world(hx, hy));
+  const Pose2 pose{0.0, 0.0, 0.0};
+
+  SECTION("range: 10,000+ beams, sample std within 5 % of ε_ρ, mean near 0") {
+    sim::LidarDef def;
+    def.range_sigma_m = 0.012;
+    def.bearing_sigma_rad = 0.0;
+    def.T_base_laser = {};
+    sim::Lidar lidar(def, rig.rng);
+    std::vector<double> err;
+    for (int k = 0; k < 50; ++k) {
+      const auto scan = lidar.scan(rig.world, pose, 0.0);
+      for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+        const double b = scan.bearing(i);
+        if (std::abs(b) > deg_to_rad(60.0)) continue;
+        err.push_back(scan.ranges_m[i] - hx / std::cos(b));
+      }
+    }
+    REQUIRE(err.size() >= 10000);
+    const double m = std::accumulate(err.begin(), err.end(), 0.0) / err.size();
+    double v = 0.0;
+    for (double e : err) v += (e - m) * (e - m);
+    const double sd = std::sqrt(v / (err.size() - 1));
+    CHECK(std::abs(sd - 0.012) < 0.05 * 0.012);
+    CHECK(std::abs(m) < 0.001);
+  }
+
+  SECTION("bearing: 10,000+ beams, sample std within 5 % of ε_β") {
+    sim::LidarDef def;
+    def.range_sigma_m = 0.0;
+    def.bearing_sigma_rad = deg_to_rad(0.2);
+    def.T_base_laser = {};
+    sim::Lidar lidar(def, rig.rng);
+    std::vector<double> err;
+    for (int k = 0; k < 120; ++k) {
+      const auto scan = lidar.scan(rig.world, pose, 0.0);
+      for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+        const double b = scan.bearing(i);
+        if (b < deg_to_rad(20.0) || b > deg_to_rad(70.0)) continue;
+        // The beam left at b + ε_β and hit the wall x = 5: cos(b + ε_β) = 5 / r.
+        err.push_back(std::acos(hx / scan.ranges_m[i]) - b);
+      }
+    }
+    REQUIRE(err.size() >= 10000);
+    const double m = std::accumulate(err.begin(), err.end(), 0.0) / err.size();
+    double v = 0.0;
+    for (double e : err) v += (e - m) * (e - m);
+    const double sd = std::sqrt(v / (err.size() - 1));
+    CHECK(std::abs(sd - deg_to_rad(0.2)) < 0.05 * deg_to_rad(0.2));
+  }
+}
+
+TEST_CASE("lidar reports no-return beyond 20 m and below 0.5 m", "[sim][lidar]") {
+  sim::WorldDef w;
+  w.geometry.polygons.push_back(localizer::make_box({25.0, 0.0}, {0.2, 4.0}, 0.0));  // 24.9 m ahead
+  w.geometry.polygons.push_back(localizer::make_box({0.0, 0.4}, {2.0, 0.2}, 0.0));   // 0.3 m to the left
+  Rig rig(w);
+  sim::LidarDef def;
+  def.T_base_laser = {};
+  sim::Lidar lidar(def, rig.rng);
+  const auto scan = lidar.scan(rig.world, {0.0, 0.0, 0.0}, 0.0);
+  const std::size_t ahead = 270, left = 450;  // bearings 0 and +90 deg
+  CHECK(scan.bearing(ahead) == Approx(0.0).margin(1e-12));
+  CHECK(scan.bearing(left) == Approx(deg_to_rad(90.0)));
+  CHECK(scan.ranges_m[ahead] == Approx(20.0));
+  CHECK_FALSE(scan.valid(ahead));
+  CHECK(scan.ranges_m[left] == Approx(20.0));
+  CHECK_FALSE(scan.valid(left));
+}
+
+TEST_CASE("noise-free drive: 10 m straight and a full turn end within 1 cm and 0.5 deg", "[sim][drive]") {
+  const sim::WorldDef open = box_world(50.0, 50.0);
+  sim::SimConfig c = noise_free_config();
+  c.start = {-20.0, 0.0, 0.0};
+  SECTION("straight") {
+    c.commands = {{20.0, 0.5, 0.0}, {2.0, 0.0, 0.0}};
+    const auto [truth, odom] = drive(open, c, 1);
+    CHECK(test::pose_near(truth, {-10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
+    CHECK(test::pose_near(odom, {10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
+  }
+  SECTION("turn in place") {
+    c.commands = {{8.0, 0.0, localizer::kPi / 4.0}, {2.0, 0.0, 0.0}};
+    const auto [truth, odom] = drive(open, c, 1);
+    CHECK(test::pose_near(truth, c.start, 0.01, deg_to_rad(0.5)));
+    CHECK(test::pose_near(odom, {}, 0.01, deg_to_rad(0.5)));
+  }
+}
+
+TEST_CASE("a robot driven into a wall stops there while its odometry keeps counting", "[sim][drive]") {
+  const sim::WorldDef room = box_world(2.0, 2.0);
+  sim::SimConfig c = noise_free_config();
+  c.start = {0.0, 0.0, 0.0};
+  c.commands = {{15.0, 0.4, 0.0}};
+  const auto [truth, odom] = drive(room, c, 1);
+  const double radius = c.robot.body_radius_m;
+  CHECK(truth.x <= 2.0 - radius + 0.01);
+  CHECK(truth.x >= 2.0 - radius - 0.05);
+  CHECK(odom.x > 5.5);  // 15 s at 0.4 m/s is 6 m of wheel travel
+}
+
+TEST_CASE("odometry drift grows with the configured slip noise", "[sim][odometry]") {
+  const sim::WorldDef open = box_world(50.0, 50.0);
+  auto mean_drift = [&](double slip) {
+    double total = 0.0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      sim::SimConfig c = noise_free_config();
+      c.encoders.slip_sigma_sqrt_m = slip;
+      c.heading = sim::HeadingSource::kWheels;
+      c.start = {};
+      c.waypoints = {{20.0, 0.0}, {20.0, 20.0}, {0.0, 20.0}, {0.0, 0.0}};
+      const auto [truth, odom] = drive(open, c, seed);
+      total += std::hypot(truth.x - odom.x, truth.y - odom.y);
+    }
+    return total / 10.0;
+  };
+  const double low = mean_drift(0.002), mid = mean_drift(0.01), high = mean_drift(0.05);
+  CHECK(low < mid);
+  CHECK(mid < high);
+  CHECK(high > 5.0 * low);
+}
+
+TEST_CASE("the path tracker reaches every waypoint of the flagship route", "[sim][tracker]") {
+  const harness::Scenario sc = harness::load_scenario(test::source_path("scenarios/corridor70.yaml"));
+  sim::Simulation s(sc.world, sc.sim, 1);
+  sim::Reading r;
+  double max_lateral = 0.0;
+  while (s.next(r)) max_lateral = std::max(max_lateral, std::abs(r.truth.y));
+  CHECK(s.route_finished());
+  CHECK(s.waypoints_reached() == sc.sim.waypoints.size());
+  CHECK(s.time_s() < sc.sim.max_duration_s);
+  CHECK(max_lateral < 0.3);  // stays near the centre line of the 2 m corridor
+}
+
+TEST_CASE("the simulator is deterministic: same seed same readings, another seed differs", "[sim][determinism]") {
+  const harness::Scenario sc = harness::load_scenario(test::source_path("scenarios/office_loop.yaml"));
+  auto hash_run = [&](std::uint64_t seed) {
+    sim::SimConfig c = sc.sim;
+    c.max_duration_s = 30.0;
+    sim::Simulation s(sc.world, c, seed);
+    sim::Reading r;
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](double v) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    };
+    while (s.next(r)) {
+      mix(r.truth.x), mix(r.truth.y), mix(r.truth.theta), mix(r.odom.x), mix(r.odom.theta);
+      if (r.scan)
+        for (float v : r.scan->ranges_m) mix(v);
+    }
+    return h;
+  };
+  CHECK(hash_run(3) == hash_run(3));
+  CHECK(hash_run(3) != hash_run(4));
+}
