@@ -78,10 +78,12 @@ render::GridLayer grid_layer(const localizer::OccupancyGrid& grid) {
   return layer;
 }
 
+// Ground truth is drawn first and wider, so it shows as a red band under the estimates.
 render::Polyline polyline(const std::string& label, const std::vector<localizer::Pose2>& poses) {
   render::Polyline line;
   line.label = label;
   line.color = variant_color(label);
+  line.width_px = label == "ground_truth" ? 5.0f : 1.8f;
   for (const auto& p : poses) line.points_m.push_back({p.x, p.y});
   return line;
 }
@@ -92,7 +94,7 @@ void check(const render::RenderResult& r) {
 
 }  // namespace
 
-std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px) {
+std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px, const std::string& title_name) {
   const localizer::OccupancyGrid grid = sim::load_ros_map((dir / "map.yaml").string());
   std::vector<double> stamps;
   std::vector<localizer::Pose2> truth;
@@ -101,7 +103,7 @@ std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px)
   render::FigureOptions opt;
   opt.width_px = width_px;
   std::vector<std::string> written;
-  const std::string name = dir.filename().string();
+  const std::string name = title_name.empty() ? dir.filename().string() : title_name;
 
   render::TrajectoryFigure traj;
   traj.title = name + ": trajectories";

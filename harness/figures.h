@@ -17,7 +17,9 @@ render::Color variant_color(const std::string& name);
 // Draws trajectory.png, translation_error.png, rotation_error.png, environment.png and, where
 // both CSM- and ICP-based fusion ran, fusion_comparison.png. Returns the file names written.
 // Throws std::runtime_error naming the file when a saved file is missing or malformed.
-std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600);
+// name titles the figures (default: the folder's name).
+std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600,
+                                              const std::string& name = "");
 
 }  // namespace hallway::harness
 

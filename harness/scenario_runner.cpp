@@ -101,7 +101,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   result.mean = mean_over_seeds(result.seeds, result.variants);
   result.checks = check_expectations(scenario.expect, result.mean);
   for (const auto& c : result.checks) result.passed = result.passed && c.passed;
-  if (options.figures) result.figures = draw_results_figures(dir.path());
+  if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
   write_text_file(dir.path() / "metrics.json", metrics_json(result, scenario.expect).dump());
   write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
   dir.commit();

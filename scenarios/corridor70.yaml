@@ -11,3 +11,7 @@ route:
   speed_mps: 0.5
   waypoints: [[68.5, 0.0], [1.5, 0.0], [68.5, 0.0], [60.0, 0.0]]
 variants: [odometry, csm]
+expect:
+  margin: >
+    Bounds are the mean over seeds 1-5 measured on 2026-12-14 (csm 0.0161 m / 0.072 deg) plus 30 %.
+  csm: {max_rmse_translation_m: 0.021, max_rmse_rotation_deg: 0.094}
