@@ -36,3 +36,12 @@ hallway_test(test_harness
 hallway_test(test_localizer
   SOURCES test_localizer.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
+
+# Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
+foreach(scenario corridor70 corridor70_bare office_loop)
+  add_test(NAME scenario_${scenario}
+           COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
+                   --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200)
+endforeach()
