@@ -259,7 +259,9 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
     }
   }
   result.bounds += n;
-  std::sort(children, children + n, by_sum);
+  // Insertion sort of at most four children (std::sort here trips GCC 12's -Warray-bounds).
+  for (int a = 1; a < n; ++a)
+    for (int b = a; b > 0 && by_sum(children[b], children[b - 1]); --b) std::swap(children[b], children[b - 1]);
   for (int c = 0; c < n; ++c) {
     if (children[c].sum < best.sum) break;
     refine(s, children[c], level - 1, consider, best, result);
