@@ -23,6 +23,8 @@ struct BenchArgs {
   int oracle_scans = 60;
   int repeat = 3;
   std::string out;
+  double linear_window_m = -1.0;     // < 0: the scenario's
+  double angular_window_deg = -1.0;
 };
 
 BenchArgs parse_bench_args(const std::vector<std::string>& args) {
@@ -43,12 +45,23 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
                                     ", " + std::to_string(hi) + "], got '" + v + "'");
       return int(n);
     };
+    auto real = [&](double lo, double hi) {
+      const std::string v = value();
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end || !(x >= lo && x <= hi))
+        throw std::invalid_argument("bench: option " + a + ": expected a number in [" + std::to_string(lo) + ", " +
+                                    std::to_string(hi) + "], got '" + v + "'");
+      return x;
+    };
     if (a == "--scenario") b.scenario = value();
     else if (a == "--scans") b.scans = number(1, 100000);
     else if (a == "--oracle-scans") b.oracle_scans = number(1, 100000);
     else if (a == "--repeat") b.repeat = number(1, 100);
     else if (a == "--out") b.out = value();
-    else throw std::invalid_argument("bench: unknown argument '" + a + "'; allowed: csm --scenario --scans --oracle-scans --repeat --out");
+    else if (a == "--linear-window-m") b.linear_window_m = real(0.0, 5.0);
+    else if (a == "--angular-window-deg") b.angular_window_deg = real(0.0, 180.0);
+    else throw std::invalid_argument("bench: unknown argument '" + a + "'; allowed: csm --scenario --scans --oracle-scans --repeat --out --linear-window-m --angular-window-deg");
   }
   return b;
 }
@@ -129,7 +142,9 @@ Timing time_matches(const std::vector<Sample>& samples, int limit, int repeat, M
 
 int run_bench(const std::vector<std::string>& args) {
   const BenchArgs b = parse_bench_args(args);
-  const Scenario sc = load_scenario(b.scenario);
+  Scenario sc = load_scenario(b.scenario);
+  if (b.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = b.linear_window_m;
+  if (b.angular_window_deg >= 0.0) sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(b.angular_window_deg);
   const auto grid = sim::world_map(sc.world, sc.map_resolution_m);
   const auto t0 = Clock::now();
   const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
@@ -144,8 +159,10 @@ int run_bench(const std::vector<std::string>& args) {
   out["scenario"] = sc.name;
   out["scans"] = int(samples.size());
   out["precompute_ms"] = precompute_ms;
-  std::printf("csm on %s, %zu scans, median of %d timed loops; map %dx%d cells, precompute %.1f ms\n",
-              sc.name.c_str(), samples.size(), b.repeat, grid.width, grid.height, precompute_ms);
+  std::printf("csm on %s, %zu scans, median of %d timed loops; window ±%.2f m ±%.1f deg; map %dx%d cells, "
+              "precompute %.1f ms\n",
+              sc.name.c_str(), samples.size(), b.repeat, sc.localizer.csm.linear_window_m,
+              localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
   std::printf("%-8s %-22s %12s %12s %14s %10s\n", "beams", "matcher", "median ms", "mean ms", "candidates", "rmse m");
   for (const auto* set : {&samples, &narrow}) {
     const int beams = int(set->front().scan.ranges_m.size());

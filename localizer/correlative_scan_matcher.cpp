@@ -69,16 +69,80 @@ double elapsed_ms(Clock::time_point t0) {
 
 }  // namespace
 
-// The scan rotated to every heading of the window, as cell indices at zero offset.
+// The scan rotated to the headings of the window, as cell indices at zero offset. Rotations are
+// computed when first needed (ensure), so headings that the search prunes as a group cost nothing.
 struct CorrelativeScanMatcher::Search {
   int w = 0;   // linear half-window in cells
   int nk = 0;  // angular half-window in steps
   double step = 0.0;
   int n = 0;   // endpoints
   int width = 0, height = 0;
-  // Cell of endpoint p under rotation index r = k + nk, at offset (0, 0): flat arrays [r * n + p].
-  std::vector<int> cx, cy, lin;
-  std::vector<char> inside;  // every lookup of that rotation stays inside the grid
+  int margin = 0;        // lookups reach this many cells around the rotated scan
+  int group_margin = 0;  // ... and this many for rotation-group bounds
+  double theta0 = 0.0, ox = 0.0, oy = 0.0;  // predicted heading; predicted position in cells
+  std::vector<double> px, py;               // endpoints in the base frame, in cells
+  // Cell of endpoint p under rotation index r = k + nk, at offset (0, 0): flat arrays [r * n + p],
+  // in buffers the matcher keeps between calls (allocating and zeroing them per call cost more
+  // than the search itself).
+  int* cx = nullptr;
+  int* cy = nullptr;
+  int* lin = nullptr;
+  std::vector<char> ready, inside, group_inside;
+  // Rotation-group bounds: per endpoint, the table it is read from and the two corners of the
+  // window (relative to its cell) that cover every cell it reaches within the group.
+  std::vector<const std::uint16_t*> group_table;
+  std::vector<int> group_lo, group_hi;
+
+  Search(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const LikelihoodField& field) {
+    n = int(points.size());
+    width = field.width;
+    height = field.height;
+    theta0 = predicted.theta;
+    const double inv_res = 1.0 / field.resolution_m;
+    ox = (predicted.x - field.origin_m.x()) * inv_res;
+    oy = (predicted.y - field.origin_m.y()) * inv_res;
+    for (const auto& p : points) {
+      px.push_back(p.x() * inv_res);
+      py.push_back(p.y() * inv_res);
+    }
+  }
+
+  void allocate(std::vector<int>& buffer) {
+    const std::size_t rotations = std::size_t(2 * nk + 1), total = rotations * std::size_t(n);
+    if (buffer.size() < 3 * total) buffer.resize(3 * total);
+    cx = buffer.data();
+    cy = cx + total;
+    lin = cy + total;
+    ready.assign(rotations, 0);
+    inside.assign(rotations, 0);
+    group_inside.assign(rotations, 0);
+  }
+
+  // Computes the cells of rotation k (once).
+  void ensure(int k) {
+    const std::size_t r = std::size_t(k + nk), base = r * std::size_t(n);
+    if (ready[r]) return;
+    ready[r] = 1;
+    const double th = theta0 + k * step, c = std::cos(th), sn = std::sin(th);
+    int* cxr = cx + base;
+    int* cyr = cy + base;
+    int* lr = lin + base;
+    // floor(v) as the truncation of v + kShift: exact for |v| < kShift, and a loop that vectorizes.
+    constexpr double kShift = 1 << 24;
+    constexpr int kShiftInt = 1 << 24;
+    for (int q = 0; q < n; ++q) {
+      const int x = int(ox + kShift + c * px[std::size_t(q)] - sn * py[std::size_t(q)]) - kShiftInt;
+      const int y = int(oy + kShift + sn * px[std::size_t(q)] + c * py[std::size_t(q)]) - kShiftInt;
+      cxr[q] = x;
+      cyr[q] = y;
+      lr[q] = y * width + x;
+    }
+    const auto [x0, x1] = std::minmax_element(cxr, cxr + n);
+    const auto [y0, y1] = std::minmax_element(cyr, cyr + n);
+    auto fits = [&](int m) { return *x0 - m >= 0 && *y0 - m >= 0 && *x1 + m < width && *y1 + m < height; };
+    inside[r] = fits(margin);
+    group_inside[r] = fits(group_margin);
+  }
 
   // Sum of the table over the endpoints of rotation k shifted by (i, j); out-of-grid counts 0.
   std::int64_t sum(const ScoreTable& table, int k, int i, int j) const {
@@ -86,8 +150,8 @@ struct CorrelativeScanMatcher::Search {
     const std::uint16_t* t = table.data();
     if (inside[r]) {
       const std::ptrdiff_t off = std::ptrdiff_t(j) * width + i;
-      const int* l = lin.data() + base;
-      std::uint32_t a = 0, b = 0;  // n < 65537 endpoints keeps each half below 2^32
+      const int* l = lin + base;
+      std::uint32_t a = 0, b = 0;  // n <= 65536 endpoints keeps each half below 2^32
       int p = 0;
       for (; p + 2 <= n; p += 2) {
         a += t[l[p] + off];
@@ -103,16 +167,38 @@ struct CorrelativeScanMatcher::Search {
     }
     return s;
   }
+
+  // Upper bound of the top-level bound of every rotation of a group (centre kc) for the block at
+  // (i, j): each endpoint reads the max over a window that holds every cell it reaches.
+  std::int64_t group_sum(int kc, int i, int j) const {
+    const std::size_t r = std::size_t(kc + nk), base = r * std::size_t(n);
+    std::int64_t s = 0;
+    for (int p = 0; p < n; ++p) {
+      const int x = cx[base + p] + i, y = cy[base + p] + j;
+      const int lo = group_lo[std::size_t(p)], hi = group_hi[std::size_t(p)];
+      const std::uint16_t* t = group_table[std::size_t(p)];
+      if (group_inside[r]) {
+        const std::ptrdiff_t y_lo = std::ptrdiff_t(y + lo) * width, y_hi = std::ptrdiff_t(y + hi) * width;
+        s += std::max(std::max(t[y_lo + x + lo], t[y_lo + x + hi]), std::max(t[y_hi + x + lo], t[y_hi + x + hi]));
+        continue;
+      }
+      std::uint16_t m = 0;
+      for (const int dy : {lo, hi})
+        for (const int dx : {lo, hi})
+          if (x + dx >= 0 && y + dy >= 0 && x + dx < width && y + dy < height)
+            m = std::max(m, t[std::size_t(y + dy) * width + x + dx]);
+      s += m;
+    }
+    return s;
+  }
 };
 
 CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config)
     : field_(field), config_(config) {
   // tables_[l] bounds blocks of 2^l x 2^l offsets; the top block is at least coarse_cells wide.
   tables_.push_back(quantize(field_.likelihood));
-  while ((1 << (tables_.size() - 1)) < config_.coarse_cells) {
-    const int half = 1 << (tables_.size() - 1);
-    tables_.push_back(max_pool_step(tables_.back(), field_.width, field_.height, half));
-  }
+  while ((1 << top_level_) < config_.coarse_cells) ++top_level_;
+  level_table(top_level_);
 }
 
 CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& predicted) const {
@@ -123,13 +209,6 @@ CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const 
   return run(scan, predicted, true);
 }
 
-namespace {
-
-// Rotates the endpoints to every heading of the window and records their cells.
-void rotate_points(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const LikelihoodField& field,
-                   int margin, CorrelativeScanMatcher::Search& s);
-
-}  // namespace
 
 CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const {
   const auto t0 = Clock::now();
@@ -143,10 +222,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
   }
 
   // Window and angular step (the farthest endpoint moves about one cell per step).
-  Search s;
-  s.n = int(points.size());
-  s.width = field_.width;
-  s.height = field_.height;
+  Search s(points, predicted, field_);
   s.w = std::max(0, int(std::ceil(config_.linear_window_m / res - 1e-9)));
   double r_max = 0.0;
   for (const auto& p : points) r_max = std::max(r_max, p.norm());
@@ -154,7 +230,12 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
                ? config_.angular_step_rad
                : std::clamp(res / std::max(r_max, 1e-6), config_.min_angular_step_rad, config_.max_angular_step_rad);
   s.nk = std::max(0, int(std::ceil(config_.angular_window_rad / s.step - 1e-9)));
-  rotate_points(points, predicted, field_, s.w + (1 << (tables_.size() - 1)), s);
+  s.margin = s.w + (1 << top_level_);
+  s.allocate(buffer_);
+  if (exhaustive)
+    for (int k = -s.nk; k <= s.nk; ++k) s.ensure(k);
+  else
+    prepare_groups(s);
 
   Candidate best;
   auto consider = [&](int k, int i, int j) {
@@ -175,69 +256,85 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
   result.angular_step_rad = s.step;
   result.score = double(best.sum) / (kScoreScale * s.n);
   result.pose = {predicted.x + best.i * res, predicted.y + best.j * res, wrap_angle(predicted.theta + best.k * s.step)};
-  result.covariance = covariance(s, best.k, best.i, best.j, best.sum);
+  result.covariance = covariance(points, predicted, s, best);
   result.matching_rate = localizer::matching_rate(field_, scan, result.pose);
   result.elapsed_ms = elapsed_ms(t0);
   return result;
 }
 
-namespace {
 
-void rotate_points(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const LikelihoodField& field,
-                   int margin, CorrelativeScanMatcher::Search& s) {
-  const int rotations = 2 * s.nk + 1;
-  const std::size_t total = std::size_t(rotations) * std::size_t(s.n);
-  s.cx.resize(total);
-  s.cy.resize(total);
-  s.lin.resize(total);
-  s.inside.resize(std::size_t(rotations));
-  const double inv_res = 1.0 / field.resolution_m;
-  const double ox = (predicted.x - field.origin_m.x()) * inv_res, oy = (predicted.y - field.origin_m.y()) * inv_res;
-  std::vector<double> px(std::size_t(s.n)), py(std::size_t(s.n));
-  for (int q = 0; q < s.n; ++q) px[std::size_t(q)] = points[std::size_t(q)].x(), py[std::size_t(q)] = points[std::size_t(q)].y();
-  // floor(v) as the truncation of v + kShift: exact for |v| < kShift, and a loop that vectorizes.
-  constexpr double kShift = 1 << 24;
-  constexpr int kShiftInt = 1 << 24;
-  for (int r = 0; r < rotations; ++r) {
-    const double th = predicted.theta + (r - s.nk) * s.step;
-    const double c = std::cos(th) * inv_res, sn = std::sin(th) * inv_res;
-    const std::size_t base = std::size_t(r) * std::size_t(s.n);
-    int* cxr = s.cx.data() + base;
-    int* cyr = s.cy.data() + base;
-    int* lr = s.lin.data() + base;
-    for (int q = 0; q < s.n; ++q) {
-      const int x = int(ox + kShift + c * px[std::size_t(q)] - sn * py[std::size_t(q)]) - kShiftInt;
-      const int y = int(oy + kShift + sn * px[std::size_t(q)] + c * py[std::size_t(q)]) - kShiftInt;
-      cxr[q] = x;
-      cyr[q] = y;
-      lr[q] = y * s.width + x;
-    }
-    const auto [x0, x1] = std::minmax_element(cxr, cxr + s.n);
-    const auto [y0, y1] = std::minmax_element(cyr, cyr + s.n);
-    s.inside[std::size_t(r)] = *x0 - margin >= 0 && *y0 - margin >= 0 && *x1 + margin < s.width && *y1 + margin < s.height;
+// Rotation groups: rotations [k0, k0 + G) share one bound, read at the group's centre rotation.
+// An endpoint at range ρ moves at most ρ·h·step (h = G/2 steps from the centre), so at most
+// D = ceil(ρ·h·step / res) + 1 cells (one more for the rounding of the cells); the block's K
+// offsets grow to a window of K + 2D cells, which two reads per axis of the 2^m table cover
+// (2^m >= (K + 2D) / 2). Near endpoints keep tight windows; only far ones read coarse tables.
+void CorrelativeScanMatcher::prepare_groups(Search& s) const {
+  const int top = int(tables_.size()) - 1;
+  const int K = 1 << top, h = std::max(1, config_.rotation_group / 2);
+  int d_max = 0;
+  s.group_table.resize(std::size_t(s.n));
+  s.group_lo.resize(std::size_t(s.n));
+  s.group_hi.resize(std::size_t(s.n));
+  for (int p = 0; p < s.n; ++p) {
+    const double rho = std::hypot(s.px[std::size_t(p)], s.py[std::size_t(p)]);  // in cells
+    const int d = int(std::ceil(rho * h * s.step - 1e-9)) + 1, size = K + 2 * d;
+    int m = 0;
+    while ((2 << m) < size) ++m;
+    s.group_table[std::size_t(p)] = level_table(m).data();
+    s.group_lo[std::size_t(p)] = -d;
+    s.group_hi[std::size_t(p)] = K + d - (1 << m);
+    d_max = std::max(d_max, d + 1);
   }
+  s.group_margin = s.w + K + d_max;
 }
 
-}  // namespace
+const ScoreTable& CorrelativeScanMatcher::level_table(int level) const {
+  while (int(tables_.size()) <= level) {
+    const int half = 1 << (tables_.size() - 1);
+    tables_.push_back(max_pool_step(tables_.back(), field_.width, field_.height, half));
+  }
+  return tables_[std::size_t(level)];
+}
 
 template <typename Consider>
-void CorrelativeScanMatcher::branch_and_bound(const Search& s, Consider& consider, const Candidate& best,
+void CorrelativeScanMatcher::branch_and_bound(Search& s, Consider& consider, const Candidate& best,
                                               CsmResult& result) const {
-  // Lowest resolution: one bound per block of offsets and rotation (Algorithm 1 lines 4-9).
-  const int top = int(tables_.size()) - 1;
-  const int K = 1 << top;
-  std::vector<Candidate> blocks;
-  for (int k = -s.nk; k <= s.nk; ++k)
+  // Lowest resolution (Algorithm 1 lines 4-9): one bound per block of offsets and rotation group.
+  const int top = top_level_;
+  const int K = 1 << top, G = std::max(1, config_.rotation_group);
+  // Warm start: the poses next to the prediction are usually near the best, and a good exact score
+  // from the outset lets the bounds below prune from the first block on.
+  for (int k = -std::min(1, s.nk); k <= std::min(1, s.nk); ++k) {
+    s.ensure(k);
+    for (int j = -std::min(1, s.w); j <= std::min(1, s.w); ++j)
+      for (int i = -std::min(1, s.w); i <= std::min(1, s.w); ++i) consider(k, i, j);
+  }
+  std::vector<Candidate> groups;
+  for (int k0 = -s.nk; k0 <= s.nk; k0 += G) {
+    const int kc = std::min(k0 + G / 2, s.nk);
+    s.ensure(kc);
     for (int j0 = -s.w; j0 <= s.w; j0 += K)
-      for (int i0 = -s.w; i0 <= s.w; i0 += K) blocks.push_back({s.sum(tables_[std::size_t(top)], k, i0, j0), k, i0, j0});
-  result.bounds += std::int64_t(blocks.size());
-  std::sort(blocks.begin(), blocks.end(), by_sum);
-  // Higher resolutions, best-first (lines 10-15): a block splits into its four children on the
-  // next finer table, and a bound below the best exact score cannot hold a better pose. Equal
-  // bounds are still refined, so that ties resolve as in the oracle.
-  for (const Candidate& b : blocks) {
-    if (b.sum < best.sum) break;
-    refine(s, b, top, consider, best, result);
+      for (int i0 = -s.w; i0 <= s.w; i0 += K) groups.push_back({s.group_sum(kc, i0, j0), k0, i0, j0});
+  }
+  result.bounds += std::int64_t(groups.size());
+  std::sort(groups.begin(), groups.end(), by_sum);
+  // Higher resolutions, best-first (lines 10-15): a group splits into its rotations, a block into
+  // its four children on the next finer table; a bound below the best exact score cannot hold a
+  // better pose. Equal bounds are still refined, so that ties resolve as in the oracle.
+  std::vector<Candidate> rotations;
+  for (const Candidate& g : groups) {
+    if (g.sum < best.sum) break;
+    rotations.clear();
+    for (int k = g.k; k < g.k + G && k <= s.nk; ++k) {
+      s.ensure(k);
+      rotations.push_back({s.sum(tables_[std::size_t(top)], k, g.i, g.j), k, g.i, g.j});
+    }
+    result.bounds += std::int64_t(rotations.size());
+    std::sort(rotations.begin(), rotations.end(), by_sum);
+    for (const Candidate& b : rotations) {
+      if (b.sum < best.sum) break;
+      refine(s, b, top, consider, best, result);
+    }
   }
 }
 
@@ -270,18 +367,34 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
 
 // Olson 2009, IV-C: the score distribution over the window read as a likelihood,
 // p ∝ exp(score_to_log_likelihood · (score − best)), over the x-y lattice at the best rotation and
-// over the rotations at the best offset; each floored by the lattice's quantization variance.
-Eigen::Matrix3d CorrelativeScanMatcher::covariance(const Search& s, int k, int i, int j, std::int64_t best_sum) const {
+// over the rotations at the best offset; each floored by the lattice's quantization variance. The
+// scores are those of an evenly spaced subsample of at most covariance_points endpoints, which
+// keeps the cost of the ~(2w+1)² + (2nk+1) evaluations small; its best is taken as the reference.
+Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                                                   const Search& full, const Candidate& best) const {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (points.size() + std::size_t(config_.covariance_points) - 1) /
+                                   std::size_t(std::max(1, config_.covariance_points)));
+  std::vector<Eigen::Vector2d> sample;
+  for (std::size_t q = 0; q < points.size(); q += stride) sample.push_back(points[q]);
+  Search s(sample, predicted, field_);
+  s.w = full.w;
+  s.nk = full.nk;
+  s.step = full.step;
+  s.margin = full.margin;
+  s.allocate(covariance_buffer_);
+  for (int k = -s.nk; k <= s.nk; ++k) s.ensure(k);
   const double res = field_.resolution_m;
   const double to_score = 1.0 / (kScoreScale * s.n), beta = config_.score_to_log_likelihood;
-  auto weight = [&](std::int64_t sum) { return std::exp(beta * double(sum - best_sum) * to_score); };
+  const std::int64_t ref = s.sum(tables_[0], best.k, best.i, best.j);
+  auto weight = [&](std::int64_t sum) { return std::exp(beta * double(sum - ref) * to_score); };
   Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
   Eigen::Matrix2d second_xy = Eigen::Matrix2d::Zero();
   double weight_xy = 0.0;
   for (int jj = -s.w; jj <= s.w; ++jj) {
     for (int ii = -s.w; ii <= s.w; ++ii) {
-      const double w = weight(s.sum(tables_[0], k, ii, jj));
-      const Eigen::Vector2d d((ii - i) * res, (jj - j) * res);
+      const double w = weight(s.sum(tables_[0], best.k, ii, jj));
+      const Eigen::Vector2d d((ii - best.i) * res, (jj - best.j) * res);
       mean_xy += w * d;
       second_xy += w * d * d.transpose();
       weight_xy += w;
@@ -289,8 +402,8 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const Search& s, int k, int i
   }
   double mean_t = 0.0, second_t = 0.0, weight_t = 0.0;
   for (int kk = -s.nk; kk <= s.nk; ++kk) {
-    const double w = weight(s.sum(tables_[0], kk, i, j));
-    const double d = (kk - k) * s.step;
+    const double w = weight(s.sum(tables_[0], kk, best.i, best.j));
+    const double d = (kk - best.k) * s.step;
     mean_t += w * d;
     second_t += w * d * d;
     weight_t += w;

@@ -43,7 +43,9 @@ struct CsmConfig {
   double min_angular_step_rad = 0.00087;  // clamp of the automatic step (0.05 deg)
   double max_angular_step_rad = 0.01745;  // (1 deg)
   int coarse_cells = 8;                   // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
+  int rotation_group = 8;                 // rotations sharing one lowest-resolution bound (1: none)
   double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
+  int covariance_points = 96;             // endpoints (evenly spaced) scored for the covariance
 };
 
 struct CsmResult {
@@ -59,6 +61,7 @@ struct CsmResult {
   double elapsed_ms = 0.0;
 };
 
+// Not thread-safe: one matcher per thread (it keeps scratch buffers between calls).
 class CorrelativeScanMatcher {
  public:
   // Keeps a reference to field: it must outlive the matcher.
@@ -76,16 +79,24 @@ class CorrelativeScanMatcher {
  private:
   CsmResult run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const;
   template <typename Consider>
-  void branch_and_bound(const Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
+  void branch_and_bound(Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
+  void prepare_groups(Search& s) const;
+  const std::vector<std::uint16_t>& level_table(int level) const;  // builds levels up to it once
   template <typename Consider>
   void refine(const Search& s, const Candidate& block, int level, Consider& consider, const Candidate& best,
               CsmResult& result) const;
-  Eigen::Matrix3d covariance(const Search& s, int k, int i, int j, std::int64_t best_sum) const;
+  Eigen::Matrix3d covariance(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const Search& full,
+                             const Candidate& best) const;
 
   const LikelihoodField& field_;
   CsmConfig config_;
   // tables_[0] is the quantized likelihood; tables_[l] its max over [x, x+2^l) x [y, y+2^l).
-  std::vector<std::vector<std::uint16_t>> tables_;
+  // Levels above top_level_ serve the rotation-group bounds and are built when first needed.
+  mutable std::vector<std::vector<std::uint16_t>> tables_;
+  int top_level_ = 0;
+  // Scratch of the rotated scans, reused between calls: a matcher is not thread-safe.
+  mutable std::vector<int> buffer_;
+  mutable std::vector<int> covariance_buffer_;
 };
 
 using ScoreTable = std::vector<std::uint16_t>;
