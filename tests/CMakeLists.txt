@@ -38,7 +38,7 @@ hallway_test(test_localizer
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
-foreach(scenario corridor70 corridor70_bare office_loop)
+foreach(scenario corridor70 corridor70_bare office_loop office_loop_map)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures

@@ -11,6 +11,7 @@
 #include "sim/lidar.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
+#include "sim/world_loader.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -251,4 +252,21 @@ TEST_CASE("the simulator is deterministic: same seed same readings, another seed
   };
   CHECK(hash_run(3) == hash_run(3));
   CHECK(hash_run(3) != hash_run(4));
+}
+
+TEST_CASE("a map_server world becomes static geometry the lidar sees where the map has walls", "[sim][world]") {
+  const sim::WorldDef w = sim::load_world(test::source_path("worlds/office_loop_map.yaml"));
+  REQUIRE(w.grid.has_value());
+  CHECK(w.geometry.polygons.size() > 100);
+  Rig rig(w);
+  sim::LidarDef def;
+  def.range_sigma_m = 0.0;
+  def.bearing_sigma_rad = 0.0;
+  def.T_base_laser = {};
+  sim::Lidar lidar(def, rig.rng);
+  // In the south corridor (centre line y = 2, walls at y = 1 and y = 3) every beam straight to the
+  // side ends on a wall cell: 0.975 m to the right edge of the cells holding y = 1, 0.975 m left.
+  const auto scan = lidar.scan(rig.world, {20.0, 2.0, 0.0}, 0.0);
+  CHECK(scan.ranges_m[90] == Approx(0.975).margin(1e-3));   // bearing -90 deg
+  CHECK(scan.ranges_m[450] == Approx(0.975).margin(1e-3));  // bearing +90 deg
 }

@@ -1,0 +1,17 @@
+# The south and east corridors of the office loop, simulated in the map_server version of the
+# floor (worlds/office_loop_map.yaml): any ROS map becomes a world.
+description: The office loop's south and east corridors, in a world loaded from a map_server map.
+world: ../worlds/office_loop_map.yaml
+seed: 1
+seeds: 2
+start: [2.0, 2.0, 0.0]
+route:
+  speed_mps: 0.5
+  waypoints: [[38.0, 2.0], [38.0, 20.0]]
+variants: [odometry, csm]
+expect:
+  margin: >
+    Bounds are the mean over seeds 1-2 measured on 2026-12-14 (csm 0.0319 m / 0.153 deg) plus 30 %.
+    The map world's boxes have their faces on cell edges, half a cell from the cell centres the
+    likelihood field measures to, which is why csm does a little worse here than in office_loop.
+  csm: {max_rmse_translation_m: 0.041, max_rmse_rotation_deg: 0.2}
