@@ -43,6 +43,14 @@ double box_distance(const Eigen::Vector2d& p, double a, double hx, double hy) {
   return t;
 }
 
+// Sample mean and standard deviation.
+std::pair<double, double> mean_and_std(const std::vector<double>& v) {
+  const double m = std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  double ss = 0.0;
+  for (double e : v) ss += (e - m) * (e - m);
+  return {m, std::sqrt(ss / double(v.size() - 1))};
+}
+
 struct Rig {
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::mt19937_64 rng{1};
@@ -116,10 +124,7 @@ TEST_CASE("lidar range and bearing noise have the configured standard deviations
       }
     }
     REQUIRE(err.size() >= 10000);
-    const double m = std::accumulate(err.begin(), err.end(), 0.0) / err.size();
-    double v = 0.0;
-    for (double e : err) v += (e - m) * (e - m);
-    const double sd = std::sqrt(v / (err.size() - 1));
+    const auto [m, sd] = mean_and_std(err);
     CHECK(std::abs(sd - 0.012) < 0.05 * 0.012);
     CHECK(std::abs(m) < 0.001);
   }
@@ -141,10 +146,7 @@ TEST_CASE("lidar range and bearing noise have the configured standard deviations
       }
     }
     REQUIRE(err.size() >= 10000);
-    const double m = std::accumulate(err.begin(), err.end(), 0.0) / err.size();
-    double v = 0.0;
-    for (double e : err) v += (e - m) * (e - m);
-    const double sd = std::sqrt(v / (err.size() - 1));
+    const double sd = mean_and_std(err).second;
     CHECK(std::abs(sd - deg_to_rad(0.2)) < 0.05 * deg_to_rad(0.2));
   }
 }
