@@ -5,8 +5,14 @@ add_library(hallway_harness
   dataset.cpp
   figures.cpp
   json.cpp
+  keyframe_bench.cpp
+  keyframe_map.cpp
   metrics.cpp
   relation_metric.cpp
+  replay.cpp
+  replay_expect.cpp
+  replay_metrics.cpp
+  replay_report.cpp
   report.cpp
   run_loop.cpp
   scenario.cpp

@@ -23,7 +23,7 @@ struct BenchArgs {
   int oracle_scans = 60;
   int repeat = 3;
   std::string out;
-  double linear_window_m = -1.0;     // < 0: the scenario's
+  double linear_window_m = -1.0;  // < 0: the scenario's
   double angular_window_deg = -1.0;
 };
 
@@ -54,14 +54,24 @@ BenchArgs parse_bench_args(const std::vector<std::string>& args) {
                                     std::to_string(hi) + "], got '" + v + "'");
       return x;
     };
-    if (a == "--scenario") b.scenario = value();
-    else if (a == "--scans") b.scans = number(1, 100000);
-    else if (a == "--oracle-scans") b.oracle_scans = number(1, 100000);
-    else if (a == "--repeat") b.repeat = number(1, 100);
-    else if (a == "--out") b.out = value();
-    else if (a == "--linear-window-m") b.linear_window_m = real(0.0, 5.0);
-    else if (a == "--angular-window-deg") b.angular_window_deg = real(0.0, 180.0);
-    else throw std::invalid_argument("bench: unknown argument '" + a + "'; allowed: csm --scenario --scans --oracle-scans --repeat --out --linear-window-m --angular-window-deg");
+    if (a == "--scenario")
+      b.scenario = value();
+    else if (a == "--scans")
+      b.scans = number(1, 100000);
+    else if (a == "--oracle-scans")
+      b.oracle_scans = number(1, 100000);
+    else if (a == "--repeat")
+      b.repeat = number(1, 100);
+    else if (a == "--out")
+      b.out = value();
+    else if (a == "--linear-window-m")
+      b.linear_window_m = real(0.0, 5.0);
+    else if (a == "--angular-window-deg")
+      b.angular_window_deg = real(0.0, 180.0);
+    else
+      throw std::invalid_argument(
+          "bench: unknown argument '" + a +
+          "'; allowed: csm --scenario --scans --oracle-scans --repeat --out --linear-window-m --angular-window-deg");
   }
   return b;
 }
@@ -159,10 +169,11 @@ int run_bench(const std::vector<std::string>& args) {
   out["scenario"] = sc.name;
   out["scans"] = int(samples.size());
   out["precompute_ms"] = precompute_ms;
-  std::printf("csm on %s, %zu scans, median of %d timed loops; window ±%.2f m ±%.1f deg; map %dx%d cells, "
-              "precompute %.1f ms\n",
-              sc.name.c_str(), samples.size(), b.repeat, sc.localizer.csm.linear_window_m,
-              localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
+  std::printf(
+      "csm on %s, %zu scans, median of %d timed loops; window ±%.2f m ±%.1f deg; map %dx%d cells, "
+      "precompute %.1f ms\n",
+      sc.name.c_str(), samples.size(), b.repeat, sc.localizer.csm.linear_window_m,
+      localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
   std::printf("%-8s %-22s %12s %12s %14s %10s\n", "beams", "matcher", "median ms", "mean ms", "candidates", "rmse m");
   for (const auto* set : {&samples, &narrow}) {
     const int beams = int(set->front().scan.ranges_m.size());
@@ -176,8 +187,10 @@ int run_bench(const std::vector<std::string>& args) {
       const auto a = fast((*set)[std::size_t(i)]), o = oracle((*set)[std::size_t(i)]);
       equal += (a.pose.x == o.pose.x && a.pose.y == o.pose.y && a.pose.theta == o.pose.theta) ? 1 : 0;
     }
-    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "multi-resolution", tf.median_ms, tf.mean_ms, tf.candidates, tf.rmse_m);
-    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms, to.candidates, to.rmse_m);
+    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "multi-resolution", tf.median_ms, tf.mean_ms,
+                tf.candidates, tf.rmse_m);
+    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms,
+                to.candidates, to.rmse_m);
     std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
                 to.median_ms / tf.median_ms, equal, std::min(int(set->size()), b.oracle_scans));
     Json j = Json::object();

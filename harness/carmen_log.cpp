@@ -49,8 +49,7 @@ class LineFields {
     double value = 0.0;
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
     if (ec != std::errc() || end != t.data() + t.size()) {
-      fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not a number: '" +
-           std::string(t) + "'");
+      fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not a number: '" + std::string(t) + "'");
     }
     return value;
   }
@@ -69,15 +68,13 @@ class LineFields {
 
   void expect_at_least(std::size_t n) const {
     if (size() < n) {
-      fail(std::string(type()) + " expects at least " + std::to_string(n) + " tokens, got " +
-           std::to_string(size()));
+      fail(std::string(type()) + " expects at least " + std::to_string(n) + " tokens, got " + std::to_string(size()));
     }
   }
 
   void expect_size(std::size_t n, const std::string& why) const {
     if (size() != n) {
-      fail(std::string(type()) + " expects " + std::to_string(n) + " tokens" + why + ", got " +
-           std::to_string(size()));
+      fail(std::string(type()) + " expects " + std::to_string(n) + " tokens" + why + ", got " + std::to_string(size()));
     }
   }
 
@@ -126,8 +123,7 @@ std::size_t parse_laser_block(const LineFields& f, std::size_t tail, CarmenScan&
     f.expect_size(n + 10 + tail, " for " + std::to_string(n) + " readings");
   }
   const std::size_t k = f.count(9 + n, "num_remissions");
-  f.expect_size(n + k + 10 + tail,
-                " for " + std::to_string(n) + " readings and " + std::to_string(k) + " remissions");
+  f.expect_size(n + k + 10 + tail, " for " + std::to_string(n) + " readings and " + std::to_string(k) + " remissions");
   for (std::size_t i : {1, 3, 6, 7}) f.number(i);  // laser_type fov accuracy remission_mode
   s.scan.angle_min_rad = f.number(2);
   s.scan.angle_increment_rad = f.number(4);
@@ -181,8 +177,7 @@ CarmenOdom parse_odom(const LineFields& f) {
 }
 
 bool is_rawlaser(std::string_view type) {
-  return type == "RAWLASER" || type == "RAWLASER1" || type == "RAWLASER2" || type == "RAWLASER3" ||
-         type == "RAWLASER4";
+  return type == "RAWLASER" || type == "RAWLASER1" || type == "RAWLASER2" || type == "RAWLASER3" || type == "RAWLASER4";
 }
 
 // Parser state across the lines of one file.
@@ -276,20 +271,18 @@ void assign_no_return(CarmenLog& log, const CarmenReaderConfig& config) {
       s.scan.range_max_m = as_range_threshold(s.scan.range_max_m);
     }
   }
-  log.no_return_m = as_range_threshold(
-      config.no_return_m ? *config.no_return_m
-                         : detect_no_return(unstated, config.no_return_min_fraction));
+  log.no_return_m = as_range_threshold(config.no_return_m ? *config.no_return_m
+                                                          : detect_no_return(unstated, config.no_return_min_fraction));
   log.no_return_readings = 0;
   for (LaserScan* s : unstated) {
     s->range_max_m = log.no_return_m;
-    log.no_return_readings += std::count_if(s->ranges_m.begin(), s->ranges_m.end(),
-                                            [&](float r) { return double(r) >= log.no_return_m; });
+    log.no_return_readings +=
+        std::count_if(s->ranges_m.begin(), s->ranges_m.end(), [&](float r) { return double(r) >= log.no_return_m; });
   }
 }
 
 std::string read_whole_file(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw LogError(path + ": cannot open file");
   std::string text;
   char buffer[1 << 16];
@@ -302,8 +295,7 @@ std::string read_whole_file(const std::string& path) {
 void append_fixed(std::string& out, double v, int decimals) {
   if (v == 0.0) v = 0.0;  // no "-0.000"
   char buffer[512];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
   out.append(buffer, result.ptr);
 }
 
@@ -323,8 +315,7 @@ void append_stamp_tail(std::string& out, double stamp_s) {
 
 }  // namespace
 
-CarmenLog parse_carmen_log(const std::string& text, const std::string& path,
-                           const CarmenReaderConfig& config) {
+CarmenLog parse_carmen_log(const std::string& text, const std::string& path, const CarmenReaderConfig& config) {
   CarmenLog log;
   log.path = path;
   LogParser parser(log, config);
@@ -352,15 +343,14 @@ BeamGeometry flaser_beam_geometry(std::size_t num_beams) {
   return {start, localizer::kPi / double(num_beams - 1)};
 }
 
-void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s,
-                            double tv_mps, double rv_radps) {
+void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s, double tv_mps,
+                            double rv_radps) {
   out += "ODOM";
   append_fields(out, {pose.x, pose.y, pose.theta, tv_mps, rv_radps, 0.0}, 6);
   append_stamp_tail(out, stamp_s);
 }
 
-void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan& scan,
-                                   const localizer::Pose2& pose) {
+void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan& scan, const localizer::Pose2& pose) {
   const std::size_t n = scan.ranges_m.size();
   const double max_range = std::isfinite(scan.range_max_m) ? scan.range_max_m : 0.0;
   const double fov = n > 1 ? double(n - 1) * scan.angle_increment_rad : 0.0;

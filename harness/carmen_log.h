@@ -114,8 +114,8 @@ struct CarmenLog {
   std::size_t comment_lines = 0;                     // '#' lines and blank lines
   std::size_t ignored_lines = 0;                     // messages of other types
   std::map<std::string, std::size_t> ignored_types;  // type -> count
-  std::size_t skipped_lines = 0;              // malformed lines skipped (skip_bad_lines only)
-  std::vector<std::string> skipped_messages;  // the first few of them
+  std::size_t skipped_lines = 0;                     // malformed lines skipped (skip_bad_lines only)
+  std::vector<std::string> skipped_messages;         // the first few of them
 
   // The no-return value given to the scans that do not state one, or to every scan when it is
   // configured (+infinity when none was detected), and how many of their readings equal or
@@ -129,8 +129,7 @@ struct CarmenLog {
 CarmenLog read_carmen_log(const std::string& path, const CarmenReaderConfig& config = {});
 
 // Parses log text already in memory; `path` only names the source in messages.
-CarmenLog parse_carmen_log(const std::string& text, const std::string& path,
-                           const CarmenReaderConfig& config = {});
+CarmenLog parse_carmen_log(const std::string& text, const std::string& path, const CarmenReaderConfig& config = {});
 
 struct BeamGeometry {
   double angle_min_rad = 0.0;
@@ -149,8 +148,8 @@ BeamGeometry flaser_beam_geometry(std::size_t num_beams);
 // is "hallway" and logger_timestamp repeats ipc_timestamp.
 
 // ODOM pose.x pose.y pose.theta tv rv 0 stamp hallway stamp
-void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s,
-                            double tv_mps = 0.0, double rv_radps = 0.0);
+void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s, double tv_mps = 0.0,
+                            double rv_radps = 0.0);
 
 // ROBOTLASER1 with laser_type 0, start_angle = scan.angle_min_rad, field_of_view = (n - 1) ·
 // increment, angular_resolution = increment, maximum_range = scan.range_max_m (0 if that is not
@@ -159,7 +158,6 @@ void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, doub
 // it takes; scan.T_base_laser is not written and reads back as the identity); velocities,
 // safety distances and turn axis 0; ipc_timestamp = scan.stamp_s. A reading that is not finite is
 // written as maximum_range.
-void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan& scan,
-                                   const localizer::Pose2& pose);
+void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan& scan, const localizer::Pose2& pose);
 
 }  // namespace hallway::harness

@@ -8,9 +8,15 @@
 #include <sstream>
 
 #include "harness/bench.h"
+#include "harness/carmen_log.h"
+#include "harness/dataset.h"
 #include "harness/figures.h"
+#include "harness/keyframe_bench.h"
+#include "harness/replay.h"
+#include "harness/replay_expect.h"
 #include "harness/scenario.h"
 #include "harness/scenario_runner.h"
+#include "harness/staged_dir.h"
 #include "localizer/variants.h"
 #include "sim/config_error.h"
 
@@ -34,13 +40,28 @@ const char* kUsage =
     "      seeds N..N+K-1); --seeds K alone runs K seeds from the scenario's seed.\n"
     "  hallway figures RESULTS_DIR [--width PX]   redraws the PNGs of a results folder from its files\n"
     "  hallway figures --world WORLD.yaml [--out DIR] [--width PX]   draws world.png of a world file\n"
+    "  hallway replay DATASET_DIR [--out DIR] [--variants a,b,...] [--no-figures] [--skip-bad-lines]\n"
+    "                 [--resolution M] [--expect FILE.yaml]\n"
+    "      Replays a real log (a folder with one *.clf, *.relations and *.keyframes.txt, e.g.\n"
+    "      ../shared/datasets/aces) against a map from its even-numbered keyframes and writes\n"
+    "      <out>/<folder name>/ (default out: results, variants: all, resolution 0.05 m). Scores: APE at the\n"
+    "      odd-numbered keyframes, the benchmark relations, time per pose, matching rate. --expect FILE.yaml\n"
+    "      bounds the figures (exit 1 when one fails); --skip-bad-lines skips and counts malformed lines.\n"
+    "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
+    "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
+    "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
     "  hallway bench [csm] [--scenario FILE] [--scans N] [--repeat N] [--out FILE.json]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
     "      exhaustive oracle.\n"
     "  hallway --help | --version\n"
     "\n"
-    "variants: odometry, csm\n"
     "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr)\n";
+
+std::string usage() {
+  std::string list;
+  for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
+  return kUsage + std::string("variants: ") + list + "\n";
+}
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -96,6 +117,36 @@ long long parse_int(const std::string& option, const std::string& text, long lon
     throw UsageError("option " + option + ": expected a whole number in [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "], got '" + text + "'");
   return v;
+}
+
+double parse_number(const std::string& option, const std::string& text, double lo, double hi) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !(v >= lo && v <= hi))
+    throw UsageError("option " + option + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], got '" + text + "'");
+  return v;
+}
+
+std::vector<std::string> parse_list(const std::string& option, const std::string& text,
+                                    const std::vector<std::string>& allowed) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string name; std::getline(s, name, ',');) {
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string list;
+      for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
+      throw UsageError("option " + option + ": unknown name '" + name + "'; expected one of " + list);
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty()) throw UsageError("option " + option + ": expected a comma-separated list");
+  return out;
 }
 
 std::vector<std::string> parse_variants(const std::string& text) {
@@ -162,7 +213,9 @@ int cmd_run(const std::vector<std::string>& argv) {
                    m.median_ms_per_scan, 100.0 * m.matching_rate);
     }
     for (const auto& c : r.checks)
-      if (!c.passed) std::fprintf(stdout, "%-14s bound FAILED: %s = %.4f > %.4f\n", sc.name.c_str(), c.what.c_str(), c.value, c.bound);
+      if (!c.passed)
+        std::fprintf(stdout, "%-14s bound FAILED: %s = %.4f > %.4f\n", sc.name.c_str(), c.what.c_str(), c.value,
+                     c.bound);
     std::fprintf(stdout, "%-14s %s -> %s\n", sc.name.c_str(), r.passed ? "passed" : "FAILED",
                  (options.out / sc.name).string().c_str());
     std::fflush(stdout);
@@ -187,6 +240,67 @@ int cmd_figures(const std::vector<std::string>& argv) {
   return kOk;
 }
 
+std::string one_dataset(const Args& a, const std::string& command) {
+  if (a.positional.size() != 1) throw UsageError(command + ": give one DATASET_DIR (see hallway --help)");
+  return a.positional[0];
+}
+
+// One line per variant, the failed bounds, and where the results went.
+void print_replay(const ReplayResult& r, const fs::path& dir) {
+  if (r.skipped_lines) std::fprintf(stdout, "%-8s skipped %zu malformed lines\n", r.dataset.c_str(), r.skipped_lines);
+  for (const auto& name : r.variants) {
+    const ReplayVariantMetrics& m = r.score.variants.at(name);
+    std::fprintf(stdout,
+                 "%-8s %-12s ape %.4f m %.3f deg  relations %.4f m %.3f deg  %.3f ms/scan (median %.3f)  "
+                 "matching %.1f %%\n",
+                 r.dataset.c_str(), name.c_str(), m.ape.rmse_translation_m, m.ape.rmse_rotation_deg,
+                 m.relations.translation_mean_m, m.relations.rotation_mean_deg, m.mean_ms_per_scan,
+                 m.median_ms_per_scan, 100.0 * m.matching_rate);
+  }
+  for (const auto& c : r.checks)
+    if (!c.passed)
+      std::fprintf(stdout, "%-8s bound FAILED: %s %.4f (value %.4f)\n", r.dataset.c_str(), c.what.c_str(), c.bound,
+                   c.value);
+  std::fprintf(stdout, "%-8s %s -> %s\n", r.dataset.c_str(), r.passed ? "passed" : "FAILED", dir.string().c_str());
+  std::fflush(stdout);
+}
+
+int cmd_replay(const std::vector<std::string>& argv) {
+  const Args a =
+      parse(argv, 1, {"--out", "--variants", "--resolution", "--expect"}, {"--no-figures", "--skip-bad-lines"});
+  const std::string folder = one_dataset(a, "replay");
+  ReplayOptions options;
+  if (auto o = a.option("--out")) options.out = *o;
+  if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
+  if (auto r = a.option("--resolution")) options.map.resolution_m = parse_number("--resolution", *r, 0.01, 1.0);
+  if (auto e = a.option("--expect")) options.expect = load_replay_expect(*e);
+  options.figures = !a.flag("--no-figures");
+  options.skip_bad_lines = a.flag("--skip-bad-lines");
+  options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  std::cerr << "replaying " << folder << "\n";
+  const ReplayResult r = run_replay(folder, options);
+  print_replay(r, options.out / r.dataset);
+  return r.passed ? kOk : kBoundFailed;
+}
+
+int cmd_bench_keyframes(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat"}, {"--skip-bad-lines"});
+  const std::string folder = one_dataset(a, "bench keyframes");
+  KeyframeBenchConfig config;
+  if (auto m = a.option("--matchers")) config.matchers = parse_list("--matchers", *m, bench_matcher_names());
+  if (auto r = a.option("--repeat")) config.repeat = int(parse_int("--repeat", *r, 1, 100));
+  DatasetConfig dc;
+  dc.log.skip_bad_lines = a.flag("--skip-bad-lines");
+  const Dataset d = load_dataset(folder, dc);
+  if (d.log.skipped_lines)
+    std::fprintf(stdout, "%s: skipped %zu malformed lines\n", d.name.c_str(), d.log.skipped_lines);
+  const KeyframeBenchResult r = run_keyframe_bench(d, config);
+  std::fputs(keyframe_bench_table(r).c_str(), stdout);
+  std::fflush(stdout);
+  if (auto o = a.option("--out")) write_text_file(*o, keyframe_bench_json(r).dump());
+  return kOk;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
@@ -194,27 +308,33 @@ int run_cli(const std::vector<std::string>& args) {
     if (args.empty()) throw UsageError("no command given; see hallway --help");
     const std::string& cmd = args[0];
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << kUsage;
+      std::cout << usage();
       return kOk;
     }
     if (cmd == "--version") {
       std::cout << "hallway " << HALLWAY_VERSION << "\n";
       return kOk;
     }
-    if (args.size() > 1 && (args[1] == "--help" || args[1] == "-h")) {
-      if (cmd == "run" || cmd == "figures" || cmd == "bench") {
-        std::cout << kUsage;
-        return kOk;
-      }
+    const auto asks_help = [&](std::size_t i) { return args.size() > i && (args[i] == "--help" || args[i] == "-h"); };
+    const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
+    if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench")) ||
+        (keyframes && asks_help(2))) {
+      std::cout << usage();
+      return kOk;
     }
     if (cmd == "run") return cmd_run(args);
+    if (cmd == "replay") return cmd_replay(args);
     if (cmd == "figures") return cmd_figures(args);
+    if (keyframes) return cmd_bench_keyframes(args);
     if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
-    throw UsageError("unknown command '" + cmd + "'; expected run, figures, bench, --help or --version");
+    throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, --help or --version");
   } catch (const UsageError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kBadInput;
   } catch (const sim::ConfigError& e) {
+    std::cerr << "hallway: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const LogError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {

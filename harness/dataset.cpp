@@ -50,34 +50,28 @@ void for_each_data_line(const std::string& path, Parse parse) {
   if (in.bad()) throw LogError(path + ": read error");
 }
 
-void expect_fields(const std::vector<std::string_view>& f, std::size_t n, const char* layout,
-                   const std::string& path, std::size_t line) {
+void expect_fields(const std::vector<std::string_view>& f, std::size_t n, const char* layout, const std::string& path,
+                   std::size_t line) {
   if (f.size() != n) {
-    fail_at(path, line,
-            "expects " + std::to_string(n) + " fields (" + layout + "), got " +
-                std::to_string(f.size()));
+    fail_at(path, line, "expects " + std::to_string(n) + " fields (" + layout + "), got " + std::to_string(f.size()));
   }
 }
 
-double parse_number(std::string_view t, const std::string& path, std::size_t line,
-                    std::size_t field) {
+double parse_number(std::string_view t, const std::string& path, std::size_t line, std::size_t field) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc() || end != t.data() + t.size()) {
-    fail_at(path, line,
-            "field " + std::to_string(field + 1) + " is not a number: '" + std::string(t) + "'");
+    fail_at(path, line, "field " + std::to_string(field + 1) + " is not a number: '" + std::string(t) + "'");
   }
   return v;
 }
 
-std::size_t parse_index(std::string_view t, const std::string& path, std::size_t line,
-                        std::size_t field) {
+std::size_t parse_index(std::string_view t, const std::string& path, std::size_t line, std::size_t field) {
   long long v = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc() || end != t.data() + t.size() || v < 0) {
     fail_at(path, line,
-            "field " + std::to_string(field + 1) + " is not a non-negative integer: '" +
-                std::string(t) + "'");
+            "field " + std::to_string(field + 1) + " is not a non-negative integer: '" + std::string(t) + "'");
   }
   return static_cast<std::size_t>(v);
 }
@@ -93,16 +87,14 @@ class ScanStampIndex {
   // The scan with exactly this stamp (the first in file order if several), else the only scan
   // within the tolerance.
   std::optional<std::size_t> find(double stamp_s) const {
-    const auto it =
-        std::lower_bound(sorted_.begin(), sorted_.end(), std::make_pair(stamp_s, std::size_t{0}));
+    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::make_pair(stamp_s, std::size_t{0}));
     if (it != sorted_.end() && it->first == stamp_s) return it->second;
     std::optional<std::size_t> found;
     int near = 0;
     for (auto c = it; c != sorted_.end() && c->first - stamp_s < tolerance_s_; ++c, ++near) {
       found = c->second;
     }
-    for (auto c = it; c != sorted_.begin() && stamp_s - std::prev(c)->first < tolerance_s_;
-         --c, ++near) {
+    for (auto c = it; c != sorted_.begin() && stamp_s - std::prev(c)->first < tolerance_s_; --c, ++near) {
       found = std::prev(c)->second;
     }
     if (near != 1) return std::nullopt;
@@ -114,8 +106,8 @@ class ScanStampIndex {
   std::vector<std::pair<double, std::size_t>> sorted_;
 };
 
-std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, const std::string& path,
-                        std::size_t line, const char* which) {
+std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, const std::string& path, std::size_t line,
+                        const char* which) {
   const std::optional<std::size_t> scan = stamps.find(stamp_s);
   if (!scan) {
     char buffer[64];
@@ -125,8 +117,8 @@ std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, const std:
   return *scan;
 }
 
-std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines,
-                                        const ScanStampIndex& stamps, const std::string& path) {
+std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, const ScanStampIndex& stamps,
+                                        const std::string& path) {
   std::vector<Relation> out;
   out.reserve(lines.size());
   for (const RelationLine& l : lines) {
@@ -141,14 +133,12 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines,
   return out;
 }
 
-void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps,
-                     const std::string& path) {
+void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path) {
   for (const Keyframe& k : keyframes) {
     const std::size_t scan = match_stamp(stamps, k.stamp_s, path, k.line, "ipc_timestamp");
     if (scan != k.scan_index) {
       fail_at(path, k.line,
-              "scan_index " + std::to_string(k.scan_index) + " but the stamp is that of scan " +
-                  std::to_string(scan));
+              "scan_index " + std::to_string(k.scan_index) + " but the stamp is that of scan " + std::to_string(scan));
     }
   }
 }

@@ -1,11 +1,13 @@
 #include "harness/figures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/keyframe_map.h"
 #include "harness/metrics.h"
 #include "harness/trajectory_io.h"
 #include "sim/world_loader.h"
@@ -15,9 +17,9 @@ namespace hallway::harness {
 namespace fs = std::filesystem;
 
 render::Color variant_color(const std::string& name) {
-  static const std::map<std::string, render::Color> fixed{
-      {"ground_truth", {220, 30, 30}},  {"csm", {30, 90, 220}},         {"csm_linefit", {75, 0, 130}},
-      {"odometry", {240, 150, 20}},     {"icp_ransac", {20, 160, 60}},  {"csm_info", {0, 170, 190}}};
+  static const std::map<std::string, render::Color> fixed{{"ground_truth", {220, 30, 30}}, {"csm", {30, 90, 220}},
+                                                          {"csm_linefit", {75, 0, 130}},   {"odometry", {240, 150, 20}},
+                                                          {"icp_ransac", {20, 160, 60}},   {"csm_info", {0, 170, 190}}};
   if (const auto it = fixed.find(name); it != fixed.end()) return it->second;
   // Others: a stable colour from the name.
   std::uint32_t h = 2166136261u;
@@ -28,6 +30,7 @@ render::Color variant_color(const std::string& name) {
 namespace {
 
 struct PerScan {
+  std::vector<std::size_t> index;  // the first column: the source's scan index
   std::vector<std::string> variants;
   std::map<std::string, std::vector<localizer::Pose2>> poses;
   std::map<std::string, std::vector<std::uint8_t>> long_straight;
@@ -58,6 +61,7 @@ PerScan read_per_scan(const fs::path& path) {
     if (v.size() != columns.size())
       throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": expected " +
                                std::to_string(columns.size()) + " columns");
+    table.index.push_back(std::size_t(v[0]));
     for (std::size_t k = 0; k < table.variants.size(); ++k) {
       const std::size_t c = 2 + k * fields;
       table.poses[table.variants[k]].push_back({v[c], v[c + 1], v[c + 2]});
@@ -94,68 +98,182 @@ void check(const render::RenderResult& r) {
 
 }  // namespace
 
-std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px, const std::string& title_name) {
-  const localizer::OccupancyGrid grid = sim::load_ros_map((dir / "map.yaml").string());
-  std::vector<double> stamps;
-  std::vector<localizer::Pose2> truth;
-  read_tum(dir / "ground_truth.tum", stamps, truth);
-  const PerScan table = read_per_scan(dir / "per_scan.csv");
-  render::FigureOptions opt;
-  opt.width_px = width_px;
-  std::vector<std::string> written;
-  const std::string name = title_name.empty() ? dir.filename().string() : title_name;
+namespace {
 
-  render::TrajectoryFigure traj;
-  traj.title = name + ": trajectories";
-  traj.map = grid_layer(grid);
-  traj.lines.push_back(polyline("ground_truth", truth));
-  for (const auto& v : table.variants) traj.lines.push_back(polyline(v, table.poses.at(v)));
-  check(render::write_trajectory_png(traj, opt, (dir / "trajectory.png").string()));
-  written.push_back("trajectory.png");
+// What the estimates are drawn against: ground truth as a line under them (a simulated run), or
+// the keyframes as dots over them (a log replay).
+struct Reference {
+  std::vector<render::Polyline> lines;
+  std::vector<render::PointSet> points;
+};
 
+// The error curves of the error figures: per variant, x (pose index or keyframe number) and the
+// errors there.
+struct ErrorCurves {
+  std::string x_label;
+  std::string where;  // appended to the titles, e.g. " at the held-out keyframes"
+  std::vector<std::string> variants;
+  std::map<std::string, std::vector<double>> x;
+  std::map<std::string, PoseErrors> errors;
+};
+
+render::TrajectoryFigure trajectory_figure(const std::string& title, const render::GridLayer& map,
+                                           const Reference& reference) {
+  render::TrajectoryFigure fig;
+  fig.title = title;
+  fig.map = map;
+  fig.lines = reference.lines;
+  fig.points = reference.points;
+  return fig;
+}
+
+void draw_error_figures(const fs::path& dir, const std::string& name, const ErrorCurves& curves,
+                        const render::FigureOptions& opt, std::vector<std::string>& written) {
   render::PlotFigure trans, rot;
-  trans.title = name + ": translation error (eq 11 terms)";
-  trans.x_label = "pose index";
+  trans.title = name + ": translation error" + curves.where + " (eq 11 terms)";
+  trans.x_label = curves.x_label;
   trans.y_label = "translation error [m]";
-  rot.title = name + ": rotation error (eq 12 terms)";
-  rot.x_label = "pose index";
+  rot.title = name + ": rotation error" + curves.where + " (eq 12 terms)";
+  rot.x_label = curves.x_label;
   rot.y_label = "rotation error [deg]";
-  for (const auto& v : table.variants) {
-    const PoseErrors e = pose_errors(table.poses.at(v), truth);
-    render::Series st{v, variant_color(v), {}, e.translation_m}, sr{v, variant_color(v), {}, e.rotation_deg};
-    for (std::size_t i = 0; i < e.translation_m.size(); ++i) {
-      st.x.push_back(double(i));
-      sr.x.push_back(double(i));
-    }
-    trans.series.push_back(st);
-    rot.series.push_back(sr);
+  for (const auto& v : curves.variants) {
+    const PoseErrors& e = curves.errors.at(v);
+    trans.series.push_back({v, variant_color(v), curves.x.at(v), e.translation_m});
+    rot.series.push_back({v, variant_color(v), curves.x.at(v), e.rotation_deg});
   }
   check(render::write_plot_png(trans, opt, (dir / "translation_error.png").string()));
   check(render::write_plot_png(rot, opt, (dir / "rotation_error.png").string()));
   written.push_back("translation_error.png");
   written.push_back("rotation_error.png");
+}
 
+void draw_environment_figure(const fs::path& dir, const std::string& name, const PerScan& table,
+                             const render::FigureOptions& opt, std::vector<std::string>& written) {
   render::StripFigure env;
   env.title = name + ": scans judged long straight (Algorithm 3)";
   env.x_label = "pose index";
   for (const auto& v : table.variants) env.rows.push_back({v, variant_color(v), table.long_straight.at(v)});
   check(render::write_strip_png(env, opt, (dir / "environment.png").string()));
   written.push_back("environment.png");
+}
 
-  if (table.poses.count("csm_linefit") && table.poses.count("icp_ransac")) {
-    std::vector<render::TrajectoryFigure> panels(2);
-    const char* names[2] = {"csm_linefit", "icp_ransac"};
-    const char* titles[2] = {"CSM-based fusion (csm_linefit)", "ICP-based fusion (icp_ransac)"};
-    for (int k = 0; k < 2; ++k) {
-      panels[k].title = titles[k];
-      panels[k].map = traj.map;
-      panels[k].lines.push_back(polyline("ground_truth", truth));
-      panels[k].lines.push_back(polyline(names[k], table.poses.at(names[k])));
-    }
-    check(render::write_trajectory_panels_png(panels, opt, (dir / "fusion_comparison.png").string()));
-    written.push_back("fusion_comparison.png");
+void draw_fusion_comparison(const fs::path& dir, const render::GridLayer& map, const Reference& reference,
+                            const PerScan& table, const render::FigureOptions& opt, std::vector<std::string>& written) {
+  if (!table.poses.count("csm_linefit") || !table.poses.count("icp_ransac")) return;
+  std::vector<render::TrajectoryFigure> panels;
+  for (const char* v : {"csm_linefit", "icp_ransac"}) {
+    const std::string kind = std::string(v) == "csm_linefit" ? "CSM" : "ICP";
+    panels.push_back(trajectory_figure(kind + "-based fusion (" + v + ")", map, reference));
+    panels.back().lines.push_back(polyline(v, table.poses.at(v)));
   }
+  check(render::write_trajectory_panels_png(panels, opt, (dir / "fusion_comparison.png").string()));
+  written.push_back("fusion_comparison.png");
+}
+
+// The figures of a results folder, whatever its source.
+std::vector<std::string> draw_figures(const fs::path& dir, const std::string& name,
+                                      const localizer::OccupancyGrid& grid, const Reference& reference,
+                                      const PerScan& table, const ErrorCurves& curves, int width_px) {
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  std::vector<std::string> written;
+  const render::GridLayer map = grid_layer(grid);
+  render::TrajectoryFigure traj = trajectory_figure(name + ": trajectories", map, reference);
+  for (const auto& v : table.variants) traj.lines.push_back(polyline(v, table.poses.at(v)));
+  check(render::write_trajectory_png(traj, opt, (dir / "trajectory.png").string()));
+  written.push_back("trajectory.png");
+  draw_error_figures(dir, name, curves, opt, written);
+  draw_environment_figure(dir, name, table, opt, written);
+  draw_fusion_comparison(dir, map, reference, table, opt, written);
   return written;
+}
+
+// A simulated run: errors at every pose against ground_truth.tum.
+std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string& name, int width_px) {
+  std::vector<double> stamps;
+  std::vector<localizer::Pose2> truth;
+  read_tum(dir / "ground_truth.tum", stamps, truth);
+  const PerScan table = read_per_scan(dir / "per_scan.csv");
+  Reference reference;
+  reference.lines.push_back(polyline("ground_truth", truth));
+  ErrorCurves curves;
+  curves.x_label = "pose index";
+  curves.variants = table.variants;
+  for (const auto& v : table.variants) {
+    curves.errors[v] = pose_errors(table.poses.at(v), truth);
+    for (std::size_t i = 0; i < curves.errors[v].translation_m.size(); ++i) curves.x[v].push_back(double(i));
+  }
+  return draw_figures(dir, name, sim::load_ros_map((dir / "map.yaml").string()), reference, table, curves, width_px);
+}
+
+// The part of a log's map that holds occupied cells, plus margin_m: rays of no-returns clear free
+// space far beyond the walls (30 m), which would otherwise shrink the building in the figure.
+localizer::OccupancyGrid crop_to_occupied(const localizer::OccupancyGrid& grid, double margin_m) {
+  int x0 = grid.width, y0 = grid.height, x1 = -1, y1 = -1;
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix)
+      if (grid.at(ix, iy) == localizer::kOccupied) {
+        x0 = std::min(x0, ix), x1 = std::max(x1, ix), y0 = std::min(y0, iy), y1 = std::max(y1, iy);
+      }
+  if (x1 < 0) return grid;
+  const int m = int(std::ceil(margin_m / grid.resolution_m));
+  x0 = std::max(0, x0 - m), y0 = std::max(0, y0 - m);
+  x1 = std::min(grid.width - 1, x1 + m), y1 = std::min(grid.height - 1, y1 + m);
+  localizer::OccupancyGrid out;
+  out.width = x1 - x0 + 1;
+  out.height = y1 - y0 + 1;
+  out.resolution_m = grid.resolution_m;
+  out.origin_m = grid.origin_m + grid.resolution_m * Eigen::Vector2d(x0, y0);
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) out.cells.push_back(grid.at(ix, iy));
+  return out;
+}
+
+render::PointSet keyframe_points(const std::string& label, render::Color color, float radius_px,
+                                 const std::vector<Keyframe>& keyframes) {
+  render::PointSet set{label, color, {}, radius_px};
+  for (const Keyframe& k : keyframes) set.points_m.push_back({k.pose.x, k.pose.y});
+  return set;
+}
+
+// A log replay: errors at the held-out keyframes of keyframes.csv. Dead reckoning is drawn in the
+// trajectory figure but left out of the error figures, whose scale it would set alone (tens of
+// metres after a few minutes of a real log).
+std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::string& name, int width_px) {
+  const std::vector<Keyframe> keyframes = read_keyframes_csv(dir / "keyframes.csv");
+  const PerScan table = read_per_scan(dir / "per_scan.csv");
+  const KeyframeSplit split = split_keyframes(keyframes);
+  Reference reference;
+  reference.points.push_back(keyframe_points("map keyframes", {120, 120, 120}, 2.0f, split.map));
+  reference.points.push_back(
+      keyframe_points("held-out keyframes", variant_color("ground_truth"), 3.0f, split.held_out));
+  ErrorCurves curves;
+  curves.x_label = "keyframe number";
+  curves.where = " at the held-out keyframes";
+  const std::size_t first = table.index.empty() ? 0 : table.index.front();
+  for (const auto& v : table.variants) {
+    if (v == "odometry" && table.variants.size() > 1) continue;
+    curves.variants.push_back(v);
+    std::vector<localizer::Pose2> estimate, reference_poses;
+    for (std::size_t k = 0; k < split.held_out.size(); ++k) {
+      const std::size_t row = split.held_out[k].scan_index - first;
+      if (split.held_out[k].scan_index < first || row >= table.index.size()) continue;
+      estimate.push_back(table.poses.at(v)[row]);
+      reference_poses.push_back(split.held_out[k].pose);
+      curves.x[v].push_back(double(split.held_out_numbers[k]));
+    }
+    curves.errors[v] = pose_errors(estimate, reference_poses);
+  }
+  const localizer::OccupancyGrid map = crop_to_occupied(sim::load_ros_map((dir / "map.yaml").string()), 2.0);
+  return draw_figures(dir, name, map, reference, table, curves, width_px);
+}
+
+}  // namespace
+
+std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px, const std::string& title_name) {
+  const std::string name = title_name.empty() ? dir.filename().string() : title_name;
+  if (fs::exists(dir / "keyframes.csv")) return draw_replay_figures(dir, name, width_px);
+  return draw_run_figures(dir, name, width_px);
 }
 
 }  // namespace hallway::harness

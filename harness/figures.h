@@ -1,5 +1,6 @@
 // The figures of a results folder, drawn from its saved files alone (map.yaml/map.pgm,
-// ground_truth.tum, per_scan.csv), so `hallway figures DIR` redraws exactly what a run drew.
+// per_scan.csv, and ground_truth.tum of a simulated run or keyframes.csv of a log replay), so
+// `hallway figures DIR` redraws exactly what a run or a replay drew.
 #pragma once
 
 #include <filesystem>
@@ -15,7 +16,9 @@ namespace hallway::harness {
 render::Color variant_color(const std::string& name);
 
 // Draws trajectory.png, translation_error.png, rotation_error.png, environment.png and, where
-// both CSM- and ICP-based fusion ran, fusion_comparison.png. Returns the file names written.
+// both CSM- and ICP-based fusion ran, fusion_comparison.png. A run's errors are taken at every pose
+// against ground_truth.tum; a replay's (a folder with keyframes.csv) at the held-out keyframes,
+// and its trajectory figure shows the keyframes as dots. Returns the file names written.
 // Throws std::runtime_error naming the file when a saved file is missing or malformed.
 // name titles the figures (default: the folder's name).
 std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600,

@@ -24,10 +24,18 @@ void escape(std::string& out, const std::string& s) {
   out += '"';
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -46,8 +54,12 @@ void escape(std::string& out, const std::string& s) {
 void Json::dump_to(std::string& out, int indent, int depth) const {
   const std::string pad(std::size_t(indent * (depth + 1)), ' '), end_pad(std::size_t(indent * depth), ' ');
   switch (type_) {
-    case Type::kNull: out += "null"; break;
-    case Type::kBool: out += bool_ ? "true" : "false"; break;
+    case Type::kNull:
+      out += "null";
+      break;
+    case Type::kBool:
+      out += bool_ ? "true" : "false";
+      break;
     case Type::kNumber: {
       if (!std::isfinite(number_)) {
         out += "null";
@@ -58,7 +70,9 @@ void Json::dump_to(std::string& out, int indent, int depth) const {
       out += buf;
       break;
     }
-    case Type::kString: escape(out, string_); break;
+    case Type::kString:
+      escape(out, string_);
+      break;
     case Type::kArray:
       if (items_.empty()) {
         out += "[]";

@@ -14,17 +14,25 @@ class Json {
   enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
 
   Json() = default;
-  Json(bool b) : type_(Type::kBool), bool_(b) {}  // NOLINT: implicit by design
-  Json(double d) : type_(Type::kNumber), number_(d) {}  // NOLINT
-  Json(int i) : Json(double(i)) {}  // NOLINT
-  Json(long long i) : Json(double(i)) {}  // NOLINT
-  Json(unsigned long long i) : Json(double(i)) {}  // NOLINT
-  Json(unsigned long i) : Json(double(i)) {}  // NOLINT
-  Json(const char* s) : type_(Type::kString), string_(s) {}  // NOLINT
+  Json(bool b) : type_(Type::kBool), bool_(b) {}                        // NOLINT: implicit by design
+  Json(double d) : type_(Type::kNumber), number_(d) {}                  // NOLINT
+  Json(int i) : Json(double(i)) {}                                      // NOLINT
+  Json(long long i) : Json(double(i)) {}                                // NOLINT
+  Json(unsigned long long i) : Json(double(i)) {}                       // NOLINT
+  Json(unsigned long i) : Json(double(i)) {}                            // NOLINT
+  Json(const char* s) : type_(Type::kString), string_(s) {}             // NOLINT
   Json(std::string s) : type_(Type::kString), string_(std::move(s)) {}  // NOLINT
 
-  static Json object() { Json j; j.type_ = Type::kObject; return j; }
-  static Json array() { Json j; j.type_ = Type::kArray; return j; }
+  static Json object() {
+    Json j;
+    j.type_ = Type::kObject;
+    return j;
+  }
+  static Json array() {
+    Json j;
+    j.type_ = Type::kArray;
+    return j;
+  }
 
   // Object member (inserted when absent); the value becomes an object if it was null.
   Json& operator[](const std::string& key);

@@ -11,7 +11,8 @@ PoseErrors pose_errors(const std::vector<localizer::Pose2>& estimate, const std:
   const std::size_t n = std::min(estimate.size(), truth.size());
   for (std::size_t i = 0; i < n; ++i) {
     e.translation_m.push_back(std::hypot(estimate[i].x - truth[i].x, estimate[i].y - truth[i].y));
-    e.rotation_deg.push_back(std::abs(localizer::rad_to_deg(localizer::wrap_angle(estimate[i].theta - truth[i].theta))));
+    e.rotation_deg.push_back(
+        std::abs(localizer::rad_to_deg(localizer::wrap_angle(estimate[i].theta - truth[i].theta))));
   }
   return e;
 }
@@ -118,7 +119,8 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
   return out;
 }
 
-std::vector<Check> check_expectations(const Expectations& expect, const std::map<std::string, VariantMetrics>& mean_metrics) {
+std::vector<Check> check_expectations(const Expectations& expect,
+                                      const std::map<std::string, VariantMetrics>& mean_metrics) {
   std::vector<Check> checks;
   auto add = [&](const std::string& what, bool ran, double value, double bound) {
     checks.push_back({what, value, bound, !ran || value <= bound, ran});

@@ -50,11 +50,11 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
                                                       const std::vector<std::string>& order);
 
 struct Check {
-  std::string what;   // e.g. "csm rmse_translation_m"
+  std::string what;  // e.g. "csm rmse_translation_m"
   double value = 0.0;
   double bound = 0.0;
   bool passed = false;
-  bool ran = true;    // false when the variant was not run (then the check is skipped)
+  bool ran = true;  // false when the variant was not run (then the check is skipped)
 };
 
 std::vector<Check> check_expectations(const Expectations& expect, const std::map<std::string, VariantMetrics>& mean);

@@ -40,8 +40,7 @@ const Pose2& pose_at(const std::vector<Pose2>& poses, std::size_t i) {
 
 }  // namespace
 
-RelationMetric relation_metric(const std::vector<Pose2>& poses,
-                               const std::vector<Relation>& relations) {
+RelationMetric relation_metric(const std::vector<Pose2>& poses, const std::vector<Relation>& relations) {
   RelationMetric m;
   m.count = relations.size();
   m.translation_errors_m.reserve(relations.size());
@@ -67,12 +66,10 @@ RelationMetric relation_metric(const std::vector<Pose2>& poses,
   return m;
 }
 
-ApeResult absolute_pose_error(const std::vector<Pose2>& estimate,
-                              const std::vector<Pose2>& reference) {
+ApeResult absolute_pose_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& reference) {
   if (estimate.size() != reference.size()) {
     throw std::invalid_argument("absolute_pose_error: " + std::to_string(estimate.size()) +
-                                " estimated poses against " + std::to_string(reference.size()) +
-                                " reference poses");
+                                " estimated poses against " + std::to_string(reference.size()) + " reference poses");
   }
   ApeResult r;
   r.count = estimate.size();

@@ -44,8 +44,7 @@ struct RelationMetric {
 // Scores the estimated poses (indexed by scan index; T_world_base in any one fixed frame) on the
 // relations. Throws std::invalid_argument if a relation refers to a scan index outside `poses`.
 // No relations give count 0 and all figures 0.
-RelationMetric relation_metric(const std::vector<localizer::Pose2>& poses,
-                               const std::vector<Relation>& relations);
+RelationMetric relation_metric(const std::vector<localizer::Pose2>& poses, const std::vector<Relation>& relations);
 
 struct ApeResult {
   std::size_t count = 0;

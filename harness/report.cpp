@@ -12,23 +12,23 @@ Json variant_json(const VariantMetrics& m) {
   j["median_ms_per_scan"] = m.median_ms_per_scan;
   j["matching_rate"] = m.matching_rate;
   j["long_straight_rate"] = m.long_straight_rate;
-  if (m.eq13_translation_percent) {
-    Json e = Json::object();
-    e["baseline"] = "csm";
-    e["translation_percent"] = *m.eq13_translation_percent;
-    e["rotation_percent"] = m.eq13_rotation_percent ? Json(*m.eq13_rotation_percent) : Json();
-    e["translation_change_percent"] = *m.eq13_translation_percent - 100.0;
-    e["rotation_change_percent"] = m.eq13_rotation_percent ? Json(*m.eq13_rotation_percent - 100.0) : Json();
-    j["eq13"] = e;
-  }
+  if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
   return j;
 }
 
-namespace {
-
-Json expect_json(const Expectations& expect, const std::vector<Check>& checks) {
+Json eq13_json(double translation_percent, const std::optional<double>& rotation_percent) {
   Json e = Json::object();
-  e["margin"] = expect.margin_note;
+  e["baseline"] = "csm";
+  e["translation_percent"] = translation_percent;
+  e["rotation_percent"] = rotation_percent ? Json(*rotation_percent) : Json();
+  e["translation_change_percent"] = translation_percent - 100.0;
+  e["rotation_change_percent"] = rotation_percent ? Json(*rotation_percent - 100.0) : Json();
+  return e;
+}
+
+Json expect_json(const std::string& margin_note, const std::vector<Check>& checks) {
+  Json e = Json::object();
+  e["margin"] = margin_note;
   Json list = Json::array();
   for (const auto& c : checks) {
     Json j = Json::object();
@@ -42,6 +42,8 @@ Json expect_json(const Expectations& expect, const std::vector<Check>& checks) {
   e["checks"] = list;
   return e;
 }
+
+namespace {
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -84,9 +86,23 @@ Json metrics_json(const ScenarioResult& r, const Expectations& expect) {
     per_seed[std::to_string(r.seeds[i].seed)] = s;
   }
   j["per_seed"] = per_seed;
-  j["expect"] = expect_json(expect, r.checks);
+  j["expect"] = expect_json(expect.margin_note, r.checks);
   j["passed"] = r.passed;
   return j;
+}
+
+std::string expect_markdown(const std::string& margin_note, const std::vector<Check>& checks, bool passed) {
+  if (checks.empty()) return "";
+  std::string md = "## Expectations (" + std::string(passed ? "all held" : "FAILED") + ")\n\n";
+  if (!margin_note.empty()) md += margin_note + "\n\n";
+  md += "| check | value | bound | result |\n|---|---:|---:|---|\n";
+  for (const auto& c : checks)
+    md += "| " + c.what + " | " + (c.ran ? fmt("%.4f", c.value) : "not run") + " | " + fmt("%.4f", c.bound) + " | " +
+          (!c.ran     ? "skipped"
+           : c.passed ? "ok"
+                      : "FAILED") +
+          " |\n";
+  return md + "\n";
 }
 
 std::string report_markdown(const ScenarioResult& r, const Expectations& expect) {
@@ -97,8 +113,9 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
   md += "; scans per run: " + std::to_string(r.seeds.empty() ? 0 : r.seeds.front().scans);
   md += r.seeds.size() > 1 ? ". Figures below are means over the seeds.\n\n" : ".\n\n";
   md += "## Accuracy (eqs 11-13; the paper's Table 4)\n\n";
-  md += "| variant | RMSE translation [m] (eq 11) | RMSE rotation [deg] (eq 12) | eq 13 translation vs csm | "
-        "eq 13 rotation vs csm | judged long straight |\n";
+  md +=
+      "| variant | RMSE translation [m] (eq 11) | RMSE rotation [deg] (eq 12) | eq 13 translation vs csm | "
+      "eq 13 rotation vs csm | judged long straight |\n";
   md += "|---|---:|---:|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
     const auto it = r.mean.find(name);
@@ -109,8 +126,9 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
           (m.eq13_rotation_percent ? fmt("%.1f %%", *m.eq13_rotation_percent) : "-") + " | " +
           fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
   }
-  md += "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
-        "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).\n\n";
+  md +=
+      "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
+      "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).\n\n";
   md += "## Cost (the paper's Table 5)\n\n";
   md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
@@ -120,17 +138,10 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
     md += "| " + name + " | " + fmt("%.3f ms", m.mean_ms_per_scan) + " | " + fmt("%.3f ms", m.median_ms_per_scan) +
           " | " + fmt("%.2f %%", 100.0 * m.matching_rate) + " |\n";
   }
-  md += "\nTime per pose is the wall time of the variant's update on one core; the matching rate is the share of "
-        "scan endpoints within one cell of an occupied cell at the estimate.\n\n";
-  if (!r.checks.empty()) {
-    md += "## Expectations (" + std::string(r.passed ? "all held" : "FAILED") + ")\n\n";
-    if (!expect.margin_note.empty()) md += expect.margin_note + "\n\n";
-    md += "| check | value | bound | result |\n|---|---:|---:|---|\n";
-    for (const auto& c : r.checks)
-      md += "| " + c.what + " | " + (c.ran ? fmt("%.4f", c.value) : "not run") + " | " + fmt("%.4f", c.bound) + " | " +
-            (!c.ran ? "skipped" : c.passed ? "ok" : "FAILED") + " |\n";
-    md += "\n";
-  }
+  md +=
+      "\nTime per pose is the wall time of the variant's update on one core; the matching rate is the share of "
+      "scan endpoints within one cell of an occupied cell at the estimate.\n\n";
+  md += expect_markdown(expect.margin_note, r.checks, r.passed);
   if (!r.figures.empty()) {
     md += "## Figures\n\n";
     for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";

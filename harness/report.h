@@ -1,6 +1,7 @@
 // metrics.json and report.md of a scenario run (keys in shared/docs/design.md, "Outputs").
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,19 @@ struct ScenarioResult {
   std::string description;
   std::vector<std::string> variants;  // in run order
   std::vector<SeedMetrics> seeds;
-  std::vector<RunRecord> runs;        // per seed, same order (summaries only are used here)
+  std::vector<RunRecord> runs;  // per seed, same order (summaries only are used here)
   std::map<std::string, VariantMetrics> mean;
   std::vector<Check> checks;
   bool passed = true;
-  std::vector<std::string> figures;   // PNG file names written beside report.md
+  std::vector<std::string> figures;  // PNG file names written beside report.md
 };
 
 Json variant_json(const VariantMetrics& m);
+// The `eq13` block of a variant: baseline csm, the ratios in percent and their change from 100 %.
+Json eq13_json(double translation_percent, const std::optional<double>& rotation_percent);
+// metrics.json's `expect` block and report.md's "Expectations" section (empty without checks).
+Json expect_json(const std::string& margin_note, const std::vector<Check>& checks);
+std::string expect_markdown(const std::string& margin_note, const std::vector<Check>& checks, bool passed);
 Json metrics_json(const ScenarioResult& r, const Expectations& expect);
 std::string report_markdown(const ScenarioResult& r, const Expectations& expect);
 

@@ -4,11 +4,33 @@
 #include <cstdio>
 #include <memory>
 
-#include "localizer/variants.h"
-
 namespace hallway::harness {
 
 using Clock = std::chrono::steady_clock;
+
+LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,
+                            const localizer::LikelihoodField& field, const localizer::Pose2& T_map_base,
+                            const localizer::Pose2& odom, RunRecord& run) {
+  LocalizerSet localizers;
+  for (const auto& name : variants) {
+    localizers.push_back(localizer::make_localizer(name, config, field));
+    localizers.back()->reset(T_map_base, odom);
+    run.variants.push_back({name, {}});
+  }
+  return localizers;
+}
+
+void feed_scan(LocalizerSet& localizers, const localizer::LaserScan& scan, const localizer::Pose2& odom,
+               const localizer::LikelihoodField& field, RunRecord& run) {
+  for (std::size_t v = 0; v < localizers.size(); ++v) {
+    const auto u0 = Clock::now();
+    ScanRecord rec;
+    rec.estimate = localizers[v]->update(scan, odom);
+    rec.ms = std::chrono::duration<double, std::milli>(Clock::now() - u0).count();
+    rec.matching_rate = localizer::matching_rate(field, scan, rec.estimate.pose);
+    run.variants[v].scans.push_back(rec);
+  }
+}
 
 RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
                          const localizer::LikelihoodField& field, const RunHooks& hooks) {
@@ -16,12 +38,7 @@ RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std
   RunRecord run;
   run.seed = seed;
   sim::Simulation simulation(scenario.world, scenario.sim, seed);
-  std::vector<std::unique_ptr<localizer::Localizer>> localizers;
-  for (const auto& name : variants) {
-    localizers.push_back(localizer::make_localizer(name, scenario.localizer, field));
-    localizers.back()->reset(scenario.sim.start, localizer::Pose2{});
-    run.variants.push_back({name, {}});
-  }
+  LocalizerSet localizers = start_variants(variants, scenario.localizer, field, scenario.sim.start, {}, run);
   double source_s = 0.0;
   auto last_progress = Clock::now();
   sim::Reading reading;
@@ -35,20 +52,13 @@ RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std
     run.stamps_s.push_back(reading.stamp_s);
     run.truth.push_back(reading.truth);
     run.odometry.push_back(reading.odom);
-    for (std::size_t v = 0; v < localizers.size(); ++v) {
-      const auto u0 = Clock::now();
-      ScanRecord rec;
-      rec.estimate = localizers[v]->update(*reading.scan, reading.odom);
-      rec.ms = std::chrono::duration<double, std::milli>(Clock::now() - u0).count();
-      rec.matching_rate = localizer::matching_rate(field, *reading.scan, rec.estimate.pose);
-      run.variants[v].scans.push_back(rec);
-    }
+    feed_scan(localizers, *reading.scan, reading.odom, field, run);
     if (hooks.on_progress && Clock::now() - last_progress > std::chrono::seconds(5)) {
       last_progress = Clock::now();
       char line[200];
       std::snprintf(line, sizeof line, "%s seed %llu: t = %.1f s simulated, %zu scans, %zu/%zu waypoints",
-                    scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s,
-                    run.stamps_s.size(), simulation.waypoints_reached(), scenario.sim.waypoints.size());
+                    scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s, run.stamps_s.size(),
+                    simulation.waypoints_reached(), scenario.sim.waypoints.size());
       hooks.on_progress(line);
     }
   }

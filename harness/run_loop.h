@@ -3,20 +3,36 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "harness/run_record.h"
 #include "harness/scenario.h"
 #include "localizer/likelihood_field.h"
+#include "localizer/localizer.h"
+#include "localizer/variants.h"
 #include "sim/simulation.h"
 
 namespace hallway::harness {
 
 struct RunHooks {
-  std::function<void(const sim::Reading&)> on_reading;   // e.g. the sensors.clf writer
-  std::function<void(const std::string&)> on_progress;   // a progress line, now and then
+  std::function<void(const sim::Reading&)> on_reading;  // e.g. the sensors.clf writer
+  std::function<void(const std::string&)> on_progress;  // a progress line, now and then
 };
+
+using LocalizerSet = std::vector<std::unique_ptr<localizer::Localizer>>;
+
+// The named variants on one map, each reset to T_map_base at odometry pose `odom`; adds one empty
+// track per variant to run.
+LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,
+                            const localizer::LikelihoodField& field, const localizer::Pose2& T_map_base,
+                            const localizer::Pose2& odom, RunRecord& run);
+
+// One scan to every variant (the same readings for all): times update() and records the estimate
+// and its matching rate on the field in run.variants[v].
+void feed_scan(LocalizerSet& localizers, const localizer::LaserScan& scan, const localizer::Pose2& odom,
+               const localizer::LikelihoodField& field, RunRecord& run);
 
 // Runs the scenario's simulation with one seed and the given variants on the given map.
 RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,

@@ -25,13 +25,15 @@ struct VariantTrack {
 
 struct RunRecord {
   std::uint64_t seed = 0;
-  std::vector<double> stamps_s;                // per scan
-  std::vector<localizer::Pose2> truth;         // per scan, T_map_base (empty when unknown)
-  std::vector<localizer::Pose2> odometry;      // per scan, odometry frame
-  std::vector<VariantTrack> variants;          // in the order they ran
+  std::size_t first_scan = 0;              // source index of the first scan recorded (a log
+                                           // replay starts at its first keyframe); 0 for a simulation
+  std::vector<double> stamps_s;            // per scan
+  std::vector<localizer::Pose2> truth;     // per scan, T_map_base (empty when unknown)
+  std::vector<localizer::Pose2> odometry;  // per scan, odometry frame
+  std::vector<VariantTrack> variants;      // in the order they ran
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
-  double source_wall_time_s = 0.0;             // spent producing readings (simulation)
+  double source_wall_time_s = 0.0;  // spent producing readings (simulation)
   std::size_t waypoints_reached = 0;
   std::size_t waypoint_count = 0;
   bool route_finished = false;

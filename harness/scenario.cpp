@@ -17,7 +17,8 @@ void read_robot(YamlMap y, sim::KobukiDef& r) {
   r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps, 0.0, 0.7, true);
   r.max_turn_rate_rad_s = deg_to_rad(y.number("max_turn_rate_deg_s", 180.0, 0.0, 180.0, true));
   r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2, 0.0, 10.0, true);
-  r.max_turn_accel_rad_s2 = deg_to_rad(y.number("max_turn_accel_deg_s2", localizer::rad_to_deg(r.max_turn_accel_rad_s2), 0.0, 3600.0, true));
+  r.max_turn_accel_rad_s2 =
+      deg_to_rad(y.number("max_turn_accel_deg_s2", localizer::rad_to_deg(r.max_turn_accel_rad_s2), 0.0, 3600.0, true));
   y.finish();
 }
 
@@ -28,7 +29,8 @@ void read_encoders(YamlMap y, sim::EncoderDef& e) {
 }
 
 void read_gyro(YamlMap y, sim::GyroDef& g) {
-  g.noise_sigma_rad_s = deg_to_rad(y.number("noise_sigma_deg_s", localizer::rad_to_deg(g.noise_sigma_rad_s), 0.0, 10.0));
+  g.noise_sigma_rad_s =
+      deg_to_rad(y.number("noise_sigma_deg_s", localizer::rad_to_deg(g.noise_sigma_rad_s), 0.0, 10.0));
   g.bias_rad_s = deg_to_rad(y.number("bias_deg_s", 0.0, -10.0, 10.0));
   g.bias_sigma_rad_s = deg_to_rad(y.number("bias_sigma_deg_s", localizer::rad_to_deg(g.bias_sigma_rad_s), 0.0, 10.0));
   y.finish();
@@ -36,7 +38,8 @@ void read_gyro(YamlMap y, sim::GyroDef& g) {
 
 void read_lidar(YamlMap y, sim::LidarDef& l) {
   const double res = y.number("resolution_deg", 0.5, 0.25, 0.5);
-  if (res != 0.25 && res != 0.5) y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
+  if (res != 0.25 && res != 0.5)
+    y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
   l.resolution_rad = deg_to_rad(res);
   l.fov_rad = deg_to_rad(y.number("fov_deg", 270.0, 1.0, 270.0));
   const double rate = y.number("rate_hz", 25.0, 25.0, 50.0);
@@ -62,7 +65,8 @@ void read_route(YamlMap y, sim::SimConfig& s) {
     y.fail("speed_mps", "above the robot's top speed; expected a number in (0, " + std::to_string(limit) + "]");
   s.tracker.turn_rate_rad_s = deg_to_rad(y.number("turn_rate_deg_s", 57.3, 0.0, 1e9, true));
   if (s.tracker.turn_rate_rad_s > s.robot.max_turn_rate_rad_s + 1e-12)
-    y.fail("turn_rate_deg_s", "above the robot's top turn rate (" + std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
+    y.fail("turn_rate_deg_s", "above the robot's top turn rate (" +
+                                  std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
   s.tracker.reach_tolerance_m = y.number("reach_tolerance_m", s.tracker.reach_tolerance_m, 0.01, 5.0);
   if (const YAML::Node w = y.node("waypoints")) {
     if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
@@ -80,7 +84,8 @@ void read_route(YamlMap y, sim::SimConfig& s) {
     c.finish();
     s.commands.push_back(cmd);
   }
-  if (s.waypoints.empty() == s.commands.empty()) y.fail("waypoints", "a route gives either waypoints or commands (exactly one of them)");
+  if (s.waypoints.empty() == s.commands.empty())
+    y.fail("waypoints", "a route gives either waypoints or commands (exactly one of them)");
   y.finish();
 }
 
@@ -91,10 +96,95 @@ void read_localizer(YamlMap y, Scenario& sc) {
     YamlMap& c = *m;
     auto& csm = sc.localizer.csm;
     csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
-    csm.angular_window_rad = deg_to_rad(c.number("angular_window_deg", localizer::rad_to_deg(csm.angular_window_rad), 0.0, 180.0));
+    csm.angular_window_rad =
+        deg_to_rad(c.number("angular_window_deg", localizer::rad_to_deg(csm.angular_window_rad), 0.0, 180.0));
     csm.angular_step_rad = deg_to_rad(c.number("angular_step_deg", 0.0, 0.0, 10.0));
     csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
     csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
+    c.finish();
+  }
+  auto& lc = sc.localizer;
+  using localizer::rad_to_deg;
+  if (auto m = y.optional_map("segmentation")) {
+    YamlMap& c = *m;
+    auto& g = lc.segmentation;
+    g.max_missing_beams = c.integer("max_missing_beams", g.max_missing_beams, 0, 1000);
+    g.breakpoint_lambda_rad =
+        deg_to_rad(c.number("breakpoint_lambda_deg", rad_to_deg(g.breakpoint_lambda_rad), 0.0, 90.0, true));
+    g.breakpoint_sigma_m = c.number("breakpoint_sigma_m", g.breakpoint_sigma_m, 0.0, 1.0);
+    g.split_distance_m = c.number("split_distance_m", g.split_distance_m, 0.0, 1.0, true);
+    g.min_points = c.integer("min_points", g.min_points, 2, 10000);
+    g.min_length_m = c.number("min_length_m", g.min_length_m, 0.0, 100.0);
+    c.finish();
+  }
+  if (auto m = y.optional_map("linefit")) {
+    YamlMap& c = *m;
+    auto& f = lc.linefit;
+    f.range_sigma_m = c.number("range_sigma_m", f.range_sigma_m, 0.0, 1.0, true);
+    f.bearing_sigma_rad = deg_to_rad(c.number("bearing_sigma_deg", rad_to_deg(f.bearing_sigma_rad), 0.0, 5.0, true));
+    f.max_iterations = c.integer("max_iterations", f.max_iterations, 1, 1000);
+    f.tolerance_rad = deg_to_rad(c.number("tolerance_deg", rad_to_deg(f.tolerance_rad), 0.0, 1.0, true));
+    c.finish();
+  }
+  if (auto m = y.optional_map("environment")) {
+    YamlMap& c = *m;
+    auto& e = lc.environment;
+    e.varsigma = c.number("varsigma", e.varsigma, 0.0, 1.0);
+    e.d_m = c.number("d_m", e.d_m, 0.0, 100.0);
+    e.max_range_m = c.number("max_range_m", e.max_range_m, 0.0, 1000.0, true);
+    const std::string pairing = c.choice("pairing", "adjacent", {"adjacent", "longest"});
+    e.pairing =
+        pairing == "adjacent" ? localizer::LinePairing::kAllAdjacent : localizer::LinePairing::kLongestAndNeighbours;
+    c.finish();
+  }
+  if (auto m = y.optional_map("fusion")) {
+    YamlMap& c = *m;
+    auto& f = lc.fusion;
+    f.p = c.number("p", f.p, 0.0, 1.0);
+    auto& o = f.odometry;
+    o.translation_sigma_per_sqrt_m =
+        c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m, 0.0, 10.0);
+    o.rotation_sigma_per_sqrt_m = deg_to_rad(
+        c.number("odometry_rotation_sigma_deg_per_sqrt_m", rad_to_deg(o.rotation_sigma_per_sqrt_m), 0.0, 100.0));
+    o.rotation_sigma_per_sqrt_rad =
+        c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad, 0.0, 10.0);
+    o.translation_floor_m = c.number("odometry_translation_floor_m", o.translation_floor_m, 0.0, 1.0);
+    o.rotation_floor_rad =
+        deg_to_rad(c.number("odometry_rotation_floor_deg", rad_to_deg(o.rotation_floor_rad), 0.0, 10.0));
+    f.csm_covariance_scale = c.number("csm_covariance_scale", f.csm_covariance_scale, 0.0, 1e6, true);
+    f.csm_translation_floor_m = c.number("csm_translation_floor_m", f.csm_translation_floor_m, 0.0, 1.0);
+    f.csm_rotation_floor_rad =
+        deg_to_rad(c.number("csm_rotation_floor_deg", rad_to_deg(f.csm_rotation_floor_rad), 0.0, 10.0));
+    f.initial_translation_sigma_m =
+        c.number("initial_translation_sigma_m", f.initial_translation_sigma_m, 0.0, 10.0, true);
+    f.initial_rotation_sigma_rad =
+        deg_to_rad(c.number("initial_rotation_sigma_deg", rad_to_deg(f.initial_rotation_sigma_rad), 0.0, 180.0, true));
+    c.finish();
+  }
+  if (auto m = y.optional_map("ransac")) {
+    YamlMap& c = *m;
+    auto& r = lc.ransac;
+    r.max_trials = c.integer("max_trials", r.max_trials, 1, 100000);
+    r.inlier_distance_m = c.number("inlier_distance_m", r.inlier_distance_m, 0.0, 1.0, true);
+    r.min_inliers = c.integer("min_inliers", r.min_inliers, 2, 10000);
+    r.max_point_gap_m = c.number("max_point_gap_m", r.max_point_gap_m, 0.0, 100.0, true);
+    r.min_length_m = c.number("min_length_m", r.min_length_m, 0.0, 100.0);
+    r.max_lines = c.integer("max_lines", r.max_lines, 1, 1000);
+    r.seed = std::uint32_t(c.integer("seed", int(r.seed), 0, 2147483647));
+    c.finish();
+  }
+  if (auto m = y.optional_map("icp")) {
+    YamlMap& c = *m;
+    auto& i = lc.icp;
+    i.max_iterations = c.integer("max_iterations", i.max_iterations, 1, 1000);
+    i.max_correspondence_m = c.number("max_correspondence_m", i.max_correspondence_m, 0.0, 10.0, true);
+    i.translation_tolerance_m = c.number("translation_tolerance_m", i.translation_tolerance_m, 0.0, 1.0, true);
+    i.rotation_tolerance_rad =
+        deg_to_rad(c.number("rotation_tolerance_deg", rad_to_deg(i.rotation_tolerance_rad), 0.0, 10.0, true));
+    i.degenerate_ratio = c.number("degenerate_ratio", i.degenerate_ratio, 0.0, 1.0);
+    i.normal_radius_m = c.number("normal_radius_m", i.normal_radius_m, 0.0, 10.0, true);
+    i.max_flatness = c.number("max_flatness", i.max_flatness, 0.0, 1.0);
+    i.min_inliers = c.integer("min_inliers", i.min_inliers, 1, 100000);
     c.finish();
   }
   y.finish();

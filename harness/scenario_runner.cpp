@@ -42,8 +42,10 @@ class SensorLog {
   }
   void add(const sim::Reading& r) {
     line_.clear();
-    if (r.kind == sim::Reading::Kind::kOdometry) write_carmen_odom_line(line_, r.odom, r.stamp_s);
-    else write_carmen_robotlaser1_line(line_, *r.scan, r.odom);
+    if (r.kind == sim::Reading::Kind::kOdometry)
+      write_carmen_odom_line(line_, r.odom, r.stamp_s);
+    else
+      write_carmen_robotlaser1_line(line_, *r.scan, r.odom);
     out_ << line_;
   }
   void close(const fs::path& path) {

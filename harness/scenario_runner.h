@@ -15,9 +15,9 @@ namespace hallway::harness {
 
 struct RunOptions {
   std::filesystem::path out = "results";
-  std::optional<std::uint64_t> seed;   // --seed N: this one seed
-  std::optional<int> seeds;            // --seeds N: N seeds from the scenario's seed on
-  std::vector<std::string> variants;   // --variants: overrides the scenario's list
+  std::optional<std::uint64_t> seed;  // --seed N: this one seed
+  std::optional<int> seeds;           // --seeds N: N seeds from the scenario's seed on
+  std::vector<std::string> variants;  // --variants: overrides the scenario's list
   bool figures = true;
   std::function<void(const std::string&)> progress;
 };

@@ -1,10 +1,10 @@
 #include "harness/staged_dir.h"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace hallway::harness {
 

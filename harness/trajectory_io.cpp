@@ -1,5 +1,6 @@
 #include "harness/trajectory_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,8 +16,8 @@ std::string tum_text(const std::vector<double>& stamps_s, const std::vector<loca
   char line[256];
   for (std::size_t i = 0; i < poses.size() && i < stamps_s.size(); ++i) {
     const auto& p = poses[i];
-    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamps_s[i], p.x, p.y,
-                  std::sin(0.5 * p.theta), std::cos(0.5 * p.theta));
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamps_s[i], p.x, p.y, std::sin(0.5 * p.theta),
+                  std::cos(0.5 * p.theta));
     out += line;
   }
   return out;
@@ -33,7 +34,8 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
     std::istringstream s(line);
     double t, x, y, z, qx, qy, qz, qw;
     if (!(s >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": expected 8 numbers (t x y z qx qy qz qw)");
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
+                               ": expected 8 numbers (t x y z qx qy qz qw)");
     stamps_s.push_back(t);
     poses.push_back({x, y, 2.0 * std::atan2(qz, qw)});
     poses.back().theta = localizer::wrap_angle(poses.back().theta);
@@ -66,7 +68,7 @@ std::string per_scan_csv(const RunRecord& run) {
   out += "\n";
   char buf[128];
   for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%zu,%.6f", i, run.stamps_s[i]);
+    std::snprintf(buf, sizeof buf, "%zu,%.6f", run.first_scan + i, run.stamps_s[i]);
     out += buf;
     for (const auto& v : run.variants) {
       const ScanRecord& r = v.scans[i];
@@ -90,12 +92,51 @@ std::string timing_csv(const RunRecord& run) {
   out += "\n";
   char buf[64];
   for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
-    out += std::to_string(i);
+    out += std::to_string(run.first_scan + i);
     for (const auto& v : run.variants) {
       std::snprintf(buf, sizeof buf, ",%.4f", v.scans[i].ms);
       out += buf;
     }
     out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hallway::harness
+
+namespace hallway::harness {
+
+std::string keyframes_csv(const std::vector<Keyframe>& keyframes) {
+  std::string out = "keyframe,scan_index,stamp_s,x,y,theta,use\n";
+  char buf[256];
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    const Keyframe& f = keyframes[k];
+    std::snprintf(buf, sizeof buf, "%zu,%zu,%.6f,%.6f,%.6f,%.6f,%s\n", k, f.scan_index, f.stamp_s, f.pose.x, f.pose.y,
+                  f.pose.theta, k % 2 == 0 ? "map" : "score");
+    out += buf;
+  }
+  return out;
+}
+
+std::vector<Keyframe> read_keyframes_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::vector<Keyframe> out;
+  std::string line;
+  std::getline(in, line);
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream s(line);
+    std::size_t k = 0;
+    Keyframe f;
+    std::string use;
+    if (!(s >> k >> f.scan_index >> f.stamp_s >> f.pose.x >> f.pose.y >> f.pose.theta >> use) || k != out.size())
+      throw std::runtime_error(
+          path.string() + ":" + std::to_string(number) +
+          ": expected keyframe,scan_index,stamp_s,x,y,theta,use with keyframes numbered 0, 1, ...");
+    f.odom_columns = f.pose;
+    f.line = number;
+    out.push_back(f);
   }
   return out;
 }

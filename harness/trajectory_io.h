@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/dataset.h"
 #include "harness/run_record.h"
 #include "localizer/occupancy_grid.h"
 #include "localizer/pose2.h"
@@ -20,10 +21,16 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
 // map.pgm (P5, row 0 at the top, 0 occupied, 254 free, 205 unknown) and map.yaml beside it.
 void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid);
 
-// One row per scan: index, stamp, and per variant x, y, theta, matching rate, long_straight,
-// ℑ (env_measure) and D (env_distance).
+// One row per scan: index (the source's scan index, run.first_scan + row), stamp, and per variant
+// x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance).
 std::string per_scan_csv(const RunRecord& run);
 // Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
 std::string timing_csv(const RunRecord& run);
+
+// keyframes.csv of a replay: every keyframe in file order, "keyframe,scan_index,stamp_s,x,y,theta,use"
+// with use = map (even keyframe numbers, they built the map) or score (odd, held out).
+std::string keyframes_csv(const std::vector<Keyframe>& keyframes);
+// Reads it back (Keyframe::line = the CSV line); throws std::runtime_error naming file and line.
+std::vector<Keyframe> read_keyframes_csv(const std::filesystem::path& path);
 
 }  // namespace hallway::harness

@@ -1,10 +1,16 @@
 add_library(hallway_localizer
   correlative_scan_matcher.cpp
+  environment_measure.cpp
   geometry.cpp
+  icp_matcher.cpp
   laser_scan.cpp
   likelihood_field.cpp
   occupancy_grid.cpp
+  pose_fusion.cpp
+  ransac_line_fit.cpp
+  scan_segmentation.cpp
   variants.cpp
+  weighted_line_fit.cpp
 )
 add_library(hallway::localizer ALIAS hallway_localizer)
 target_include_directories(hallway_localizer PUBLIC ${PROJECT_SOURCE_DIR})

@@ -35,7 +35,8 @@ ScoreTable max_pool_step(const ScoreTable& table, int width, int height, int hal
     return x < width && y < height ? t[std::size_t(y) * width + x] : 0;
   };
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) rows[std::size_t(y) * width + x] = std::max(at(table, x, y), at(table, x + half, y));
+    for (int x = 0; x < width; ++x)
+      rows[std::size_t(y) * width + x] = std::max(at(table, x, y), at(table, x + half, y));
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) out[std::size_t(y) * width + x] = std::max(at(rows, x, y), at(rows, x, y + half));
   return out;
@@ -63,9 +64,7 @@ bool better(const Candidate& a, const Candidate& b) {
 
 bool by_sum(const Candidate& a, const Candidate& b) { return a.sum > b.sum; }
 
-double elapsed_ms(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double elapsed_ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 }  // namespace
 
@@ -75,10 +74,10 @@ struct CorrelativeScanMatcher::Search {
   int w = 0;   // linear half-window in cells
   int nk = 0;  // angular half-window in steps
   double step = 0.0;
-  int n = 0;   // endpoints
+  int n = 0;  // endpoints
   int width = 0, height = 0;
-  int margin = 0;        // lookups reach this many cells around the rotated scan
-  int group_margin = 0;  // ... and this many for rotation-group bounds
+  int margin = 0;                           // lookups reach this many cells around the rotated scan
+  int group_margin = 0;                     // ... and this many for rotation-group bounds
   double theta0 = 0.0, ox = 0.0, oy = 0.0;  // predicted heading; predicted position in cells
   std::vector<double> px, py;               // endpoints in the base frame, in cells
   // Cell of endpoint p under rotation index r = k + nk, at offset (0, 0): flat arrays [r * n + p],
@@ -209,7 +208,6 @@ CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const 
   return run(scan, predicted, true);
 }
 
-
 CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const {
   const auto t0 = Clock::now();
   CsmResult result;
@@ -261,7 +259,6 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
   result.elapsed_ms = elapsed_ms(t0);
   return result;
 }
-
 
 // Rotation groups: rotations [k0, k0 + G) share one bound, read at the group's centre rotation.
 // An endpoint at range ρ moves at most ρ·h·step (h = G/2 steps from the centre), so at most
@@ -372,9 +369,8 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
 // keeps the cost of the ~(2w+1)² + (2nk+1) evaluations small; its best is taken as the reference.
 Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
                                                    const Search& full, const Candidate& best) const {
-  const std::size_t stride =
-      std::max<std::size_t>(1, (points.size() + std::size_t(config_.covariance_points) - 1) /
-                                   std::size_t(std::max(1, config_.covariance_points)));
+  const std::size_t stride = std::max<std::size_t>(1, (points.size() + std::size_t(config_.covariance_points) - 1) /
+                                                          std::size_t(std::max(1, config_.covariance_points)));
   std::vector<Eigen::Vector2d> sample;
   for (std::size_t q = 0; q < points.size(); q += stride) sample.push_back(points[q]);
   Search s(sample, predicted, field_);
@@ -411,8 +407,8 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
   mean_xy /= weight_xy;
   mean_t /= weight_t;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  cov.topLeftCorner<2, 2>() = second_xy / weight_xy - mean_xy * mean_xy.transpose() +
-                              Eigen::Matrix2d::Identity() * (res * res / 12.0);
+  cov.topLeftCorner<2, 2>() =
+      second_xy / weight_xy - mean_xy * mean_xy.transpose() + Eigen::Matrix2d::Identity() * (res * res / 12.0);
   cov(2, 2) = second_t / weight_t - mean_t * mean_t + s.step * s.step / 12.0;
   return cov;
 }

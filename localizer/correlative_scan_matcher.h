@@ -13,11 +13,10 @@
 // high-resolution score in its block; blocks are refined best-first until no remaining bound can
 // reach the best high-resolution score. Between the two, intermediate tables (blocks of 2^l cells,
 // as in the branch and bound of Hess et al. 2016, the paper's ref [27]) split each block into four,
-// which prunes far more than refining a coarse block cell by cell. The result therefore equals the exhaustive search at the
-// finest resolution (match_exhaustive, kept as the test oracle), ties included: among equal scores
-// both prefer the candidate closest to the prediction (then the smaller indices). The tables hold
-// the likelihood quantized to 16 bits and scores are integer sums, so every bound is exact (no
-// rounding) and the tables stay small enough for the cache.
+// which prunes far more than refining a coarse block cell by cell. The result therefore equals the exhaustive search at
+// the finest resolution (match_exhaustive, kept as the test oracle), ties included: among equal scores both prefer the
+// candidate closest to the prediction (then the smaller indices). The tables hold the likelihood quantized to 16 bits
+// and scores are integer sums, so every bound is exact (no rounding) and the tables stay small enough for the cache.
 //
 // Covariance (Olson 2009, sec. IV-C): the score distribution over the window is read as a
 // likelihood, p ∝ exp(score_to_log_likelihood · (score − best)); its second moments over the x-y
@@ -25,10 +24,9 @@
 // translation the rotation variance. Each is floored by the lattice's quantization variance.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "localizer/laser_scan.h"
 #include "localizer/likelihood_field.h"
@@ -49,14 +47,14 @@ struct CsmConfig {
 };
 
 struct CsmResult {
-  bool ok = false;                  // false when the scan has no valid endpoint
-  Pose2 pose;                       // best pose, T_map_base
-  double score = 0.0;               // mean likelihood of the endpoints at pose, in [0, 1]
-  double matching_rate = 0.0;       // endpoints within one cell of an occupied cell
+  bool ok = false;                                       // false when the scan has no valid endpoint
+  Pose2 pose;                                            // best pose, T_map_base
+  double score = 0.0;                                    // mean likelihood of the endpoints at pose, in [0, 1]
+  double matching_rate = 0.0;                            // endpoints within one cell of an occupied cell
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, θ), m² and rad²
-  std::int64_t candidates = 0;      // poses scored at the finest resolution
-  std::int64_t bounds = 0;          // low-resolution blocks scored
-  int points = 0;                   // endpoints used
+  std::int64_t candidates = 0;                           // poses scored at the finest resolution
+  std::int64_t bounds = 0;                               // low-resolution blocks scored
+  int points = 0;                                        // endpoints used
   double angular_step_rad = 0.0;
   double elapsed_ms = 0.0;
 };

@@ -48,8 +48,7 @@ ConvexPolygon make_box(const Eigen::Vector2d& center, const Eigen::Vector2d& siz
   ConvexPolygon box;
   for (const auto& corner : {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
                              Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())}) {
-    box.vertices.push_back(center + Eigen::Vector2d(c * corner.x() - s * corner.y(),
-                                                    s * corner.x() + c * corner.y()));
+    box.vertices.push_back(center + Eigen::Vector2d(c * corner.x() - s * corner.y(), s * corner.x() + c * corner.y()));
   }
   return box;
 }

@@ -2,9 +2,8 @@
 // map rasterizes. No Box2D here: the simulator converts, the localizer only sees these.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace hallway::localizer {
 

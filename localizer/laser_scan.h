@@ -1,10 +1,9 @@
 // A planar laser scan in the laser frame, the way the localizer sees it from any source.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "localizer/pose2.h"
 
@@ -17,7 +16,7 @@ struct LaserScan {
   double range_min_m = 0.0;          // readings below are invalid
   double range_max_m = 0.0;          // readings at or above are no-returns
   std::vector<float> ranges_m;
-  Pose2 T_base_laser;                // mount pose of the laser on the robot
+  Pose2 T_base_laser;  // mount pose of the laser on the robot
 
   bool valid(std::size_t i) const {
     const double r = ranges_m[i];

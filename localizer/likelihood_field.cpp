@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 namespace hallway::localizer {
@@ -23,8 +22,8 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   auto occupied = [&](int ix, int iy) { return !grid.inside(ix, iy) || grid.at(ix, iy) == kOccupied; };
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
-      const bool surface = grid.at(ix, iy) == kOccupied &&
-                           !(occupied(ix - 1, iy) && occupied(ix + 1, iy) && occupied(ix, iy - 1) && occupied(ix, iy + 1));
+      const bool surface = grid.at(ix, iy) == kOccupied && !(occupied(ix - 1, iy) && occupied(ix + 1, iy) &&
+                                                             occupied(ix, iy - 1) && occupied(ix, iy + 1));
       src.at<std::uint8_t>(iy, ix) = surface ? 0 : 255;
     }
   }
@@ -38,8 +37,8 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
       const std::size_t i = std::size_t(iy) * grid.width + ix;
-      const double d = any_occupied ? dist.at<float>(iy, ix) * grid.resolution_m
-                                    : std::numeric_limits<double>::infinity();
+      const double d =
+          any_occupied ? dist.at<float>(iy, ix) * grid.resolution_m : std::numeric_limits<double>::infinity();
       field.distance_m[i] = float(d);
       field.likelihood[i] = float(std::exp(-d * d * inv_two_sigma2));
     }

@@ -10,8 +10,7 @@ std::size_t OccupancyGrid::occupied_count() const {
   return std::size_t(std::count(cells.begin(), cells.end(), kOccupied));
 }
 
-OccupancyGrid make_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution_m,
-                        double margin_m) {
+OccupancyGrid make_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution_m, double margin_m) {
   OccupancyGrid grid;
   grid.resolution_m = resolution_m;
   const Eigen::Vector2d a = lo - Eigen::Vector2d::Constant(margin_m);
@@ -83,8 +82,8 @@ void trace_cells(Eigen::Vector2i a, const Eigen::Vector2i& b, Visit visit) {
 
 }  // namespace
 
-OccupancyGrid build_from_scans(const std::vector<ScanAtPose>& scans, double resolution_m,
-                               const LogOddsConfig& config, double margin_m) {
+OccupancyGrid build_from_scans(const std::vector<ScanAtPose>& scans, double resolution_m, const LogOddsConfig& config,
+                               double margin_m) {
   // Extent: every pose and every endpoint (no-returns up to max_ray_m).
   Bounds box;
   std::vector<std::vector<std::pair<Eigen::Vector2d, bool>>> rays(scans.size());

@@ -2,10 +2,9 @@
 // ROS map_server image (loaded by the harness into this struct), or built from scans at known poses.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "localizer/geometry.h"
 #include "localizer/laser_scan.h"
@@ -41,19 +40,18 @@ struct OccupancyGrid {
 
 // An empty (free) grid covering [lo, hi] plus a margin, with cell centres on multiples of the
 // resolution.
-OccupancyGrid make_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution_m,
-                        double margin_m);
+OccupancyGrid make_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution_m, double margin_m);
 
 // Marks every cell whose square overlaps a shape (positive area) as occupied; all else free.
 OccupancyGrid rasterize(const Geometry& geometry, double resolution_m, double margin_m = 1.0);
 
 struct LogOddsConfig {
-  double hit_log_odds = 0.85;    // added to the endpoint cell of a beam
-  double miss_log_odds = -0.4;   // added to every cell a beam passes through
-  double clamp = 5.0;            // |log-odds| never exceeds this
-  double occupied_above = 0.5;   // log-odds above: occupied; below free_below: free; else unknown
+  double hit_log_odds = 0.85;   // added to the endpoint cell of a beam
+  double miss_log_odds = -0.4;  // added to every cell a beam passes through
+  double clamp = 5.0;           // |log-odds| never exceeds this
+  double occupied_above = 0.5;  // log-odds above: occupied; below free_below: free; else unknown
   double free_below = -0.5;
-  double max_ray_m = 30.0;       // no-returns and longer beams clear free space only this far
+  double max_ray_m = 30.0;  // no-returns and longer beams clear free space only this far
 };
 
 struct ScanAtPose {

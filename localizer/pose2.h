@@ -2,9 +2,8 @@
 // Naming: T_a_b maps coordinates in frame b into frame a, so T_map_base * T_base_laser = T_map_laser.
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace hallway::localizer {
 

@@ -1,4 +1,15 @@
-// The named localizer variants of the design ("odometry", "csm", ...), built from one config.
+// The named localizer variants of the design, built from one config:
+//   odometry     dead reckoning only
+//   csm          CSM tracking (Algorithm 1) from the odometry prediction, the paper's baseline
+//   csm_linefit  the paper's method (Algorithms 1-3): CSM, weighted line fitting and eqs 7-9 judge
+//                the scene; feature-rich: the CSM pose; long straight: eq 10 between the CSM pose
+//                and the odometry prediction
+//   icp_ransac   the paper's Table 5 comparison: point-to-line ICP against the map, RANSAC lines
+//                for eqs 7-9, the same fusion rule
+//   csm_info     ours: CSM fused with the odometry prediction by information (Kalman gain from
+//                CsmResult::covariance and an odometry noise model) in every scan, so odometry
+//                fills in only the directions the scan leaves open; it reports the weighted-line
+//                judgement of the scene but does not use it
 #pragma once
 
 #include <memory>
@@ -6,14 +17,26 @@
 #include <vector>
 
 #include "localizer/correlative_scan_matcher.h"
+#include "localizer/environment_measure.h"
+#include "localizer/icp_matcher.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/localizer.h"
+#include "localizer/pose_fusion.h"
+#include "localizer/ransac_line_fit.h"
+#include "localizer/scan_segmentation.h"
+#include "localizer/weighted_line_fit.h"
 
 namespace hallway::localizer {
 
 struct LocalizerConfig {
   LikelihoodFieldConfig field;
   CsmConfig csm;
+  SegmentationConfig segmentation;  // csm_linefit, csm_info (weighted lines)
+  LineFitConfig linefit;
+  RansacLineConfig ransac;        // icp_ransac
+  EnvironmentConfig environment;  // ς, d, horizon; all variants that judge the scene
+  FusionConfig fusion;            // p of eq 10; the information-weighted fusion of csm_info
+  IcpConfig icp;
 };
 
 // Names accepted by make_localizer, in the order reports list them.

@@ -27,7 +27,8 @@ Command PathTracker::update(const localizer::Pose2& pose, double t_s) {
     return {0.0, std::copysign(std::min(def_.turn_rate_rad_s, 2.0 * std::abs(error)), error), false};
   }
   double v = def_.cruise_speed_mps;
-  if (next_ + 1 == waypoints_.size()) v = std::min(v, std::max(0.05, def_.cruise_speed_mps * to.norm() / def_.slow_down_m));
+  if (next_ + 1 == waypoints_.size())
+    v = std::min(v, std::max(0.05, def_.cruise_speed_mps * to.norm() / def_.slow_down_m));
   // Slow down while the heading is still off, so the path stays close to the straight line.
   v *= std::max(0.2, std::cos(error));
   return {v, std::clamp(def_.heading_gain * error, -def_.turn_rate_rad_s, def_.turn_rate_rad_s), false};

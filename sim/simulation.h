@@ -3,14 +3,14 @@
 // world, config and seed give the same readings, bit for bit.
 #pragma once
 
+#include <box2d/box2d.h>
+
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <optional>
 #include <random>
 #include <vector>
-
-#include <box2d/box2d.h>
 
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
@@ -29,10 +29,10 @@ struct SimConfig {
   HeadingSource heading = HeadingSource::kGyro;
   LidarDef lidar;
   TrackerDef tracker;
-  double physics_rate_hz = 100.0;   // Box2D steps per second
-  double odometry_rate_hz = 50.0;   // odometry and gyro samples per second
-  double max_duration_s = 3600.0;   // the run stops here even if the route is not finished
-  localizer::Pose2 start;           // T_world_base at t = 0
+  double physics_rate_hz = 100.0;  // Box2D steps per second
+  double odometry_rate_hz = 50.0;  // odometry and gyro samples per second
+  double max_duration_s = 3600.0;  // the run stops here even if the route is not finished
+  localizer::Pose2 start;          // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints
 };

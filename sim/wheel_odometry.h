@@ -18,8 +18,8 @@ namespace hallway::sim {
 
 struct EncoderDef {
   double ticks_per_revolution = 2578.33;
-  double scale_sigma = 0.002;         // per-wheel scale error, drawn once per run
-  double slip_sigma_sqrt_m = 0.005;   // random-walk slip, metres per sqrt(metre travelled)
+  double scale_sigma = 0.002;        // per-wheel scale error, drawn once per run
+  double slip_sigma_sqrt_m = 0.005;  // random-walk slip, metres per sqrt(metre travelled)
 };
 
 struct GyroDef {
@@ -32,8 +32,8 @@ enum class HeadingSource { kGyro, kWheels };
 
 class WheelOdometry {
  public:
-  WheelOdometry(const KobukiDef& robot, const EncoderDef& encoders, const GyroDef& gyro,
-                HeadingSource heading, std::mt19937_64& rng);
+  WheelOdometry(const KobukiDef& robot, const EncoderDef& encoders, const GyroDef& gyro, HeadingSource heading,
+                std::mt19937_64& rng);
 
   // One physics step: the wheels turned at these surface speeds, the body at this true yaw rate.
   void step(const WheelSpeeds& wheels, double true_yaw_rate_rad_s, double dt_s);
@@ -56,7 +56,7 @@ class WheelOdometry {
   double angle_[2] = {0.0, 0.0};  // wheel rotation, rad (what the encoder disc turned)
   std::int64_t ticks_[2] = {0, 0};
   std::int64_t sampled_ticks_[2] = {0, 0};
-  double gyro_yaw_ = 0.0;         // integrated gyro since the last sample
+  double gyro_yaw_ = 0.0;  // integrated gyro since the last sample
   double gyro_rate_ = 0.0;
   localizer::Pose2 pose_;
 };

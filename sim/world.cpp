@@ -23,9 +23,9 @@ void add_wall(const WallDef& wall, Geometry& geometry) {
   // A box spanning [s0, s1] along the wall and [n0, n1] along `back` (or centred when kCenter).
   auto piece = [&](double s0, double s1, double n0, double n1) {
     if (s1 - s0 <= 1e-9 || n1 - n0 <= 1e-9) return;
-    const Eigen::Vector2d c = wall.from + u * (0.5 * (s0 + s1)) +
-                              (wall.side == WallDef::Side::kCenter ? left * (0.5 * (n0 + n1) - 0.5 * t)
-                                                                   : back * (0.5 * (n0 + n1)));
+    const Eigen::Vector2d c =
+        wall.from + u * (0.5 * (s0 + s1)) +
+        (wall.side == WallDef::Side::kCenter ? left * (0.5 * (n0 + n1) - 0.5 * t) : back * (0.5 * (n0 + n1)));
     geometry.polygons.push_back(make_box(c, {s1 - s0, n1 - n0}, yaw));
   };
   std::vector<OpeningDef> openings = wall.openings;

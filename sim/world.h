@@ -3,11 +3,10 @@
 // polygons) or from a ROS map_server map, whose occupied cells become boxes.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "localizer/geometry.h"
 #include "localizer/occupancy_grid.h"
@@ -16,7 +15,7 @@ namespace hallway::sim {
 
 // An opening in a wall, measured along the wall from its start point.
 struct OpeningDef {
-  double at_m = 0.0;      // distance of the opening's centre from the wall's start
+  double at_m = 0.0;  // distance of the opening's centre from the wall's start
   double width_m = 0.9;
   double recess_m = 0.0;  // > 0: a closed door set back this far behind the wall face; 0: open
   double leaf_thickness_m = 0.05;

@@ -1,10 +1,10 @@
 #include "sim/world_loader.h"
 
+#include <box2d/b2_settings.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-
-#include <box2d/b2_settings.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "localizer/pose2.h"
@@ -25,7 +25,8 @@ localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) 
   const bool negate = y.integer("negate", 0, 0, 1) == 1;
   y.choice("mode", "trinary", {"trinary", "scale", "raw"});
   if (free_thresh > occupied_thresh) y.fail("free_thresh", "must not exceed occupied_thresh");
-  if (origin[2] != 0.0) y.fail("origin", "a rotated map origin (yaw != 0) is not supported; got yaw " + std::to_string(origin[2]));
+  if (origin[2] != 0.0)
+    y.fail("origin", "a rotated map origin (yaw != 0) is not supported; got yaw " + std::to_string(origin[2]));
   const fs::path image_path = fs::path(yaml_path).parent_path() / image;
   const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_GRAYSCALE);
   if (img.empty()) y.fail("image", "cannot read image '" + image_path.string() + "' (PGM or PNG expected)");
@@ -107,7 +108,8 @@ localizer::ConvexPolygon read_polygon(YamlMap& y) {
   if (area < 0) std::reverse(poly.vertices.begin(), poly.vertices.end());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Eigen::Vector2d e1 = v[(i + 1) % v.size()] - v[i], e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
-    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) y.fail("points", "the polygon must be convex (split it into several)");
+    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12)
+      y.fail("points", "the polygon must be convex (split it into several)");
   }
   y.finish();
   return poly;

@@ -38,16 +38,13 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string where)
     : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)) {
   if (!node_.IsMap()) {
     throw ConfigError(file_ + ":" + std::to_string(node_.Mark().line + 1) + ": " +
-                      (where_.empty() ? "document" : "key '" + where_ + "'") + ": expected a map, got " +
-                      show(node_));
+                      (where_.empty() ? "document" : "key '" + where_ + "'") + ": expected a map, got " + show(node_));
   }
 }
 
 int YamlMap::line() const { return node_.Mark().line + 1; }
 
-std::string YamlMap::key_path(const std::string& key) const {
-  return where_.empty() ? key : where_ + "." + key;
-}
+std::string YamlMap::key_path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const {
   const YAML::Node n = node_[key];
@@ -103,8 +100,8 @@ int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
   const YAML::Node n = node(key);
   const double v = to_number(n, key);
   if (v != std::floor(v) || v < lo || v > hi) {
-    fail_at(n, key, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                        "], got " + n.Scalar());
+    fail_at(n, key,
+            "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar());
   }
   return int(v);
 }
@@ -148,8 +145,7 @@ std::string YamlMap::choice(const std::string& key, const std::string& fallback,
   fail(key, "expected one of " + list + ", got '" + v + "'");
 }
 
-std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key,
-                                 std::size_t count) {
+std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key, std::size_t count) {
   if (!n.IsSequence() || n.size() != count) {
     ctx.fail_at(n, key, "expected a list of " + std::to_string(count) + " numbers, got " + show(n));
   }
@@ -196,7 +192,8 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) {
   const YAML::Node n = node(key);
   if (!n) return out;
   if (!n.IsSequence()) fail_at(n, key, "expected a list of maps, got " + show(n));
-  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], file_, key_path(key) + "[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.emplace_back(n[i], file_, key_path(key) + "[" + std::to_string(i) + "]");
   return out;
 }
 

@@ -4,14 +4,14 @@
 //   worlds/corridor70.yaml:12: key 'thickness': expected a number in (0, 5], got -0.2
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <limits>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
 
 #include "sim/config_error.h"
 
@@ -34,13 +34,12 @@ class YamlMap {
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string required_string(const std::string& key);
-  std::string choice(const std::string& key, const std::string& fallback,
-                     const std::vector<std::string>& allowed);
-  Eigen::Vector2d vec2(const std::string& key);  // required [x, y]
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  Eigen::Vector2d vec2(const std::string& key);                            // required [x, y]
   std::vector<double> numbers(const std::string& key, std::size_t count);  // required list
-  YamlMap map(const std::string& key);          // required sub-map
-  std::optional<YamlMap> optional_map(const std::string& key);  // sub-map when present
-  std::vector<YamlMap> maps(const std::string& key);  // optional list of maps (empty when absent)
+  YamlMap map(const std::string& key);                                     // required sub-map
+  std::optional<YamlMap> optional_map(const std::string& key);             // sub-map when present
+  std::vector<YamlMap> maps(const std::string& key);                       // optional list of maps (empty when absent)
 
   // Throws for the first key present in the map but never read. Call after reading everything.
   void finish() const;
@@ -61,7 +60,6 @@ class YamlMap {
 };
 
 // A list [x, y] (or a longer fixed-size list) of numbers, with a message naming key on failure.
-std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key,
-                                 std::size_t count);
+std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key, std::size_t count);
 
 }  // namespace hallway::sim

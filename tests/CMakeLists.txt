@@ -37,6 +37,22 @@ hallway_test(test_localizer
   SOURCES test_localizer.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
+hallway_test(test_fusion
+  SOURCES test_localizer_fusion.cpp
+  LIBS hallway::localizer hallway::sim hallway::harness)
+
+hallway_test(test_replay
+  SOURCES test_replay.cpp
+  LIBS hallway::harness)
+
+# Real-log replay: all of ACES, every variant, the bounds of tests/expect/replay_aces.yaml (exit 0).
+add_test(NAME replay_aces
+         COMMAND hallway replay ${PROJECT_SOURCE_DIR}/../shared/datasets/aces
+                 --out ${CMAKE_BINARY_DIR}/replay_results --no-figures
+                 --expect ${PROJECT_SOURCE_DIR}/tests/expect/replay_aces.yaml
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_aces PROPERTIES TIMEOUT 900)
+
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
 foreach(scenario corridor70 corridor70_bare office_loop office_loop_map)
   add_test(NAME scenario_${scenario}

@@ -1,7 +1,6 @@
 // The glue: scenario loading and its errors, the run loop's outputs, metrics (eqs 11-13),
 // determinism of whole runs, and the command line's exit codes.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <iostream>
 #include <regex>
@@ -34,8 +33,8 @@ std::pair<int, std::string> cli(const std::vector<std::string>& args) {
 std::string short_scenario(const test::TempDir& dir, const std::string& name, const std::string& extra = "",
                            const std::string& route = "  speed_mps: 0.5\n  waypoints: [[8.0, 2.0], [8.0, 2.5]]\n") {
   const std::string world = test::source_path("worlds/office_loop.yaml");
-  const std::string text = "world: " + world + "\nstart: [2.0, 2.0, 0.0]\nroute:\n" + route +
-                           "variants: [odometry, csm]\n" + extra;
+  const std::string text =
+      "world: " + world + "\nstart: [2.0, 2.0, 0.0]\nroute:\n" + route + "variants: [odometry, csm]\n" + extra;
   const std::string path = dir.file(name + ".yaml");
   test::write_file(path, text);
   return path;
@@ -151,9 +150,9 @@ TEST_CASE("a run writes the design's files; same seed gives byte-identical outpu
     return out / "det";
   };
   const fs::path a = run("a", "5"), b = run("b", "5"), c = run("c", "6");
-  for (const char* f : {"metrics.json", "ground_truth.tum", "odometry.tum", "csm.tum", "sensors.clf", "report.md",
-                        "per_scan.csv", "map.pgm", "map.yaml", "trajectory.png", "translation_error.png",
-                        "rotation_error.png", "environment.png"}) {
+  for (const char* f :
+       {"metrics.json", "ground_truth.tum", "odometry.tum", "csm.tum", "sensors.clf", "report.md", "per_scan.csv",
+        "map.pgm", "map.yaml", "trajectory.png", "translation_error.png", "rotation_error.png", "environment.png"}) {
     INFO(f);
     CHECK(fs::file_size(a / f) > 0);
   }
@@ -167,8 +166,10 @@ TEST_CASE("a run writes the design's files; same seed gives byte-identical outpu
     if (name == "timing.csv") continue;
     INFO(name);
     const std::string ta = test::read_file((a / name).string()), tb = test::read_file((b / name).string());
-    if (name == "metrics.json" || name == "report.md") CHECK(masked(ta) == masked(tb));
-    else CHECK(ta == tb);
+    if (name == "metrics.json" || name == "report.md")
+      CHECK(masked(ta) == masked(tb));
+    else
+      CHECK(ta == tb);
   }
   // The route is tracked on the true pose, so the ground truth is the same for every seed; the
   // sensors and what the variants make of them are not.

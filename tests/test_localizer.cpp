@@ -1,9 +1,7 @@
 // The map, the likelihood field and correlative scan matching (Algorithm 1).
-#include <catch2/catch.hpp>
-
-#include <random>
-
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+#include <random>
 
 #include "harness/scenario.h"
 #include "localizer/correlative_scan_matcher.h"
@@ -191,8 +189,9 @@ TEST_CASE("the map_server loader honours origin, resolution and negate", "[local
   const unsigned char px[12] = {254, 0, 254, 254, 254, 254, 205, 254, 254, 254, 254, 254};
   pgm.append(reinterpret_cast<const char*>(px), 12);
   test::write_file(dir.file("m.pgm"), pgm);
-  test::write_file(dir.file("m.yaml"), "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
-                                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  test::write_file(dir.file("m.yaml"),
+                   "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
+                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   const auto grid = sim::load_ros_map(dir.file("m.yaml"));
   REQUIRE(grid.width == 4);
   REQUIRE(grid.height == 3);

@@ -37,8 +37,7 @@ bool pose_near(const Pose2& a, const Pose2& b, double translation_tol_m, double 
 // A scratch directory of its own per test, removed at the end.
 class TempDir {
  public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("hallway_test_logs_" + name)) {
+  explicit TempDir(const std::string& name) : path_(fs::temp_directory_path() / ("hallway_test_logs_" + name)) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -71,8 +70,7 @@ std::string fixed(double v, int decimals) {
 
 // A FLASER line with `n` ranges 0.50, 0.51, ... (the last `no_returns` of them = 50.00), the
 // estimate triple `est` and the odometry `odom`.
-std::string flaser_line(int n, const Pose2& est, const Pose2& odom, const std::string& stamp,
-                        int no_returns = 0) {
+std::string flaser_line(int n, const Pose2& est, const Pose2& odom, const std::string& stamp, int no_returns = 0) {
   std::vector<std::string> t{"FLASER", std::to_string(n)};
   for (int i = 0; i < n; ++i) t.push_back(i >= n - no_returns ? "50.00" : fixed(0.5 + 0.01 * i, 2));
   for (const Pose2& p : {est, odom}) {
@@ -156,8 +154,7 @@ TEST_CASE("FLASER lines with 181 and 361 beams get 1 deg and 0.5 deg spacing", "
 
 TEST_CASE("ODOM: every field is read", "[carmen]") {
   const CarmenLog log = hallway::harness::parse_carmen_log(
-      "ODOM -0.000602 0.012727 -1.570796 0.250000 -0.125000 0.500000 70.179699 bag 70.5\n",
-      "odom.clf");
+      "ODOM -0.000602 0.012727 -1.570796 0.250000 -0.125000 0.500000 70.179699 bag 70.5\n", "odom.clf");
   REQUIRE(log.odoms.size() == 1);
   const auto& o = log.odoms[0];
   CHECK(pose_near(o.pose, Pose2{-0.000602, 0.012727, -1.570796}, 1e-12, 1e-12));
@@ -170,8 +167,7 @@ TEST_CASE("ODOM: every field is read", "[carmen]") {
   CHECK(log.scans.empty());
 }
 
-TEST_CASE("comments, blank lines and other message types are skipped, file order is kept",
-          "[carmen]") {
+TEST_CASE("comments, blank lines and other message types are skipped, file order is kept", "[carmen]") {
   const std::string text =
       "# a comment\n"
       "\n"
@@ -233,8 +229,7 @@ TEST_CASE("a malformed line throws LogError naming file, line and problem", "[ca
   CHECK(message_of(wrong_n) == "x.clf:1: FLASER expects 190 tokens for 179 beams, got 191");
   CHECK(message_of("FLASER -3 1 2 3") == "x.clf:1: FLASER beam count is negative: -3");
   CHECK(message_of("ODOM 1 2 3\n") == "x.clf:1: ODOM expects 10 tokens, got 4");
-  CHECK(message_of("\n\nODOM 1 2 nan? 0 0 0 1 bag 0") ==
-        "x.clf:3: ODOM token 4 is not a number: 'nan?'");
+  CHECK(message_of("\n\nODOM 1 2 nan? 0 0 0 1 bag 0") == "x.clf:3: ODOM token 4 is not a number: 'nan?'");
   CHECK(message_of("RAWLASER1 0 -1.5 3.0 0.5 8.0 x 0 1 1.0 0 5.0 h 0") ==
         "x.clf:1: RAWLASER1 token 7 is not a number: 'x'");
   CHECK(message_of("RAWLASER1 0 -1.5 3.0 0.5 8.0 0 0 1 1.0 2 5.0 h 0") ==
@@ -255,8 +250,8 @@ TEST_CASE("a missing file is a LogError naming the path", "[carmen]") {
 
 TEST_CASE("skip_bad_lines skips and counts malformed lines", "[carmen]") {
   const std::string good = flaser_line(180, {}, {}, "1.0");
-  const std::string text = good + "\nFLASER 180 1 2 3\nODOM a b c 0 0 0 1 bag 0\n" + good +
-                           "\nFLASER -1\nODOM 1 0 0 0 0 0 2 bag 0\n";
+  const std::string text =
+      good + "\nFLASER 180 1 2 3\nODOM a b c 0 0 0 1 bag 0\n" + good + "\nFLASER -1\nODOM 1 0 0 0 0 0 2 bag 0\n";
   CHECK_THROWS_AS(hallway::harness::parse_carmen_log(text, "s.clf"), LogError);
   CarmenReaderConfig config;
   config.skip_bad_lines = true;
@@ -323,8 +318,7 @@ TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back", "[carmen]") {
   const auto& s = log.scans[0];
   CHECK(s.type == CarmenMessage::kRobotLaser1);
   REQUIRE(s.scan.ranges_m.size() == 541);
-  for (std::size_t i = 0; i < 541; ++i)
-    CHECK(s.scan.ranges_m[i] == Approx(scan.ranges_m[i]).margin(6e-4));
+  for (std::size_t i = 0; i < 541; ++i) CHECK(s.scan.ranges_m[i] == Approx(scan.ranges_m[i]).margin(6e-4));
   CHECK(s.scan.angle_min_rad == Approx(scan.angle_min_rad).margin(1e-9));
   CHECK(s.scan.angle_increment_rad == Approx(scan.angle_increment_rad).margin(1e-9));
   CHECK(s.scan.range_max_m == 20.0);
@@ -452,9 +446,8 @@ TEST_CASE("APE of a trajectory with a constant offset is that offset", "[metric]
 TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]") {
   TempDir dir("dataset_ok");
   const std::string log = flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
-                          "ODOM 0 0 0 0 0 0 976052857.4 bag 0\n" +
-                          flaser_line(180, {}, {1, 0, 0}, "976052857.337536") + "\n" +
-                          flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n";
+                          "ODOM 0 0 0 0 0 0 976052857.4 bag 0\n" + flaser_line(180, {}, {1, 0, 0}, "976052857.337536") +
+                          "\n" + flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n";
   dir.write("toy.clf", log);
   dir.write("toy.relations",
             "976052857.337530 976052857.337536 1.0 0.0 0 0 0 0.1\n"
@@ -475,8 +468,8 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
   CHECK(d.keyframes[0].scan_index == 1);
   CHECK(d.keyframes[0].line == 3);
   CHECK(pose_near(d.keyframes[0].pose, Pose2{5, 6, 0.5}, 0.0, 0.0));
-  const auto m = hallway::harness::relation_metric(
-      {d.log.scans[0].odom, d.log.scans[1].odom, d.log.scans[2].odom}, d.relations);
+  const auto m =
+      hallway::harness::relation_metric({d.log.scans[0].odom, d.log.scans[1].odom, d.log.scans[2].odom}, d.relations);
   CHECK(m.translation_errors_m[0] == Approx(0.0).margin(1e-12));
   CHECK(m.rotation_errors_deg[0] == Approx(hallway::localizer::rad_to_deg(0.1)));
 
@@ -494,18 +487,14 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
                             "/toy.relations:1: timestamp2 976052857.337533 matches no "
                             "scan of the log");
   dir.write("toy.relations", "1 2 3\n");
-  CHECK(message_of() ==
-        dir.path() + "/toy.relations:1: expects 8 fields (t1 t2 x y z roll pitch yaw), got 3");
+  CHECK(message_of() == dir.path() + "/toy.relations:1: expects 8 fields (t1 t2 x y z roll pitch yaw), got 3");
   dir.write("toy.relations", "976052857.337530 976052857.337536 1.0 0.0 0 0 0 0.1\n");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 2 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() ==
-        dir.path() + "/toy.keyframes.txt:3: scan_index 2 but the stamp is that of scan 1");
+  CHECK(message_of() == dir.path() + "/toy.keyframes.txt:3: scan_index 2 but the stamp is that of scan 1");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 x 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() ==
-        dir.path() + "/toy.keyframes.txt:3: field 2 is not a non-negative integer: 'x'");
+  CHECK(message_of() == dir.path() + "/toy.keyframes.txt:3: field 2 is not a non-negative integer: 'x'");
   dir.write("other.relations", "");
-  CHECK(message_of() ==
-        dir.path() + ": more than one *.relations file: other.relations toy.relations");
+  CHECK(message_of() == dir.path() + ": more than one *.relations file: other.relations toy.relations");
   fs::remove(fs::path(dir.path()) / "other.relations");
   fs::remove(fs::path(dir.path()) / "toy.clf");
   CHECK(message_of() == dir.path() + ": no *.clf file");

@@ -66,8 +66,7 @@ cv::Vec3b pixel_at(const cv::Mat& img, const std::array<double, 2>& p) {
 }
 
 bool near_color(const cv::Vec3b& bgr, Color c, int tol = 12) {
-  return std::abs(bgr[2] - c.r) <= tol && std::abs(bgr[1] - c.g) <= tol &&
-         std::abs(bgr[0] - c.b) <= tol;
+  return std::abs(bgr[2] - c.r) <= tol && std::abs(bgr[1] - c.g) <= tol && std::abs(bgr[0] - c.b) <= tol;
 }
 
 int non_background_pixels(const cv::Mat& img, const PixelRect& r, Color bg) {
@@ -228,8 +227,7 @@ TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
   for (size_t i = 0; i < cases.size(); ++i) {
     PlotFigure fig;
     fig.series = cases[i];
-    const RenderResult r =
-        write_plot_png(fig, FigureOptions{}, dir.file(std::to_string(i) + ".png"));
+    const RenderResult r = write_plot_png(fig, FigureOptions{}, dir.file(std::to_string(i) + ".png"));
     INFO("case " << i << ": " << r.error);
     CHECK(r.ok);
     const PlotLayout l = plot_layout(fig, FigureOptions{});

@@ -1,6 +1,5 @@
 // The simulator: lidar geometry and noise (eq 6), drive and odometry, path tracking, determinism.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <functional>

@@ -1,0 +1,82 @@
+// `hallway bench keyframes DATASET_DIR`: the keyframe-match protocol of
+// ../shared/docs/keyframe-protocol.md, one fixed piece of work on which any scan matcher is timed
+// and scored.
+//
+// Map: the scans of the even-numbered keyframes at their corrected poses, 0.05 m log-odds
+// occupancy (keyframe_map.h), laser at the robot pose, no-returns at the log's maximum reading.
+// Queries: every odd-numbered keyframe k, predicted as C(k-1) ⊕ (O(k-1)⁻¹ ⊕ O(k)) with O the
+// odometry of the FLASER line at the keyframe's scan_index. Each matcher matches the query scan
+// from the prediction (window ±0.5 m, ±15 deg where the matcher has one) and is scored against
+// C(k): translation and rotation error, median and RMSE, success = below 0.10 m and 1.0 deg.
+// Time: the match call only, one thread; the timed loop over all queries runs `repeat` times and
+// the median (mean) reported is the median of the loops' medians (means). precompute_ms is the
+// one-time cost: map, likelihood field and the matcher's own tables.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/dataset.h"
+#include "harness/json.h"
+#include "localizer/laser_scan.h"
+#include "localizer/pose2.h"
+
+namespace hallway::harness {
+
+struct KeyframeQuery {
+  std::size_t keyframe = 0;  // its 0-based number in the keyframes file (odd)
+  const localizer::LaserScan* scan = nullptr;
+  localizer::Pose2 predicted;  // C(k-1) ⊕ (O(k-1)⁻¹ ⊕ O(k))
+  localizer::Pose2 reference;  // C(k)
+};
+
+std::vector<KeyframeQuery> keyframe_queries(const Dataset& d);
+
+struct KeyframeBenchConfig {
+  double resolution_m = 0.05;
+  double linear_window_m = 0.5;               // ± in x and y
+  double angular_window_rad = 0.261799388;    // ± 15 deg
+  double success_translation_m = 0.10;        // success: error below this ...
+  double success_rotation_rad = 0.017453293;  // ... and below 1 deg
+  int repeat = 3;                             // timed loops
+  std::vector<std::string> matchers = {"csm", "icp"};
+};
+
+// The matchers the bench knows: csm (CorrelativeScanMatcher), icp (IcpMatcher, point-to-line,
+// no window: it iterates from the prediction).
+const std::vector<std::string>& bench_matcher_names();
+
+struct MatchScore {
+  double success_rate = 0.0;  // 0-1
+  double translation_median_m = 0.0;
+  double translation_rmse_m = 0.0;
+  double rotation_median_deg = 0.0;
+  double rotation_rmse_deg = 0.0;
+};
+
+MatchScore score_matches(const std::vector<localizer::Pose2>& poses, const std::vector<KeyframeQuery>& queries,
+                         const KeyframeBenchConfig& config);
+
+struct BenchRow {
+  std::string name;  // a matcher, or "prediction"
+  MatchScore score;
+  std::optional<double> median_ms_per_match;  // absent for the prediction
+  std::optional<double> mean_ms_per_match;
+  std::optional<double> precompute_ms;
+};
+
+struct KeyframeBenchResult {
+  std::string dataset;
+  std::size_t queries = 0;
+  std::vector<BenchRow> rows;  // the matchers in the order asked, then "prediction"
+};
+
+KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConfig& config);
+
+// {"dataset", "queries", "matchers": {"<name>": {...}, "prediction": {...}}} (the protocol's keys).
+Json keyframe_bench_json(const KeyframeBenchResult& r);
+std::string keyframe_bench_table(const KeyframeBenchResult& r);
+
+}  // namespace hallway::harness

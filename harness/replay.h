@@ -1,0 +1,56 @@
+// `hallway replay DATASET_DIR`: a recorded CARMEN log as the source of the design's loop, scored on
+// the corrected keyframes and the benchmark relations (README "Protocol for real logs").
+//
+// 1. Map: log-odds occupancy from the scans of the even-numbered keyframes at their corrected
+//    poses (keyframe_map.h), the likelihood field of the localizer config on it.
+// 2. Replay: every scan of the log in file order from the first keyframe's scan on, each with the
+//    odometry of its own line; every variant starts at the first keyframe's corrected pose and
+//    sees the same readings. The replay runs in the keyframes' map frame.
+// 3. Score (replay_metrics.h): APE at the odd-numbered (held-out) keyframes, eq 13 against csm,
+//    the relation metric over the relations inside the replay, time per pose, matching rate.
+// 4. Write <out>/<dataset>/ through a StagedDir (a failed replay writes nothing).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "harness/carmen_log.h"
+#include "harness/keyframe_map.h"
+#include "harness/replay_metrics.h"
+#include "harness/replay_report.h"
+#include "harness/run_record.h"
+#include "localizer/likelihood_field.h"
+#include "localizer/variants.h"
+
+namespace hallway::harness {
+
+struct ReplayOptions {
+  std::filesystem::path out = "results";
+  std::vector<std::string> variants;  // empty: every variant of localizer::variant_names()
+  bool figures = true;
+  bool skip_bad_lines = false;           // skip malformed log lines (counted in metrics.json)
+  KeyframeMapConfig map;                 // resolution 0.05 m by default (--resolution)
+  localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig
+  ReplayExpectations expect;             // --expect FILE.yaml
+  std::function<void(const std::string&)> progress;
+};
+
+// Where a replay starts: the scan of the first keyframe and its corrected pose.
+struct ReplayStart {
+  std::size_t scan = 0;
+  localizer::Pose2 T_map_base;
+};
+
+// The log as a source: scans start.scan .. end in file order, each with the odometry of its line
+// (a scan without odometry repeats the previous one's). Every variant sees the same readings.
+RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
+                     const localizer::LocalizerConfig& config, const localizer::LikelihoodField& field,
+                     const std::function<void(const std::string&)>& progress = {});
+
+// Loads the dataset folder (LogError naming file and line on bad input), replays, scores and writes
+// <out>/<name>/ whole, or nothing when it throws.
+ReplayResult run_replay(const std::string& folder, const ReplayOptions& options);
+
+}  // namespace hallway::harness

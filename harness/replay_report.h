@@ -1,0 +1,42 @@
+// metrics.json and report.md of a log replay (design: "Outputs of hallway replay"): the per-variant
+// figures of replay_metrics.h beside the paper's Tables 4 and 5 where the paper reports the dataset.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/json.h"
+#include "harness/metrics.h"
+#include "harness/replay_metrics.h"
+
+namespace hallway::harness {
+
+struct ReplayResult {
+  std::string dataset;  // the folder's name
+  std::string log_path;
+  std::size_t log_scans = 0;
+  std::size_t first_scan = 0;  // the first keyframe's scan, where the replay starts
+  std::size_t replayed_scans = 0;
+  std::size_t skipped_lines = 0;  // malformed log lines skipped (--skip-bad-lines)
+  std::vector<std::string> skipped_messages;
+  double no_return_m = 0.0;
+  std::size_t keyframes = 0;
+  std::size_t map_keyframes = 0;
+  std::size_t relations = 0;  // in the relations file
+  double map_resolution_m = 0.05;
+  int map_width = 0, map_height = 0;
+  std::vector<std::string> variants;  // in run order
+  ReplayScore score;
+  std::string margin_note;
+  std::vector<Check> checks;
+  bool passed = true;
+  std::vector<std::string> figures;
+  double wall_s = 0.0;
+};
+
+Json replay_metrics_json(const ReplayResult& r);
+std::string replay_report_markdown(const ReplayResult& r);
+
+}  // namespace hallway::harness

@@ -1,0 +1,660 @@
+// Tests of the paper's line fitting, environment measure and fusion (Algorithms 2-3, eqs 6-10),
+// the ICP + RANSAC comparison (Table 5) and our information-weighted fusion: synthetic scans with
+// the LMS111 noise of eq 6 for the estimators, the simulator for the scene judgements.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "harness/scenario.h"
+#include "localizer/environment_measure.h"
+#include "localizer/icp_matcher.h"
+#include "localizer/likelihood_field.h"
+#include "localizer/pose_fusion.h"
+#include "localizer/ransac_line_fit.h"
+#include "localizer/scan_segmentation.h"
+#include "localizer/variants.h"
+#include "localizer/weighted_line_fit.h"
+#include "sim/config_error.h"
+#include "sim/simulation.h"
+#include "sim/world.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hallway::localizer;
+using hallway::harness::Scenario;
+
+bool pose_near(const Pose2& a, const Pose2& b, double translation_tol_m, double rotation_tol_rad) {
+  return std::hypot(a.x - b.x, a.y - b.y) <= translation_tol_m &&
+         std::abs(wrap_angle(a.theta - b.theta)) <= rotation_tol_rad;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double variance(const std::vector<double>& v) {
+  double m = 0.0, s = 0.0;
+  for (double x : v) m += x;
+  m /= double(v.size());
+  for (double x : v) s += (x - m) * (x - m);
+  return s / double(v.size() - 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Synthetic scans: LMS111 geometry (270 deg, 0.5 deg, 541 beams) against straight walls.
+
+struct Wall {
+  Eigen::Vector2d a, b;
+};
+
+// Range along bearing from the origin to the nearest wall, or -1.
+double cast(const std::vector<Wall>& walls, double bearing) {
+  const Eigen::Vector2d d(std::cos(bearing), std::sin(bearing));
+  double best = -1.0;
+  for (const Wall& w : walls) {
+    const Eigen::Vector2d e = w.b - w.a;
+    const double den = d.x() * (-e.y()) - d.y() * (-e.x());
+    if (std::abs(den) < 1e-12) continue;
+    // Solve t d = a + u e.
+    const double t = (w.a.x() * (-e.y()) - w.a.y() * (-e.x())) / den;
+    const double u = (d.x() * w.a.y() - d.y() * w.a.x()) / den;
+    if (t > 0.0 && u >= 0.0 && u <= 1.0 && (best < 0.0 || t < best)) best = t;
+  }
+  return best;
+}
+
+LaserScan lms111_scan(const std::vector<Wall>& walls, std::mt19937_64& rng, double range_sigma_m = 0.012,
+                      double bearing_sigma_rad = deg_to_rad(0.01)) {
+  LaserScan s;
+  s.angle_min_rad = deg_to_rad(-135.0);
+  s.angle_increment_rad = deg_to_rad(0.5);
+  s.range_min_m = 0.5;
+  s.range_max_m = 20.0;
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int i = 0; i < 541; ++i) {
+    // The simulator's model: the beam leaves at β + ε_β, the range is reported at β (eq 6).
+    const double hit = cast(walls, s.bearing(std::size_t(i)) + bearing_sigma_rad * n01(rng));
+    const double r = hit < 0.0 ? s.range_max_m : hit + range_sigma_m * n01(rng);
+    s.ranges_m.push_back(float(r < s.range_min_m || r >= s.range_max_m ? s.range_max_m : r));
+  }
+  return s;
+}
+
+// Eq 6 literally, for points of one infinite line x cos α + y sin α = r seen between two bearings.
+std::vector<ScanPoint> eq6_points(double alpha, double r, double b0, double b1, double step, double range_sigma,
+                                  double bearing_sigma, std::mt19937_64& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<ScanPoint> pts;
+  int beam = 0;
+  for (double b = b0; b <= b1 + 1e-12; b += step, ++beam) {
+    const double rho = r / std::cos(b - alpha);  // true range along the nominal bearing
+    const double rho_n = rho + range_sigma * n01(rng), b_n = b + bearing_sigma * n01(rng);
+    ScanPoint q;
+    q.p = rho_n * Eigen::Vector2d(std::cos(b_n), std::sin(b_n));
+    q.range_m = rho_n;
+    q.bearing_rad = b;
+    q.beam = beam;
+    pts.push_back(q);
+  }
+  return pts;
+}
+
+struct LineCase {
+  const char* name;
+  double alpha, r, b0, b1;
+};
+
+// A wall straight ahead (x = 1.5, a vertical line: infinite slope) and an oblique one seen at a
+// grazing angle up to 8 m away.
+const LineCase kLineCases[] = {
+    {"vertical wall 1.5 m ahead", 0.0, 1.5, deg_to_rad(-50.0), deg_to_rad(50.0)},
+    {"oblique wall at 60 deg, 3 m", deg_to_rad(60.0), 3.0, deg_to_rad(0.0), deg_to_rad(38.0)},
+};
+
+struct FitStats {
+  std::vector<double> alpha_err, r_err;
+  double mean_var_alpha = 0.0, mean_var_r = 0.0;
+};
+
+FitStats monte_carlo(const LineCase& c, const LineFitConfig& config, int draws, bool weighted, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  FitStats st;
+  for (int k = 0; k < draws; ++k) {
+    const auto pts =
+        eq6_points(c.alpha, c.r, c.b0, c.b1, deg_to_rad(0.5), config.range_sigma_m, config.bearing_sigma_rad, rng);
+    LineSegment line;
+    if (weighted) {
+      line = fit_weighted_line(pts, {0, int(pts.size()) - 1}, config);
+    } else {
+      std::vector<Eigen::Vector2d> xy;
+      for (const auto& q : pts) xy.push_back(q.p);
+      fit_normal_form(xy, std::vector<double>(xy.size(), 1.0), line.alpha_rad, line.r_m);
+    }
+    st.alpha_err.push_back(wrap_angle(line.alpha_rad - c.alpha));
+    st.r_err.push_back(line.r_m - c.r);
+    st.mean_var_alpha += line.covariance(0, 0) / draws;
+    st.mean_var_r += line.covariance(1, 1) / draws;
+  }
+  return st;
+}
+
+std::vector<double> absolute(std::vector<double> v) {
+  for (double& x : v) x = std::abs(x);
+  return v;
+}
+
+TEST_CASE("weighted line fit recovers a known wall within 0.2 deg and 5 mm (median of 1000 LMS111 draws)") {
+  const LineFitConfig config;  // LMS111: σ_ρ = 12 mm, σ_β = 0.01 deg
+  for (const LineCase& c : kLineCases) {
+    INFO(c.name);
+    const FitStats st = monte_carlo(c, config, 1000, true, 7);
+    CHECK(rad_to_deg(median(absolute(st.alpha_err))) < 0.2);
+    CHECK(median(absolute(st.r_err)) < 0.005);
+  }
+}
+
+TEST_CASE("weighted line fit covariance agrees with the Monte Carlo spread within 20 %") {
+  LineFitConfig lms111;
+  LineFitConfig noisy_bearing;  // bearing noise dominating the far points: weights matter
+  noisy_bearing.bearing_sigma_rad = deg_to_rad(0.3);
+  for (const LineFitConfig& config : {lms111, noisy_bearing}) {
+    for (const LineCase& c : kLineCases) {
+      INFO(c.name << ", bearing sigma " << rad_to_deg(config.bearing_sigma_rad) << " deg");
+      const FitStats st = monte_carlo(c, config, 1000, true, 11);
+      CHECK(variance(st.alpha_err) / st.mean_var_alpha == Approx(1.0).margin(0.2));
+      CHECK(variance(st.r_err) / st.mean_var_r == Approx(1.0).margin(0.2));
+    }
+  }
+}
+
+TEST_CASE(
+    "weighting by the eq 6 noise lowers the fit's variance by over 10 % when bearing noise dominates far points") {
+  LineFitConfig config;
+  config.bearing_sigma_rad = deg_to_rad(0.3);
+  const LineCase& c = kLineCases[1];  // grazing: far points have a large normal variance
+  const FitStats weighted = monte_carlo(c, config, 1000, true, 13);
+  const FitStats plain = monte_carlo(c, config, 1000, false, 13);
+  // Measured: about 17 % lower in both.
+  CHECK(variance(weighted.alpha_err) < 0.9 * variance(plain.alpha_err));
+  CHECK(variance(weighted.r_err) < 0.9 * variance(plain.r_err));
+}
+
+TEST_CASE("weighted line fit reports the segment's end points and length") {
+  std::mt19937_64 rng(3);
+  // Wall x = 2 from y = -1 to y = 1 (bearings ±26.6 deg).
+  const auto pts =
+      eq6_points(0.0, 2.0, std::atan2(-1.0, 2.0), std::atan2(1.0, 2.0), deg_to_rad(0.5), 0.012, deg_to_rad(0.01), rng);
+  const LineSegment line = fit_weighted_line(pts, {0, int(pts.size()) - 1}, LineFitConfig{});
+  CHECK(line.converged);
+  CHECK(line.length_m() == Approx(2.0).margin(0.03));
+  CHECK(line.start.y() == Approx(-1.0).margin(0.03));
+  CHECK(line.end.y() == Approx(1.0).margin(0.03));
+  CHECK(line.rms_residual_m < 0.02);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Segmentation.
+
+TEST_CASE("segmentation splits a room corner into two lines and breaks at a range jump") {
+  std::mt19937_64 rng(5);
+  // A corner at (3, 2): wall x = 3 for y in [-1, 2], wall y = 2 for x in [0.5, 3]; a separate
+  // panel farther out behind a gap (a range jump) at y = -1 ... -3, x = 6.
+  const std::vector<Wall> walls{{{3.0, -1.0}, {3.0, 2.0}}, {{3.0, 2.0}, {0.5, 2.0}}, {{6.0, -3.0}, {6.0, -1.3}}};
+  const LaserScan scan = lms111_scan(walls, rng);
+  const auto pts = scan_points_in_laser(scan);
+  const SegmentationResult seg = segment_scan(pts, SegmentationConfig{});
+  const auto lines = fit_weighted_lines(pts, seg.segments, LineFitConfig{});
+  REQUIRE(lines.size() == 3);
+  CHECK(seg.clusters == 2);
+  // In beam order: the far panel, the x = 3 wall, the y = 2 wall.
+  CHECK(lines[0].r_m == Approx(6.0).margin(0.01));
+  CHECK(lines[1].r_m == Approx(3.0).margin(0.01));
+  CHECK(lines[2].r_m == Approx(2.0).margin(0.01));
+  CHECK(sin_angle_between(lines[1], lines[2]) == Approx(1.0).margin(0.01));
+  CHECK(lines[1].length_m() == Approx(3.0).margin(0.1));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Environment measure (eqs 7-9) and the decision.
+
+LineSegment line_through(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int first_beam) {
+  LineSegment l;
+  const Eigen::Vector2d d = (b - a).normalized();
+  l.alpha_rad = std::atan2(d.x(), -d.y());  // normal = direction rotated by -90 deg
+  l.r_m = l.normal().dot(a);
+  if (l.r_m < 0.0) {
+    l.r_m = -l.r_m;
+    l.alpha_rad = wrap_angle(l.alpha_rad + kPi);
+  }
+  l.start = a;
+  l.end = b;
+  l.first_beam = first_beam;
+  l.last_beam = first_beam + 10;
+  return l;
+}
+
+TEST_CASE("eq 7 from line directions equals the paper's slope formula and stays finite for vertical lines") {
+  for (double a1 : {-80.0, -30.0, 0.0, 10.0, 45.0, 89.0}) {
+    for (double a2 : {-60.0, 5.0, 20.0, 70.0}) {
+      const double t1 = deg_to_rad(a1), t2 = deg_to_rad(a2);
+      const LineSegment l1 = line_through({0, 0}, {std::cos(t1), std::sin(t1)}, 0);
+      const LineSegment l2 = line_through({0, 0}, {std::cos(t2), std::sin(t2)}, 20);
+      INFO(a1 << " deg vs " << a2 << " deg");
+      CHECK(sin_angle_between(l1, l2) == Approx(eq7_from_slopes(std::tan(t1), std::tan(t2))).margin(1e-9));
+      CHECK(sin_angle_between(l1, l2) == Approx(std::abs(std::sin(t1 - t2))).margin(1e-9));
+    }
+  }
+  const LineSegment vertical = line_through({1, -1}, {1, 1}, 0), horizontal = line_through({0, 2}, {3, 2}, 20);
+  CHECK(sin_angle_between(vertical, horizontal) == Approx(1.0));
+  CHECK(sin_angle_between(vertical, line_through({2, -1}, {2, 5}, 40)) == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("environment measure: D is the shorter arm times sin psi, and both thresholds must be exceeded") {
+  const EnvironmentConfig config;  // ς = 0.5, d = 0.3 m
+  // A long wall and a perpendicular 2 m wall: a corner.
+  const std::vector<LineSegment> corner{line_through({-1, -1}, {5, -1}, 0), line_through({5, -1}, {5, 1}, 20)};
+  const EnvironmentMeasure c = measure_environment(corner, config);
+  CHECK(c.env_measure == Approx(1.0));
+  CHECK(c.env_distance_m == Approx(2.0));
+  CHECK_FALSE(c.long_straight);
+  // A door jamb 0.15 m deep: angled (ℑ = 1) but D = 0.15 m < d.
+  const std::vector<LineSegment> jamb{line_through({-1, -1}, {3, -1}, 0), line_through({3, -1}, {3, -1.15}, 20),
+                                      line_through({3, -1.15}, {4, -1.15}, 40)};
+  const EnvironmentMeasure j = measure_environment(jamb, config);
+  CHECK(j.env_measure == Approx(1.0));
+  CHECK(j.env_distance_m == Approx(0.15));
+  CHECK(j.long_straight);
+  // Two long walls 20 deg apart: D = 4 m · sin 20° > d but ℑ = 0.34 < ς.
+  const double t = deg_to_rad(20.0);
+  const std::vector<LineSegment> shallow{line_through({0, 0}, {4, 0}, 0),
+                                         line_through({4, 0}, {4 + 4 * std::cos(t), 4 * std::sin(t)}, 20)};
+  const EnvironmentMeasure s = measure_environment(shallow, config);
+  CHECK(s.env_distance_m == Approx(4.0 * std::sin(t)));
+  CHECK(s.long_straight);
+  // Fewer than two lines: nothing is angled.
+  CHECK(measure_environment({corner[0]}, config).long_straight);
+  // A corner away from the longest line counts for all adjacent pairs, not for the longest line's
+  // neighbours alone.
+  const std::vector<LineSegment> far_corner{line_through({-1, -1}, {9, -1}, 0), line_through({-1, 1}, {3, 1}, 20),
+                                            line_through({3, 1}, {3, 2}, 40)};
+  CHECK_FALSE(measure_environment(far_corner, config).long_straight);
+  EnvironmentConfig longest = config;
+  longest.pairing = LinePairing::kLongestAndNeighbours;
+  const EnvironmentMeasure l = measure_environment(far_corner, longest);
+  CHECK(l.long_straight);
+  CHECK(l.longest == 0);
+  CHECK(l.pairs == 1);
+}
+
+TEST_CASE("a synthetic corridor is long straight until an end wall enters the horizon") {
+  std::mt19937_64 rng(9);
+  const std::vector<Wall> corridor{{{-5, -1}, {30, -1}}, {{-5, 1}, {30, 1}}};
+  std::vector<Wall> closed = corridor;
+  closed.push_back({{15, -1}, {15, 1}});  // end wall 15 m ahead
+  const EnvironmentConfig near_horizon;   // 6 m
+  EnvironmentConfig full_range = near_horizon;
+  full_range.max_range_m = 20.0;
+  const SegmentationConfig seg;
+  const LineFitConfig fit;
+  CHECK(evaluate_scene_weighted(lms111_scan(corridor, rng), seg, fit, near_horizon).long_straight);
+  CHECK(evaluate_scene_weighted(lms111_scan(corridor, rng), seg, fit, full_range).long_straight);
+  CHECK(evaluate_scene_weighted(lms111_scan(closed, rng), seg, fit, near_horizon).long_straight);
+  const EnvironmentMeasure seen = evaluate_scene_weighted(lms111_scan(closed, rng), seg, fit, full_range);
+  CHECK_FALSE(seen.long_straight);
+  CHECK(seen.env_distance_m == Approx(2.0).margin(0.2));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fusion.
+
+TEST_CASE("eq 10 interpolates positions and averages headings on the circle across 180 deg") {
+  const Pose2 csm{1.0, 2.0, deg_to_rad(179.0)}, pred{3.0, 0.0, deg_to_rad(-179.0)};
+  const Pose2 half = fuse_eq10(csm, pred, 0.5);
+  CHECK(half.x == Approx(2.0));
+  CHECK(half.y == Approx(1.0));
+  CHECK(std::abs(wrap_angle(half.theta - kPi)) < 1e-9);  // not 0, which a linear mean gives
+  const Pose2 quarter = fuse_eq10(csm, pred, 0.25);
+  CHECK(rad_to_deg(wrap_angle(quarter.theta - pred.theta)) == Approx(-0.5).margin(0.01));
+  CHECK(pose_near(fuse_eq10(csm, pred, 1.0), csm, 1e-12, 1e-12));
+  CHECK(pose_near(fuse_eq10(csm, pred, 0.0), pred, 1e-12, 1e-12));
+}
+
+TEST_CASE("information-weighted fusion takes CSM across a bare corridor and odometry along it") {
+  GaussianPose predicted;
+  predicted.pose = {10.0, 0.0, 0.0};
+  predicted.covariance = Eigen::Vector3d(0.02 * 0.02, 0.02 * 0.02, 0.01 * 0.01).asDiagonal();
+  // CSM: flat along x (σ about the window), sharp across and in heading.
+  const Eigen::Matrix3d R = Eigen::Vector3d(0.17 * 0.17, 0.01 * 0.01, 0.002 * 0.002).asDiagonal();
+  const Pose2 csm{10.25, 0.03, 0.01};
+  const InformationFusionResult f = fuse_information(predicted, csm, R);
+  CHECK(std::abs(f.fused.pose.x - 10.0) < 0.01 * 0.25 * 2);   // gain along x below 2 %
+  CHECK(f.fused.pose.y == Approx(0.03 * 0.8).margin(0.001));  // 4/(4+1) of the innovation
+  CHECK(f.fused.pose.theta == Approx(0.01 * 100.0 / 104.0).margin(1e-4));
+  CHECK(f.fused.covariance(1, 1) < predicted.covariance(1, 1));
+  CHECK(f.fused.covariance(0, 0) <= predicted.covariance(0, 0));
+}
+
+TEST_CASE("odometry covariance grows with distance and the propagation rotates it into the map frame") {
+  const OdometryNoiseModel model;
+  const Pose2 step{0.02, 0.0, 0.0};
+  const Eigen::Matrix3d Q = odometry_increment_covariance(step, model);
+  CHECK(Q(0, 0) == Approx(model.translation_sigma_per_sqrt_m * model.translation_sigma_per_sqrt_m * 0.02 +
+                          model.translation_floor_m * model.translation_floor_m));
+  GaussianPose from;
+  from.pose = {0.0, 0.0, kPi / 2};  // facing +y
+  from.covariance = Eigen::Vector3d(0.0, 0.0, 0.01 * 0.01).asDiagonal();
+  const GaussianPose to = propagate(from, {1.0, 0.0, 0.0}, Eigen::Matrix3d::Zero());
+  CHECK(to.pose.y == Approx(1.0));
+  // A heading error of σ moves the end point sideways (along map x) by σ · 1 m.
+  CHECK(to.covariance(0, 0) == Approx(0.01 * 0.01).epsilon(1e-6));
+  CHECK(to.covariance(1, 1) == Approx(0.0).margin(1e-12));
+}
+
+// ---------------------------------------------------------------------------------------------
+// RANSAC.
+
+TEST_CASE("ransac extracts the walls of a corner, the same lines for the same seed") {
+  std::mt19937_64 noise(21);
+  const std::vector<Wall> walls{{{3.0, -2.0}, {3.0, 2.0}}, {{3.0, 2.0}, {-1.0, 2.0}}};
+  const auto pts = scan_points_in_laser(lms111_scan(walls, noise));
+  const RansacLineConfig config;
+  std::mt19937 a(5), b(5);
+  const RansacResult ra = extract_lines_ransac(pts, config, a);
+  const RansacResult rb = extract_lines_ransac(pts, config, b);
+  REQUIRE(ra.lines.size() == 2);
+  REQUIRE(rb.lines.size() == ra.lines.size());
+  for (std::size_t i = 0; i < ra.lines.size(); ++i) {
+    CHECK(ra.lines[i].alpha_rad == rb.lines[i].alpha_rad);
+    CHECK(ra.lines[i].r_m == rb.lines[i].r_m);
+  }
+  CHECK(ra.lines[0].r_m == Approx(3.0).margin(0.01));
+  CHECK(ra.lines[1].r_m == Approx(2.0).margin(0.01));
+  CHECK(sin_angle_between(ra.lines[0], ra.lines[1]) == Approx(1.0).margin(0.01));
+  CHECK(ra.unexplained < 10);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ICP.
+
+LikelihoodField field_of(const Geometry& g) {
+  return make_likelihood_field(rasterize(g, 0.05), LikelihoodFieldConfig{});
+}
+
+TEST_CASE("nearest-occupied lookup finds the wall's surface cell and its normal towards free space") {
+  Geometry g;
+  g.polygons.push_back(make_box({5.0, -1.1}, {10.0, 0.2}, 0.0));  // face at y = -1
+  const LikelihoodField field = field_of(g);
+  const NearestOccupiedLookup map = make_nearest_occupied_lookup(field, 0.10, 0.1);
+  const int idx = map.nearest_to({4.02, -0.3});
+  REQUIRE(idx >= 0);
+  CHECK(map.center_of(idx).x() == Approx(4.025).margin(0.051));
+  CHECK(map.surface_point(idx).y() == Approx(-1.0).margin(1e-6));
+  CHECK(map.normal[std::size_t(idx)].y() == Approx(1.0).margin(1e-6));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Simulator-driven scenes. One simulation per scenario and seed, cached across test cases.
+
+struct SimScan {
+  LaserScan scan;
+  Pose2 truth;
+  Pose2 odom;
+};
+
+struct SimRun {
+  Scenario scenario;
+  std::vector<SimScan> scans;  // every scan of the run
+  LikelihoodField field;
+};
+
+const SimRun& simulated(const std::string& name, std::uint64_t seed = 1) {
+  static std::map<std::string, SimRun> cache;
+  const std::string key = name + "#" + std::to_string(seed);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  SimRun run;
+  run.scenario = hallway::harness::load_scenario(std::string(HALLWAY_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  hallway::sim::Simulation sim(run.scenario.world, run.scenario.sim, seed);
+  hallway::sim::Reading r;
+  while (sim.next(r))
+    if (r.kind == hallway::sim::Reading::Kind::kScan) run.scans.push_back({*r.scan, r.truth, r.odom});
+  run.field = make_likelihood_field(hallway::sim::world_map(run.scenario.world, run.scenario.map_resolution_m),
+                                    run.scenario.localizer.field);
+  return cache.emplace(key, std::move(run)).first->second;
+}
+
+struct Rate {
+  int hits = 0, total = 0;
+  double value() const { return total == 0 ? 0.0 : double(hits) / double(total); }
+};
+
+// Fraction of the selected scans that the weighted-line measure judges long straight.
+Rate long_straight_rate(const SimRun& run, const std::function<bool(const Pose2&)>& select,
+                        const LocalizerConfig& config) {
+  Rate rate;
+  for (const SimScan& s : run.scans) {
+    if (!select(s.truth)) continue;
+    ++rate.total;
+    rate.hits += evaluate_scene_weighted(s.scan, config.segmentation, config.linefit, config.environment).long_straight;
+  }
+  return rate;
+}
+
+bool near_office_corner(const Pose2& t) {
+  for (const Eigen::Vector2d& c :
+       {Eigen::Vector2d(2, 2), Eigen::Vector2d(38, 2), Eigen::Vector2d(38, 28), Eigen::Vector2d(2, 28)})
+    if ((t.translation() - c).norm() <= 1.0) return true;
+  return false;
+}
+
+bool at_office_doorway(const Pose2& t) {
+  for (double x : {5.5, 10.5, 15.5})
+    if (std::abs(t.y - 2.0) < 0.5 && std::abs(t.x - x) <= 1.0) return true;
+  for (double x : {24.5, 29.5, 34.5})
+    if (std::abs(t.y - 28.0) < 0.5 && std::abs(t.x - x) <= 1.0) return true;
+  return false;
+}
+
+TEST_CASE("scans from the straight part of corridor70_bare are judged long straight") {
+  const SimRun& run = simulated("corridor70_bare");
+  const Rate rate = long_straight_rate(
+      run, [](const Pose2& t) { return t.x >= 5.0 && t.x <= 65.0; }, run.scenario.localizer);
+  INFO(rate.hits << " of " << rate.total);
+  REQUIRE(rate.total > 5000);
+  CHECK(rate.value() >= 0.95);  // measured 98.2 % (seeds 1-3: 98.2-98.3 %)
+}
+
+TEST_CASE("scans at office_loop corners and open doorways are judged feature-rich") {
+  const SimRun& run = simulated("office_loop");
+  const Rate corners = long_straight_rate(run, near_office_corner, run.scenario.localizer);
+  const Rate doorways = long_straight_rate(run, at_office_doorway, run.scenario.localizer);
+  INFO("corners " << corners.hits << " of " << corners.total << ", doorways " << doorways.hits << " of "
+                  << doorways.total);
+  REQUIRE(corners.total > 100);
+  REQUIRE(doorways.total > 100);
+  // Measured (seeds 1-3): corners 0.2-1.2 % long straight, doorways 22.2-22.7 %. A doorway whose
+  // room shows no angled face reads only its 0.2 m jambs, D = 0.2 m < d = 0.3 m.
+  CHECK(corners.value() <= 0.05);
+  CHECK(doorways.value() <= 0.30);
+}
+
+// Scans of office_loop spread over the lap, with their true poses.
+std::vector<const SimScan*> office_samples(int count) {
+  const SimRun& run = simulated("office_loop");
+  std::vector<const SimScan*> out;
+  const std::size_t step = run.scans.size() / std::size_t(count);
+  for (std::size_t i = step / 2; i < run.scans.size() && int(out.size()) < count; i += step)
+    out.push_back(&run.scans[i]);
+  return out;
+}
+
+// Offsets in x, y and θ of the given sizes, every sign combination (8 per pose).
+std::vector<Pose2> signed_offsets(double t_m, double r_rad) {
+  std::vector<Pose2> out;
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1})
+      for (int sr : {-1, 1}) out.push_back({sx * t_m, sy * t_m, sr * r_rad});
+  return out;
+}
+
+struct Recovery {
+  Rate icp, csm;
+  Rate icp_cross;  // ICP back within tolerance across the robot's heading and in heading
+};
+
+Recovery recovery_rates(double t_m, double r_rad, int poses) {
+  const SimRun& run = simulated("office_loop");
+  const IcpMatcher icp(run.field, IcpConfig{});
+  const CorrelativeScanMatcher csm(run.field, CsmConfig{});
+  Recovery rec;
+  for (const SimScan* s : office_samples(poses)) {
+    for (const Pose2& off : signed_offsets(t_m, r_rad)) {
+      const Pose2 start{s->truth.x + off.x, s->truth.y + off.y, wrap_angle(s->truth.theta + off.theta)};
+      ++rec.icp.total;
+      ++rec.csm.total;
+      ++rec.icp_cross.total;
+      const Pose2 by_icp = icp.match(s->scan, start).pose;
+      rec.icp.hits += pose_near(by_icp, s->truth, 0.05, deg_to_rad(1.0));
+      rec.csm.hits += pose_near(csm.match(s->scan, start).pose, s->truth, 0.05, deg_to_rad(1.0));
+      const Pose2 err = between(s->truth, by_icp);  // in the robot frame: y is across the heading
+      rec.icp_cross.hits += std::abs(err.y) <= 0.05 && std::abs(err.theta) <= deg_to_rad(1.0);
+    }
+  }
+  return rec;
+}
+
+// 60 poses over the lap, 8 sign combinations each; success: within 5 cm and 1 deg of the truth.
+TEST_CASE("icp recovers small offsets (0.1 m, 3 deg) in office_loop") {
+  const Recovery rec = recovery_rates(0.1, deg_to_rad(3.0), 60);
+  INFO("icp " << rec.icp.hits << " of " << rec.icp.total << " (across and heading " << rec.icp_cross.hits << "), csm "
+              << rec.csm.hits << " of " << rec.csm.total);
+  // Measured 97.5 % across the heading and in heading, 77.5 % in full: ICP's failures are offsets
+  // along a corridor that it keeps (or drags further) where few points constrain that axis.
+  CHECK(rec.icp_cross.value() >= 0.93);
+  CHECK(rec.icp.value() >= 0.70);
+}
+
+TEST_CASE("icp fails more often than csm from large offsets (0.25 m, 5 deg) in office_loop") {
+  const Recovery rec = recovery_rates(0.25, deg_to_rad(5.0), 60);
+  INFO("icp " << rec.icp.hits << " of " << rec.icp.total << ", csm " << rec.csm.hits << " of " << rec.csm.total);
+  // Measured: csm 98.3 %, icp 60.8 %.
+  CHECK(rec.csm.value() >= 0.93);
+  CHECK(rec.icp.value() <= rec.csm.value() - 0.20);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Variants.
+
+TEST_CASE("every variant builds, and the scene-judging ones report ℑ, D and the decision") {
+  const SimRun& run = simulated("corridor70_bare");
+  for (const std::string& name : variant_names()) {
+    INFO(name);
+    auto loc = make_localizer(name, run.scenario.localizer, run.field);
+    REQUIRE(loc->name() == name);
+    loc->reset(run.scans.front().truth, run.scans.front().odom);
+    int straight = 0;
+    for (std::size_t i = 0; i < 400; ++i) {
+      const Estimate e = loc->update(run.scans[i].scan, run.scans[i].odom);
+      straight += e.long_straight;
+      CHECK(e.env_measure >= 0.0);
+      CHECK(e.env_measure <= 1.0);
+      CHECK(e.env_distance >= 0.0);
+    }
+    const bool judges = name == "csm_linefit" || name == "icp_ransac" || name == "csm_info";
+    if (judges) CHECK(straight >= 380);  // the start of the bare corridor
+    if (!judges) CHECK(straight == 0);
+  }
+}
+
+TEST_CASE("csm_linefit and csm_info stay within 0.5 m on the first leg of the bare corridor") {
+  // Along a bare corridor the scan does not constrain the axis: the estimate there is odometry,
+  // whatever the matcher makes of the flat score.
+  const SimRun& run = simulated("corridor70_bare");
+  std::map<std::string, double> worst;
+  for (const std::string name : {"csm_linefit", "csm_info"}) {
+    auto loc = make_localizer(name, run.scenario.localizer, run.field);
+    loc->reset(run.scenario.sim.start, Pose2{});
+    double w = 0.0;
+    for (const SimScan& s : run.scans) {
+      if (s.truth.x > 60.0) break;  // the first leg
+      const Estimate e = loc->update(s.scan, s.odom);
+      w = std::max(w, std::hypot(e.pose.x - s.truth.x, e.pose.y - s.truth.y));
+    }
+    worst[name] = w;
+  }
+  INFO("worst error on the first leg: csm_linefit " << worst["csm_linefit"] << " m, csm_info " << worst["csm_info"]
+                                                    << " m");
+  CHECK(worst["csm_linefit"] < 0.5);
+  CHECK(worst["csm_info"] < 0.5);
+}
+
+TEST_CASE("line fitting and the environment measure of a 541-beam scan take well under 0.3 ms") {
+  const SimRun& run = simulated("office_loop");
+  const LocalizerConfig& config = run.scenario.localizer;
+  std::vector<double> ms;
+  for (std::size_t i = 0; i < run.scans.size(); i += 10) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const EnvironmentMeasure m =
+        evaluate_scene_weighted(run.scans[i].scan, config.segmentation, config.linefit, config.environment);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    CHECK(m.lines >= 0);
+  }
+  INFO("median " << median(ms) << " ms");
+  CHECK(median(ms) < 0.3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// YAML.
+
+std::string write_scenario(const std::string& file, const std::string& localizer_block) {
+  const fs::path dir = fs::temp_directory_path() / "hallway_test_fusion";
+  fs::create_directories(dir);
+  const fs::path p = dir / file;
+  std::ofstream(p) << "world: " << HALLWAY_SOURCE_DIR << "/worlds/corridor70_bare.yaml\n"
+                   << "start: [1.0, 0.0, 0.0]\n"
+                   << "route:\n  waypoints: [[5.0, 0.0]]\n"
+                   << "localizer:\n"
+                   << localizer_block;
+  return p.string();
+}
+
+TEST_CASE("the scenario loader reads the fusion settings, converts degrees once and rejects unknown keys") {
+  const std::string ok = write_scenario("ok.yaml",
+                                        "  environment: {varsigma: 0.7, d_m: 0.5, max_range_m: 8.0, pairing: longest}\n"
+                                        "  fusion: {p: 0.2, csm_rotation_floor_deg: 0.5}\n"
+                                        "  segmentation: {breakpoint_lambda_deg: 10.0, min_points: 6}\n"
+                                        "  linefit: {bearing_sigma_deg: 0.1}\n"
+                                        "  ransac: {seed: 42, inlier_distance_m: 0.05}\n"
+                                        "  icp: {max_iterations: 12, rotation_tolerance_deg: 0.01}\n");
+  const Scenario sc = hallway::harness::load_scenario(ok);
+  const LocalizerConfig& c = sc.localizer;
+  CHECK(c.environment.varsigma == 0.7);
+  CHECK(c.environment.d_m == 0.5);
+  CHECK(c.environment.max_range_m == 8.0);
+  CHECK(c.environment.pairing == LinePairing::kLongestAndNeighbours);
+  CHECK(c.fusion.p == 0.2);
+  CHECK(c.fusion.csm_rotation_floor_rad == Approx(deg_to_rad(0.5)));
+  CHECK(c.segmentation.breakpoint_lambda_rad == Approx(deg_to_rad(10.0)));
+  CHECK(c.segmentation.min_points == 6);
+  CHECK(c.linefit.bearing_sigma_rad == Approx(deg_to_rad(0.1)));
+  CHECK(c.ransac.seed == 42u);
+  CHECK(c.icp.max_iterations == 12);
+  CHECK(c.icp.rotation_tolerance_rad == Approx(deg_to_rad(0.01)));
+  CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario("typo.yaml", "  environment: {varsigmaa: 0.7}\n")),
+                  hallway::sim::ConfigError);
+  CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario("range.yaml", "  fusion: {p: 1.5}\n")),
+                  hallway::sim::ConfigError);
+}
+
+}  // namespace
