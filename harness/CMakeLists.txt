@@ -18,6 +18,7 @@ add_library(hallway_harness
   scenario.cpp
   scenario_runner.cpp
   staged_dir.cpp
+  sweep.cpp
   trajectory_io.cpp
 )
 add_library(hallway::harness ALIAS hallway_harness)

@@ -16,6 +16,7 @@
 #include "harness/replay_expect.h"
 #include "harness/scenario.h"
 #include "harness/scenario_runner.h"
+#include "harness/sweep.h"
 #include "harness/staged_dir.h"
 #include "localizer/variants.h"
 #include "sim/config_error.h"
@@ -50,9 +51,13 @@ const char* kUsage =
     "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
     "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
     "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
-    "  hallway bench [csm] [--scenario FILE] [--scans N] [--repeat N] [--out FILE.json]\n"
+    "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
+    "                [--linear-window-m M] [--angular-window-deg D]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
     "      exhaustive oracle.\n"
+    "  hallway sweep SCENARIO.yaml --set KEY=V1,V2,... [--set ...] [--seeds N] [--variants a,b] [--out FILE.json]\n"
+    "      Runs the scenario for every combination of values (KEY is a dotted path into its YAML, e.g.\n"
+    "      localizer.fusion.p) and prints each variant's RMSE (mean over seeds) as a table.\n"
     "  hallway --help | --version\n"
     "\n"
     "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr)\n";
@@ -317,7 +322,7 @@ int run_cli(const std::vector<std::string>& args) {
     }
     const auto asks_help = [&](std::size_t i) { return args.size() > i && (args[i] == "--help" || args[i] == "-h"); };
     const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
-    if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench")) ||
+    if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench" || cmd == "sweep")) ||
         (keyframes && asks_help(2))) {
       std::cout << usage();
       return kOk;
@@ -326,8 +331,9 @@ int run_cli(const std::vector<std::string>& args) {
     if (cmd == "replay") return cmd_replay(args);
     if (cmd == "figures") return cmd_figures(args);
     if (keyframes) return cmd_bench_keyframes(args);
+    if (cmd == "sweep") return run_sweep(std::vector<std::string>(args.begin() + 1, args.end()));
     if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
-    throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, --help or --version");
+    throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, sweep, --help or --version");
   } catch (const UsageError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kBadInput;

@@ -236,8 +236,10 @@ Expectations read_expect(YamlMap y) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path) {
-  YamlMap y(sim::load_yaml_file(path), path);
+Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
+
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
+  YamlMap y(root, path);
   Scenario sc;
   sc.file = path;
   sc.name = fs::path(path).stem().string();

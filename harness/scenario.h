@@ -11,6 +11,8 @@
 #include "sim/simulation.h"
 #include "sim/world.h"
 
+#include <yaml-cpp/yaml.h>
+
 namespace hallway::harness {
 
 struct VariantBound {
@@ -50,5 +52,8 @@ struct Scenario {
 // Throws sim::ConfigError naming file, line and key on any bad input. Paths in the file (the
 // world) are relative to the scenario's folder.
 Scenario load_scenario(const std::string& path);
+// The same from an already parsed document (e.g. a sweep's modified copy); path names the file
+// in messages and anchors relative paths.
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path);
 
 }  // namespace hallway::harness

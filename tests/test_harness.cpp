@@ -194,3 +194,23 @@ TEST_CASE("json output escapes text and writes non-finite numbers as null", "[ha
   j["c"] = 0.125;
   CHECK(j.dump() == "{\n  \"a\": \"quote\\\" and \\\\ backslash\\n\",\n  \"b\": null,\n  \"c\": 0.125\n}\n");
 }
+
+TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[harness][sweep]") {
+  test::TempDir dir("sweep");
+  const std::string sc = short_scenario(dir, "sw");
+  const std::string out = dir.file("sweep.json");
+  const auto [code, err] = cli({"sweep", sc, "--set", "localizer.fusion.p=1.0,0.3", "--set", "seed=2,3", "--variants",
+                                "csm,csm_linefit", "--out", out});
+  INFO(err);
+  REQUIRE(code == 0);
+  const std::string json = test::read_file(out);
+  const std::regex row("\"localizer.fusion.p\": \"([0-9.]+)\",\\s*\"seed\": \"([0-9])\",\\s*\"csm\": \\{\\s*\"rmse_translation_m\": "
+                       "([0-9.e-]+),[^}]*\\},\\s*\"csm_linefit\": \\{\\s*\"rmse_translation_m\": ([0-9.e-]+)");
+  int rows = 0, equal_at_one = 0;
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), row); it != std::sregex_iterator(); ++it, ++rows)
+    if ((*it)[1] == "1.0") equal_at_one += (*it)[3] == (*it)[4];
+  CHECK(rows == 4);
+  CHECK(equal_at_one == 2);
+  CHECK(cli({"sweep", sc, "--set", "localizer.fusion.q=1"}).first == 2);
+  CHECK(cli({"sweep", sc}).first == 2);
+}
