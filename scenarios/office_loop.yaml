@@ -7,8 +7,12 @@ start: [2.0, 2.0, 0.0]
 route:
   speed_mps: 0.5
   waypoints: [[38.0, 2.0], [38.0, 28.0], [2.0, 28.0], [2.0, 2.5]]
-variants: [odometry, csm]
+variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Bounds are the mean over seeds 1-5 measured on 2026-12-14 (csm 0.0277 m / 0.107 deg) plus 30 %.
-  csm: {max_rmse_translation_m: 0.036, max_rmse_rotation_deg: 0.14}
+    Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-14 plus 30 %
+    (csm 0.0277 m / 0.107 deg, csm_linefit 0.0227 m / 0.071 deg, icp_ransac 0.0075 m / 0.013 deg, csm_info 0.0139 m / 0.044 deg).
+  csm: {max_rmse_translation_m: 0.0361, max_rmse_rotation_deg: 0.139}
+  csm_linefit: {max_rmse_translation_m: 0.0295, max_rmse_rotation_deg: 0.0917}
+  icp_ransac: {max_rmse_translation_m: 0.00971, max_rmse_rotation_deg: 0.0166}
+  csm_info: {max_rmse_translation_m: 0.018, max_rmse_rotation_deg: 0.0569}

@@ -8,10 +8,14 @@ start: [2.0, 2.0, 0.0]
 route:
   speed_mps: 0.5
   waypoints: [[38.0, 2.0], [38.0, 20.0]]
-variants: [odometry, csm]
+variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Bounds are the mean over seeds 1-2 measured on 2026-12-14 (csm 0.0319 m / 0.153 deg) plus 30 %.
+    Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-14 plus 30 %
+    (csm 0.0319 m / 0.153 deg, csm_linefit 0.0271 m / 0.101 deg, icp_ransac 0.0207 m / 0.059 deg, csm_info 0.0173 m / 0.072 deg).
     The map world's boxes have their faces on cell edges, half a cell from the cell centres the
     likelihood field measures to, which is why csm does a little worse here than in office_loop.
-  csm: {max_rmse_translation_m: 0.041, max_rmse_rotation_deg: 0.2}
+  csm: {max_rmse_translation_m: 0.0414, max_rmse_rotation_deg: 0.199}
+  csm_linefit: {max_rmse_translation_m: 0.0353, max_rmse_rotation_deg: 0.131}
+  icp_ransac: {max_rmse_translation_m: 0.0269, max_rmse_rotation_deg: 0.0768}
+  csm_info: {max_rmse_translation_m: 0.0225, max_rmse_rotation_deg: 0.0931}
