@@ -129,14 +129,21 @@ render::TrajectoryFigure trajectory_figure(const std::string& title, const rende
 
 void draw_error_figures(const fs::path& dir, const std::string& name, const ErrorCurves& curves,
                         const render::FigureOptions& opt, std::vector<std::string>& written) {
+  // Dead reckoning drifts by metres and would flatten the localizers' centimetre curves to the
+  // axis; its RMSE stays in report.md.
+  const bool omit_odometry =
+      curves.variants.size() > 1 &&
+      std::find(curves.variants.begin(), curves.variants.end(), "odometry") != curves.variants.end();
+  const std::string note = omit_odometry ? ", odometry omitted" : "";
   render::PlotFigure trans, rot;
-  trans.title = name + ": translation error" + curves.where + " (eq 11 terms)";
+  trans.title = name + ": translation error" + curves.where + " (eq 11 terms" + note + ")";
   trans.x_label = curves.x_label;
   trans.y_label = "translation error [m]";
-  rot.title = name + ": rotation error" + curves.where + " (eq 12 terms)";
+  rot.title = name + ": rotation error" + curves.where + " (eq 12 terms" + note + ")";
   rot.x_label = curves.x_label;
   rot.y_label = "rotation error [deg]";
   for (const auto& v : curves.variants) {
+    if (omit_odometry && v == "odometry") continue;
     const PoseErrors& e = curves.errors.at(v);
     trans.series.push_back({v, variant_color(v), curves.x.at(v), e.translation_m});
     rot.series.push_back({v, variant_color(v), curves.x.at(v), e.rotation_deg});
@@ -252,7 +259,6 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
   curves.where = " at the held-out keyframes";
   const std::size_t first = table.index.empty() ? 0 : table.index.front();
   for (const auto& v : table.variants) {
-    if (v == "odometry" && table.variants.size() > 1) continue;
     curves.variants.push_back(v);
     std::vector<localizer::Pose2> estimate, reference_poses;
     for (std::size_t k = 0; k < split.held_out.size(); ++k) {
