@@ -11,6 +11,7 @@
 #include "harness/metrics.h"
 #include "harness/scenario.h"
 #include "sim/config_error.h"
+#include "cli_support.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -18,16 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Runs the command line in-process; returns the exit code and what it printed on stderr.
-std::pair<int, std::string> cli(const std::vector<std::string>& args) {
-  std::ostringstream err, out;
-  auto* old_err = std::cerr.rdbuf(err.rdbuf());
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  const int code = harness::run_cli(args);
-  std::cerr.rdbuf(old_err);
-  std::cout.rdbuf(old_out);
-  return {code, err.str()};
-}
+using test::cli;
 
 // A short scenario in the office loop, written into dir; extra lines are appended.
 std::string short_scenario(const test::TempDir& dir, const std::string& name, const std::string& extra = "",

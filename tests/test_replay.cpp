@@ -20,6 +20,7 @@
 #include "harness/replay_metrics.h"
 #include "localizer/likelihood_field.h"
 #include "sim/config_error.h"
+#include "cli_support.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -116,16 +117,7 @@ RoomLog write_room_dataset(const test::TempDir& dir, int scans = 120, int beams 
   return room;
 }
 
-// Runs the command line in-process; returns the exit code and what it printed on stderr.
-std::pair<int, std::string> cli(const std::vector<std::string>& args) {
-  std::ostringstream err, out;
-  auto* old_err = std::cerr.rdbuf(err.rdbuf());
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  const int code = harness::run_cli(args);
-  std::cerr.rdbuf(old_err);
-  std::cout.rdbuf(old_out);
-  return {code, err.str()};
-}
+using test::cli;
 
 std::uint8_t cell_at(const localizer::OccupancyGrid& g, double x, double y) {
   const Eigen::Vector2i c = g.cell_of({x, y});
