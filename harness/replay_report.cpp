@@ -48,11 +48,7 @@ Json replay_variant_json(const ReplayVariantMetrics& m) {
   j["ape_rmse_rotation_deg"] = m.ape.rmse_rotation_deg;
   j["ape_count"] = m.ape.count;
   j["relations"] = relations_json(m.relations);
-  j["mean_ms_per_scan"] = m.mean_ms_per_scan;
-  j["median_ms_per_scan"] = m.median_ms_per_scan;
-  j["matching_rate"] = m.matching_rate;
-  j["long_straight_rate"] = m.long_straight_rate;
-  if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
+  add_cost_json(j, m);
   return j;
 }
 

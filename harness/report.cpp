@@ -8,11 +8,7 @@ Json variant_json(const VariantMetrics& m) {
   Json j = Json::object();
   j["rmse_translation_m"] = m.rmse_translation_m;
   j["rmse_rotation_deg"] = m.rmse_rotation_deg;
-  j["mean_ms_per_scan"] = m.mean_ms_per_scan;
-  j["median_ms_per_scan"] = m.median_ms_per_scan;
-  j["matching_rate"] = m.matching_rate;
-  j["long_straight_rate"] = m.long_straight_rate;
-  if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
+  add_cost_json(j, m);
   return j;
 }
 

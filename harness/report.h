@@ -24,9 +24,21 @@ struct ScenarioResult {
   std::vector<std::string> figures;  // PNG file names written beside report.md
 };
 
-Json variant_json(const VariantMetrics& m);
 // The `eq13` block of a variant: baseline csm, the ratios in percent and their change from 100 %.
 Json eq13_json(double translation_percent, const std::optional<double>& rotation_percent);
+Json variant_json(const VariantMetrics& m);
+
+// The figures every variant reports whatever the source (Table 5 and eq 13), appended to j in the
+// order of the design's keys; M is VariantMetrics or ReplayVariantMetrics.
+template <typename M>
+void add_cost_json(Json& j, const M& m) {
+  j["mean_ms_per_scan"] = m.mean_ms_per_scan;
+  j["median_ms_per_scan"] = m.median_ms_per_scan;
+  j["matching_rate"] = m.matching_rate;
+  j["long_straight_rate"] = m.long_straight_rate;
+  if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
+}
+
 // metrics.json's `expect` block and report.md's "Expectations" section (empty without checks).
 Json expect_json(const std::string& margin_note, const std::vector<Check>& checks);
 std::string expect_markdown(const std::string& margin_note, const std::vector<Check>& checks, bool passed);

@@ -17,8 +17,7 @@ void read_robot(YamlMap y, sim::KobukiDef& r) {
   r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps, 0.0, 0.7, true);
   r.max_turn_rate_rad_s = deg_to_rad(y.number("max_turn_rate_deg_s", 180.0, 0.0, 180.0, true));
   r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2, 0.0, 10.0, true);
-  r.max_turn_accel_rad_s2 =
-      deg_to_rad(y.number("max_turn_accel_deg_s2", localizer::rad_to_deg(r.max_turn_accel_rad_s2), 0.0, 3600.0, true));
+  r.max_turn_accel_rad_s2 = y.degrees("max_turn_accel_deg_s2", r.max_turn_accel_rad_s2, 0.0, 3600.0, true);
   y.finish();
 }
 
@@ -29,10 +28,9 @@ void read_encoders(YamlMap y, sim::EncoderDef& e) {
 }
 
 void read_gyro(YamlMap y, sim::GyroDef& g) {
-  g.noise_sigma_rad_s =
-      deg_to_rad(y.number("noise_sigma_deg_s", localizer::rad_to_deg(g.noise_sigma_rad_s), 0.0, 10.0));
+  g.noise_sigma_rad_s = y.degrees("noise_sigma_deg_s", g.noise_sigma_rad_s, 0.0, 10.0);
   g.bias_rad_s = deg_to_rad(y.number("bias_deg_s", 0.0, -10.0, 10.0));
-  g.bias_sigma_rad_s = deg_to_rad(y.number("bias_sigma_deg_s", localizer::rad_to_deg(g.bias_sigma_rad_s), 0.0, 10.0));
+  g.bias_sigma_rad_s = y.degrees("bias_sigma_deg_s", g.bias_sigma_rad_s, 0.0, 10.0);
   y.finish();
 }
 
@@ -49,7 +47,7 @@ void read_lidar(YamlMap y, sim::LidarDef& l) {
   l.range_max_m = y.number("range_max_m", 20.0, 0.0, 20.0, true);
   if (l.range_min_m >= l.range_max_m) y.fail("range_min_m", "must be below range_max_m");
   l.range_sigma_m = y.number("range_sigma_m", l.range_sigma_m, 0.0, 1.0);
-  l.bearing_sigma_rad = deg_to_rad(y.number("bearing_sigma_deg", localizer::rad_to_deg(l.bearing_sigma_rad), 0.0, 5.0));
+  l.bearing_sigma_rad = y.degrees("bearing_sigma_deg", l.bearing_sigma_rad, 0.0, 5.0);
   l.systematic_m = y.number("systematic_m", 0.0, 0.0, 0.1);
   if (y.has("mount")) {
     const auto m = y.numbers("mount", 3);
@@ -89,104 +87,100 @@ void read_route(YamlMap y, sim::SimConfig& s) {
   y.finish();
 }
 
+void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
+  csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
+  csm.angular_window_rad = c.degrees("angular_window_deg", csm.angular_window_rad, 0.0, 180.0);
+  csm.angular_step_rad = deg_to_rad(c.number("angular_step_deg", 0.0, 0.0, 10.0));
+  csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
+  csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
+}
+
+void read_segmentation(YamlMap& c, localizer::SegmentationConfig& g) {
+  g.max_missing_beams = c.integer("max_missing_beams", g.max_missing_beams, 0, 1000);
+  g.breakpoint_lambda_rad = c.degrees("breakpoint_lambda_deg", g.breakpoint_lambda_rad, 0.0, 90.0, true);
+  g.breakpoint_sigma_m = c.number("breakpoint_sigma_m", g.breakpoint_sigma_m, 0.0, 1.0);
+  g.split_distance_m = c.number("split_distance_m", g.split_distance_m, 0.0, 1.0, true);
+  g.min_points = c.integer("min_points", g.min_points, 2, 10000);
+  g.min_length_m = c.number("min_length_m", g.min_length_m, 0.0, 100.0);
+}
+
+void read_linefit(YamlMap& c, localizer::LineFitConfig& f) {
+  f.range_sigma_m = c.number("range_sigma_m", f.range_sigma_m, 0.0, 1.0, true);
+  f.bearing_sigma_rad = c.degrees("bearing_sigma_deg", f.bearing_sigma_rad, 0.0, 5.0, true);
+  f.max_iterations = c.integer("max_iterations", f.max_iterations, 1, 1000);
+  f.tolerance_rad = c.degrees("tolerance_deg", f.tolerance_rad, 0.0, 1.0, true);
+}
+
+void read_environment(YamlMap& c, localizer::EnvironmentConfig& e) {
+  e.varsigma = c.number("varsigma", e.varsigma, 0.0, 1.0);
+  e.d_m = c.number("d_m", e.d_m, 0.0, 100.0);
+  e.max_range_m = c.number("max_range_m", e.max_range_m, 0.0, 1000.0, true);
+  const std::string pairing = c.choice("pairing", "adjacent", {"adjacent", "longest"});
+  e.pairing =
+      pairing == "adjacent" ? localizer::LinePairing::kAllAdjacent : localizer::LinePairing::kLongestAndNeighbours;
+}
+
+void read_fusion(YamlMap& c, localizer::FusionConfig& f) {
+  f.p = c.number("p", f.p, 0.0, 1.0);
+  auto& o = f.odometry;
+  o.translation_sigma_per_sqrt_m =
+      c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m, 0.0, 10.0);
+  o.rotation_sigma_per_sqrt_m =
+      c.degrees("odometry_rotation_sigma_deg_per_sqrt_m", o.rotation_sigma_per_sqrt_m, 0.0, 100.0);
+  o.rotation_sigma_per_sqrt_rad =
+      c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad, 0.0, 10.0);
+  o.translation_floor_m = c.number("odometry_translation_floor_m", o.translation_floor_m, 0.0, 1.0);
+  o.rotation_floor_rad = c.degrees("odometry_rotation_floor_deg", o.rotation_floor_rad, 0.0, 10.0);
+  f.csm_covariance_scale = c.number("csm_covariance_scale", f.csm_covariance_scale, 0.0, 1e6, true);
+  f.csm_translation_floor_m = c.number("csm_translation_floor_m", f.csm_translation_floor_m, 0.0, 1.0);
+  f.csm_rotation_floor_rad = c.degrees("csm_rotation_floor_deg", f.csm_rotation_floor_rad, 0.0, 10.0);
+  f.initial_translation_sigma_m =
+      c.number("initial_translation_sigma_m", f.initial_translation_sigma_m, 0.0, 10.0, true);
+  f.initial_rotation_sigma_rad =
+      c.degrees("initial_rotation_sigma_deg", f.initial_rotation_sigma_rad, 0.0, 180.0, true);
+}
+
+void read_ransac(YamlMap& c, localizer::RansacLineConfig& r) {
+  r.max_trials = c.integer("max_trials", r.max_trials, 1, 100000);
+  r.inlier_distance_m = c.number("inlier_distance_m", r.inlier_distance_m, 0.0, 1.0, true);
+  r.min_inliers = c.integer("min_inliers", r.min_inliers, 2, 10000);
+  r.max_point_gap_m = c.number("max_point_gap_m", r.max_point_gap_m, 0.0, 100.0, true);
+  r.min_length_m = c.number("min_length_m", r.min_length_m, 0.0, 100.0);
+  r.max_lines = c.integer("max_lines", r.max_lines, 1, 1000);
+  r.seed = std::uint32_t(c.integer("seed", int(r.seed), 0, 2147483647));
+}
+
+void read_icp(YamlMap& c, localizer::IcpConfig& i) {
+  i.max_iterations = c.integer("max_iterations", i.max_iterations, 1, 1000);
+  i.max_correspondence_m = c.number("max_correspondence_m", i.max_correspondence_m, 0.0, 10.0, true);
+  i.translation_tolerance_m = c.number("translation_tolerance_m", i.translation_tolerance_m, 0.0, 1.0, true);
+  i.rotation_tolerance_rad = c.degrees("rotation_tolerance_deg", i.rotation_tolerance_rad, 0.0, 10.0, true);
+  i.degenerate_ratio = c.number("degenerate_ratio", i.degenerate_ratio, 0.0, 1.0);
+  i.normal_radius_m = c.number("normal_radius_m", i.normal_radius_m, 0.0, 10.0, true);
+  i.max_flatness = c.number("max_flatness", i.max_flatness, 0.0, 1.0);
+  i.min_inliers = c.integer("min_inliers", i.min_inliers, 1, 100000);
+}
+
+// An optional sub-map read by read(), which must leave no key unread.
+template <typename Read>
+void read_section(YamlMap& y, const std::string& key, Read read) {
+  if (auto m = y.optional_map(key)) {
+    read(*m);
+    m->finish();
+  }
+}
+
 void read_localizer(YamlMap y, Scenario& sc) {
-  sc.map_resolution_m = y.number("map_resolution_m", 0.05, 0.005, 1.0);
-  sc.localizer.field.sigma_m = y.number("likelihood_sigma_m", sc.localizer.field.sigma_m, 0.0, 2.0, true);
-  if (auto m = y.optional_map("csm")) {
-    YamlMap& c = *m;
-    auto& csm = sc.localizer.csm;
-    csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
-    csm.angular_window_rad =
-        deg_to_rad(c.number("angular_window_deg", localizer::rad_to_deg(csm.angular_window_rad), 0.0, 180.0));
-    csm.angular_step_rad = deg_to_rad(c.number("angular_step_deg", 0.0, 0.0, 10.0));
-    csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
-    csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
-    c.finish();
-  }
   auto& lc = sc.localizer;
-  using localizer::rad_to_deg;
-  if (auto m = y.optional_map("segmentation")) {
-    YamlMap& c = *m;
-    auto& g = lc.segmentation;
-    g.max_missing_beams = c.integer("max_missing_beams", g.max_missing_beams, 0, 1000);
-    g.breakpoint_lambda_rad =
-        deg_to_rad(c.number("breakpoint_lambda_deg", rad_to_deg(g.breakpoint_lambda_rad), 0.0, 90.0, true));
-    g.breakpoint_sigma_m = c.number("breakpoint_sigma_m", g.breakpoint_sigma_m, 0.0, 1.0);
-    g.split_distance_m = c.number("split_distance_m", g.split_distance_m, 0.0, 1.0, true);
-    g.min_points = c.integer("min_points", g.min_points, 2, 10000);
-    g.min_length_m = c.number("min_length_m", g.min_length_m, 0.0, 100.0);
-    c.finish();
-  }
-  if (auto m = y.optional_map("linefit")) {
-    YamlMap& c = *m;
-    auto& f = lc.linefit;
-    f.range_sigma_m = c.number("range_sigma_m", f.range_sigma_m, 0.0, 1.0, true);
-    f.bearing_sigma_rad = deg_to_rad(c.number("bearing_sigma_deg", rad_to_deg(f.bearing_sigma_rad), 0.0, 5.0, true));
-    f.max_iterations = c.integer("max_iterations", f.max_iterations, 1, 1000);
-    f.tolerance_rad = deg_to_rad(c.number("tolerance_deg", rad_to_deg(f.tolerance_rad), 0.0, 1.0, true));
-    c.finish();
-  }
-  if (auto m = y.optional_map("environment")) {
-    YamlMap& c = *m;
-    auto& e = lc.environment;
-    e.varsigma = c.number("varsigma", e.varsigma, 0.0, 1.0);
-    e.d_m = c.number("d_m", e.d_m, 0.0, 100.0);
-    e.max_range_m = c.number("max_range_m", e.max_range_m, 0.0, 1000.0, true);
-    const std::string pairing = c.choice("pairing", "adjacent", {"adjacent", "longest"});
-    e.pairing =
-        pairing == "adjacent" ? localizer::LinePairing::kAllAdjacent : localizer::LinePairing::kLongestAndNeighbours;
-    c.finish();
-  }
-  if (auto m = y.optional_map("fusion")) {
-    YamlMap& c = *m;
-    auto& f = lc.fusion;
-    f.p = c.number("p", f.p, 0.0, 1.0);
-    auto& o = f.odometry;
-    o.translation_sigma_per_sqrt_m =
-        c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m, 0.0, 10.0);
-    o.rotation_sigma_per_sqrt_m = deg_to_rad(
-        c.number("odometry_rotation_sigma_deg_per_sqrt_m", rad_to_deg(o.rotation_sigma_per_sqrt_m), 0.0, 100.0));
-    o.rotation_sigma_per_sqrt_rad =
-        c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad, 0.0, 10.0);
-    o.translation_floor_m = c.number("odometry_translation_floor_m", o.translation_floor_m, 0.0, 1.0);
-    o.rotation_floor_rad =
-        deg_to_rad(c.number("odometry_rotation_floor_deg", rad_to_deg(o.rotation_floor_rad), 0.0, 10.0));
-    f.csm_covariance_scale = c.number("csm_covariance_scale", f.csm_covariance_scale, 0.0, 1e6, true);
-    f.csm_translation_floor_m = c.number("csm_translation_floor_m", f.csm_translation_floor_m, 0.0, 1.0);
-    f.csm_rotation_floor_rad =
-        deg_to_rad(c.number("csm_rotation_floor_deg", rad_to_deg(f.csm_rotation_floor_rad), 0.0, 10.0));
-    f.initial_translation_sigma_m =
-        c.number("initial_translation_sigma_m", f.initial_translation_sigma_m, 0.0, 10.0, true);
-    f.initial_rotation_sigma_rad =
-        deg_to_rad(c.number("initial_rotation_sigma_deg", rad_to_deg(f.initial_rotation_sigma_rad), 0.0, 180.0, true));
-    c.finish();
-  }
-  if (auto m = y.optional_map("ransac")) {
-    YamlMap& c = *m;
-    auto& r = lc.ransac;
-    r.max_trials = c.integer("max_trials", r.max_trials, 1, 100000);
-    r.inlier_distance_m = c.number("inlier_distance_m", r.inlier_distance_m, 0.0, 1.0, true);
-    r.min_inliers = c.integer("min_inliers", r.min_inliers, 2, 10000);
-    r.max_point_gap_m = c.number("max_point_gap_m", r.max_point_gap_m, 0.0, 100.0, true);
-    r.min_length_m = c.number("min_length_m", r.min_length_m, 0.0, 100.0);
-    r.max_lines = c.integer("max_lines", r.max_lines, 1, 1000);
-    r.seed = std::uint32_t(c.integer("seed", int(r.seed), 0, 2147483647));
-    c.finish();
-  }
-  if (auto m = y.optional_map("icp")) {
-    YamlMap& c = *m;
-    auto& i = lc.icp;
-    i.max_iterations = c.integer("max_iterations", i.max_iterations, 1, 1000);
-    i.max_correspondence_m = c.number("max_correspondence_m", i.max_correspondence_m, 0.0, 10.0, true);
-    i.translation_tolerance_m = c.number("translation_tolerance_m", i.translation_tolerance_m, 0.0, 1.0, true);
-    i.rotation_tolerance_rad =
-        deg_to_rad(c.number("rotation_tolerance_deg", rad_to_deg(i.rotation_tolerance_rad), 0.0, 10.0, true));
-    i.degenerate_ratio = c.number("degenerate_ratio", i.degenerate_ratio, 0.0, 1.0);
-    i.normal_radius_m = c.number("normal_radius_m", i.normal_radius_m, 0.0, 10.0, true);
-    i.max_flatness = c.number("max_flatness", i.max_flatness, 0.0, 1.0);
-    i.min_inliers = c.integer("min_inliers", i.min_inliers, 1, 100000);
-    c.finish();
-  }
+  sc.map_resolution_m = y.number("map_resolution_m", 0.05, 0.005, 1.0);
+  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 2.0, true);
+  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
+  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
+  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });
+  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, lc.environment); });
+  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
+  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
+  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
   y.finish();
 }
 

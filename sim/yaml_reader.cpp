@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "localizer/pose2.h"
+
 namespace hallway::sim {
 namespace {
 
@@ -90,6 +92,10 @@ double YamlMap::required_number(const std::string& key, double lo, double hi, bo
     fail_at(n, key, s.str());
   }
   return v;
+}
+
+double YamlMap::degrees(const std::string& key, double fallback_rad, double lo_deg, double hi_deg, bool lo_open) {
+  return localizer::deg_to_rad(number(key, localizer::rad_to_deg(fallback_rad), lo_deg, hi_deg, lo_open));
 }
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
