@@ -7,6 +7,8 @@ add_library(hallway_harness
   json.cpp
   keyframe_bench.cpp
   keyframe_map.cpp
+  localizer_settings.cpp
+  log_faults.cpp
   metrics.cpp
   relation_metric.cpp
   replay.cpp

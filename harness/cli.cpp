@@ -12,6 +12,8 @@
 #include "harness/dataset.h"
 #include "harness/figures.h"
 #include "harness/keyframe_bench.h"
+#include "harness/localizer_settings.h"
+#include "harness/log_faults.h"
 #include "harness/replay.h"
 #include "harness/replay_expect.h"
 #include "harness/scenario.h"
@@ -42,15 +44,27 @@ const char* kUsage =
     "  hallway figures RESULTS_DIR [--width PX]   redraws the PNGs of a results folder from its files\n"
     "  hallway figures --world WORLD.yaml [--out DIR] [--width PX]   draws world.png of a world file\n"
     "  hallway replay DATASET_DIR [--out DIR] [--variants a,b,...] [--no-figures] [--skip-bad-lines]\n"
-    "                 [--resolution M] [--expect FILE.yaml]\n"
+    "                 [--resolution M] [--expect FILE.yaml] [--set KEY=VALUE ...]\n"
+    "                 [--every N] [--beam-dropout F] [--range-max M] [--odometry-bias F]\n"
+    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N]\n"
     "      Replays a real log (a folder with one *.clf, *.relations and *.keyframes.txt, e.g.\n"
     "      ../shared/datasets/aces) against a map from its even-numbered keyframes and writes\n"
     "      <out>/<folder name>/ (default out: results, variants: all, resolution 0.05 m). Scores: APE at the\n"
     "      odd-numbered keyframes, the benchmark relations, time per pose, matching rate. --expect FILE.yaml\n"
     "      bounds the figures (exit 1 when one fails); --skip-bad-lines skips and counts malformed lines.\n"
+    "      --set KEY=VALUE (repeatable) sets a key of a scenario's localizer: block, e.g.\n"
+    "      --set localizer.csm.linear_window_m=0.4 (same names, ranges and units, degrees for *_deg keys).\n"
+    "      Faults on the replayed scans (the map stays clean), seeded by --fault-seed N (default 1):\n"
+    "      --every N keeps every N-th scan [1, 1000]; --beam-dropout F makes each reading a no-return with\n"
+    "      probability F in [0, 1); --range-max M makes readings beyond M m no-returns, (0, 1000];\n"
+    "      --odometry-bias F scales every odometry increment by 1 + F, [-0.5, 0.5]; --start-offset\n"
+    "      DX,DY,DTHETA_DEG starts the localizers at start ⊕ offset (robot frame; |DX|,|DY| <= 100 m,\n"
+    "      |DTHETA| <= 180 deg). metrics.json records localizer_config and faults.\n"
     "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
+    "                          [--set KEY=VALUE ...]\n"
     "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
     "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
+    "      --set as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); the JSON records localizer_config.\n"
     "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
     "                [--linear-window-m M] [--angular-window-deg D]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
@@ -77,7 +91,15 @@ struct Args {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
   std::vector<std::string> flags;
+  std::vector<std::pair<std::string, std::string>> in_order;  // every valued option, repeats included
 
+  // Every value of a repeatable option (--set), in command-line order.
+  std::vector<std::string> all(const std::string& k) const {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : in_order)
+      if (key == k) out.push_back(value);
+    return out;
+  }
   bool flag(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
   std::optional<std::string> option(const std::string& k) const {
     const auto it = options.find(k);
@@ -105,7 +127,8 @@ Args parse(const std::vector<std::string>& args, std::size_t from, const std::ve
       throw UsageError("unknown option '" + s + "'; allowed here:" + allowed);
     }
     if (i + 1 >= args.size()) throw UsageError("option " + s + " needs a value");
-    a.options[s] = args[++i];
+    a.options[s] = args[i + 1];
+    a.in_order.emplace_back(s, args[++i]);
   }
   return a;
 }
@@ -270,14 +293,51 @@ void print_replay(const ReplayResult& r, const fs::path& dir) {
   std::fflush(stdout);
 }
 
+// "DX,DY,DTHETA_DEG" of --start-offset: metres, metres, degrees.
+localizer::Pose2 parse_offset(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  for (std::string p; std::getline(s, p, ',');) parts.push_back(p);
+  if (parts.size() != 3)
+    throw UsageError("option --start-offset: expected DX,DY,DTHETA_DEG (metres, metres, degrees), got '" + text + "'");
+  return {parse_number("--start-offset", parts[0], -100.0, 100.0),
+          parse_number("--start-offset", parts[1], -100.0, 100.0),
+          localizer::deg_to_rad(parse_number("--start-offset", parts[2], -180.0, 180.0))};
+}
+
+// The fault options of hallway replay (log_faults.h), each range-checked.
+LogFaults parse_faults(const Args& a) {
+  LogFaults f;
+  if (auto v = a.option("--fault-seed")) f.fault_seed = std::uint64_t(parse_int("--fault-seed", *v, 0, 2147483647));
+  if (auto v = a.option("--every")) f.every = std::size_t(parse_int("--every", *v, 1, 1000));
+  if (auto v = a.option("--beam-dropout")) {
+    f.beam_dropout = parse_number("--beam-dropout", *v, 0.0, 1.0);
+    if (f.beam_dropout >= 1.0) throw UsageError("option --beam-dropout: expected a number in [0, 1), got '" + *v + "'");
+  }
+  if (auto v = a.option("--range-max")) {
+    f.range_max_m = parse_number("--range-max", *v, 0.0, 1000.0);
+    if (f.range_max_m <= 0.0) throw UsageError("option --range-max: expected a number in (0, 1000], got '" + *v + "'");
+  }
+  if (auto v = a.option("--odometry-bias")) f.odometry_bias = parse_number("--odometry-bias", *v, -0.5, 0.5);
+  if (auto v = a.option("--start-offset")) f.start_offset = parse_offset(*v);
+  return f;
+}
+
 int cmd_replay(const std::vector<std::string>& argv) {
-  const Args a =
-      parse(argv, 1, {"--out", "--variants", "--resolution", "--expect"}, {"--no-figures", "--skip-bad-lines"});
+  const Args a = parse(argv, 1,
+                       {"--out", "--variants", "--resolution", "--expect", "--set", "--every", "--beam-dropout",
+                        "--range-max", "--odometry-bias", "--start-offset", "--fault-seed"},
+                       {"--no-figures", "--skip-bad-lines"});
   const std::string folder = one_dataset(a, "replay");
   ReplayOptions options;
   if (auto o = a.option("--out")) options.out = *o;
   if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
   if (auto r = a.option("--resolution")) options.map.resolution_m = parse_number("--resolution", *r, 0.01, 1.0);
+  const LocalizerBlock settings =
+      apply_localizer_settings(a.all("--set"), {options.map.resolution_m, options.localizer});
+  options.map.resolution_m = settings.map_resolution_m;
+  options.localizer = settings.config;
+  options.faults = parse_faults(a);
   if (auto e = a.option("--expect")) options.expect = load_replay_expect(*e);
   options.figures = !a.flag("--no-figures");
   options.skip_bad_lines = a.flag("--skip-bad-lines");
@@ -289,9 +349,10 @@ int cmd_replay(const std::vector<std::string>& argv) {
 }
 
 int cmd_bench_keyframes(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat"}, {"--skip-bad-lines"});
+  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat", "--set"}, {"--skip-bad-lines"});
   const std::string folder = one_dataset(a, "bench keyframes");
   KeyframeBenchConfig config;
+  config.localizer = apply_localizer_settings(a.all("--set"), config.localizer);
   if (auto m = a.option("--matchers")) config.matchers = parse_list("--matchers", *m, bench_matcher_names());
   if (auto r = a.option("--repeat")) config.repeat = int(parse_int("--repeat", *r, 1, 100));
   DatasetConfig dc;

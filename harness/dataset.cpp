@@ -76,6 +76,21 @@ std::size_t parse_index(std::string_view t, const std::string& path, std::size_t
   return static_cast<std::size_t>(v);
 }
 
+// Decimals of a number as written: digits after the point, less the exponent ("1.25e1" has 1,
+// "1234" 0). Half a unit of the last digit is how far the written stamp may be from the scan's.
+int decimals_written(std::string_view t) {
+  const std::size_t e = t.find_first_of("eE");
+  const std::string_view mantissa = t.substr(0, e);
+  const std::size_t dot = mantissa.find('.');
+  int decimals = dot == std::string_view::npos ? 0 : int(mantissa.size() - dot - 1);
+  if (e != std::string_view::npos) {
+    int exponent = 0;
+    std::from_chars(t.data() + e + 1 + (t.size() > e + 1 && t[e + 1] == '+' ? 1 : 0), t.data() + t.size(), exponent);
+    decimals -= exponent;
+  }
+  return decimals;
+}
+
 // The scans of a log sorted by stamp, for matching reference stamps to scan indices.
 class ScanStampIndex {
  public:
@@ -84,21 +99,37 @@ class ScanStampIndex {
     std::sort(sorted_.begin(), sorted_.end());
   }
 
+  // max(stated tolerance, half a unit of the last written digit), plus a few units in the last
+  // place of the stamp so that a stamp rounded exactly half a unit away still matches.
+  double tolerance_s(double stamp_s, int decimals) const {
+    const double half_unit = 0.5 * std::pow(10.0, -double(decimals));
+    const double ulp = std::nextafter(std::abs(stamp_s), HUGE_VAL) - std::abs(stamp_s);
+    return std::max(tolerance_s_, half_unit) + 4.0 * ulp;
+  }
+
+  struct Match {
+    std::optional<std::size_t> scan;  // the match, when there is exactly one
+    int near = 0;                     // scans within the tolerance
+    double tolerance_s = 0.0;
+  };
+
   // The scan with exactly this stamp (the first in file order if several), else the only scan
   // within the tolerance.
-  std::optional<std::size_t> find(double stamp_s) const {
+  Match find(double stamp_s, int decimals) const {
+    Match m;
+    m.tolerance_s = tolerance_s(stamp_s, decimals);
     const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::make_pair(stamp_s, std::size_t{0}));
-    if (it != sorted_.end() && it->first == stamp_s) return it->second;
+    if (it != sorted_.end() && it->first == stamp_s) {
+      m.scan = it->second;
+      m.near = 1;
+      return m;
+    }
     std::optional<std::size_t> found;
-    int near = 0;
-    for (auto c = it; c != sorted_.end() && c->first - stamp_s < tolerance_s_; ++c, ++near) {
-      found = c->second;
-    }
-    for (auto c = it; c != sorted_.begin() && stamp_s - std::prev(c)->first < tolerance_s_; --c, ++near) {
+    for (auto c = it; c != sorted_.end() && c->first - stamp_s <= m.tolerance_s; ++c, ++m.near) found = c->second;
+    for (auto c = it; c != sorted_.begin() && stamp_s - std::prev(c)->first <= m.tolerance_s; --c, ++m.near)
       found = std::prev(c)->second;
-    }
-    if (near != 1) return std::nullopt;
-    return found;
+    if (m.near == 1) m.scan = found;
+    return m;
   }
 
  private:
@@ -106,15 +137,20 @@ class ScanStampIndex {
   std::vector<std::pair<double, std::size_t>> sorted_;
 };
 
-std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, const std::string& path, std::size_t line,
-                        const char* which) {
-  const std::optional<std::size_t> scan = stamps.find(stamp_s);
-  if (!scan) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6f", stamp_s);
-    fail_at(path, line, std::string(which) + " " + buffer + " matches no scan of the log");
+std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, int decimals, const std::string& path,
+                        std::size_t line, const char* which) {
+  const ScanStampIndex::Match m = stamps.find(stamp_s, decimals);
+  if (!m.scan) {
+    char buffer[200];
+    if (m.near == 0) {
+      std::snprintf(buffer, sizeof buffer, "%s %.*f matches no scan of the log", which, std::max(decimals, 0), stamp_s);
+    } else {
+      std::snprintf(buffer, sizeof buffer, "%s %.*f matches %d scans of the log within %.2g s; write more decimals",
+                    which, std::max(decimals, 0), stamp_s, m.near, m.tolerance_s);
+    }
+    fail_at(path, line, buffer);
   }
-  return *scan;
+  return *m.scan;
 }
 
 std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, const ScanStampIndex& stamps,
@@ -123,8 +159,8 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, 
   out.reserve(lines.size());
   for (const RelationLine& l : lines) {
     Relation r;
-    r.from_scan = match_stamp(stamps, l.stamp1_s, path, l.line, "timestamp1");
-    r.to_scan = match_stamp(stamps, l.stamp2_s, path, l.line, "timestamp2");
+    r.from_scan = match_stamp(stamps, l.stamp1_s, l.stamp1_decimals, path, l.line, "timestamp1");
+    r.to_scan = match_stamp(stamps, l.stamp2_s, l.stamp2_decimals, path, l.line, "timestamp2");
     r.T_from_to = l.T_1_2;
     r.from_stamp_s = l.stamp1_s;
     r.to_stamp_s = l.stamp2_s;
@@ -135,7 +171,7 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, 
 
 void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path) {
   for (const Keyframe& k : keyframes) {
-    const std::size_t scan = match_stamp(stamps, k.stamp_s, path, k.line, "ipc_timestamp");
+    const std::size_t scan = match_stamp(stamps, k.stamp_s, k.stamp_decimals, path, k.line, "ipc_timestamp");
     if (scan != k.scan_index) {
       fail_at(path, k.line,
               "scan_index " + std::to_string(k.scan_index) + " but the stamp is that of scan " + std::to_string(scan));
@@ -176,7 +212,14 @@ std::vector<RelationLine> read_relations(const std::string& path) {
     expect_fields(f, 8, "t1 t2 x y z roll pitch yaw", path, line);
     double v[8];
     for (std::size_t i = 0; i < 8; ++i) v[i] = parse_number(f[i], path, line, i);
-    out.push_back({v[0], v[1], Pose2{v[2], v[3], v[7]}, line});
+    RelationLine r;
+    r.stamp1_s = v[0];
+    r.stamp2_s = v[1];
+    r.stamp1_decimals = decimals_written(f[0]);
+    r.stamp2_decimals = decimals_written(f[1]);
+    r.T_1_2 = Pose2{v[2], v[3], v[7]};
+    r.line = line;
+    out.push_back(r);
   });
   return out;
 }
@@ -191,6 +234,7 @@ std::vector<Keyframe> read_keyframes(const std::string& path) {
     }
     Keyframe k;
     k.stamp_s = v[0];
+    k.stamp_decimals = decimals_written(f[0]);
     k.scan_index = parse_index(f[1], path, line, 1);
     k.pose = {v[2], v[3], v[4]};
     k.odom_columns = {v[5], v[6], v[7]};

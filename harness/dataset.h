@@ -2,10 +2,12 @@
 // `*.clf`, one benchmark relations file `*.relations` and one corrected-keyframes file
 // `*.keyframes.txt`. The folder's name is the dataset's name.
 //
-// Relations and keyframes refer to scans by ipc_timestamp. The stamps are the same decimal strings
-// as the FLASER stamps, so they are matched by exact equality of the parsed doubles; failing that,
-// the nearest scan within DatasetConfig::stamp_tolerance_s is taken if it is the only scan that
-// close. A stamp that matches no scan is an error naming its file and line.
+// Relations and keyframes refer to scans by ipc_timestamp. The stamps are usually the same decimal
+// strings as the FLASER stamps, so they are matched by exact equality of the parsed doubles.
+// Failing that, a scan within the stamp's tolerance is taken if it is the only scan that close.
+// The tolerance is half a unit of the stamp's last written digit (a stamp written with 5 decimals,
+// as published relation files often are, is ±0.5e-5 s) or DatasetConfig::stamp_tolerance_s,
+// whichever is larger. A stamp that matches no scan, or two, is an error naming its file and line.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +25,8 @@ namespace hallway::harness {
 struct RelationLine {
   double stamp1_s = 0.0;
   double stamp2_s = 0.0;
+  int stamp1_decimals = 6;  // decimals as written ("90.2396" has 4); sets the match tolerance
+  int stamp2_decimals = 6;
   localizer::Pose2 T_1_2;  // the robot at stamp2 in the frame of the robot at stamp1
   std::size_t line = 0;    // 1-based
 };
@@ -31,6 +35,7 @@ struct RelationLine {
 // "ipc_timestamp scan_index x y theta odom_x odom_y odom_theta".
 struct Keyframe {
   double stamp_s = 0.0;
+  int stamp_decimals = 6;         // decimals as written; sets the match tolerance
   std::size_t scan_index = 0;     // 0-based among the scans of the log
   localizer::Pose2 pose;          // the corrected pose, T_map_base in the reference's own frame
   localizer::Pose2 odom_columns;  // the file's odom columns; they repeat `pose` and are NOT the raw

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -257,13 +258,19 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
   ErrorCurves curves;
   curves.x_label = "keyframe number";
   curves.where = " at the held-out keyframes";
-  const std::size_t first = table.index.empty() ? 0 : table.index.front();
+  // Rows by scan index: a faulted replay (--every N) leaves gaps between the indices.
+  const auto row_of = [&](std::size_t scan) -> std::optional<std::size_t> {
+    const auto it = std::lower_bound(table.index.begin(), table.index.end(), scan);
+    if (it == table.index.end() || *it != scan) return std::nullopt;
+    return std::size_t(it - table.index.begin());
+  };
   for (const auto& v : table.variants) {
     curves.variants.push_back(v);
     std::vector<localizer::Pose2> estimate, reference_poses;
     for (std::size_t k = 0; k < split.held_out.size(); ++k) {
-      const std::size_t row = split.held_out[k].scan_index - first;
-      if (split.held_out[k].scan_index < first || row >= table.index.size()) continue;
+      const std::optional<std::size_t> found = row_of(split.held_out[k].scan_index);
+      if (!found) continue;
+      const std::size_t row = *found;
       estimate.push_back(table.poses.at(v)[row]);
       reference_poses.push_back(split.held_out[k].pose);
       curves.x[v].push_back(double(split.held_out_numbers[k]));

@@ -33,13 +33,10 @@ BenchMatcher make_bench_matcher(const std::string& name, const localizer::Likeli
   const auto t0 = Clock::now();
   BenchMatcher b;
   if (name == "csm") {
-    localizer::CsmConfig c;
-    c.linear_window_m = config.linear_window_m;
-    c.angular_window_rad = config.angular_window_rad;
-    auto m = std::make_shared<const localizer::CorrelativeScanMatcher>(field, c);
+    auto m = std::make_shared<const localizer::CorrelativeScanMatcher>(field, config.localizer.config.csm);
     b.match = [m](const localizer::LaserScan& s, const Pose2& p) { return m->match(s, p).pose; };
   } else if (name == "icp") {
-    auto m = std::make_shared<const localizer::IcpMatcher>(field, localizer::IcpConfig{});
+    auto m = std::make_shared<const localizer::IcpMatcher>(field, config.localizer.config.icp);
     b.match = [m](const localizer::LaserScan& s, const Pose2& p) { return m->match(s, p).pose; };
   } else {
     throw std::invalid_argument("unknown bench matcher '" + name + "'");
@@ -72,6 +69,13 @@ BenchRow time_matcher(const std::string& name, const BenchMatcher& matcher, cons
 }
 
 }  // namespace
+
+LocalizerBlock keyframe_bench_localizer() {
+  LocalizerBlock b;
+  b.config.csm.linear_window_m = 0.5;
+  b.config.csm.angular_window_rad = localizer::deg_to_rad(15.0);
+  return b;
+}
 
 const std::vector<std::string>& bench_matcher_names() {
   static const std::vector<std::string> names{"csm", "icp"};
@@ -110,13 +114,14 @@ MatchScore score_matches(const std::vector<Pose2>& poses, const std::vector<Keyf
 KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConfig& config) {
   KeyframeBenchResult r;
   r.dataset = d.name;
+  r.localizer = config.localizer;
   const std::vector<KeyframeQuery> queries = keyframe_queries(d);
   r.queries = queries.size();
   const auto t0 = Clock::now();
   KeyframeMapConfig map_config;
-  map_config.resolution_m = config.resolution_m;
+  map_config.resolution_m = config.localizer.map_resolution_m;
   const localizer::OccupancyGrid grid = keyframe_map(d.log, split_keyframes(d.keyframes).map, map_config);
-  const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, localizer::LikelihoodFieldConfig{});
+  const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, config.localizer.config.field);
   const double map_ms = ms_since(t0);
   for (const std::string& name : config.matchers) {
     const BenchMatcher matcher = make_bench_matcher(name, field, config);
@@ -150,6 +155,7 @@ Json keyframe_bench_json(const KeyframeBenchResult& r) {
     matchers[row.name] = m;
   }
   j["matchers"] = matchers;
+  j["localizer_config"] = localizer_config_json(r.localizer);
   return j;
 }
 

@@ -6,7 +6,7 @@
 // occupancy (keyframe_map.h), laser at the robot pose, no-returns at the log's maximum reading.
 // Queries: every odd-numbered keyframe k, predicted as C(k-1) ⊕ (O(k-1)⁻¹ ⊕ O(k)) with O the
 // odometry of the FLASER line at the keyframe's scan_index. Each matcher matches the query scan
-// from the prediction (window ±0.5 m, ±15 deg where the matcher has one) and is scored against
+// from the prediction (window ±0.5 m, ±15 deg where the matcher has one; --set changes it) and is scored against
 // C(k): translation and rotation error, median and RMSE, success = below 0.10 m and 1.0 deg.
 // Time: the match call only, one thread; the timed loop over all queries runs `repeat` times and
 // the median (mean) reported is the median of the loops' medians (means). precompute_ms is the
@@ -20,6 +20,7 @@
 
 #include "harness/dataset.h"
 #include "harness/json.h"
+#include "harness/localizer_settings.h"
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
 
@@ -34,10 +35,13 @@ struct KeyframeQuery {
 
 std::vector<KeyframeQuery> keyframe_queries(const Dataset& d);
 
+// The protocol's matcher settings: the defaults of the `localizer:` block but for the CSM window
+// (±0.5 m, ±15 deg); `--set localizer.KEY=VALUE` changes them (the map's cell size, the likelihood
+// field, csm.*, icp.*), and the bench JSON records them all under `localizer_config`.
+LocalizerBlock keyframe_bench_localizer();
+
 struct KeyframeBenchConfig {
-  double resolution_m = 0.05;
-  double linear_window_m = 0.5;               // ± in x and y
-  double angular_window_rad = 0.261799388;    // ± 15 deg
+  LocalizerBlock localizer = keyframe_bench_localizer();
   double success_translation_m = 0.10;        // success: error below this ...
   double success_rotation_rad = 0.017453293;  // ... and below 1 deg
   int repeat = 3;                             // timed loops
@@ -69,13 +73,15 @@ struct BenchRow {
 
 struct KeyframeBenchResult {
   std::string dataset;
+  LocalizerBlock localizer;  // the settings the matchers ran with
   std::size_t queries = 0;
   std::vector<BenchRow> rows;  // the matchers in the order asked, then "prediction"
 };
 
 KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConfig& config);
 
-// {"dataset", "queries", "matchers": {"<name>": {...}, "prediction": {...}}} (the protocol's keys).
+// {"dataset", "queries", "matchers": {"<name>": {...}, "prediction": {...}}} (the protocol's keys),
+// then "localizer_config" (localizer_config_json).
 Json keyframe_bench_json(const KeyframeBenchResult& r);
 std::string keyframe_bench_table(const KeyframeBenchResult& r);
 

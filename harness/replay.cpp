@@ -1,5 +1,6 @@
 #include "harness/replay.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -59,15 +60,39 @@ ReplayStart start_of(const Dataset& d) {
 
 // <variant>.clf: the replayed scans as ROBOTLASER1 lines whose laser and robot pose are both the
 // variant's estimate, for evaluators that read CARMEN logs (e.g. the benchmark's own).
-std::string estimate_log(const Dataset& d, const RunRecord& run, const VariantTrack& track) {
+std::string estimate_log(const Dataset& d, const CarmenLog& replayed, const RunRecord& run, const VariantTrack& track) {
   std::string out = "# hallway replay of " + d.name + " (" + d.log_path + "), variant " + track.name +
                     "\n# ROBOTLASER1 per scan; laser pose = robot pose = the estimate\n";
   for (std::size_t i = 0; i < track.scans.size(); ++i)
-    write_carmen_robotlaser1_line(out, d.log.scans[run.first_scan + i].scan, track.scans[i].estimate.pose);
+    write_carmen_robotlaser1_line(out, replayed.scans[run.first_scan + i].scan, track.scans[i].estimate.pose);
   return out;
 }
 
-void write_tracks(const fs::path& dir, const Dataset& d, const RunRecord& run, const ReplayStart& start) {
+// per_scan.csv and timing.csv name each row by its scan index in the first column. The replay
+// indexes the faulted log; with --every its scans are not consecutive in the source log, so the
+// column is mapped back to the source's index.
+std::string with_source_index(const std::string& csv, const std::vector<std::size_t>& source_scan) {
+  std::string out;
+  std::size_t pos = 0;
+  bool header = true;
+  while (pos < csv.size()) {
+    const std::size_t end = std::min(csv.find('\n', pos), csv.size());
+    const std::string line = csv.substr(pos, end - pos);
+    pos = end + 1;
+    const std::size_t comma = std::min(line.find(','), line.size());
+    if (header || comma == 0) {
+      out += line + "\n";
+      header = false;
+      continue;
+    }
+    const std::size_t row = std::stoul(line.substr(0, comma));
+    out += std::to_string(source_scan.at(row)) + line.substr(comma) + "\n";
+  }
+  return out;
+}
+
+void write_tracks(const fs::path& dir, const Dataset& d, const FaultedLog& replayed, const RunRecord& run,
+                  const ReplayStart& start) {
   // Dead reckoning in the map frame from the start (the `odometry` variant's track, written even
   // when that variant does not run).
   std::vector<localizer::Pose2> dead_reckoning;
@@ -75,14 +100,14 @@ void write_tracks(const fs::path& dir, const Dataset& d, const RunRecord& run, c
     dead_reckoning.push_back(start.T_map_base * between(run.odometry.front(), odom));
   write_text_file(dir / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
   for (const VariantTrack& track : run.variants) {
-    write_text_file(dir / (track.name + ".clf"), estimate_log(d, run, track));
+    write_text_file(dir / (track.name + ".clf"), estimate_log(d, replayed.log, run, track));
     if (track.name == "odometry") continue;
     std::vector<localizer::Pose2> poses;
     for (const auto& s : track.scans) poses.push_back(s.estimate.pose);
     write_text_file(dir / (track.name + ".tum"), tum_text(run.stamps_s, poses));
   }
-  write_text_file(dir / "per_scan.csv", per_scan_csv(run));
-  write_text_file(dir / "timing.csv", timing_csv(run));
+  write_text_file(dir / "per_scan.csv", with_source_index(per_scan_csv(run), replayed.source_scan));
+  write_text_file(dir / "timing.csv", with_source_index(timing_csv(run), replayed.source_scan));
 }
 
 void write_reference(const fs::path& dir, const Dataset& d, const KeyframeSplit& split) {
@@ -96,13 +121,30 @@ void write_reference(const fs::path& dir, const Dataset& d, const KeyframeSplit&
   write_text_file(dir / "keyframes.csv", keyframes_csv(d.keyframes));
 }
 
-ReplayResult summary(const Dataset& d, const RunRecord& run, const localizer::OccupancyGrid& grid,
-                     const KeyframeSplit& split) {
+// The held-out keyframes and the relations in the faulted log's scan indices; a scan that --every
+// dropped maps to kDroppedScan, outside the replay, so the scoring leaves it out.
+std::vector<Keyframe> keyframes_in(const std::vector<Keyframe>& keyframes, const std::vector<std::size_t>& index) {
+  std::vector<Keyframe> out = keyframes;
+  for (Keyframe& k : out) k.scan_index = index.at(k.scan_index);
+  return out;
+}
+
+std::vector<Relation> relations_in(const std::vector<Relation>& relations, const std::vector<std::size_t>& index) {
+  std::vector<Relation> out = relations;
+  for (Relation& r : out) {
+    r.from_scan = index.at(r.from_scan);
+    r.to_scan = index.at(r.to_scan);
+  }
+  return out;
+}
+
+ReplayResult summary(const Dataset& d, const FaultedLog& replayed, const RunRecord& run,
+                     const localizer::OccupancyGrid& grid, const KeyframeSplit& split) {
   ReplayResult r;
   r.dataset = d.name;
   r.log_path = d.log_path;
   r.log_scans = d.log.scans.size();
-  r.first_scan = run.first_scan;
+  r.first_scan = replayed.source_scan.at(run.first_scan);
   r.replayed_scans = run.stamps_s.size();
   r.skipped_lines = d.log.skipped_lines;
   r.skipped_messages = d.log.skipped_messages;
@@ -138,14 +180,20 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, options.localizer.field);
   const std::vector<std::string> variants = options.variants.empty() ? localizer::variant_names() : options.variants;
 
+  const FaultedLog replayed = apply_log_faults(d.log, start.scan, start.T_map_base, options.faults);
+  const ReplayStart replay_start{replayed.start_scan, replayed.T_map_start};
+
   StagedDir dir(options.out / d.name);
-  const RunRecord run = replay_log(d.log, start, variants, options.localizer, field, options.progress);
-  ReplayResult r = summary(d, run, grid, split);
-  r.score = score_replay(run, split.held_out, d.relations);
+  const RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, field, options.progress);
+  ReplayResult r = summary(d, replayed, run, grid, split);
+  r.localizer = {options.map.resolution_m, options.localizer};
+  r.faults = options.faults;
+  const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
+  r.score = score_replay(run, keyframes_in(split.held_out, index), relations_in(d.relations, index));
   r.margin_note = options.expect.margin_note;
   r.checks = check_replay(options.expect, r.score.variants);
   for (const auto& c : r.checks) r.passed = r.passed && c.passed;
-  write_tracks(dir.path(), d, run, start);
+  write_tracks(dir.path(), d, replayed, run, replay_start);
   write_reference(dir.path(), d, split);
   write_map(dir.path(), grid);
   if (options.figures) r.figures = draw_results_figures(dir.path(), 1600, d.name);

@@ -6,8 +6,11 @@
 // 2. Replay: every scan of the log in file order from the first keyframe's scan on, each with the
 //    odometry of its own line; every variant starts at the first keyframe's corrected pose and
 //    sees the same readings. The replay runs in the keyframes' map frame.
+//    With faults (log_faults.h), the replay reads the faulted log; the map is the clean log's.
 // 3. Score (replay_metrics.h): APE at the odd-numbered (held-out) keyframes, eq 13 against csm,
 //    the relation metric over the relations inside the replay, time per pose, matching rate.
+//    With --every N, a keyframe whose scan was dropped is not scored, and a relation is scored
+//    only when both its scans were replayed.
 // 4. Write <out>/<dataset>/ through a StagedDir (a failed replay writes nothing).
 #pragma once
 
@@ -18,6 +21,7 @@
 
 #include "harness/carmen_log.h"
 #include "harness/keyframe_map.h"
+#include "harness/log_faults.h"
 #include "harness/replay_metrics.h"
 #include "harness/replay_report.h"
 #include "harness/run_record.h"
@@ -32,7 +36,8 @@ struct ReplayOptions {
   bool figures = true;
   bool skip_bad_lines = false;           // skip malformed log lines (counted in metrics.json)
   KeyframeMapConfig map;                 // resolution 0.05 m by default (--resolution)
-  localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig
+  localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig, or --set
+  LogFaults faults;                      // none by default; applied to the replayed scans, not the map
   ReplayExpectations expect;             // --expect FILE.yaml
   std::function<void(const std::string&)> progress;
 };

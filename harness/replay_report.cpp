@@ -91,6 +91,8 @@ Json replay_metrics_json(const ReplayResult& r) {
   j["scans"] = r.replayed_scans;
   j["seeds"] = Json::array();
   j["reference"] = reference_json(r);
+  j["localizer_config"] = localizer_config_json(r.localizer);  // every key, as --set takes it
+  j["faults"] = log_faults_json(r.faults);
   Json variants = Json::object();
   for (const auto& name : r.variants) variants[name] = replay_variant_json(r.score.variants.at(name));
   j["variants"] = variants;

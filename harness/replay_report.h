@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "harness/json.h"
+#include "harness/localizer_settings.h"
+#include "harness/log_faults.h"
 #include "harness/metrics.h"
 #include "harness/replay_metrics.h"
 
@@ -28,6 +30,8 @@ struct ReplayResult {
   double map_resolution_m = 0.05;
   int map_width = 0, map_height = 0;
   std::vector<std::string> variants;  // in run order
+  LocalizerBlock localizer;           // the resolved settings (defaults, --resolution, --set)
+  LogFaults faults;                   // the injected faults (none by default)
   ReplayScore score;
   std::string margin_note;
   std::vector<Check> checks;

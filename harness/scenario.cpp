@@ -90,7 +90,7 @@ void read_route(YamlMap y, sim::SimConfig& s) {
 void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
   csm.angular_window_rad = c.degrees("angular_window_deg", csm.angular_window_rad, 0.0, 180.0);
-  csm.angular_step_rad = deg_to_rad(c.number("angular_step_deg", 0.0, 0.0, 10.0));
+  csm.angular_step_rad = c.degrees("angular_step_deg", csm.angular_step_rad, 0.0, 10.0);
   csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
   csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
 }
@@ -115,7 +115,8 @@ void read_environment(YamlMap& c, localizer::EnvironmentConfig& e) {
   e.varsigma = c.number("varsigma", e.varsigma, 0.0, 1.0);
   e.d_m = c.number("d_m", e.d_m, 0.0, 100.0);
   e.max_range_m = c.number("max_range_m", e.max_range_m, 0.0, 1000.0, true);
-  const std::string pairing = c.choice("pairing", "adjacent", {"adjacent", "longest"});
+  const std::string current = e.pairing == localizer::LinePairing::kAllAdjacent ? "adjacent" : "longest";
+  const std::string pairing = c.choice("pairing", current, {"adjacent", "longest"});
   e.pairing =
       pairing == "adjacent" ? localizer::LinePairing::kAllAdjacent : localizer::LinePairing::kLongestAndNeighbours;
 }
@@ -170,20 +171,6 @@ void read_section(YamlMap& y, const std::string& key, Read read) {
   }
 }
 
-void read_localizer(YamlMap y, Scenario& sc) {
-  auto& lc = sc.localizer;
-  sc.map_resolution_m = y.number("map_resolution_m", 0.05, 0.005, 1.0);
-  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 2.0, true);
-  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
-  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
-  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });
-  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, lc.environment); });
-  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
-  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
-  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
-  y.finish();
-}
-
 std::optional<double> optional_bound(YamlMap& y, const std::string& key, double hi) {
   if (!y.has(key)) {
     y.number(key, 0.0, 0.0, hi);  // marks the key as known
@@ -230,6 +217,19 @@ Expectations read_expect(YamlMap y) {
 
 }  // namespace
 
+void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& lc) {
+  map_resolution_m = y.number("map_resolution_m", map_resolution_m, 0.005, 1.0);
+  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 2.0, true);
+  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
+  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
+  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });
+  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, lc.environment); });
+  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
+  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
+  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
+  y.finish();
+}
+
 Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
 
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
@@ -259,7 +259,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
   read_route(y.map("route"), sc.sim);
   sc.sim.max_duration_s = y.number("max_duration_s", 1800.0, 0.0, 86400.0, true);
-  if (auto m = y.optional_map("localizer")) read_localizer(*m, sc);
+  if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
   const YAML::Node variants = y.node("variants");
   if (variants) {
     if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");

@@ -10,6 +10,7 @@
 #include "localizer/variants.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
+#include "sim/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -55,5 +56,10 @@ Scenario load_scenario(const std::string& path);
 // The same from an already parsed document (e.g. a sweep's modified copy); path names the file
 // in messages and anchors relative paths.
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path);
+
+// Reads a `localizer:` block (a scenario's, or a --set document of localizer_settings.h). A key
+// that is absent keeps the value already in map_resolution_m or config, so the block applies on
+// top of any base; throws sim::ConfigError naming the key on a bad value or an unknown key.
+void read_localizer(sim::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
 
 }  // namespace hallway::harness

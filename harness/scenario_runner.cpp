@@ -4,6 +4,7 @@
 
 #include "harness/carmen_log.h"
 #include "harness/figures.h"
+#include "harness/localizer_settings.h"
 #include "harness/run_loop.h"
 #include "harness/staged_dir.h"
 #include "harness/trajectory_io.h"
@@ -104,7 +105,10 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   result.checks = check_expectations(scenario.expect, result.mean);
   for (const auto& c : result.checks) result.passed = result.passed && c.passed;
   if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
-  write_text_file(dir.path() / "metrics.json", metrics_json(result, scenario.expect).dump());
+  Json metrics = metrics_json(result, scenario.expect);
+  // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.
+  metrics["localizer_config"] = localizer_config_json({scenario.map_resolution_m, scenario.localizer});
+  write_text_file(dir.path() / "metrics.json", metrics.dump());
   write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
   dir.commit();
   return result;

@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "harness/carmen_log.h"
 #include "harness/dataset.h"
+#include "harness/log_faults.h"
 #include "harness/relation_metric.h"
 #include "localizer/pose2.h"
 
@@ -558,4 +561,239 @@ TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
   int backwards = 0;
   for (const auto& r : d.relations) backwards += r.from_stamp_s > r.to_stamp_s;
   CHECK(backwards == 6);
+}
+
+// ---- Stamps written with fewer decimals (dataset.h) ----
+
+namespace {
+
+// `text` with the first `fields` fields of every data line rewritten with 5 decimals.
+std::string rounded_to_5_decimals(const std::string& text, int fields) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') {
+      out += line + "\n";
+      continue;
+    }
+    std::istringstream tokens(line);
+    std::vector<std::string> t;
+    for (std::string s; tokens >> s;) t.push_back(s);
+    for (int i = 0; i < fields && i < int(t.size()); ++i) t[i] = fixed(std::stod(t[i]), 5);
+    out += join(t) + "\n";
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST_CASE("a stamp matches the only scan within half a unit of its last written digit", "[dataset]") {
+  TempDir dir("dataset_decimals");
+  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
+                           flaser_line(180, {}, {1, 0, 0}, "976052857.337536") + "\n" +
+                           flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n");
+  dir.write("toy.keyframes.txt", "# h\n# h\n976052858.0 2 5 6 0.5 5 6 0.5\n");  // 1 decimal, exact
+  const auto message_of = [&]() {
+    try {
+      hallway::harness::load_dataset(dir.path());
+    } catch (const LogError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  // 5 decimals: ±5 µs; .337536 is 4 µs away, .337530 10 µs.
+  dir.write("toy.relations", "976052857.33754 976052858.00000 1 0 0 0 0 0\n");
+  const auto d = hallway::harness::load_dataset(dir.path());
+  REQUIRE(d.relations.size() == 1);
+  CHECK(d.relations[0].from_scan == 1);
+  CHECK(d.relations[0].to_scan == 2);
+  // 4 decimals: ±50 µs holds both scans of the close pair: two matches, exit 2 naming the line.
+  dir.write("toy.relations", "976052857.3375 976052858.00000 1 0 0 0 0 0\n");
+  CHECK(message_of() == dir.path() +
+                            "/toy.relations:1: timestamp1 976052857.3375 matches 2 scans of the log within "
+                            "5e-05 s; write more decimals");
+  // 6 decimals: the stated 1 µs tolerance; 3 µs from either scan is none.
+  dir.write("toy.relations", "976052857.337533 976052858.00000 1 0 0 0 0 0\n");
+  CHECK_THAT(message_of(), Catch::Contains("timestamp1 976052857.337533 matches no scan of the log"));
+}
+
+TEST_CASE("ACES relations and keyframes rounded to 5 decimals resolve to the same scans", "[dataset][real]") {
+  const std::string aces = kSourceDir + "/../shared/datasets/aces";
+  TempDir dir("dataset_aces_5_decimals");
+  fs::create_symlink(fs::absolute(aces + "/aces.clf"), fs::path(dir.path()) / "aces.clf");
+  const std::string relations = read_text(aces + "/aces.relations");
+  const std::string keyframes = read_text(aces + "/aces.keyframes.txt");
+  dir.write("aces.relations", rounded_to_5_decimals(relations, 2));
+  dir.write("aces.keyframes.txt", rounded_to_5_decimals(keyframes, 1));
+  REQUIRE(read_text(dir.path() + "/aces.relations") != relations);  // the copy did lose digits
+
+  const auto original = hallway::harness::load_dataset(aces);
+  const auto rounded = hallway::harness::load_dataset(dir.path());
+  REQUIRE(rounded.relations.size() == original.relations.size());
+  for (std::size_t i = 0; i < original.relations.size(); ++i) {
+    INFO("relation " << i);
+    CHECK(rounded.relations[i].from_scan == original.relations[i].from_scan);
+    CHECK(rounded.relations[i].to_scan == original.relations[i].to_scan);
+  }
+  REQUIRE(rounded.keyframes.size() == original.keyframes.size());
+  for (std::size_t i = 0; i < original.keyframes.size(); ++i)
+    CHECK(rounded.keyframes[i].scan_index == original.keyframes[i].scan_index);
+}
+
+// ---- Fault injection on real logs (log_faults.h) ----
+
+namespace {
+
+const CarmenLog& aces_log() {
+  static const CarmenLog log = hallway::harness::read_carmen_log(kSourceDir + "/../shared/datasets/aces/aces.clf");
+  return log;
+}
+
+using hallway::harness::apply_log_faults;
+using hallway::harness::LogFaults;
+
+bool same_readings(const CarmenLog& a, const CarmenLog& b) {
+  if (a.scans.size() != b.scans.size()) return false;
+  for (std::size_t i = 0; i < a.scans.size(); ++i)
+    if (a.scans[i].scan.ranges_m != b.scans[i].scan.ranges_m) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("no fault: the faulted log is the log", "[faults][real]") {
+  const LogFaults none;
+  CHECK_FALSE(none.any());
+  const auto f = apply_log_faults(aces_log(), 136, Pose2{1, 2, 0.5}, none);
+  CHECK(same_readings(f.log, aces_log()));
+  CHECK(f.start_scan == 136);
+  CHECK(pose_near(f.T_map_start, Pose2{1, 2, 0.5}, 0.0, 0.0));
+  REQUIRE(f.source_scan.size() == aces_log().scans.size());
+  CHECK(f.source_scan.back() == aces_log().scans.size() - 1);
+}
+
+TEST_CASE("beam dropout turns a fraction F of the ACES readings into no-returns, deterministically by seed",
+          "[faults][real]") {
+  const CarmenLog& log = aces_log();
+  LogFaults faults;
+  faults.beam_dropout = 0.3;
+  const auto f = apply_log_faults(log, 0, {}, faults);
+  REQUIRE(f.log.scans.size() == log.scans.size());
+  std::size_t valid = 0, dropped = 0, revived = 0, not_no_return = 0;
+  for (std::size_t i = 0; i < log.scans.size(); ++i) {
+    const LaserScan& a = log.scans[i].scan;
+    const LaserScan& b = f.log.scans[i].scan;
+    for (std::size_t k = 0; k < a.ranges_m.size(); ++k) {
+      if (!a.valid(k)) {
+        revived += b.valid(k) ? 1 : 0;
+        continue;
+      }
+      ++valid;
+      if (b.valid(k)) continue;
+      ++dropped;
+      not_no_return += double(b.ranges_m[k]) == a.range_max_m ? 0 : 1;  // the log's own no-return value
+    }
+  }
+  const double fraction = double(dropped) / double(valid);
+  INFO(dropped << " of " << valid << " valid readings dropped");
+  CHECK(fraction == Approx(0.3).margin(0.005));
+  CHECK(revived == 0);
+  CHECK(not_no_return == 0);
+
+  // Same seed twice: identical; another seed: different; a scan loses the same beams with --every.
+  CHECK(same_readings(apply_log_faults(log, 0, {}, faults).log, f.log));
+  LogFaults other = faults;
+  other.fault_seed = 2;
+  CHECK_FALSE(same_readings(apply_log_faults(log, 0, {}, other).log, f.log));
+  LogFaults thinned = faults;
+  thinned.every = 4;
+  thinned.odometry_bias = 0.05;
+  const auto t = apply_log_faults(log, 136, {}, thinned);
+  for (std::size_t i = 0; i < t.log.scans.size(); ++i) {
+    INFO("scan " << t.source_scan[i]);
+    REQUIRE(t.log.scans[i].scan.ranges_m == f.log.scans[t.source_scan[i]].scan.ranges_m);
+  }
+}
+
+TEST_CASE("range-max leaves no valid reading beyond M and keeps the readings within it", "[faults][real]") {
+  const CarmenLog& log = aces_log();
+  LogFaults faults;
+  faults.range_max_m = 8.0;
+  const auto f = apply_log_faults(log, 0, {}, faults);
+  std::size_t beyond = 0, changed_within = 0, cut = 0;
+  for (std::size_t i = 0; i < log.scans.size(); ++i) {
+    const LaserScan& a = log.scans[i].scan;
+    const LaserScan& b = f.log.scans[i].scan;
+    for (std::size_t k = 0; k < a.ranges_m.size(); ++k) {
+      beyond += b.valid(k) && b.ranges_m[k] > 8.0f ? 1 : 0;
+      changed_within += a.ranges_m[k] <= 8.0f && a.ranges_m[k] != b.ranges_m[k] ? 1 : 0;
+      cut += a.valid(k) && !b.valid(k) ? 1 : 0;
+    }
+  }
+  CHECK(beyond == 0);
+  CHECK(changed_within == 0);
+  CHECK(cut > 10000);  // ACES's corridors are long: many readings beyond 8 m
+}
+
+TEST_CASE("every N keeps the start scan and every N-th after it, each with its own odometry", "[faults][real]") {
+  const CarmenLog& log = aces_log();
+  LogFaults faults;
+  faults.every = 4;
+  const auto f = apply_log_faults(log, 136, {}, faults);
+  const std::size_t replayed = (log.scans.size() - 136 + 3) / 4;
+  REQUIRE(f.log.scans.size() == 136 + replayed);
+  CHECK(f.start_scan == 136);
+  for (std::size_t i = 0; i < f.log.scans.size(); ++i) {
+    const std::size_t source = i < 136 ? i : 136 + 4 * (i - 136);
+    REQUIRE(f.source_scan[i] == source);
+    CHECK(f.log.scans[i].scan_index == i);
+    CHECK(pose_near(f.log.scans[i].odom, log.scans[source].odom, 0.0, 0.0));
+    CHECK(f.log.scans[i].ipc_stamp_s == log.scans[source].ipc_stamp_s);
+  }
+  const auto index = hallway::harness::faulted_index(f, log.scans.size());
+  CHECK(index[136] == 136);
+  CHECK(index[140] == 137);
+  CHECK(index[137] == hallway::harness::kDroppedScan);
+}
+
+TEST_CASE("odometry bias scales every increment's translation and rotation by 1 + F", "[faults]") {
+  CarmenLog log;
+  Pose2 odom{1.0, -2.0, 0.3};
+  for (std::size_t i = 0; i < 20; ++i) {
+    hallway::harness::CarmenScan s;
+    s.scan_index = i;
+    s.odom = odom;
+    s.has_odom = i != 7;  // a scan without odometry is skipped by the re-integration
+    log.scans.push_back(s);
+    odom = odom * Pose2{0.1, 0.0, i < 10 ? 0.0 : 0.02};  // straight, then a left turn
+  }
+  LogFaults faults;
+  faults.odometry_bias = 0.05;
+  const auto f = apply_log_faults(log, 0, {}, faults);
+  CHECK(pose_near(f.log.scans[0].odom, log.scans[0].odom, 0.0, 0.0));  // the first pose stays
+  for (std::size_t i = 1; i < 20; ++i) {
+    if (i == 7 || i == 8) continue;
+    INFO("scan " << i);
+    const Pose2 d = hallway::localizer::between(f.log.scans[i - 1].odom, f.log.scans[i].odom);
+    CHECK(pose_near(d, Pose2{0.105, 0.0, i <= 10 ? 0.0 : 0.021}, 1e-12, 1e-12));
+  }
+  // Across the scan without odometry: two increments, each scaled.
+  const Pose2 d = hallway::localizer::between(f.log.scans[6].odom, f.log.scans[8].odom);
+  CHECK(pose_near(d, Pose2{0.21, 0.0, 0.0}, 1e-12, 1e-12));
+}
+
+TEST_CASE("the start offset composes with the start pose in the robot frame", "[faults]") {
+  CarmenLog log;
+  log.scans.resize(3);
+  LogFaults faults;
+  faults.start_offset = {0.3, -0.3, deg_to_rad(5.0)};
+  const auto f = apply_log_faults(log, 1, Pose2{1.0, 2.0, kPi / 2}, faults);
+  // Facing +y: forward 0.3 is +y, right 0.3 is +x.
+  CHECK(pose_near(f.T_map_start, Pose2{1.3, 2.3, kPi / 2 + deg_to_rad(5.0)}, 1e-12, 1e-12));
+  CHECK(f.start_scan == 1);
 }
