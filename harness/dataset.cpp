@@ -104,7 +104,7 @@ class ScanStampIndex {
   double tolerance_s(double stamp_s, int decimals) const {
     const double half_unit = 0.5 * std::pow(10.0, -double(decimals));
     const double ulp = std::nextafter(std::abs(stamp_s), HUGE_VAL) - std::abs(stamp_s);
-    return std::max(tolerance_s_, half_unit) + 4.0 * ulp;
+    return std::max(tolerance_s_, half_unit) + 2.0 * ulp;
   }
 
   struct Match {

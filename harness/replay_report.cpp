@@ -1,5 +1,6 @@
 #include "harness/replay_report.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "harness/report.h"
@@ -106,6 +107,21 @@ namespace {
 
 std::string optional_percent(const std::optional<double>& v) { return v ? fmt("%.2f %%", *v) : "-"; }
 
+// One line on the injected faults (log_faults.h), so a faulted report is not read as a clean one.
+std::string faults_markdown(const LogFaults& f) {
+  std::string md = "Faults injected into the replayed scans (fault seed " + std::to_string(f.fault_seed) + "):";
+  if (f.every > 1) md += " every " + std::to_string(f.every) + "th scan kept;";
+  if (f.beam_dropout > 0.0) md += fmt(" beam dropout %.3g;", f.beam_dropout);
+  if (std::isfinite(f.range_max_m)) md += fmt(" readings beyond %.3g m dropped;", f.range_max_m);
+  if (f.odometry_bias != 0.0) md += fmt(" odometry increments scaled by %.4g;", 1.0 + f.odometry_bias);
+  const localizer::Pose2& o = f.start_offset;
+  if (o.x != 0.0 || o.y != 0.0 || o.theta != 0.0)
+    md +=
+        fmt(" start offset (%.3g m, ", o.x) + fmt("%.3g m, ", o.y) + fmt("%.3g deg);", localizer::rad_to_deg(o.theta));
+  md.back() = '.';
+  return md + " The map is the clean log's.\n\n";
+}
+
 std::string header_markdown(const ReplayResult& r) {
   std::string md = "# " + r.dataset + " (hallway replay)\n\n";
   md += "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
@@ -116,9 +132,11 @@ std::string header_markdown(const ReplayResult& r) {
         std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
         std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +
         std::to_string(r.score.relations_scored) + " of " + std::to_string(r.relations) + " benchmark relations";
-  md += r.score.relations_excluded
-            ? " (" + std::to_string(r.score.relations_excluded) + " reach scans before the first keyframe).\n\n"
-            : ".\n\n";
+  const std::string outside = r.faults.every > 1
+                                  ? " reach scans outside the replay: before the first keyframe, or dropped by --every"
+                                  : " reach scans before the first keyframe";
+  md += r.score.relations_excluded ? " (" + std::to_string(r.score.relations_excluded) + outside + ").\n\n" : ".\n\n";
+  if (r.faults.any()) md += faults_markdown(r.faults);
   return md;
 }
 
