@@ -1,7 +1,8 @@
 // The real-log protocol's use of the corrected keyframes (README "Protocol for real logs" and
 // ../shared/docs/keyframe-protocol.md): the even-numbered keyframes (the 0th, 2nd, 4th ... line of
-// the keyframes file) build the map, log-odds occupancy from their scans at their corrected poses;
-// the odd-numbered ones are held out, their scans never touch the map, and scores are taken there.
+// the keyframes file) build the map, log-odds occupancy from their scans at their corrected poses
+// (in keyframe order, with the surface-keeping insertion of localizer::LogOddsConfig); the
+// odd-numbered ones are held out, their scans never touch the map, and scores are taken there.
 //
 // The logs state no laser mount, so the laser sits at the robot pose (the reader gives FLASER scans
 // T_base_laser = identity); readings at or above the log's no-return value only clear free space

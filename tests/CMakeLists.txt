@@ -45,6 +45,10 @@ hallway_test(test_replay
   SOURCES test_replay.cpp
   LIBS hallway::harness)
 
+hallway_test(test_mapping
+  SOURCES test_mapping.cpp
+  LIBS hallway::localizer hallway::sim hallway::harness)
+
 # Real-log replay: all of ACES, every variant, the bounds of tests/expect/replay_aces.yaml (exit 0).
 add_test(NAME replay_aces
          COMMAND hallway replay ${PROJECT_SOURCE_DIR}/../shared/datasets/aces
