@@ -46,7 +46,7 @@ PerScan read_per_scan(const fs::path& path) {
   std::vector<std::string> columns;
   std::stringstream header(line);
   for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
-  const std::size_t fields = 7;
+  const std::size_t fields = kPerScanVariantFields;
   if (columns.size() < 2 || (columns.size() - 2) % fields != 0)
     throw std::runtime_error(path.string() + ":1: unexpected header");
   for (std::size_t c = 2; c < columns.size(); c += fields) {

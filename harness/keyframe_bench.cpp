@@ -21,7 +21,7 @@ using localizer::Pose2;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-using MatchFn = std::function<Pose2(const localizer::LaserScan&, const Pose2&)>;
+using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
 
 struct BenchMatcher {
   MatchFn match;
@@ -34,10 +34,10 @@ BenchMatcher make_bench_matcher(const std::string& name, const localizer::Likeli
   BenchMatcher b;
   if (name == "csm") {
     auto m = std::make_shared<const localizer::CorrelativeScanMatcher>(field, config.localizer.config.csm);
-    b.match = [m](const localizer::LaserScan& s, const Pose2& p) { return m->match(s, p).pose; };
+    b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted, {&q.prior_covariance}).pose; };
   } else if (name == "icp") {
     auto m = std::make_shared<const localizer::IcpMatcher>(field, config.localizer.config.icp);
-    b.match = [m](const localizer::LaserScan& s, const Pose2& p) { return m->match(s, p).pose; };
+    b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted).pose; };
   } else {
     throw std::invalid_argument("unknown bench matcher '" + name + "'");
   }
@@ -55,7 +55,7 @@ BenchRow time_matcher(const std::string& name, const BenchMatcher& matcher, cons
     poses.clear();
     for (const KeyframeQuery& q : queries) {
       const auto t0 = Clock::now();
-      poses.push_back(matcher.match(*q.scan, q.predicted));
+      poses.push_back(matcher.match(q));
       ms.push_back(ms_since(t0));
     }
     medians.push_back(median(ms));
@@ -82,13 +82,17 @@ const std::vector<std::string>& bench_matcher_names() {
   return names;
 }
 
-std::vector<KeyframeQuery> keyframe_queries(const Dataset& d) {
+std::vector<KeyframeQuery> keyframe_queries(const Dataset& d, const localizer::FusionConfig& fusion) {
   std::vector<KeyframeQuery> queries;
+  const double st = fusion.initial_translation_sigma_m, sr = fusion.initial_rotation_sigma_rad;
   for (std::size_t k = 1; k < d.keyframes.size(); k += 2) {
     const Keyframe& prev = d.keyframes[k - 1];
     const Keyframe& cur = d.keyframes[k];
     const Pose2 odometry = between(d.log.scans.at(prev.scan_index).odom, d.log.scans.at(cur.scan_index).odom);
-    queries.push_back({k, &d.log.scans.at(cur.scan_index).scan, prev.pose * odometry, cur.pose});
+    const localizer::GaussianPose start{prev.pose, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal()};
+    const localizer::GaussianPose predicted =
+        localizer::propagate(start, odometry, localizer::odometry_increment_covariance(odometry, fusion.odometry));
+    queries.push_back({k, &d.log.scans.at(cur.scan_index).scan, predicted.pose, cur.pose, predicted.covariance});
   }
   return queries;
 }
@@ -115,7 +119,7 @@ KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConf
   KeyframeBenchResult r;
   r.dataset = d.name;
   r.localizer = config.localizer;
-  const std::vector<KeyframeQuery> queries = keyframe_queries(d);
+  const std::vector<KeyframeQuery> queries = keyframe_queries(d, config.localizer.config.fusion);
   r.queries = queries.size();
   const auto t0 = Clock::now();
   KeyframeMapConfig map_config;

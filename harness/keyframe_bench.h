@@ -13,6 +13,7 @@
 // one-time cost: map, likelihood field and the matcher's own tables.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@
 #include "harness/localizer_settings.h"
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
+#include "localizer/pose_fusion.h"
 
 namespace hallway::harness {
 
@@ -31,9 +33,12 @@ struct KeyframeQuery {
   const localizer::LaserScan* scan = nullptr;
   localizer::Pose2 predicted;  // C(k-1) ⊕ (O(k-1)⁻¹ ⊕ O(k))
   localizer::Pose2 reference;  // C(k)
+  // Eq 2's prior of the match: the covariance of the prediction, C(k-1) with the fusion config's
+  // initial uncertainty propagated through the odometry increment with the odometry noise model.
+  Eigen::Matrix3d prior_covariance = Eigen::Matrix3d::Zero();
 };
 
-std::vector<KeyframeQuery> keyframe_queries(const Dataset& d);
+std::vector<KeyframeQuery> keyframe_queries(const Dataset& d, const localizer::FusionConfig& fusion = {});
 
 // The protocol's matcher settings: the defaults of the `localizer:` block but for the CSM window
 // (±0.5 m, ±15 deg); `--set localizer.KEY=VALUE` changes them (the map's cell size, the likelihood

@@ -37,6 +37,24 @@ const std::vector<LocalizerKey>& localizer_keys() {
        "16"},
       {"localizer.csm.score_to_log_likelihood",
        [](const B& b) -> SettingValue { return b.config.csm.score_to_log_likelihood; }, "25"},
+      {"localizer.csm.prior_weight", [](const B& b) -> SettingValue { return b.config.csm.prior_weight; }, "0"},
+      {"localizer.csm.refine", [](const B& b) -> SettingValue { return b.config.csm.refine; }, "false"},
+      // gate (GateConfig, tracking.h)
+      {"localizer.gate.min_score", [](const B& b) -> SettingValue { return b.config.gate.min_score; }, "0.4"},
+      {"localizer.gate.min_matching_rate", [](const B& b) -> SettingValue { return b.config.gate.min_matching_rate; },
+       "0.5"},
+      {"localizer.gate.max_translation_sigma_m",
+       [](const B& b) -> SettingValue { return b.config.gate.max_translation_sigma_m; }, "1"},
+      {"localizer.gate.max_mahalanobis", [](const B& b) -> SettingValue { return b.config.gate.max_mahalanobis; }, "3"},
+      {"localizer.gate.lost_after_rejections",
+       [](const B& b) -> SettingValue { return double(b.config.gate.lost_after_rejections); }, "5"},
+      {"localizer.gate.lost_translation_sigma_m",
+       [](const B& b) -> SettingValue { return b.config.gate.lost_translation_sigma_m; }, "1"},
+      {"localizer.gate.lost_linear_window_m",
+       [](const B& b) -> SettingValue { return b.config.gate.lost_linear_window_m; }, "1"},
+      {"localizer.gate.lost_angular_window_deg",
+       [](const B& b) -> SettingValue { return rad_to_deg(b.config.gate.lost_angular_window_rad); }, "30"},
+      {"localizer.gate.found_margin", [](const B& b) -> SettingValue { return b.config.gate.found_margin; }, "0.2"},
       // segmentation (SegmentationConfig)
       {"localizer.segmentation.max_missing_beams",
        [](const B& b) -> SettingValue { return double(b.config.segmentation.max_missing_beams); }, "2"},
@@ -120,6 +138,12 @@ const std::vector<LocalizerKey>& localizer_keys() {
       {"localizer.icp.normal_radius_m", [](const B& b) -> SettingValue { return b.config.icp.normal_radius_m; }, "0.2"},
       {"localizer.icp.max_flatness", [](const B& b) -> SettingValue { return b.config.icp.max_flatness; }, "0.2"},
       {"localizer.icp.min_inliers", [](const B& b) -> SettingValue { return double(b.config.icp.min_inliers); }, "20"},
+      {"localizer.icp.measurement_sigma_m", [](const B& b) -> SettingValue { return b.config.icp.measurement_sigma_m; },
+       "0.05"},
+      {"localizer.icp.prior_point_sigma_m", [](const B& b) -> SettingValue { return b.config.icp.prior_point_sigma_m; },
+       "0.1"},
+      {"localizer.icp.measurement_sigma_deg",
+       [](const B& b) -> SettingValue { return rad_to_deg(b.config.icp.measurement_sigma_rad); }, "1"},
   };
   return keys;
 }

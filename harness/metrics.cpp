@@ -50,6 +50,19 @@ double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.e
 
 }  // namespace
 
+TrackingHealth tracking_health(const VariantTrack& track) {
+  TrackingHealth h;
+  bool was_lost = false;
+  for (const auto& s : track.scans) {
+    const bool lost = s.estimate.state == localizer::TrackState::kLost;
+    h.rejected_scans += s.estimate.state == localizer::TrackState::kRejected ? 1.0 : 0.0;
+    h.lost_scans += lost ? 1.0 : 0.0;
+    h.lost_episodes += lost && !was_lost ? 1.0 : 0.0;
+    was_lost = lost;
+  }
+  return h;
+}
+
 SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
   SeedMetrics out;
   out.seed = run.seed;
@@ -71,6 +84,7 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
     m.median_ms_per_scan = median(ms);
     m.matching_rate = mean(rate);
     m.long_straight_rate = track.scans.empty() ? 0.0 : double(straight) / double(track.scans.size());
+    m.tracking = tracking_health(track);
     errors[track.name] = e;
     out.variants[track.name] = m;
   }
@@ -101,6 +115,9 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
       m.median_ms_per_scan += v.median_ms_per_scan;
       m.matching_rate += v.matching_rate;
       m.long_straight_rate += v.long_straight_rate;
+      m.tracking.rejected_scans += v.tracking.rejected_scans;
+      m.tracking.lost_episodes += v.tracking.lost_episodes;
+      m.tracking.lost_scans += v.tracking.lost_scans;
       if (v.eq13_translation_percent) t13.push_back(*v.eq13_translation_percent);
       if (v.eq13_rotation_percent) r13.push_back(*v.eq13_rotation_percent);
       n += 1.0;
@@ -112,6 +129,9 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
     m.median_ms_per_scan /= n;
     m.matching_rate /= n;
     m.long_straight_rate /= n;
+    m.tracking.rejected_scans /= n;
+    m.tracking.lost_episodes /= n;
+    m.tracking.lost_scans /= n;
     if (!t13.empty()) m.eq13_translation_percent = mean(t13);
     if (!r13.empty()) m.eq13_rotation_percent = mean(r13);
     out[name] = m;

@@ -25,6 +25,16 @@ double rmse(const std::vector<double>& errors);
 double median(std::vector<double> values);
 double mean(const std::vector<double>& values);
 
+// Tracking health of a variant over its scans (localizer/tracking.h): scans whose match failed the
+// gate, episodes of being lost (entries into the lost state) and scans spent lost. Means over seeds
+// where several seeds ran.
+struct TrackingHealth {
+  double rejected_scans = 0.0;
+  double lost_episodes = 0.0;
+  double lost_scans = 0.0;
+};
+TrackingHealth tracking_health(const VariantTrack& track);
+
 struct VariantMetrics {
   double rmse_translation_m = 0.0;  // eq 11
   double rmse_rotation_deg = 0.0;   // eq 12
@@ -32,6 +42,7 @@ struct VariantMetrics {
   double median_ms_per_scan = 0.0;
   double matching_rate = 0.0;       // mean over scans
   double long_straight_rate = 0.0;  // fraction of scans judged long straight
+  TrackingHealth tracking;
   // eq 13 against the baseline ("csm"): Σ errors of this variant / Σ errors of the baseline, %.
   std::optional<double> eq13_translation_percent;
   std::optional<double> eq13_rotation_percent;

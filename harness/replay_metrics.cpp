@@ -70,6 +70,7 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
     m.median_ms_per_scan = v.median_ms_per_scan;
     m.matching_rate = v.matching_rate;
     m.long_straight_rate = v.long_straight_rate;
+    m.tracking = v.tracking;
     score.variants[track.name] = m;
   }
   add_eq13(score.variants, errors, baseline);

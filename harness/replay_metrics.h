@@ -28,6 +28,7 @@ struct ReplayVariantMetrics {
   double median_ms_per_scan = 0.0;
   double matching_rate = 0.0;       // mean over the replayed scans
   double long_straight_rate = 0.0;  // fraction of the replayed scans judged long straight
+  TrackingHealth tracking;
 };
 
 struct ReplayScore {

@@ -37,6 +37,11 @@ void add_cost_json(Json& j, const M& m) {
   j["matching_rate"] = m.matching_rate;
   j["long_straight_rate"] = m.long_straight_rate;
   if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
+  Json t = Json::object();
+  t["rejected_scans"] = m.tracking.rejected_scans;
+  t["lost_episodes"] = m.tracking.lost_episodes;
+  t["lost_scans"] = m.tracking.lost_scans;
+  j["tracking"] = t;
 }
 
 // metrics.json's `expect` block and report.md's "Expectations" section (empty without checks).

@@ -93,6 +93,20 @@ void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.angular_step_rad = c.degrees("angular_step_deg", csm.angular_step_rad, 0.0, 10.0);
   csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
   csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
+  csm.prior_weight = c.number("prior_weight", csm.prior_weight, 0.0, 1e4);
+  csm.refine = c.boolean("refine", csm.refine);
+}
+
+void read_gate(YamlMap& c, localizer::GateConfig& g) {
+  g.min_score = c.number("min_score", g.min_score, 0.0, 1.0);
+  g.min_matching_rate = c.number("min_matching_rate", g.min_matching_rate, 0.0, 1.0);
+  g.max_translation_sigma_m = c.number("max_translation_sigma_m", g.max_translation_sigma_m, 0.0, 100.0, true);
+  g.max_mahalanobis = c.number("max_mahalanobis", g.max_mahalanobis, 0.0, 1e6, true);
+  g.lost_after_rejections = c.integer("lost_after_rejections", g.lost_after_rejections, 1, 1000000);
+  g.lost_translation_sigma_m = c.number("lost_translation_sigma_m", g.lost_translation_sigma_m, 0.0, 100.0, true);
+  g.lost_linear_window_m = c.number("lost_linear_window_m", g.lost_linear_window_m, 0.0, 10.0, true);
+  g.lost_angular_window_rad = c.degrees("lost_angular_window_deg", g.lost_angular_window_rad, 0.0, 180.0, true);
+  g.found_margin = c.number("found_margin", g.found_margin, 0.0, 1.0);
 }
 
 void read_segmentation(YamlMap& c, localizer::SegmentationConfig& g) {
@@ -160,6 +174,9 @@ void read_icp(YamlMap& c, localizer::IcpConfig& i) {
   i.normal_radius_m = c.number("normal_radius_m", i.normal_radius_m, 0.0, 10.0, true);
   i.max_flatness = c.number("max_flatness", i.max_flatness, 0.0, 1.0);
   i.min_inliers = c.integer("min_inliers", i.min_inliers, 1, 100000);
+  i.measurement_sigma_m = c.number("measurement_sigma_m", i.measurement_sigma_m, 0.0, 10.0, true);
+  i.prior_point_sigma_m = c.number("prior_point_sigma_m", i.prior_point_sigma_m, 0.0, 10.0, true);
+  i.measurement_sigma_rad = c.degrees("measurement_sigma_deg", i.measurement_sigma_rad, 0.0, 90.0, true);
 }
 
 // An optional sub-map read by read(), which must leave no key unread.
@@ -227,6 +244,7 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
   read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
   read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
+  read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
   y.finish();
 }
 

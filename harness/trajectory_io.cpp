@@ -63,8 +63,7 @@ void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid&
 std::string per_scan_csv(const RunRecord& run) {
   std::string out = "index,stamp_s";
   for (const auto& v : run.variants)
-    for (const char* f : {"x", "y", "theta", "matching_rate", "long_straight", "env_measure", "env_distance"})
-      out += "," + v.name + "." + f;
+    for (const char* f : kPerScanVariantColumns) out += "," + v.name + "." + f;
   out += "\n";
   char buf[128];
   for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
@@ -73,8 +72,9 @@ std::string per_scan_csv(const RunRecord& run) {
     for (const auto& v : run.variants) {
       const ScanRecord& r = v.scans[i];
       const auto& e = r.estimate;
-      std::snprintf(buf, sizeof buf, ",%.6f,%.6f,%.6f,%.4f,%d,%.5f,%.5f", e.pose.x, e.pose.y, e.pose.theta,
-                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance);
+      std::snprintf(buf, sizeof buf, ",%.6f,%.6f,%.6f,%.4f,%d,%.5f,%.5f,%s", e.pose.x, e.pose.y, e.pose.theta,
+                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance,
+                    localizer::track_state_name(e.state));
       out += buf;
     }
     out += "\n";

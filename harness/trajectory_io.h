@@ -23,6 +23,12 @@ void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid&
 
 // One row per scan: index (the source's scan index, run.first_scan + row), stamp, and per variant
 // x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance).
+// The per-variant columns of per_scan.csv, in order (written by per_scan_csv, read by figures).
+// state is tracking, rejected or lost (localizer/tracking.h).
+inline constexpr const char* kPerScanVariantColumns[] = {
+    "x", "y", "theta", "matching_rate", "long_straight", "env_measure", "env_distance", "state"};
+inline constexpr std::size_t kPerScanVariantFields = sizeof(kPerScanVariantColumns) / sizeof(kPerScanVariantColumns[0]);
+
 std::string per_scan_csv(const RunRecord& run);
 // Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
 std::string timing_csv(const RunRecord& run);

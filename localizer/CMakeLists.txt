@@ -7,8 +7,10 @@ add_library(hallway_localizer
   likelihood_field.cpp
   occupancy_grid.cpp
   pose_fusion.cpp
+  pose_refinement.cpp
   ransac_line_fit.cpp
   scan_segmentation.cpp
+  tracking.cpp
   variants.cpp
   weighted_line_fit.cpp
 )

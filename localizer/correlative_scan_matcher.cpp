@@ -1,11 +1,15 @@
 #include "localizer/correlative_scan_matcher.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <tuple>
+
+#include "localizer/pose_refinement.h"
 
 namespace hallway::localizer {
 
@@ -45,7 +49,7 @@ ScoreTable max_pool_step(const ScoreTable& table, int width, int height, int hal
 // One pose of the window, or a block of poses: rotation index k (0 is the predicted heading) and
 // cell offsets (i, j) of the block's lower corner. sum is an integer sum of table values.
 struct CorrelativeScanMatcher::Candidate {
-  std::int64_t sum = -1;
+  std::int64_t sum = std::numeric_limits<std::int64_t>::min();  // table sum − prior penalty (eq 2)
   int k = 0, i = 0, j = 0;
 };
 
@@ -91,6 +95,25 @@ struct CorrelativeScanMatcher::Search {
   // window (relative to its cell) that cover every cell it reaches within the group.
   std::vector<const std::uint16_t*> group_table;
   std::vector<int> group_lo, group_hi;
+  // Eq 2's prior in the units of a table sum, offsets in cells and rotation steps:
+  // penalty(k, i, j) = qxx i² + 2 qxy i j + qyy j² + qk k²; qmin = λ_min of the x-y part.
+  bool has_prior = false;
+  double qxx = 0.0, qxy = 0.0, qyy = 0.0, qk = 0.0, qmin = 0.0;
+
+  std::int64_t penalty(int k, int i, int j) const {
+    if (!has_prior) return 0;
+    const double v = qxx * i * i + 2.0 * qxy * i * j + qyy * j * j + qk * double(k) * k;
+    return std::llround(std::min(std::max(v, 0.0), 1e15));
+  }
+  // A lower bound of penalty over rotations [k0, k1] and offsets [i0, i1] x [j0, j1]: λ_min times
+  // the squared distance from the prediction (offset 0) to the block's nearest offset, floored.
+  std::int64_t penalty_bound(int k0, int k1, int i0, int i1, int j0, int j1) const {
+    if (!has_prior) return 0;
+    auto d = [](int a, int b) { return double(a > 0 ? a : (b < 0 ? -b : 0)); };
+    const double di = d(i0, i1), dj = d(j0, j1), dk = d(k0, k1);
+    const double v = std::min(qmin * (di * di + dj * dj) + qk * dk * dk, 1e15);
+    return std::max<std::int64_t>(0, std::int64_t(std::floor(v * (1.0 - 1e-9) - 1e-6)));
+  }
 
   Search(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const LikelihoodField& field) {
     n = int(points.size());
@@ -200,15 +223,37 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, con
   level_table(top_level_);
 }
 
-CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& predicted) const {
-  return run(scan, predicted, false);
+CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& predicted,
+                                        const MatchOptions& options) const {
+  return run(scan, predicted, options, false);
 }
 
-CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const Pose2& predicted) const {
-  return run(scan, predicted, true);
+CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const Pose2& predicted,
+                                                   const MatchOptions& options) const {
+  return run(scan, predicted, options, true);
 }
 
-CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const {
+namespace {
+
+// Eq 2's prior, block-diagonal, as information (Σ⁻¹) of the translation and the rotation.
+struct PriorInformation {
+  Eigen::Matrix2d xy = Eigen::Matrix2d::Zero();
+  double theta = 0.0;
+};
+
+PriorInformation prior_information(const Eigen::Matrix3d& covariance) {
+  PriorInformation info;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
+  const Eigen::Vector2d var = eig.eigenvalues().cwiseMax(1e-12);
+  info.xy = eig.eigenvectors() * var.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
+  info.theta = 1.0 / std::max(covariance(2, 2), 1e-12);
+  return info;
+}
+
+}  // namespace
+
+CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predicted, const MatchOptions& options,
+                                      bool exhaustive) const {
   const auto t0 = Clock::now();
   CsmResult result;
   result.pose = predicted;
@@ -221,13 +266,30 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
 
   // Window and angular step (the farthest endpoint moves about one cell per step).
   Search s(points, predicted, field_);
-  s.w = std::max(0, int(std::ceil(config_.linear_window_m / res - 1e-9)));
+  const double linear_window_m = options.linear_window_m > 0.0 ? options.linear_window_m : config_.linear_window_m;
+  const double angular_window_rad =
+      options.angular_window_rad > 0.0 ? options.angular_window_rad : config_.angular_window_rad;
+  s.w = std::max(0, int(std::ceil(linear_window_m / res - 1e-9)));
   double r_max = 0.0;
   for (const auto& p : points) r_max = std::max(r_max, p.norm());
   s.step = config_.angular_step_rad > 0.0
                ? config_.angular_step_rad
                : std::clamp(res / std::max(r_max, 1e-6), config_.min_angular_step_rad, config_.max_angular_step_rad);
-  s.nk = std::max(0, int(std::ceil(config_.angular_window_rad / s.step - 1e-9)));
+  s.nk = std::max(0, int(std::ceil(angular_window_rad / s.step - 1e-9)));
+  const bool use_prior =
+      options.prior_covariance != nullptr && config_.prior_weight > 0.0 && options.prior_covariance->allFinite();
+  PriorInformation info;
+  if (use_prior) {
+    // penalty in table-sum units: kScoreScale · n · w / (2β) · ‖Δ‖²_Σ⁻¹, Δ = (i·res, j·res, k·step).
+    info = prior_information(*options.prior_covariance);
+    const double c = kScoreScale * s.n * config_.prior_weight / (2.0 * config_.score_to_log_likelihood);
+    s.has_prior = true;
+    s.qxx = c * res * res * info.xy(0, 0);
+    s.qxy = c * res * res * info.xy(0, 1);
+    s.qyy = c * res * res * info.xy(1, 1);
+    s.qmin = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
+    s.qk = c * s.step * s.step * info.theta;
+  }
   s.margin = s.w + (1 << top_level_);
   s.allocate(buffer_);
   if (exhaustive)
@@ -237,7 +299,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
 
   Candidate best;
   auto consider = [&](int k, int i, int j) {
-    const Candidate cand{s.sum(tables_[0], k, i, j), k, i, j};
+    const Candidate cand{s.sum(tables_[0], k, i, j) - s.penalty(k, i, j), k, i, j};
     ++result.candidates;
     if (better(cand, best)) best = cand;
   };
@@ -252,8 +314,28 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
   result.ok = true;
   result.points = s.n;
   result.angular_step_rad = s.step;
-  result.score = double(best.sum) / (kScoreScale * s.n);
-  result.pose = {predicted.x + best.i * res, predicted.y + best.j * res, wrap_angle(predicted.theta + best.k * s.step)};
+  const double to_score = 1.0 / (kScoreScale * s.n);
+  result.score = double(s.sum(tables_[0], best.k, best.i, best.j)) * to_score;
+  result.objective = double(best.sum) * to_score;
+  result.prior_penalty = double(s.penalty(best.k, best.i, best.j)) * to_score;
+  result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,
+                         wrap_angle(predicted.theta + best.k * s.step)};
+  result.pose = result.lattice_pose;
+  if (config_.refine) {
+    RefinementProblem problem;
+    problem.lattice_pose = result.lattice_pose;
+    problem.predicted = predicted;
+    if (use_prior) {
+      const double w = config_.prior_weight / config_.score_to_log_likelihood;
+      problem.prior_information.topLeftCorner<2, 2>() = w * info.xy;
+      problem.prior_information(2, 2) = w * info.theta;
+    }
+    problem.half_cell_m = 0.5 * res;
+    problem.half_step_rad = 0.5 * s.step;
+    const RefinementResult refined = refine_pose(field_, points, problem);
+    result.pose = refined.pose;
+    result.refined = refined.improved;
+  }
   result.covariance = covariance(points, predicted, s, best);
   result.matching_rate = localizer::matching_rate(field_, scan, result.pose);
   result.elapsed_ms = elapsed_ms(t0);
@@ -311,7 +393,11 @@ void CorrelativeScanMatcher::branch_and_bound(Search& s, Consider& consider, con
     const int kc = std::min(k0 + G / 2, s.nk);
     s.ensure(kc);
     for (int j0 = -s.w; j0 <= s.w; j0 += K)
-      for (int i0 = -s.w; i0 <= s.w; i0 += K) groups.push_back({s.group_sum(kc, i0, j0), k0, i0, j0});
+      for (int i0 = -s.w; i0 <= s.w; i0 += K)
+        groups.push_back(
+            {s.group_sum(kc, i0, j0) - s.penalty_bound(k0, std::min(k0 + G - 1, s.nk), i0, std::min(i0 + K - 1, s.w),
+                                                       j0, std::min(j0 + K - 1, s.w)),
+             k0, i0, j0});
   }
   result.bounds += std::int64_t(groups.size());
   std::sort(groups.begin(), groups.end(), by_sum);
@@ -324,7 +410,9 @@ void CorrelativeScanMatcher::branch_and_bound(Search& s, Consider& consider, con
     rotations.clear();
     for (int k = g.k; k < g.k + G && k <= s.nk; ++k) {
       s.ensure(k);
-      rotations.push_back({s.sum(tables_[std::size_t(top)], k, g.i, g.j), k, g.i, g.j});
+      rotations.push_back({s.sum(tables_[std::size_t(top)], k, g.i, g.j) -
+                               s.penalty_bound(k, k, g.i, std::min(g.i + K - 1, s.w), g.j, std::min(g.j + K - 1, s.w)),
+                           k, g.i, g.j});
     }
     result.bounds += std::int64_t(rotations.size());
     std::sort(rotations.begin(), rotations.end(), by_sum);
@@ -348,7 +436,10 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
       if (level == 1) {
         consider(block.k, i, j);
       } else {
-        children[n++] = {s.sum(tables_[std::size_t(level - 1)], block.k, i, j), block.k, i, j};
+        children[n++] = {
+            s.sum(tables_[std::size_t(level - 1)], block.k, i, j) -
+                s.penalty_bound(block.k, block.k, i, std::min(i + half - 1, s.w), j, std::min(j + half - 1, s.w)),
+            block.k, i, j};
       }
     }
   }

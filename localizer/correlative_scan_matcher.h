@@ -18,6 +18,25 @@
 // candidate closest to the prediction (then the smaller indices). The tables hold the likelihood quantized to 16 bits
 // and scores are integer sums, so every bound is exact (no rounding) and the tables stay small enough for the cache.
 //
+// Eq 2, not only eq 4. The paper writes the posterior p(x|z,m,u) ∝ p(z|x,m)·p(x|x_{t-1},u) (eq 2)
+// and then maximises the likelihood alone (eq 4); in a bare corridor that likelihood has several
+// near-equal peaks along the axis and the matcher takes whichever is marginally higher. With a
+// motion prior (MatchOptions::prior_covariance, a Gaussian around the prediction) the search
+// maximises the log-posterior instead (Olson 2009 sec. III):
+//   J(x) = score(x) − prior_weight / (2 β) · ‖x − x_pred‖²_Σ⁻¹,
+// in the score's units (β = score_to_log_likelihood reads a score difference as log-likelihood, as
+// for the covariance below, so the two terms are in one currency). The prior is taken
+// block-diagonal (translation 2x2, rotation 1x1): the x-y/θ cross terms of a propagated odometry
+// covariance are small at one scan's motion, and the split keeps the bound of a block simple.
+// Exactness: the bound of a block subtracts the smallest prior penalty over the block, λ_min(Σ_xy⁻¹)
+// times the squared distance from the prediction to the block's nearest point (plus the same for
+// the rotations), floored; a pose's exact penalty is rounded. Bound ≤ exact, so pruning stays exact
+// and the exhaustive oracle, which scores the same objective, gives the same answer. prior_weight
+// 0, or no prior covariance, gives eq 4.
+//
+// Sub-cell poses (pose_refinement.h): the lattice winner is refined continuously on the
+// interpolated field within its cell and rotation step; the result carries both poses.
+//
 // Covariance (Olson 2009, sec. IV-C): the score distribution over the window is read as a
 // likelihood, p ∝ exp(score_to_log_likelihood · (score − best)); its second moments over the x-y
 // lattice at the best rotation give the translation block, over the rotations at the best
@@ -44,13 +63,27 @@ struct CsmConfig {
   int rotation_group = 8;                 // rotations sharing one lowest-resolution bound (1: none)
   double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
   int covariance_points = 96;             // endpoints (evenly spaced) scored for the covariance
+  // Eq 2: weight of the motion prior's log-density against β · score; 0 gives eq 4 (likelihood only).
+  double prior_weight = 1.0;
+  bool refine = true;  // sub-cell refinement of the lattice winner (pose_refinement.h)
+};
+
+// Per call: the motion prior and an optional wider window (a lost tracker's search).
+struct MatchOptions {
+  const Eigen::Matrix3d* prior_covariance = nullptr;  // (x, y, θ) around the prediction; null: no prior (eq 4)
+  double linear_window_m = 0.0;                       // > 0 replaces CsmConfig::linear_window_m
+  double angular_window_rad = 0.0;                    // > 0 replaces CsmConfig::angular_window_rad
 };
 
 struct CsmResult {
-  bool ok = false;                                       // false when the scan has no valid endpoint
-  Pose2 pose;                                            // best pose, T_map_base
-  double score = 0.0;                                    // mean likelihood of the endpoints at pose, in [0, 1]
-  double matching_rate = 0.0;                            // endpoints within one cell of an occupied cell
+  bool ok = false;             // false when the scan has no valid endpoint
+  Pose2 pose;                  // best pose, T_map_base (refined when config.refine)
+  Pose2 lattice_pose;          // the discrete search's winner (cell lattice, rotation step)
+  double score = 0.0;          // mean likelihood of the endpoints at lattice_pose, in [0, 1]
+  double objective = 0.0;      // score − prior penalty at lattice_pose (eq 2); = score without prior
+  double prior_penalty = 0.0;  // the prior's part of objective, in score units
+  bool refined = false;        // pose moved off the lattice by the refinement
+  double matching_rate = 0.0;  // endpoints within one cell of an occupied cell
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, θ), m² and rad²
   std::int64_t candidates = 0;                           // poses scored at the finest resolution
   std::int64_t bounds = 0;                               // low-resolution blocks scored
@@ -65,8 +98,10 @@ class CorrelativeScanMatcher {
   // Keeps a reference to field: it must outlive the matcher.
   CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config);
 
-  CsmResult match(const LaserScan& scan, const Pose2& T_map_base_predicted) const;
-  CsmResult match_exhaustive(const LaserScan& scan, const Pose2& T_map_base_predicted) const;
+  CsmResult match(const LaserScan& scan, const Pose2& T_map_base_predicted, const MatchOptions& options = {}) const;
+  // The test oracle: every pose of the window scored on the same objective (refined the same way).
+  CsmResult match_exhaustive(const LaserScan& scan, const Pose2& T_map_base_predicted,
+                             const MatchOptions& options = {}) const;
 
   const CsmConfig& config() const { return config_; }
   const LikelihoodField& field() const { return field_; }
@@ -75,7 +110,7 @@ class CorrelativeScanMatcher {
   struct Candidate;  // a pose or a block of poses of the window (defined in the .cpp)
 
  private:
-  CsmResult run(const LaserScan& scan, const Pose2& predicted, bool exhaustive) const;
+  CsmResult run(const LaserScan& scan, const Pose2& predicted, const MatchOptions& options, bool exhaustive) const;
   template <typename Consider>
   void branch_and_bound(Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
   void prepare_groups(Search& s) const;

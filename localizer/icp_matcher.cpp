@@ -178,7 +178,8 @@ NearestOccupiedLookup make_nearest_occupied_lookup(const LikelihoodField& field,
 IcpMatcher::IcpMatcher(const LikelihoodField& field, const IcpConfig& config)
     : config_(config), lookup_(make_nearest_occupied_lookup(field, config.normal_radius_m, config.max_flatness)) {}
 
-IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial) const {
+IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial,
+                            const Eigen::Matrix3d* prior_covariance) const {
   const auto t0 = Clock::now();
   IcpResult result;
   result.pose = initial;
@@ -189,8 +190,15 @@ IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial) const {
   const double length_m = std::max(1.0, std::sqrt(sq / std::max<std::size_t>(1, points.size())));
   Pose2 pose = initial;
   for (int it = 1; it <= config_.max_iterations; ++it) {
-    const NormalEquations ne = linearise(lookup_, points, pose, config_.max_correspondence_m);
+    NormalEquations ne = linearise(lookup_, points, pose, config_.max_correspondence_m);
     if (ne.inliers < config_.min_inliers) break;
+    if (prior_covariance && prior_covariance->allFinite()) {
+      // σ² Σ⁻¹ puts the prior in the units of the squared point-to-line residuals.
+      const Eigen::Matrix3d L = config_.prior_point_sigma_m * config_.prior_point_sigma_m * prior_covariance->inverse();
+      const Eigen::Vector3d d(pose.x - initial.x, pose.y - initial.y, wrap_angle(pose.theta - initial.theta));
+      ne.H += L;
+      ne.g += L * d;
+    }
     result.iterations = it;
     const Eigen::Vector3d step = solve_step(ne, length_m, config_.degenerate_ratio, result.degenerate_directions);
     pose = {pose.x + step.x(), pose.y + step.y(), wrap_angle(pose.theta + step.z())};
@@ -205,6 +213,19 @@ IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial) const {
   result.ok = final_ne.inliers >= config_.min_inliers;
   if (result.ok) result.pose = pose;
   result.inlier_rate = points.empty() ? 0.0 : double(final_ne.inliers) / double(points.size());
+  {
+    const Eigen::Vector3d s(1.0, 1.0, 1.0 / length_m);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s.asDiagonal() * final_ne.H * s.asDiagonal());
+    const double sigma2 = config_.prior_point_sigma_m * config_.prior_point_sigma_m;
+    Eigen::Vector3d var;
+    for (int i = 0; i < 3; ++i) var(i) = std::min(1.0, sigma2 / std::max(eig.eigenvalues()(i), 1e-12));
+    const Eigen::Matrix3d scaled = eig.eigenvectors() * var.asDiagonal() * eig.eigenvectors().transpose();
+    result.covariance = s.asDiagonal() * scaled * s.asDiagonal();
+    result.covariance += Eigen::Vector3d(config_.measurement_sigma_m * config_.measurement_sigma_m,
+                                         config_.measurement_sigma_m * config_.measurement_sigma_m,
+                                         config_.measurement_sigma_rad * config_.measurement_sigma_rad)
+                             .asDiagonal();
+  }
   result.rmse_m = final_ne.inliers > 0 ? std::sqrt(final_ne.squared_error / final_ne.inliers) : 0.0;
   result.elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return result;

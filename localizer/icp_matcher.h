@@ -39,6 +39,12 @@ struct IcpConfig {
   double normal_radius_m = 0.10;          // PCA neighbourhood of a surface cell's normal, m
   double max_flatness = 0.1;              // PCA λ_min/λ_max above this: a corner, no normal
   int min_inliers = 10;                   // fewer correspondences: no update (result not ok)
+  // Floors added to IcpResult::covariance (σ² H⁻¹) for the gate's R (tracking.h).
+  double measurement_sigma_m = 0.01;
+  double measurement_sigma_rad = 0.002;
+  // Eq 2 for ICP: with a prior (match's prior_covariance), Gauss-Newton minimises
+  // Σ e_i² / σ² + (x − x_pred)ᵀ Σ⁻¹ (x − x_pred), σ the point-to-line residual's σ below.
+  double prior_point_sigma_m = 0.05;
 };
 
 struct NearestOccupiedLookup {
@@ -75,6 +81,10 @@ struct IcpResult {
   double inlier_rate = 0.0;       // inliers / points
   double rmse_m = 0.0;            // RMS point-to-line residual of the inliers
   int degenerate_directions = 0;  // directions left unchanged in the last step
+  // σ² H⁻¹ at the final pose from the point residuals alone (σ = prior_point_sigma_m), each
+  // eigenvalue capped at 1 m² (rad² for rotation, via the range scale): a degenerate direction
+  // reads as unknown, not as infinitely uncertain. Plus the measurement floors.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   double elapsed_ms = 0.0;
 };
 
@@ -83,7 +93,9 @@ class IcpMatcher {
   // Builds the lookup from the field (the field need not outlive the matcher).
   IcpMatcher(const LikelihoodField& field, const IcpConfig& config);
 
-  IcpResult match(const LaserScan& scan, const Pose2& T_map_base_initial) const;
+  // prior_covariance: eq 2's prior around T_map_base_initial (null: none, plain ICP).
+  IcpResult match(const LaserScan& scan, const Pose2& T_map_base_initial,
+                  const Eigen::Matrix3d* prior_covariance = nullptr) const;
 
   const NearestOccupiedLookup& lookup() const { return lookup_; }
   const IcpConfig& config() const { return config_; }

@@ -9,6 +9,7 @@
 
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
+#include "localizer/tracking.h"
 
 namespace hallway::localizer {
 
@@ -18,6 +19,9 @@ struct Estimate {
   double env_measure = 0.0;    // ℑ of eq 7 where the variant computes it, else 0
   double env_distance = 0.0;   // D of eq 9 where the variant computes it, else 0
   double score = 0.0;          // the matcher's score, where there is one
+  // Tracking health (tracking.h): tracking, rejected (the match failed the gate and the pose is
+  // the prediction) or lost (searching a wide window); dead reckoning is always tracking.
+  TrackState state = TrackState::kTracking;
 };
 
 class Localizer {

@@ -1,5 +1,6 @@
 #include "localizer/variants.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <random>
 #include <stdexcept>
@@ -19,130 +20,192 @@ class OdometryLocalizer final : public Localizer {
   OdometryPredictor predictor_;
 };
 
-// The paper's baseline: CSM tracking (Algorithm 1) from the odometry prediction, with no regard
-// to the environment.
-class CsmLocalizer final : public Localizer {
- public:
-  CsmLocalizer(const LikelihoodField& field, const CsmConfig& config) : matcher_(field, config) {}
-  const std::string& name() const override { return name_; }
-  void reset(const Pose2& T_map_base, const Pose2& odom) override { predictor_.reset(T_map_base, odom); }
-  Estimate update(const LaserScan& scan, const Pose2& odom) override {
-    const CsmResult r = matcher_.match(scan, predictor_.predict(odom));
-    predictor_.commit(r.pose, odom);
-    Estimate e;
-    e.pose = r.pose;
-    e.score = r.score;
-    return e;
-  }
+Eigen::Matrix3d initial_covariance(const FusionConfig& f) {
+  const double st = f.initial_translation_sigma_m, sr = f.initial_rotation_sigma_rad;
+  return Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
+}
 
- private:
-  std::string name_ = "csm";
-  CorrelativeScanMatcher matcher_;
-  OdometryPredictor predictor_;
+// One CSM match from the tracker's prediction with eq 2's prior (and the wide window while lost),
+// as gate evidence with R = csm_measurement_covariance.
+struct CsmStep {
+  CsmResult result;
+  MatchEvidence evidence;
 };
 
-Estimate estimate_of(const Pose2& pose, const EnvironmentMeasure& env, double score) {
+CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
+                 const FusionConfig& fusion) {
+  CsmStep step;
+  step.result = matcher.match(scan, tracker.predicted().pose, tracker.match_options());
+  step.evidence = {step.result.ok, step.result.pose, step.result.score, step.result.matching_rate,
+                   csm_measurement_covariance(step.result.covariance, fusion)};
+  return step;
+}
+
+// The covariance of an accepted MAP match (eq 2): the prior's and the match's information added,
+// (P⁻⁻¹ + R⁻¹)⁻¹. Taking R alone would forget, at every scan, what the prior contributed, and along a
+// bare corridor R is about the window's spread: the next prior would then be too weak to hold the
+// pose between equal peaks.
+Eigen::Matrix3d map_covariance(const Eigen::Matrix3d& prior, const Eigen::Matrix3d& R) {
+  const Eigen::Matrix3d P = (prior.inverse() + R.inverse()).inverse();
+  return 0.5 * (P + P.transpose());
+}
+
+Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, double score) {
   Estimate e;
-  e.pose = pose;
+  e.pose = tracker.belief().pose;
   e.long_straight = env.long_straight;
   e.env_measure = env.env_measure;
   e.env_distance = env.env_distance_m;
   e.score = score;
+  e.state = tracker.state();
   return e;
 }
 
+// The paper's baseline: CSM tracking (Algorithm 1) from the odometry prediction, with no regard
+// to the environment; the prior, gate and lost/found rule of tracking.h.
+class CsmLocalizer final : public Localizer {
+ public:
+  CsmLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
+      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
+  const std::string& name() const override { return name_; }
+  void reset(const Pose2& T_map_base, const Pose2& odom) override {
+    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
+  }
+  Estimate update(const LaserScan& scan, const Pose2& odom) override {
+    tracker_.predict(odom);
+    const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
+    if (tracker_.gate(csm.evidence).accepted)
+      tracker_.accept({csm.result.pose, map_covariance(tracker_.predicted().covariance, csm.evidence.covariance)});
+    else
+      tracker_.reject();
+    EnvironmentMeasure not_judged;  // csm does not judge the scene
+    not_judged.long_straight = false;
+    return estimate_of(tracker_, not_judged, csm.result.score);
+  }
+
+ private:
+  std::string name_ = "csm";
+  LocalizerConfig config_;
+  CorrelativeScanMatcher matcher_;
+  Tracker tracker_;
+};
+
 // The paper's method (Algorithms 1-3). Algorithm 3 runs CSM in both branches (eq 10 needs the CSM
-// pose), so the order is: predict, CSM, judge the scene, choose or fuse.
+// pose), so the order is: predict, CSM, gate, judge the scene, choose or fuse.
 class CsmLineFitLocalizer final : public Localizer {
  public:
   CsmLineFitLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), matcher_(field, config.csm) {}
+      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
   const std::string& name() const override { return name_; }
-  void reset(const Pose2& T_map_base, const Pose2& odom) override { predictor_.reset(T_map_base, odom); }
+  void reset(const Pose2& T_map_base, const Pose2& odom) override {
+    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
+  }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
-    const Pose2 predicted = predictor_.predict(odom);
-    const CsmResult csm = matcher_.match(scan, predicted);  // Algorithm 1
-    const EnvironmentMeasure env =                          // Algorithm 3 lines 2-3
+    const Pose2 predicted = tracker_.predict(odom).pose;
+    const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);  // Algorithm 1
+    const EnvironmentMeasure env =                                           // Algorithm 3 lines 2-3
         evaluate_scene_weighted(scan, config_.segmentation, config_.linefit, config_.environment);
-    const Pose2 pose = env.long_straight ? fuse_eq10(csm.pose, predicted, config_.fusion.p)  // eq 10
-                                         : csm.pose;
-    predictor_.commit(pose, odom);
-    return estimate_of(pose, env, csm.score);
+    if (tracker_.gate(csm.evidence).accepted) {
+      const Pose2 pose = env.long_straight ? fuse_eq10(csm.result.pose, predicted, config_.fusion.p)  // eq 10
+                                           : csm.result.pose;
+      tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, csm.evidence.covariance)});
+    } else {
+      tracker_.reject();
+    }
+    return estimate_of(tracker_, env, csm.result.score);
   }
 
  private:
   std::string name_ = "csm_linefit";
   LocalizerConfig config_;
   CorrelativeScanMatcher matcher_;
-  OdometryPredictor predictor_;
+  Tracker tracker_;
 };
 
 // Table 5's comparison: ICP in place of CSM, RANSAC in place of the weighted fit, same rule. The
 // RANSAC generator is seeded per scan from (ransac.seed, scan index), so a scan's lines do not
-// depend on what came before. Score: the ICP inlier rate.
+// depend on what came before. Score: the ICP inlier rate. ICP cannot search, so while lost it
+// starts from a wide CSM search (the only CSM it runs) and the gate reads that match.
 class IcpRansacLocalizer final : public Localizer {
  public:
   IcpRansacLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), icp_(field, config.icp) {}
+      : config_(config),
+        field_(field),
+        icp_(field, config.icp),
+        recovery_(field, config.csm),
+        tracker_(config.gate, config.fusion.odometry) {}
   const std::string& name() const override { return name_; }
   void reset(const Pose2& T_map_base, const Pose2& odom) override {
-    predictor_.reset(T_map_base, odom);
+    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
     scan_index_ = 0;
   }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
-    const Pose2 predicted = predictor_.predict(odom);
-    const IcpResult icp = icp_.match(scan, predicted);
+    const Pose2 predicted = tracker_.predict(odom).pose;
+    Pose2 start = predicted;
+    MatchEvidence evidence;
+    if (tracker_.lost()) {
+      const CsmStep csm = csm_step(recovery_, tracker_, scan, config_.fusion);
+      evidence = csm.evidence;
+      start = csm.result.pose;
+    }
+    const IcpResult icp = icp_.match(scan, start, tracker_.lost() ? nullptr : &tracker_.predicted().covariance);
+    if (!tracker_.lost()) {
+      evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance};
+    }
     std::seed_seq seq{config_.ransac.seed, scan_index_++};
     std::mt19937 rng(seq);
     const EnvironmentMeasure env = evaluate_scene_ransac(scan, config_.ransac, config_.environment, rng);
-    const Pose2 pose = env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p) : icp.pose;
-    predictor_.commit(pose, odom);
-    return estimate_of(pose, env, icp.inlier_rate);
+    if (tracker_.gate(evidence).accepted) {
+      const Pose2 pose = env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p) : icp.pose;
+      tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, evidence.covariance)});
+    } else {
+      tracker_.reject();
+    }
+    return estimate_of(tracker_, env, icp.inlier_rate);
   }
 
  private:
   std::string name_ = "icp_ransac";
   LocalizerConfig config_;
+  const LikelihoodField& field_;
   IcpMatcher icp_;
-  OdometryPredictor predictor_;
+  CorrelativeScanMatcher recovery_;
+  Tracker tracker_;
   std::uint32_t scan_index_ = 0;
 };
 
 // Ours: every scan, a Kalman update of the odometry prediction by the CSM pose with the CSM
 // covariance (pose_fusion.h). No threshold and no p: the gain is large across a corridor and
-// small along a bare one, and changes smoothly as features come into view.
+// small along a bare one, and changes smoothly as features come into view. The prediction's
+// covariance is also the CSM search's prior (eq 2).
 class CsmInfoLocalizer final : public Localizer {
  public:
   CsmInfoLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), matcher_(field, config.csm) {}
+      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
   const std::string& name() const override { return name_; }
   void reset(const Pose2& T_map_base, const Pose2& odom) override {
-    predictor_.reset(T_map_base, odom);
-    belief_.pose = T_map_base;
-    const double st = config_.fusion.initial_translation_sigma_m, sr = config_.fusion.initial_rotation_sigma_rad;
-    belief_.covariance = Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
+    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
   }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
-    const Pose2 increment = between(predictor_.last(), predictor_.predict(odom));
-    const GaussianPose predicted =
-        propagate(belief_, increment, odometry_increment_covariance(increment, config_.fusion.odometry));
-    const CsmResult csm = matcher_.match(scan, predicted.pose);
-    if (csm.ok)
-      belief_ = fuse_information(predicted, csm.pose, csm_measurement_covariance(csm.covariance, config_.fusion)).fused;
-    else
-      belief_ = predicted;
+    const GaussianPose predicted = tracker_.predict(odom);
+    const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
+    if (tracker_.gate(csm.evidence).accepted) {
+      // Found after being lost: the prediction is no prior worth fusing with; restart at the match.
+      tracker_.accept(tracker_.lost() ? GaussianPose{csm.result.pose, csm.evidence.covariance}
+                                      : fuse_information(predicted, csm.result.pose, csm.evidence.covariance).fused);
+    } else {
+      tracker_.reject();
+    }
     const EnvironmentMeasure env =
         evaluate_scene_weighted(scan, config_.segmentation, config_.linefit, config_.environment);
-    predictor_.commit(belief_.pose, odom);
-    return estimate_of(belief_.pose, env, csm.score);
+    return estimate_of(tracker_, env, csm.result.score);
   }
 
  private:
   std::string name_ = "csm_info";
   LocalizerConfig config_;
   CorrelativeScanMatcher matcher_;
-  OdometryPredictor predictor_;
-  GaussianPose belief_;
+  Tracker tracker_;
 };
 
 }  // namespace
@@ -160,7 +223,7 @@ bool is_variant_name(const std::string& name) {
 std::unique_ptr<Localizer> make_localizer(const std::string& name, const LocalizerConfig& config,
                                           const LikelihoodField& field) {
   if (name == "odometry") return std::make_unique<OdometryLocalizer>();
-  if (name == "csm") return std::make_unique<CsmLocalizer>(field, config.csm);
+  if (name == "csm") return std::make_unique<CsmLocalizer>(field, config);
   if (name == "csm_linefit") return std::make_unique<CsmLineFitLocalizer>(field, config);
   if (name == "icp_ransac") return std::make_unique<IcpRansacLocalizer>(field, config);
   if (name == "csm_info") return std::make_unique<CsmInfoLocalizer>(field, config);

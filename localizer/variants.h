@@ -10,6 +10,16 @@
 //                CsmResult::covariance and an odometry noise model) in every scan, so odometry
 //                fills in only the directions the scan leaves open; it reports the weighted-line
 //                judgement of the scene but does not use it
+//
+// Every matching variant keeps a Tracker (tracking.h): the prediction's covariance is eq 2's prior of
+// the CSM search, each match passes the gate or the scan is rejected (the prediction is kept), and
+// a variant that keeps rejecting is lost and widens its search until a match passes with margin.
+// How each variant makes its posterior from an accepted match:
+//   csm          the match, with the match's covariance R
+//   csm_linefit  Algorithm 3 (the match, or eq 10 in a long straight scene), with R
+//   icp_ransac   the ICP pose (from the prediction with eq 2's prior; while lost, ICP from a wide
+//                CSM search), with ICP's σ² H⁻¹ covariance; the gate reads ICP's inlier rate as score
+//   csm_info     the Kalman update of the prediction by the match
 #pragma once
 
 #include <memory>
@@ -24,6 +34,7 @@
 #include "localizer/pose_fusion.h"
 #include "localizer/ransac_line_fit.h"
 #include "localizer/scan_segmentation.h"
+#include "localizer/tracking.h"
 #include "localizer/weighted_line_fit.h"
 
 namespace hallway::localizer {
@@ -37,6 +48,7 @@ struct LocalizerConfig {
   EnvironmentConfig environment;  // ς, d, horizon; all variants that judge the scene
   FusionConfig fusion;            // p of eq 10; the information-weighted fusion of csm_info
   IcpConfig icp;
+  GateConfig gate;  // the gate and the lost/found rule of every matching variant (tracking.h)
 };
 
 // Names accepted by make_localizer, in the order reports list them.

@@ -1,0 +1,86 @@
+#include "localizer/pose_refinement.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace hallway::localizer {
+
+double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector2d& q, Eigen::Vector2d* gradient) {
+  // Cell ix covers [origin + ix·res, origin + (ix + 1)·res); its value sits at the centre.
+  const double u = (q.x() - field.origin_m.x()) / field.resolution_m - 0.5;
+  const double v = (q.y() - field.origin_m.y()) / field.resolution_m - 0.5;
+  if (gradient) gradient->setZero();
+  if (!(u >= 0.0 && v >= 0.0 && u < field.width - 1 && v < field.height - 1)) return 0.0;
+  const int ix = int(u), iy = int(v);
+  const double fx = u - ix, fy = v - iy;
+  const double f00 = field.likelihood_at(ix, iy), f10 = field.likelihood_at(ix + 1, iy);
+  const double f01 = field.likelihood_at(ix, iy + 1), f11 = field.likelihood_at(ix + 1, iy + 1);
+  if (gradient) {
+    gradient->x() = ((1.0 - fy) * (f10 - f00) + fy * (f11 - f01)) / field.resolution_m;
+    gradient->y() = ((1.0 - fx) * (f01 - f00) + fx * (f11 - f10)) / field.resolution_m;
+  }
+  return (1.0 - fy) * ((1.0 - fx) * f00 + fx * f10) + fy * ((1.0 - fx) * f01 + fx * f11);
+}
+
+namespace {
+
+Eigen::Vector3d delta(const Pose2& a, const Pose2& b) { return {a.x - b.x, a.y - b.y, wrap_angle(a.theta - b.theta)}; }
+
+// The search's objective on the interpolated field: mean likelihood − ½ · prior penalty.
+double objective(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points, const Pose2& x,
+                 const RefinementProblem& p) {
+  double sum = 0.0;
+  for (const auto& q : points) sum += interpolated_likelihood(field, x.transform(q), nullptr);
+  const Eigen::Vector3d d = delta(x, p.predicted);
+  return sum / double(points.size()) - 0.5 * d.dot(p.prior_information * d);
+}
+
+}  // namespace
+
+RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+                             const RefinementProblem& p) {
+  RefinementResult out;
+  out.pose = p.lattice_pose;
+  if (points.empty()) return out;
+  out.objective_lattice = out.objective = objective(field, points, p.lattice_pose, p);
+  const double inv_n = 1.0 / double(points.size());
+  Pose2 x = p.lattice_pose;
+  for (int it = 0; it < p.max_iterations; ++it) {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const double c = std::cos(x.theta), s = std::sin(x.theta);
+    for (const auto& q : points) {
+      Eigen::Vector2d grad;
+      const double f = interpolated_likelihood(field, x.transform(q), &grad);
+      // r = 1 − f; ∂r/∂(x, y, θ) = −∇f · ∂q/∂(x, y, θ).
+      const Eigen::Vector3d J(-grad.x(), -grad.y(),
+                              -(grad.x() * (-s * q.x() - c * q.y()) + grad.y() * (c * q.x() - s * q.y())));
+      H += inv_n * J * J.transpose();
+      g += inv_n * J * (1.0 - f);
+    }
+    H += p.prior_information;
+    g += p.prior_information * delta(x, p.predicted);
+    H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
+    const Eigen::Vector3d step = -H.ldlt().solve(g);
+    if (!step.allFinite()) break;
+    const Pose2 next{std::clamp(x.x + step.x(), p.lattice_pose.x - p.half_cell_m, p.lattice_pose.x + p.half_cell_m),
+                     std::clamp(x.y + step.y(), p.lattice_pose.y - p.half_cell_m, p.lattice_pose.y + p.half_cell_m),
+                     wrap_angle(p.lattice_pose.theta + std::clamp(wrap_angle(x.theta + step.z() - p.lattice_pose.theta),
+                                                                  -p.half_step_rad, p.half_step_rad))};
+    const bool small = std::abs(next.x - x.x) < 1e-5 && std::abs(next.y - x.y) < 1e-5 &&
+                       std::abs(wrap_angle(next.theta - x.theta)) < 1e-6;
+    x = next;
+    out.iterations = it + 1;
+    if (small) break;
+  }
+  const double j = objective(field, points, x, p);
+  if (j >= out.objective_lattice) {
+    out.pose = x;
+    out.objective = j;
+    out.improved = j > out.objective_lattice;
+  }
+  return out;
+}
+
+}  // namespace hallway::localizer

@@ -1,0 +1,47 @@
+// Sub-cell poses (issue 9, item 2). The correlative search answers on a lattice: translations in
+// whole cells from the prediction, rotations in whole steps. The lattice winner is refined
+// continuously, as Cartographer refines its correlative answer with Ceres: Gauss-Newton on
+//   E(x) = (1/n) Σ_i (1 − f(T(x) p_i))² + (w / β) (x − x_pred)ᵀ Λ (x − x_pred),
+// f the likelihood field interpolated bilinearly between cell centres, Λ the block-diagonal
+// information of the motion prior (eq 2, as in the search; w = prior_weight, β =
+// score_to_log_likelihood) or zero without a prior. Each step is clamped to the winning cell and
+// step (within ± half a cell and ± half a rotation step of the lattice pose): the search has
+// already decided which cell holds the answer, the refinement only places it inside.
+// The refined pose is kept only when it does not lower the search's own objective (mean bilinear
+// likelihood minus the prior penalty) against the lattice pose, so refinement never makes a
+// match worse by the measure that chose it.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "localizer/likelihood_field.h"
+#include "localizer/pose2.h"
+
+namespace hallway::localizer {
+
+struct RefinementProblem {
+  Pose2 lattice_pose;  // the search's winner, T_map_base
+  Pose2 predicted;     // the prior's mean
+  // (w / β) · Σ⁻¹ of the prior, block-diagonal; zero: no prior.
+  Eigen::Matrix3d prior_information = Eigen::Matrix3d::Zero();
+  double half_cell_m = 0.025;    // translation bound around lattice_pose, per axis
+  double half_step_rad = 0.001;  // rotation bound around lattice_pose
+  int max_iterations = 8;
+};
+
+struct RefinementResult {
+  Pose2 pose;  // refined (or lattice_pose when refinement did not help)
+  bool improved = false;
+  int iterations = 0;
+  double objective_lattice = 0.0;  // mean bilinear likelihood − prior penalty, at lattice_pose
+  double objective = 0.0;          // ... at pose
+};
+
+// Bilinear likelihood at a map point and its gradient (per metre); 0 outside the grid.
+double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector2d& q_map, Eigen::Vector2d* gradient);
+
+RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
+                             const RefinementProblem& problem);
+
+}  // namespace hallway::localizer

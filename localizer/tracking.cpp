@@ -1,0 +1,97 @@
+#include "localizer/tracking.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+
+namespace hallway::localizer {
+
+const char* track_state_name(TrackState state) {
+  switch (state) {
+    case TrackState::kTracking:
+      return "tracking";
+    case TrackState::kRejected:
+      return "rejected";
+    case TrackState::kLost:
+      return "lost";
+  }
+  return "tracking";
+}
+
+double max_translation_sigma(const Eigen::Matrix3d& covariance) {
+  const Eigen::Matrix2d c = 0.5 * (covariance.topLeftCorner<2, 2>() + covariance.topLeftCorner<2, 2>().transpose());
+  return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues()(1)));
+}
+
+GateVerdict gate_match(const MatchEvidence& m, const GaussianPose& predicted, bool lost, const GateConfig& g) {
+  GateVerdict v;
+  const double margin = lost ? g.found_margin : 0.0;
+  if (!m.ok || !m.covariance.allFinite()) {
+    v.reason = "no match";
+    return v;
+  }
+  const Eigen::Vector3d nu(m.pose.x - predicted.pose.x, m.pose.y - predicted.pose.y,
+                           wrap_angle(m.pose.theta - predicted.pose.theta));
+  const Eigen::Matrix3d S = predicted.covariance + m.covariance;
+  v.mahalanobis = std::sqrt(std::max(0.0, nu.dot(S.inverse() * nu)));
+  if (m.score < g.min_score + margin) {
+    v.reason = "score";
+  } else if (m.matching_rate < g.min_matching_rate + margin) {
+    v.reason = "matching rate";
+  } else if (max_translation_sigma(m.covariance) > g.max_translation_sigma_m) {
+    v.reason = "spread";
+  } else if (!lost && !(v.mahalanobis <= g.max_mahalanobis)) {
+    v.reason = "jump";
+  } else {
+    v.accepted = true;
+  }
+  return v;
+}
+
+void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance) {
+  belief_ = {T_map_base, covariance};
+  predicted_ = belief_;
+  odom_ = odom;
+  state_ = TrackState::kTracking;
+  consecutive_rejections_ = 0;
+}
+
+const GaussianPose& Tracker::predict(const Pose2& odom) {
+  const Pose2 u = between(odom_, odom);
+  predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
+  odom_ = odom;
+  if (!lost() && max_translation_sigma(predicted_.covariance) > gate_.lost_translation_sigma_m) {
+    state_ = TrackState::kLost;
+  }
+  prior_ = predicted_.covariance;
+  if (lost()) {
+    const double l = gate_.lost_linear_window_m, a = gate_.lost_angular_window_rad;
+    prior_ += Eigen::Vector3d(l * l, l * l, a * a).asDiagonal();
+  }
+  return predicted_;
+}
+
+MatchOptions Tracker::match_options() const {
+  MatchOptions o;
+  o.prior_covariance = &prior_;
+  if (lost()) {
+    o.linear_window_m = gate_.lost_linear_window_m;
+    o.angular_window_rad = gate_.lost_angular_window_rad;
+  }
+  return o;
+}
+
+void Tracker::accept(const GaussianPose& posterior) {
+  belief_ = posterior;
+  state_ = TrackState::kTracking;
+  consecutive_rejections_ = 0;
+}
+
+void Tracker::reject() {
+  belief_ = predicted_;
+  ++consecutive_rejections_;
+  if (lost()) return;
+  state_ = consecutive_rejections_ >= gate_.lost_after_rejections ? TrackState::kLost : TrackState::kRejected;
+}
+
+}  // namespace hallway::localizer

@@ -1,0 +1,105 @@
+// Tracking health shared by the matching variants (issue 9, items 1, 3, 4): the belief with its
+// covariance, eq 2's motion prior for the matcher, the gate that refuses an unreliable match, and
+// the lost/found states with a widened search.
+//
+// Belief. Every matching variant keeps a Gaussian belief (pose, P). Per scan, P is propagated
+// through the odometry increment with the odometry noise model (pose_fusion.h):
+// P⁻ = J P Jᵀ + Q(u). P⁻ is the covariance of the prediction, and is the motion prior
+// p(x_t | x_{t-1}, u) of eq 2 handed to the matcher (its mean is the prediction).
+//
+// Gate (TrackingConfig::gate). A match is accepted only when all of these hold:
+//   1. score ≥ min_score and matching rate ≥ min_matching_rate: enough of the scan lies on the map;
+//   2. the match's largest translation σ ≤ max_translation_sigma_m: the score surface has a peak;
+//   3. the jump is plausible: √(νᵀ (P⁻ + R)⁻¹ ν) ≤ max_mahalanobis, ν = match ⊖ prediction,
+//      R the match's covariance.
+// A rejected match leaves the belief at the prediction (P keeps growing), and the scan is marked
+// rejected. Rule 3 is what catches a jump to a wrong corridor peak; rules 1-2 catch scans that do
+// not fit the map at all (a blinded lidar, a place that is not in the map).
+//
+// Lost and found. After lost_after_rejections consecutive rejections, or when the predicted
+// translation σ exceeds lost_translation_sigma_m, the variant is lost: it searches a wider window
+// (lost_linear_window_m, lost_angular_window_deg) around the prediction, and the prior is widened
+// by the window (P⁻ + diag(window², window², angular window²)): a lost tracker's prediction is known
+// to be off, so the prior may only break ties, not hold the pose. The Mahalanobis rule is waived. It is found, and
+// tracking again, at the first match that passes rules 1-2 with margin (score and matching rate found_margin above the
+// minimums). While lost the output is the prediction.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "localizer/correlative_scan_matcher.h"
+#include "localizer/pose2.h"
+#include "localizer/pose_fusion.h"
+
+namespace hallway::localizer {
+
+enum class TrackState { kTracking, kRejected, kLost };
+const char* track_state_name(TrackState state);  // "tracking", "rejected", "lost"
+
+struct GateConfig {
+  double min_score = 0.25;                    // mean likelihood of the endpoints at the match, [0, 1]
+  double min_matching_rate = 0.30;            // endpoints within one cell of an occupied cell, [0, 1]
+  double max_translation_sigma_m = 0.5;       // largest σ of the match's translation covariance
+  double max_mahalanobis = 5.0;               // jump against P⁻ + R (√ of χ², 3 dof: 5 ≈ p 1e-5)
+  int lost_after_rejections = 10;             // consecutive rejected scans
+  double lost_translation_sigma_m = 0.5;      // predicted σ (largest, translation) beyond which it is lost
+  double lost_linear_window_m = 2.0;          // ± search window while lost
+  double lost_angular_window_rad = 0.785398;  // ± 45 deg
+  double found_margin = 0.10;                 // found: score and matching rate this much above the minimums
+};
+
+struct MatchEvidence {
+  bool ok = false;  // the matcher produced a pose
+  Pose2 pose;
+  double score = 0.0;
+  double matching_rate = 0.0;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // R
+};
+
+struct GateVerdict {
+  bool accepted = false;
+  double mahalanobis = 0.0;
+  const char* reason = "";  // why rejected: "no match", "score", "matching rate", "spread", "jump"
+};
+
+// Rules 1-3 (lost: 1-2 with found_margin added to the minimums, no rule 3).
+GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted, bool lost, const GateConfig& config);
+
+// The belief and the state machine. Variants call predict(), search with prior()/options(), gate,
+// then accept() or reject().
+class Tracker {
+ public:
+  Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry) : gate_(gate), odometry_(odometry) {}
+
+  void reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance);
+  // The prediction at odometry pose odom: last belief ⊕ increment, P⁻ = J P Jᵀ + Q.
+  const GaussianPose& predict(const Pose2& odom);
+  const GaussianPose& predicted() const { return predicted_; }
+  // The matcher's options for this scan: eq 2's prior P⁻ and, while lost, the wide window.
+  MatchOptions match_options() const;
+  GateVerdict gate(const MatchEvidence& match) const { return gate_match(match, predicted_, lost(), gate_); }
+  // The belief after an accepted match (the variant's own rule makes the posterior).
+  void accept(const GaussianPose& posterior);
+  // A refused match: the belief stays at the prediction.
+  void reject();
+
+  bool lost() const { return state_ == TrackState::kLost; }
+  TrackState state() const { return state_; }
+  const GaussianPose& belief() const { return belief_; }
+  const GateConfig& gate_config() const { return gate_; }
+
+ private:
+  GateConfig gate_;
+  OdometryNoiseModel odometry_;
+  GaussianPose belief_, predicted_;
+  Eigen::Matrix3d prior_ = Eigen::Matrix3d::Zero();  // the search's prior of this scan
+  Pose2 odom_;
+  TrackState state_ = TrackState::kTracking;
+  int consecutive_rejections_ = 0;
+};
+
+// Largest σ of a covariance's translation block.
+double max_translation_sigma(const Eigen::Matrix3d& covariance);
+
+}  // namespace hallway::localizer
