@@ -55,6 +55,12 @@ const std::vector<LocalizerKey>& localizer_keys() {
       {"localizer.gate.lost_angular_window_deg",
        [](const B& b) -> SettingValue { return rad_to_deg(b.config.gate.lost_angular_window_rad); }, "30"},
       {"localizer.gate.found_margin", [](const B& b) -> SettingValue { return b.config.gate.found_margin; }, "0.2"},
+      {"localizer.gate.found_after_scans",
+       [](const B& b) -> SettingValue { return double(b.config.gate.found_after_scans); }, "5"},
+      {"localizer.gate.found_agreement_m", [](const B& b) -> SettingValue { return b.config.gate.found_agreement_m; },
+       "0.2"},
+      {"localizer.gate.found_agreement_deg",
+       [](const B& b) -> SettingValue { return rad_to_deg(b.config.gate.found_agreement_rad); }, "5"},
       // segmentation (SegmentationConfig)
       {"localizer.segmentation.max_missing_beams",
        [](const B& b) -> SettingValue { return double(b.config.segmentation.max_missing_beams); }, "2"},

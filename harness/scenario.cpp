@@ -107,6 +107,9 @@ void read_gate(YamlMap& c, localizer::GateConfig& g) {
   g.lost_linear_window_m = c.number("lost_linear_window_m", g.lost_linear_window_m, 0.0, 10.0, true);
   g.lost_angular_window_rad = c.degrees("lost_angular_window_deg", g.lost_angular_window_rad, 0.0, 180.0, true);
   g.found_margin = c.number("found_margin", g.found_margin, 0.0, 1.0);
+  g.found_after_scans = c.integer("found_after_scans", g.found_after_scans, 1, 1000);
+  g.found_agreement_m = c.number("found_agreement_m", g.found_agreement_m, 0.0, 10.0, true);
+  g.found_agreement_rad = c.degrees("found_agreement_deg", g.found_agreement_rad, 0.0, 180.0, true);
 }
 
 void read_segmentation(YamlMap& c, localizer::SegmentationConfig& g) {

@@ -38,7 +38,7 @@ GateVerdict gate_match(const MatchEvidence& m, const GaussianPose& predicted, bo
     v.reason = "score";
   } else if (m.matching_rate < g.min_matching_rate + margin) {
     v.reason = "matching rate";
-  } else if (max_translation_sigma(m.covariance) > g.max_translation_sigma_m) {
+  } else if (m.spread_matters && max_translation_sigma(m.covariance) > g.max_translation_sigma_m) {
     v.reason = "spread";
   } else if (!lost && !(v.mahalanobis <= g.max_mahalanobis)) {
     v.reason = "jump";
@@ -54,6 +54,7 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
   odom_ = odom;
   state_ = TrackState::kTracking;
   consecutive_rejections_ = 0;
+  candidate_hits_ = 0;
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom) {
@@ -82,12 +83,28 @@ MatchOptions Tracker::match_options() const {
 }
 
 void Tracker::accept(const GaussianPose& posterior) {
+  if (lost()) {
+    const Pose2 expected = candidate_ * between(candidate_odom_, odom_);
+    const bool agrees =
+        candidate_hits_ > 0 &&
+        std::hypot(posterior.pose.x - expected.x, posterior.pose.y - expected.y) <= gate_.found_agreement_m &&
+        std::abs(wrap_angle(posterior.pose.theta - expected.theta)) <= gate_.found_agreement_rad;
+    candidate_hits_ = agrees ? candidate_hits_ + 1 : 1;
+    candidate_ = posterior.pose;
+    candidate_odom_ = odom_;
+    if (candidate_hits_ < gate_.found_after_scans) {
+      belief_ = predicted_;
+      return;
+    }
+  }
   belief_ = posterior;
   state_ = TrackState::kTracking;
   consecutive_rejections_ = 0;
+  candidate_hits_ = 0;
 }
 
 void Tracker::reject() {
+  candidate_hits_ = 0;
   belief_ = predicted_;
   ++consecutive_rejections_;
   if (lost()) return;

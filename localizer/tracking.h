@@ -20,9 +20,13 @@
 // translation σ exceeds lost_translation_sigma_m, the variant is lost: it searches a wider window
 // (lost_linear_window_m, lost_angular_window_deg) around the prediction, and the prior is widened
 // by the window (P⁻ + diag(window², window², angular window²)): a lost tracker's prediction is known
-// to be off, so the prior may only break ties, not hold the pose. The Mahalanobis rule is waived. It is found, and
-// tracking again, at the first match that passes rules 1-2 with margin (score and matching rate found_margin above the
-// minimums). While lost the output is the prediction.
+// to be off, so the prior may only break ties, not hold the pose. The Mahalanobis rule is waived.
+// A match that passes rules 1-2 with margin (score and matching rate found_margin above the
+// minimums) is a candidate; the tracker is found, and tracking again, when found_after_scans
+// consecutive candidates agree with each other through the odometry (each within
+// found_agreement_m and found_agreement_rad of the previous candidate ⊕ the odometry increment).
+// One good-looking match in a building of repeated corridors is no proof: several that move as
+// the wheels say are much harder to fake. While lost the output is the prediction.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +51,9 @@ struct GateConfig {
   double lost_linear_window_m = 2.0;          // ± search window while lost
   double lost_angular_window_rad = 0.785398;  // ± 45 deg
   double found_margin = 0.10;                 // found: score and matching rate this much above the minimums
+  int found_after_scans = 3;                  // consecutive candidates that agree through the odometry
+  double found_agreement_m = 0.10;            // ... within this translation
+  double found_agreement_rad = 0.0349066;     // ... and this rotation (2 deg)
 };
 
 struct MatchEvidence {
@@ -55,6 +62,9 @@ struct MatchEvidence {
   double score = 0.0;
   double matching_rate = 0.0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // R
+  // Rule 2 applies to a search's answer (CSM), whose spread says the peak is not unique. ICP leaves
+  // a degenerate direction at its start, so its large variance there is no sign of a wrong answer.
+  bool spread_matters = true;
 };
 
 struct GateVerdict {
@@ -79,7 +89,9 @@ class Tracker {
   // The matcher's options for this scan: eq 2's prior P⁻ and, while lost, the wide window.
   MatchOptions match_options() const;
   GateVerdict gate(const MatchEvidence& match) const { return gate_match(match, predicted_, lost(), gate_); }
-  // The belief after an accepted match (the variant's own rule makes the posterior).
+  // The belief after an accepted match (the variant's own rule makes the posterior). While lost,
+  // an accepted match is a candidate, and the belief stays at the prediction until the candidates
+  // agree (see above).
   void accept(const GaussianPose& posterior);
   // A refused match: the belief stays at the prediction.
   void reject();
@@ -97,6 +109,9 @@ class Tracker {
   Pose2 odom_;
   TrackState state_ = TrackState::kTracking;
   int consecutive_rejections_ = 0;
+  // While lost: the last candidate, the odometry at it, and how many agreeing candidates in a row.
+  Pose2 candidate_, candidate_odom_;
+  int candidate_hits_ = 0;
 };
 
 // Largest σ of a covariance's translation block.

@@ -150,7 +150,7 @@ class IcpRansacLocalizer final : public Localizer {
     }
     const IcpResult icp = icp_.match(scan, start, tracker_.lost() ? nullptr : &tracker_.predicted().covariance);
     if (!tracker_.lost()) {
-      evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance};
+      evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
     }
     std::seed_seq seq{config_.ransac.seed, scan_index_++};
     std::mt19937 rng(seq);
@@ -190,7 +190,7 @@ class CsmInfoLocalizer final : public Localizer {
     const GaussianPose predicted = tracker_.predict(odom);
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
     if (tracker_.gate(csm.evidence).accepted) {
-      // Found after being lost: the prediction is no prior worth fusing with; restart at the match.
+      // While lost the prediction is no prior worth fusing with: a candidate is the match itself.
       tracker_.accept(tracker_.lost() ? GaussianPose{csm.result.pose, csm.evidence.covariance}
                                       : fuse_information(predicted, csm.result.pose, csm.evidence.covariance).fused);
     } else {
