@@ -97,6 +97,10 @@ const std::vector<std::pair<std::string, Getter>>& metric_table() {
       {"matching_rate", [](const ReplayVariantMetrics& m) { return std::optional(m.matching_rate); }},
       {"eq13_translation_percent", [](const ReplayVariantMetrics& m) { return m.eq13_translation_percent; }},
       {"eq13_rotation_percent", [](const ReplayVariantMetrics& m) { return m.eq13_rotation_percent; }},
+      {"tracking_rejected_scans",
+       [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.rejected_scans); }},
+      {"tracking_lost_episodes", [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.lost_episodes); }},
+      {"tracking_lost_scans", [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.lost_scans); }},
   };
   return table;
 }

@@ -161,6 +161,8 @@ std::string accuracy_markdown(const ReplayResult& r) {
       "\nEq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
       "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
       "corrected keyframes.\n\n";
+  if (const auto it = r.score.variants.find("csm_linefit"); it != r.score.variants.end())
+    md += paper_claim_markdown(it->second.eq13_translation_percent, it->second.eq13_rotation_percent);
   return md;
 }
 

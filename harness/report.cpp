@@ -4,6 +4,17 @@
 
 namespace hallway::harness {
 
+std::string paper_claim_markdown(const std::optional<double>& t, const std::optional<double>& r) {
+  if (!t || !r) return "";
+  auto word = [](double p) { return p < 100.0 ? "better than" : (p > 100.0 ? "worse than" : "the same as"); };
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "**The paper's claim, as measured here:** `csm_linefit` is %s `csm` in translation (eq 13 %.1f %%) "
+                "and %s `csm` in rotation (%.1f %%); the paper reports a decrease in both (72.7 %% / 74.2 %%).\n\n",
+                word(*t), *t, word(*r), *r);
+  return line;
+}
+
 Json variant_json(const VariantMetrics& m) {
   Json j = Json::object();
   j["rmse_translation_m"] = m.rmse_translation_m;
@@ -125,6 +136,8 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
   md +=
       "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
       "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).\n\n";
+  if (const auto it = r.mean.find("csm_linefit"); it != r.mean.end())
+    md += paper_claim_markdown(it->second.eq13_translation_percent, it->second.eq13_rotation_percent);
   md += "## Cost (the paper's Table 5)\n\n";
   md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
   for (const auto& name : r.variants) {

@@ -44,6 +44,11 @@ void add_cost_json(Json& j, const M& m) {
   j["tracking"] = t;
 }
 
+// One sentence on the paper's claim as this run measured it: whether csm_linefit's eq 13 against csm
+// is a decrease (the paper's claim) or an increase, in translation and rotation; empty without both.
+std::string paper_claim_markdown(const std::optional<double>& translation_percent,
+                                 const std::optional<double>& rotation_percent);
+
 // metrics.json's `expect` block and report.md's "Expectations" section (empty without checks).
 Json expect_json(const std::string& margin_note, const std::vector<Check>& checks);
 std::string expect_markdown(const std::string& margin_note, const std::vector<Check>& checks, bool passed);

@@ -10,9 +10,9 @@ route:
 variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-14 plus 30 %
-    (csm 0.0867 m / 0.071 deg, csm_linefit 0.0741 m / 0.045 deg, icp_ransac 0.0216 m / 0.007 deg, csm_info 0.0472 m / 0.036 deg).
-  csm: {max_rmse_translation_m: 0.113, max_rmse_rotation_deg: 0.0928}
-  csm_linefit: {max_rmse_translation_m: 0.0964, max_rmse_rotation_deg: 0.0586}
-  icp_ransac: {max_rmse_translation_m: 0.028, max_rmse_rotation_deg: 0.00902}
-  csm_info: {max_rmse_translation_m: 0.0613, max_rmse_rotation_deg: 0.0466}
+    Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
+    (csm 0.0228 m / 0.005 deg, csm_linefit 0.0235 m / 0.011 deg, icp_ransac 0.0223 m / 0.006 deg, csm_info 0.0249 m / 0.008 deg).
+  csm: {max_rmse_translation_m: 0.0296, max_rmse_rotation_deg: 0.0069}
+  csm_linefit: {max_rmse_translation_m: 0.0305, max_rmse_rotation_deg: 0.0137}
+  icp_ransac: {max_rmse_translation_m: 0.029, max_rmse_rotation_deg: 0.00838}
+  csm_info: {max_rmse_translation_m: 0.0323, max_rmse_rotation_deg: 0.011}

@@ -10,9 +10,9 @@ route:
 variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-14 plus 30 %
-    (csm 0.0277 m / 0.107 deg, csm_linefit 0.0227 m / 0.071 deg, icp_ransac 0.0075 m / 0.013 deg, csm_info 0.0139 m / 0.044 deg).
-  csm: {max_rmse_translation_m: 0.0361, max_rmse_rotation_deg: 0.139}
-  csm_linefit: {max_rmse_translation_m: 0.0295, max_rmse_rotation_deg: 0.0917}
-  icp_ransac: {max_rmse_translation_m: 0.00971, max_rmse_rotation_deg: 0.0166}
-  csm_info: {max_rmse_translation_m: 0.018, max_rmse_rotation_deg: 0.0569}
+    Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
+    (csm 0.0061 m / 0.011 deg, csm_linefit 0.0068 m / 0.014 deg, icp_ransac 0.0073 m / 0.012 deg, csm_info 0.0085 m / 0.017 deg).
+  csm: {max_rmse_translation_m: 0.00796, max_rmse_rotation_deg: 0.0148}
+  csm_linefit: {max_rmse_translation_m: 0.00885, max_rmse_rotation_deg: 0.0176}
+  icp_ransac: {max_rmse_translation_m: 0.00955, max_rmse_rotation_deg: 0.0161}
+  csm_info: {max_rmse_translation_m: 0.011, max_rmse_rotation_deg: 0.0216}

@@ -11,11 +11,9 @@ route:
 variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-14 plus 30 %
-    (csm 0.0319 m / 0.153 deg, csm_linefit 0.0271 m / 0.101 deg, icp_ransac 0.0207 m / 0.059 deg, csm_info 0.0173 m / 0.072 deg).
-    The map world's boxes have their faces on cell edges, half a cell from the cell centres the
-    likelihood field measures to, which is why csm does a little worse here than in office_loop.
-  csm: {max_rmse_translation_m: 0.0414, max_rmse_rotation_deg: 0.199}
-  csm_linefit: {max_rmse_translation_m: 0.0353, max_rmse_rotation_deg: 0.131}
-  icp_ransac: {max_rmse_translation_m: 0.0269, max_rmse_rotation_deg: 0.0768}
-  csm_info: {max_rmse_translation_m: 0.0225, max_rmse_rotation_deg: 0.0931}
+    Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-15 plus 30 %
+    (csm 0.0167 m / 0.084 deg, csm_linefit 0.0149 m / 0.069 deg, icp_ransac 0.0205 m / 0.059 deg, csm_info 0.0126 m / 0.065 deg).
+  csm: {max_rmse_translation_m: 0.0217, max_rmse_rotation_deg: 0.109}
+  csm_linefit: {max_rmse_translation_m: 0.0194, max_rmse_rotation_deg: 0.0892}
+  icp_ransac: {max_rmse_translation_m: 0.0266, max_rmse_rotation_deg: 0.0767}
+  csm_info: {max_rmse_translation_m: 0.0163, max_rmse_rotation_deg: 0.0842}

@@ -53,13 +53,25 @@ hallway_test(test_mapping
   SOURCES test_mapping.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
-# Real-log replay: all of ACES, every variant, the bounds of tests/expect/replay_aces.yaml (exit 0).
-add_test(NAME replay_aces
-         COMMAND hallway replay ${PROJECT_SOURCE_DIR}/../shared/datasets/aces
-                 --out ${CMAKE_BINARY_DIR}/replay_results --no-figures
-                 --expect ${PROJECT_SOURCE_DIR}/tests/expect/replay_aces.yaml
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(replay_aces PROPERTIES TIMEOUT 900)
+# Real-log replays: all of ACES and Intel, every variant, and one faulted replay of each (the two
+# fused variants under one injected fault), against the bounds of tests/expect/ (exit 0).
+set(HALLWAY_DATASETS ${PROJECT_SOURCE_DIR}/../shared/datasets)
+function(hallway_replay_test name dataset expect)
+  add_test(NAME ${name}
+           COMMAND hallway replay ${HALLWAY_DATASETS}/${dataset}
+                   --out ${CMAKE_BINARY_DIR}/replay_results/${name} --no-figures
+                   --expect ${PROJECT_SOURCE_DIR}/tests/expect/${expect} ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+endfunction()
+hallway_replay_test(replay_aces aces replay_aces.yaml)
+hallway_replay_test(replay_intel intel replay_intel.yaml)
+hallway_replay_test(replay_aces_dropout aces replay_aces_dropout.yaml
+                    --variants csm_linefit,csm_info --beam-dropout 0.5)
+hallway_replay_test(replay_intel_every4 intel replay_intel_every4.yaml
+                    --variants csm_linefit,csm_info --every 4)
+hallway_replay_test(replay_aces_start_offset aces replay_aces_start_offset.yaml
+                    --variants csm,csm_linefit,csm_info --start-offset 1,0,20)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
 foreach(scenario corridor70 corridor70_bare office_loop office_loop_map)

@@ -1,25 +1,42 @@
-# Bounds that CI (CTest replay_aces) asserts on `hallway replay ../shared/datasets/aces` with every
-# variant. The replay is deterministic (no wall-clock figure is bounded), so the margin only absorbs
-# small changes of the localizer code; bounds are never loosened to make a run pass.
+# Bounds that CI asserts on `hallway replay ../shared/datasets/aces` with every variant.
+# The replay is deterministic (no wall-clock figure is bounded), so the margin only absorbs small
+# changes of the localizer code; bounds are never loosened to make a run pass.
 #
-# Measured 2026-12-14 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
-#   csm_info     APE 0.0729 m 0.817 deg, relations 0.0434 m 0.571 deg, matching rate 0.785
-#   csm, csm_linefit, icp_ransac lose track in the first long corridor (about scan 390) and are
-#   not bounded on accuracy: their errors are those of a lost tracker (tens of metres).
+# Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
+#   odometry     APE 9.8986 m 31.002 deg, relations 0.5502 m 2.331 deg, matching rate 0.046, rejected 0, lost 0
+#   csm          APE 0.0658 m 0.877 deg, relations 0.0419 m 0.376 deg, matching rate 0.883, rejected 9, lost 0
+#   csm_linefit  APE 0.0689 m 1.127 deg, relations 0.0421 m 0.546 deg, matching rate 0.873, rejected 11, lost 0
+#   icp_ransac   APE 0.2577 m 0.837 deg, relations 0.0484 m 0.596 deg, matching rate 0.851, rejected 93, lost 97
+#   csm_info     APE 0.0764 m 0.890 deg, relations 0.0425 m 0.375 deg, matching rate 0.864, rejected 9, lost 0
 dataset: aces
-margin: "Set from the measurement of 2026-12-14: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant must score the 1277 relations inside the replay."
+margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
 odometry:
   min_relations_count: 1277
 csm:
   min_relations_count: 1277
+  max_ape_rmse_translation_m: 0.0823
+  max_ape_rmse_rotation_deg: 1.1
+  max_relations_translation_mean_m: 0.0524
+  max_relations_rotation_mean_deg: 0.471
+  min_matching_rate: 0.833
 csm_linefit:
   min_relations_count: 1277
+  max_ape_rmse_translation_m: 0.0861
+  max_ape_rmse_rotation_deg: 1.41
+  max_relations_translation_mean_m: 0.0526
+  max_relations_rotation_mean_deg: 0.682
+  min_matching_rate: 0.823
 icp_ransac:
   min_relations_count: 1277
+  max_ape_rmse_translation_m: 0.322
+  max_ape_rmse_rotation_deg: 1.05
+  max_relations_translation_mean_m: 0.0605
+  max_relations_rotation_mean_deg: 0.745
+  min_matching_rate: 0.801
 csm_info:
   min_relations_count: 1277
-  max_ape_rmse_translation_m: 0.091
-  max_ape_rmse_rotation_deg: 1.02
-  max_relations_translation_mean_m: 0.054
-  max_relations_rotation_mean_deg: 0.71
-  min_matching_rate: 0.735
+  max_ape_rmse_translation_m: 0.0955
+  max_ape_rmse_rotation_deg: 1.11
+  max_relations_translation_mean_m: 0.0532
+  max_relations_rotation_mean_deg: 0.469
+  min_matching_rate: 0.814

@@ -1,0 +1,42 @@
+# Bounds that CI asserts on `hallway replay ../shared/datasets/intel` with every variant.
+# The replay is deterministic (no wall-clock figure is bounded), so the margin only absorbs small
+# changes of the localizer code; bounds are never loosened to make a run pass.
+#
+# Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
+#   odometry     APE 25.8575 m 102.774 deg, relations 7.3702 m 39.166 deg, matching rate 0.056, rejected 0, lost 0
+#   csm          APE 0.0639 m 0.850 deg, relations 0.0332 m 0.393 deg, matching rate 0.937, rejected 0, lost 0
+#   csm_linefit  APE 0.0669 m 0.895 deg, relations 0.0345 m 0.470 deg, matching rate 0.928, rejected 0, lost 0
+#   icp_ransac   APE 0.0576 m 0.871 deg, relations 0.0278 m 0.445 deg, matching rate 0.945, rejected 21, lost 3
+#   csm_info     APE 0.0882 m 1.096 deg, relations 0.0393 m 0.481 deg, matching rate 0.894, rejected 24, lost 3
+dataset: intel
+margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
+odometry:
+  min_relations_count: 2984
+csm:
+  min_relations_count: 2984
+  max_ape_rmse_translation_m: 0.0799
+  max_ape_rmse_rotation_deg: 1.06
+  max_relations_translation_mean_m: 0.0415
+  max_relations_rotation_mean_deg: 0.491
+  min_matching_rate: 0.887
+csm_linefit:
+  min_relations_count: 2984
+  max_ape_rmse_translation_m: 0.0836
+  max_ape_rmse_rotation_deg: 1.12
+  max_relations_translation_mean_m: 0.0431
+  max_relations_rotation_mean_deg: 0.587
+  min_matching_rate: 0.878
+icp_ransac:
+  min_relations_count: 2984
+  max_ape_rmse_translation_m: 0.0719
+  max_ape_rmse_rotation_deg: 1.09
+  max_relations_translation_mean_m: 0.0348
+  max_relations_rotation_mean_deg: 0.556
+  min_matching_rate: 0.895
+csm_info:
+  min_relations_count: 2984
+  max_ape_rmse_translation_m: 0.11
+  max_ape_rmse_rotation_deg: 1.37
+  max_relations_translation_mean_m: 0.0491
+  max_relations_rotation_mean_deg: 0.602
+  min_matching_rate: 0.844

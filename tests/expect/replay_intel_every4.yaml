@@ -1,0 +1,23 @@
+# Bounds that CI asserts on `hallway replay ../shared/datasets/intel` --variants csm_linefit,csm_info --every 4 (every 4th scan, odometry unchanged).
+# The replay is deterministic (no wall-clock figure is bounded), so the margin only absorbs small
+# changes of the localizer code; bounds are never loosened to make a run pass.
+#
+# Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
+#   csm_linefit  APE 0.0623 m 1.014 deg, relations 0.0405 m 0.585 deg, matching rate 0.907, rejected 2, lost 0
+#   csm_info     APE 0.0758 m 0.935 deg, relations 0.0442 m 0.452 deg, matching rate 0.891, rejected 10, lost 0
+dataset: intel
+margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
+csm_linefit:
+  min_relations_count: 140
+  max_ape_rmse_translation_m: 0.0779
+  max_ape_rmse_rotation_deg: 1.27
+  max_relations_translation_mean_m: 0.0506
+  max_relations_rotation_mean_deg: 0.731
+  min_matching_rate: 0.857
+csm_info:
+  min_relations_count: 140
+  max_ape_rmse_translation_m: 0.0948
+  max_ape_rmse_rotation_deg: 1.17
+  max_relations_translation_mean_m: 0.0552
+  max_relations_rotation_mean_deg: 0.565
+  min_matching_rate: 0.841
