@@ -325,7 +325,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
     RefinementProblem problem;
     problem.lattice_pose = result.lattice_pose;
     problem.predicted = predicted;
-    if (use_prior) {
+    if (use_prior && options.prior_in_refinement) {
       const double w = config_.prior_weight / config_.score_to_log_likelihood;
       problem.prior_information.topLeftCorner<2, 2>() = w * info.xy;
       problem.prior_information(2, 2) = w * info.theta;
@@ -348,8 +348,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
 // offsets grow to a window of K + 2D cells, which two reads per axis of the 2^m table cover
 // (2^m >= (K + 2D) / 2). Near endpoints keep tight windows; only far ones read coarse tables.
 void CorrelativeScanMatcher::prepare_groups(Search& s) const {
-  const int top = int(tables_.size()) - 1;
-  const int K = 1 << top, h = std::max(1, config_.rotation_group / 2);
+  const int K = 1 << top_level_, h = std::max(1, config_.rotation_group / 2);
   int d_max = 0;
   s.group_table.resize(std::size_t(s.n));
   s.group_lo.resize(std::size_t(s.n));

@@ -73,6 +73,9 @@ struct MatchOptions {
   const Eigen::Matrix3d* prior_covariance = nullptr;  // (x, y, θ) around the prediction; null: no prior (eq 4)
   double linear_window_m = 0.0;                       // > 0 replaces CsmConfig::linear_window_m
   double angular_window_rad = 0.0;                    // > 0 replaces CsmConfig::angular_window_rad
+  // false: the refinement maximises the likelihood alone inside the winning cell, so the result can
+  // be fused with the prior by a filter without counting the prior twice (csm_info).
+  bool prior_in_refinement = true;
 };
 
 struct CsmResult {

@@ -1,5 +1,6 @@
 #include "localizer/icp_matcher.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>

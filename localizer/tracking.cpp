@@ -38,7 +38,10 @@ GateVerdict gate_match(const MatchEvidence& m, const GaussianPose& predicted, bo
     v.reason = "score";
   } else if (m.matching_rate < g.min_matching_rate + margin) {
     v.reason = "matching rate";
-  } else if (m.spread_matters && max_translation_sigma(m.covariance) > g.max_translation_sigma_m) {
+  } else if (m.spread_matters && max_translation_sigma(m.covariance) >
+                                     (lost ? std::min(g.max_translation_sigma_m, 0.8 * g.lost_translation_sigma_m)
+                                           : g.max_translation_sigma_m)) {
+    // A candidate must leave room below the lost bound, or the next prediction is lost again.
     v.reason = "spread";
   } else if (!lost && !(v.mahalanobis <= g.max_mahalanobis)) {
     v.reason = "jump";

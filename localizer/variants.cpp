@@ -33,9 +33,11 @@ struct CsmStep {
 };
 
 CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
-                 const FusionConfig& fusion) {
+                 const FusionConfig& fusion, bool prior_in_refinement = true) {
   CsmStep step;
-  step.result = matcher.match(scan, tracker.predicted().pose, tracker.match_options());
+  MatchOptions options = tracker.match_options();
+  options.prior_in_refinement = prior_in_refinement;
+  step.result = matcher.match(scan, tracker.predicted().pose, options);
   step.evidence = {step.result.ok, step.result.pose, step.result.score, step.result.matching_rate,
                    csm_measurement_covariance(step.result.covariance, fusion)};
   return step;
@@ -106,8 +108,10 @@ class CsmLineFitLocalizer final : public Localizer {
     const EnvironmentMeasure env =                                           // Algorithm 3 lines 2-3
         evaluate_scene_weighted(scan, config_.segmentation, config_.linefit, config_.environment);
     if (tracker_.gate(csm.evidence).accepted) {
-      const Pose2 pose = env.long_straight ? fuse_eq10(csm.result.pose, predicted, config_.fusion.p)  // eq 10
-                                           : csm.result.pose;
+      // While lost the prediction is known to be off: a candidate is the match itself, not eq 10's blend.
+      const Pose2 pose = env.long_straight && !tracker_.lost()
+                             ? fuse_eq10(csm.result.pose, predicted, config_.fusion.p)  // eq 10
+                             : csm.result.pose;
       tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, csm.evidence.covariance)});
     } else {
       tracker_.reject();
@@ -141,14 +145,10 @@ class IcpRansacLocalizer final : public Localizer {
   }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
     const Pose2 predicted = tracker_.predict(odom).pose;
-    Pose2 start = predicted;
+    const Pose2 start = predicted;
     MatchEvidence evidence;
-    if (tracker_.lost()) {
-      const CsmStep csm = csm_step(recovery_, tracker_, scan, config_.fusion);
-      evidence = csm.evidence;
-      start = csm.result.pose;
-    }
-    const IcpResult icp = icp_.match(scan, start, tracker_.lost() ? nullptr : &tracker_.predicted().covariance);
+    if (tracker_.lost()) evidence = csm_step(recovery_, tracker_, scan, config_.fusion).evidence;
+    const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, start, &tracker_.predicted().covariance);
     if (!tracker_.lost()) {
       evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
     }
@@ -156,7 +156,10 @@ class IcpRansacLocalizer final : public Localizer {
     std::mt19937 rng(seq);
     const EnvironmentMeasure env = evaluate_scene_ransac(scan, config_.ransac, config_.environment, rng);
     if (tracker_.gate(evidence).accepted) {
-      const Pose2 pose = env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p) : icp.pose;
+      // While lost the gate read the wide CSM match, so that is the candidate (ICP only tracks).
+      const Pose2 pose = tracker_.lost()     ? evidence.pose
+                         : env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p)
+                                             : icp.pose;
       tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, evidence.covariance)});
     } else {
       tracker_.reject();
@@ -188,7 +191,9 @@ class CsmInfoLocalizer final : public Localizer {
   }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
     const GaussianPose predicted = tracker_.predict(odom);
-    const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
+    // The prior picks the peak (eq 2); inside its cell the measurement is the likelihood's alone,
+    // since the Kalman update below brings the prediction in (it must not count twice).
+    const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion, false);
     if (tracker_.gate(csm.evidence).accepted) {
       // While lost the prediction is no prior worth fusing with: a candidate is the match itself.
       tracker_.accept(tracker_.lost() ? GaussianPose{csm.result.pose, csm.evidence.covariance}

@@ -17,9 +17,14 @@
 // How each variant makes its posterior from an accepted match:
 //   csm          the match, with the match's covariance R
 //   csm_linefit  Algorithm 3 (the match, or eq 10 in a long straight scene), with R
-//   icp_ransac   the ICP pose (from the prediction with eq 2's prior; while lost, ICP from a wide
-//                CSM search), with ICP's σ² H⁻¹ covariance; the gate reads ICP's inlier rate as score
-//   csm_info     the Kalman update of the prediction by the match
+//   icp_ransac   the ICP pose (from the prediction with eq 2's prior), with ICP's σ² H⁻¹ covariance;
+//                the gate reads ICP's inlier rate as score. While lost, a wide CSM search makes the
+//                candidates (ICP cannot search) and tracking resumes from the found CSM pose
+// While lost, every variant's candidate is the raw match: eq 10 or a Kalman blend with a prediction
+// known to be off would drag the candidate along with the odometry.
+//   csm_info     the Kalman update of the prediction by the match; the prior picks the match's cell,
+//                but the sub-cell refinement inside it is the likelihood's alone, so that the Kalman
+//                update does not count the prior twice
 #pragma once
 
 #include <memory>

@@ -14,7 +14,7 @@ variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
     Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
-    (csm 0.0110 m / 0.014 deg, csm_linefit 0.0106 m / 0.016 deg, icp_ransac 0.0102 m / 0.021 deg, csm_info 0.0111 m / 0.016 deg).
+    (csm 0.0110 m / 0.014 deg, csm_linefit 0.0106 m / 0.016 deg, icp_ransac 0.0102 m / 0.021 deg, csm_info 0.0089 m / 0.013 deg).
     The ratio bounds were the paper's effect (csm_linefit at most 0.8 / 0.85 of csm, measured
     0.65 / 0.69 on 2026-12-14). With eq 2's prior and sub-cell refinement csm itself went from
     0.0161 m to 0.0110 m, and eq 10 no longer improves on it: measured 0.963 / 1.101. The
@@ -23,6 +23,6 @@ expect:
   csm: {max_rmse_translation_m: 0.0144, max_rmse_rotation_deg: 0.0183}
   csm_linefit: {max_rmse_translation_m: 0.0138, max_rmse_rotation_deg: 0.0202}
   icp_ransac: {max_rmse_translation_m: 0.0133, max_rmse_rotation_deg: 0.0276}
-  csm_info: {max_rmse_translation_m: 0.0145, max_rmse_rotation_deg: 0.0214}
+  csm_info: {max_rmse_translation_m: 0.0116, max_rmse_rotation_deg: 0.0173}
   ratios:
     - {variant: csm_linefit, over: csm, max_translation: 1.06, max_rotation: 1.21}

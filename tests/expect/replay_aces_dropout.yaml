@@ -4,7 +4,7 @@
 #
 # Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
 #   csm_linefit  APE 0.0739 m 1.238 deg, relations 0.0431 m 0.743 deg, matching rate 0.846, rejected 5, lost 0
-#   csm_info     APE 0.0746 m 0.914 deg, relations 0.0428 m 0.396 deg, matching rate 0.866, rejected 9, lost 0
+#   csm_info     APE 0.0635 m 0.889 deg, relations 0.0429 m 0.406 deg, matching rate 0.888, rejected 10, lost 0
 dataset: aces
 margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
 csm_linefit:
@@ -16,8 +16,8 @@ csm_linefit:
   min_matching_rate: 0.796
 csm_info:
   min_relations_count: 1277
-  max_ape_rmse_translation_m: 0.0933
-  max_ape_rmse_rotation_deg: 1.14
-  max_relations_translation_mean_m: 0.0535
-  max_relations_rotation_mean_deg: 0.495
-  min_matching_rate: 0.816
+  max_ape_rmse_translation_m: 0.0794
+  max_ape_rmse_rotation_deg: 1.11
+  max_relations_translation_mean_m: 0.0536
+  max_relations_rotation_mean_deg: 0.508
+  min_matching_rate: 0.838

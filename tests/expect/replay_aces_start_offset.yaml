@@ -2,13 +2,14 @@
 # The replay is deterministic (no wall-clock figure is bounded), so the margin only absorbs small
 # changes of the localizer code; bounds are never loosened to make a run pass.
 # Loss and recovery: from a start 1 m and 20 deg off, each variant rejects its first matches, is lost
-# once (after 10 rejections) and is found again after at most 10 lost scans (measured: 5, i.e.
-# three agreeing wide matches), then tracks the rest of the log.
+# once (after 10 rejections) and is found again after at most 10 lost scans (measured: 5 for each:
+# three wide matches that agree through the odometry, after two that did not pass), then tracks the
+# rest of the log.
 #
 # Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
 #   csm          APE 0.0962 m 1.628 deg, relations 0.0421 m 0.373 deg, matching rate 0.881, rejected 18, lost 5
 #   csm_linefit  APE 0.0980 m 1.777 deg, relations 0.0422 m 0.546 deg, matching rate 0.871, rejected 20, lost 5
-#   csm_info     APE 0.1038 m 1.631 deg, relations 0.0426 m 0.372 deg, matching rate 0.862, rejected 19, lost 5
+#   csm_info     APE 0.0940 m 1.629 deg, relations 0.0419 m 0.373 deg, matching rate 0.886, rejected 15, lost 5
 dataset: aces
 margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
 csm:
@@ -33,8 +34,8 @@ csm_info:
   max_tracking_lost_episodes: 1
   max_tracking_lost_scans: 10
   min_relations_count: 1277
-  max_ape_rmse_translation_m: 0.13
+  max_ape_rmse_translation_m: 0.118
   max_ape_rmse_rotation_deg: 2.04
-  max_relations_translation_mean_m: 0.0533
-  max_relations_rotation_mean_deg: 0.465
-  min_matching_rate: 0.812
+  max_relations_translation_mean_m: 0.0524
+  max_relations_rotation_mean_deg: 0.466
+  min_matching_rate: 0.836

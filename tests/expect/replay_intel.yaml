@@ -6,8 +6,8 @@
 #   odometry     APE 25.8575 m 102.774 deg, relations 7.3702 m 39.166 deg, matching rate 0.056, rejected 0, lost 0
 #   csm          APE 0.0639 m 0.850 deg, relations 0.0332 m 0.393 deg, matching rate 0.937, rejected 0, lost 0
 #   csm_linefit  APE 0.0669 m 0.895 deg, relations 0.0345 m 0.470 deg, matching rate 0.928, rejected 0, lost 0
-#   icp_ransac   APE 0.0576 m 0.871 deg, relations 0.0278 m 0.445 deg, matching rate 0.945, rejected 21, lost 3
-#   csm_info     APE 0.0882 m 1.096 deg, relations 0.0393 m 0.481 deg, matching rate 0.894, rejected 24, lost 3
+#   icp_ransac   APE 0.0576 m 0.871 deg, relations 0.0278 m 0.445 deg, matching rate 0.946, rejected 21, lost 3
+#   csm_info     APE 0.0483 m 0.666 deg, relations 0.0256 m 0.345 deg, matching rate 0.952, rejected 0, lost 0
 dataset: intel
 margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
 odometry:
@@ -30,13 +30,13 @@ icp_ransac:
   min_relations_count: 2984
   max_ape_rmse_translation_m: 0.0719
   max_ape_rmse_rotation_deg: 1.09
-  max_relations_translation_mean_m: 0.0348
+  max_relations_translation_mean_m: 0.0347
   max_relations_rotation_mean_deg: 0.556
-  min_matching_rate: 0.895
+  min_matching_rate: 0.896
 csm_info:
   min_relations_count: 2984
-  max_ape_rmse_translation_m: 0.11
-  max_ape_rmse_rotation_deg: 1.37
-  max_relations_translation_mean_m: 0.0491
-  max_relations_rotation_mean_deg: 0.602
-  min_matching_rate: 0.844
+  max_ape_rmse_translation_m: 0.0603
+  max_ape_rmse_rotation_deg: 0.833
+  max_relations_translation_mean_m: 0.0321
+  max_relations_rotation_mean_deg: 0.432
+  min_matching_rate: 0.902

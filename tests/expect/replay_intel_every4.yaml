@@ -4,7 +4,7 @@
 #
 # Measured 2026-12-15 (LocalizerConfig defaults, map 0.05 m from the even keyframes):
 #   csm_linefit  APE 0.0623 m 1.014 deg, relations 0.0405 m 0.585 deg, matching rate 0.907, rejected 2, lost 0
-#   csm_info     APE 0.0758 m 0.935 deg, relations 0.0442 m 0.452 deg, matching rate 0.891, rejected 10, lost 0
+#   csm_info     APE 0.0567 m 0.859 deg, relations 0.0344 m 0.397 deg, matching rate 0.930, rejected 0, lost 0
 dataset: intel
 margin: "Set from the measurement of 2026-12-15: accuracy bounds = measured x 1.25, matching rate >= measured - 0.05; every variant scores every relation it scored then."
 csm_linefit:
@@ -16,8 +16,8 @@ csm_linefit:
   min_matching_rate: 0.857
 csm_info:
   min_relations_count: 140
-  max_ape_rmse_translation_m: 0.0948
-  max_ape_rmse_rotation_deg: 1.17
-  max_relations_translation_mean_m: 0.0552
-  max_relations_rotation_mean_deg: 0.565
-  min_matching_rate: 0.841
+  max_ape_rmse_translation_m: 0.0709
+  max_ape_rmse_rotation_deg: 1.07
+  max_relations_translation_mean_m: 0.043
+  max_relations_rotation_mean_deg: 0.496
+  min_matching_rate: 0.88
