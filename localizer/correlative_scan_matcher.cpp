@@ -241,6 +241,15 @@ struct PriorInformation {
   double theta = 0.0;
 };
 
+// A prediction the search can use: finite, and with every cell index it can form (prediction ±
+// window ± 100 m of reading, in cells) far inside the ±2^24 of the index arithmetic in
+// Search::ensure. A log line with odometry of 1e15 or nan gives "no match", not overflow.
+bool prediction_usable(const Pose2& predicted, const MatchOptions& options) {
+  if (!std::isfinite(predicted.x) || !std::isfinite(predicted.y) || !std::isfinite(predicted.theta)) return false;
+  const double reach_m = std::abs(predicted.x) + std::abs(predicted.y) + std::abs(options.linear_window_m) + 1e3;
+  return reach_m < 1e5;
+}
+
 PriorInformation prior_information(const Eigen::Matrix3d& covariance) {
   PriorInformation info;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance.topLeftCorner<2, 2>());
@@ -259,7 +268,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
   result.pose = predicted;
   const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
   const double res = field_.resolution_m;
-  if (points.empty() || field_.width == 0 || points.size() > 65536) {
+  if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options)) {
     result.elapsed_ms = elapsed_ms(t0);
     return result;
   }

@@ -45,6 +45,12 @@ RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eig
   if (points.empty()) return out;
   out.objective_lattice = out.objective = objective(field, points, p.lattice_pose, p);
   const double inv_n = 1.0 / double(points.size());
+  // The data term's gradient in E is mean (1 − f)·∇f, the objective's is mean ∇f: near a match the
+  // first is about mean(1 − f) times the second. The prior is scaled by that factor, at the lattice
+  // pose, so that data and prior keep the balance the search gave them.
+  double miss = 0.0;
+  for (const auto& q : points) miss += 1.0 - interpolated_likelihood(field, p.lattice_pose.transform(q), nullptr);
+  const Eigen::Matrix3d prior_gn = (miss * inv_n) * p.prior_information;
   Pose2 x = p.lattice_pose;
   for (int it = 0; it < p.max_iterations; ++it) {
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -59,8 +65,8 @@ RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eig
       H += inv_n * J * J.transpose();
       g += inv_n * J * (1.0 - f);
     }
-    H += p.prior_information;
-    g += p.prior_information * delta(x, p.predicted);
+    H += prior_gn;
+    g += prior_gn * delta(x, p.predicted);
     H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
     const Eigen::Vector3d step = -H.ldlt().solve(g);
     if (!step.allFinite()) break;

@@ -1,10 +1,12 @@
 // Sub-cell poses (issue 9, item 2). The correlative search answers on a lattice: translations in
 // whole cells from the prediction, rotations in whole steps. The lattice winner is refined
 // continuously, as Cartographer refines its correlative answer with Ceres: Gauss-Newton on
-//   E(x) = (1/n) Σ_i (1 − f(T(x) p_i))² + (w / β) (x − x_pred)ᵀ Λ (x − x_pred),
+//   E(x) = ½ (1/n) Σ_i (1 − f(T(x) p_i))² + ½ c (w / β) (x − x_pred)ᵀ Λ (x − x_pred),
 // f the likelihood field interpolated bilinearly between cell centres, Λ the block-diagonal
 // information of the motion prior (eq 2, as in the search; w = prior_weight, β =
-// score_to_log_likelihood) or zero without a prior. Each step is clamped to the winning cell and
+// score_to_log_likelihood) or zero without a prior, and c = mean(1 − f) at the lattice pose: E's
+// data gradient is about c times that of the search's objective (mean f − prior), so c keeps the
+// prior's weight against the data as in the search. Each step is clamped to the winning cell and
 // step (within ± half a cell and ± half a rotation step of the lattice pose): the search has
 // already decided which cell holds the answer, the refinement only places it inside.
 // The refined pose is kept only when it does not lower the search's own objective (mean bilinear

@@ -61,7 +61,17 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom) {
-  const Pose2 u = between(odom_, odom);
+  Pose2 u = between(odom_, odom);
+  // A non-finite odometry reading (a corrupt log line) must not poison the belief for good: it is
+  // taken as no motion, and the next finite reading is the increment's start.
+  if (!std::isfinite(u.x) || !std::isfinite(u.y) || !std::isfinite(u.theta)) {
+    u = {};
+    if (!std::isfinite(odom.x) || !std::isfinite(odom.y) || !std::isfinite(odom.theta)) {
+      predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
+      prior_ = predicted_.covariance;
+      return predicted_;
+    }
+  }
   predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
   odom_ = odom;
   if (!lost() && max_translation_sigma(predicted_.covariance) > gate_.lost_translation_sigma_m) {

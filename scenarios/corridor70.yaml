@@ -14,15 +14,14 @@ variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
     Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
-    (csm 0.0110 m / 0.014 deg, csm_linefit 0.0106 m / 0.016 deg, icp_ransac 0.0102 m / 0.021 deg, csm_info 0.0089 m / 0.013 deg).
+    (csm 0.0092 m / 0.014 deg, csm_linefit 0.0082 m / 0.013 deg, icp_ransac 0.0102 m / 0.021 deg, csm_info 0.0089 m / 0.013 deg).
     The ratio bounds were the paper's effect (csm_linefit at most 0.8 / 0.85 of csm, measured
     0.65 / 0.69 on 2026-12-14). With eq 2's prior and sub-cell refinement csm itself went from
-    0.0161 m to 0.0110 m, and eq 10 no longer improves on it: measured 0.963 / 1.101. The
-    bound now asserts that csm_linefit is not worse than csm beyond that measurement plus 10 %
-    (README, Results in simulation).
-  csm: {max_rmse_translation_m: 0.0144, max_rmse_rotation_deg: 0.0183}
-  csm_linefit: {max_rmse_translation_m: 0.0138, max_rmse_rotation_deg: 0.0202}
+    0.0161 m to 0.0092 m, and eq 10 improves on it much less: measured 0.900 / 0.976.
+    The bound is that measurement plus 10 % (README, Results in simulation).
+  csm: {max_rmse_translation_m: 0.0119, max_rmse_rotation_deg: 0.0176}
+  csm_linefit: {max_rmse_translation_m: 0.0107, max_rmse_rotation_deg: 0.0172}
   icp_ransac: {max_rmse_translation_m: 0.0133, max_rmse_rotation_deg: 0.0276}
   csm_info: {max_rmse_translation_m: 0.0116, max_rmse_rotation_deg: 0.0173}
   ratios:
-    - {variant: csm_linefit, over: csm, max_translation: 1.06, max_rotation: 1.21}
+    - {variant: csm_linefit, over: csm, max_translation: 0.99, max_rotation: 1.07}

@@ -11,8 +11,8 @@ variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
     Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
-    (csm 0.0228 m / 0.005 deg, csm_linefit 0.0235 m / 0.011 deg, icp_ransac 0.0223 m / 0.006 deg, csm_info 0.0222 m / 0.005 deg).
-  csm: {max_rmse_translation_m: 0.0296, max_rmse_rotation_deg: 0.0069}
-  csm_linefit: {max_rmse_translation_m: 0.0305, max_rmse_rotation_deg: 0.0137}
+    (csm 0.0220 m / 0.006 deg, csm_linefit 0.0222 m / 0.005 deg, icp_ransac 0.0223 m / 0.006 deg, csm_info 0.0222 m / 0.005 deg).
+  csm: {max_rmse_translation_m: 0.0286, max_rmse_rotation_deg: 0.00766}
+  csm_linefit: {max_rmse_translation_m: 0.0288, max_rmse_rotation_deg: 0.00688}
   icp_ransac: {max_rmse_translation_m: 0.029, max_rmse_rotation_deg: 0.00838}
   csm_info: {max_rmse_translation_m: 0.0288, max_rmse_rotation_deg: 0.00624}

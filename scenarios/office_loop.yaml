@@ -11,8 +11,8 @@ variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
     Per-variant bounds are the mean over seeds 1-5 measured on 2026-12-15 plus 30 %
-    (csm 0.0061 m / 0.011 deg, csm_linefit 0.0068 m / 0.014 deg, icp_ransac 0.0073 m / 0.012 deg, csm_info 0.0067 m / 0.011 deg).
-  csm: {max_rmse_translation_m: 0.00796, max_rmse_rotation_deg: 0.0148}
-  csm_linefit: {max_rmse_translation_m: 0.00885, max_rmse_rotation_deg: 0.0176}
+    (csm 0.0071 m / 0.012 deg, csm_linefit 0.0070 m / 0.011 deg, icp_ransac 0.0073 m / 0.012 deg, csm_info 0.0067 m / 0.011 deg).
+  csm: {max_rmse_translation_m: 0.00919, max_rmse_rotation_deg: 0.015}
+  csm_linefit: {max_rmse_translation_m: 0.00906, max_rmse_rotation_deg: 0.014}
   icp_ransac: {max_rmse_translation_m: 0.00955, max_rmse_rotation_deg: 0.0161}
   csm_info: {max_rmse_translation_m: 0.00871, max_rmse_rotation_deg: 0.0145}

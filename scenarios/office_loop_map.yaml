@@ -12,10 +12,10 @@ variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
     Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-15 plus 30 %
-    (csm 0.0167 m / 0.084 deg, csm_linefit 0.0149 m / 0.069 deg, icp_ransac 0.0205 m / 0.059 deg, csm_info 0.0206 m / 0.074 deg).
+    (csm 0.0201 m / 0.098 deg, csm_linefit 0.0193 m / 0.071 deg, icp_ransac 0.0205 m / 0.059 deg, csm_info 0.0206 m / 0.074 deg).
     The map world's boxes have their faces on cell edges, half a cell from the cell centres the
     likelihood field measures to.
-  csm: {max_rmse_translation_m: 0.0217, max_rmse_rotation_deg: 0.109}
-  csm_linefit: {max_rmse_translation_m: 0.0194, max_rmse_rotation_deg: 0.0892}
+  csm: {max_rmse_translation_m: 0.0262, max_rmse_rotation_deg: 0.127}
+  csm_linefit: {max_rmse_translation_m: 0.0252, max_rmse_rotation_deg: 0.0925}
   icp_ransac: {max_rmse_translation_m: 0.0266, max_rmse_rotation_deg: 0.0767}
   csm_info: {max_rmse_translation_m: 0.0268, max_rmse_rotation_deg: 0.0957}

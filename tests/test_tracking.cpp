@@ -1,6 +1,8 @@
 // Eq 2's motion prior in the correlative search, sub-cell refinement, the gate and lost/found
 // (localizer/tracking.h, localizer/pose_refinement.h; issue 9 items 1-4).
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "harness/dataset.h"
@@ -269,5 +271,25 @@ TEST_CASE("a variant started 1 m and 20 deg off near a corner is lost, widens it
     CHECK(lost > 0);
     CHECK(recovered_at >= 0);
     CHECK(recovered_at <= 15);  // 10 rejections, then the first wide search (measured: scan 10)
+  }
+}
+
+TEST_CASE("a corrupt odometry reading (nan, 1e15) gives no match and leaves the belief finite", "[tracking][robust]") {
+  World w("office_loop", {});
+  const localizer::LocalizerConfig config;
+  const localizer::CorrelativeScanMatcher matcher(w.field, config.csm);
+  const auto scan = w.scan({36.5, 2.2, 0.5});
+  CHECK_FALSE(matcher.match(scan, {1e15, 2.0, 0.0}).ok);
+  CHECK_FALSE(matcher.match(scan, {std::nan(""), 2.0, 0.0}).ok);
+  CHECK_FALSE(matcher.match_exhaustive(scan, {36.5, std::numeric_limits<double>::infinity(), 0.0}).ok);
+  for (const std::string variant : {"csm", "csm_linefit", "csm_info", "icp_ransac"}) {
+    auto loc = localizer::make_localizer(variant, config, w.field);
+    loc->reset({36.5, 2.2, 0.5}, {});
+    loc->update(scan, {std::nan(""), 0.0, 0.0});
+    loc->update(scan, {1e15, 0.0, 0.0});
+    const auto e = loc->update(scan, {0.0, 0.0, 0.0});
+    INFO(variant << " -> " << e.pose.x << "," << e.pose.y << "," << e.pose.theta);
+    CHECK(std::isfinite(e.pose.x));
+    CHECK(std::isfinite(e.pose.theta));
   }
 }
