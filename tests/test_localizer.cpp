@@ -11,6 +11,7 @@
 #include "sim/simulation.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
+#include "test_world.h"
 
 using namespace hallway;
 using localizer::deg_to_rad;
@@ -18,24 +19,7 @@ using localizer::Pose2;
 
 namespace {
 
-// A world with its map, field, Box2D copy and lidar, for matching tests.
-struct Bench {
-  sim::WorldDef world;
-  localizer::OccupancyGrid grid;
-  localizer::LikelihoodField field;
-  b2World physics{b2Vec2(0.0f, 0.0f)};
-  std::mt19937_64 rng{11};
-  sim::Lidar lidar;
-
-  explicit Bench(const std::string& world_file, const sim::LidarDef& def = {})
-      : world(sim::load_world(test::source_path(world_file))),
-        grid(sim::world_map(world, 0.05)),
-        field(localizer::make_likelihood_field(grid, {})),
-        lidar(def, rng) {
-    sim::add_static_geometry(physics, world.geometry);
-  }
-  localizer::LaserScan scan(const Pose2& pose) { return lidar.scan(physics, pose, 0.0); }
-};
+using test::Bench;
 
 // Free poses along the corridor centre lines of each world.
 Pose2 random_pose(const std::string& world, std::mt19937_64& rng) {

@@ -30,6 +30,16 @@ using hallway::localizer::deg_to_rad;
 using hallway::localizer::kPi;
 using hallway::localizer::LaserScan;
 using hallway::localizer::Pose2;
+
+// The message of the LogError that loading the dataset folder throws, or "no exception".
+std::string load_error_of(const std::string& folder) {
+  try {
+    hallway::harness::load_dataset(folder);
+  } catch (const LogError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no exception");
+}
 using hallway::localizer::wrap_angle;
 
 bool pose_near(const Pose2& a, const Pose2& b, double translation_tol_m, double rotation_tol_rad) {
@@ -476,14 +486,7 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
   CHECK(m.translation_errors_m[0] == Approx(0.0).margin(1e-12));
   CHECK(m.rotation_errors_deg[0] == Approx(hallway::localizer::rad_to_deg(0.1)));
 
-  const auto message_of = [&]() {
-    try {
-      hallway::harness::load_dataset(dir.path());
-    } catch (const LogError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  const auto message_of = [&]() { return load_error_of(dir.path()); };
   // The close pair (6 µs apart) with a stamp between them: neither within 1 µs -> no match.
   dir.write("toy.relations", "976052857.337530 976052857.337533 1 0 0 0 0 0\n");
   CHECK(message_of() == dir.path() +
@@ -598,14 +601,7 @@ TEST_CASE("a stamp matches the only scan within half a unit of its last written 
                            flaser_line(180, {}, {1, 0, 0}, "976052857.337536") + "\n" +
                            flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052858.0 2 5 6 0.5 5 6 0.5\n");  // 1 decimal, exact
-  const auto message_of = [&]() {
-    try {
-      hallway::harness::load_dataset(dir.path());
-    } catch (const LogError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  const auto message_of = [&]() { return load_error_of(dir.path()); };
   // 5 decimals: ±5 µs; .337536 is 4 µs away, .337530 10 µs.
   dir.write("toy.relations", "976052857.33754 976052858.00000 1 0 0 0 0 0\n");
   const auto d = hallway::harness::load_dataset(dir.path());

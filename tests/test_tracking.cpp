@@ -15,6 +15,7 @@
 #include "sim/simulation.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
+#include "test_world.h"
 
 using namespace hallway;
 using localizer::deg_to_rad;
@@ -22,22 +23,9 @@ using localizer::Pose2;
 
 namespace {
 
-struct World {
-  sim::WorldDef world;
-  localizer::OccupancyGrid grid;
-  localizer::LikelihoodField field;
-  b2World physics{b2Vec2(0.0f, 0.0f)};
-  std::mt19937_64 rng{5};
-  sim::Lidar lidar;
-
-  World(const std::string& name, const sim::LidarDef& def)
-      : world(sim::load_world(test::source_path("worlds/" + name + ".yaml"))),
-        grid(sim::world_map(world, 0.05)),
-        field(localizer::make_likelihood_field(grid, {})),
-        lidar(def, rng) {
-    sim::add_static_geometry(physics, world.geometry);
-  }
-  localizer::LaserScan scan(const Pose2& pose) { return lidar.scan(physics, pose, 0.0); }
+// A world, its map and field, and a lidar (test_world.h).
+struct World : test::Bench {
+  World(const std::string& name, const sim::LidarDef& def) : test::Bench("worlds/" + name + ".yaml", def) {}
 };
 
 sim::LidarDef noiseless() {
