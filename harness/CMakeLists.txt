@@ -26,7 +26,8 @@ add_library(hallway_harness
 add_library(hallway::harness ALIAS hallway_harness)
 target_include_directories(hallway_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render)
+find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir
+target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render PRIVATE Threads::Threads)
 hallway_warnings(hallway_harness)
 
 add_executable(hallway main.cpp)

@@ -1,13 +1,27 @@
 // Output folders appear whole or not at all: a run writes into a hidden staging folder beside the
 // target and renames it into place on commit(); a run that fails midway leaves nothing behind.
+//
+// - Interrupted runs: SIGINT and SIGTERM remove every staging folder of the process before it
+//   exits with 130 or 143 (install_interrupt_cleanup(), called once by main). The signals are
+//   taken by a watcher thread with sigwait, so the cleanup runs as ordinary code, not inside a
+//   signal handler.
+// - Stale staging folders of the same target whose process no longer exists (a run killed with
+//   SIGKILL, a machine that lost power) are removed when a new run of that target starts.
+// - Only hallway's own folders are replaced: a target that exists must be a hallway results folder
+//   (it holds kResultsMarker, or a metrics.json of ours from before the marker existed), or the run
+//   is refused with a ConfigError naming it, before anything is written.
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace hallway::harness {
 
+inline constexpr const char* kResultsMarker = ".hallway-results";
+
 class StagedDir {
  public:
+  // Throws sim::ConfigError when target exists and is not a hallway results folder.
   explicit StagedDir(std::filesystem::path target);
   ~StagedDir();
   StagedDir(const StagedDir&) = delete;
@@ -22,6 +36,13 @@ class StagedDir {
   std::filesystem::path staging_;
   bool committed_ = false;
 };
+
+// True when path is a folder hallway wrote: it holds kResultsMarker, or a metrics.json with our
+// top-level keys ("variants" and "passed").
+bool is_hallway_results_folder(const std::filesystem::path& path);
+
+// Starts the watcher thread of SIGINT and SIGTERM (see above). Call once, before other threads.
+void install_interrupt_cleanup();
 
 // Writes text to a file; throws std::runtime_error naming the path when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);

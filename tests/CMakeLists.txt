@@ -41,6 +41,10 @@ hallway_test(test_fusion
   SOURCES test_localizer_fusion.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
+hallway_test(test_outputs
+  SOURCES test_outputs.cpp
+  LIBS hallway::harness)
+
 hallway_test(test_tracking
   SOURCES test_tracking.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)

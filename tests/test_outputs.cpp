@@ -1,0 +1,119 @@
+// Output folders (harness/staged_dir.h): interrupted runs leave nothing, stale staging folders of
+// dead runs are removed, and a folder that hallway did not write is never replaced.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_support.h"
+#include "test_support.h"
+
+using namespace hallway;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool any_staging(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().find(".staging-") != std::string::npos) return true;
+  return false;
+}
+
+// Starts the hallway binary with args (stdout/stderr to /dev/null); returns its pid.
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    static const std::string binary = HALLWAY_BINARY;
+    argv.push_back(const_cast<char*>(binary.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) ::_exit(126);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+TEST_CASE("SIGINT and SIGTERM remove the staging folder and exit 130 and 143", "[outputs]") {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    test::TempDir out("interrupt");
+    const pid_t pid = spawn({"run", test::source_path("scenarios/corridor70.yaml"), "--out", out.path().string(),
+                             "--no-figures", "--seeds", "1"});
+    REQUIRE(pid > 0);
+    // Wait until the run has its staging folder (it simulates for several seconds after that).
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!any_staging(out.path()) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30))
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    REQUIRE(any_staging(out.path()));
+    ::kill(pid, sig);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 128 + sig);
+    CHECK_FALSE(any_staging(out.path()));
+    CHECK_FALSE(fs::exists(out.path() / "corridor70"));
+  }
+}
+
+TEST_CASE("a stale staging folder of a dead run is removed, a live one's is kept", "[outputs]") {
+  test::TempDir out("stale");
+  // PID 4194303 is above Linux's default pid_max of 4194304 - 1 only when pid_max is raised; a
+  // process that exited is as good: our own child, reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const fs::path dead = out.path() / (".corridor70_bare.staging-" + std::to_string(child));
+  const fs::path live = out.path() / (".corridor70_bare.staging-" + std::to_string(::getppid()));
+  fs::create_directories(dead);
+  fs::create_directories(live);
+  const auto [code, err] = test::cli({"run", test::source_path("scenarios/corridor70_bare.yaml"), "--out",
+                                      out.path().string(), "--no-figures", "--seeds", "1", "--variants", "odometry"});
+  INFO(err);
+  CHECK(code == 0);
+  CHECK_FALSE(fs::exists(dead));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(out.path() / "corridor70_bare" / ".hallway-results"));
+}
+
+TEST_CASE("a folder hallway did not write is not replaced: exit 2 naming it, nothing touched", "[outputs]") {
+  test::TempDir out("foreign");
+  const fs::path mine = out.path() / "corridor70_bare";
+  fs::create_directories(mine);
+  test::write_file((mine / "notes.txt").string(), "my notes\n");
+  const std::vector<std::string> args{"run",
+                                      test::source_path("scenarios/corridor70_bare.yaml"),
+                                      "--out",
+                                      out.path().string(),
+                                      "--no-figures",
+                                      "--seeds",
+                                      "1",
+                                      "--variants",
+                                      "odometry"};
+  auto [code, err] = test::cli(args);
+  CHECK(code == 2);
+  CHECK(err.find(mine.string()) != std::string::npos);
+  CHECK(err.find("not a hallway results folder") != std::string::npos);
+  CHECK(test::read_file((mine / "notes.txt").string()) == "my notes\n");
+  CHECK_FALSE(any_staging(out.path()));
+  // A file in the way is refused the same way.
+  fs::remove_all(mine);
+  test::write_file(mine.string(), "a file\n");
+  std::tie(code, err) = test::cli(args);
+  CHECK(code == 2);
+  CHECK(test::read_file(mine.string()) == "a file\n");
+  // Our own results folder is replaced.
+  fs::remove(mine);
+  CHECK(test::cli(args).first == 0);
+  CHECK(test::cli(args).first == 0);
+  CHECK(fs::exists(mine / "metrics.json"));
+}
