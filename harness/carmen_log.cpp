@@ -51,6 +51,11 @@ class LineFields {
     if (ec != std::errc() || end != t.data() + t.size()) {
       fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not a number: '" + std::string(t) + "'");
     }
+    // nan and inf parse as numbers, but no reading, pose or stamp of a log is either: a nan stamp
+    // would break the sorted stamp index, a nan range or pose every match (issue 12, items 2, 4, 7).
+    if (!std::isfinite(value)) {
+      fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not finite: '" + std::string(t) + "'");
+    }
     return value;
   }
 

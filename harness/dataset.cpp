@@ -63,6 +63,9 @@ double parse_number(std::string_view t, const std::string& path, std::size_t lin
   if (ec != std::errc() || end != t.data() + t.size()) {
     fail_at(path, line, "field " + std::to_string(field + 1) + " is not a number: '" + std::string(t) + "'");
   }
+  if (!std::isfinite(v)) {  // a nan pose or stamp in keyframes or relations (issue 12, item 7)
+    fail_at(path, line, "field " + std::to_string(field + 1) + " is not finite: '" + std::string(t) + "'");
+  }
   return v;
 }
 

@@ -269,7 +269,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   }
   const int seed = y.integer("seed", 1, 0, 2147483647);
   const int seeds = y.integer("seeds", 1, 1, 1000);
-  for (int i = 0; i < seeds; ++i) sc.seeds.push_back(std::uint64_t(seed + i));
+  for (int i = 0; i < seeds; ++i) sc.seeds.push_back(std::uint64_t(seed) + std::uint64_t(i));  // no int overflow
   if (auto m = y.optional_map("robot")) read_robot(*m, sc.sim.robot);
   if (auto m = y.optional_map("encoders")) read_encoders(*m, sc.sim.encoders);
   if (auto m = y.optional_map("gyro")) read_gyro(*m, sc.sim.gyro);

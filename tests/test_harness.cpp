@@ -6,12 +6,12 @@
 #include <regex>
 #include <sstream>
 
+#include "cli_support.h"
 #include "harness/cli.h"
 #include "harness/json.h"
 #include "harness/metrics.h"
 #include "harness/scenario.h"
 #include "sim/config_error.h"
-#include "cli_support.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -196,8 +196,9 @@ TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[h
   INFO(err);
   REQUIRE(code == 0);
   const std::string json = test::read_file(out);
-  const std::regex row("\"localizer.fusion.p\": \"([0-9.]+)\",\\s*\"seed\": \"([0-9])\",\\s*\"csm\": \\{\\s*\"rmse_translation_m\": "
-                       "([0-9.e-]+),[^}]*\\},\\s*\"csm_linefit\": \\{\\s*\"rmse_translation_m\": ([0-9.e-]+)");
+  const std::regex row(
+      "\"localizer.fusion.p\": \"([0-9.]+)\",\\s*\"seed\": \"([0-9])\",\\s*\"csm\": \\{\\s*\"rmse_translation_m\": "
+      "([0-9.e-]+),[^}]*\\},\\s*\"csm_linefit\": \\{\\s*\"rmse_translation_m\": ([0-9.e-]+)");
   int rows = 0, equal_at_one = 0;
   for (auto it = std::sregex_iterator(json.begin(), json.end(), row); it != std::sregex_iterator(); ++it, ++rows)
     if ((*it)[1] == "1.0") equal_at_one += (*it)[3] == (*it)[4];
@@ -205,4 +206,12 @@ TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[h
   CHECK(equal_at_one == 2);
   CHECK(cli({"sweep", sc, "--set", "localizer.fusion.q=1"}).first == 2);
   CHECK(cli({"sweep", sc}).first == 2);
+}
+
+TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 12, item 2)", "[harness][loader]") {
+  test::TempDir dir("seed_overflow");
+  const auto sc = harness::load_scenario(short_scenario(dir, "seeds", "seed: 2147483647\nseeds: 3\n"));
+  REQUIRE(sc.seeds.size() == 3);
+  CHECK(sc.seeds[0] == 2147483647ull);
+  CHECK(sc.seeds[2] == 2147483649ull);
 }

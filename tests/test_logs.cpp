@@ -793,3 +793,39 @@ TEST_CASE("the start offset composes with the start pose in the robot frame", "[
   CHECK(pose_near(f.T_map_start, Pose2{1.3, 2.3, kPi / 2 + deg_to_rad(5.0)}, 1e-12, 1e-12));
   CHECK(f.start_scan == 1);
 }
+
+TEST_CASE("nan and inf in a log line are malformed: exit 2 naming file and line, or skipped with --skip-bad-lines",
+          "[carmen]") {
+  TempDir dir("nonfinite");
+  const std::string good = flaser_line(180, {}, {0, 0, 0}, "976052857.337530");
+  for (const std::string& bad : {flaser_line(180, {}, {0, 0, 0}, "nan"), flaser_line(180, {}, {0, 0, 0}, "inf")}) {
+    dir.write("toy.clf", good + "\n" + bad + "\n");
+    try {
+      hallway::harness::read_carmen_log(dir.path() + "/toy.clf");
+      FAIL("no error");
+    } catch (const LogError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find("toy.clf:2") != std::string::npos);
+      CHECK(std::string(e.what()).find("not finite") != std::string::npos);
+    }
+    CarmenReaderConfig skip;
+    skip.skip_bad_lines = true;
+    const CarmenLog log = hallway::harness::read_carmen_log(dir.path() + "/toy.clf", skip);
+    CHECK(log.scans.size() == 1);
+    CHECK(log.skipped_lines == 1);
+  }
+}
+
+TEST_CASE("a nan or inf pose in a keyframes file is exit 2 naming file, line and field", "[dataset]") {
+  TempDir dir("nonfinite_keyframes");
+  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
+                           flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n");
+  dir.write("toy.relations", "976052857.337530 976052858.000000 1 0 0 0 0 0\n");
+  for (const char* bad : {"nan", "inf"}) {
+    dir.write("toy.keyframes.txt", std::string("# h\n# h\n976052858.0 1 ") + bad + " 6 0.5 5 6 0.5\n");
+    const std::string message = load_error_of(dir.path());
+    INFO(message);
+    CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);
+    CHECK(message.find("not finite") != std::string::npos);
+  }
+}
