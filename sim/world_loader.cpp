@@ -15,11 +15,21 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kMaxExtent = 10000.0;  // metres; keeps a typo from allocating a huge map
+// The smallest edge Box2D keeps: polygon vertices closer than about 2 · b2_linearSlop (5 mm) are
+// welded, and a polygon left with fewer than three vertices fails Box2D's assertions. Every wall,
+// box, polygon edge and map cell is checked against this before it reaches Box2D (issue 12, item 1).
+constexpr double kMinFeature = 4.0 * b2_linearSlop;  // 0.02 m
+const std::string kMinFeatureText = "0.02 m (Box2D welds shorter edges)";
 
 localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) {
   const std::string image = y.required_string("image");
   const double resolution = y.required_number("resolution", 0.001, 10.0);
+  if (resolution < kMinFeature)
+    y.fail("resolution", "occupied cells become Box2D boxes, so a cell must be at least " + kMinFeatureText + "; got " +
+                             std::to_string(resolution));
   const std::vector<double> origin = y.numbers("origin", 3);
+  if (std::abs(origin[0]) > kMaxExtent || std::abs(origin[1]) > kMaxExtent)
+    y.fail("origin", "coordinates must be within ±10000 m");
   const double occupied_thresh = y.number("occupied_thresh", 0.65, 0.0, 1.0);
   const double free_thresh = y.number("free_thresh", 0.196, 0.0, 1.0);
   const bool negate = y.integer("negate", 0, 0, 1) == 1;
@@ -59,8 +69,9 @@ WallDef read_wall(YamlMap& y) {
   WallDef w;
   w.from = checked_point(y, "from");
   w.to = checked_point(y, "to");
-  if ((w.to - w.from).norm() < 1e-6) y.fail("to", "a wall needs two distinct end points");
+  if ((w.to - w.from).norm() < kMinFeature) y.fail("to", "a wall must be at least " + kMinFeatureText + " long");
   w.thickness_m = y.number("thickness", 0.2, 0.0, 5.0, true);
+  if (w.thickness_m < kMinFeature) y.fail("thickness", "must be at least " + kMinFeatureText);
   const std::string side = y.choice("side", "center", {"left", "right", "center"});
   w.side = side == "left" ? WallDef::Side::kLeft : side == "right" ? WallDef::Side::kRight : WallDef::Side::kCenter;
   const double length = (w.to - w.from).norm();
@@ -82,6 +93,22 @@ WallDef read_wall(YamlMap& y) {
   for (std::size_t i = 1; i < sorted.size(); ++i) {
     if (sorted[i].at_m - 0.5 * sorted[i].width_m < sorted[i - 1].at_m + 0.5 * sorted[i - 1].width_m)
       y.fail("openings", "openings overlap near " + std::to_string(sorted[i].at_m) + " m");
+  }
+  // The pieces of wall the openings leave (and each leaf and recess) become Box2D boxes too.
+  double from_m = 0.0;
+  for (std::size_t i = 0; i <= sorted.size(); ++i) {
+    const double to_m = i < sorted.size() ? sorted[i].at_m - 0.5 * sorted[i].width_m : length;
+    const double piece_m = to_m - from_m;
+    if (piece_m > 1e-9 && piece_m < kMinFeature)
+      y.fail("openings", "the wall left between openings near " + std::to_string(from_m) + " m is " +
+                             std::to_string(piece_m) + " m; it must be 0 or at least " + kMinFeatureText);
+    if (i < sorted.size()) {
+      if (sorted[i].width_m < kMinFeature || sorted[i].leaf_thickness_m < kMinFeature ||
+          (sorted[i].recess_m > 0.0 && sorted[i].recess_m < kMinFeature))
+        y.fail("openings",
+               "an opening's width, leaf_thickness and recess (when set) must be at least " + kMinFeatureText);
+      from_m = sorted[i].at_m + 0.5 * sorted[i].width_m;
+    }
   }
   y.finish();
   return w;
@@ -105,6 +132,12 @@ localizer::ConvexPolygon read_polygon(YamlMap& y) {
     area += a.x() * b.y() - b.x() * a.y();
   }
   if (std::abs(area) < 1e-9) y.fail("points", "the polygon has no area");
+  for (std::size_t i = 0; i < poly.vertices.size(); ++i) {
+    const Eigen::Vector2d& a = poly.vertices[i];
+    if (a.cwiseAbs().maxCoeff() > kMaxExtent) y.fail("points", "coordinates must be within ±10000 m");
+    if ((poly.vertices[(i + 1) % poly.vertices.size()] - a).norm() < kMinFeature)
+      y.fail("points", "every edge must be at least " + kMinFeatureText);
+  }
   if (area < 0) std::reverse(poly.vertices.begin(), poly.vertices.end());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Eigen::Vector2d e1 = v[(i + 1) % v.size()] - v[i], e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
@@ -140,7 +173,7 @@ WorldDef load_world(const std::string& path) {
   for (auto& b : y.maps("boxes")) {
     const Eigen::Vector2d c = checked_point(b, "center");
     const Eigen::Vector2d size = b.vec2("size");
-    if (size.minCoeff() <= 0.0) b.fail("size", "both sides must be positive");
+    if (!(size.minCoeff() >= kMinFeature)) b.fail("size", "both sides must be at least " + kMinFeatureText);
     const double yaw = localizer::deg_to_rad(b.number("yaw_deg", 0.0, -360.0, 360.0));
     b.finish();
     world.geometry.polygons.push_back(localizer::make_box(c, size, yaw));

@@ -271,3 +271,37 @@ TEST_CASE("a map_server world becomes static geometry the lidar sees where the m
   CHECK(scan.ranges_m[90] == Approx(0.975).margin(1e-3));   // bearing -90 deg
   CHECK(scan.ranges_m[450] == Approx(0.975).margin(1e-3));  // bearing +90 deg
 }
+
+TEST_CASE("geometry Box2D would assert on is rejected by the world loader, naming file and key (issue 12, item 1)",
+          "[sim][world]") {
+  test::TempDir dir("tiny_geometry");
+  auto error_of = [&](const std::string& text) {
+    const std::string path = dir.file("w.yaml");
+    test::write_file(path, text);
+    try {
+      sim::load_world(path);
+    } catch (const sim::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string walls = "walls:\n  - {from: [0, 0], to: [5, 0]}\n";
+  struct Case {
+    std::string text, key;
+  };
+  const Case cases[] = {
+      {"walls:\n  - {from: [0, 0], to: [0.0000011, 0]}\n", "to"},
+      {"walls:\n  - {from: [0, 0], to: [5, 0], thickness: 0.000001}\n", "thickness"},
+      {walls + "boxes:\n  - {center: [1, 1], size: [0.000000001, 1]}\n", "size"},
+      {walls + "polygons:\n  - {points: [[0, 0], [1, 0], [1, 0.001]]}\n", "points"},
+      {"walls:\n  - {from: [0, 0], to: [5, 0], openings: [{at: 2.4995, width: 4.999}]}\n", "openings"},
+      {"image: m.pgm\nresolution: 0.001\norigin: [0, 0, 0]\n", "resolution"},
+      {"image: m.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\n", "origin"},
+  };
+  for (const Case& c : cases) {
+    const std::string message = error_of(c.text);
+    INFO(c.text << " -> " << message);
+    CHECK(message.find(dir.file("w.yaml")) != std::string::npos);
+    CHECK(message.find(c.key) != std::string::npos);
+  }
+}
