@@ -1,6 +1,7 @@
 #include "sim/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +26,12 @@ std::string show(const YAML::Node& n) {
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder; expected a YAML file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxYamlFileBytes)
+    throw ConfigError(path + ": " + std::to_string(size) + " bytes; a world or scenario file may have at most " +
+                      std::to_string(kMaxYamlFileBytes) + " (yaml-cpp holds the whole tree in memory)");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open file");
   try {
@@ -33,6 +40,10 @@ YAML::Node load_yaml_file(const std::string& path) {
     return root;
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. the stream failing mid-read
+    throw ConfigError(path + ": cannot read as YAML: " + e.what());
   }
 }
 
@@ -205,6 +216,7 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) {
 
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail_at(kv.first, show(kv.first), "a key must be a plain name, not a list or a map");
     const std::string key = kv.first.as<std::string>();
     if (!used_.count(key)) {
       std::string allowed;

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <set>
@@ -16,6 +17,10 @@
 #include "sim/config_error.h"
 
 namespace hallway::sim {
+
+// The largest world or scenario file load_yaml_file reads (16 MiB): yaml-cpp keeps the whole tree,
+// at more than 100 bytes per node, so a 50 MB file would take gigabytes.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = std::uintmax_t(16) << 20;
 
 // Parses a file; a syntax error or a missing file is a ConfigError naming the file (and line).
 YAML::Node load_yaml_file(const std::string& path);

@@ -215,3 +215,22 @@ TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 
   CHECK(sc.seeds[0] == 2147483647ull);
   CHECK(sc.seeds[2] == 2147483649ull);
 }
+
+TEST_CASE("a world that is a folder, a key that is a list and an oversized file name the file (issue 12, item 5)",
+          "[harness][loader]") {
+  test::TempDir dir("yaml_edges");
+  const std::string folder_world = dir.file("worlds_folder");
+  std::filesystem::create_directories(folder_world);
+  const std::string a = dir.file("a.yaml");
+  test::write_file(a, "world: " + folder_world + "\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
+  CHECK(load_error(a).find("is a folder") != std::string::npos);
+  const std::string b = short_scenario(dir, "b", "[x, y]: 1\n");
+  const std::string eb = load_error(b);
+  INFO(eb);
+  CHECK(eb.find(b + ":") != std::string::npos);
+  CHECK(eb.find("plain name") != std::string::npos);
+  const std::string c = short_scenario(dir, "c", "# " + std::string(17u << 20, 'x') + "\n");
+  const std::string ec = load_error(c);
+  CHECK(ec.find(c) != std::string::npos);
+  CHECK(ec.find("at most") != std::string::npos);
+}
