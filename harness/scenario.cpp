@@ -1,7 +1,9 @@
 #include "harness/scenario.h"
 
+#include <cstdio>
 #include <filesystem>
 
+#include "localizer/geometry.h"
 #include "localizer/pose2.h"
 #include "sim/world_loader.h"
 #include "sim/yaml_reader.h"
@@ -253,6 +255,30 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
 
 Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
 
+// The start and the waypoints must lie in the world (its geometry's bounding box), and the start
+// must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
+// out on the first step, and a waypoint at 1e300 makes a run that drives off for ever (issue 12,
+// item 7).
+static void check_route_in_world(YamlMap& y, const Scenario& sc) {
+  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+  if (b.empty) return;
+  auto inside = [&](const Eigen::Vector2d& p) {
+    return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
+  };
+  char extent[160];
+  std::snprintf(extent, sizeof extent, "[%.2f, %.2f] x [%.2f, %.2f] m", b.min.x(), b.max.x(), b.min.y(), b.max.y());
+  const Eigen::Vector2d start = sc.sim.start.translation();
+  if (!inside(start)) y.fail("start", std::string("outside the world's extent ") + extent);
+  const Eigen::Vector2d half(0.05, 0.05);  // the robot's centre region (its body radius is 0.178 m)
+  for (const auto& poly : sc.world.geometry.polygons)
+    if (localizer::overlaps_box(poly, start - half, start + half)) y.fail("start", "inside an obstacle of the world");
+  for (const auto& circle : sc.world.geometry.circles)
+    if (localizer::overlaps_box(circle, start - half, start + half)) y.fail("start", "inside an obstacle of the world");
+  for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
+    if (!inside(sc.sim.waypoints[i]))
+      y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent);
+}
+
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   YamlMap y(root, path);
   Scenario sc;
@@ -279,6 +305,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   const auto start = y.numbers("start", 3);
   sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
   read_route(y.map("route"), sc.sim);
+  check_route_in_world(y, sc);
   sc.sim.max_duration_s = y.number("max_duration_s", 1800.0, 0.0, 86400.0, true);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
   const YAML::Node variants = y.node("variants");

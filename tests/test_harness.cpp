@@ -234,3 +234,22 @@ TEST_CASE("a world that is a folder, a key that is a list and an oversized file 
   CHECK(ec.find(c) != std::string::npos);
   CHECK(ec.find("at most") != std::string::npos);
 }
+
+TEST_CASE("a start inside a wall or outside the world, and a waypoint far outside, are exit 2 (issue 12, item 7)",
+          "[harness][loader]") {
+  test::TempDir dir("route_in_world");
+  const std::string world = test::source_path("worlds/office_loop.yaml");
+  auto scenario = [&](const std::string& name, const std::string& start, const std::string& waypoint) {
+    const std::string path = dir.file(name + ".yaml");
+    test::write_file(path, "world: " + world + "\nstart: " + start + "\nroute:\n  waypoints: [" + waypoint + "]\n");
+    return path;
+  };
+  const std::string in_wall = scenario("in_wall", "[10.0, 0.9, 0]", "[12.0, 2.0]");
+  CHECK(load_error(in_wall).find("inside an obstacle") != std::string::npos);
+  CHECK(load_error(in_wall).find("'start'") != std::string::npos);
+  CHECK(load_error(scenario("outside", "[-50.0, 2.0, 0]", "[12.0, 2.0]")).find("outside the world") !=
+        std::string::npos);
+  const std::string far = load_error(scenario("far", "[2.0, 2.0, 0]", "[1e300, 2.0]"));
+  CHECK(far.find("waypoint 1 is outside the world") != std::string::npos);
+  CHECK(load_error(scenario("fine", "[2.0, 2.0, 0]", "[12.0, 2.0]")).empty());
+}
