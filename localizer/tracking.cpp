@@ -61,19 +61,13 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom) {
-  Pose2 u = between(odom_, odom);
   // A non-finite odometry reading (a corrupt log line) must not poison the belief for good: it is
   // taken as no motion, and the next finite reading is the increment's start.
-  if (!std::isfinite(u.x) || !std::isfinite(u.y) || !std::isfinite(u.theta)) {
-    u = {};
-    if (!std::isfinite(odom.x) || !std::isfinite(odom.y) || !std::isfinite(odom.theta)) {
-      predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
-      prior_ = predicted_.covariance;
-      return predicted_;
-    }
-  }
+  auto finite = [](const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); };
+  Pose2 u = finite(odom) ? between(odom_, odom) : Pose2{};
+  if (!finite(u)) u = {};
   predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
-  odom_ = odom;
+  if (finite(odom)) odom_ = odom;
   if (!lost() && max_translation_sigma(predicted_.covariance) > gate_.lost_translation_sigma_m) {
     state_ = TrackState::kLost;
   }
@@ -93,6 +87,11 @@ MatchOptions Tracker::match_options() const {
     o.angular_window_rad = gate_.lost_angular_window_rad;
   }
   return o;
+}
+
+void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
+  const Eigen::Matrix3d P = (predicted_.covariance.inverse() + R.inverse()).inverse();
+  accept({pose, 0.5 * (P + P.transpose())});
 }
 
 void Tracker::accept(const GaussianPose& posterior) {

@@ -93,6 +93,11 @@ class Tracker {
   // an accepted match is a candidate, and the belief stays at the prediction until the candidates
   // agree (see above).
   void accept(const GaussianPose& posterior);
+  // accept() of a MAP match (eq 2): pose with the prior's and the match's information added,
+  // (P⁻⁻¹ + R⁻¹)⁻¹. Taking R alone would forget, at every scan, what the prior contributed, and
+  // along a bare corridor R is about the window's spread: the next prior would then be too weak to
+  // hold the pose between equal peaks.
+  void accept_map(const Pose2& pose, const Eigen::Matrix3d& R);
   // A refused match: the belief stays at the prediction.
   void reject();
 

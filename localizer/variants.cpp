@@ -1,6 +1,5 @@
 #include "localizer/variants.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <random>
 #include <stdexcept>
@@ -43,15 +42,6 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
   return step;
 }
 
-// The covariance of an accepted MAP match (eq 2): the prior's and the match's information added,
-// (P⁻⁻¹ + R⁻¹)⁻¹. Taking R alone would forget, at every scan, what the prior contributed, and along a
-// bare corridor R is about the window's spread: the next prior would then be too weak to hold the
-// pose between equal peaks.
-Eigen::Matrix3d map_covariance(const Eigen::Matrix3d& prior, const Eigen::Matrix3d& R) {
-  const Eigen::Matrix3d P = (prior.inverse() + R.inverse()).inverse();
-  return 0.5 * (P + P.transpose());
-}
-
 Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, double score) {
   Estimate e;
   e.pose = tracker.belief().pose;
@@ -77,7 +67,7 @@ class CsmLocalizer final : public Localizer {
     tracker_.predict(odom);
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
     if (tracker_.gate(csm.evidence).accepted)
-      tracker_.accept({csm.result.pose, map_covariance(tracker_.predicted().covariance, csm.evidence.covariance)});
+      tracker_.accept_map(csm.result.pose, csm.evidence.covariance);
     else
       tracker_.reject();
     EnvironmentMeasure not_judged;  // csm does not judge the scene
@@ -112,7 +102,7 @@ class CsmLineFitLocalizer final : public Localizer {
       const Pose2 pose = env.long_straight && !tracker_.lost()
                              ? fuse_eq10(csm.result.pose, predicted, config_.fusion.p)  // eq 10
                              : csm.result.pose;
-      tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, csm.evidence.covariance)});
+      tracker_.accept_map(pose, csm.evidence.covariance);
     } else {
       tracker_.reject();
     }
@@ -145,10 +135,9 @@ class IcpRansacLocalizer final : public Localizer {
   }
   Estimate update(const LaserScan& scan, const Pose2& odom) override {
     const Pose2 predicted = tracker_.predict(odom).pose;
-    const Pose2 start = predicted;
     MatchEvidence evidence;
     if (tracker_.lost()) evidence = csm_step(recovery_, tracker_, scan, config_.fusion).evidence;
-    const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, start, &tracker_.predicted().covariance);
+    const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
     if (!tracker_.lost()) {
       evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
     }
@@ -160,7 +149,7 @@ class IcpRansacLocalizer final : public Localizer {
       const Pose2 pose = tracker_.lost()     ? evidence.pose
                          : env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p)
                                              : icp.pose;
-      tracker_.accept({pose, map_covariance(tracker_.predicted().covariance, evidence.covariance)});
+      tracker_.accept_map(pose, evidence.covariance);
     } else {
       tracker_.reject();
     }
