@@ -6,6 +6,7 @@ add_library(hallway_harness
   figures.cpp
   json.cpp
   keyframe_bench.cpp
+  relocalize_bench.cpp
   keyframe_map.cpp
   localizer_settings.cpp
   log_faults.cpp

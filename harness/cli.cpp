@@ -12,6 +12,7 @@
 #include "harness/dataset.h"
 #include "harness/figures.h"
 #include "harness/keyframe_bench.h"
+#include "harness/relocalize_bench.h"
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
 #include "harness/replay.h"
@@ -65,6 +66,12 @@ const char* kUsage =
     "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
     "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
     "      --set as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); the JSON records localizer_config.\n"
+    "  hallway bench relocalize DATASET_DIR [--history K[,K...]] [--out FILE.json] [--skip-bad-lines]\n"
+    "                            [--set KEY=VALUE ...]\n"
+    "      Global localization on the keyframe protocol's map and queries with no prediction: each odd\n"
+    "      keyframe's scan (with --history K, and the K scans before it, joined by odometry) is matched\n"
+    "      over the whole map at every heading; found, ambiguous, success and wrong rates per history\n"
+    "      (default 0,10) and time per query.\n"
     "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
     "                [--linear-window-m M] [--angular-window-deg D]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
@@ -367,6 +374,27 @@ int cmd_bench_keyframes(const std::vector<std::string>& argv) {
   return kOk;
 }
 
+int cmd_bench_relocalize(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 2, {"--out", "--history", "--set"}, {"--skip-bad-lines"});
+  const std::string folder = one_dataset(a, "bench relocalize");
+  RelocalizeBenchConfig config;
+  config.localizer = apply_localizer_settings(a.all("--set"), config.localizer);
+  if (auto h = a.option("--history")) {
+    config.histories.clear();
+    std::stringstream s(*h);
+    for (std::string part; std::getline(s, part, ',');) config.histories.push_back(int(parse_int("--history", part, 0, 100)));
+    if (config.histories.empty()) throw UsageError("option --history: expected K or K1,K2,... in [0, 100]");
+  }
+  DatasetConfig dc;
+  dc.log.skip_bad_lines = a.flag("--skip-bad-lines");
+  const Dataset d = load_dataset(folder, dc);
+  const RelocalizeBenchResult r = run_relocalize_bench(d, config);
+  std::fputs(relocalize_bench_table(r).c_str(), stdout);
+  std::fflush(stdout);
+  if (auto o = a.option("--out")) write_text_file(*o, relocalize_bench_json(r).dump());
+  return kOk;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
@@ -383,8 +411,9 @@ int run_cli(const std::vector<std::string>& args) {
     }
     const auto asks_help = [&](std::size_t i) { return args.size() > i && (args[i] == "--help" || args[i] == "-h"); };
     const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
+    const bool relocalize = cmd == "bench" && args.size() > 1 && args[1] == "relocalize";
     if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench" || cmd == "sweep")) ||
-        (keyframes && asks_help(2))) {
+        ((keyframes || relocalize) && asks_help(2))) {
       std::cout << usage();
       return kOk;
     }
@@ -392,6 +421,7 @@ int run_cli(const std::vector<std::string>& args) {
     if (cmd == "replay") return cmd_replay(args);
     if (cmd == "figures") return cmd_figures(args);
     if (keyframes) return cmd_bench_keyframes(args);
+    if (relocalize) return cmd_bench_relocalize(args);
     if (cmd == "sweep") return run_sweep(std::vector<std::string>(args.begin() + 1, args.end()));
     if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
     throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, sweep, --help or --version");

@@ -1,5 +1,6 @@
 add_library(hallway_localizer
   correlative_scan_matcher.cpp
+  global_localization.cpp
   environment_measure.cpp
   geometry.cpp
   icp_matcher.cpp

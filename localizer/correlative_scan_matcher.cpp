@@ -225,12 +225,17 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, con
 
 CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& predicted,
                                         const MatchOptions& options) const {
-  return run(scan, predicted, options, false);
+  return run(scan_points_in_base(scan), predicted, options, false);
+}
+
+CsmResult CorrelativeScanMatcher::match_points(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                                               const MatchOptions& options) const {
+  return run(points, predicted, options, false);
 }
 
 CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const Pose2& predicted,
                                                    const MatchOptions& options) const {
-  return run(scan, predicted, options, true);
+  return run(scan_points_in_base(scan), predicted, options, true);
 }
 
 namespace {
@@ -261,12 +266,11 @@ PriorInformation prior_information(const Eigen::Matrix3d& covariance) {
 
 }  // namespace
 
-CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predicted, const MatchOptions& options,
-                                      bool exhaustive) const {
+CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                                      const MatchOptions& options, bool exhaustive) const {
   const auto t0 = Clock::now();
   CsmResult result;
   result.pose = predicted;
-  const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
   const double res = field_.resolution_m;
   if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options)) {
     result.elapsed_ms = elapsed_ms(t0);
@@ -346,7 +350,7 @@ CsmResult CorrelativeScanMatcher::run(const LaserScan& scan, const Pose2& predic
     result.refined = refined.improved;
   }
   result.covariance = covariance(points, predicted, s, best);
-  result.matching_rate = localizer::matching_rate(field_, scan, result.pose);
+  result.matching_rate = localizer::matching_rate(field_, points, result.pose);
   result.elapsed_ms = elapsed_ms(t0);
   return result;
 }

@@ -102,6 +102,9 @@ class CorrelativeScanMatcher {
   CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config);
 
   CsmResult match(const LaserScan& scan, const Pose2& T_map_base_predicted, const MatchOptions& options = {}) const;
+  // The same for endpoints in the base frame (a cloud of several scans, global_localization.h).
+  CsmResult match_points(const std::vector<Eigen::Vector2d>& points_base, const Pose2& T_map_base_predicted,
+                         const MatchOptions& options = {}) const;
   // The test oracle: every pose of the window scored on the same objective (refined the same way).
   CsmResult match_exhaustive(const LaserScan& scan, const Pose2& T_map_base_predicted,
                              const MatchOptions& options = {}) const;
@@ -113,7 +116,8 @@ class CorrelativeScanMatcher {
   struct Candidate;  // a pose or a block of poses of the window (defined in the .cpp)
 
  private:
-  CsmResult run(const LaserScan& scan, const Pose2& predicted, const MatchOptions& options, bool exhaustive) const;
+  CsmResult run(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const MatchOptions& options,
+                bool exhaustive) const;
   template <typename Consider>
   void branch_and_bound(Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
   void prepare_groups(Search& s) const;

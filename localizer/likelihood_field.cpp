@@ -47,9 +47,14 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
 }
 
 double matching_rate(const LikelihoodField& field, const LaserScan& scan, const Pose2& T_map_base) {
+  return matching_rate(field, scan_points_in_base(scan), T_map_base);
+}
+
+double matching_rate(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
+                     const Pose2& T_map_base) {
   std::size_t total = 0, matched = 0;
   const double tolerance = field.resolution_m * (1.0 + 1e-6);
-  for (const auto& p : scan_points_in_base(scan)) {
+  for (const auto& p : points_base) {
     const Eigen::Vector2d q = T_map_base.transform(p);
     const int ix = int(std::floor((q.x() - field.origin_m.x()) / field.resolution_m));
     const int iy = int(std::floor((q.y() - field.origin_m.y()) / field.resolution_m));

@@ -32,5 +32,8 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
 // Fraction of the scan's valid endpoints, placed at T_map_base, whose cell is within one cell
 // (resolution) of an occupied cell. The design's per-scan "matching rate"; 0 for an empty scan.
 double matching_rate(const LikelihoodField& field, const LaserScan& scan, const Pose2& T_map_base);
+// The same for endpoints given in the base frame.
+double matching_rate(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
+                     const Pose2& T_map_base);
 
 }  // namespace hallway::localizer

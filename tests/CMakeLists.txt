@@ -49,6 +49,10 @@ hallway_test(test_tracking
   SOURCES test_tracking.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
+hallway_test(test_global
+  SOURCES test_global.cpp
+  LIBS hallway::localizer hallway::sim hallway::harness)
+
 hallway_test(test_replay
   SOURCES test_replay.cpp
   LIBS hallway::harness)

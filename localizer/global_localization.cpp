@@ -1,0 +1,395 @@
+#include "localizer/global_localization.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <unordered_set>
+
+namespace hallway::localizer {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The map max-pooled to cells of factor x factor map cells: occupied if any is, else free if any
+// is, else unknown.
+OccupancyGrid pool_grid(const OccupancyGrid& map, int factor) {
+  OccupancyGrid g;
+  g.resolution_m = map.resolution_m * factor;
+  g.origin_m = map.origin_m;
+  g.width = (map.width + factor - 1) / factor;
+  g.height = (map.height + factor - 1) / factor;
+  g.cells.assign(std::size_t(g.width) * std::size_t(g.height), kUnknown);
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      std::uint8_t& c = g.at(x / factor, y / factor);
+      const std::uint8_t v = map.at(x, y);
+      if (v == kOccupied)
+        c = kOccupied;
+      else if (v == kFree && c == kUnknown)
+        c = kFree;
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+const char* global_verdict_name(GlobalVerdict verdict) {
+  switch (verdict) {
+    case GlobalVerdict::kFound:
+      return "found";
+    case GlobalVerdict::kAmbiguous:
+      return "ambiguous";
+    case GlobalVerdict::kNone:
+      break;
+  }
+  return "none";
+}
+
+std::vector<Eigen::Vector2d> query_cloud(const std::vector<const LaserScan*>& scans, const std::vector<Pose2>& odom,
+                                         std::size_t query) {
+  std::vector<Eigen::Vector2d> cloud;
+  if (query >= scans.size() || odom.size() != scans.size()) throw std::invalid_argument("query_cloud: sizes differ");
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    const Pose2 T_query_s = between(odom[query], odom[s]);
+    for (const Eigen::Vector2d& p : scan_points_in_base(*scans[s])) cloud.push_back(T_query_s.transform(p));
+  }
+  return cloud;
+}
+
+// The search grid: the field quantized (padded by pad cells on every side, so that every read of
+// a point within reach of a position on the grid stays inside), its max-pool levels, and the
+// free-space pyramid of the positions (unpadded).
+struct GlobalLocalizer::Tables {
+  int width = 0, height = 0;  // the search grid
+  int pad = 0, pw = 0, ph = 0;
+  int reach = 0;  // cells: the farthest point offset plus one
+  double res = 0.1;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  std::vector<ScoreTable> levels;                // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
+  std::vector<std::vector<std::uint8_t>> free;  // free[l](i, j) = some free cell in the block from (i, j)
+
+  const ScoreTable& level(int l) {
+    while (int(levels.size()) <= l) {
+      const int half = 1 << (levels.size() - 1);
+      levels.push_back(max_pool_step(levels.back(), pw, ph, half));
+    }
+    return levels[std::size_t(l)];
+  }
+  bool free_block(int l, int i, int j) const { return free[std::size_t(l)][std::size_t(j) * width + i] != 0; }
+  Pose2 pose(int k, int i, int j, double step) const {
+    return {origin.x() + (i + 0.5) * res, origin.y() + (j + 0.5) * res, wrap_angle(k * step)};
+  }
+};
+
+GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodFieldConfig& fine_field,
+                                 const CsmConfig& fine_csm, const GlobalSearchConfig& config)
+    : config_(config), tables_(std::make_unique<Tables>()) {
+  const auto t0 = Clock::now();
+  if (map.empty()) throw std::invalid_argument("global localization: the map is empty");
+  if (!(config_.resolution_m > 0.0) || !(config_.step_range_m > 0.0) || !(config_.max_range_m > 0.0) ||
+      config_.top_level < 1 || config_.top_level > 12 || config_.max_points < 1 || config_.rotation_group < 1)
+    throw std::invalid_argument("global localization: a search setting is out of range");
+  Tables& t = *tables_;
+  const int factor = std::max(1, int(std::lround(config_.resolution_m / map.resolution_m)));
+  const OccupancyGrid grid = pool_grid(map, factor);
+  t.width = grid.width;
+  t.height = grid.height;
+  t.res = grid.resolution_m;
+  t.origin = grid.origin_m;
+  const int K = 1 << config_.top_level;
+  t.reach = int(std::ceil(config_.max_range_m / t.res)) + 1;
+  const double step = 2.0 * kPi / std::ceil(2.0 * kPi * config_.step_range_m / t.res);
+  const int d_max = int(std::ceil(t.reach * (config_.rotation_group / 2 + 1) * step)) + 2;
+  t.pad = t.reach + d_max + K + 2;
+  const std::int64_t pw = std::int64_t(t.width) + 2 * t.pad, ph = std::int64_t(t.height) + 2 * t.pad;
+  const std::int64_t bytes =
+      pw * ph * 2 * (config_.top_level + 2) + std::int64_t(t.width) * t.height * (config_.top_level + 1);
+  if (bytes > config_.max_table_bytes)
+    throw std::invalid_argument("global localization: the map's search tables (" + std::to_string(t.width) + " x " +
+                                std::to_string(t.height) + " cells of " + std::to_string(t.res) + " m, padded by " +
+                                std::to_string(t.pad) + ") would take " + std::to_string(bytes >> 20) +
+                                " MiB, above the limit of " + std::to_string(config_.max_table_bytes >> 20) + " MiB");
+  t.pw = int(pw);
+  t.ph = int(ph);
+  LikelihoodField coarse = make_likelihood_field(grid, {config_.sigma_m});
+  const ScoreTable q = quantize(coarse.likelihood);
+  ScoreTable padded(std::size_t(pw * ph), 0);
+  for (int y = 0; y < t.height; ++y)
+    std::copy_n(q.begin() + std::ptrdiff_t(y) * t.width, t.width,
+                padded.begin() + (std::ptrdiff_t(y) + t.pad) * pw + t.pad);
+  t.levels.push_back(std::move(padded));
+  t.level(config_.top_level + 1);
+  // Free pyramid: any free cell in the block (all cells count when free_space_only is off).
+  std::vector<std::uint8_t> f0(grid.cells.size());
+  for (std::size_t c = 0; c < f0.size(); ++c) f0[c] = !config_.free_space_only || grid.cells[c] == kFree ? 1 : 0;
+  t.free.push_back(std::move(f0));
+  for (int l = 1; l <= config_.top_level; ++l) {
+    const auto& prev = t.free.back();
+    std::vector<std::uint8_t> next(prev.size(), 0);
+    const int half = 1 << (l - 1);
+    for (int j = 0; j < t.height; ++j) {
+      for (int i = 0; i < t.width; ++i) {
+        std::uint8_t m = 0;
+        for (int dj = 0; dj <= half && !m; dj += half)
+          for (int di = 0; di <= half && !m; di += half)
+            if (i + di < t.width && j + dj < t.height) m = prev[std::size_t(j + dj) * t.width + i + di];
+        next[std::size_t(j) * t.width + i] = m;
+      }
+    }
+    t.free.push_back(std::move(next));
+  }
+  fine_field_ = make_likelihood_field(map, fine_field);
+  fine_ = std::make_unique<CorrelativeScanMatcher>(fine_field_, fine_csm);
+  precompute_ms_ = ms_since(t0);
+}
+
+GlobalLocalizer::~GlobalLocalizer() = default;
+
+std::vector<Eigen::Vector2d> GlobalLocalizer::search_points(const std::vector<Eigen::Vector2d>& cloud) const {
+  std::vector<Eigen::Vector2d> kept;
+  std::unordered_set<std::int64_t> voxels;
+  const double v = std::max(config_.voxel_m, 1e-6);
+  for (const Eigen::Vector2d& p : cloud) {
+    if (!p.allFinite() || p.norm() > config_.max_range_m) continue;
+    const std::int64_t key = (std::int64_t(std::floor(p.x() / v)) << 32) ^ (std::int64_t(std::floor(p.y() / v)) & 0xffffffff);
+    if (voxels.insert(key).second) kept.push_back(p);
+  }
+  const std::size_t m = std::size_t(config_.max_points);
+  if (kept.size() <= m) return kept;
+  std::vector<Eigen::Vector2d> sample;
+  for (std::size_t q = 0; q < m; ++q) sample.push_back(kept[q * kept.size() / m]);
+  return sample;
+}
+
+GlobalResult GlobalLocalizer::locate(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan) const {
+  return run(cloud, refine_scan, false);
+}
+
+GlobalResult GlobalLocalizer::locate_exhaustive(const std::vector<Eigen::Vector2d>& cloud) const {
+  return run(cloud, nullptr, true);
+}
+
+namespace {
+
+struct Leaf {
+  std::int64_t sum = 0;
+  int k = 0, i = 0, j = 0;
+};
+
+// A block of positions at a level, for one heading or (group) a group of headings.
+struct Node {
+  std::int64_t bound = 0;
+  int k = 0, i = 0, j = 0;
+  int level = 0;
+  bool group = false;
+};
+
+struct ByBound {
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.bound != b.bound) return a.bound < b.bound;
+    return std::tie(b.level, b.k, b.j, b.i) < std::tie(a.level, a.k, a.j, a.i);
+  }
+};
+
+}  // namespace
+
+GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan,
+                                  bool exhaustive) const {
+  const auto t0 = Clock::now();
+  Tables& t = *tables_;
+  GlobalResult result;
+  const std::vector<Eigen::Vector2d> points = search_points(cloud);
+  const int n = int(points.size());
+  const int n_rot = int(std::ceil(2.0 * kPi * config_.step_range_m / t.res));
+  const double step = 2.0 * kPi / n_rot;
+  result.points = n;
+  result.rotations = n_rot;
+  if (n == 0) {
+    result.elapsed_ms = ms_since(t0);
+    return result;
+  }
+  // Offsets of every point under every heading, as flat indices into the padded tables relative to
+  // the position's cell.
+  std::vector<std::ptrdiff_t> lin(std::size_t(n_rot) * std::size_t(n));
+  std::vector<int> ox(lin.size()), oy(lin.size());
+  const double inv = 1.0 / t.res;
+  for (int k = 0; k < n_rot; ++k) {
+    const double c = std::cos(k * step), s = std::sin(k * step);
+    for (int p = 0; p < n; ++p) {
+      const Eigen::Vector2d& q = points[std::size_t(p)];
+      const std::size_t idx = std::size_t(k) * n + p;
+      ox[idx] = int(std::floor(0.5 + (c * q.x() - s * q.y()) * inv));
+      oy[idx] = int(std::floor(0.5 + (s * q.x() + c * q.y()) * inv));
+      lin[idx] = std::ptrdiff_t(oy[idx]) * t.pw + ox[idx];
+    }
+  }
+  auto read = [&](const ScoreTable& table, int k, int i, int j) {
+    const std::uint16_t* base = table.data() + (std::ptrdiff_t(j) + t.pad) * t.pw + (i + t.pad);
+    const std::ptrdiff_t* l = lin.data() + std::size_t(k) * n;
+    std::int64_t s = 0;
+    for (int p = 0; p < n; ++p) s += base[l[p]];
+    return s;
+  };
+  const double scale = kScoreScale * n;
+  const auto floor_sum = std::int64_t(std::ceil((config_.min_score - config_.candidate_margin) * scale));
+  const auto margin_sum = std::int64_t(std::floor(config_.candidate_margin * scale));
+  std::int64_t best = std::numeric_limits<std::int64_t>::min();
+  std::int64_t threshold = floor_sum;
+  std::vector<Leaf> leaves;
+  auto consider = [&](int k, int i, int j) {
+    const std::int64_t s = read(t.levels[0], k, i, j);
+    ++result.leaves;
+    if (s < threshold) return;
+    leaves.push_back({s, k, i, j});
+    if (s > best) {
+      best = s;
+      threshold = std::max(floor_sum, best - margin_sum);
+    }
+  };
+
+  if (exhaustive) {
+    for (int k = 0; k < n_rot; ++k)
+      for (int j = 0; j < t.height; ++j)
+        for (int i = 0; i < t.width; ++i)
+          if (t.free_block(0, i, j)) consider(k, i, j);
+  } else {
+    const int top = config_.top_level, K = 1 << top, G = config_.rotation_group, h = std::max(1, G / 2);
+    // Rotation-group reads: per point, the table and the window corners (tracking matcher's rule).
+    const auto un = static_cast<std::size_t>(n);
+    std::vector<const std::uint16_t*> g_table(un);
+    std::vector<int> g_lo(un), g_hi(un);
+    for (int p = 0; p < n; ++p) {
+      const double rho = points[std::size_t(p)].norm() * inv;
+      const int d = int(std::ceil(rho * h * step - 1e-9)) + 1, size = K + 2 * d;
+      int m = 0;
+      while ((2 << m) < size) ++m;
+      g_table[std::size_t(p)] = t.level(m).data();
+      g_lo[std::size_t(p)] = -d;
+      g_hi[std::size_t(p)] = K + d - (1 << m);
+    }
+    auto group_read = [&](int kc, int i, int j) {
+      std::int64_t s = 0;
+      for (int p = 0; p < n; ++p) {
+        const std::size_t idx = std::size_t(kc) * n + p;
+        const std::ptrdiff_t x = i + t.pad + ox[idx], y = j + t.pad + oy[idx];
+        const std::uint16_t* tb = g_table[std::size_t(p)];
+        const std::ptrdiff_t ylo = (y + g_lo[std::size_t(p)]) * t.pw, yhi = (y + g_hi[std::size_t(p)]) * t.pw;
+        const std::ptrdiff_t xlo = x + g_lo[std::size_t(p)], xhi = x + g_hi[std::size_t(p)];
+        s += std::max(std::max(tb[ylo + xlo], tb[ylo + xhi]), std::max(tb[yhi + xlo], tb[yhi + xhi]));
+      }
+      return s;
+    };
+    std::priority_queue<Node, std::vector<Node>, ByBound> queue;
+    for (int k0 = 0; k0 < n_rot; k0 += G) {
+      const int kc = std::min(k0 + h, n_rot - 1);
+      for (int j0 = 0; j0 < t.height; j0 += K)
+        for (int i0 = 0; i0 < t.width; i0 += K) {
+          if (!t.free_block(top, i0, j0)) continue;
+          const std::int64_t b = group_read(kc, i0, j0);
+          ++result.nodes;
+          if (b >= threshold) queue.push({b, k0, i0, j0, top, true});
+        }
+    }
+    while (!queue.empty()) {
+      const Node node = queue.top();
+      queue.pop();
+      if (node.bound < threshold) break;
+      if (node.group) {
+        for (int k = node.k; k < std::min(node.k + G, n_rot); ++k) {
+          const std::int64_t b = read(t.levels[std::size_t(top)], k, node.i, node.j);
+          ++result.nodes;
+          if (b >= threshold) queue.push({b, k, node.i, node.j, top, false});
+        }
+        continue;
+      }
+      const int half = 1 << (node.level - 1);
+      for (int dj = 0; dj <= half; dj += half) {
+        for (int di = 0; di <= half; di += half) {
+          const int i = node.i + di, j = node.j + dj;
+          if (i >= t.width || j >= t.height || !t.free_block(node.level - 1, i, j)) continue;
+          if (node.level == 1) {
+            consider(node.k, i, j);
+            continue;
+          }
+          const std::int64_t b = read(t.levels[std::size_t(node.level - 1)], node.k, i, j);
+          ++result.nodes;
+          if (b >= threshold) queue.push({b, node.k, i, j, node.level - 1, false});
+        }
+      }
+    }
+  }
+
+  // Hypotheses: the collected poses above the final threshold, best first (ties: smaller k, j, i),
+  // grouped greedily into distinct places.
+  std::vector<Leaf> kept;
+  for (const Leaf& l : leaves)
+    if (l.sum >= threshold) kept.push_back(l);
+  std::sort(kept.begin(), kept.end(), [](const Leaf& a, const Leaf& b) {
+    if (a.sum != b.sum) return a.sum > b.sum;
+    return std::tie(a.k, a.j, a.i) < std::tie(b.k, b.j, b.i);
+  });
+  const double to_score = 1.0 / scale;
+  auto distinct_from = [&](const Pose2& pose, const std::vector<Hypothesis>& others, bool refined) {
+    for (const Hypothesis& hyp : others) {
+      const Pose2& o = refined ? hyp.refined_pose : hyp.pose;
+      if (std::hypot(pose.x - o.x, pose.y - o.y) <= config_.distinct_m &&
+          std::abs(wrap_angle(pose.theta - o.theta)) <= config_.distinct_rad)
+        return false;
+    }
+    return true;
+  };
+  std::vector<Hypothesis> hypotheses;
+  for (const Leaf& l : kept) {
+    const Pose2 pose = t.pose(l.k, l.i, l.j, step);
+    if (!distinct_from(pose, hypotheses, false)) continue;
+    const double score = double(l.sum) * to_score;
+    hypotheses.push_back({pose, score, pose, score});
+    if (int(hypotheses.size()) >= config_.max_hypotheses) break;
+  }
+  result.unlisted_bound = int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score
+                                                                         : double(threshold) * to_score;
+  if (hypotheses.empty()) {
+    result.elapsed_ms = ms_since(t0);
+    return result;
+  }
+  result.lattice_pose = result.pose = hypotheses.front().pose;
+  result.score = hypotheses.front().score;
+  // The decision at the finest resolution: every candidate refined with the query scan, then
+  // re-ranked by the refined score; candidates that converged onto a better one are merged.
+  if (refine_scan != nullptr) {
+    MatchOptions options;
+    options.linear_window_m = config_.refine_window_m;
+    options.angular_window_rad = config_.refine_window_rad > 0.0 ? config_.refine_window_rad : 2.0 * step;
+    for (Hypothesis& h : hypotheses) {
+      const CsmResult fine = fine_->match(*refine_scan, h.pose, options);
+      h.refined_pose = fine.ok ? fine.pose : h.pose;
+      h.refined_score = fine.ok ? fine.score : 0.0;
+    }
+    std::stable_sort(hypotheses.begin(), hypotheses.end(),
+                     [](const Hypothesis& a, const Hypothesis& b) { return a.refined_score > b.refined_score; });
+    std::vector<Hypothesis> merged;
+    for (const Hypothesis& h : hypotheses)
+      if (distinct_from(h.refined_pose, merged, true)) merged.push_back(h);
+    hypotheses = std::move(merged);
+    result.lattice_pose = hypotheses.front().pose;
+    result.score = hypotheses.front().score;
+    result.pose = hypotheses.front().refined_pose;
+  }
+  result.refined_score = hypotheses.front().refined_score;
+  result.runner_up_score = hypotheses.size() > 1 ? hypotheses[1].refined_score : 0.0;
+  const bool rival = hypotheses.size() > 1 && result.runner_up_score >= result.refined_score - config_.found_margin;
+  const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
+  result.verdict = best < min_sum ? GlobalVerdict::kNone : rival ? GlobalVerdict::kAmbiguous : GlobalVerdict::kFound;
+  result.hypotheses = std::move(hypotheses);
+  result.elapsed_ms = ms_since(t0);
+  return result;
+}
+
+}  // namespace hallway::localizer

@@ -1,0 +1,119 @@
+// Whole-map search and its verdict (localizer/global_localization.h; issue 10, item 1).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "localizer/global_localization.h"
+#include "test_world.h"
+
+using namespace hallway;
+using localizer::deg_to_rad;
+using localizer::GlobalVerdict;
+using localizer::Pose2;
+
+namespace {
+
+sim::LidarDef noiseless() {
+  sim::LidarDef d;
+  d.range_sigma_m = 0.0;
+  d.bearing_sigma_rad = 0.0;
+  return d;
+}
+
+std::vector<Eigen::Vector2d> cloud_of(const localizer::LaserScan& scan) {
+  return localizer::query_cloud({&scan}, {Pose2{}}, 0);
+}
+
+double translation_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double rotation_error_deg(const Pose2& a, const Pose2& b) {
+  return localizer::rad_to_deg(std::abs(localizer::wrap_angle(a.theta - b.theta)));
+}
+
+}  // namespace
+
+TEST_CASE("the whole-map branch and bound equals the exhaustive oracle (2 worlds, random poses)", "[global]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const std::string name : {"office_loop", "corridor70"}) {
+    test::Bench bench("worlds/" + name + ".yaml", noiseless());
+    localizer::GlobalSearchConfig config;
+    config.resolution_m = 0.3;  // a coarse lattice keeps the oracle's every pose affordable
+    const localizer::GlobalLocalizer global(bench.grid, {}, {}, config);
+    for (int trial = 0; trial < 4; ++trial) {
+      const Pose2 truth = name == "office_loop" ? Pose2{4.0 + 30.0 * u(rng), 2.0 + 0.6 * (u(rng) - 0.5), 6.0 * u(rng)}
+                                                : Pose2{3.0 + 64.0 * u(rng), 0.6 * (u(rng) - 0.5), 6.0 * u(rng)};
+      const auto cloud = cloud_of(bench.scan(truth));
+      const localizer::GlobalResult fast = global.locate(cloud, nullptr);
+      const localizer::GlobalResult oracle = global.locate_exhaustive(cloud);
+      INFO(name << " trial " << trial);
+      CHECK(fast.verdict == oracle.verdict);
+      CHECK(fast.lattice_pose.x == oracle.lattice_pose.x);
+      CHECK(fast.lattice_pose.y == oracle.lattice_pose.y);
+      CHECK(fast.lattice_pose.theta == oracle.lattice_pose.theta);
+      CHECK(fast.score == oracle.score);
+      REQUIRE(fast.hypotheses.size() == oracle.hypotheses.size());
+      for (std::size_t h = 0; h < fast.hypotheses.size(); ++h) {
+        CHECK(fast.hypotheses[h].score == oracle.hypotheses[h].score);
+        CHECK(fast.hypotheses[h].pose.x == oracle.hypotheses[h].pose.x);
+        CHECK(fast.hypotheses[h].pose.theta == oracle.hypotheses[h].pose.theta);
+      }
+      CHECK(fast.leaves < oracle.leaves / 10);  // the bounds prune
+    }
+  }
+}
+
+TEST_CASE("a scan at a known place of office_loop is found there from any heading", "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  const localizer::GlobalLocalizer global(bench.grid, {}, {});
+  for (int deg = 0; deg < 360; deg += 45) {
+    const Pose2 truth{10.5, 4.0, deg_to_rad(deg)};  // in a south room, before its skewed desk
+    const localizer::LaserScan scan = bench.scan(truth);
+    const localizer::GlobalResult r = global.locate(cloud_of(scan), &scan);
+    INFO("heading " << deg << " verdict " << localizer::global_verdict_name(r.verdict) << " at " << r.pose.x << ", "
+                    << r.pose.y << ", score " << r.score);
+    for (const auto& h : r.hypotheses) UNSCOPED_INFO("hyp " << h.refined_pose.x << " " << h.refined_pose.y << " " << h.refined_pose.theta << " " << h.refined_score);
+    CHECK(r.verdict == GlobalVerdict::kFound);
+    CHECK(translation_error(r.pose, truth) < 0.05);
+    CHECK(rotation_error_deg(r.pose, truth) < 0.5);
+    CHECK(r.runner_up_score < r.refined_score - global.config().found_margin);
+  }
+}
+
+TEST_CASE("a scan in the bare corridor is ambiguous, with hypotheses along its axis", "[global]") {
+  sim::LidarDef def = noiseless();
+  def.range_max_m = 8.0;  // the ends of the 70 m corridor out of reach: only the two walls are seen
+  test::Bench bench("worlds/corridor70_bare.yaml", def);
+  const localizer::GlobalLocalizer global(bench.grid, {}, {});
+  const Pose2 truth{35.0, 0.0, 0.0};
+  const localizer::LaserScan scan = bench.scan(truth);
+  const localizer::GlobalResult r = global.locate(cloud_of(scan), &scan);
+  CHECK(r.verdict == GlobalVerdict::kAmbiguous);
+  REQUIRE(r.hypotheses.size() >= 2);
+  double spread_x = 0.0;
+  for (const localizer::Hypothesis& h : r.hypotheses) {
+    CHECK(std::abs(h.pose.y) < 0.3);  // on the corridor's centre line ...
+    spread_x = std::max(spread_x, std::abs(h.pose.x - r.hypotheses.front().pose.x));
+    CHECK(h.score >= r.score - global.config().candidate_margin);
+  }
+  CHECK(spread_x > 1.0);  // ... and apart along it
+}
+
+TEST_CASE("a scan that fits nowhere is no fix at all", "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  const localizer::GlobalLocalizer global(bench.grid, {}, {});
+  localizer::LaserScan scan = bench.scan({20.0, 2.0, 0.0});
+  for (std::size_t b = 0; b < scan.ranges_m.size(); ++b) scan.ranges_m[b] = b % 7 == 0 ? 0.7f : 0.4f;  // clutter
+  const localizer::GlobalResult r = global.locate(cloud_of(scan), &scan);
+  CHECK(r.verdict != GlobalVerdict::kFound);
+  localizer::LaserScan empty = scan;
+  for (auto& range : empty.ranges_m) range = float(empty.range_max_m + 1.0);
+  CHECK(global.locate(cloud_of(empty), &empty).verdict == GlobalVerdict::kNone);
+}
+
+TEST_CASE("search tables beyond the byte limit are refused with the sizes", "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  localizer::GlobalSearchConfig config;
+  config.max_table_bytes = 1 << 20;
+  CHECK_THROWS_WITH(localizer::GlobalLocalizer(bench.grid, {}, {}, config),
+                    Catch::Contains("MiB, above the limit of 1 MiB"));
+}
