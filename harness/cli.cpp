@@ -47,7 +47,7 @@ const char* kUsage =
     "  hallway replay DATASET_DIR [--out DIR] [--variants a,b,...] [--no-figures] [--skip-bad-lines]\n"
     "                 [--resolution M] [--expect FILE.yaml] [--set KEY=VALUE ...]\n"
     "                 [--every N] [--beam-dropout F] [--range-max M] [--odometry-bias F]\n"
-    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N]\n"
+    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N] [--unknown-start]\n"
     "      Replays a real log (a folder with one *.clf, *.relations and *.keyframes.txt, e.g.\n"
     "      ../shared/datasets/aces) against a map from its even-numbered keyframes and writes\n"
     "      <out>/<folder name>/ (default out: results, variants: all, resolution 0.05 m). Scores: APE at the\n"
@@ -60,7 +60,8 @@ const char* kUsage =
     "      probability F in [0, 1); --range-max M makes readings beyond M m no-returns, (0, 1000];\n"
     "      --odometry-bias F scales every odometry increment by 1 + F, [-0.5, 0.5]; --start-offset\n"
     "      DX,DY,DTHETA_DEG starts the localizers at start ⊕ offset (robot frame; |DX|,|DY| <= 100 m,\n"
-    "      |DTHETA| <= 180 deg). metrics.json records localizer_config and faults.\n"
+    "      |DTHETA| <= 180 deg). metrics.json records localizer_config and faults. --unknown-start starts every\n"
+    "      variant without a pose (lost until its first whole-map fix; scored from that fix on).\n"
     "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
     "                          [--set KEY=VALUE ...]\n"
     "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
@@ -334,7 +335,7 @@ int cmd_replay(const std::vector<std::string>& argv) {
   const Args a = parse(argv, 1,
                        {"--out", "--variants", "--resolution", "--expect", "--set", "--every", "--beam-dropout",
                         "--range-max", "--odometry-bias", "--start-offset", "--fault-seed"},
-                       {"--no-figures", "--skip-bad-lines"});
+                       {"--no-figures", "--skip-bad-lines", "--unknown-start"});
   const std::string folder = one_dataset(a, "replay");
   ReplayOptions options;
   if (auto o = a.option("--out")) options.out = *o;
@@ -348,6 +349,7 @@ int cmd_replay(const std::vector<std::string>& argv) {
   if (auto e = a.option("--expect")) options.expect = load_replay_expect(*e);
   options.figures = !a.flag("--no-figures");
   options.skip_bad_lines = a.flag("--skip-bad-lines");
+  options.unknown_start = a.flag("--unknown-start");
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::cerr << "replaying " << folder << "\n";
   const ReplayResult r = run_replay(folder, options);

@@ -61,6 +61,17 @@ const std::vector<LocalizerKey>& localizer_keys() {
        "0.2"},
       {"localizer.gate.found_agreement_deg",
        [](const B& b) -> SettingValue { return rad_to_deg(b.config.gate.found_agreement_rad); }, "5"},
+      // recovery (RecoveryConfig, tracking.h) and its whole-map search (GlobalSearchConfig)
+      {"localizer.recovery.enabled", [](const B& b) -> SettingValue { return b.config.recovery.enabled; }, "false"},
+      {"localizer.recovery.history_scans",
+       [](const B& b) -> SettingValue { return double(b.config.recovery.history_scans); }, "20"},
+      {"localizer.recovery.every_scans",
+       [](const B& b) -> SettingValue { return double(b.config.recovery.every_scans); }, "10"},
+      {"localizer.recovery.search_resolution_m",
+       [](const B& b) -> SettingValue { return b.config.global.resolution_m; }, "0.2"},
+      {"localizer.recovery.found_margin", [](const B& b) -> SettingValue { return b.config.global.found_margin; },
+       "0.03"},
+      {"localizer.recovery.min_score", [](const B& b) -> SettingValue { return b.config.global.min_score; }, "0.5"},
       // segmentation (SegmentationConfig)
       {"localizer.segmentation.max_missing_beams",
        [](const B& b) -> SettingValue { return double(b.config.segmentation.max_missing_beams); }, "2"},

@@ -32,8 +32,30 @@ struct TrackingHealth {
   double rejected_scans = 0.0;
   double lost_episodes = 0.0;
   double lost_scans = 0.0;
+  double relocalizations = 0.0;  // whole-map fixes (issue 10, item 3)
+  // A run without a start pose: time from the first scan to the first fix, s (absent: never).
+  std::optional<double> first_fix_s;
 };
-TrackingHealth tracking_health(const VariantTrack& track);
+TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track);
+// The first scan (index into the track) from which a run without a start pose is scored: the
+// variant's first fix (0 when the run had a start pose, or the variant never fixed).
+std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track);
+
+// The kidnapped robot (issue 10, item 5), per variant over the kidnap events of a run (pooled
+// over seeds by mean_over_seeds). An event lasts until the next one (or the end of the run).
+//   detected: the variant reports lost within the event; detection time = first lost scan − kidnap.
+//   recovered: the estimate comes back within 0.10 m and 1 deg of the truth and stays there for
+//     2 s within the event; recovery time = the start of that stretch − kidnap.
+//   longest_confident_wrong_s: over the whole run, the longest stretch of scans reported as
+//     tracking while more than 0.5 m or 5 deg off the truth (a confident wrong pose).
+struct KidnapMetrics {
+  double events = 0.0, detected = 0.0, recovered = 0.0;
+  double recovered_in_2s = 0.0;                 // recovered with recovery time ≤ 2 s
+  std::vector<double> detection_s, recovery_s;  // per detected / recovered event
+  double longest_confident_wrong_s = 0.0;
+  std::optional<double> median_detection_s() const;
+  std::optional<double> median_recovery_s() const;
+};
 
 struct VariantMetrics {
   double rmse_translation_m = 0.0;  // eq 11
@@ -43,6 +65,10 @@ struct VariantMetrics {
   double matching_rate = 0.0;       // mean over scans
   double long_straight_rate = 0.0;  // fraction of scans judged long straight
   TrackingHealth tracking;
+  // Kidnap runs only: the kidnap figures, and eqs 11-12 over the scans reported as tracking.
+  std::optional<KidnapMetrics> kidnap;
+  std::optional<double> rmse_tracking_translation_m;
+  std::optional<double> rmse_tracking_rotation_deg;
   // eq 13 against the baseline ("csm"): Σ errors of this variant / Σ errors of the baseline, %.
   std::optional<double> eq13_translation_percent;
   std::optional<double> eq13_rotation_percent;

@@ -28,13 +28,15 @@ void report_progress(const std::function<void(const std::string&)>& progress, co
 }  // namespace
 
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
-                     const localizer::LocalizerConfig& config, const localizer::LikelihoodField& field,
+                     const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start,
                      const std::function<void(const std::string&)>& progress) {
   const auto t_start = Clock::now();
+  const localizer::LikelihoodField& field = map.field;
   RunRecord run;
   run.first_scan = start.scan;
+  run.unknown_start = unknown_start;
   localizer::Pose2 odom = log.scans.at(start.scan).odom;
-  LocalizerSet localizers = start_variants(variants, config, field, start.T_map_base, odom, run);
+  LocalizerSet localizers = start_variants(variants, config, map, start.T_map_base, odom, run);
   auto last_progress = t_start;
   for (std::size_t i = start.scan; i < log.scans.size(); ++i) {
     const CarmenScan& s = log.scans[i];
@@ -184,7 +186,9 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   const ReplayStart replay_start{replayed.start_scan, replayed.T_map_start};
 
   StagedDir dir(options.out / d.name);
-  const RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, field, options.progress);
+  const auto global = make_recovery_search(grid, options.localizer);
+  const RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
+                                   options.unknown_start, options.progress);
   ReplayResult r = summary(d, replayed, run, grid, split);
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;

@@ -24,6 +24,7 @@
 #include "harness/log_faults.h"
 #include "harness/replay_metrics.h"
 #include "harness/replay_report.h"
+#include "harness/run_loop.h"
 #include "harness/run_record.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/variants.h"
@@ -39,6 +40,7 @@ struct ReplayOptions {
   localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig, or --set
   LogFaults faults;                      // none by default; applied to the replayed scans, not the map
   ReplayExpectations expect;             // --expect FILE.yaml
+  bool unknown_start = false;            // --unknown-start: no start pose, scored from the first fix
   std::function<void(const std::string&)> progress;
 };
 
@@ -50,8 +52,10 @@ struct ReplayStart {
 
 // The log as a source: scans start.scan .. end in file order, each with the odometry of its line
 // (a scan without odometry repeats the previous one's). Every variant sees the same readings.
+// unknown_start: the variants begin without a pose (--unknown-start) and are scored from their
+// first whole-map fix on.
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
-                     const localizer::LocalizerConfig& config, const localizer::LikelihoodField& field,
+                     const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start = false,
                      const std::function<void(const std::string&)>& progress = {});
 
 // Loads the dataset folder (LogError naming file and line on bad input), replays, scores and writes

@@ -14,11 +14,13 @@ bool in_replay(const RunRecord& run, std::size_t scan) {
 }
 
 // The track's poses at the held-out keyframes inside the replay, and those keyframes' poses.
+// Without a start pose, only the keyframes from the variant's first fix on (metrics.h).
 std::pair<std::vector<Pose2>, std::vector<Pose2>> at_keyframes(const RunRecord& run, const VariantTrack& track,
                                                                const std::vector<Keyframe>& keyframes) {
   std::pair<std::vector<Pose2>, std::vector<Pose2>> out;
+  const std::size_t from = run.first_scan + first_scored_scan(run, track);
   for (const Keyframe& k : keyframes) {
-    if (!in_replay(run, k.scan_index)) continue;
+    if (!in_replay(run, k.scan_index) || k.scan_index < from) continue;
     out.first.push_back(track.scans[k.scan_index - run.first_scan].estimate.pose);
     out.second.push_back(k.pose);
   }
@@ -59,10 +61,15 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
   for (const VariantTrack& track : run.variants) {
     ReplayVariantMetrics m;
     const auto [estimate, reference] = at_keyframes(run, track, held_out);
-    score.held_out = reference.size();
+    score.held_out = std::max(score.held_out, reference.size());
+    m.keyframes_scored = reference.size();
     m.ape = absolute_pose_error(estimate, reference);
     errors[track.name] = pose_errors(estimate, reference);
-    m.relations = relation_metric(poses_by_scan_index(run, track), scored);
+    std::vector<Relation> mine;  // without a start pose: the relations from the first fix on
+    const std::size_t from = run.first_scan + first_scored_scan(run, track);
+    for (const Relation& r : scored)
+      if (r.from_scan >= from && r.to_scan >= from) mine.push_back(r);
+    m.relations = relation_metric(poses_by_scan_index(run, track), mine);
     m.relations.translation_errors_m.clear();
     m.relations.rotation_errors_deg.clear();
     const VariantMetrics& v = per_scan.variants.at(track.name);
@@ -101,6 +108,9 @@ const std::vector<std::pair<std::string, Getter>>& metric_table() {
        [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.rejected_scans); }},
       {"tracking_lost_episodes", [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.lost_episodes); }},
       {"tracking_lost_scans", [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.lost_scans); }},
+      {"tracking_relocalizations",
+       [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.relocalizations); }},
+      {"tracking_first_fix_s", [](const ReplayVariantMetrics& m) { return m.tracking.first_fix_s; }},
   };
   return table;
 }

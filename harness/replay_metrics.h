@@ -29,6 +29,7 @@ struct ReplayVariantMetrics {
   double matching_rate = 0.0;       // mean over the replayed scans
   double long_straight_rate = 0.0;  // fraction of the replayed scans judged long straight
   TrackingHealth tracking;
+  std::size_t keyframes_scored = 0;  // held-out keyframes in its APE (from its first fix without a start pose)
 };
 
 struct ReplayScore {

@@ -20,6 +20,21 @@ Json variant_json(const VariantMetrics& m) {
   j["rmse_translation_m"] = m.rmse_translation_m;
   j["rmse_rotation_deg"] = m.rmse_rotation_deg;
   add_cost_json(j, m);
+  if (m.kidnap) {
+    const KidnapMetrics& k = *m.kidnap;
+    auto opt = [](const std::optional<double>& v) { return v ? Json(*v) : Json(); };
+    Json kj = Json::object();
+    kj["events"] = k.events;
+    kj["detected"] = k.detected;
+    kj["recovered"] = k.recovered;
+    kj["recovered_in_2s"] = k.recovered_in_2s;
+    kj["median_detection_s"] = opt(k.median_detection_s());
+    kj["median_recovery_s"] = opt(k.median_recovery_s());
+    kj["longest_confident_wrong_s"] = k.longest_confident_wrong_s;
+    kj["rmse_tracking_translation_m"] = opt(m.rmse_tracking_translation_m);
+    kj["rmse_tracking_rotation_deg"] = opt(m.rmse_tracking_rotation_deg);
+    j["kidnap"] = kj;
+  }
   return j;
 }
 

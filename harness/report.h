@@ -41,6 +41,8 @@ void add_cost_json(Json& j, const M& m) {
   t["rejected_scans"] = m.tracking.rejected_scans;
   t["lost_episodes"] = m.tracking.lost_episodes;
   t["lost_scans"] = m.tracking.lost_scans;
+  t["relocalizations"] = m.tracking.relocalizations;
+  if (m.tracking.first_fix_s) t["first_fix_s"] = *m.tracking.first_fix_s;
   j["tracking"] = t;
 }
 

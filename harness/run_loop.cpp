@@ -8,13 +8,22 @@ namespace hallway::harness {
 
 using Clock = std::chrono::steady_clock;
 
+std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
+                                                                 const localizer::LocalizerConfig& config) {
+  if (!config.recovery.enabled) return nullptr;
+  return std::make_unique<localizer::GlobalLocalizer>(grid, config.field, config.csm, config.global);
+}
+
 LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,
-                            const localizer::LikelihoodField& field, const localizer::Pose2& T_map_base,
-                            const localizer::Pose2& odom, RunRecord& run) {
+                            const RunMap& map, const localizer::Pose2& T_map_base, const localizer::Pose2& odom,
+                            RunRecord& run) {
   LocalizerSet localizers;
   for (const auto& name : variants) {
-    localizers.push_back(localizer::make_localizer(name, config, field));
-    localizers.back()->reset(T_map_base, odom);
+    localizers.push_back(localizer::make_localizer(name, config, map.field, map.global));
+    if (run.unknown_start)
+      localizers.back()->reset_unknown(odom);
+    else
+      localizers.back()->reset(T_map_base, odom);
     run.variants.push_back({name, {}});
   }
   return localizers;
@@ -33,12 +42,15 @@ void feed_scan(LocalizerSet& localizers, const localizer::LaserScan& scan, const
 }
 
 RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
-                         const localizer::LikelihoodField& field, const RunHooks& hooks) {
+                         const RunMap& map, const RunHooks& hooks) {
   const auto t_start = Clock::now();
+  const localizer::LikelihoodField& field = map.field;
   RunRecord run;
   run.seed = seed;
+  run.unknown_start = scenario.unknown_start;
+  for (const sim::Kidnap& k : scenario.sim.kidnaps) run.kidnap_times_s.push_back(k.at_s);
   sim::Simulation simulation(scenario.world, scenario.sim, seed);
-  LocalizerSet localizers = start_variants(variants, scenario.localizer, field, scenario.sim.start, {}, run);
+  LocalizerSet localizers = start_variants(variants, scenario.localizer, map, scenario.sim.start, {}, run);
   double source_s = 0.0;
   auto last_progress = Clock::now();
   sim::Reading reading;

@@ -37,6 +37,8 @@ struct RunRecord {
   std::size_t waypoints_reached = 0;
   std::size_t waypoint_count = 0;
   bool route_finished = false;
+  bool unknown_start = false;          // the variants began without a pose (reset_unknown)
+  std::vector<double> kidnap_times_s;  // when the robot was kidnapped (simulation)
 };
 
 }  // namespace hallway::harness

@@ -114,6 +114,15 @@ void read_gate(YamlMap& c, localizer::GateConfig& g) {
   g.found_agreement_rad = c.degrees("found_agreement_deg", g.found_agreement_rad, 0.0, 180.0, true);
 }
 
+void read_recovery(YamlMap& c, localizer::RecoveryConfig& r, localizer::GlobalSearchConfig& g) {
+  r.enabled = c.boolean("enabled", r.enabled);
+  r.history_scans = c.integer("history_scans", r.history_scans, 0, 1000);
+  r.every_scans = c.integer("every_scans", r.every_scans, 1, 100000);
+  g.resolution_m = c.number("search_resolution_m", g.resolution_m, 0.02, 2.0);
+  g.found_margin = c.number("found_margin", g.found_margin, 0.0, 1.0);
+  g.min_score = c.number("min_score", g.min_score, 0.0, 1.0);
+}
+
 void read_segmentation(YamlMap& c, localizer::SegmentationConfig& g) {
   g.max_missing_beams = c.integer("max_missing_beams", g.max_missing_beams, 0, 1000);
   g.breakpoint_lambda_rad = c.degrees("breakpoint_lambda_deg", g.breakpoint_lambda_rad, 0.0, 90.0, true);
@@ -230,6 +239,9 @@ Expectations read_expect(YamlMap y) {
     b.variant = name;
     b.max_rmse_translation_m = optional_bound(v, "max_rmse_translation_m", 1e3);
     b.max_rmse_rotation_deg = optional_bound(v, "max_rmse_rotation_deg", 360.0);
+    b.max_kidnap_unrecovered = optional_bound(v, "max_kidnap_unrecovered", 1.0);
+    b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s", 1e5);
+    b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s", 1e5);
     v.finish();
     e.variants.push_back(b);
   }
@@ -250,6 +262,7 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
   read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
   read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
+  read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, lc.recovery, lc.global); });
   y.finish();
 }
 
@@ -277,6 +290,35 @@ static void check_route_in_world(YamlMap& y, const Scenario& sc) {
   for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
     if (!inside(sc.sim.waypoints[i]))
       y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent);
+}
+
+// `kidnap:` a list of {at_s, pose: [x, y, deg], resume_waypoint: N (1-based, optional)}, in
+// increasing time, each pose inside the world and clear of its obstacles.
+static void read_kidnaps(YamlMap& y, Scenario& sc) {
+  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+  double last = -1.0;
+  for (auto& k : y.maps("kidnap")) {
+    sim::Kidnap kidnap;
+    kidnap.at_s = k.required_number("at_s", 0.0, 86400.0, true);
+    if (kidnap.at_s <= last) k.fail("at_s", "kidnap times must increase");
+    last = kidnap.at_s;
+    const auto p = k.numbers("pose", 3);
+    kidnap.pose = {p[0], p[1], deg_to_rad(p[2])};
+    const Eigen::Vector2d at = kidnap.pose.translation();
+    if (!b.empty && !((at.array() >= b.min.array()).all() && (at.array() <= b.max.array()).all()))
+      k.fail("pose", "outside the world's extent");
+    const Eigen::Vector2d half(0.05, 0.05);
+    for (const auto& poly : sc.world.geometry.polygons)
+      if (localizer::overlaps_box(poly, at - half, at + half)) k.fail("pose", "inside an obstacle of the world");
+    for (const auto& circle : sc.world.geometry.circles)
+      if (localizer::overlaps_box(circle, at - half, at + half)) k.fail("pose", "inside an obstacle of the world");
+    if (k.node("resume_waypoint")) {
+      const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
+      kidnap.resume_waypoint = std::size_t(w - 1);
+    }
+    k.finish();
+    sc.sim.kidnaps.push_back(kidnap);
+  }
 }
 
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
@@ -307,6 +349,8 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   read_route(y.map("route"), sc.sim);
   check_route_in_world(y, sc);
   sc.sim.max_duration_s = y.number("max_duration_s", 1800.0, 0.0, 86400.0, true);
+  sc.unknown_start = y.choice("localizer_start", "known", {"known", "unknown"}) == "unknown";
+  read_kidnaps(y, sc);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
   const YAML::Node variants = y.node("variants");
   if (variants) {

@@ -20,6 +20,11 @@ struct VariantBound {
   std::string variant;
   std::optional<double> max_rmse_translation_m;
   std::optional<double> max_rmse_rotation_deg;
+  // Kidnap runs (metrics.h KidnapMetrics): the fraction of events not recovered within 2 s, the
+  // median recovery time, and the longest confident wrong stretch.
+  std::optional<double> max_kidnap_unrecovered;
+  std::optional<double> max_kidnap_median_recovery_s;
+  std::optional<double> max_confident_wrong_s;
 };
 
 // variant's RMSE over baseline's must not exceed the given ratios.
@@ -48,6 +53,7 @@ struct Scenario {
   localizer::LocalizerConfig localizer;
   std::vector<std::string> variants;
   Expectations expect;
+  bool unknown_start = false;  // `localizer_start: unknown`: the variants begin without a pose
 };
 
 // Throws sim::ConfigError naming file, line and key on any bad input. Paths in the file (the

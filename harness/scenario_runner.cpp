@@ -67,6 +67,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   result.variants = variants_for(scenario, options);
   const localizer::OccupancyGrid grid = sim::world_map(scenario.world, scenario.map_resolution_m);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
+  const auto global = make_recovery_search(grid, scenario.localizer);
 
   StagedDir dir(options.out / scenario.name);
   const fs::path clf_path = dir.path() / "sensors.clf";
@@ -76,7 +77,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
     RunHooks hooks;
     hooks.on_progress = options.progress;
     if (first) hooks.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
-    RunRecord run = run_simulation(scenario, seed, result.variants, field, hooks);
+    RunRecord run = run_simulation(scenario, seed, result.variants, {field, global.get()}, hooks);
     if (first) {
       // The first seed's run is the one whose files sit in the folder; all seeds are scored.
       clf.close(clf_path);

@@ -124,10 +124,11 @@ int run_sweep(const std::vector<std::string>& args) {
     const Scenario& sc = scenarios[c];
     const auto grid = sim::world_map(sc.world, sc.map_resolution_m);
     const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
+    const auto global = make_recovery_search(grid, sc.localizer);
     std::vector<SeedMetrics> seeds;
     const int count = a.seeds > 0 ? a.seeds : int(sc.seeds.size());
     for (int k = 0; k < count; ++k)
-      seeds.push_back(score_run(run_simulation(sc, sc.seeds.front() + std::uint64_t(k), variants, field)));
+      seeds.push_back(score_run(run_simulation(sc, sc.seeds.front() + std::uint64_t(k), variants, {field, global.get()})));
     const auto mean = mean_over_seeds(seeds, variants);
     Json row = Json::object();
     std::string line = "|";

@@ -22,6 +22,7 @@ struct Estimate {
   // Tracking health (tracking.h): tracking, rejected (the match failed the gate and the pose is
   // the prediction) or lost (searching a wide window); dead reckoning is always tracking.
   TrackState state = TrackState::kTracking;
+  bool relocalized = false;  // this scan re-initialised the variant from a whole-map fix (tracking.h)
 };
 
 class Localizer {
@@ -30,6 +31,9 @@ class Localizer {
   virtual const std::string& name() const = 0;
   // Starts at a known pose; odom is the odometry pose at that instant.
   virtual void reset(const Pose2& T_map_base, const Pose2& odom) = 0;
+  // Starts without a pose (a wake-up): matching variants begin lost and wait for a whole-map fix;
+  // dead reckoning starts at the map origin.
+  virtual void reset_unknown(const Pose2& odom) { reset(Pose2{}, odom); }
   virtual Estimate update(const LaserScan& scan, const Pose2& odom) = 0;
 };
 

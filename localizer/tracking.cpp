@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "localizer/global_localization.h"
+
 namespace hallway::localizer {
 
 const char* track_state_name(TrackState state) {
@@ -60,6 +62,48 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
   candidate_hits_ = 0;
 }
 
+void Tracker::reset_unknown(const Pose2& odom) {
+  reset(Pose2{}, odom, Eigen::Vector3d(1e6, 1e6, 10.0).asDiagonal());
+  state_ = TrackState::kLost;
+  unknown_ = true;
+}
+
+void Tracker::relocalize(const Pose2& pose, const Pose2& odom, const Eigen::Matrix3d& covariance) {
+  reset(pose, odom, covariance);
+  unknown_ = false;
+}
+
+bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) {
+  if (global_ == nullptr || !config_.enabled) return false;
+  scans_.push_back(scan);
+  odom_.push_back(odom);
+  if (int(scans_.size()) > config_.history_scans + 1) {
+    scans_.erase(scans_.begin());
+    odom_.erase(odom_.begin());
+  }
+  if (!tracker.lost()) {
+    lost_scans_ = 0;
+    return false;
+  }
+  if (lost_scans_++ % std::max(1, config_.every_scans) != 0) return false;
+  std::vector<const LaserScan*> scans;
+  for (const LaserScan& s : scans_) scans.push_back(&s);
+  const GlobalResult g = global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  if (g.verdict != GlobalVerdict::kFound) return false;
+  const double st = config_.fix_translation_sigma_m, sr = config_.fix_rotation_sigma_rad;
+  tracker.relocalize(g.pose, odom, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal());
+  lost_scans_ = 0;
+  ++relocalizations_;
+  return true;
+}
+
+void Recovery::clear() {
+  scans_.clear();
+  odom_.clear();
+  lost_scans_ = 0;
+  relocalizations_ = 0;
+}
+
 const GaussianPose& Tracker::predict(const Pose2& odom) {
   // A non-finite odometry reading (a corrupt log line) must not poison the belief for good: it is
   // taken as no motion, and the next finite reading is the increment's start.
@@ -95,6 +139,10 @@ void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
 }
 
 void Tracker::accept(const GaussianPose& posterior) {
+  if (unknown_) {  // no local candidate counts without a pose to start from: only relocalize ends it
+    belief_ = predicted_;
+    return;
+  }
   if (lost()) {
     const Pose2 expected = candidate_ * between(candidate_odom_, odom_);
     const bool agrees =

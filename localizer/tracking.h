@@ -27,10 +27,19 @@
 // found_agreement_m and found_agreement_rad of the previous candidate ⊕ the odometry increment).
 // One good-looking match in a building of repeated corridors is no proof: several that move as
 // the wheels say are much harder to fake. While lost the output is the prediction.
+//
+// Recovery (issue 10, item 3; Recovery below). A lost variant with a whole-map search
+// (global_localization.h) also asks it, every RecoveryConfig::every_scans scans, where its
+// current scan and the history_scans before it (joined by the odometry) fit; on a *found* verdict
+// it re-initialises there (Tracker::relocalize), with the fix's covariance, and tracks on. An
+// *ambiguous* verdict changes nothing: the variant stays lost and asks again with a longer
+// history. A variant started without a pose (reset_unknown) is lost from the first scan and has
+// no prediction worth a local search: only a found verdict ends that state.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/pose2.h"
@@ -54,6 +63,14 @@ struct GateConfig {
   int found_after_scans = 3;                  // consecutive candidates that agree through the odometry
   double found_agreement_m = 0.10;            // ... within this translation
   double found_agreement_rad = 0.0349066;     // ... and this rotation (2 deg)
+};
+
+struct RecoveryConfig {
+  bool enabled = true;                  // a lost variant asks the whole-map search (when it has one)
+  int history_scans = 10;               // scans before the current one joined into the query
+  int every_scans = 5;                  // while lost, one search every this many scans
+  double fix_translation_sigma_m = 0.10;  // belief σ after a fix
+  double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
 };
 
 struct MatchEvidence {
@@ -83,6 +100,11 @@ class Tracker {
   Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry) : gate_(gate), odometry_(odometry) {}
 
   void reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance);
+  // Starts without a pose: lost, with no local search worth making (unknown() until relocalize).
+  void reset_unknown(const Pose2& odom);
+  // A whole-map fix: the belief is pose with covariance at odometry pose odom, tracking again.
+  void relocalize(const Pose2& pose, const Pose2& odom, const Eigen::Matrix3d& covariance);
+  bool unknown() const { return unknown_; }
   // The prediction at odometry pose odom: last belief ⊕ increment, P⁻ = J P Jᵀ + Q.
   const GaussianPose& predict(const Pose2& odom);
   const GaussianPose& predicted() const { return predicted_; }
@@ -113,10 +135,34 @@ class Tracker {
   Eigen::Matrix3d prior_ = Eigen::Matrix3d::Zero();  // the search's prior of this scan
   Pose2 odom_;
   TrackState state_ = TrackState::kTracking;
+  bool unknown_ = false;
   int consecutive_rejections_ = 0;
   // While lost: the last candidate, the odometry at it, and how many agreeing candidates in a row.
   Pose2 candidate_, candidate_odom_;
   int candidate_hits_ = 0;
+};
+
+class GlobalLocalizer;
+
+// The recent scans of a variant and its calls to the whole-map search while lost.
+class Recovery {
+ public:
+  // global may be null (no recovery); it must outlive this object.
+  Recovery(const GlobalLocalizer* global, const RecoveryConfig& config) : global_(global), config_(config) {}
+  // Every scan, before the variant's own step: records the scan and, when the tracker is lost and
+  // a search is due, searches; on a found verdict re-initialises the tracker at this scan. Returns
+  // whether it did.
+  bool step(const LaserScan& scan, const Pose2& odom, Tracker& tracker);
+  void clear();
+  int relocalizations() const { return relocalizations_; }
+
+ private:
+  const GlobalLocalizer* global_;
+  RecoveryConfig config_;
+  std::vector<LaserScan> scans_;  // the last history_scans + 1 scans, oldest first
+  std::vector<Pose2> odom_;
+  int lost_scans_ = 0;
+  int relocalizations_ = 0;
 };
 
 // Largest σ of a covariance's translation block.

@@ -53,17 +53,59 @@ Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, doub
   return e;
 }
 
-// The paper's baseline: CSM tracking (Algorithm 1) from the odometry prediction, with no regard
-// to the environment; the prior, gate and lost/found rule of tracking.h.
-class CsmLocalizer final : public Localizer {
+// A matching variant: its Tracker, and the recovery by whole-map search while lost (tracking.h).
+// update() records the scan for recovery, lets it re-initialise the tracker on a found verdict,
+// and then runs the variant's own step; a variant started without a pose (reset_unknown) makes
+// no local match until the first fix.
+class TrackingLocalizer : public Localizer {
  public:
-  CsmLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
-  const std::string& name() const override { return name_; }
+  TrackingLocalizer(const LocalizerConfig& config, const GlobalLocalizer* global)
+      : config_(config), tracker_(config.gate, config.fusion.odometry), recovery_(global, config.recovery) {}
   void reset(const Pose2& T_map_base, const Pose2& odom) override {
     tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
+    recovery_.clear();
+    on_reset();
   }
-  Estimate update(const LaserScan& scan, const Pose2& odom) override {
+  void reset_unknown(const Pose2& odom) override {
+    tracker_.reset_unknown(odom);
+    recovery_.clear();
+    on_reset();
+  }
+  Estimate update(const LaserScan& scan, const Pose2& odom) final {
+    const bool fixed = recovery_.step(scan, odom, tracker_);
+    Estimate e;
+    if (tracker_.unknown()) {
+      tracker_.predict(odom);
+      tracker_.reject();
+      EnvironmentMeasure not_judged;
+      not_judged.long_straight = false;
+      e = estimate_of(tracker_, not_judged, 0.0);
+    } else {
+      e = step(scan, odom);
+    }
+    e.relocalized = fixed;
+    return e;
+  }
+
+ protected:
+  virtual Estimate step(const LaserScan& scan, const Pose2& odom) = 0;
+  virtual void on_reset() {}
+
+  LocalizerConfig config_;
+  Tracker tracker_;
+  Recovery recovery_;
+};
+
+// The paper's baseline: CSM tracking (Algorithm 1) from the odometry prediction, with no regard
+// to the environment; the prior, gate and lost/found rule of tracking.h.
+class CsmLocalizer final : public TrackingLocalizer {
+ public:
+  CsmLocalizer(const LikelihoodField& field, const LocalizerConfig& config, const GlobalLocalizer* global)
+      : TrackingLocalizer(config, global), matcher_(field, config.csm) {}
+  const std::string& name() const override { return name_; }
+
+ private:
+  Estimate step(const LaserScan& scan, const Pose2& odom) override {
     tracker_.predict(odom);
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
     if (tracker_.gate(csm.evidence).accepted)
@@ -75,24 +117,20 @@ class CsmLocalizer final : public Localizer {
     return estimate_of(tracker_, not_judged, csm.result.score);
   }
 
- private:
   std::string name_ = "csm";
-  LocalizerConfig config_;
   CorrelativeScanMatcher matcher_;
-  Tracker tracker_;
 };
 
 // The paper's method (Algorithms 1-3). Algorithm 3 runs CSM in both branches (eq 10 needs the CSM
 // pose), so the order is: predict, CSM, gate, judge the scene, choose or fuse.
-class CsmLineFitLocalizer final : public Localizer {
+class CsmLineFitLocalizer final : public TrackingLocalizer {
  public:
-  CsmLineFitLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
+  CsmLineFitLocalizer(const LikelihoodField& field, const LocalizerConfig& config, const GlobalLocalizer* global)
+      : TrackingLocalizer(config, global), matcher_(field, config.csm) {}
   const std::string& name() const override { return name_; }
-  void reset(const Pose2& T_map_base, const Pose2& odom) override {
-    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
-  }
-  Estimate update(const LaserScan& scan, const Pose2& odom) override {
+
+ private:
+  Estimate step(const LaserScan& scan, const Pose2& odom) override {
     const Pose2 predicted = tracker_.predict(odom).pose;
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);  // Algorithm 1
     const EnvironmentMeasure env =                                           // Algorithm 3 lines 2-3
@@ -109,34 +147,26 @@ class CsmLineFitLocalizer final : public Localizer {
     return estimate_of(tracker_, env, csm.result.score);
   }
 
- private:
   std::string name_ = "csm_linefit";
-  LocalizerConfig config_;
   CorrelativeScanMatcher matcher_;
-  Tracker tracker_;
 };
 
 // Table 5's comparison: ICP in place of CSM, RANSAC in place of the weighted fit, same rule. The
 // RANSAC generator is seeded per scan from (ransac.seed, scan index), so a scan's lines do not
 // depend on what came before. Score: the ICP inlier rate. ICP cannot search, so while lost it
 // starts from a wide CSM search (the only CSM it runs) and the gate reads that match.
-class IcpRansacLocalizer final : public Localizer {
+class IcpRansacLocalizer final : public TrackingLocalizer {
  public:
-  IcpRansacLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config),
-        field_(field),
-        icp_(field, config.icp),
-        recovery_(field, config.csm),
-        tracker_(config.gate, config.fusion.odometry) {}
+  IcpRansacLocalizer(const LikelihoodField& field, const LocalizerConfig& config, const GlobalLocalizer* global)
+      : TrackingLocalizer(config, global), field_(field), icp_(field, config.icp), wide_csm_(field, config.csm) {}
   const std::string& name() const override { return name_; }
-  void reset(const Pose2& T_map_base, const Pose2& odom) override {
-    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
-    scan_index_ = 0;
-  }
-  Estimate update(const LaserScan& scan, const Pose2& odom) override {
+
+ private:
+  void on_reset() override { scan_index_ = 0; }
+  Estimate step(const LaserScan& scan, const Pose2& odom) override {
     const Pose2 predicted = tracker_.predict(odom).pose;
     MatchEvidence evidence;
-    if (tracker_.lost()) evidence = csm_step(recovery_, tracker_, scan, config_.fusion).evidence;
+    if (tracker_.lost()) evidence = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
     const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
     if (!tracker_.lost()) {
       evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
@@ -156,13 +186,10 @@ class IcpRansacLocalizer final : public Localizer {
     return estimate_of(tracker_, env, icp.inlier_rate);
   }
 
- private:
   std::string name_ = "icp_ransac";
-  LocalizerConfig config_;
   const LikelihoodField& field_;
   IcpMatcher icp_;
-  CorrelativeScanMatcher recovery_;
-  Tracker tracker_;
+  CorrelativeScanMatcher wide_csm_;  // the lost state's wide search
   std::uint32_t scan_index_ = 0;
 };
 
@@ -170,15 +197,14 @@ class IcpRansacLocalizer final : public Localizer {
 // covariance (pose_fusion.h). No threshold and no p: the gain is large across a corridor and
 // small along a bare one, and changes smoothly as features come into view. The prediction's
 // covariance is also the CSM search's prior (eq 2).
-class CsmInfoLocalizer final : public Localizer {
+class CsmInfoLocalizer final : public TrackingLocalizer {
  public:
-  CsmInfoLocalizer(const LikelihoodField& field, const LocalizerConfig& config)
-      : config_(config), matcher_(field, config.csm), tracker_(config.gate, config.fusion.odometry) {}
+  CsmInfoLocalizer(const LikelihoodField& field, const LocalizerConfig& config, const GlobalLocalizer* global)
+      : TrackingLocalizer(config, global), matcher_(field, config.csm) {}
   const std::string& name() const override { return name_; }
-  void reset(const Pose2& T_map_base, const Pose2& odom) override {
-    tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
-  }
-  Estimate update(const LaserScan& scan, const Pose2& odom) override {
+
+ private:
+  Estimate step(const LaserScan& scan, const Pose2& odom) override {
     const GaussianPose predicted = tracker_.predict(odom);
     // The prior picks the peak (eq 2); inside its cell the measurement is the likelihood's alone,
     // since the Kalman update below brings the prediction in (it must not count twice).
@@ -195,11 +221,8 @@ class CsmInfoLocalizer final : public Localizer {
     return estimate_of(tracker_, env, csm.result.score);
   }
 
- private:
   std::string name_ = "csm_info";
-  LocalizerConfig config_;
   CorrelativeScanMatcher matcher_;
-  Tracker tracker_;
 };
 
 }  // namespace
@@ -215,12 +238,15 @@ bool is_variant_name(const std::string& name) {
 }
 
 std::unique_ptr<Localizer> make_localizer(const std::string& name, const LocalizerConfig& config,
-                                          const LikelihoodField& field) {
+                                          const LikelihoodField& field, const GlobalLocalizer* global) {
   if (name == "odometry") return std::make_unique<OdometryLocalizer>();
-  if (name == "csm") return std::make_unique<CsmLocalizer>(field, config);
-  if (name == "csm_linefit") return std::make_unique<CsmLineFitLocalizer>(field, config);
-  if (name == "icp_ransac") return std::make_unique<IcpRansacLocalizer>(field, config);
-  if (name == "csm_info") return std::make_unique<CsmInfoLocalizer>(field, config);
+  if (name == "csm") return std::make_unique<CsmLocalizer>(field, config, global);
+  if (name == "csm_linefit") return std::make_unique<CsmLineFitLocalizer>(field, config, global);
+  // Table 5's comparison keeps its own recovery only (a wide CSM search around the prediction):
+  // the paper's ICP + RANSAC has no global search, and with one it measured worse on ACES (APE
+  // 0.28 m against 0.215 m: relocalized early, ICP slid along the same corridor again).
+  if (name == "icp_ransac") return std::make_unique<IcpRansacLocalizer>(field, config, nullptr);
+  if (name == "csm_info") return std::make_unique<CsmInfoLocalizer>(field, config, global);
   throw std::invalid_argument("unknown localizer variant '" + name + "'");
 }
 

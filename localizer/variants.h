@@ -21,7 +21,9 @@
 //                the gate reads ICP's inlier rate as score. While lost, a wide CSM search makes the
 //                candidates (ICP cannot search) and tracking resumes from the found CSM pose
 // While lost, every variant's candidate is the raw match: eq 10 or a Kalman blend with a prediction
-// known to be off would drag the candidate along with the odometry.
+// known to be off would drag the candidate along with the odometry. The CSM-based variants (csm,
+// csm_linefit, csm_info) also ask the whole-map search while lost (tracking.h, Recovery), and so
+// can start without a pose; icp_ransac, the paper's comparison, does not (variants.cpp says why).
 //   csm_info     the Kalman update of the prediction by the match; the prior picks the match's cell,
 //                but the sub-cell refinement inside it is the likelihood's alone, so that the Kalman
 //                update does not count the prior twice
@@ -33,6 +35,7 @@
 
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/environment_measure.h"
+#include "localizer/global_localization.h"
 #include "localizer/icp_matcher.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/localizer.h"
@@ -54,14 +57,18 @@ struct LocalizerConfig {
   FusionConfig fusion;            // p of eq 10; the information-weighted fusion of csm_info
   IcpConfig icp;
   GateConfig gate;  // the gate and the lost/found rule of every matching variant (tracking.h)
+  RecoveryConfig recovery;  // whole-map search while lost (tracking.h, global_localization.h)
+  GlobalSearchConfig global;  // that search's settings
 };
 
 // Names accepted by make_localizer, in the order reports list them.
 const std::vector<std::string>& variant_names();
 bool is_variant_name(const std::string& name);
 
-// The field must outlive the returned localizer. Throws std::invalid_argument on an unknown name.
+// The field (and global, the whole-map search of recovery, or null for none) must outlive the
+// returned localizer; global is shared by the variants of one run (one thread). Throws
+// std::invalid_argument on an unknown name.
 std::unique_ptr<Localizer> make_localizer(const std::string& name, const LocalizerConfig& config,
-                                          const LikelihoodField& field);
+                                          const LikelihoodField& field, const GlobalLocalizer* global = nullptr);
 
 }  // namespace hallway::localizer

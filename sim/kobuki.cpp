@@ -52,4 +52,10 @@ localizer::Pose2 Kobuki::pose() const {
   return {double(p.x), double(p.y), localizer::wrap_angle(double(body_->GetAngle()))};
 }
 
+void Kobuki::teleport(const localizer::Pose2& pose) {
+  body_->SetTransform(b2Vec2(float(pose.x), float(pose.y)), float(pose.theta));
+  body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  body_->SetAngularVelocity(0.0f);
+}
+
 }  // namespace hallway::sim

@@ -34,6 +34,8 @@ class Kobuki {
   WheelSpeeds command(double v_mps, double w_rad_s, double dt_s);
 
   localizer::Pose2 pose() const;  // ground truth T_world_base
+  // Moves the body to pose at rest (a kidnapping: the wheels do not turn, so odometry does not see it).
+  void teleport(const localizer::Pose2& pose);
   const KobukiDef& def() const { return def_; }
 
  private:

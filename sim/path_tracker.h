@@ -3,6 +3,8 @@
 // correction), or play a timed list of velocity commands.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 #include <vector>
 
@@ -40,6 +42,8 @@ class PathTracker {
   Command update(const localizer::Pose2& pose, double t_s);
   std::size_t reached() const { return next_; }  // waypoints reached so far
   std::size_t waypoint_count() const { return waypoints_.size(); }
+  // Drive to waypoint index next from now on (a kidnapped robot resumes its route there).
+  void resume_at(std::size_t next) { next_ = std::min(next, waypoints_.size()); }
 
  private:
   std::vector<Eigen::Vector2d> waypoints_;

@@ -44,6 +44,11 @@ Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint
 void Simulation::step() {
   const double dt = 1.0 / config_.physics_rate_hz;
   const double t = time_s();
+  while (next_kidnap_ < config_.kidnaps.size() && config_.kidnaps[next_kidnap_].at_s <= t) {
+    const Kidnap& k = config_.kidnaps[next_kidnap_++];
+    robot_->teleport(k.pose);
+    if (k.resume_waypoint) tracker_.resume_at(*k.resume_waypoint);
+  }
   const Command cmd = tracker_.update(robot_->pose(), t);
   if (cmd.done || t >= config_.max_duration_s) finished_ = true;
   const WheelSpeeds wheels = robot_->command(cmd.done ? 0.0 : cmd.v_mps, cmd.done ? 0.0 : cmd.w_rad_s, dt);

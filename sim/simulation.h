@@ -22,6 +22,15 @@
 
 namespace hallway::sim {
 
+// The kidnapped robot (issue 10, item 5): at at_s the body is moved to pose, at rest, with no
+// wheel motion (odometry and gyro do not see it); the route resumes at waypoint resume_waypoint
+// (0-based; the current one when absent).
+struct Kidnap {
+  double at_s = 0.0;
+  localizer::Pose2 pose;  // T_world_base after the kidnap
+  std::optional<std::size_t> resume_waypoint;
+};
+
 struct SimConfig {
   KobukiDef robot;
   EncoderDef encoders;
@@ -35,6 +44,7 @@ struct SimConfig {
   localizer::Pose2 start;          // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints
+  std::vector<Kidnap> kidnaps;            // in time order
 };
 
 struct Reading {
@@ -76,6 +86,7 @@ class Simulation {
   int odom_every_ = 2;
   int scan_every_ = 4;
   bool finished_ = false;
+  std::size_t next_kidnap_ = 0;
   std::deque<Reading> queue_;
 };
 

@@ -185,7 +185,7 @@ TEST_CASE("replay starts at the first keyframe in its frame and csm follows the 
   const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, {});
   const harness::ReplayStart start{d.keyframes.front().scan_index, d.keyframes.front().pose};
-  const harness::RunRecord run = harness::replay_log(d.log, start, {"odometry", "csm"}, {}, field);
+  const harness::RunRecord run = harness::replay_log(d.log, start, {"odometry", "csm"}, {}, {field});
   REQUIRE(run.first_scan == 2);
   REQUIRE(run.stamps_s.size() == room.truth.size() - 2);
   REQUIRE(run.variants.size() == 2);
