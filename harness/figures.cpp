@@ -196,6 +196,80 @@ std::vector<std::string> draw_figures(const fs::path& dir, const std::string& na
   return written;
 }
 
+// kidnap.png of a run with kidnaps.csv: translation error over time per variant, the kidnap
+// instants as black verticals, each variant's detection (ticks at the top) and recovery (ticks at
+// the bottom) in its colour. The trajectory figure shows the jumps (ground truth's straight
+// segments between the kidnap poses).
+void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std::vector<double>& stamps,
+                        const std::vector<localizer::Pose2>& truth, const PerScan& table, int width_px,
+                        std::vector<std::string>& written) {
+  const fs::path path = dir / "kidnaps.csv";
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::stringstream header(line);
+    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  }
+  if (columns.size() < 5 || (columns.size() - 5) % 2 != 0) throw std::runtime_error(path.string() + ":1: unexpected header");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line + ",");  // keeps a trailing empty cell
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (cells.size() != columns.size())
+      throw std::runtime_error(path.string() + ":" + std::to_string(rows.size() + 2) + ": expected " +
+                               std::to_string(columns.size()) + " columns");
+    rows.push_back(cells);
+  }
+  render::PlotFigure fig;
+  fig.title = name + ": translation error over time and the kidnaps";
+  fig.x_label = "time [s]";
+  fig.y_label = "translation error [m]";
+  double y_max = 0.0;
+  std::vector<std::string> shown;
+  for (const auto& v : table.variants) {
+    if (v == "odometry") continue;
+    const PoseErrors e = pose_errors(table.poses.at(v), truth);
+    for (double t : e.translation_m) y_max = std::max(y_max, t);
+    fig.series.push_back({v, variant_color(v), stamps, e.translation_m});
+    shown.push_back(v);
+  }
+  if (y_max <= 0.0) y_max = 1.0;
+  render::Series kidnaps{"kidnap", {0, 0, 0}, {}, {}};
+  for (const auto& r : rows) {
+    const double t = std::strtod(r[1].c_str(), nullptr);
+    kidnaps.x.insert(kidnaps.x.end(), {t, t, NAN});
+    kidnaps.y.insert(kidnaps.y.end(), {0.0, y_max, NAN});
+  }
+  fig.series.push_back(kidnaps);
+  for (const auto& v : shown) {
+    const auto c = std::find(columns.begin(), columns.end(), v + ".detected_at_s");
+    if (c == columns.end()) continue;
+    const std::size_t col = std::size_t(c - columns.begin());
+    render::Series ticks{v + " detected (top) / recovered (bottom)", variant_color(v), {}, {}};
+    for (const auto& r : rows) {
+      if (!r[col].empty()) {
+        const double t = std::strtod(r[col].c_str(), nullptr);
+        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+        ticks.y.insert(ticks.y.end(), {0.92 * y_max, y_max, NAN});
+      }
+      if (!r[col + 1].empty()) {
+        const double t = std::strtod(r[col + 1].c_str(), nullptr);
+        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+        ticks.y.insert(ticks.y.end(), {0.0, 0.08 * y_max, NAN});
+      }
+    }
+    fig.series.push_back(ticks);
+  }
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  check(render::write_plot_png(fig, opt, (dir / "kidnap.png").string()));
+  written.push_back("kidnap.png");
+}
+
 // A simulated run: errors at every pose against ground_truth.tum.
 std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string& name, int width_px) {
   std::vector<double> stamps;
@@ -211,7 +285,10 @@ std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string
     curves.errors[v] = pose_errors(table.poses.at(v), truth);
     for (std::size_t i = 0; i < curves.errors[v].translation_m.size(); ++i) curves.x[v].push_back(double(i));
   }
-  return draw_figures(dir, name, sim::load_ros_map((dir / "map.yaml").string()), reference, table, curves, width_px);
+  std::vector<std::string> written =
+      draw_figures(dir, name, sim::load_ros_map((dir / "map.yaml").string()), reference, table, curves, width_px);
+  draw_kidnap_figure(dir, name, stamps, truth, table, width_px, written);
+  return written;
 }
 
 // The part of a log's map that holds occupied cells, plus margin_m: rays of no-returns clear free

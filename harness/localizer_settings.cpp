@@ -67,6 +67,8 @@ const std::vector<LocalizerKey>& localizer_keys() {
        [](const B& b) -> SettingValue { return double(b.config.recovery.history_scans); }, "20"},
       {"localizer.recovery.every_scans",
        [](const B& b) -> SettingValue { return double(b.config.recovery.every_scans); }, "10"},
+      {"localizer.recovery.check_every_scans",
+       [](const B& b) -> SettingValue { return double(b.config.recovery.check_every_scans); }, "25"},
       {"localizer.recovery.search_resolution_m",
        [](const B& b) -> SettingValue { return b.config.global.resolution_m; }, "0.2"},
       {"localizer.recovery.found_margin", [](const B& b) -> SettingValue { return b.config.global.found_margin; },

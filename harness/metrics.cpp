@@ -73,6 +73,7 @@ TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track) 
     h.lost_episodes += lost && !was_lost ? 1.0 : 0.0;
     was_lost = lost;
   }
+  if (run.unknown_start && !h.first_fix_s) h.first_fix_s = INFINITY;  // never fixed: fails any bound
   return h;
 }
 
@@ -90,6 +91,8 @@ bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, do
          std::abs(localizer::rad_to_deg(localizer::wrap_angle(a.theta - b.theta))) <= deg;
 }
 
+}  // namespace
+
 KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
   KidnapMetrics k;
   const std::size_t n = std::min(track.scans.size(), std::min(run.truth.size(), run.stamps_s.size()));
@@ -98,16 +101,19 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
     const double t0 = run.kidnap_times_s[e];
     const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
     k.events += 1.0;
+    k.event_detected_at_s.push_back(NAN);
+    k.event_recovered_at_s.push_back(NAN);
     bool detected = false;
     double close_since = -1.0;  // start of the current close stretch; < 0: none
     for (std::size_t i = 0; i < n; ++i) {
       const double t = run.stamps_s[i];
       if (t < t0 || t >= t1) continue;
       const localizer::Estimate& est = track.scans[i].estimate;
-      if (!detected && est.state == localizer::TrackState::kLost) {
+      if (!detected && (est.state == localizer::TrackState::kLost || est.relocalized)) {
         detected = true;
         k.detected += 1.0;
         k.detection_s.push_back(t - t0);
+        k.event_detected_at_s.back() = t;
       }
       if (!close_to(est.pose, run.truth[i], 0.10, 1.0)) {
         close_since = -1.0;
@@ -118,25 +124,29 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
         k.recovered += 1.0;
         k.recovery_s.push_back(close_since - t0);
         k.recovered_in_2s += close_since - t0 <= kHold_s ? 1.0 : 0.0;
+        k.event_recovered_at_s.back() = close_since;
         break;
       }
     }
   }
   double wrong_since = -1.0;
+  bool from_fix = false;  // the current wrong stretch began with a relocalization
   for (std::size_t i = 0; i < n; ++i) {
-    const bool wrong = track.scans[i].estimate.state == localizer::TrackState::kTracking &&
-                       !close_to(track.scans[i].estimate.pose, run.truth[i], 0.5, 5.0);
+    const localizer::Estimate& est = track.scans[i].estimate;
+    const bool wrong = est.state == localizer::TrackState::kTracking && !close_to(est.pose, run.truth[i], 0.5, 5.0);
     if (!wrong) {
       wrong_since = -1.0;
       continue;
     }
-    if (wrong_since < 0.0) wrong_since = run.stamps_s[i];
+    if (wrong_since < 0.0) {
+      wrong_since = run.stamps_s[i];
+      from_fix = est.relocalized;
+    }
     k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, run.stamps_s[i] - wrong_since);
+    if (from_fix) k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, run.stamps_s[i] - wrong_since);
   }
   return k;
 }
-
-}  // namespace
 
 SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
   SeedMetrics out;
@@ -220,6 +230,7 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
         k.detection_s.insert(k.detection_s.end(), v.kidnap->detection_s.begin(), v.kidnap->detection_s.end());
         k.recovery_s.insert(k.recovery_s.end(), v.kidnap->recovery_s.begin(), v.kidnap->recovery_s.end());
         k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, v.kidnap->longest_confident_wrong_s);
+        k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, v.kidnap->longest_wrong_fix_s);
         tracking_t.push_back(v.rmse_tracking_translation_m.value_or(0.0));
         tracking_r.push_back(v.rmse_tracking_rotation_deg.value_or(0.0));
       }
@@ -276,6 +287,7 @@ std::vector<Check> check_expectations(const Expectations& expect,
           *b.max_kidnap_median_recovery_s);
     if (b.max_confident_wrong_s)
       add(b.variant + " confident_wrong_s", ran, k.longest_confident_wrong_s, *b.max_confident_wrong_s);
+    if (b.max_wrong_fix_s) add(b.variant + " wrong_fix_s", ran, k.longest_wrong_fix_s, *b.max_wrong_fix_s);
   }
   for (const auto& r : expect.ratios) {
     const auto a = mean_metrics.find(r.variant), b = mean_metrics.find(r.over);

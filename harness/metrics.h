@@ -33,7 +33,8 @@ struct TrackingHealth {
   double lost_episodes = 0.0;
   double lost_scans = 0.0;
   double relocalizations = 0.0;  // whole-map fixes (issue 10, item 3)
-  // A run without a start pose: time from the first scan to the first fix, s (absent: never).
+  // A run without a start pose: time from the first scan to the first fix, s (+inf: never, which
+  // metrics.json writes as null).
   std::optional<double> first_fix_s;
 };
 TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track);
@@ -43,16 +44,22 @@ std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track);
 
 // The kidnapped robot (issue 10, item 5), per variant over the kidnap events of a run (pooled
 // over seeds by mean_over_seeds). An event lasts until the next one (or the end of the run).
-//   detected: the variant reports lost within the event; detection time = first lost scan − kidnap.
+//   detected: the variant reports lost, or relocalizes, within the event; detection time = that
+//     scan − kidnap.
 //   recovered: the estimate comes back within 0.10 m and 1 deg of the truth and stays there for
 //     2 s within the event; recovery time = the start of that stretch − kidnap.
 //   longest_confident_wrong_s: over the whole run, the longest stretch of scans reported as
-//     tracking while more than 0.5 m or 5 deg off the truth (a confident wrong pose).
+//     tracking while more than 0.5 m or 5 deg off the truth (a confident wrong pose);
+//   longest_wrong_fix_s: the same for stretches that begin with a relocalization (a fix to a
+//     wrong place), so an undetected kidnap does not count here.
 struct KidnapMetrics {
   double events = 0.0, detected = 0.0, recovered = 0.0;
   double recovered_in_2s = 0.0;                 // recovered with recovery time ≤ 2 s
   std::vector<double> detection_s, recovery_s;  // per detected / recovered event
   double longest_confident_wrong_s = 0.0;
+  double longest_wrong_fix_s = 0.0;
+  // Per event, in order: when it was detected and recovered (stamp, s), NaN when it was not.
+  std::vector<double> event_detected_at_s, event_recovered_at_s;
   std::optional<double> median_detection_s() const;
   std::optional<double> median_recovery_s() const;
 };
@@ -81,6 +88,8 @@ struct SeedMetrics {
 };
 
 SeedMetrics score_run(const RunRecord& run, const std::string& baseline = "csm");
+// The kidnap figures of one variant of a run with kidnaps (run.kidnap_times_s, run.truth).
+KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track);
 
 // Means over seeds of every figure (the design's `variants` block with several seeds).
 std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetrics>& seeds,

@@ -1,6 +1,8 @@
 // metrics.json and report.md of a scenario run (keys in shared/docs/design.md, "Outputs").
 #pragma once
 
+#include <cmath>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +44,8 @@ void add_cost_json(Json& j, const M& m) {
   t["lost_episodes"] = m.tracking.lost_episodes;
   t["lost_scans"] = m.tracking.lost_scans;
   t["relocalizations"] = m.tracking.relocalizations;
-  if (m.tracking.first_fix_s) t["first_fix_s"] = *m.tracking.first_fix_s;
+  if (m.tracking.first_fix_s)
+    t["first_fix_s"] = std::isfinite(*m.tracking.first_fix_s) ? Json(*m.tracking.first_fix_s) : Json();
   j["tracking"] = t;
 }
 

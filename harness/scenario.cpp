@@ -118,6 +118,7 @@ void read_recovery(YamlMap& c, localizer::RecoveryConfig& r, localizer::GlobalSe
   r.enabled = c.boolean("enabled", r.enabled);
   r.history_scans = c.integer("history_scans", r.history_scans, 0, 1000);
   r.every_scans = c.integer("every_scans", r.every_scans, 1, 100000);
+  r.check_every_scans = c.integer("check_every_scans", r.check_every_scans, 0, 1000000);
   g.resolution_m = c.number("search_resolution_m", g.resolution_m, 0.02, 2.0);
   g.found_margin = c.number("found_margin", g.found_margin, 0.0, 1.0);
   g.min_score = c.number("min_score", g.min_score, 0.0, 1.0);
@@ -242,6 +243,7 @@ Expectations read_expect(YamlMap y) {
     b.max_kidnap_unrecovered = optional_bound(v, "max_kidnap_unrecovered", 1.0);
     b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s", 1e5);
     b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s", 1e5);
+    b.max_wrong_fix_s = optional_bound(v, "max_wrong_fix_s", 1e5);
     v.finish();
     e.variants.push_back(b);
   }

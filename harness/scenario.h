@@ -25,6 +25,7 @@ struct VariantBound {
   std::optional<double> max_kidnap_unrecovered;
   std::optional<double> max_kidnap_median_recovery_s;
   std::optional<double> max_confident_wrong_s;
+  std::optional<double> max_wrong_fix_s;
 };
 
 // variant's RMSE over baseline's must not exceed the given ratios.

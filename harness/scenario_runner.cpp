@@ -95,6 +95,11 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
       }
       write_text_file(dir.path() / "per_scan.csv", per_scan_csv(run));
       write_text_file(dir.path() / "timing.csv", timing_csv(run));
+      if (!scenario.sim.kidnaps.empty()) {
+        std::vector<KidnapEvent> events;
+        for (const sim::Kidnap& k : scenario.sim.kidnaps) events.push_back({k.at_s, k.pose});
+        write_text_file(dir.path() / "kidnaps.csv", kidnaps_csv(run, events));
+      }
       write_map(dir.path(), grid);
     }
     result.seeds.push_back(score_run(run));

@@ -30,6 +30,15 @@ inline constexpr const char* kPerScanVariantColumns[] = {
 inline constexpr std::size_t kPerScanVariantFields = sizeof(kPerScanVariantColumns) / sizeof(kPerScanVariantColumns[0]);
 
 std::string per_scan_csv(const RunRecord& run);
+
+// kidnaps.csv of a run with kidnaps (issue 10, item 6): one row per kidnap, `event,at_s,x,y,theta_deg`
+// (the pose after it) and per variant `<v>.detected_at_s,<v>.recovered_at_s` (empty: never;
+// metrics.h KidnapMetrics). Read back by the kidnap figure.
+struct KidnapEvent {
+  double at_s = 0.0;
+  localizer::Pose2 pose;
+};
+std::string kidnaps_csv(const RunRecord& run, const std::vector<KidnapEvent>& kidnaps);
 // Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
 std::string timing_csv(const RunRecord& run);
 

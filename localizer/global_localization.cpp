@@ -168,6 +168,20 @@ std::vector<Eigen::Vector2d> GlobalLocalizer::search_points(const std::vector<Ei
   return sample;
 }
 
+bool GlobalLocalizer::clearly_better(double best, double rival, double points) const {
+  const double gap = best - rival;
+  return gap >= config_.found_margin ||
+         (1.0 - rival >= config_.found_misfit_ratio * (1.0 - best) && gap * points >= config_.found_misfit_beams);
+}
+
+double GlobalLocalizer::refined_score_at(const LaserScan& scan, const Pose2& pose) const {
+  MatchOptions options;
+  options.linear_window_m = config_.refine_window_m;
+  options.angular_window_rad = config_.refine_window_rad;
+  const CsmResult fine = fine_->match(scan, pose, options);
+  return fine.ok ? fine.score : 0.0;
+}
+
 GlobalResult GlobalLocalizer::locate(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan) const {
   return run(cloud, refine_scan, false);
 }
@@ -363,7 +377,9 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   result.score = hypotheses.front().score;
   // The decision at the finest resolution: every candidate refined with the query scan, then
   // re-ranked by the refined score; candidates that converged onto a better one are merged.
+  double decision_points = double(n);
   if (refine_scan != nullptr) {
+    decision_points = double(scan_points_in_base(*refine_scan).size());
     MatchOptions options;
     options.linear_window_m = config_.refine_window_m;
     options.angular_window_rad = config_.refine_window_rad > 0.0 ? config_.refine_window_rad : 2.0 * step;
@@ -384,7 +400,11 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   }
   result.refined_score = hypotheses.front().refined_score;
   result.runner_up_score = hypotheses.size() > 1 ? hypotheses[1].refined_score : 0.0;
-  const bool rival = hypotheses.size() > 1 && result.runner_up_score >= result.refined_score - config_.found_margin;
+  // Distinct when the gap reaches found_margin, or (a near-perfect fit, as in simulation, where
+  // every score crowds below 1) when the rival misfits found_misfit_ratio times as much as the
+  // best and the gap is worth found_misfit_beams endpoints.
+  const bool rival =
+      hypotheses.size() > 1 && !clearly_better(result.refined_score, result.runner_up_score, decision_points);
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
   result.verdict = best < min_sum ? GlobalVerdict::kNone : rival ? GlobalVerdict::kAmbiguous : GlobalVerdict::kFound;
   result.hypotheses = std::move(hypotheses);

@@ -29,8 +29,11 @@
 // likelihood, and merged where two converged onto one place: the search lattice is coarse and its
 // smeared field forgiving (in office_loop a noiseless scan scores 0.99 at its place and 0.97 in
 // another corridor), so the decision is taken where the map is sharpest. The best is *found* when
-// its search score is at least min_score and no other hypothesis is within found_margin of its
-// (refined) score; *ambiguous* when one is (the hypotheses are returned, best first); *none* when
+// its search score is at least min_score and every other hypothesis is clearly worse: its
+// (refined) score found_margin below, or, where the best fits almost perfectly (simulation: 0.998
+// against 0.989 in office_loop), a misfit 1 − score at least found_misfit_ratio times the best's
+// with the gap worth found_misfit_beams endpoints. A twin place (0.998 against 0.997) stays
+// ambiguous; real scans (ACES: 0.90 against 0.87) are judged by the margin; *ambiguous* when one is (the hypotheses are returned, best first); *none* when
 // nothing reaches min_score. Without a scan to refine the search scores decide. Every distinct
 // place not listed scores below unlisted_bound on the search lattice.
 //
@@ -68,6 +71,8 @@ struct GlobalSearchConfig {
   int top_level = 6;                  // top blocks of 2^top_level search cells
   double candidate_margin = 0.05;     // search-score margin within which places become hypotheses
   double found_margin = 0.015;        // (refined) score margin of the best over every distinct rival
+  double found_misfit_ratio = 3.0;    // ... or: the rival's misfit (1 − score) this many times the best's
+  double found_misfit_beams = 3.0;    // ... and the gap worth this many endpoints
   double min_score = 0.35;            // a best below this is no fix at all
   double distinct_m = 1.0;            // hypotheses farther apart than this ...
   double distinct_rad = 0.261799388;  // ... or than this (15 deg) are distinct
@@ -128,7 +133,11 @@ class GlobalLocalizer {
 
   const GlobalSearchConfig& config() const { return config_; }
   double precompute_ms() const { return precompute_ms_; }
-  const CorrelativeScanMatcher& fine_matcher() const { return *fine_; }
+  // The verdict's rule: a score of best is clearly better than one of rival for a scan of points
+  // endpoints (the found margin, or the misfit ratio with enough endpoints).
+  bool clearly_better(double best, double rival, double points) const;
+  // The refinement's score of scan near pose (the tracking matcher in the refinement window).
+  double refined_score_at(const LaserScan& scan, const Pose2& pose) const;
   // The cloud actually searched: voxel filter, range limit and max_points applied.
   std::vector<Eigen::Vector2d> search_points(const std::vector<Eigen::Vector2d>& cloud) const;
 

@@ -81,17 +81,50 @@ bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) 
     scans_.erase(scans_.begin());
     odom_.erase(odom_.begin());
   }
+  auto search = [&] {
+    std::vector<const LaserScan*> scans;
+    for (const LaserScan& s : scans_) scans.push_back(&s);
+    return global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  };
+  const double st = config_.fix_translation_sigma_m, sr = config_.fix_rotation_sigma_rad;
+  const Eigen::Matrix3d fix_covariance = Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
   if (!tracker.lost()) {
     lost_scans_ = 0;
-    return false;
+    // The challenge while tracking: a found fix far from the prediction, confirmed by the next
+    // check through the odometry, means the belief is a confident wrong pose (a kidnapping).
+    if (config_.check_every_scans <= 0 || ++tracking_scans_ % config_.check_every_scans != 0) return false;
+    const GlobalResult g = search();
+    const Pose2 predicted = tracker.prediction_at(odom);
+    const bool distinct = g.verdict == GlobalVerdict::kFound &&
+                          (std::hypot(g.pose.x - predicted.x, g.pose.y - predicted.y) > global_->config().distinct_m ||
+                           std::abs(wrap_angle(g.pose.theta - predicted.theta)) > global_->config().distinct_rad);
+    // ... and that explains this scan clearly better than the tracked pose does (a twin place, or
+    // a coarse lattice that missed the tracked peak, must not move a variant that tracks well).
+    const bool better =
+        distinct && global_->clearly_better(g.refined_score, global_->refined_score_at(scans_.back(), predicted),
+                                            double(scan_points_in_base(scans_.back()).size()));
+    if (!better) {
+      has_challenger_ = false;
+      return false;
+    }
+    const Pose2 expected = challenger_ * between(challenger_odom_, odom);
+    const bool confirmed = has_challenger_ &&
+                           std::hypot(g.pose.x - expected.x, g.pose.y - expected.y) <= config_.confirm_m &&
+                           std::abs(wrap_angle(g.pose.theta - expected.theta)) <= config_.confirm_rad;
+    challenger_ = g.pose;
+    challenger_odom_ = odom;
+    has_challenger_ = !confirmed;
+    if (!confirmed) return false;
+    tracker.relocalize(g.pose, odom, fix_covariance);
+    ++relocalizations_;
+    return true;
   }
+  has_challenger_ = false;
+  tracking_scans_ = 0;
   if (lost_scans_++ % std::max(1, config_.every_scans) != 0) return false;
-  std::vector<const LaserScan*> scans;
-  for (const LaserScan& s : scans_) scans.push_back(&s);
-  const GlobalResult g = global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  const GlobalResult g = search();
   if (g.verdict != GlobalVerdict::kFound) return false;
-  const double st = config_.fix_translation_sigma_m, sr = config_.fix_rotation_sigma_rad;
-  tracker.relocalize(g.pose, odom, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal());
+  tracker.relocalize(g.pose, odom, fix_covariance);
   lost_scans_ = 0;
   ++relocalizations_;
   return true;
@@ -101,7 +134,14 @@ void Recovery::clear() {
   scans_.clear();
   odom_.clear();
   lost_scans_ = 0;
+  tracking_scans_ = 0;
+  has_challenger_ = false;
   relocalizations_ = 0;
+}
+
+Pose2 Tracker::prediction_at(const Pose2& odom) const {
+  auto finite = [](const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); };
+  return finite(odom) ? belief_.pose * between(odom_, odom) : belief_.pose;
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom) {

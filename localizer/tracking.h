@@ -35,6 +35,12 @@
 // *ambiguous* verdict changes nothing: the variant stays lost and asks again with a longer
 // history. A variant started without a pose (reset_unknown) is lost from the first scan and has
 // no prediction worth a local search: only a found verdict ends that state.
+// A kidnapped robot is often not lost at all: carried from one straight corridor into another, its
+// scans fit the predicted corridor well and the gate accepts them (a confident wrong pose, measured
+// in office_loop_kidnap at up to 72 s). With check_every_scans the whole-map search also challenges
+// a tracking variant; a found fix far from the prediction that the next check confirms through the
+// odometry re-initialises it (two agreeing found fixes: one wrong verdict, about 1 % on the real
+// logs, does not move a variant that tracks correctly).
 #pragma once
 
 #include <Eigen/Core>
@@ -69,6 +75,13 @@ struct RecoveryConfig {
   bool enabled = true;                  // a lost variant asks the whole-map search (when it has one)
   int history_scans = 10;               // scans before the current one joined into the query
   int every_scans = 5;                  // while lost, one search every this many scans
+  // While tracking, one search every this many scans (0: never): a found fix far from the
+  // prediction (beyond the search's distinct_m / distinct_rad) whose refined score is clearly
+  // better than the prediction's (GlobalLocalizer::clearly_better), confirmed by the next check
+  // within confirm_m / confirm_rad through the odometry, re-initialises the variant there.
+  int check_every_scans = 0;
+  double confirm_m = 0.3;
+  double confirm_rad = 0.0872665;  // 5 deg
   double fix_translation_sigma_m = 0.10;  // belief σ after a fix
   double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
 };
@@ -105,6 +118,8 @@ class Tracker {
   // A whole-map fix: the belief is pose with covariance at odometry pose odom, tracking again.
   void relocalize(const Pose2& pose, const Pose2& odom, const Eigen::Matrix3d& covariance);
   bool unknown() const { return unknown_; }
+  // The prediction predict(odom) would make, without changing the state.
+  Pose2 prediction_at(const Pose2& odom) const;
   // The prediction at odometry pose odom: last belief ⊕ increment, P⁻ = J P Jᵀ + Q.
   const GaussianPose& predict(const Pose2& odom);
   const GaussianPose& predicted() const { return predicted_; }
@@ -162,6 +177,9 @@ class Recovery {
   std::vector<LaserScan> scans_;  // the last history_scans + 1 scans, oldest first
   std::vector<Pose2> odom_;
   int lost_scans_ = 0;
+  int tracking_scans_ = 0;
+  bool has_challenger_ = false;  // a distinct found fix awaiting confirmation by the next check
+  Pose2 challenger_, challenger_odom_;
   int relocalizations_ = 0;
 };
 

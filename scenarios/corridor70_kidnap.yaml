@@ -16,4 +16,22 @@ kidnap:
   - {at_s: 30.0, pose: [40.0, 0.0, 0.0]}     # x ~ 16 -> 40, heading east
   - {at_s: 60.0, pose: [28.0, 0.0, 0.0]}     # x ~ 55 -> 28, heading east
   - {at_s: 150.0, pose: [30.0, 0.0, 180.0]}  # x ~ 67 westward (after the turn) -> 30, heading west
-variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
+localizer:
+  recovery: {check_every_scans: 25}  # the whole-map search challenges a tracking variant once a second
+# icp_ransac has no whole-map search (localizer/variants.cpp): a kidnap strands it, and its wide
+# local search while lost costs 10 ms per scan, so it is left out here.
+variants: [odometry, csm, csm_linefit, csm_info]
+expect:
+  margin: >
+    Measured on 2026-12-15 over seeds 1-5 (15 kidnaps per variant): csm 4.925 m / 0.022 deg,
+    csm_linefit 4.925 m / 0.020 deg, csm_info 4.923 m / 0.019 deg RMSE over all time; every kidnap
+    detected and recovered within 2 s (median 2.0 s: the first checks after a kidnap mix scans
+    from both places, and a door must come into view), longest confident wrong stretch 1.92 s,
+    no fix to a wrong place. RMSE and times are bounded at the measurement plus 30 %, the
+    unrecovered fraction at 0.10, a confident wrong pose at the issue's 5 s and a wrong fix at 2 s.
+  csm: {max_rmse_translation_m: 6.40, max_rmse_rotation_deg: 0.0287, max_kidnap_unrecovered: 0.10,
+        max_kidnap_median_recovery_s: 2.6, max_confident_wrong_s: 5.0, max_wrong_fix_s: 2.0}
+  csm_linefit: {max_rmse_translation_m: 6.40, max_rmse_rotation_deg: 0.0260, max_kidnap_unrecovered: 0.10,
+                max_kidnap_median_recovery_s: 2.6, max_confident_wrong_s: 5.0, max_wrong_fix_s: 2.0}
+  csm_info: {max_rmse_translation_m: 6.40, max_rmse_rotation_deg: 0.0247, max_kidnap_unrecovered: 0.10,
+             max_kidnap_median_recovery_s: 2.6, max_confident_wrong_s: 5.0, max_wrong_fix_s: 2.0}

@@ -80,9 +80,11 @@ hallway_replay_test(replay_intel_every4 intel replay_intel_every4.yaml
                     --variants csm_linefit,csm_info --every 4)
 hallway_replay_test(replay_aces_start_offset aces replay_aces_start_offset.yaml
                     --variants csm,csm_linefit,csm_info --start-offset 1,0,20)
+hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yaml
+                    --variants csm,csm_linefit,csm_info --unknown-start)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
-foreach(scenario corridor70 corridor70_bare office_loop office_loop_map)
+foreach(scenario corridor70 corridor70_bare office_loop office_loop_map office_loop_kidnap corridor70_kidnap)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures

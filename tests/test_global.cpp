@@ -3,7 +3,11 @@
 #include <cmath>
 #include <random>
 
+#include "harness/metrics.h"
+#include "harness/run_loop.h"
+#include "harness/scenario.h"
 #include "localizer/global_localization.h"
+#include "sim/world_loader.h"
 #include "test_world.h"
 
 using namespace hallway;
@@ -116,4 +120,66 @@ TEST_CASE("search tables beyond the byte limit are refused with the sizes", "[gl
   config.max_table_bytes = 1 << 20;
   CHECK_THROWS_WITH(localizer::GlobalLocalizer(bench.grid, {}, {}, config),
                     Catch::Contains("MiB, above the limit of 1 MiB"));
+}
+
+namespace {
+
+harness::Scenario scenario_of(const std::string& yaml) {
+  return harness::scenario_from_yaml(YAML::Load(yaml), test::source_path("scenarios/test_kidnap.yaml"));
+}
+
+harness::SeedMetrics run_scenario_seed(const harness::Scenario& sc, std::uint64_t seed) {
+  const localizer::OccupancyGrid grid = sim::world_map(sc.world, sc.map_resolution_m);
+  const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, sc.localizer.field);
+  const auto global = harness::make_recovery_search(grid, sc.localizer);
+  return harness::score_run(harness::run_simulation(sc, seed, sc.variants, {field, global.get()}));
+}
+
+}  // namespace
+
+TEST_CASE("a kidnap into another corridor is detected and recovered, and dead reckoning never notices",
+          "[global][kidnap]") {
+  const harness::Scenario sc = scenario_of(R"(
+world: ../worlds/office_loop.yaml
+start: [2.0, 2.0, 0.0]
+route: {speed_mps: 0.5, waypoints: [[38.0, 2.0], [38.0, 28.0]]}
+kidnap: [{at_s: 10.0, pose: [38.0, 8.0, 90.0], resume_waypoint: 2}]
+max_duration_s: 25
+localizer: {recovery: {check_every_scans: 12}}
+variants: [odometry, csm]
+)");
+  const harness::SeedMetrics m = run_scenario_seed(sc, 1);
+  const harness::VariantMetrics& csm = m.variants.at("csm");
+  REQUIRE(csm.kidnap);
+  CHECK(csm.kidnap->events == 1.0);
+  CHECK(csm.kidnap->detected == 1.0);
+  CHECK(csm.kidnap->recovered == 1.0);
+  REQUIRE(csm.kidnap->median_recovery_s());
+  CHECK(*csm.kidnap->median_recovery_s() < 5.0);  // measured 3.44 s
+  CHECK(csm.kidnap->longest_wrong_fix_s == 0.0);
+  CHECK(csm.tracking.relocalizations == 1.0);
+  const harness::VariantMetrics& odometry = m.variants.at("odometry");
+  REQUIRE(odometry.kidnap);
+  CHECK(odometry.kidnap->detected == 0.0);
+  CHECK(odometry.kidnap->recovered == 0.0);
+  CHECK(odometry.kidnap->longest_confident_wrong_s > 10.0);
+}
+
+TEST_CASE("a variant started without a pose fixes itself on the first scans and then tracks", "[global][unknown]") {
+  const harness::Scenario sc = scenario_of(R"(
+world: ../worlds/office_loop.yaml
+start: [38.0, 8.0, 90.0]
+localizer_start: unknown
+route: {speed_mps: 0.5, waypoints: [[38.0, 20.0]]}
+variants: [csm, csm_info]
+)");
+  const harness::SeedMetrics m = run_scenario_seed(sc, 1);
+  for (const std::string v : {"csm", "csm_info"}) {
+    const harness::VariantMetrics& r = m.variants.at(v);
+    INFO(v);
+    REQUIRE(r.tracking.first_fix_s);
+    CHECK(*r.tracking.first_fix_s < 5.0);  // measured 3.0 s: the first searches are ambiguous
+    CHECK(r.rmse_translation_m < 0.03);  // from the first fix on
+    CHECK(r.tracking.relocalizations >= 1.0);
+  }
 }

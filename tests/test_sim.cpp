@@ -305,3 +305,25 @@ TEST_CASE("geometry Box2D would assert on is rejected by the world loader, namin
     CHECK(message.find(c.key) != std::string::npos);
   }
 }
+
+TEST_CASE("a kidnap moves the body at rest and the odometry does not see it", "[sim][kidnap]") {
+  const sim::WorldDef room = box_world(8.0, 8.0);
+  sim::SimConfig c = noise_free_config();
+  c.start = {-4.0, -4.0, 0.0};
+  c.commands = {{4.0, 0.3, 0.0}};
+  sim::SimConfig kidnapped = c;
+  kidnapped.kidnaps = {{2.0, {3.0, 3.0, localizer::kPi / 2.0}, std::nullopt}};
+  const auto [truth_plain, odom_plain] = drive(room, c, 1);
+  const auto [truth, odom] = drive(room, kidnapped, 1);
+  // The odometry is the same drive with and without the kidnap: 4 s at 0.3 m/s along x.
+  CHECK(odom.x == Approx(odom_plain.x).margin(1e-3));
+  CHECK(odom.y == Approx(odom_plain.y).margin(1e-3));
+  CHECK(odom.x == Approx(1.2).margin(0.05));
+  // The body was carried to (3, 3) facing +y at 2 s, and drove on from there (about 2 s at 0.3 m/s;
+  // the kidnap stops it, so it accelerates again).
+  CHECK(truth.x == Approx(3.0).margin(0.01));
+  CHECK(truth.y > 3.3);
+  CHECK(truth.y < 3.0 + 0.62);
+  CHECK(truth.theta == Approx(localizer::kPi / 2.0).margin(0.01));
+  CHECK(truth_plain.x == Approx(-4.0 + 1.2).margin(0.05));
+}
