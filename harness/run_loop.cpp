@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 namespace hallway::harness {
 
@@ -11,7 +12,13 @@ using Clock = std::chrono::steady_clock;
 std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
                                                                  const localizer::LocalizerConfig& config) {
   if (!config.recovery.enabled) return nullptr;
-  return std::make_unique<localizer::GlobalLocalizer>(grid, config.field, config.csm, config.global);
+  try {
+    return std::make_unique<localizer::GlobalLocalizer>(grid, config.field, config.csm, config.global);
+  } catch (const std::invalid_argument& e) {
+    // A map too large for the search tables still runs; its variants just cannot recover.
+    std::fprintf(stderr, "hallway: recovery off for this map: %s\n", e.what());
+    return nullptr;
+  }
 }
 
 LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,

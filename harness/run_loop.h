@@ -30,7 +30,8 @@ struct RunMap {
   const localizer::GlobalLocalizer* global = nullptr;
 };
 
-// The whole-map search of a map for the variants' recovery, or null when recovery is off.
+// The whole-map search of a map for the variants' recovery, or null when recovery is off or the
+// map's search tables would exceed their limit (then a warning on stderr says so).
 std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
                                                                  const localizer::LocalizerConfig& config);
 
