@@ -146,7 +146,13 @@ GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodField
     t.free.push_back(std::move(next));
   }
   fine_field_ = make_likelihood_field(map, fine_field);
-  fine_ = std::make_unique<CorrelativeScanMatcher>(fine_field_, fine_csm);
+  // The refinement's heading step is at least refine_min_step_rad: one cell at a 50 m reading is
+  // 0.057 deg, 350 steps over ±10 deg per hypothesis, while the sub-cell refinement places the
+  // heading inside a step anyway (ACES, history 10: 39 ms at 93.2 % success against 47 ms at 92.7 %).
+  CsmConfig refine_csm = fine_csm;
+  refine_csm.min_angular_step_rad = std::max(refine_csm.min_angular_step_rad, config_.refine_min_step_rad);
+  refine_csm.max_angular_step_rad = std::max(refine_csm.max_angular_step_rad, refine_csm.min_angular_step_rad);
+  fine_ = std::make_unique<CorrelativeScanMatcher>(fine_field_, refine_csm);
   precompute_ms_ = ms_since(t0);
 }
 

@@ -80,6 +80,7 @@ struct GlobalSearchConfig {
   bool free_space_only = true;        // positions on free cells of the map only
   double refine_window_m = 0.30;      // refinement window around the lattice winner, ± in x and y
   double refine_window_rad = 0.174533;  // ± 10 deg; 0: two heading steps of the search
+  double refine_min_step_rad = 0.00349066;  // the refinement's heading step is at least this (0.2 deg)
   std::int64_t max_table_bytes = std::int64_t(1) << 30;  // precomputed tables larger than this are refused
 };
 
