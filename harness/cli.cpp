@@ -12,9 +12,9 @@
 #include "harness/dataset.h"
 #include "harness/figures.h"
 #include "harness/keyframe_bench.h"
-#include "harness/relocalize_bench.h"
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
+#include "harness/relocalize_bench.h"
 #include "harness/replay.h"
 #include "harness/replay_expect.h"
 #include "harness/scenario.h"
@@ -32,7 +32,7 @@ namespace hallway::harness {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kOk = 0, kBoundFailed = 1, kBadInput = 2;
+constexpr int kOk = 0, kBoundFailed = 1, kBadInput = 2, kIoFailure = 3;
 
 const char* kUsage =
     "hallway: a simulation-in-the-loop test bed for 2D-lidar localization in long corridors\n"
@@ -82,7 +82,8 @@ const char* kUsage =
     "      localizer.fusion.p) and prints each variant's RMSE (mean over seeds) as a table.\n"
     "  hallway --help | --version\n"
     "\n"
-    "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr)\n";
+    "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr);\n"
+    "3 an I/O or environment failure (an unwritable --out, disk full, no GL for the figures)\n";
 
 std::string usage() {
   std::string list;
@@ -436,6 +437,12 @@ int run_cli(const std::vector<std::string>& args) {
   } catch (const LogError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kBadInput;
+  } catch (const IoError& e) {
+    std::cerr << "hallway: I/O failure: " << e.what() << "\n";
+    return kIoFailure;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "hallway: I/O failure: " << e.what() << "\n";
+    return kIoFailure;
   } catch (const std::exception& e) {
     std::cerr << "hallway: error: " << e.what() << "\n";
     return kBadInput;

@@ -10,6 +10,7 @@
 
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
+#include "harness/staged_dir.h"
 #include "harness/trajectory_io.h"
 #include "sim/world_loader.h"
 
@@ -93,8 +94,9 @@ render::Polyline polyline(const std::string& label, const std::vector<localizer:
   return line;
 }
 
+// A figure that cannot be drawn or written is an environment failure (no GL, an unwritable file).
 void check(const render::RenderResult& r) {
-  if (!r.ok) throw std::runtime_error(r.error);
+  if (!r.ok) throw IoError(r.error);
 }
 
 }  // namespace

@@ -68,15 +68,23 @@ StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
                            " and no metrics.json of ours); refusing to replace it. Move it, or choose "
                            "another --out");
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
-  fs::create_directories(parent);
+  try {
+    fs::create_directories(parent);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot create the output folder " + parent.string() + ": " + e.code().message());
+  }
   remove_stale_staging(parent, target_.filename().string());
   staging_ = parent / ("." + target_.filename().string() + kStagingInfix + std::to_string(::getpid()));
   {
     std::lock_guard<std::mutex> lock(registry_mutex());
     registry().insert(staging_);
   }
-  fs::remove_all(staging_);
-  fs::create_directories(staging_);
+  try {
+    fs::remove_all(staging_);
+    fs::create_directories(staging_);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot create the staging folder " + staging_.string() + ": " + e.code().message());
+  }
   write_text_file(staging_ / kResultsMarker, "written by hallway; this folder may be replaced by a later run\n");
 }
 
@@ -96,8 +104,12 @@ void StagedDir::commit() {
   if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
     throw sim::ConfigError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
                            "refusing to replace it (the results stay out of place)");
-  fs::remove_all(target_);
-  fs::rename(staging_, target_);
+  try {
+    fs::remove_all(target_);
+    fs::rename(staging_, target_);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot put the results in place at " + target_.string() + ": " + e.code().message());
+  }
   registry().erase(staging_);
   committed_ = true;
 }
@@ -122,9 +134,9 @@ void install_interrupt_cleanup() {
 
 void write_text_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw IoError("cannot write " + path.string());
   out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
+  if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
 }
 
 }  // namespace hallway::harness

@@ -13,22 +13,32 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace hallway::harness {
+
+// An I/O or environment failure: a file or folder that cannot be written (disk full, a path
+// through a file, no permission), or no GL for the figures. `hallway` exits 3 on it, keeping 2 for
+// bad input.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 inline constexpr const char* kResultsMarker = ".hallway-results";
 
 class StagedDir {
  public:
-  // Throws sim::ConfigError when target exists and is not a hallway results folder.
+  // Throws sim::ConfigError when target exists and is not a hallway results folder, IoError when
+  // the staging folder cannot be made.
   explicit StagedDir(std::filesystem::path target);
   ~StagedDir();
   StagedDir(const StagedDir&) = delete;
   StagedDir& operator=(const StagedDir&) = delete;
 
   const std::filesystem::path& path() const { return staging_; }
-  // Replaces the target with the staged folder.
+  // Replaces the target with the staged folder (IoError when it cannot).
   void commit();
 
  private:
@@ -44,7 +54,7 @@ bool is_hallway_results_folder(const std::filesystem::path& path);
 // Starts the watcher thread of SIGINT and SIGTERM (see above). Call once, before other threads.
 void install_interrupt_cleanup();
 
-// Writes text to a file; throws std::runtime_error naming the path when it cannot.
+// Writes text to a file; throws IoError naming the path when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace hallway::harness

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "harness/staged_dir.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -116,4 +117,25 @@ TEST_CASE("a folder hallway did not write is not replaced: exit 2 naming it, not
   CHECK(test::cli(args).first == 0);
   CHECK(test::cli(args).first == 0);
   CHECK(fs::exists(mine / "metrics.json"));
+}
+
+TEST_CASE("an --out that cannot be written is exit 3 (I/O), not 2 (bad input), and leaves nothing",
+          "[outputs]") {
+  test::TempDir out("io");
+  const fs::path file = out.path() / "a_file";
+  test::write_file(file.string(), "not a folder\n");
+  const auto [code, err] = test::cli({"run", test::source_path("scenarios/corridor70_bare.yaml"), "--out",
+                                      (file / "results").string(), "--no-figures", "--seeds", "1", "--variants",
+                                      "odometry"});
+  CHECK(code == 3);
+  CHECK(err.find("I/O failure") != std::string::npos);
+  CHECK(err.find(file.string()) != std::string::npos);
+  CHECK(test::read_file(file.string()) == "not a folder\n");
+  CHECK_FALSE(any_staging(out.path()));
+}
+
+TEST_CASE("a write that fails for lack of space is an IoError naming the file", "[outputs]") {
+  if (!fs::exists("/dev/full")) return;  // Linux only
+  CHECK_THROWS_AS(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), harness::IoError);
+  CHECK_THROWS_WITH(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), Catch::Contains("/dev/full"));
 }
