@@ -172,7 +172,20 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, 
   return out;
 }
 
+// Keyframes must be in log order: strictly increasing scan_index (issue 12, item 7: reversed or
+// shuffled keyframes made a replay of 4 scans). Their stamps are not required to increase: they
+// follow the log's, and Intel's own log steps back in time 624 times (4 of its keyframes sit on
+// such a step).
 void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path) {
+  for (std::size_t i = 1; i < keyframes.size(); ++i) {
+    const Keyframe& prev = keyframes[i - 1];
+    const Keyframe& k = keyframes[i];
+    if (k.scan_index <= prev.scan_index)
+      fail_at(path, k.line,
+              "scan_index " + std::to_string(k.scan_index) + " does not increase (the keyframe of line " +
+                  std::to_string(prev.line) + " has " + std::to_string(prev.scan_index) +
+                  "); keyframes must be in log order");
+  }
   for (const Keyframe& k : keyframes) {
     const std::size_t scan = match_stamp(stamps, k.stamp_s, k.stamp_decimals, path, k.line, "ipc_timestamp");
     if (scan != k.scan_index) {
@@ -258,6 +271,8 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   d.relations_path = find_one(dir, ".relations");
   d.keyframes_path = find_one(dir, ".keyframes.txt");
   d.log = read_carmen_log(d.log_path, config.log);
+  if (d.log.scans.empty())
+    throw LogError(d.log_path + ": no laser scan in the file (expected FLASER, ROBOTLASER1 or RAWLASER lines)");
   const ScanStampIndex stamps(d.log, config.stamp_tolerance_s);
   d.relations = resolve_relations(read_relations(d.relations_path), stamps, d.relations_path);
   d.keyframes = read_keyframes(d.keyframes_path);
