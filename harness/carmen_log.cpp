@@ -85,9 +85,15 @@ class LineFields {
 
   Pose2 pose(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
 
+  // Readings: finite (number()) and not negative; a reading beyond the sensor's range stays as
+  // written and is a no-return by LaserScan::range_max_m (issue 12, item 7).
   std::vector<float> ranges(std::size_t first, std::size_t n) const {
     std::vector<float> r(n);
-    for (std::size_t k = 0; k < n; ++k) r[k] = static_cast<float>(number(first + k));
+    for (std::size_t k = 0; k < n; ++k) {
+      const double v = number(first + k);
+      if (v < 0.0) fail(std::string(type()) + " reading " + std::to_string(k + 1) + " is negative: " + std::to_string(v));
+      r[k] = static_cast<float>(std::min(v, double(std::numeric_limits<float>::max())));
+    }
     return r;
   }
 
@@ -103,6 +109,8 @@ constexpr double kUnstated = -1.0;  // range_max_m marker until the no-return va
 CarmenScan parse_flaser(const LineFields& f) {
   f.expect_at_least(2);
   const std::size_t n = f.count(1, "beam count");
+  // FLASER's beams span 180 deg from the first to the last: one beam has no angular step.
+  if (n < 2) f.fail("FLASER beam count " + std::to_string(n) + ": at least 2 beams are needed");
   f.expect_size(n + 11, " for " + std::to_string(n) + " beams");
   CarmenScan s;
   s.type = CarmenMessage::kFlaser;
@@ -124,6 +132,7 @@ CarmenScan parse_flaser(const LineFields& f) {
 std::size_t parse_laser_block(const LineFields& f, std::size_t tail, CarmenScan& s) {
   f.expect_at_least(10);
   const std::size_t n = f.count(8, "num_readings");
+  if (n == 0) f.fail(std::string(f.type()) + " num_readings 0: a scan needs at least one reading");
   if (n > f.size() - 10) {
     f.expect_size(n + 10 + tail, " for " + std::to_string(n) + " readings");
   }

@@ -852,3 +852,28 @@ TEST_CASE("keyframes out of log order are refused naming the line; a log with no
   CHECK(message.find("toy.clf") != std::string::npos);
   CHECK(message.find("toy.relations") == std::string::npos);
 }
+
+TEST_CASE("0- and 1-beam FLASER lines, ROBOTLASER1 without readings and negative readings are malformed lines",
+          "[carmen][robust]") {
+  auto message_of = [](const std::string& text) -> std::string {
+    try {
+      hallway::harness::parse_carmen_log(text, "s.clf");
+    } catch (const LogError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (int n : {0, 1}) {
+    const std::string m = message_of(flaser_line(n, {}, {}, "976052857.337530") + "\n");
+    INFO(m);
+    CHECK(m.find("s.clf:1") != std::string::npos);
+    CHECK(m.find("at least 2 beams") != std::string::npos);
+  }
+  CHECK(message_of(flaser_line(2, {}, {}, "976052857.337530") + "\n").empty());
+  std::string negative = flaser_line(180, {}, {}, "976052857.337530");
+  negative.replace(negative.find(" 0.50 "), 6, " -0.50 ");
+  CHECK(message_of(negative + "\n").find("reading 1 is negative") != std::string::npos);
+  const std::string robotlaser =
+      "ROBOTLASER1 0 -1.5708 3.14159 0.0174533 50 0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 976052857.3 h 0\n";
+  CHECK(message_of(robotlaser).find("num_readings 0") != std::string::npos);
+}
