@@ -3,8 +3,13 @@
 #include <box2d/b2_settings.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 
 #include "localizer/pose2.h"
@@ -20,6 +25,46 @@ constexpr double kMaxExtent = 10000.0;  // metres; keeps a typo from allocating 
 // box, polygon edge and map cell is checked against this before it reaches Box2D (issue 12, item 1).
 constexpr double kMinFeature = 4.0 * b2_linearSlop;  // 0.02 m
 const std::string kMinFeatureText = "0.02 m (Box2D welds shorter edges)";
+
+// A map_server image may hold at most this many cells (10000 x 10000): its header is read first,
+// so a header that claims 100000 x 100000 is refused by name before OpenCV allocates (issue 12,
+// items 3 and 5).
+constexpr std::uint64_t kMaxMapCells = 100000000;
+
+// Width and height from a PGM (P2/P5) or PNG header; nullopt for another format or a short file
+// (then OpenCV's own reader decides, within its own pixel limit).
+std::optional<std::pair<std::uint64_t, std::uint64_t>> image_header_size(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[24] = {};
+  in.read(head, sizeof head);
+  const std::streamsize got = in.gcount();
+  const auto* u = reinterpret_cast<const unsigned char*>(head);
+  if (got == 24 && u[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') {  // IHDR: width, height (big-endian)
+    auto be32 = [&](int i) {
+      return (std::uint64_t(u[i]) << 24) | (std::uint64_t(u[i + 1]) << 16) | (std::uint64_t(u[i + 2]) << 8) | u[i + 3];
+    };
+    return std::make_pair(be32(16), be32(20));
+  }
+  if (got < 3 || head[0] != 'P' || (head[1] != '5' && head[1] != '2')) return std::nullopt;
+  in.clear();
+  in.seekg(2);
+  std::uint64_t v[2] = {};
+  for (auto& value : v) {
+    int c = in.get();
+    while (c != EOF && (std::isspace(c) || c == '#')) {
+      if (c == '#')
+        while (c != EOF && c != '\n') c = in.get();
+      c = in.get();
+    }
+    if (c == EOF || !std::isdigit(c)) return std::nullopt;
+    value = 0;
+    while (c != EOF && std::isdigit(c) && value < (std::uint64_t(1) << 40)) {
+      value = value * 10 + std::uint64_t(c - '0');
+      c = in.get();
+    }
+  }
+  return std::make_pair(v[0], v[1]);
+}
 
 localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) {
   const std::string image = y.required_string("image");
@@ -38,6 +83,15 @@ localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) 
   if (origin[2] != 0.0)
     y.fail("origin", "a rotated map origin (yaw != 0) is not supported; got yaw " + std::to_string(origin[2]));
   const fs::path image_path = fs::path(yaml_path).parent_path() / image;
+  if (const auto size = image_header_size(image_path)) {
+    const auto [w, h] = *size;
+    if (w == 0 || h == 0 || w > kMaxMapCells || h > kMaxMapCells || w * h > kMaxMapCells)
+      y.fail("image", "'" + image_path.string() + "' is " + std::to_string(w) + " x " + std::to_string(h) +
+                          " pixels; a map may hold at most 100,000,000 cells (e.g. 10000 x 10000)");
+    if (double(std::max(w, h)) * resolution > 2.0 * kMaxExtent)
+      y.fail("image", "'" + image_path.string() + "' at " + std::to_string(resolution) +
+                          " m per cell reaches beyond the ±10000 m a world may span");
+  }
   const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_GRAYSCALE);
   if (img.empty()) y.fail("image", "cannot read image '" + image_path.string() + "' (PGM or PNG expected)");
   localizer::OccupancyGrid grid;

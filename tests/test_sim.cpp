@@ -327,3 +327,32 @@ TEST_CASE("a kidnap moves the body at rest and the odometry does not see it", "[
   CHECK(truth.theta == Approx(localizer::kPi / 2.0).margin(0.01));
   CHECK(truth_plain.x == Approx(-4.0 + 1.2).margin(0.05));
 }
+
+TEST_CASE("a map_server image whose header claims too many cells is refused by name before it is read",
+          "[sim][world]") {
+  test::TempDir dir("huge_map");
+  const std::string yaml = "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  test::write_file(dir.file("w.yaml"), yaml);
+  auto error_of = [&]() {
+    try {
+      sim::load_world(dir.file("w.yaml"));
+    } catch (const sim::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  test::write_file(dir.file("m.pgm"), "P5\n# a comment\n100000 100000\n255\n");
+  std::string message = error_of();
+  INFO(message);
+  CHECK(message.find("w.yaml") != std::string::npos);
+  CHECK(message.find("'image'") != std::string::npos);
+  CHECK(message.find("100000 x 100000") != std::string::npos);
+  // A PNG header is read the same way (IHDR width and height).
+  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\x01\x86\xa0\0\x01\x86\xa0", 24);
+  test::write_file(dir.file("m.pgm"), png);
+  CHECK(error_of().find("100000 x 100000") != std::string::npos);
+  // 8000 x 8000 at 5 m per cell is within the cell limit but 40 km wide.
+  test::write_file(dir.file("w.yaml"), "image: m.pgm\nresolution: 5\norigin: [0, 0, 0]\n");
+  test::write_file(dir.file("m.pgm"), "P5 8000 8000 255\n");
+  CHECK(error_of().find("beyond the ±10000 m") != std::string::npos);
+}
