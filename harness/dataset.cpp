@@ -187,6 +187,10 @@ void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampInde
                   "); keyframes must be in log order");
   }
   for (const Keyframe& k : keyframes) {
+    // The map spans the keyframes: one at x = 1e6 would ask for 25 GB (issue 12, item 3).
+    if (std::abs(k.pose.x) > 10000.0 || std::abs(k.pose.y) > 10000.0)
+      fail_at(path, k.line, "pose (" + std::to_string(k.pose.x) + ", " + std::to_string(k.pose.y) +
+                                ") is beyond ±10000 m, the extent a map may span");
     const std::size_t scan = match_stamp(stamps, k.stamp_s, k.stamp_decimals, path, k.line, "ipc_timestamp");
     if (scan != k.scan_index) {
       fail_at(path, k.line,
@@ -273,6 +277,13 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   d.log = read_carmen_log(d.log_path, config.log);
   if (d.log.scans.empty())
     throw LogError(d.log_path + ": no laser scan in the file (expected FLASER, ROBOTLASER1 or RAWLASER lines)");
+  // A log whose every reading is 0 or a no-return has nothing to match (issue 12, item 7).
+  const bool any_return = std::any_of(d.log.scans.begin(), d.log.scans.end(), [](const CarmenScan& s) {
+    for (std::size_t i = 0; i < s.scan.ranges_m.size(); ++i)
+      if (s.scan.ranges_m[i] > 0.0f && s.scan.valid(i)) return true;
+    return false;
+  });
+  if (!any_return) throw LogError(d.log_path + ": no reading in the file is a return (every one is 0 or a no-return)");
   const ScanStampIndex stamps(d.log, config.stamp_tolerance_s);
   d.relations = resolve_relations(read_relations(d.relations_path), stamps, d.relations_path);
   d.keyframes = read_keyframes(d.keyframes_path);

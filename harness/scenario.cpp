@@ -294,6 +294,28 @@ static void check_route_in_world(YamlMap& y, const Scenario& sc) {
       y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent);
 }
 
+// The localizer's map of the world (rasterized at map_resolution_m, with rasterize's 1 m margin)
+// must stay within kMaxMapCells: a wall from (-10000, -10000) to (10000, 10000) at 0.05 m would
+// ask for 160 GB (issue 12, item 3). A map_server world keeps its own grid when the resolutions
+// agree, and its image was bounded when it was read.
+constexpr double kMaxMapCells = 1e8;
+
+static void check_map_size(YamlMap& y, const Scenario& sc) {
+  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+  if (b.empty || (sc.world.grid && std::abs(sc.world.grid->resolution_m - sc.map_resolution_m) < 1e-12)) return;
+  const Eigen::Vector2d extent = (b.max - b.min).array() + 2.0;
+  const double cells = std::ceil(extent.x() / sc.map_resolution_m) * std::ceil(extent.y() / sc.map_resolution_m);
+  if (cells > kMaxMapCells) {
+    char what[300];
+    std::snprintf(what, sizeof what,
+                  "the world's map at %.3f m per cell would be %.0f x %.0f cells; at most 100,000,000 are allowed "
+                  "(a coarser localizer.map_resolution_m, or a smaller world)",
+                  sc.map_resolution_m, std::ceil(extent.x() / sc.map_resolution_m),
+                  std::ceil(extent.y() / sc.map_resolution_m));
+    y.fail("world", what);
+  }
+}
+
 // `kidnap:` a list of {at_s, pose: [x, y, deg], resume_waypoint: N (1-based, optional)}, in
 // increasing time, each pose inside the world and clear of its obstacles.
 static void read_kidnaps(YamlMap& y, Scenario& sc) {
@@ -354,6 +376,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.unknown_start = y.choice("localizer_start", "known", {"known", "unknown"}) == "unknown";
   read_kidnaps(y, sc);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
+  check_map_size(y, sc);
   const YAML::Node variants = y.node("variants");
   if (variants) {
     if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");

@@ -253,3 +253,19 @@ TEST_CASE("a start inside a wall or outside the world, and a waypoint far outsid
   CHECK(far.find("waypoint 1 is outside the world") != std::string::npos);
   CHECK(load_error(scenario("fine", "[2.0, 2.0, 0]", "[12.0, 2.0]")).empty());
 }
+
+TEST_CASE("a world whose map would pass 10^8 cells is refused naming the world key", "[scenario][robust]") {
+  test::TempDir dir("huge_world");
+  test::write_file(dir.file("w.yaml"), "name: big\nwalls:\n  - {from: [-10000, -10000], to: [10000, 10000]}\n");
+  test::write_file(dir.file("s.yaml"), "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n");
+  const std::string message = load_error(dir.file("s.yaml"));
+  INFO(message);
+  CHECK(message.find("s.yaml:1") != std::string::npos);
+  CHECK(message.find("'world'") != std::string::npos);
+  CHECK(message.find("100,000,000") != std::string::npos);
+  // The same world at 1 m per cell is 20002 x 20002 cells: too many still; a 2 km world at 1 m is not.
+  test::write_file(dir.file("w.yaml"), "name: big\nwalls:\n  - {from: [-1000, -1000], to: [1000, 1000]}\n");
+  test::write_file(dir.file("s.yaml"), "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n"
+                                       "localizer: {map_resolution_m: 1.0}\n");
+  CHECK(load_error(dir.file("s.yaml")).empty());
+}

@@ -877,3 +877,27 @@ TEST_CASE("0- and 1-beam FLASER lines, ROBOTLASER1 without readings and negative
       "ROBOTLASER1 0 -1.5708 3.14159 0.0174533 50 0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 976052857.3 h 0\n";
   CHECK(message_of(robotlaser).find("num_readings 0") != std::string::npos);
 }
+
+TEST_CASE("a keyframe beyond ±10000 m and a log without a single return are refused by name", "[dataset]") {
+  TempDir dir("far_keyframe");
+  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.000000") + "\n" +
+                           flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n");
+  dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
+  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1000000 0 0 1 0 0\n");
+  std::string message = load_error_of(dir.path());
+  INFO(message);
+  CHECK(message.find("toy.keyframes.txt:2") != std::string::npos);
+  CHECK(message.find("10000 m") != std::string::npos);
+  // Every reading 0: nothing to match.
+  auto zeros = [](const std::string& odom_x, const std::string& stamp) {
+    std::string line = "FLASER 180";
+    for (int i = 0; i < 180; ++i) line += " 0.00";
+    return line + " 0 0 0 " + odom_x + " 0 0 " + stamp + " bag 0";
+  };
+  const std::string zeros1 = zeros("0", "976052857.000000"), zeros2 = zeros("1", "976052858.000000");
+  dir.write("toy.clf", zeros1 + "\n" + zeros2 + "\n");
+  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1 0 0 1 0 0\n");
+  message = load_error_of(dir.path());
+  CHECK(message.find("toy.clf") != std::string::npos);
+  CHECK(message.find("no reading in the file is a return") != std::string::npos);
+}
