@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "localizer/pose2.h"
 
 namespace hallway::sim {
@@ -38,6 +40,10 @@ YAML::Node load_yaml_file(const std::string& path) {
     YAML::Node root = YAML::Load(in);
     if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
     return root;
+  } catch (const YAML::DeepRecursion& e) {  // its own message is yaml-cpp's "bad file"
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
+                      ": lists or maps nested too deep (yaml-cpp stops at 2000 parser levels, about 1000 nested "
+                      "lists); a world or scenario needs fewer than 10");
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   } catch (const ConfigError&) {

@@ -269,3 +269,13 @@ TEST_CASE("a world whose map would pass 10^8 cells is refused naming the world k
                                        "localizer: {map_resolution_m: 1.0}\n");
   CHECK(load_error(dir.file("s.yaml")).empty());
 }
+
+TEST_CASE("YAML nested a thousand levels deep is refused with a message that says so", "[scenario][robust]") {
+  test::TempDir dir("deep_yaml");
+  test::write_file(dir.file("s.yaml"), "a: " + std::string(1200, '[') + std::string(1200, ']') + "\n");
+  const std::string message = load_error(dir.file("s.yaml"));
+  INFO(message);
+  CHECK(message.find("s.yaml:1") != std::string::npos);
+  CHECK(message.find("nested too deep") != std::string::npos);
+  CHECK(message.find("bad file") == std::string::npos);
+}
