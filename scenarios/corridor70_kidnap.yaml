@@ -25,8 +25,8 @@ expect:
   margin: >
     Measured on 2026-12-15 over seeds 1-5 (15 kidnaps per variant): csm 4.925 m / 0.022 deg,
     csm_linefit 4.925 m / 0.020 deg, csm_info 4.923 m / 0.019 deg RMSE over all time; every kidnap
-    detected and recovered within 2 s (median 2.0 s: the first checks after a kidnap mix scans
-    from both places, and a door must come into view), longest confident wrong stretch 1.92 s,
+    detected and recovered within 2 s (median 2.0 s: a check once a second finds the robot, and
+    the next one must confirm it), longest confident wrong stretch 1.92 s,
     no fix to a wrong place. RMSE and times are bounded at the measurement plus 30 %, the
     unrecovered fraction at 0.10, a confident wrong pose at the issue's 5 s and a wrong fix at 2 s.
   csm: {max_rmse_translation_m: 6.40, max_rmse_rotation_deg: 0.0287, max_kidnap_unrecovered: 0.10,
