@@ -270,28 +270,46 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
 
 Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
 
+namespace {
+
+// The world's extent (its geometry's bounding box), for the checks below and their messages.
+struct WorldExtent {
+  localizer::Bounds b;
+  std::string text;  // "[x0, x1] x [y0, y1] m"
+  explicit WorldExtent(const sim::WorldDef& world) : b(localizer::bounds_of(world.geometry)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "[%.2f, %.2f] x [%.2f, %.2f] m", b.min.x(), b.max.x(), b.min.y(), b.max.y());
+    text = buf;
+  }
+  bool contains(const Eigen::Vector2d& p) const {
+    return b.empty || ((p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all());
+  }
+};
+
+}  // namespace
+
+// A position the robot's body is put at (the start, a kidnap): inside the extent and not inside
+// an obstacle.
+static void check_robot_position(YamlMap& y, const std::string& key, const Eigen::Vector2d& p,
+                                 const sim::WorldDef& world, const WorldExtent& extent) {
+  if (!extent.contains(p)) y.fail(key, "outside the world's extent " + extent.text);
+  const Eigen::Vector2d half(0.05, 0.05);  // the robot's centre region (its body radius is 0.178 m)
+  for (const auto& poly : world.geometry.polygons)
+    if (localizer::overlaps_box(poly, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
+  for (const auto& circle : world.geometry.circles)
+    if (localizer::overlaps_box(circle, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
+}
+
 // The start and the waypoints must lie in the world (its geometry's bounding box), and the start
 // must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
 // out on the first step, and a waypoint at 1e300 makes a run that drives off for ever (issue 12,
 // item 7).
 static void check_route_in_world(YamlMap& y, const Scenario& sc) {
-  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
-  if (b.empty) return;
-  auto inside = [&](const Eigen::Vector2d& p) {
-    return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
-  };
-  char extent[160];
-  std::snprintf(extent, sizeof extent, "[%.2f, %.2f] x [%.2f, %.2f] m", b.min.x(), b.max.x(), b.min.y(), b.max.y());
-  const Eigen::Vector2d start = sc.sim.start.translation();
-  if (!inside(start)) y.fail("start", std::string("outside the world's extent ") + extent);
-  const Eigen::Vector2d half(0.05, 0.05);  // the robot's centre region (its body radius is 0.178 m)
-  for (const auto& poly : sc.world.geometry.polygons)
-    if (localizer::overlaps_box(poly, start - half, start + half)) y.fail("start", "inside an obstacle of the world");
-  for (const auto& circle : sc.world.geometry.circles)
-    if (localizer::overlaps_box(circle, start - half, start + half)) y.fail("start", "inside an obstacle of the world");
+  const WorldExtent extent(sc.world);
+  check_robot_position(y, "start", sc.sim.start.translation(), sc.world, extent);
   for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
-    if (!inside(sc.sim.waypoints[i]))
-      y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent);
+    if (!extent.contains(sc.sim.waypoints[i]))
+      y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent.text);
 }
 
 // The localizer's map of the world (rasterized at map_resolution_m, with rasterize's 1 m margin)
@@ -319,7 +337,7 @@ static void check_map_size(YamlMap& y, const Scenario& sc) {
 // `kidnap:` a list of {at_s, pose: [x, y, deg], resume_waypoint: N (1-based, optional)}, in
 // increasing time, each pose inside the world and clear of its obstacles.
 static void read_kidnaps(YamlMap& y, Scenario& sc) {
-  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+  const WorldExtent extent(sc.world);
   double last = -1.0;
   for (auto& k : y.maps("kidnap")) {
     sim::Kidnap kidnap;
@@ -328,14 +346,7 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
     last = kidnap.at_s;
     const auto p = k.numbers("pose", 3);
     kidnap.pose = {p[0], p[1], deg_to_rad(p[2])};
-    const Eigen::Vector2d at = kidnap.pose.translation();
-    if (!b.empty && !((at.array() >= b.min.array()).all() && (at.array() <= b.max.array()).all()))
-      k.fail("pose", "outside the world's extent");
-    const Eigen::Vector2d half(0.05, 0.05);
-    for (const auto& poly : sc.world.geometry.polygons)
-      if (localizer::overlaps_box(poly, at - half, at + half)) k.fail("pose", "inside an obstacle of the world");
-    for (const auto& circle : sc.world.geometry.circles)
-      if (localizer::overlaps_box(circle, at - half, at + half)) k.fail("pose", "inside an obstacle of the world");
+    check_robot_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
     if (k.node("resume_waypoint")) {
       const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
       kidnap.resume_waypoint = std::size_t(w - 1);

@@ -73,7 +73,9 @@ struct GlobalLocalizer::Tables {
   double res = 0.1;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   std::vector<ScoreTable> levels;                // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
-  std::vector<std::vector<std::uint8_t>> free;  // free[l](i, j) = some free cell in the block from (i, j)
+  std::vector<ScoreTable> free;  // unpadded; free[l](i, j) = 1 when some cell of the block from (i, j) is free
+  int rotations = 0;             // headings of the lattice, k · step for k in [0, rotations)
+  double step = 0.0;
 
   const ScoreTable& level(int l) {
     while (int(levels.size()) <= l) {
@@ -83,7 +85,7 @@ struct GlobalLocalizer::Tables {
     return levels[std::size_t(l)];
   }
   bool free_block(int l, int i, int j) const { return free[std::size_t(l)][std::size_t(j) * width + i] != 0; }
-  Pose2 pose(int k, int i, int j, double step) const {
+  Pose2 pose(int k, int i, int j) const {
     return {origin.x() + (i + 0.5) * res, origin.y() + (j + 0.5) * res, wrap_angle(k * step)};
   }
 };
@@ -105,12 +107,13 @@ GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodField
   t.origin = grid.origin_m;
   const int K = 1 << config_.top_level;
   t.reach = int(std::ceil(config_.max_range_m / t.res)) + 1;
-  const double step = 2.0 * kPi / std::ceil(2.0 * kPi * config_.step_range_m / t.res);
-  const int d_max = int(std::ceil(t.reach * (config_.rotation_group / 2 + 1) * step)) + 2;
+  t.rotations = int(std::ceil(2.0 * kPi * config_.step_range_m / t.res));
+  t.step = 2.0 * kPi / t.rotations;
+  const int d_max = int(std::ceil(t.reach * (config_.rotation_group / 2 + 1) * t.step)) + 2;
   t.pad = t.reach + d_max + K + 2;
   const std::int64_t pw = std::int64_t(t.width) + 2 * t.pad, ph = std::int64_t(t.height) + 2 * t.pad;
   const std::int64_t bytes =
-      pw * ph * 2 * (config_.top_level + 2) + std::int64_t(t.width) * t.height * (config_.top_level + 1);
+      (pw * ph * (config_.top_level + 2) + std::int64_t(t.width) * t.height * (config_.top_level + 1)) * 2;
   if (bytes > config_.max_table_bytes)
     throw std::invalid_argument("global localization: the map's search tables (" + std::to_string(t.width) + " x " +
                                 std::to_string(t.height) + " cells of " + std::to_string(t.res) + " m, padded by " +
@@ -127,24 +130,12 @@ GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodField
   t.levels.push_back(std::move(padded));
   t.level(config_.top_level + 1);
   // Free pyramid: any free cell in the block (all cells count when free_space_only is off).
-  std::vector<std::uint8_t> f0(grid.cells.size());
+  // The same max-pool step as the score tables, on 0/1 cells.
+  ScoreTable f0(grid.cells.size());
   for (std::size_t c = 0; c < f0.size(); ++c) f0[c] = !config_.free_space_only || grid.cells[c] == kFree ? 1 : 0;
   t.free.push_back(std::move(f0));
-  for (int l = 1; l <= config_.top_level; ++l) {
-    const auto& prev = t.free.back();
-    std::vector<std::uint8_t> next(prev.size(), 0);
-    const int half = 1 << (l - 1);
-    for (int j = 0; j < t.height; ++j) {
-      for (int i = 0; i < t.width; ++i) {
-        std::uint8_t m = 0;
-        for (int dj = 0; dj <= half && !m; dj += half)
-          for (int di = 0; di <= half && !m; di += half)
-            if (i + di < t.width && j + dj < t.height) m = prev[std::size_t(j + dj) * t.width + i + di];
-        next[std::size_t(j) * t.width + i] = m;
-      }
-    }
-    t.free.push_back(std::move(next));
-  }
+  for (int l = 1; l <= config_.top_level; ++l)
+    t.free.push_back(max_pool_step(t.free.back(), t.width, t.height, 1 << (l - 1)));
   fine_field_ = make_likelihood_field(map, fine_field);
   // The refinement's heading step is at least refine_min_step_rad: one cell at a 50 m reading is
   // 0.057 deg, 350 steps over ±10 deg per hypothesis, while the sub-cell refinement places the
@@ -180,11 +171,15 @@ bool GlobalLocalizer::clearly_better(double best, double rival, double points) c
          (1.0 - rival >= config_.found_misfit_ratio * (1.0 - best) && gap * points >= config_.found_misfit_beams);
 }
 
-double GlobalLocalizer::refined_score_at(const LaserScan& scan, const Pose2& pose) const {
+MatchOptions GlobalLocalizer::refine_options() const {
   MatchOptions options;
   options.linear_window_m = config_.refine_window_m;
-  options.angular_window_rad = config_.refine_window_rad;
-  const CsmResult fine = fine_->match(scan, pose, options);
+  options.angular_window_rad = config_.refine_window_rad > 0.0 ? config_.refine_window_rad : 2.0 * tables_->step;
+  return options;
+}
+
+double GlobalLocalizer::refined_score_at(const LaserScan& scan, const Pose2& pose) const {
+  const CsmResult fine = fine_->match(scan, pose, refine_options());
   return fine.ok ? fine.score : 0.0;
 }
 
@@ -227,8 +222,8 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   GlobalResult result;
   const std::vector<Eigen::Vector2d> points = search_points(cloud);
   const int n = int(points.size());
-  const int n_rot = int(std::ceil(2.0 * kPi * config_.step_range_m / t.res));
-  const double step = 2.0 * kPi / n_rot;
+  const int n_rot = t.rotations;
+  const double step = t.step;
   result.points = n;
   result.rotations = n_rot;
   if (n == 0) {
@@ -367,7 +362,7 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   };
   std::vector<Hypothesis> hypotheses;
   for (const Leaf& l : kept) {
-    const Pose2 pose = t.pose(l.k, l.i, l.j, step);
+    const Pose2 pose = t.pose(l.k, l.i, l.j);
     if (!distinct_from(pose, hypotheses, false)) continue;
     const double score = double(l.sum) * to_score;
     hypotheses.push_back({pose, score, pose, score});
@@ -383,12 +378,10 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   result.score = hypotheses.front().score;
   // The decision at the finest resolution: every candidate refined with the query scan, then
   // re-ranked by the refined score; candidates that converged onto a better one are merged.
-  double decision_points = double(n);
+  result.decision_points = n;
   if (refine_scan != nullptr) {
-    decision_points = double(scan_points_in_base(*refine_scan).size());
-    MatchOptions options;
-    options.linear_window_m = config_.refine_window_m;
-    options.angular_window_rad = config_.refine_window_rad > 0.0 ? config_.refine_window_rad : 2.0 * step;
+    result.decision_points = int(scan_points_in_base(*refine_scan).size());
+    const MatchOptions options = refine_options();
     for (Hypothesis& h : hypotheses) {
       const CsmResult fine = fine_->match(*refine_scan, h.pose, options);
       h.refined_pose = fine.ok ? fine.pose : h.pose;
@@ -410,7 +403,7 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   // every score crowds below 1) when the rival misfits found_misfit_ratio times as much as the
   // best and the gap is worth found_misfit_beams endpoints.
   const bool rival =
-      hypotheses.size() > 1 && !clearly_better(result.refined_score, result.runner_up_score, decision_points);
+      hypotheses.size() > 1 && !clearly_better(result.refined_score, result.runner_up_score, result.decision_points);
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
   result.verdict = best < min_sum ? GlobalVerdict::kNone : rival ? GlobalVerdict::kAmbiguous : GlobalVerdict::kFound;
   result.hypotheses = std::move(hypotheses);

@@ -104,6 +104,7 @@ struct GlobalResult {
   std::vector<Hypothesis> hypotheses;   // distinct places, best first
   double unlisted_bound = 0.0;          // every distinct place not listed scores below this (search)
   int points = 0;                       // query points searched
+  int decision_points = 0;              // endpoints behind the decision scores (the refined scan's)
   int rotations = 0;                    // headings of the lattice
   std::int64_t nodes = 0;               // bounds computed
   std::int64_t leaves = 0;              // lattice poses scored
@@ -146,6 +147,7 @@ class GlobalLocalizer {
 
  private:
   GlobalResult run(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan, bool exhaustive) const;
+  MatchOptions refine_options() const;  // the refinement's window, no prior
 
   GlobalSearchConfig config_;
   std::unique_ptr<Tables> tables_;

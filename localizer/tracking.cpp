@@ -102,7 +102,7 @@ bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) 
     // a coarse lattice that missed the tracked peak, must not move a variant that tracks well).
     const bool better =
         distinct && global_->clearly_better(g.refined_score, global_->refined_score_at(scans_.back(), predicted),
-                                            double(scan_points_in_base(scans_.back()).size()));
+                                            double(g.decision_points));
     if (!better) {
       has_challenger_ = false;
       return false;
@@ -139,17 +139,21 @@ void Recovery::clear() {
   relocalizations_ = 0;
 }
 
-Pose2 Tracker::prediction_at(const Pose2& odom) const {
-  auto finite = [](const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); };
-  return finite(odom) ? belief_.pose * between(odom_, odom) : belief_.pose;
+namespace {
+bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+}  // namespace
+
+// A non-finite odometry reading (a corrupt log line) must not poison the belief for good: it is
+// taken as no motion, and the next finite reading is the increment's start.
+Pose2 Tracker::increment_to(const Pose2& odom) const {
+  const Pose2 u = finite(odom) ? between(odom_, odom) : Pose2{};
+  return finite(u) ? u : Pose2{};
 }
 
+Pose2 Tracker::prediction_at(const Pose2& odom) const { return belief_.pose * increment_to(odom); }
+
 const GaussianPose& Tracker::predict(const Pose2& odom) {
-  // A non-finite odometry reading (a corrupt log line) must not poison the belief for good: it is
-  // taken as no motion, and the next finite reading is the increment's start.
-  auto finite = [](const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); };
-  Pose2 u = finite(odom) ? between(odom_, odom) : Pose2{};
-  if (!finite(u)) u = {};
+  const Pose2 u = increment_to(odom);
   predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
   if (finite(odom)) odom_ = odom;
   if (!lost() && max_translation_sigma(predicted_.covariance) > gate_.lost_translation_sigma_m) {

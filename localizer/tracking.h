@@ -144,6 +144,8 @@ class Tracker {
   const GateConfig& gate_config() const { return gate_; }
 
  private:
+  Pose2 increment_to(const Pose2& odom) const;  // odometry since the last prediction (identity if corrupt)
+
   GateConfig gate_;
   OdometryNoiseModel odometry_;
   GaussianPose belief_, predicted_;
