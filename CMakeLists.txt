@@ -10,6 +10,8 @@ endif()
 
 option(HALLWAY_WERROR "Treat compiler warnings as errors" OFF)
 option(HALLWAY_BUILD_TESTS "Build the Catch2 tests" ON)
+# The libFuzzer targets (clang only; tools/fuzz.sh sets it with the sanitizer flags).
+option(HALLWAY_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 
 # Warnings are set per target, never globally.
 function(hallway_warnings target)
@@ -34,4 +36,5 @@ add_subdirectory(harness)
 if(HALLWAY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()

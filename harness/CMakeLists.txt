@@ -19,6 +19,7 @@ add_library(hallway_harness
   report.cpp
   run_loop.cpp
   scenario.cpp
+  scenario_disturbances.cpp
   scenario_runner.cpp
   staged_dir.cpp
   sweep.cpp

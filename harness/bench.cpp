@@ -155,7 +155,7 @@ int run_bench(const std::vector<std::string>& args) {
   Scenario sc = load_scenario(b.scenario);
   if (b.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = b.linear_window_m;
   if (b.angular_window_deg >= 0.0) sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(b.angular_window_deg);
-  const auto grid = sim::world_map(sc.world, sc.map_resolution_m);
+  const auto grid = scenario_map(sc);
   const auto t0 = Clock::now();
   const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
   const localizer::CorrelativeScanMatcher matcher(field, sc.localizer.csm);

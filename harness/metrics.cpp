@@ -73,6 +73,7 @@ TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track) 
     h.lost_episodes += lost && !was_lost ? 1.0 : 0.0;
     was_lost = lost;
   }
+  h.ended_lost = was_lost ? 1.0 : 0.0;
   if (run.unknown_start && !h.first_fix_s) h.first_fix_s = INFINITY;  // never fixed: fails any bound
   return h;
 }
@@ -220,6 +221,7 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
       m.tracking.lost_episodes += v.tracking.lost_episodes;
       m.tracking.lost_scans += v.tracking.lost_scans;
       m.tracking.relocalizations += v.tracking.relocalizations;
+      m.tracking.ended_lost += v.tracking.ended_lost;
       if (v.kidnap) {
         if (!m.kidnap) m.kidnap = KidnapMetrics{};
         KidnapMetrics& k = *m.kidnap;  // pooled: counts summed, times concatenated, longest the max
@@ -252,6 +254,7 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
     m.tracking.lost_episodes /= n;
     m.tracking.lost_scans /= n;
     m.tracking.relocalizations /= n;
+    m.tracking.ended_lost /= n;
     if (!fixes.empty()) m.tracking.first_fix_s = mean(fixes);
     if (!tracking_t.empty()) {
       m.rmse_tracking_translation_m = mean(tracking_t);
@@ -288,6 +291,8 @@ std::vector<Check> check_expectations(const Expectations& expect,
     if (b.max_confident_wrong_s)
       add(b.variant + " confident_wrong_s", ran, k.longest_confident_wrong_s, *b.max_confident_wrong_s);
     if (b.max_wrong_fix_s) add(b.variant + " wrong_fix_s", ran, k.longest_wrong_fix_s, *b.max_wrong_fix_s);
+    if (b.max_ended_lost)
+      add(b.variant + " ended_lost", ran, ran ? it->second.tracking.ended_lost : 0.0, *b.max_ended_lost);
   }
   for (const auto& r : expect.ratios) {
     const auto a = mean_metrics.find(r.variant), b = mean_metrics.find(r.over);

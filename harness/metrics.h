@@ -33,6 +33,8 @@ struct TrackingHealth {
   double lost_episodes = 0.0;
   double lost_scans = 0.0;
   double relocalizations = 0.0;  // whole-map fixes (issue 10, item 3)
+  // 1 when the run's last scan is lost (over seeds: the fraction of seeds that end lost).
+  double ended_lost = 0.0;
   // A run without a start pose: time from the first scan to the first fix, s (+inf: never, which
   // metrics.json writes as null).
   std::optional<double> first_fix_s;

@@ -44,6 +44,7 @@ void add_cost_json(Json& j, const M& m) {
   t["lost_episodes"] = m.tracking.lost_episodes;
   t["lost_scans"] = m.tracking.lost_scans;
   t["relocalizations"] = m.tracking.relocalizations;
+  t["ended_lost"] = m.tracking.ended_lost;
   if (m.tracking.first_fix_s)
     t["first_fix_s"] = std::isfinite(*m.tracking.first_fix_s) ? Json(*m.tracking.first_fix_s) : Json();
   j["tracking"] = t;

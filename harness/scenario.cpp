@@ -1,5 +1,7 @@
 #include "harness/scenario.h"
 
+#include "harness/scenario_disturbances.h"
+
 #include <cstdio>
 #include <filesystem>
 
@@ -244,6 +246,7 @@ Expectations read_expect(YamlMap y) {
     b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s", 1e5);
     b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s", 1e5);
     b.max_wrong_fix_s = optional_bound(v, "max_wrong_fix_s", 1e5);
+    if (v.has("max_ended_lost")) b.max_ended_lost = v.required_number("max_ended_lost", 0.0, 1.0);  // 0 allowed
     v.finish();
     e.variants.push_back(b);
   }
@@ -270,43 +273,13 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
 
 Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
 
-namespace {
-
-// The world's extent (its geometry's bounding box), for the checks below and their messages.
-struct WorldExtent {
-  localizer::Bounds b;
-  std::string text;  // "[x0, x1] x [y0, y1] m"
-  explicit WorldExtent(const sim::WorldDef& world) : b(localizer::bounds_of(world.geometry)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "[%.2f, %.2f] x [%.2f, %.2f] m", b.min.x(), b.max.x(), b.min.y(), b.max.y());
-    text = buf;
-  }
-  bool contains(const Eigen::Vector2d& p) const {
-    return b.empty || ((p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all());
-  }
-};
-
-}  // namespace
-
-// A position the robot's body is put at (the start, a kidnap): inside the extent and not inside
-// an obstacle.
-static void check_robot_position(YamlMap& y, const std::string& key, const Eigen::Vector2d& p,
-                                 const sim::WorldDef& world, const WorldExtent& extent) {
-  if (!extent.contains(p)) y.fail(key, "outside the world's extent " + extent.text);
-  const Eigen::Vector2d half(0.05, 0.05);  // the robot's centre region (its body radius is 0.178 m)
-  for (const auto& poly : world.geometry.polygons)
-    if (localizer::overlaps_box(poly, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
-  for (const auto& circle : world.geometry.circles)
-    if (localizer::overlaps_box(circle, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
-}
-
 // The start and the waypoints must lie in the world (its geometry's bounding box), and the start
 // must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
 // out on the first step, and a waypoint at 1e300 makes a run that drives off for ever (issue 12,
 // item 7).
 static void check_route_in_world(YamlMap& y, const Scenario& sc) {
   const WorldExtent extent(sc.world);
-  check_robot_position(y, "start", sc.sim.start.translation(), sc.world, extent);
+  check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent);
   for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
     if (!extent.contains(sc.sim.waypoints[i]))
       y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent.text);
@@ -346,7 +319,7 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
     last = kidnap.at_s;
     const auto p = k.numbers("pose", 3);
     kidnap.pose = {p[0], p[1], deg_to_rad(p[2])};
-    check_robot_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
+    check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
     if (k.node("resume_waypoint")) {
       const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
       kidnap.resume_waypoint = std::size_t(w - 1);
@@ -386,6 +359,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.sim.max_duration_s = y.number("max_duration_s", 1800.0, 0.0, 86400.0, true);
   sc.unknown_start = y.choice("localizer_start", "known", {"known", "unknown"}) == "unknown";
   read_kidnaps(y, sc);
+  read_disturbances(y, sc);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
   check_map_size(y, sc);
   const YAML::Node variants = y.node("variants");

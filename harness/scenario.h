@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "localizer/variants.h"
+#include "sim/mapping_drive.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
 #include "sim/yaml_reader.h"
@@ -26,6 +27,8 @@ struct VariantBound {
   std::optional<double> max_kidnap_median_recovery_s;
   std::optional<double> max_confident_wrong_s;
   std::optional<double> max_wrong_fix_s;
+  // The fraction of seeds whose run ends with the variant lost (issue 12, item 6).
+  std::optional<double> max_ended_lost;
 };
 
 // variant's RMSE over baseline's must not exceed the given ratios.
@@ -55,7 +58,13 @@ struct Scenario {
   std::vector<std::string> variants;
   Expectations expect;
   bool unknown_start = false;  // `localizer_start: unknown`: the variants begin without a pose
+  // `map: {source: mapping_drive, ...}`: the localizer's map is made by a simulated mapping drive
+  // (sim/mapping_drive.h) instead of from the world's geometry.
+  std::optional<sim::MappingDrive> mapping_drive;
 };
+
+// The localizer's map of a scenario: the world's (sim::world_map) or its mapping drive's.
+localizer::OccupancyGrid scenario_map(const Scenario& scenario);
 
 // Throws sim::ConfigError naming file, line and key on any bad input. Paths in the file (the
 // world) are relative to the scenario's folder.

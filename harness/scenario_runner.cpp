@@ -65,7 +65,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   result.name = scenario.name;
   result.description = scenario.description;
   result.variants = variants_for(scenario, options);
-  const localizer::OccupancyGrid grid = sim::world_map(scenario.world, scenario.map_resolution_m);
+  const localizer::OccupancyGrid grid = scenario_map(scenario);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
   const auto global = make_recovery_search(grid, scenario.localizer);
 

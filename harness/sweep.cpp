@@ -122,7 +122,7 @@ int run_sweep(const std::vector<std::string>& args) {
   std::printf("%s\n%s\n", header.c_str(), rule.c_str());
   for (std::size_t c = 0; c < scenarios.size(); ++c) {
     const Scenario& sc = scenarios[c];
-    const auto grid = sim::world_map(sc.world, sc.map_resolution_m);
+    const auto grid = scenario_map(sc);
     const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
     const auto global = make_recovery_search(grid, sc.localizer);
     std::vector<SeedMetrics> seeds;

@@ -159,9 +159,11 @@ struct CorrelativeScanMatcher::Search {
       cyr[q] = y;
       lr[q] = y * width + x;
     }
-    const auto [x0, x1] = std::minmax_element(cxr, cxr + n);
-    const auto [y0, y1] = std::minmax_element(cyr, cyr + n);
-    auto fits = [&](int m) { return *x0 - m >= 0 && *y0 - m >= 0 && *x1 + m < width && *y1 + m < height; };
+    const auto xs = std::minmax_element(cxr, cxr + n);
+    const auto ys = std::minmax_element(cyr, cyr + n);
+    auto fits = [&](int m) {
+      return *xs.first - m >= 0 && *ys.first - m >= 0 && *xs.second + m < width && *ys.second + m < height;
+    };
     inside[r] = fits(margin);
     group_inside[r] = fits(group_margin);
   }

@@ -151,11 +151,13 @@ GlobalLocalizer::~GlobalLocalizer() = default;
 
 std::vector<Eigen::Vector2d> GlobalLocalizer::search_points(const std::vector<Eigen::Vector2d>& cloud) const {
   std::vector<Eigen::Vector2d> kept;
-  std::unordered_set<std::int64_t> voxels;
+  std::unordered_set<std::uint64_t> voxels;
   const double v = std::max(config_.voxel_m, 1e-6);
   for (const Eigen::Vector2d& p : cloud) {
     if (!p.allFinite() || p.norm() > config_.max_range_m) continue;
-    const std::int64_t key = (std::int64_t(std::floor(p.x() / v)) << 32) ^ (std::int64_t(std::floor(p.y() / v)) & 0xffffffff);
+    // The two cell indices packed into one key, shifted as unsigned (a negative int64 may not be).
+    const auto cell = [v](double c) { return std::uint64_t(std::int64_t(std::floor(c / v))); };
+    const std::uint64_t key = (cell(p.x()) << 32) ^ (cell(p.y()) & 0xffffffffu);
     if (voxels.insert(key).second) kept.push_back(p);
   }
   const std::size_t m = std::size_t(config_.max_points);

@@ -1,5 +1,7 @@
 add_library(hallway_sim
+  disturbances.cpp
   kobuki.cpp
+  mapping_drive.cpp
   lidar.cpp
   path_tracker.cpp
   simulation.cpp

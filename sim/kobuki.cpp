@@ -20,10 +20,11 @@ Kobuki::Kobuki(b2World& world, const KobukiDef& def, const localizer::Pose2& sta
   fd.density = float(def.mass_kg / (3.14159265358979 * def.body_radius_m * def.body_radius_m));
   fd.friction = 0.3f;
   fd.restitution = 0.0f;
+  fd.filter.categoryBits = kRobotCategory;  // the lidar does not see its own robot
   body_->CreateFixture(&fd);
 }
 
-WheelSpeeds Kobuki::command(double v_mps, double w_rad_s, double dt_s) {
+WheelSpeeds Kobuki::command(double v_mps, double w_rad_s, double dt_s, double traction) {
   // Acceleration limits, then the speed limits of the base.
   v_ += std::clamp(v_mps - v_, -def_.max_accel_mps2 * dt_s, def_.max_accel_mps2 * dt_s);
   w_ += std::clamp(w_rad_s - w_, -def_.max_turn_accel_rad_s2 * dt_s, def_.max_turn_accel_rad_s2 * dt_s);
@@ -38,8 +39,8 @@ WheelSpeeds Kobuki::command(double v_mps, double w_rad_s, double dt_s) {
     wheels.left_mps *= k;
     wheels.right_mps *= k;
   }
-  const double v = 0.5 * (wheels.left_mps + wheels.right_mps);
-  const double w = (wheels.right_mps - wheels.left_mps) / def_.wheel_separation_m;
+  const double v = traction * 0.5 * (wheels.left_mps + wheels.right_mps);
+  const double w = traction * (wheels.right_mps - wheels.left_mps) / def_.wheel_separation_m;
   // Body velocity along the mid-step heading; contacts with walls are left to the solver.
   const double heading = body_->GetAngle() + 0.5 * w * dt_s;
   body_->SetLinearVelocity(b2Vec2(float(v * std::cos(heading)), float(v * std::sin(heading))));

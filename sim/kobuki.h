@@ -3,6 +3,8 @@
 // with the mid-step heading. Being dynamic, the body stops at a wall while the wheels keep turning.
 #pragma once
 
+#include <cstdint>
+
 #include <box2d/box2d.h>
 
 #include "localizer/pose2.h"
@@ -25,13 +27,18 @@ struct WheelSpeeds {
   double right_mps = 0.0;
 };
 
+// The collision category of the robot's fixture; every other body (walls, people) keeps Box2D's
+// default category 1.
+inline constexpr std::uint16_t kRobotCategory = 0x0002;
+
 class Kobuki {
  public:
   Kobuki(b2World& world, const KobukiDef& def, const localizer::Pose2& start);
 
   // Applies the command for one step of dt seconds (limits, wheel speeds, body velocity).
   // Returns the wheel surface speeds, which the encoders integrate whatever the body does.
-  WheelSpeeds command(double v_mps, double w_rad_s, double dt_s);
+  // traction < 1 is wheel slip: the body makes only that fraction of the wheels' motion.
+  WheelSpeeds command(double v_mps, double w_rad_s, double dt_s, double traction = 1.0);
 
   localizer::Pose2 pose() const;  // ground truth T_world_base
   // Moves the body to pose at rest (a kidnapping: the wheels do not turn, so odometry does not see it).

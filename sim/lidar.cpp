@@ -2,13 +2,15 @@
 
 #include <cmath>
 
+#include "sim/kobuki.h"
+
 namespace hallway::sim {
 namespace {
 
-class ClosestStaticHit final : public b2RayCastCallback {
+class ClosestHit final : public b2RayCastCallback {
  public:
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
-    if (fixture->GetBody()->GetType() != b2_staticBody) return -1.0f;  // ignore, continue
+    if (fixture->GetFilterData().categoryBits & kRobotCategory) return -1.0f;  // ignore, continue
     fraction_ = fraction;
     return fraction;  // clip the ray here: only closer hits are reported after this
   }
@@ -20,7 +22,7 @@ class ClosestStaticHit final : public b2RayCastCallback {
 double cast_ray(const b2World& world, const Eigen::Vector2d& from, double angle_rad, double max_m) {
   const b2Vec2 p1(float(from.x()), float(from.y()));
   const b2Vec2 p2(float(from.x() + max_m * std::cos(angle_rad)), float(from.y() + max_m * std::sin(angle_rad)));
-  ClosestStaticHit hit;
+  ClosestHit hit;
   world.RayCast(&hit, p1, p2);
   if (hit.fraction_ < 0.0f) return -1.0;
   // Measure the distance in double from the float end points Box2D used.

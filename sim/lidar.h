@@ -38,7 +38,8 @@ struct LidarDef {
 class Lidar {
  public:
   Lidar(const LidarDef& def, std::mt19937_64& rng);
-  // Casts every beam from the laser at T_world_base; static fixtures only (the robot is ignored).
+  // Casts every beam from the laser at T_world_base; every fixture but the robot's (walls, clutter,
+  // people) is seen.
   localizer::LaserScan scan(const b2World& world, const localizer::Pose2& T_world_base, double stamp_s);
   const LidarDef& def() const { return def_; }
 
@@ -48,7 +49,8 @@ class Lidar {
   std::vector<double> bias_;
 };
 
-// The closest static-fixture hit along a ray, or a negative value when nothing is within max_m.
+// The closest hit along a ray of any fixture but the robot's, or a negative value when nothing is
+// within max_m.
 double cast_ray(const b2World& world, const Eigen::Vector2d& from, double angle_rad, double max_m);
 
 }  // namespace hallway::sim

@@ -32,8 +32,11 @@ PathTracker make_tracker(const SimConfig& c) {
 }  // namespace
 
 Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint64_t seed)
-    : config_(config), rng_(seed), world_(b2Vec2(0.0f, 0.0f)), tracker_(make_tracker(config)) {
+    : config_(config), rng_(seed), world_(b2Vec2(0.0f, 0.0f)), fault_rng_(seed ^ 0x9e3779b97f4a7c15ULL),
+      tracker_(make_tracker(config)) {
   add_static_geometry(world_, world.geometry);
+  if (!config_.clutter.polygons.empty() || !config_.clutter.circles.empty()) add_static_geometry(world_, config_.clutter);
+  if (!config_.people.empty()) crowd_ = std::make_unique<Crowd>(world_, config_.people);
   robot_ = std::make_unique<Kobuki>(world_, config_.robot, config_.start);
   odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.encoders, config_.gyro, config_.heading, rng_);
   lidar_ = std::make_unique<Lidar>(config_.lidar, rng_);
@@ -51,7 +54,16 @@ void Simulation::step() {
   }
   const Command cmd = tracker_.update(robot_->pose(), t);
   if (cmd.done || t >= config_.max_duration_s) finished_ = true;
-  const WheelSpeeds wheels = robot_->command(cmd.done ? 0.0 : cmd.v_mps, cmd.done ? 0.0 : cmd.w_rad_s, dt);
+  double v = cmd.done ? 0.0 : cmd.v_mps, w = cmd.done ? 0.0 : cmd.w_rad_s;
+  if (crowd_) {
+    crowd_->steer(t, dt, robot_->pose(), config_.robot.body_radius_m);
+    if (crowd_->blocks(robot_->pose(), config_.robot.body_radius_m, config_.people_stop_distance_m)) v = 0.0;
+  }
+  if (const Push* push = push_at(config_.faults, t)) {
+    v = push->v_mps;
+    w = push->w_rad_s;
+  }
+  const WheelSpeeds wheels = robot_->command(v, w, dt, traction_at(config_.faults, t));
   const double before = robot_->pose().theta;
   world_.Step(float(dt), 8, 3);
   const double yaw_rate = localizer::wrap_angle(robot_->pose().theta - before) / dt;
@@ -74,6 +86,7 @@ void Simulation::step() {
     r.odom = odometry_->pose();
     r.truth = robot_->pose();
     r.scan = lidar_->scan(world_, r.truth, stamp);
+    if (config_.faults.any_scan_fault()) apply_scan_faults(config_.faults, stamp, *r.scan, fault_rng_);
     queue_.push_back(std::move(r));
   }
 }

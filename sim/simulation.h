@@ -14,6 +14,7 @@
 
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
+#include "sim/disturbances.h"
 #include "sim/kobuki.h"
 #include "sim/lidar.h"
 #include "sim/path_tracker.h"
@@ -45,6 +46,11 @@ struct SimConfig {
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints
   std::vector<Kidnap> kidnaps;            // in time order
+  // The world that fights back (sim/disturbances.h): none of it is in the localizer's map.
+  std::vector<Pedestrian> people;
+  Faults faults;
+  localizer::Geometry clutter;       // static shapes added to the world only
+  double people_stop_distance_m = 0.6;  // the robot waits while a person is this close ahead
 };
 
 struct Reading {
@@ -81,6 +87,8 @@ class Simulation {
   std::unique_ptr<Kobuki> robot_;
   std::unique_ptr<WheelOdometry> odometry_;
   std::unique_ptr<Lidar> lidar_;
+  std::unique_ptr<Crowd> crowd_;  // null without people
+  std::mt19937_64 fault_rng_;     // the faults' own draws, so the sensor noise stays the same
   PathTracker tracker_;
   std::int64_t step_ = 0;
   int odom_every_ = 2;

@@ -223,27 +223,31 @@ WorldDef load_world(const std::string& path) {
     y.finish();
     return world;
   }
-  for (auto& w : y.maps("walls")) add_wall(read_wall(w), world.geometry);
+  read_primitives(y, world.geometry);
+  y.finish();
+  if (world.geometry.polygons.empty() && world.geometry.circles.empty())
+    throw ConfigError(path + ":1: the world has no geometry (walls, boxes, cylinders, polygons or image)");
+  return world;
+}
+
+void read_primitives(YamlMap& y, localizer::Geometry& geometry) {
+  for (auto& w : y.maps("walls")) add_wall(read_wall(w), geometry);
   for (auto& b : y.maps("boxes")) {
     const Eigen::Vector2d c = checked_point(b, "center");
     const Eigen::Vector2d size = b.vec2("size");
     if (!(size.minCoeff() >= kMinFeature)) b.fail("size", "both sides must be at least " + kMinFeatureText);
     const double yaw = localizer::deg_to_rad(b.number("yaw_deg", 0.0, -360.0, 360.0));
     b.finish();
-    world.geometry.polygons.push_back(localizer::make_box(c, size, yaw));
+    geometry.polygons.push_back(localizer::make_box(c, size, yaw));
   }
   for (auto& c : y.maps("cylinders")) {
     localizer::Circle circle;
     circle.center = checked_point(c, "center");
     circle.radius_m = c.required_number("radius", 0.0, 100.0, true);
     c.finish();
-    world.geometry.circles.push_back(circle);
+    geometry.circles.push_back(circle);
   }
-  for (auto& p : y.maps("polygons")) world.geometry.polygons.push_back(read_polygon(p));
-  y.finish();
-  if (world.geometry.polygons.empty() && world.geometry.circles.empty())
-    throw ConfigError(path + ":1: the world has no geometry (walls, boxes, cylinders, polygons or image)");
-  return world;
+  for (auto& p : y.maps("polygons")) geometry.polygons.push_back(read_polygon(p));
 }
 
 }  // namespace hallway::sim

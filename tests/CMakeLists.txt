@@ -84,10 +84,15 @@ hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yam
                     --variants csm,csm_linefit,csm_info --unknown-start)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
-foreach(scenario corridor70 corridor70_bare office_loop office_loop_map office_loop_kidnap corridor70_kidnap)
+foreach(scenario corridor70 corridor70_bare office_loop office_loop_map office_loop_kidnap corridor70_kidnap
+                 corridor70_people corridor70_faults corridor70_mapped)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200)
 endforeach()
+
+hallway_test(test_disturbances
+  SOURCES test_disturbances.cpp
+  LIBS hallway::sim hallway::harness)

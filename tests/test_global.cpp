@@ -183,3 +183,18 @@ variants: [csm, csm_info]
     CHECK(r.tracking.relocalizations >= 1.0);
   }
 }
+
+TEST_CASE("the voxel filter keeps one point per cell on both sides of the axes (UBSan: no shift of a negative)",
+          "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  const localizer::GlobalLocalizer global(bench.grid, {}, {});
+  // Four quadrants, two points in one voxel each (voxel 0.2 m): four kept, in input order.
+  const std::vector<Eigen::Vector2d> cloud = {{0.31, 0.31}, {0.33, 0.35}, {-0.31, 0.31}, {-0.33, 0.35},
+                                              {-0.31, -0.31}, {-0.35, -0.33}, {0.31, -0.31}, {0.35, -0.33}};
+  const auto kept = global.search_points(cloud);
+  REQUIRE(kept.size() == 4);
+  CHECK(kept[0] == cloud[0]);
+  CHECK(kept[1] == cloud[2]);
+  CHECK(kept[2] == cloud[4]);
+  CHECK(kept[3] == cloud[6]);
+}

@@ -1,6 +1,29 @@
 #!/usr/bin/env bash
-# Configures and builds hallway in build/ (Release, warnings as errors).
+# Configures and builds hallway (warnings as errors).
+#   tools/build.sh             Release build in build/ (g++)
+#   tools/build.sh --sanitize  build-sanitize/ with clang-14: AddressSanitizer and
+#                              UndefinedBehaviorSanitizer (every report fatal), libFuzzer's coverage
+#                              instrumentation, and the fuzz targets of fuzz/ (HALLWAY_FUZZ=ON)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHALLWAY_WERROR=ON
-cmake --build build -j "$(nproc)"
+case "${1:-}" in
+  "")
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHALLWAY_WERROR=ON
+    cmake --build build -j "$(nproc)"
+    ;;
+  --sanitize)
+    # -O1 keeps the sanitized tests fast enough and the build short; line tables name the lines of
+    # a report. UBSan's vptr check needs RTTI, which every target has.
+    flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+    flags="$flags -fsanitize=fuzzer-no-link"
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHALLWAY_WERROR=ON -DHALLWAY_FUZZ=ON \
+      -DCMAKE_CXX_COMPILER=clang++-14 \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+    cmake --build build-sanitize -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: tools/build.sh [--sanitize]" >&2
+    exit 2
+    ;;
+esac

@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hallway needs (as root), if any is missing.
+#   tools/setup.sh             what the Release build, its tests and the figures need
+#   tools/setup.sh --sanitize  and clang-14 with its sanitizer and libFuzzer runtimes
+#                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2)
+case "${1:-}" in
+  "") ;;
+  --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
+  *)
+    echo "usage: tools/setup.sh [--sanitize]" >&2
+    exit 2
+    ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

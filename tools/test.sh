@@ -1,9 +1,50 @@
 #!/usr/bin/env bash
-# Fresh Debian 12 (as root): installs what is missing, builds with warnings as errors, and runs
-# every test (unit tests and the scenario bounds) with CTest.
+# Fresh Debian 12 (as root): installs what is missing, builds and runs every test.
+#   tools/test.sh             all of it (what CI runs): the two parts below, then every fuzz
+#                             target for 30 s (tools/fuzz.sh all 30)
+#   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
+#                             unit tests, fuzz regressions, scenario bounds, real-log replays
+#   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
+#                             fatal, leaks included): the unit tests and fuzz regressions, a short
+#                             scenario with its figures and a short replay
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/setup.sh
-bash tools/build.sh
-cd build
-ctest --output-on-failure -j "$(nproc)"
+root="$PWD"
+
+release() {
+  bash tools/setup.sh
+  bash tools/build.sh
+  (cd build && ctest --output-on-failure -j "$(nproc)")
+}
+
+sanitize() {
+  bash tools/setup.sh --sanitize
+  bash tools/build.sh --sanitize
+  # Leaks inside libOSMesa (llvmpipe's caches, freed by no API) are suppressed by
+  # tools/lsan.supp, which names only Mesa's libraries; every leak of ours is fatal.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -E "^(scenario|replay)_")
+  local out
+  out="$(mktemp -d)"
+  trap 'rm -rf "$out"' RETURN
+  ./build-sanitize/harness/hallway run tests/sanitize/short.yaml --out "$out"
+  ./build-sanitize/harness/hallway replay "${HALLWAY_DATASETS_DIR:-../shared/datasets}/aces" --out "$out" \
+    --every 50 --variants odometry,csm,csm_linefit,icp_ransac,csm_info
+  echo "sanitize: clean"
+}
+
+case "${1:-}" in
+  "")
+    release
+    sanitize
+    HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 30
+    ;;
+  --release) release ;;
+  --sanitize) sanitize ;;
+  *)
+    echo "usage: tools/test.sh [--release|--sanitize]" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,26 @@
+// Fuzz target: a CARMEN log (`.clf`), read as `hallway replay` reads it (harness::read_carmen_log):
+// strictly (the first malformed line is an error) and, when that rejects it, leniently (malformed
+// lines skipped), so both paths of the reader run on every input.
+#include <filesystem>
+#include <string>
+
+#include "fuzz/fuzz_support.h"
+#include "harness/carmen_log.h"
+
+namespace fs = std::filesystem;
+using namespace hallway;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const fs::path log = fuzz::work_dir().path() / "fuzz.clf";
+  fuzz::write_bytes(log, std::string_view(reinterpret_cast<const char*>(data), size));
+  bool strict_ok = true;
+  fuzz::run_one([&] {
+    strict_ok = false;
+    harness::read_carmen_log(log.string());
+    strict_ok = true;
+  });
+  if (strict_ok) return 0;
+  harness::CarmenReaderConfig lenient;
+  lenient.skip_bad_lines = true;
+  return fuzz::run_one([&] { harness::read_carmen_log(log.string(), lenient); });
+}

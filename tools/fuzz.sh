@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Fuzzes hallway's parsers with libFuzzer (fuzz/), under AddressSanitizer and UBSan.
+#   tools/fuzz.sh [TARGET|all] [SECONDS] [RUNS]
+# TARGET: scenario world map_server carmen_log relations keyframes, or all (default). Each target
+# runs for SECONDS (default 30) or RUNS executions, whichever ends first (RUNS 0, the default, is
+# no limit); `all` runs nproc targets at a time. Builds build-sanitize/ first (tools/build.sh
+# --sanitize) unless HALLWAY_FUZZ_NO_BUILD=1.
+# The corpus of a target grows in build-sanitize/fuzz/corpus/TARGET, seeded from fuzz/seeds/TARGET,
+# fuzz/regressions/TARGET, the repo's scenarios/ and worlds/ and the heads of the shared datasets
+# ($HALLWAY_DATASETS_DIR, default ../shared/datasets). Any crash, leak, timeout (10 s per input),
+# or allocation beyond 2 GiB fails the run; the input is kept in build-sanitize/fuzz/artifacts/
+# TARGET/: add it to fuzz/regressions/TARGET/ with the fix, and CTest replays it from then on.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+targets=(scenario world map_server carmen_log relations keyframes)
+which="${1:-all}"
+seconds="${2:-30}"
+runs="${3:-0}"
+if [ "$which" != all ] && [[ ! " ${targets[*]} " == *" $which "* ]]; then
+  echo "fuzz.sh: unknown target '$which' (allowed: ${targets[*]} all)" >&2
+  exit 2
+fi
+[ "${HALLWAY_FUZZ_NO_BUILD:-0}" = 1 ] || bash tools/build.sh --sanitize
+root="$PWD"
+out="$root/build-sanitize/fuzz"
+datasets="${HALLWAY_DATASETS_DIR:-$root/../shared/datasets}"
+
+dict_of() {
+  case "$1" in
+    scenario | world | map_server) echo "$root/fuzz/dict/yaml.dict" ;;
+    carmen_log) echo "$root/fuzz/dict/carmen.dict" ;;
+    *) echo "$root/fuzz/dict/dataset.dict" ;;
+  esac
+}
+
+# Seeds from the shared datasets: the first 40 lines of each file of the target's kind.
+dataset_seeds() {
+  local t="$1" dir="$out/dataset-seeds/$t" pattern
+  case "$t" in
+    carmen_log) pattern="*.clf" ;;
+    relations) pattern="*.relations" ;;
+    keyframes) pattern="*.keyframes.txt" ;;
+    *) return 0 ;;
+  esac
+  mkdir -p "$dir"
+  if [ -d "$datasets" ]; then
+    find "$datasets" -name "$pattern" | while read -r f; do head -n 40 "$f" > "$dir/$(basename "$f")"; done
+  fi
+  echo "$dir"
+}
+
+fuzz_one() {
+  local t="$1" extra=()
+  mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
+  case "$t" in
+    scenario) extra=("$root/scenarios") ;;
+    world) extra=("$root/worlds") ;;
+  esac
+  local ds
+  ds="$(dataset_seeds "$t")"
+  [ -n "$ds" ] && extra+=("$ds")
+  echo "fuzz: $t for ${seconds} s"
+  # TMPDIR: each target's work folder (fuzz/fuzz_support.h) lives under build-sanitize/fuzz/tmp.
+  mkdir -p "$out/tmp"
+  if TMPDIR="$out/tmp" ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0" UBSAN_OPTIONS="print_stacktrace=1" \
+    "$root/build-sanitize/fuzz/fuzz_$t" "$out/corpus/$t" "$root/fuzz/seeds/$t" "$root/fuzz/regressions/$t" "${extra[@]}" \
+    -dict="$(dict_of "$t")" -max_total_time="$seconds" -runs="$([ "$runs" = 0 ] && echo -1 || echo "$runs")" \
+    -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
+    -artifact_prefix="$out/artifacts/$t/" > "$out/$t.log" 2>&1; then
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov: " "$out/$t.log" | tail -3 | sed "s/^/fuzz: $t: /"
+  else
+    echo "fuzz: $t FAILED; the finding is in $out/artifacts/$t/, the report in $out/$t.log:" >&2
+    grep -A30 -E "ERROR: |==ERROR|runtime error|deadly signal|a rejection" "$out/$t.log" | head -60 >&2
+    return 1
+  fi
+}
+
+if [ "$which" = all ]; then
+  export -f fuzz_one dict_of dataset_seeds
+  export root out datasets seconds runs
+  printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'fuzz_one {}'
+else
+  fuzz_one "$which"
+fi
