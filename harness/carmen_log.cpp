@@ -342,6 +342,10 @@ CarmenLog parse_carmen_log(const std::string& text, const std::string& path, con
     begin = end + 1;
   }
   assign_no_return(log, config);
+  for (std::size_t i = 1; i < log.scans.size(); ++i) {
+    log.backward_stamps += log.scans[i].ipc_stamp_s < log.scans[i - 1].ipc_stamp_s;
+    log.repeated_stamps += log.scans[i].ipc_stamp_s == log.scans[i - 1].ipc_stamp_s;
+  }
   return log;
 }
 

@@ -122,6 +122,12 @@ struct CarmenLog {
   // exceed it.
   double no_return_m = 0.0;
   std::size_t no_return_readings = 0;
+
+  // Scans whose ipc stamp is before (backward) or equal to (repeated) the previous scan's. Real
+  // logs have them (Intel: 624 steps back), so they are counted and reported, not refused; the
+  // replay keeps file order, and a reference stamp that then matches two scans is an error.
+  std::size_t backward_stamps = 0;
+  std::size_t repeated_stamps = 0;
 };
 
 // Reads a CARMEN log. Throws LogError for a missing or unreadable file and, unless

@@ -285,6 +285,9 @@ std::string one_dataset(const Args& a, const std::string& command) {
 // One line per variant, the failed bounds, and where the results went.
 void print_replay(const ReplayResult& r, const fs::path& dir) {
   if (r.skipped_lines) std::fprintf(stdout, "%-8s skipped %zu malformed lines\n", r.dataset.c_str(), r.skipped_lines);
+  if (r.backward_stamps || r.repeated_stamps)
+    std::fprintf(stdout, "%-8s %zu scans stamped before the scan before them, %zu with the same stamp (file order kept)\n",
+                 r.dataset.c_str(), r.backward_stamps, r.repeated_stamps);
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
     std::fprintf(stdout,
@@ -346,6 +349,8 @@ int cmd_replay(const std::vector<std::string>& argv) {
       apply_localizer_settings(a.all("--set"), {options.map.resolution_m, options.localizer});
   options.map.resolution_m = settings.map_resolution_m;
   options.localizer = settings.config;
+  if (const std::string problem = search_work_problem(options.map.resolution_m, options.localizer); !problem.empty())
+    throw UsageError("--resolution: " + problem);
   options.faults = parse_faults(a);
   if (auto e = a.option("--expect")) options.expect = load_replay_expect(*e);
   options.figures = !a.flag("--no-figures");

@@ -149,6 +149,8 @@ ReplayResult summary(const Dataset& d, const FaultedLog& replayed, const RunReco
   r.first_scan = replayed.source_scan.at(run.first_scan);
   r.replayed_scans = run.stamps_s.size();
   r.skipped_lines = d.log.skipped_lines;
+  r.backward_stamps = d.log.backward_stamps;
+  r.repeated_stamps = d.log.repeated_stamps;
   r.skipped_messages = d.log.skipped_messages;
   r.no_return_m = d.log.no_return_m;
   r.keyframes = d.keyframes.size();

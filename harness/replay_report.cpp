@@ -59,6 +59,8 @@ Json log_json(const ReplayResult& r) {
   j["scans"] = r.log_scans;
   j["no_return_m"] = r.no_return_m;
   j["skipped_lines"] = r.skipped_lines;
+  j["backward_stamps"] = r.backward_stamps;
+  j["repeated_stamps"] = r.repeated_stamps;
   Json skipped = Json::array();
   for (const auto& s : r.skipped_messages) skipped.push_back(s);
   j["skipped_messages"] = skipped;
@@ -127,7 +129,11 @@ std::string header_markdown(const ReplayResult& r) {
   md += "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
         std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
         " (the first keyframe, at its corrected pose)";
-  md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped.\n\n" : ".\n\n";
+  md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
+  if (r.backward_stamps || r.repeated_stamps)
+    md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
+          std::to_string(r.repeated_stamps) + " the same (file order is kept)";
+  md += ".\n\n";
   md += "Map: log-odds occupancy at " + fmt("%.3f m", r.map_resolution_m) + " from the scans of the " +
         std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
         std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +

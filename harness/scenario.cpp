@@ -256,6 +256,26 @@ Expectations read_expect(YamlMap y) {
 
 }  // namespace
 
+std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& lc) {
+  const auto check = [&](const char* keys, double linear_m, double angular_rad) -> std::string {
+    const double poses = localizer::csm_window_poses(lc.csm, linear_m, angular_rad, map_resolution_m);
+    if (poses <= localizer::kMaxCsmWindowPoses) return "";
+    char what[400];
+    std::snprintf(what, sizeof what,
+                  "a search of ±%.3g m and ±%.3g deg at map_resolution_m %.3g would score %.3g poses per scan; at most "
+                  "%.0e are allowed (%s, map_resolution_m or csm.angular_step_deg)",
+                  linear_m, localizer::rad_to_deg(angular_rad), map_resolution_m, poses, localizer::kMaxCsmWindowPoses,
+                  keys);
+    return what;
+  };
+  std::string problem = check("csm.linear_window_m, csm.angular_window_deg", lc.csm.linear_window_m,
+                              lc.csm.angular_window_rad);
+  if (problem.empty())
+    problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", lc.gate.lost_linear_window_m,
+                    lc.gate.lost_angular_window_rad);
+  return problem;
+}
+
 void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& lc) {
   map_resolution_m = y.number("map_resolution_m", map_resolution_m, 0.005, 1.0);
   lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 2.0, true);
@@ -268,6 +288,7 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
   read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
   read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, lc.recovery, lc.global); });
+  if (const std::string problem = search_work_problem(map_resolution_m, lc); !problem.empty()) y.fail("csm", problem);
   y.finish();
 }
 

@@ -13,6 +13,14 @@
 
 namespace hallway::localizer {
 
+double csm_window_poses(const CsmConfig& config, double linear_window_m, double angular_window_rad,
+                        double resolution_m) {
+  const double step = config.angular_step_rad > 0.0 ? config.angular_step_rad : config.min_angular_step_rad;
+  const double cells = 2.0 * std::floor(linear_window_m / resolution_m) + 1.0;
+  const double headings = 2.0 * std::floor(angular_window_rad / step) + 1.0;
+  return cells * cells * headings;
+}
+
 ScoreTable quantize(const std::vector<float>& likelihood) {
   ScoreTable out(likelihood.size());
   for (std::size_t i = 0; i < likelihood.size(); ++i)

@@ -68,6 +68,16 @@ struct CsmConfig {
   bool refine = true;  // sub-cell refinement of the lattice winner (pose_refinement.h)
 };
 
+// The poses of a window's finest level (what the exhaustive oracle scores), with the smallest
+// heading step the matcher may take (angular_step_rad when set, else min_angular_step_rad): the
+// work of one search when the field is too flat for the bounds to prune anything.
+double csm_window_poses(const CsmConfig& config, double linear_window_m, double angular_window_rad,
+                        double resolution_m);
+// The most a configured window may hold (issue 12, item 9): a 5 m window on a 5 mm map would be
+// 10^10 poses per scan, hours for a few seconds of driving. The defaults are far below (tracking
+// ±0.3 m, ±6 deg at 0.05 m: 4·10^4; lost ±2 m, ±45 deg: 1.2·10^7).
+inline constexpr double kMaxCsmWindowPoses = 2e7;
+
 // Per call: the motion prior and an optional wider window (a lost tracker's search).
 struct MatchOptions {
   const Eigen::Matrix3d* prior_covariance = nullptr;  // (x, y, θ) around the prediction; null: no prior (eq 4)

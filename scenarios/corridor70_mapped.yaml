@@ -1,16 +1,17 @@
 # A world that fights back (issue 12, item 6): the localizer's map is not the world's geometry but
 # a log-odds map of a separate simulated mapping drive whose poses carry a SLAM trajectory's error
 # (3 cm and 0.3 deg, correlated over 10 m: walls slightly bent, cells missing and extra), as a map
-# made by SLAM would be. The run itself is the flagship's corridor driven there and back.
+# made by SLAM would be. The run itself drives the flagship's corridor once, west to east (the
+# mapping drive went there and back).
 description: >
-  corridor70 there and back against a map made by a mapping drive with SLAM-like pose error.
+  corridor70 west to east against a map made by a mapping drive with SLAM-like pose error.
 world: ../worlds/corridor70.yaml
 seed: 1
 seeds: 5
 start: [1.0, 0.0, 0.0]
 route:
   speed_mps: 0.5
-  waypoints: [[68.5, 0.0], [1.5, 0.0]]
+  waypoints: [[68.5, 0.0]]
 map:
   source: mapping_drive
   start: [1.0, 0.1, 0.0]

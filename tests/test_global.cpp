@@ -138,7 +138,7 @@ harness::SeedMetrics run_scenario_seed(const harness::Scenario& sc, std::uint64_
 }  // namespace
 
 TEST_CASE("a kidnap into another corridor is detected and recovered, and dead reckoning never notices",
-          "[global][kidnap]") {
+          "[global][kidnap][slow]") {
   const harness::Scenario sc = scenario_of(R"(
 world: ../worlds/office_loop.yaml
 start: [2.0, 2.0, 0.0]
@@ -165,7 +165,7 @@ variants: [odometry, csm]
   CHECK(odometry.kidnap->longest_confident_wrong_s > 10.0);
 }
 
-TEST_CASE("a variant started without a pose fixes itself on the first scans and then tracks", "[global][unknown]") {
+TEST_CASE("a variant started without a pose fixes itself on the first scans and then tracks", "[global][unknown][slow]") {
   const harness::Scenario sc = scenario_of(R"(
 world: ../worlds/office_loop.yaml
 start: [38.0, 8.0, 90.0]

@@ -55,6 +55,10 @@ TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, li
       {"malformed", "localizer: {csm: [1, 2\n", ok_route, "YAML syntax error"},
       {"wrong_type", "seeds: many\n", ok_route, "seeds"},
       {"negative_resolution", "localizer:\n  map_resolution_m: -0.05\n", ok_route, "map_resolution_m"},
+      // A search that would be hours per scan (issue 12, item 9): 2.9e10 poses at 5 mm.
+      {"search_too_wide", "localizer:\n  map_resolution_m: 0.005\n  csm: {linear_window_m: 5, angular_window_deg: 180}\n",
+       ok_route, "poses per scan"},
+      {"lost_search_too_wide", "localizer:\n  map_resolution_m: 0.01\n", ok_route, "gate.lost_linear_window_m"},
       {"zero_beams", "lidar:\n  fov_deg: 0\n", ok_route, "fov_deg"},
       {"bad_rate", "lidar:\n  rate_hz: 30\n", ok_route, "rate_hz"},
       {"speed_above_limit", "", "  speed_mps: 1.5\n  waypoints: [[8.0, 2.0]]\n", "speed_mps"},

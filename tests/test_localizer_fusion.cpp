@@ -466,7 +466,7 @@ bool at_office_doorway(const Pose2& t) {
   return false;
 }
 
-TEST_CASE("scans from the straight part of corridor70_bare are judged long straight") {
+TEST_CASE("scans from the straight part of corridor70_bare are judged long straight", "[slow]") {
   const SimRun& run = simulated("corridor70_bare");
   const Rate rate = long_straight_rate(
       run, [](const Pose2& t) { return t.x >= 5.0 && t.x <= 65.0; }, run.scenario.localizer);
@@ -556,7 +556,7 @@ TEST_CASE("icp fails more often than csm from large offsets (0.25 m, 5 deg) in o
 // ---------------------------------------------------------------------------------------------
 // Variants.
 
-TEST_CASE("every variant builds, and the scene-judging ones report ℑ, D and the decision") {
+TEST_CASE("every variant builds, and the scene-judging ones report ℑ, D and the decision", "[slow]") {
   const SimRun& run = simulated("corridor70_bare");
   for (const std::string& name : variant_names()) {
     INFO(name);
@@ -577,7 +577,7 @@ TEST_CASE("every variant builds, and the scene-judging ones report ℑ, D and th
   }
 }
 
-TEST_CASE("csm_linefit and csm_info stay within 0.5 m on the first leg of the bare corridor") {
+TEST_CASE("csm_linefit and csm_info stay within 0.5 m on the first leg of the bare corridor", "[slow]") {
   // Along a bare corridor the scan does not constrain the axis: the estimate there is odometry,
   // whatever the matcher makes of the flat score.
   const SimRun& run = simulated("corridor70_bare");
@@ -599,19 +599,20 @@ TEST_CASE("csm_linefit and csm_info stay within 0.5 m on the first leg of the ba
   CHECK(worst["csm_info"] < 0.5);
 }
 
-TEST_CASE("line fitting and the environment measure of a 541-beam scan take well under 0.3 ms") {
+// Its speed is measured by `hallway bench`, not asserted here (no wall clock in unit tests).
+TEST_CASE("line fitting and the environment measure see walls in every office_loop scan, the same on every call") {
   const SimRun& run = simulated("office_loop");
   const LocalizerConfig& config = run.scenario.localizer;
-  std::vector<double> ms;
   for (std::size_t i = 0; i < run.scans.size(); i += 10) {
-    const auto t0 = std::chrono::steady_clock::now();
     const EnvironmentMeasure m =
         evaluate_scene_weighted(run.scans[i].scan, config.segmentation, config.linefit, config.environment);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    CHECK(m.lines >= 0);
+    const EnvironmentMeasure again =
+        evaluate_scene_weighted(run.scans[i].scan, config.segmentation, config.linefit, config.environment);
+    INFO("scan " << i);
+    CHECK(m.lines >= 1);  // a room's walls are always in view
+    CHECK(again.lines == m.lines);
+    CHECK(again.long_straight == m.long_straight);
   }
-  INFO("median " << median(ms) << " ms");
-  CHECK(median(ms) < 0.3);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -901,3 +901,15 @@ TEST_CASE("a keyframe beyond ±10000 m and a log without a single return are ref
   CHECK(message.find("toy.clf") != std::string::npos);
   CHECK(message.find("no reading in the file is a return") != std::string::npos);
 }
+
+TEST_CASE("scans stamped backward or repeated are counted, kept in file order (issue 12, item 7)", "[logs]") {
+  std::string text;
+  for (const char* stamp : {"1.0", "2.0", "1.5", "1.5", "3.0"})
+    text += std::string("FLASER 3 1.0 1.1 1.2 0 0 0 0 0 0 ") + stamp + " host " + stamp + "\n";
+  const CarmenLog log = hallway::harness::parse_carmen_log(text, "stamps.clf");
+  REQUIRE(log.scans.size() == 5);
+  CHECK(log.backward_stamps == 1);  // 2.0 -> 1.5
+  CHECK(log.repeated_stamps == 1);  // 1.5 -> 1.5
+  CHECK(log.scans[2].ipc_stamp_s == 1.5);
+  CHECK(log.scans[4].ipc_stamp_s == 3.0);
+}

@@ -209,7 +209,7 @@ TEST_CASE("a no-return clears up to the sensor's range, end cell included, and n
 }
 
 TEST_CASE("a 70 m corridor mapped from a drive along it and half back keeps at least 95 % of its seen wall-face cells",
-          "[mapping][corridor]") {
+          "[mapping][corridor][slow]") {
   double worst_legacy = 1.0;
   for (const DriveDef& def : corridor_drives()) {
     const CorridorDrive drive(def);

@@ -198,7 +198,7 @@ TEST_CASE("a robot driven into a wall stops there while its odometry keeps count
   CHECK(odom.x > 5.5);  // 15 s at 0.4 m/s is 6 m of wheel travel
 }
 
-TEST_CASE("odometry drift grows with the configured slip noise", "[sim][odometry]") {
+TEST_CASE("odometry drift grows with the configured slip noise", "[sim][odometry][slow]") {
   const sim::WorldDef open = box_world(50.0, 50.0);
   auto mean_drift = [&](double slip) {
     double total = 0.0;

@@ -5,8 +5,8 @@
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
 #                             unit tests, fuzz regressions, scenario bounds, real-log replays
 #   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
-#                             fatal, leaks included): the unit tests and fuzz regressions, a short
-#                             scenario with its figures and a short replay
+#                             fatal, leaks included): the unit tests (but [slow] ones) and fuzz
+#                             regressions, a short scenario with its figures and a short replay
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -25,7 +25,12 @@ sanitize() {
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
   export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -E "^(scenario|replay)_")
+  # The unit tests but those tagged [slow] (whole drives, each also run by the Release tests; the
+  # short scenario below runs the same paths under the sanitizers), two executables at a time, and
+  # the fuzz regressions.
+  find build-sanitize/tests -maxdepth 1 -type f -name 'test_*' -perm -u+x | sort |
+    xargs -P "$(nproc)" -I{} sh -c '{} "~[slow]" > {}.sanitize.log 2>&1 || { cat {}.sanitize.log; exit 255; }'
+  (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -R "^fuzz_regression_")
   local out
   out="$(mktemp -d)"
   trap 'rm -rf "$out"' RETURN
