@@ -95,7 +95,8 @@ void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
   csm.angular_window_rad = c.degrees("angular_window_deg", csm.angular_window_rad, 0.0, 180.0);
   csm.angular_step_rad = c.degrees("angular_step_deg", csm.angular_step_rad, 0.0, 10.0);
-  csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 1, 64);
+  // At least 2: one cell is no hierarchy at all, an exhaustive search (issue 12, item 9).
+  csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 2, 64);
   csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);
   csm.prior_weight = c.number("prior_weight", csm.prior_weight, 0.0, 1e4);
   csm.refine = c.boolean("refine", csm.refine);
@@ -278,7 +279,8 @@ std::string search_work_problem(double map_resolution_m, const localizer::Locali
 
 void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& lc) {
   map_resolution_m = y.number("map_resolution_m", map_resolution_m, 0.005, 1.0);
-  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 2.0, true);
+  // At most 0.5 m: a flatter field leaves the branch and bound nothing to prune (issue 12, item 9).
+  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m, 0.0, 0.5, true);
   read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
   read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
   read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });

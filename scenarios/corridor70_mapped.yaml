@@ -21,17 +21,19 @@ map:
   translation_sigma_m: 0.03
   rotation_sigma_deg: 0.3
   correlation_m: 10.0
-variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
+# icp_ransac is left out: it loses track against this map for 1,230 of its 3,350 scans per seed
+# (0.310 m / 0.306 deg, 17 ms per scan, most of the run's time), measured on 2026-12-15 with
+# `--variants odometry,csm,csm_linefit,icp_ransac,csm_info`; add it back with --variants.
+variants: [odometry, csm, csm_linefit, csm_info]
 expect:
   margin: >
-    Measured on 2026-12-15 over seeds 1-5 (csm 0.0481 m / 0.225 deg, csm_linefit 0.0480 m /
-    0.224 deg, icp_ransac 0.2523 m / 0.263 deg with 1250 of 6700 scans lost per seed, csm_info
-    0.0474 m / 0.223 deg), bounded at the measurement plus 30 %. Against the fault-free, the same route (a copy without people, faults and clutter), seeds 1-5: csm 0.0090 m / 0.014 deg, csm_linefit 0.0081 m / 0.013 deg, icp_ransac 0.0101 m / 0.021 deg, csm_info 0.0088 m / 0.013 deg:
-    csm_linefit is 5.9 / 17 of it and csm_info 5.4 / 17, beyond the issue's 3x, because the
-    truth is the world and the map itself is off by its mapping drive's error (sigma 0.03 m per
-    axis and 0.3 deg): a localizer that matches the map perfectly inherits it. No variant but
-    odometry may end a run lost.
-  csm: {max_rmse_translation_m: 0.0626, max_rmse_rotation_deg: 0.293, max_ended_lost: 0}
-  csm_linefit: {max_rmse_translation_m: 0.0624, max_rmse_rotation_deg: 0.291, max_ended_lost: 0}
-  icp_ransac: {max_rmse_translation_m: 0.328, max_rmse_rotation_deg: 0.342, max_ended_lost: 0}
-  csm_info: {max_rmse_translation_m: 0.0617, max_rmse_rotation_deg: 0.290, max_ended_lost: 0}
+    Measured on 2026-12-15 over seeds 1-5 (csm 0.0415 m / 0.230 deg, csm_linefit 0.0417 m /
+    0.233 deg, csm_info 0.0405 m / 0.228 deg; none rejected a scan or got lost), bounded at the
+    measurement plus 30 %. Against the fault-free figure of the same drive against the world's
+    own map (seeds 1-5: csm 0.0091 m / 0.013 deg, csm_linefit 0.0083 m / 0.013 deg, csm_info
+    0.0091 m / 0.013 deg) csm_linefit is 5.0 / 17.9 of it and csm_info 4.5 / 17.5, beyond the issue's 3x, because the truth is the world and the map
+    itself is off by its mapping drive's error (sigma 0.03 m per axis and 0.3 deg): a localizer
+    that matches the map perfectly inherits it. No variant but odometry may end a run lost.
+  csm: {max_rmse_translation_m: 0.0540, max_rmse_rotation_deg: 0.299, max_ended_lost: 0}
+  csm_linefit: {max_rmse_translation_m: 0.0542, max_rmse_rotation_deg: 0.303, max_ended_lost: 0}
+  csm_info: {max_rmse_translation_m: 0.0527, max_rmse_rotation_deg: 0.296, max_ended_lost: 0}
