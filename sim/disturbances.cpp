@@ -47,7 +47,7 @@ Crowd::Crowd(b2World& world, const std::vector<Pedestrian>& people) {
     shape.m_radius = float(p.radius_m);
     b2FixtureDef fd;
     fd.shape = &shape;
-    fd.density = float(p.mass_kg / (M_PI * p.radius_m * p.radius_m));
+    fd.density = float(p.mass_kg / (localizer::kPi * p.radius_m * p.radius_m));
     fd.friction = 0.3f;
     // People pass through one another (they would step around each other, which is not
     // modelled): two bodies pushed apart would shove one of them into the robot.
