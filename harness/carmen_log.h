@@ -124,7 +124,7 @@ struct CarmenLog {
   std::size_t no_return_readings = 0;
 
   // Scans whose ipc stamp is before (backward) or equal to (repeated) the previous scan's. Real
-  // logs have them (Intel: 624 steps back), so they are counted and reported, not refused; the
+  // logs have them (631 of Intel's scans), so they are counted and reported, not refused; the
   // replay keeps file order, and a reference stamp that then matches two scans is an error.
   std::size_t backward_stamps = 0;
   std::size_t repeated_stamps = 0;
