@@ -561,6 +561,8 @@ TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
     inversions += d.log.scans[i].ipc_stamp_s < d.log.scans[i - 1].ipc_stamp_s;
   }
   CHECK(inversions == 631);
+  CHECK(d.log.backward_stamps == 631);  // the reader's own count, reported by the replay
+  CHECK(d.log.repeated_stamps == 0);
   int backwards = 0;
   for (const auto& r : d.relations) backwards += r.from_stamp_s > r.to_stamp_s;
   CHECK(backwards == 6);
