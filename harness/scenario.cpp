@@ -290,7 +290,8 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
   read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
   read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, lc.recovery, lc.global); });
-  if (const std::string problem = search_work_problem(map_resolution_m, lc); !problem.empty()) y.fail("csm", problem);
+  if (const std::string problem = search_work_problem(map_resolution_m, lc); !problem.empty())
+    y.fail(problem.find("gate.lost_") != std::string::npos ? "gate" : "csm", problem);
   y.finish();
 }
 
