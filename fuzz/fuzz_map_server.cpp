@@ -2,15 +2,11 @@
 // "#image", then the image's bytes, written as map.pgm and as map.png beside the YAML (so
 // `image: map.pgm` or `image: map.png` reads them). Loaded by sim::load_world and built into Box2D
 // fixtures as the simulator builds it.
-#include <box2d/box2d.h>
-
 #include <filesystem>
 #include <string>
 #include <string_view>
 
 #include "fuzz/fuzz_support.h"
-#include "sim/simulation.h"
-#include "sim/world_loader.h"
 
 namespace fs = std::filesystem;
 using namespace hallway;
@@ -29,9 +25,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::write_bytes(dir / "map.yaml", yaml);
   fuzz::write_bytes(dir / "map.pgm", image);
   fuzz::write_bytes(dir / "map.png", image);
-  return fuzz::run_one([&] {
-    const sim::WorldDef def = sim::load_world((dir / "map.yaml").string());
-    b2World world(b2Vec2(0.0f, 0.0f));
-    sim::add_static_geometry(world, def.geometry);
-  });
+  return fuzz::run_one([&] { fuzz::load_and_build_world((dir / "map.yaml").string()); });
 }

@@ -23,6 +23,8 @@
 
 #include "harness/carmen_log.h"
 #include "sim/config_error.h"
+#include "sim/simulation.h"
+#include "sim/world_loader.h"
 
 namespace hallway::fuzz {
 
@@ -68,6 +70,14 @@ inline void check_names_a_file(const char* message) {
   if (std::string_view(message).find(work_dir().path().string()) != std::string_view::npos) return;
   std::fprintf(stderr, "fuzz: a rejection that names no input file: %s\n", message);
   std::abort();
+}
+
+// What the simulator does with a world file: load it and build its Box2D fixtures, so geometry
+// Box2D would assert on must have been refused by the loader.
+inline void load_and_build_world(const std::string& path) {
+  const sim::WorldDef def = sim::load_world(path);
+  b2World world(b2Vec2(0.0f, 0.0f));
+  sim::add_static_geometry(world, def.geometry);
 }
 
 // Runs one input through `load`; hallway's own rejections are the expected outcome of bad input.

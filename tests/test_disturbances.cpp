@@ -14,6 +14,7 @@
 #include "sim/world.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
+#include "test_world.h"
 
 using namespace hallway;
 using localizer::Pose2;
@@ -32,13 +33,7 @@ sim::WorldDef corridor() {
 }
 
 sim::SimConfig quiet() {
-  sim::SimConfig c;
-  c.encoders.scale_sigma = 0.0;
-  c.encoders.slip_sigma_sqrt_m = 0.0;
-  c.gyro.noise_sigma_rad_s = 0.0;
-  c.gyro.bias_sigma_rad_s = 0.0;
-  c.lidar.range_sigma_m = 0.0;
-  c.lidar.bearing_sigma_rad = 0.0;
+  sim::SimConfig c = test::noise_free_config();
   c.start = {2.0, 0.0, 0.0};
   return c;
 }

@@ -12,6 +12,7 @@
 #include "sim/world.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
+#include "test_world.h"
 
 using namespace hallway;
 using localizer::deg_to_rad;
@@ -55,17 +56,6 @@ struct Rig {
   std::mt19937_64 rng{1};
   explicit Rig(const sim::WorldDef& w) { sim::add_static_geometry(world, w.geometry); }
 };
-
-sim::SimConfig noise_free_config() {
-  sim::SimConfig c;
-  c.encoders.scale_sigma = 0.0;
-  c.encoders.slip_sigma_sqrt_m = 0.0;
-  c.gyro.noise_sigma_rad_s = 0.0;
-  c.gyro.bias_sigma_rad_s = 0.0;
-  c.lidar.range_sigma_m = 0.0;
-  c.lidar.bearing_sigma_rad = 0.0;
-  return c;
-}
 
 // Runs a simulation to its end; returns the last ground truth and odometry.
 std::pair<Pose2, Pose2> drive(const sim::WorldDef& world, const sim::SimConfig& config, std::uint64_t seed) {
@@ -170,7 +160,7 @@ TEST_CASE("lidar reports no-return beyond 20 m and below 0.5 m", "[sim][lidar]")
 
 TEST_CASE("noise-free drive: 10 m straight and a full turn end within 1 cm and 0.5 deg", "[sim][drive]") {
   const sim::WorldDef open = box_world(50.0, 50.0);
-  sim::SimConfig c = noise_free_config();
+  sim::SimConfig c = test::noise_free_config();
   c.start = {-20.0, 0.0, 0.0};
   SECTION("straight") {
     c.commands = {{20.0, 0.5, 0.0}, {2.0, 0.0, 0.0}};
@@ -188,7 +178,7 @@ TEST_CASE("noise-free drive: 10 m straight and a full turn end within 1 cm and 0
 
 TEST_CASE("a robot driven into a wall stops there while its odometry keeps counting", "[sim][drive]") {
   const sim::WorldDef room = box_world(2.0, 2.0);
-  sim::SimConfig c = noise_free_config();
+  sim::SimConfig c = test::noise_free_config();
   c.start = {0.0, 0.0, 0.0};
   c.commands = {{15.0, 0.4, 0.0}};
   const auto [truth, odom] = drive(room, c, 1);
@@ -203,7 +193,7 @@ TEST_CASE("odometry drift grows with the configured slip noise", "[sim][odometry
   auto mean_drift = [&](double slip) {
     double total = 0.0;
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      sim::SimConfig c = noise_free_config();
+      sim::SimConfig c = test::noise_free_config();
       c.encoders.slip_sigma_sqrt_m = slip;
       c.heading = sim::HeadingSource::kWheels;
       c.start = {};
@@ -308,7 +298,7 @@ TEST_CASE("geometry Box2D would assert on is rejected by the world loader, namin
 
 TEST_CASE("a kidnap moves the body at rest and the odometry does not see it", "[sim][kidnap]") {
   const sim::WorldDef room = box_world(8.0, 8.0);
-  sim::SimConfig c = noise_free_config();
+  sim::SimConfig c = test::noise_free_config();
   c.start = {-4.0, -4.0, 0.0};
   c.commands = {{4.0, 0.3, 0.0}};
   sim::SimConfig kidnapped = c;

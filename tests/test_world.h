@@ -13,6 +13,18 @@
 
 namespace hallway::test {
 
+// The simulator with every noise source off (encoders, gyro, lidar).
+inline sim::SimConfig noise_free_config() {
+  sim::SimConfig c;
+  c.encoders.scale_sigma = 0.0;
+  c.encoders.slip_sigma_sqrt_m = 0.0;
+  c.gyro.noise_sigma_rad_s = 0.0;
+  c.gyro.bias_sigma_rad_s = 0.0;
+  c.lidar.range_sigma_m = 0.0;
+  c.lidar.bearing_sigma_rad = 0.0;
+  return c;
+}
+
 struct Bench {
   sim::WorldDef world;
   localizer::OccupancyGrid grid;
