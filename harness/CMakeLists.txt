@@ -7,6 +7,7 @@ add_library(hallway_harness
   json.cpp
   keyframe_bench.cpp
   relocalize_bench.cpp
+  scaling_bench.cpp
   keyframe_map.cpp
   localizer_settings.cpp
   log_faults.cpp

@@ -15,6 +15,7 @@
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
 #include "harness/relocalize_bench.h"
+#include "harness/scaling_bench.h"
 #include "harness/replay.h"
 #include "harness/replay_expect.h"
 #include "harness/scenario.h"
@@ -73,6 +74,9 @@ const char* kUsage =
     "      keyframe's scan (with --history K, and the K scans before it, joined by odometry) is matched\n"
     "      over the whole map at every heading; found, ambiguous, success and wrong rates per history\n"
     "      (default 0,10) and time per query.\n"
+    "  hallway bench scaling [--lengths M,M,...] [--beams N,N,...] [--drive-m M] [--scenario FILE] [--out FILE.json]\n"
+    "      Time per scan of csm against corridor length (default 70,700,1700,2800,7000 m, a 60 m drive each,\n"
+    "      doors every ~7 m) and beam count (default 180,541,1081), with map size and simulation throughput.\n"
     "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
     "                [--linear-window-m M] [--angular-window-deg D]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
@@ -403,6 +407,36 @@ int cmd_bench_relocalize(const std::vector<std::string>& argv) {
   return kOk;
 }
 
+// "A,B,C" as numbers, each in [lo, hi].
+std::vector<double> parse_numbers(const std::string& option, const std::string& text, double lo, double hi) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string part; std::getline(s, part, ',');) out.push_back(parse_number(option, part, lo, hi));
+  if (out.empty()) throw UsageError("option " + option + ": expected a comma-separated list of numbers");
+  return out;
+}
+
+int cmd_bench_scaling(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 2, {"--out", "--lengths", "--beams", "--drive-m", "--scenario"}, {});
+  if (!a.positional.empty()) throw UsageError("bench scaling: unexpected argument '" + a.positional.front() + "'");
+  ScalingConfig config;
+  if (auto v = a.option("--scenario")) config.base_scenario = *v;
+  if (auto v = a.option("--lengths")) config.lengths_m = parse_numbers("--lengths", *v, 10.0, 10000.0);
+  if (auto v = a.option("--beams")) {
+    config.beams.clear();
+    for (const double b : parse_numbers("--beams", *v, 2.0, 4000.0)) {
+      if (b != std::floor(b)) throw UsageError("option --beams: expected whole numbers in [2, 4000]");
+      config.beams.push_back(int(b));
+    }
+  }
+  if (auto v = a.option("--drive-m")) config.drive_m = parse_number("--drive-m", *v, 1.0, 1000.0);
+  const ScalingResult r = run_scaling_bench(config);
+  std::fputs(scaling_table(r).c_str(), stdout);
+  std::fflush(stdout);
+  if (auto o = a.option("--out")) write_text_file(*o, scaling_json(r).dump());
+  return kOk;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
@@ -420,8 +454,9 @@ int run_cli(const std::vector<std::string>& args) {
     const auto asks_help = [&](std::size_t i) { return args.size() > i && (args[i] == "--help" || args[i] == "-h"); };
     const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
     const bool relocalize = cmd == "bench" && args.size() > 1 && args[1] == "relocalize";
+    const bool scaling = cmd == "bench" && args.size() > 1 && args[1] == "scaling";
     if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench" || cmd == "sweep")) ||
-        ((keyframes || relocalize) && asks_help(2))) {
+        ((keyframes || relocalize || scaling) && asks_help(2))) {
       std::cout << usage();
       return kOk;
     }
@@ -430,6 +465,7 @@ int run_cli(const std::vector<std::string>& args) {
     if (cmd == "figures") return cmd_figures(args);
     if (keyframes) return cmd_bench_keyframes(args);
     if (relocalize) return cmd_bench_relocalize(args);
+    if (scaling) return cmd_bench_scaling(args);
     if (cmd == "sweep") return run_sweep(std::vector<std::string>(args.begin() + 1, args.end()));
     if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
     throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, sweep, --help or --version");

@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "harness/stopwatch.h"
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
 #include "localizer/correlative_scan_matcher.h"
@@ -16,10 +17,8 @@
 namespace hallway::harness {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using localizer::Pose2;
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
 

@@ -4,14 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "harness/stopwatch.h"
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
 
 namespace hallway::harness {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@ add_library(hallway_localizer
   geometry.cpp
   icp_matcher.cpp
   laser_scan.cpp
+  distance_transform.cpp
   likelihood_field.cpp
   occupancy_grid.cpp
   pose_fusion.cpp
@@ -17,6 +18,6 @@ add_library(hallway_localizer
 )
 add_library(hallway::localizer ALIAS hallway_localizer)
 target_include_directories(hallway_localizer PUBLIC ${PROJECT_SOURCE_DIR})
-# The unit under test depends on Eigen and OpenCV's imgproc (distance transform) only.
+# The unit under test depends on Eigen and OpenCV's imgproc (ICP's nearest-surface labels) only.
 target_link_libraries(hallway_localizer PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
 hallway_warnings(hallway_localizer)

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <opencv2/imgproc.hpp>
+
+#include "localizer/distance_transform.h"
 
 namespace hallway::localizer {
 
@@ -13,22 +14,20 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   field.resolution_m = grid.resolution_m;
   field.origin_m = grid.origin_m;
   if (grid.empty()) return field;
-  // distanceTransform measures the distance to the nearest zero pixel: occupied cells are the zeros.
-  // The sources are the surface cells: occupied cells with a non-occupied 4-neighbour. Inside a
-  // thick obstacle the likelihood falls off again, so a scan pushed into a wall scores less than
-  // one lying on its face (filled obstacles would otherwise be a plateau of likelihood 1 that
-  // pulls endpoints behind the surfaces).
-  cv::Mat src(grid.height, grid.width, CV_8UC1);
+  // The distance is measured to the surface cells: occupied cells with a non-occupied
+  // 4-neighbour. Inside a thick obstacle the likelihood falls off again, so a scan pushed into a
+  // wall scores less than one lying on its face (filled obstacles would otherwise be a plateau of
+  // likelihood 1 that pulls endpoints behind the surfaces).
+  std::vector<std::uint8_t> surface(std::size_t(grid.width) * grid.height, 0);
   auto occupied = [&](int ix, int iy) { return !grid.inside(ix, iy) || grid.at(ix, iy) == kOccupied; };
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
-      const bool surface = grid.at(ix, iy) == kOccupied && !(occupied(ix - 1, iy) && occupied(ix + 1, iy) &&
-                                                             occupied(ix, iy - 1) && occupied(ix, iy + 1));
-      src.at<std::uint8_t>(iy, ix) = surface ? 0 : 255;
+      surface[std::size_t(iy) * grid.width + ix] =
+          grid.at(ix, iy) == kOccupied && !(occupied(ix - 1, iy) && occupied(ix + 1, iy) && occupied(ix, iy - 1) &&
+                                            occupied(ix, iy + 1));
     }
   }
-  cv::Mat dist;
-  cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const std::vector<float> dist = euclidean_distance_transform(surface, grid.width, grid.height);
   const std::size_t n = std::size_t(grid.width) * grid.height;
   field.distance_m.resize(n);
   field.likelihood.resize(n);
@@ -37,8 +36,7 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
       const std::size_t i = std::size_t(iy) * grid.width + ix;
-      const double d =
-          any_occupied ? dist.at<float>(iy, ix) * grid.resolution_m : std::numeric_limits<double>::infinity();
+      const double d = any_occupied ? dist[i] * grid.resolution_m : std::numeric_limits<double>::infinity();
       field.distance_m[i] = float(d);
       field.likelihood[i] = float(std::exp(-d * d * inv_two_sigma2));
     }

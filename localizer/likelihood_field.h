@@ -1,6 +1,7 @@
 // The Gaussian smear of Algorithm 1, line 3: every cell scores exp(-d²/2σ²), d the distance from
-// the cell centre to the nearest surface cell centre (an occupied cell next to a non-occupied one). The distance comes
-// from OpenCV's exact Euclidean distance transform; the raw distance is kept too (matching rate, ICP data association).
+// the cell centre to the nearest surface cell centre (an occupied cell next to a non-occupied one). The distance is
+// the exact Euclidean distance transform of distance_transform.h (OpenCV's breaks beyond ~33,000 cells on a side); the
+// raw distance is kept too (matching rate, ICP data association).
 #pragma once
 
 #include <Eigen/Core>

@@ -96,3 +96,7 @@ endforeach()
 hallway_test(test_disturbances
   SOURCES test_disturbances.cpp
   LIBS hallway::sim hallway::harness)
+
+hallway_test(test_scaling
+  SOURCES test_scaling.cpp
+  LIBS hallway::localizer hallway::sim hallway::harness opencv_core opencv_imgproc)
