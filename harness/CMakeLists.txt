@@ -6,12 +6,14 @@ add_library(hallway_harness
   figures.cpp
   json.cpp
   keyframe_bench.cpp
+  pipeline_bench.cpp
   relocalize_bench.cpp
   scaling_bench.cpp
   keyframe_map.cpp
   localizer_settings.cpp
   log_faults.cpp
   metrics.cpp
+  parallel.cpp
   relation_metric.cpp
   replay.cpp
   replay_expect.cpp
@@ -29,7 +31,7 @@ add_library(hallway_harness
 add_library(hallway::harness ALIAS hallway_harness)
 target_include_directories(hallway_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
-find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir
+find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir, --jobs (parallel.h)
 target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render PRIVATE Threads::Threads)
 hallway_warnings(hallway_harness)
 

@@ -14,6 +14,8 @@
 #include "harness/keyframe_bench.h"
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
+#include "harness/parallel.h"
+#include "harness/pipeline_bench.h"
 #include "harness/relocalize_bench.h"
 #include "harness/scaling_bench.h"
 #include "harness/replay.h"
@@ -40,15 +42,17 @@ const char* kUsage =
     "\n"
     "usage:\n"
     "  hallway run SCENARIO.yaml|DIR ... [--out DIR] [--seed N] [--seeds N] [--variants a,b,...] [--no-figures]\n"
+    "              [--jobs N]\n"
     "      Simulates each scenario (every *.yaml of a DIR), runs the localizer variants on the same readings\n"
     "      and writes <out>/<scenario>/ (default out: results). --seed N runs seed N (with --seeds K:\n"
-    "      seeds N..N+K-1); --seeds K alone runs K seeds from the scenario's seed.\n"
+    "      seeds N..N+K-1); --seeds K alone runs K seeds from the scenario's seed. --jobs N (default: the\n"
+    "      cores) runs seeds and variants N at a time; outputs are byte-identical for any N (times aside).\n"
     "  hallway figures RESULTS_DIR [--width PX]   redraws the PNGs of a results folder from its files\n"
     "  hallway figures --world WORLD.yaml [--out DIR] [--width PX]   draws world.png of a world file\n"
     "  hallway replay DATASET_DIR [--out DIR] [--variants a,b,...] [--no-figures] [--skip-bad-lines]\n"
     "                 [--resolution M] [--expect FILE.yaml] [--set KEY=VALUE ...]\n"
     "                 [--every N] [--beam-dropout F] [--range-max M] [--odometry-bias F]\n"
-    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N] [--unknown-start]\n"
+    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N] [--unknown-start] [--jobs N]\n"
     "      Replays a real log (a folder with one *.clf, *.relations and *.keyframes.txt, e.g.\n"
     "      ../shared/datasets/aces) against a map from its even-numbered keyframes and writes\n"
     "      <out>/<folder name>/ (default out: results, variants: all, resolution 0.05 m). Scores: APE at the\n"
@@ -77,11 +81,16 @@ const char* kUsage =
     "  hallway bench scaling [--lengths M,M,...] [--beams N,N,...] [--drive-m M] [--scenario FILE] [--out FILE.json]\n"
     "      Time per scan of csm against corridor length (default 70,700,1700,2800,7000 m, a 60 m drive each,\n"
     "      doors every ~7 m) and beam count (default 180,541,1081), with map size and simulation throughput.\n"
+    "  hallway bench run SCENARIO.yaml [--jobs N] [--out FILE.json]\n"
+    "      The whole pipeline without figures: simulated scans/s and real-time factor with odometry only and\n"
+    "      with every variant, and the speed-up of --jobs N (default: the cores, at least 2) over --jobs 1,\n"
+    "      with a check that both wrote the same files (times aside).\n"
     "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
     "                [--linear-window-m M] [--angular-window-deg D]\n"
     "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
     "      exhaustive oracle.\n"
-    "  hallway sweep SCENARIO.yaml --set KEY=V1,V2,... [--set ...] [--seeds N] [--variants a,b] [--out FILE.json]\n"
+    "  hallway sweep SCENARIO.yaml --set KEY=V1,V2,... [--set ...] [--seeds N] [--variants a,b] [--jobs N]\n"
+    "                [--out FILE.json]\n"
     "      Runs the scenario for every combination of values (KEY is a dotted path into its YAML, e.g.\n"
     "      localizer.fusion.p) and prints each variant's RMSE (mean over seeds) as a table.\n"
     "  hallway --help | --version\n"
@@ -190,6 +199,12 @@ std::vector<std::string> parse_list(const std::string& option, const std::string
   return out;
 }
 
+// --jobs N: threads for independent work (default: the machine's cores).
+int parse_jobs(const Args& a) {
+  const auto v = a.option("--jobs");
+  return v ? int(parse_int("--jobs", *v, 1, 256)) : default_jobs();
+}
+
 std::vector<std::string> parse_variants(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream s(text);
@@ -226,8 +241,9 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
 }
 
 int cmd_run(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 1, {"--out", "--seed", "--seeds", "--variants"}, {"--no-figures"});
+  const Args a = parse(argv, 1, {"--out", "--seed", "--seeds", "--variants", "--jobs"}, {"--no-figures"});
   RunOptions options;
+  options.jobs = parse_jobs(a);
   if (auto o = a.option("--out")) options.out = *o;
   if (auto s = a.option("--seed")) options.seed = std::uint64_t(parse_int("--seed", *s, 0, 2147483647));
   if (auto s = a.option("--seeds")) options.seeds = int(parse_int("--seeds", *s, 1, 1000));
@@ -342,10 +358,11 @@ LogFaults parse_faults(const Args& a) {
 int cmd_replay(const std::vector<std::string>& argv) {
   const Args a = parse(argv, 1,
                        {"--out", "--variants", "--resolution", "--expect", "--set", "--every", "--beam-dropout",
-                        "--range-max", "--odometry-bias", "--start-offset", "--fault-seed"},
+                        "--range-max", "--odometry-bias", "--start-offset", "--fault-seed", "--jobs"},
                        {"--no-figures", "--skip-bad-lines", "--unknown-start"});
   const std::string folder = one_dataset(a, "replay");
   ReplayOptions options;
+  options.jobs = parse_jobs(a);
   if (auto o = a.option("--out")) options.out = *o;
   if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
   if (auto r = a.option("--resolution")) options.map.resolution_m = parse_number("--resolution", *r, 0.01, 1.0);
@@ -437,6 +454,19 @@ int cmd_bench_scaling(const std::vector<std::string>& argv) {
   return kOk;
 }
 
+int cmd_bench_run(const std::vector<std::string>& argv) {
+  const Args a = parse(argv, 2, {"--out", "--jobs"}, {});
+  if (a.positional.size() != 1) throw UsageError("bench run: give one SCENARIO.yaml");
+  PipelineBenchConfig config;
+  config.scenario = a.positional.front();
+  config.jobs = a.option("--jobs") ? int(parse_int("--jobs", *a.option("--jobs"), 1, 256)) : std::max(2, default_jobs());
+  const PipelineBenchResult r = run_pipeline_bench(config);
+  std::fputs(pipeline_bench_table(r).c_str(), stdout);
+  std::fflush(stdout);
+  if (auto o = a.option("--out")) write_text_file(*o, pipeline_bench_json(r).dump());
+  return kOk;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
@@ -455,8 +485,9 @@ int run_cli(const std::vector<std::string>& args) {
     const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
     const bool relocalize = cmd == "bench" && args.size() > 1 && args[1] == "relocalize";
     const bool scaling = cmd == "bench" && args.size() > 1 && args[1] == "scaling";
+    const bool pipeline = cmd == "bench" && args.size() > 1 && args[1] == "run";
     if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench" || cmd == "sweep")) ||
-        ((keyframes || relocalize || scaling) && asks_help(2))) {
+        ((keyframes || relocalize || scaling || pipeline) && asks_help(2))) {
       std::cout << usage();
       return kOk;
     }
@@ -466,6 +497,7 @@ int run_cli(const std::vector<std::string>& args) {
     if (keyframes) return cmd_bench_keyframes(args);
     if (relocalize) return cmd_bench_relocalize(args);
     if (scaling) return cmd_bench_scaling(args);
+    if (pipeline) return cmd_bench_run(args);
     if (cmd == "sweep") return run_sweep(std::vector<std::string>(args.begin() + 1, args.end()));
     if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
     throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, sweep, --help or --version");

@@ -12,43 +12,30 @@
 #include "sim/config_error.h"
 
 namespace hallway::harness {
-namespace {
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-void report_progress(const std::function<void(const std::string&)>& progress, const CarmenLog& log, std::size_t scan,
-                     Clock::time_point start) {
-  char line[200];
-  std::snprintf(line, sizeof line, "%s: scan %zu of %zu, %.0f s", log.path.c_str(), scan + 1, log.scans.size(),
-                std::chrono::duration<double>(Clock::now() - start).count());
-  progress(line);
-}
-
-}  // namespace
-
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
                      const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start,
-                     const std::function<void(const std::string&)>& progress) {
+                     const std::function<void(const std::string&)>& progress, int jobs) {
   const auto t_start = Clock::now();
-  const localizer::LikelihoodField& field = map.field;
   RunRecord run;
   run.first_scan = start.scan;
   run.unknown_start = unknown_start;
-  localizer::Pose2 odom = log.scans.at(start.scan).odom;
-  LocalizerSet localizers = start_variants(variants, config, map, start.T_map_base, odom, run);
-  auto last_progress = t_start;
+  const localizer::Pose2 odom0 = log.scans.at(start.scan).odom;
+  localizer::Pose2 odom = odom0;
   for (std::size_t i = start.scan; i < log.scans.size(); ++i) {
     const CarmenScan& s = log.scans[i];
     if (s.has_odom) odom = s.odom;
     run.stamps_s.push_back(s.ipc_stamp_s);
     run.odometry.push_back(odom);
-    feed_scan(localizers, s.scan, odom, field, run);
-    if (progress && Clock::now() - last_progress > std::chrono::seconds(5)) {
-      last_progress = Clock::now();
-      report_progress(progress, log, i, t_start);
-    }
   }
+  if (progress) progress(log.path + ": " + std::to_string(run.odometry.size()) + " scans, " +
+                         std::to_string(variants.size()) + " variants");
+  const TrackInput input{config, map, start.T_map_base, odom0, unknown_start, run.odometry,
+                         [&](std::size_t i) -> const localizer::LaserScan& { return log.scans[start.scan + i].scan; }};
+  track_variants(variants, input, jobs, run);
   run.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return run;
 }
@@ -190,7 +177,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   StagedDir dir(options.out / d.name);
   const auto global = make_recovery_search(grid, options.localizer);
   const RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
-                                   options.unknown_start, options.progress);
+                                   options.unknown_start, options.progress, options.jobs);
   ReplayResult r = summary(d, replayed, run, grid, split);
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;

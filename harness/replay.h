@@ -42,6 +42,7 @@ struct ReplayOptions {
   ReplayExpectations expect;             // --expect FILE.yaml
   bool unknown_start = false;            // --unknown-start: no start pose, scored from the first fix
   std::function<void(const std::string&)> progress;
+  int jobs = 1;  // --jobs: variants replayed at a time
 };
 
 // Where a replay starts: the scan of the first keyframe and its corrected pose.
@@ -53,10 +54,10 @@ struct ReplayStart {
 // The log as a source: scans start.scan .. end in file order, each with the odometry of its line
 // (a scan without odometry repeats the previous one's). Every variant sees the same readings.
 // unknown_start: the variants begin without a pose (--unknown-start) and are scored from their
-// first whole-map fix on.
+// first whole-map fix on. `jobs` variants run at a time (the tracks come out in `variants` order).
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
                      const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start = false,
-                     const std::function<void(const std::string&)>& progress = {});
+                     const std::function<void(const std::string&)>& progress = {}, int jobs = 1);
 
 // Loads the dataset folder (LogError naming file and line on bad input), replays, scores and writes
 // <out>/<name>/ whole, or nothing when it throws.

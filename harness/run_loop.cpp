@@ -5,9 +5,11 @@
 #include <memory>
 #include <stdexcept>
 
+#include "harness/parallel.h"
+#include "harness/stopwatch.h"
+
 namespace hallway::harness {
 
-using Clock = std::chrono::steady_clock;
 
 std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
                                                                  const localizer::LocalizerConfig& config) {
@@ -21,57 +23,49 @@ std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer
   }
 }
 
-LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,
-                            const RunMap& map, const localizer::Pose2& T_map_base, const localizer::Pose2& odom,
-                            RunRecord& run) {
-  LocalizerSet localizers;
-  for (const auto& name : variants) {
-    localizers.push_back(localizer::make_localizer(name, config, map.field, map.global));
-    if (run.unknown_start)
-      localizers.back()->reset_unknown(odom);
-    else
-      localizers.back()->reset(T_map_base, odom);
-    run.variants.push_back({name, {}});
-  }
-  return localizers;
-}
-
-void feed_scan(LocalizerSet& localizers, const localizer::LaserScan& scan, const localizer::Pose2& odom,
-               const localizer::LikelihoodField& field, RunRecord& run) {
-  for (std::size_t v = 0; v < localizers.size(); ++v) {
-    const auto u0 = Clock::now();
+VariantTrack track_variant(const std::string& name, const TrackInput& input) {
+  const auto localizer = localizer::make_localizer(name, input.config, input.map.field, input.map.global);
+  if (input.unknown_start)
+    localizer->reset_unknown(input.odom);
+  else
+    localizer->reset(input.T_map_base, input.odom);
+  VariantTrack track{name, {}};
+  track.scans.reserve(input.odometry.size());
+  for (std::size_t i = 0; i < input.odometry.size(); ++i) {
+    const localizer::LaserScan& scan = input.scan_at(i);
+    const auto t0 = Clock::now();
     ScanRecord rec;
-    rec.estimate = localizers[v]->update(scan, odom);
-    rec.ms = std::chrono::duration<double, std::milli>(Clock::now() - u0).count();
-    rec.matching_rate = localizer::matching_rate(field, scan, rec.estimate.pose);
-    run.variants[v].scans.push_back(rec);
+    rec.estimate = localizer->update(scan, input.odometry[i]);
+    rec.ms = ms_since(t0);
+    rec.matching_rate = localizer::matching_rate(input.map.field, scan, rec.estimate.pose);
+    track.scans.push_back(rec);
   }
+  return track;
 }
 
-RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
-                         const RunMap& map, const RunHooks& hooks) {
+void track_variants(const std::vector<std::string>& variants, const TrackInput& input, int jobs, RunRecord& run) {
+  std::vector<VariantTrack> tracks(variants.size());
+  run_indexed(variants.size(), jobs, [&](std::size_t v) { tracks[v] = track_variant(variants[v], input); });
+  for (auto& t : tracks) run.variants.push_back(std::move(t));
+}
+
+RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t seed, const RunHooks& hooks) {
   const auto t_start = Clock::now();
-  const localizer::LikelihoodField& field = map.field;
-  RunRecord run;
+  RecordedSimulation rec;
+  RunRecord& run = rec.run;
   run.seed = seed;
   run.unknown_start = scenario.unknown_start;
   for (const sim::Kidnap& k : scenario.sim.kidnaps) run.kidnap_times_s.push_back(k.at_s);
   sim::Simulation simulation(scenario.world, scenario.sim, seed);
-  LocalizerSet localizers = start_variants(variants, scenario.localizer, map, scenario.sim.start, {}, run);
-  double source_s = 0.0;
   auto last_progress = Clock::now();
   sim::Reading reading;
-  while (true) {
-    const auto t0 = Clock::now();
-    const bool more = simulation.next(reading);
-    source_s += std::chrono::duration<double>(Clock::now() - t0).count();
-    if (!more) break;
+  while (simulation.next(reading)) {
     if (hooks.on_reading) hooks.on_reading(reading);
     if (reading.kind != sim::Reading::Kind::kScan) continue;
     run.stamps_s.push_back(reading.stamp_s);
     run.truth.push_back(reading.truth);
     run.odometry.push_back(reading.odom);
-    feed_scan(localizers, *reading.scan, reading.odom, field, run);
+    rec.scans.push_back(std::move(*reading.scan));
     if (hooks.on_progress && Clock::now() - last_progress > std::chrono::seconds(5)) {
       last_progress = Clock::now();
       char line[200];
@@ -85,9 +79,22 @@ RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std
   run.route_finished = simulation.route_finished() && simulation.time_s() < scenario.sim.max_duration_s;
   run.waypoints_reached = simulation.waypoints_reached();
   run.waypoint_count = scenario.sim.waypoints.size();
-  run.source_wall_time_s = source_s;
-  run.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
-  return run;
+  run.source_wall_time_s = ms_since(t_start) / 1000.0;
+  return rec;
+}
+
+TrackInput simulation_input(const Scenario& scenario, const RecordedSimulation& recorded, const RunMap& map) {
+  return {scenario.localizer, map,  scenario.sim.start, {}, scenario.unknown_start, recorded.run.odometry,
+          [&recorded](std::size_t i) -> const localizer::LaserScan& { return recorded.scans[i]; }};
+}
+
+RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
+                         const RunMap& map, const RunHooks& hooks, int jobs) {
+  const auto t_start = Clock::now();
+  RecordedSimulation recorded = record_simulation(scenario, seed, hooks);
+  track_variants(variants, simulation_input(scenario, recorded, map), jobs, recorded.run);
+  recorded.run.wall_time_s = ms_since(t_start) / 1000.0;
+  return std::move(recorded.run);
 }
 
 }  // namespace hallway::harness

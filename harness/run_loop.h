@@ -21,10 +21,9 @@ struct RunHooks {
   std::function<void(const std::string&)> on_progress;  // a progress line, now and then
 };
 
-using LocalizerSet = std::vector<std::unique_ptr<localizer::Localizer>>;
-
 // The map of a run as the variants see it: the likelihood field and, for recovery (and a start
-// without a pose), the whole-map search (null: none). Both outlive the run.
+// without a pose), the whole-map search (null: none). Both outlive the run and are shared, read
+// only, by variants running on several threads.
 struct RunMap {
   const localizer::LikelihoodField& field;
   const localizer::GlobalLocalizer* global = nullptr;
@@ -35,19 +34,39 @@ struct RunMap {
 std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
                                                                  const localizer::LocalizerConfig& config);
 
-// The named variants on one map, each reset to T_map_base at odometry pose `odom` (or, with
-// run.unknown_start, without a pose); adds one empty track per variant to run.
-LocalizerSet start_variants(const std::vector<std::string>& variants, const localizer::LocalizerConfig& config,
-                            const RunMap& map, const localizer::Pose2& T_map_base, const localizer::Pose2& odom,
-                            RunRecord& run);
+// Where a variant starts and what it is fed: the scans of a source with the odometry at each
+// (run.odometry), read through scan_at(i).
+struct TrackInput {
+  const localizer::LocalizerConfig& config;
+  RunMap map;
+  localizer::Pose2 T_map_base;  // the start pose (unused with unknown_start)
+  localizer::Pose2 odom;        // the odometry at the start
+  bool unknown_start = false;
+  const std::vector<localizer::Pose2>& odometry;  // per scan
+  std::function<const localizer::LaserScan&(std::size_t)> scan_at;
+};
 
-// One scan to every variant (the same readings for all): times update() and records the estimate
-// and its matching rate on the field in run.variants[v].
-void feed_scan(LocalizerSet& localizers, const localizer::LaserScan& scan, const localizer::Pose2& odom,
-               const localizer::LikelihoodField& field, RunRecord& run);
+// One variant over every scan: reset (or reset_unknown), then per scan update() timed alone (wall
+// clock around the call) and the estimate's matching rate on the field.
+VariantTrack track_variant(const std::string& name, const TrackInput& input);
+
+// Every variant over the same scans, `jobs` at a time; the tracks are appended to run.variants in
+// the order of `variants`, whatever jobs is.
+void track_variants(const std::vector<std::string>& variants, const TrackInput& input, int jobs, RunRecord& run);
+
+// A simulation's readings kept for the variants: the run's truth, odometry and stamps per scan, and
+// the scans themselves.
+struct RecordedSimulation {
+  RunRecord run;  // no variants yet
+  std::vector<localizer::LaserScan> scans;
+};
+RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t seed, const RunHooks& hooks = {});
+
+// The TrackInput of a recorded simulation (the variants start at the scenario's start pose).
+TrackInput simulation_input(const Scenario& scenario, const RecordedSimulation& recorded, const RunMap& map);
 
 // Runs the scenario's simulation with one seed and the given variants on the given map.
 RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
-                         const RunMap& map, const RunHooks& hooks = {});
+                         const RunMap& map, const RunHooks& hooks = {}, int jobs = 1);
 
 }  // namespace hallway::harness

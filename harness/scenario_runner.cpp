@@ -1,10 +1,13 @@
 #include "harness/scenario_runner.h"
 
+#include <atomic>
 #include <fstream>
+#include <mutex>
 
 #include "harness/carmen_log.h"
 #include "harness/figures.h"
 #include "harness/localizer_settings.h"
+#include "harness/parallel.h"
 #include "harness/run_loop.h"
 #include "harness/staged_dir.h"
 #include "harness/trajectory_io.h"
@@ -60,6 +63,35 @@ class SensorLog {
 
 }  // namespace
 
+namespace {
+
+// The files of the first seed's run, the ones that sit in the results folder.
+void write_first_run(const fs::path& dir, const Scenario& scenario, const RunRecord& run,
+                     const localizer::OccupancyGrid& grid) {
+  write_text_file(dir / "ground_truth.tum", tum_text(run.stamps_s, run.truth));
+  // Dead reckoning in the map frame (the `odometry` variant's track, written even when that
+  // variant does not run).
+  std::vector<localizer::Pose2> dead_reckoning;
+  for (const auto& odom : run.odometry) dead_reckoning.push_back(scenario.sim.start * odom);
+  write_text_file(dir / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
+  for (const auto& track : run.variants) {
+    if (track.name == "odometry") continue;
+    std::vector<localizer::Pose2> poses;
+    for (const auto& s : track.scans) poses.push_back(s.estimate.pose);
+    write_text_file(dir / (track.name + ".tum"), tum_text(run.stamps_s, poses));
+  }
+  write_text_file(dir / "per_scan.csv", per_scan_csv(run));
+  write_text_file(dir / "timing.csv", timing_csv(run));
+  if (!scenario.sim.kidnaps.empty()) {
+    std::vector<KidnapEvent> events;
+    for (const sim::Kidnap& k : scenario.sim.kidnaps) events.push_back({k.at_s, k.pose});
+    write_text_file(dir / "kidnaps.csv", kidnaps_csv(run, events));
+  }
+  write_map(dir, grid);
+}
+
+}  // namespace
+
 ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   ScenarioResult result;
   result.name = scenario.name;
@@ -68,45 +100,73 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const localizer::OccupancyGrid grid = scenario_map(scenario);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
   const auto global = make_recovery_search(grid, scenario.localizer);
+  const RunMap map{field, global.get()};
 
   StagedDir dir(options.out / scenario.name);
   const fs::path clf_path = dir.path() / "sensors.clf";
   SensorLog clf(clf_path, scenario.sim.lidar);
-  bool first = true;
-  for (const std::uint64_t seed : seeds_for(scenario, options)) {
-    RunHooks hooks;
-    hooks.on_progress = options.progress;
-    if (first) hooks.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
-    RunRecord run = run_simulation(scenario, seed, result.variants, {field, global.get()}, hooks);
-    if (first) {
-      // The first seed's run is the one whose files sit in the folder; all seeds are scored.
-      clf.close(clf_path);
-      write_text_file(dir.path() / "ground_truth.tum", tum_text(run.stamps_s, run.truth));
-      // Dead reckoning in the map frame (the `odometry` variant's track, written even when that
-      // variant does not run).
-      std::vector<localizer::Pose2> dead_reckoning;
-      for (const auto& odom : run.odometry) dead_reckoning.push_back(scenario.sim.start * odom);
-      write_text_file(dir.path() / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
-      for (const auto& track : run.variants) {
-        if (track.name == "odometry") continue;
-        std::vector<localizer::Pose2> poses;
-        for (const auto& s : track.scans) poses.push_back(s.estimate.pose);
-        write_text_file(dir.path() / (track.name + ".tum"), tum_text(run.stamps_s, poses));
-      }
-      write_text_file(dir.path() / "per_scan.csv", per_scan_csv(run));
-      write_text_file(dir.path() / "timing.csv", timing_csv(run));
-      if (!scenario.sim.kidnaps.empty()) {
-        std::vector<KidnapEvent> events;
-        for (const sim::Kidnap& k : scenario.sim.kidnaps) events.push_back({k.at_s, k.pose});
-        write_text_file(dir.path() / "kidnaps.csv", kidnaps_csv(run, events));
-      }
-      write_map(dir.path(), grid);
-    }
-    result.seeds.push_back(score_run(run));
+  std::mutex progress_mutex;
+  RunHooks hooks;
+  if (options.progress)
+    hooks.on_progress = [&](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(line);
+    };
+
+  // Each seed is simulated once and its readings kept; then each variant runs over them alone. A
+  // seed's variants go before the next seed's simulation (urgent), and the last of them scores the
+  // seed and frees its readings, so at most about `jobs` recordings are held at a time. Every
+  // result has its slot (seed, variant), so the outputs do not depend on options.jobs.
+  const std::vector<std::uint64_t> seeds = seeds_for(scenario, options);
+  const std::size_t V = result.variants.size();
+  std::vector<RecordedSimulation> recorded(seeds.size());
+  std::vector<std::vector<VariantTrack>> tracks(seeds.size(), std::vector<VariantTrack>(V));
+  std::vector<std::atomic<std::size_t>> left(seeds.size());
+  result.seeds.resize(seeds.size());
+  result.runs.resize(seeds.size());
+  FirstError error;
+  auto finish_seed = [&](std::size_t i) {
+    RunRecord run = std::move(recorded[i].run);
+    recorded[i].scans = {};
+    run.variants = std::move(tracks[i]);
+    if (i == 0) write_first_run(dir.path(), scenario, run, grid);
+    result.seeds[i] = score_run(run);
     run.variants.clear();  // the summaries stay; the per-scan tracks are written already
-    result.runs.push_back(std::move(run));
-    first = false;
+    result.runs[i] = std::move(run);
+  };
+  {
+    WorkQueue queue(std::max(1, options.jobs));
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      left[i] = V;
+      queue.push([&, i] {
+        if (error.any()) return;
+        try {
+          RunHooks h = hooks;
+          if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
+          recorded[i] = record_simulation(scenario, seeds[i], h);
+          if (i == 0) clf.close(clf_path);
+          if (V == 0) finish_seed(i);
+        } catch (...) {
+          error.record(i * (V + 1), std::current_exception());
+          return;
+        }
+        for (std::size_t v = 0; v < V; ++v)
+          queue.push(
+              [&, i, v] {
+                if (error.any()) return;
+                try {
+                  tracks[i][v] = track_variant(result.variants[v], simulation_input(scenario, recorded[i], map));
+                  if (--left[i] == 0) finish_seed(i);
+                } catch (...) {
+                  error.record(i * (V + 1) + 1 + v, std::current_exception());
+                }
+              },
+              true);
+      });
+    }
+    queue.wait();
   }
+  error.rethrow();
   result.mean = mean_over_seeds(result.seeds, result.variants);
   result.checks = check_expectations(scenario.expect, result.mean);
   for (const auto& c : result.checks) result.passed = result.passed && c.passed;

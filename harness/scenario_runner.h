@@ -19,6 +19,7 @@ struct RunOptions {
   std::optional<int> seeds;           // --seeds N: N seeds from the scenario's seed on
   std::vector<std::string> variants;  // --variants: overrides the scenario's list
   bool figures = true;
+  int jobs = 1;  // --jobs: simulations and (seed, variant) tracks at a time; outputs do not depend on it
   std::function<void(const std::string&)> progress;
 };
 

@@ -7,6 +7,7 @@
 
 #include "harness/json.h"
 #include "harness/metrics.h"
+#include "harness/parallel.h"
 #include "harness/run_loop.h"
 #include "harness/scenario.h"
 #include "harness/staged_dir.h"
@@ -28,6 +29,7 @@ struct SweepArgs {
   int seeds = 0;  // 0: the scenario's
   std::vector<std::string> variants;
   std::string out;
+  int jobs = default_jobs();
 };
 
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -59,6 +61,13 @@ SweepArgs parse_sweep_args(const std::vector<std::string>& args) {
       if (v.empty() || *end || n < 1 || n > 1000)
         throw std::invalid_argument("sweep: --seeds expects a whole number in [1, 1000], got '" + v + "'");
       a.seeds = int(n);
+    } else if (s == "--jobs") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 256)
+        throw std::invalid_argument("sweep: --jobs expects a whole number in [1, 256], got '" + v + "'");
+      a.jobs = int(n);
     } else if (s == "--variants") {
       a.variants = split(value(), ',');
       for (const auto& v : a.variants)
@@ -68,7 +77,7 @@ SweepArgs parse_sweep_args(const std::vector<std::string>& args) {
     } else if (s.rfind("--", 0) == 0 || !a.scenario.empty()) {
       throw std::invalid_argument("sweep: unexpected argument '" + s +
                                   "'; usage: hallway sweep SCENARIO.yaml --set KEY=V1,V2,... [--set ...] "
-                                  "[--seeds N] [--variants a,b] [--out FILE.json]");
+                                  "[--seeds N] [--variants a,b] [--jobs N] [--out FILE.json]");
     } else {
       a.scenario = s;
     }
@@ -120,15 +129,31 @@ int run_sweep(const std::vector<std::string>& args) {
   const std::vector<std::string> variants = a.variants.empty() ? scenarios.front().variants : a.variants;
   for (const auto& v : variants) header += " " + v + " [m / deg] |", rule += "---:|";
   std::printf("%s\n%s\n", header.c_str(), rule.c_str());
-  for (std::size_t c = 0; c < scenarios.size(); ++c) {
+  // Every (combination, seed) is one task on --jobs threads, each with its result slot.
+  struct CombinationMap {
+    localizer::LikelihoodField field;
+    std::unique_ptr<localizer::GlobalLocalizer> global;
+  };
+  std::vector<CombinationMap> maps(scenarios.size());
+  run_indexed(scenarios.size(), a.jobs, [&](std::size_t c) {
+    const auto grid = scenario_map(scenarios[c]);
+    maps[c].field = localizer::make_likelihood_field(grid, scenarios[c].localizer.field);
+    maps[c].global = make_recovery_search(grid, scenarios[c].localizer);
+  });
+  std::vector<std::vector<SeedMetrics>> per_seed(scenarios.size());
+  for (std::size_t c = 0; c < scenarios.size(); ++c)
+    per_seed[c].resize(std::size_t(a.seeds > 0 ? a.seeds : int(scenarios[c].seeds.size())));
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+  for (std::size_t c = 0; c < scenarios.size(); ++c)
+    for (std::size_t k = 0; k < per_seed[c].size(); ++k) tasks.emplace_back(c, k);
+  run_indexed(tasks.size(), a.jobs, [&](std::size_t t) {
+    const auto [c, k] = tasks[t];
     const Scenario& sc = scenarios[c];
-    const auto grid = scenario_map(sc);
-    const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
-    const auto global = make_recovery_search(grid, sc.localizer);
-    std::vector<SeedMetrics> seeds;
-    const int count = a.seeds > 0 ? a.seeds : int(sc.seeds.size());
-    for (int k = 0; k < count; ++k)
-      seeds.push_back(score_run(run_simulation(sc, sc.seeds.front() + std::uint64_t(k), variants, {field, global.get()})));
+    per_seed[c][k] = score_run(
+        run_simulation(sc, sc.seeds.front() + std::uint64_t(k), variants, {maps[c].field, maps[c].global.get()}));
+  });
+  for (std::size_t c = 0; c < scenarios.size(); ++c) {
+    const std::vector<SeedMetrics>& seeds = per_seed[c];
     const auto mean = mean_over_seeds(seeds, variants);
     Json row = Json::object();
     std::string line = "|";

@@ -181,6 +181,7 @@ MatchOptions GlobalLocalizer::refine_options() const {
 }
 
 double GlobalLocalizer::refined_score_at(const LaserScan& scan, const Pose2& pose) const {
+  const std::lock_guard<std::mutex> lock(fine_mutex_);
   const CsmResult fine = fine_->match(scan, pose, refine_options());
   return fine.ok ? fine.score : 0.0;
 }
@@ -384,6 +385,7 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   if (refine_scan != nullptr) {
     result.decision_points = int(scan_points_in_base(*refine_scan).size());
     const MatchOptions options = refine_options();
+    const std::lock_guard<std::mutex> lock(fine_mutex_);
     for (Hypothesis& h : hypotheses) {
       const CsmResult fine = fine_->match(*refine_scan, h.pose, options);
       h.refined_pose = fine.ok ? fine.pose : h.pose;

@@ -50,6 +50,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "localizer/correlative_scan_matcher.h"
@@ -153,6 +154,10 @@ class GlobalLocalizer {
   std::unique_ptr<Tables> tables_;
   LikelihoodField fine_field_;
   std::unique_ptr<CorrelativeScanMatcher> fine_;
+  // fine_ keeps scratch buffers (not thread-safe), and one GlobalLocalizer serves every variant of
+  // a run, which may run on several threads (harness --jobs): its uses take turns. The searches'
+  // results do not depend on the buffers' history, so the order of turns changes nothing.
+  mutable std::mutex fine_mutex_;
   double precompute_ms_ = 0.0;
 };
 

@@ -10,6 +10,7 @@
 #include "harness/cli.h"
 #include "harness/json.h"
 #include "harness/metrics.h"
+#include "harness/pipeline_bench.h"
 #include "harness/scenario.h"
 #include "sim/config_error.h"
 #include "test_support.h"
@@ -282,4 +283,39 @@ TEST_CASE("YAML nested a thousand levels deep is refused with a message that say
   CHECK(message.find("s.yaml:1") != std::string::npos);
   CHECK(message.find("nested too deep") != std::string::npos);
   CHECK(message.find("bad file") == std::string::npos);
+}
+
+TEST_CASE("--jobs 1 and --jobs 3 write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
+          "[harness][determinism][jobs]") {
+  test::TempDir dir("jobs");
+  const std::string every = "variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]\nseeds: 3\n";
+  const std::string known = short_scenario(dir, "known", every);
+  // Every variant asks the one shared whole-map search for its first fix, at the same time.
+  const std::string unknown = short_scenario(dir, "unknown", every + "localizer_start: unknown\n");
+  for (const std::string& sc : {known, unknown}) {
+    const std::string name = fs::path(sc).stem().string();
+    for (const char* jobs : {"1", "3"}) {
+      const auto [code, err] = cli({"run", sc, "--out", dir.file(std::string("jobs") + jobs), "--jobs", jobs});
+      INFO(err);
+      REQUIRE(code == 0);
+    }
+    INFO(name);
+    CHECK(harness::first_output_difference(dir.file("jobs1/" + name), dir.file("jobs3/" + name)).empty());
+  }
+  // The function itself notices a difference.
+  test::write_file(dir.file("jobs3/known/csm.tum"), "0 0 0 0 0 0 0 1\n");
+  CHECK(harness::first_output_difference(dir.file("jobs1/known"), dir.file("jobs3/known")) == "csm.tum");
+
+  std::string sweeps[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir.file("sweep" + std::to_string(k) + ".json");
+    const auto [code, err] = cli({"sweep", known, "--set", "localizer.fusion.p=1.0,0.3", "--seeds", "2", "--variants",
+                                  "csm,csm_linefit", "--jobs", k == 0 ? "1" : "3", "--out", out});
+    INFO(err);
+    REQUIRE(code == 0);
+    sweeps[k] = test::read_file(out);
+  }
+  CHECK(sweeps[0] == sweeps[1]);
+  CHECK(cli({"run", known, "--jobs", "0"}).first == 2);
+  CHECK(cli({"sweep", known, "--set", "seed=1", "--jobs", "x"}).first == 2);
 }
