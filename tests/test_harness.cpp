@@ -285,7 +285,7 @@ TEST_CASE("YAML nested a thousand levels deep is refused with a message that say
   CHECK(message.find("bad file") == std::string::npos);
 }
 
-TEST_CASE("--jobs 1 and --jobs 3 write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
+TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
           "[harness][determinism][jobs]") {
   test::TempDir dir("jobs");
   const std::string every = "variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]\nseeds: 3\n";
