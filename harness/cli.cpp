@@ -68,7 +68,7 @@ const char* kUsage =
     "      |DTHETA| <= 180 deg). metrics.json records localizer_config and faults. --unknown-start starts every\n"
     "      variant without a pose (lost until its first whole-map fix; scored from that fix on).\n"
     "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
-    "                          [--set KEY=VALUE ...]\n"
+    "                          [--set KEY=VALUE ...] [--oracle-queries N]\n"
     "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
     "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
     "      --set as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); the JSON records localizer_config.\n"
@@ -385,12 +385,13 @@ int cmd_replay(const std::vector<std::string>& argv) {
 }
 
 int cmd_bench_keyframes(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat", "--set"}, {"--skip-bad-lines"});
+  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat", "--set", "--oracle-queries"}, {"--skip-bad-lines"});
   const std::string folder = one_dataset(a, "bench keyframes");
   KeyframeBenchConfig config;
   config.localizer = apply_localizer_settings(a.all("--set"), config.localizer);
   if (auto m = a.option("--matchers")) config.matchers = parse_list("--matchers", *m, bench_matcher_names());
   if (auto r = a.option("--repeat")) config.repeat = int(parse_int("--repeat", *r, 1, 100));
+  if (auto o = a.option("--oracle-queries")) config.oracle_queries = int(parse_int("--oracle-queries", *o, 0, 100000));
   DatasetConfig dc;
   dc.log.skip_bad_lines = a.flag("--skip-bad-lines");
   const Dataset d = load_dataset(folder, dc);

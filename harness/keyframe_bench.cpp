@@ -25,6 +25,7 @@ using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
 struct BenchMatcher {
   MatchFn match;
   double build_ms = 0.0;  // the matcher's own tables
+  std::shared_ptr<const localizer::CorrelativeScanMatcher> csm;  // set for csm: the oracle and the breakdown
 };
 
 BenchMatcher make_bench_matcher(const std::string& name, const localizer::LikelihoodField& field,
@@ -34,6 +35,7 @@ BenchMatcher make_bench_matcher(const std::string& name, const localizer::Likeli
   if (name == "csm") {
     auto m = std::make_shared<const localizer::CorrelativeScanMatcher>(field, config.localizer.config.csm);
     b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted, {&q.prior_covariance}).pose; };
+    b.csm = m;
   } else if (name == "icp") {
     auto m = std::make_shared<const localizer::IcpMatcher>(field, config.localizer.config.icp);
     b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted).pose; };
@@ -65,6 +67,60 @@ BenchRow time_matcher(const std::string& name, const BenchMatcher& matcher, cons
   row.median_ms_per_match = median(medians);
   row.mean_ms_per_match = median(means);
   return row;
+}
+
+// The oracle on evenly spaced queries, with the matcher timed on the same ones, and the mean time
+// of each phase of a match over every query (one profiled loop, after the timed ones).
+OracleComparison compare_with_oracle(const localizer::CorrelativeScanMatcher& m, const std::vector<KeyframeQuery>& queries,
+                                     int count) {
+  OracleComparison c;
+  std::vector<double> oracle_ms, matcher_ms;
+  const std::size_t stride = std::max<std::size_t>(1, queries.size() / std::size_t(std::max(1, count)));
+  for (std::size_t i = 0; i < queries.size() && c.queries < std::size_t(count); i += stride, ++c.queries) {
+    const KeyframeQuery& q = queries[i];
+    auto t0 = Clock::now();
+    const localizer::CsmResult fast = m.match(*q.scan, q.predicted, {&q.prior_covariance});
+    matcher_ms.push_back(ms_since(t0));
+    t0 = Clock::now();
+    const localizer::CsmResult oracle = m.match_exhaustive(*q.scan, q.predicted, {&q.prior_covariance});
+    oracle_ms.push_back(ms_since(t0));
+    c.equal += fast.lattice_pose.x == oracle.lattice_pose.x && fast.lattice_pose.y == oracle.lattice_pose.y &&
+               fast.lattice_pose.theta == oracle.lattice_pose.theta;
+  }
+  c.median_ms = median(oracle_ms);
+  c.matcher_median_ms = median(matcher_ms);
+  return c;
+}
+
+localizer::CsmTimings mean_breakdown(const localizer::CorrelativeScanMatcher& m, const std::vector<KeyframeQuery>& queries) {
+  localizer::CsmTimings sum;
+  for (const KeyframeQuery& q : queries) {
+    localizer::MatchOptions options{&q.prior_covariance};
+    options.profile = true;
+    const localizer::CsmTimings t = m.match(*q.scan, q.predicted, options).timings;
+    sum.setup_ms += t.setup_ms;
+    sum.rotation_ms += t.rotation_ms;
+    sum.search_ms += t.search_ms;
+    sum.refinement_ms += t.refinement_ms;
+    sum.covariance_ms += t.covariance_ms;
+    sum.matching_rate_ms += t.matching_rate_ms;
+  }
+  const double n = double(std::max<std::size_t>(1, queries.size()));
+  for (double* v : {&sum.setup_ms, &sum.rotation_ms, &sum.search_ms, &sum.refinement_ms, &sum.covariance_ms,
+                    &sum.matching_rate_ms})
+    *v /= n;
+  return sum;
+}
+
+Json breakdown_json(const localizer::CsmTimings& t) {
+  Json j = Json::object();
+  j["setup_ms"] = t.setup_ms;
+  j["rotation_ms"] = t.rotation_ms;
+  j["search_ms"] = t.search_ms;
+  j["refinement_ms"] = t.refinement_ms;
+  j["covariance_ms"] = t.covariance_ms;
+  j["matching_rate_ms"] = t.matching_rate_ms;
+  return j;
 }
 
 }  // namespace
@@ -132,11 +188,18 @@ KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConf
     BenchRow row = time_matcher(name, matcher, queries, config, poses);
     row.precompute_ms = map_ms + matcher.build_ms;
     row.score = score_matches(poses, queries, config);
+    if (matcher.csm) {
+      row.breakdown = mean_breakdown(*matcher.csm, queries);
+      if (config.oracle_queries > 0) row.oracle = compare_with_oracle(*matcher.csm, queries, config.oracle_queries);
+    }
     r.rows.push_back(row);
   }
   std::vector<Pose2> predicted;
   for (const KeyframeQuery& q : queries) predicted.push_back(q.predicted);
-  r.rows.push_back({"prediction", score_matches(predicted, queries, config), {}, {}, {}});
+  BenchRow prediction;
+  prediction.name = "prediction";
+  prediction.score = score_matches(predicted, queries, config);
+  r.rows.push_back(prediction);
   return r;
 }
 
@@ -155,6 +218,16 @@ Json keyframe_bench_json(const KeyframeBenchResult& r) {
     if (row.median_ms_per_match) m["median_ms_per_match"] = *row.median_ms_per_match;
     if (row.mean_ms_per_match) m["mean_ms_per_match"] = *row.mean_ms_per_match;
     if (row.precompute_ms) m["precompute_ms"] = *row.precompute_ms;
+    if (row.breakdown) m["breakdown_mean_ms"] = breakdown_json(*row.breakdown);
+    if (row.oracle) {
+      Json o = Json::object();
+      o["queries"] = row.oracle->queries;
+      o["oracle_median_ms"] = row.oracle->median_ms;
+      o["matcher_median_ms"] = row.oracle->matcher_median_ms;
+      o["speedup"] = row.oracle->median_ms / row.oracle->matcher_median_ms;
+      o["equal_to_oracle"] = row.oracle->equal;
+      m["oracle"] = o;
+    }
     matchers[row.name] = m;
   }
   j["matchers"] = matchers;
@@ -181,6 +254,25 @@ std::string keyframe_bench_table(const KeyframeBenchResult& r) {
                   row.score.translation_median_m, row.score.translation_rmse_m, row.score.rotation_median_deg,
                   row.score.rotation_rmse_deg);
     out += line;
+  }
+  for (const BenchRow& row : r.rows) {
+    if (row.breakdown) {
+      const localizer::CsmTimings& t = *row.breakdown;
+      std::snprintf(line, sizeof line,
+                    "%s, mean ms per match: setup %.4f, rotation %.4f, search %.4f, refinement %.4f, covariance %.4f, "
+                    "matching rate %.4f\n",
+                    row.name.c_str(), t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms,
+                    t.matching_rate_ms);
+      out += line;
+    }
+    if (row.oracle) {
+      std::snprintf(line, sizeof line,
+                    "%s against the exhaustive oracle on %zu of the queries: %.3f ms vs %.3f ms, %.1fx faster, same "
+                    "lattice pose on %zu/%zu\n",
+                    row.name.c_str(), row.oracle->queries, row.oracle->matcher_median_ms, row.oracle->median_ms,
+                    row.oracle->median_ms / row.oracle->matcher_median_ms, row.oracle->equal, row.oracle->queries);
+      out += line;
+    }
   }
   return out;
 }

@@ -22,6 +22,7 @@
 #include "harness/dataset.h"
 #include "harness/json.h"
 #include "harness/localizer_settings.h"
+#include "localizer/correlative_scan_matcher.h"
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
 #include "localizer/pose_fusion.h"
@@ -51,6 +52,7 @@ struct KeyframeBenchConfig {
   double success_rotation_rad = 0.017453293;  // ... and below 1 deg
   int repeat = 3;                             // timed loops
   std::vector<std::string> matchers = {"csm", "icp"};
+  int oracle_queries = 20;  // csm: queries (evenly spaced) also matched by the exhaustive oracle; 0: none
 };
 
 // The matchers the bench knows: csm (CorrelativeScanMatcher), icp (IcpMatcher, point-to-line,
@@ -68,12 +70,23 @@ struct MatchScore {
 MatchScore score_matches(const std::vector<localizer::Pose2>& poses, const std::vector<KeyframeQuery>& queries,
                          const KeyframeBenchConfig& config);
 
+// The exhaustive oracle on the same queries in the same run (csm): its time, and how often the
+// matcher's pose equals the oracle's.
+struct OracleComparison {
+  std::size_t queries = 0;
+  double median_ms = 0.0;
+  double matcher_median_ms = 0.0;  // the matcher on those same queries
+  std::size_t equal = 0;
+};
+
 struct BenchRow {
   std::string name;  // a matcher, or "prediction"
   MatchScore score;
   std::optional<double> median_ms_per_match;  // absent for the prediction
   std::optional<double> mean_ms_per_match;
   std::optional<double> precompute_ms;
+  std::optional<OracleComparison> oracle;           // csm
+  std::optional<localizer::CsmTimings> breakdown;  // csm: mean ms per match in each phase
 };
 
 struct KeyframeBenchResult {

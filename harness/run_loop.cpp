@@ -59,7 +59,12 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
   sim::Simulation simulation(scenario.world, scenario.sim, seed);
   auto last_progress = Clock::now();
   sim::Reading reading;
-  while (simulation.next(reading)) {
+  double source_ms = 0.0;  // simulation.next() alone: the simulator's cost, not the recording's or the hooks'
+  while (true) {
+    const auto t0 = Clock::now();
+    const bool more = simulation.next(reading);
+    source_ms += ms_since(t0);
+    if (!more) break;
     if (hooks.on_reading) hooks.on_reading(reading);
     if (reading.kind != sim::Reading::Kind::kScan) continue;
     run.stamps_s.push_back(reading.stamp_s);
@@ -79,7 +84,8 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
   run.route_finished = simulation.route_finished() && simulation.time_s() < scenario.sim.max_duration_s;
   run.waypoints_reached = simulation.waypoints_reached();
   run.waypoint_count = scenario.sim.waypoints.size();
-  run.source_wall_time_s = ms_since(t_start) / 1000.0;
+  run.source_wall_time_s = source_ms / 1000.0;
+  run.wall_time_s = ms_since(t_start) / 1000.0;
   return rec;
 }
 

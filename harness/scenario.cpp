@@ -95,6 +95,9 @@ void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m, 0.0, 5.0);
   csm.angular_window_rad = c.degrees("angular_window_deg", csm.angular_window_rad, 0.0, 180.0);
   csm.angular_step_rad = c.degrees("angular_step_deg", csm.angular_step_rad, 0.0, 10.0);
+  csm.min_angular_step_rad = c.degrees("min_angular_step_deg", csm.min_angular_step_rad, 0.01, 10.0);
+  csm.max_angular_step_rad = std::max(csm.max_angular_step_rad, csm.min_angular_step_rad);
+  csm.rotation_group = c.integer("rotation_group", csm.rotation_group, 1, 64);
   // At least 2: one cell is no hierarchy at all, an exhaustive search (issue 12, item 9).
   csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells, 2, 64);
   csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood, 0.0, 1e4, true);

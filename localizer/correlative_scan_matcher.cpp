@@ -99,6 +99,7 @@ struct CorrelativeScanMatcher::Search {
   int* cy = nullptr;
   int* lin = nullptr;
   std::vector<char> ready, inside, group_inside;
+  double* rotation_ms = nullptr;  // MatchOptions::profile: time spent in ensure
   // Rotation-group bounds: per endpoint, the table it is read from and the two corners of the
   // window (relative to its cell) that cover every cell it reaches within the group.
   std::vector<const std::uint16_t*> group_table;
@@ -153,6 +154,7 @@ struct CorrelativeScanMatcher::Search {
     const std::size_t r = std::size_t(k + nk), base = r * std::size_t(n);
     if (ready[r]) return;
     ready[r] = 1;
+    const auto t0 = rotation_ms ? Clock::now() : Clock::time_point();
     const double th = theta0 + k * step, c = std::cos(th), sn = std::sin(th);
     int* cxr = cx + base;
     int* cyr = cy + base;
@@ -174,6 +176,7 @@ struct CorrelativeScanMatcher::Search {
     };
     inside[r] = fits(margin);
     group_inside[r] = fits(group_margin);
+    if (rotation_ms) *rotation_ms += elapsed_ms(t0);
   }
 
   // Sum of the table over the endpoints of rotation k shifted by (i, j); out-of-grid counts 0.
@@ -315,10 +318,20 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   }
   s.margin = s.w + (1 << top_level_);
   s.allocate(buffer_);
+  CsmTimings& timings = result.timings;
+  if (options.profile) s.rotation_ms = &timings.rotation_ms;
+  auto lap = [&, t = t0]() mutable {
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+    return ms;
+  };
   if (exhaustive)
     for (int k = -s.nk; k <= s.nk; ++k) s.ensure(k);
   else
     prepare_groups(s);
+  if (options.profile) timings.setup_ms = lap() - timings.rotation_ms;
+  const double rotation_before_search_ms = timings.rotation_ms;
 
   Candidate best;
   auto consider = [&](int k, int i, int j) {
@@ -333,6 +346,7 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   } else {
     branch_and_bound(s, consider, best, result);
   }
+  if (options.profile) timings.search_ms = lap() - (timings.rotation_ms - rotation_before_search_ms);
 
   result.ok = true;
   result.points = s.n;
@@ -359,8 +373,12 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
     result.pose = refined.pose;
     result.refined = refined.improved;
   }
+  if (options.profile) timings.refinement_ms = lap();
+  s.rotation_ms = nullptr;
   result.covariance = covariance(points, predicted, s, best);
+  if (options.profile) timings.covariance_ms = lap();
   result.matching_rate = localizer::matching_rate(field_, points, result.pose);
+  if (options.profile) timings.matching_rate_ms = lap();
   result.elapsed_ms = elapsed_ms(t0);
   return result;
 }

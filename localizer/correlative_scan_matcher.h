@@ -56,11 +56,20 @@ namespace hallway::localizer {
 struct CsmConfig {
   double linear_window_m = 0.30;          // ± in x and in y around the prediction
   double angular_window_rad = 0.10472;    // ± around the predicted heading (6 deg)
-  double angular_step_rad = 0.0;          // 0: resolution / farthest endpoint range (one cell)
-  double min_angular_step_rad = 0.00087;  // clamp of the automatic step (0.05 deg)
+  // The heading lattice (issue 11, item 1). Automatic: one cell at the farthest endpoint, but no
+  // finer than min_angular_step_rad: the headings between lattice steps are the continuous
+  // refinement's (pose_refinement.h, within ± half a step), so the discrete search no longer grows
+  // with the longest reading (a 50 m reading asked for 0.057 deg). Measured, seeds 1-5 of
+  // corridor70_faults: 0.15 deg gives the RMSE of 0.05 deg (csm 0.0101 vs 0.0100 m, 0.030 deg
+  // both), 0.25 deg lets rotation grow to 0.040 deg; on ACES's keyframe protocol 0.15 deg takes
+  // 0.43 instead of 0.86 ms per match at the same 95.5 % success.
+  double angular_step_rad = 0.0;               // 0: resolution / farthest endpoint range, clamped
+  double min_angular_step_rad = 0.00261799388;  // clamp of the automatic step (0.15 deg)
   double max_angular_step_rad = 0.01745;  // (1 deg)
   int coarse_cells = 8;                   // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
-  int rotation_group = 8;                 // rotations sharing one lowest-resolution bound (1: none)
+  // Rotations sharing one lowest-resolution bound (1: none). Exactness does not depend on it, only
+  // speed: 16 measured 0.43 ms per match on ACES's keyframe protocol where 8 took 0.62 and 4 0.62.
+  int rotation_group = 16;
   double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
   int covariance_points = 96;             // endpoints (evenly spaced) scored for the covariance
   // Eq 2: weight of the motion prior's log-density against β · score; 0 gives eq 4 (likelihood only).
@@ -75,7 +84,7 @@ double csm_window_poses(const CsmConfig& config, double linear_window_m, double 
                         double resolution_m);
 // The most a configured window may hold (issue 12, item 9): a 5 m window on a 5 mm map would be
 // 10^10 poses per scan, hours for a few seconds of driving. The defaults are far below (tracking
-// ±0.3 m, ±6 deg at 0.05 m: 4·10^4; lost ±2 m, ±45 deg: 1.2·10^7).
+// ±0.3 m, ±6 deg at 0.05 m and the 0.15 deg step: 1.4·10^4; lost ±2 m, ±45 deg: 3.9·10^6).
 inline constexpr double kMaxCsmWindowPoses = 2e7;
 
 // Per call: the motion prior and an optional wider window (a lost tracker's search).
@@ -86,6 +95,20 @@ struct MatchOptions {
   // false: the refinement maximises the likelihood alone inside the winning cell, so the result can
   // be fused with the prior by a filter without counting the prior twice (csm_info).
   bool prior_in_refinement = true;
+  // Fill CsmResult::timings (benches): a few clock reads per call, and two per rotation computed.
+  bool profile = false;
+};
+
+// Where a match's time went (MatchOptions::profile), in ms: the scan's endpoints and the search's
+// set-up, rotating the scan to the headings searched, the branch and bound's bounds and scores (the
+// rotations excluded), the sub-cell refinement, the covariance, the matching rate.
+struct CsmTimings {
+  double setup_ms = 0.0;
+  double rotation_ms = 0.0;
+  double search_ms = 0.0;
+  double refinement_ms = 0.0;
+  double covariance_ms = 0.0;
+  double matching_rate_ms = 0.0;
 };
 
 struct CsmResult {
@@ -103,6 +126,7 @@ struct CsmResult {
   int points = 0;                                        // endpoints used
   double angular_step_rad = 0.0;
   double elapsed_ms = 0.0;
+  CsmTimings timings;  // zero unless MatchOptions::profile
 };
 
 // Not thread-safe: one matcher per thread (it keeps scratch buffers between calls).
