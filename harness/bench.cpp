@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "harness/csm_timings.h"
 #include "harness/json.h"
 #include "harness/metrics.h"
 #include "harness/scenario.h"
@@ -193,6 +194,14 @@ int run_bench(const std::vector<std::string>& args) {
                 to.candidates, to.rmse_m);
     std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
                 to.median_ms / tf.median_ms, equal, std::min(int(set->size()), b.oracle_scans));
+    // Where the time goes: one profiled pass over the timed scans, mean ms per match per phase.
+    TimingMean timing;
+    for (int i = 0; i < int(set->size()) && i < b.scans; ++i) {
+      localizer::MatchOptions options;
+      options.profile = true;
+      timing.add(matcher.match((*set)[std::size_t(i)].scan, (*set)[std::size_t(i)].predicted, options).timings);
+    }
+    std::printf("%-8d mean ms per match: %s\n", beams, timings_text(timing.mean()).c_str());
     Json j = Json::object();
     j["median_ms"] = tf.median_ms;
     j["mean_ms"] = tf.mean_ms;
@@ -202,6 +211,7 @@ int run_bench(const std::vector<std::string>& args) {
     j["speedup"] = to.median_ms / tf.median_ms;
     j["equal_to_oracle"] = equal;
     j["oracle_scans"] = std::min(int(set->size()), b.oracle_scans);
+    j["breakdown_mean_ms"] = timings_json(timing.mean());
     out["beams_" + std::to_string(beams)] = j;
   }
   if (!b.out.empty()) write_text_file(b.out, out.dump());

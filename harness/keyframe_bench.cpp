@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "harness/csm_timings.h"
 #include "harness/stopwatch.h"
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
@@ -93,34 +94,13 @@ OracleComparison compare_with_oracle(const localizer::CorrelativeScanMatcher& m,
 }
 
 localizer::CsmTimings mean_breakdown(const localizer::CorrelativeScanMatcher& m, const std::vector<KeyframeQuery>& queries) {
-  localizer::CsmTimings sum;
+  TimingMean timing;
   for (const KeyframeQuery& q : queries) {
     localizer::MatchOptions options{&q.prior_covariance};
     options.profile = true;
-    const localizer::CsmTimings t = m.match(*q.scan, q.predicted, options).timings;
-    sum.setup_ms += t.setup_ms;
-    sum.rotation_ms += t.rotation_ms;
-    sum.search_ms += t.search_ms;
-    sum.refinement_ms += t.refinement_ms;
-    sum.covariance_ms += t.covariance_ms;
-    sum.matching_rate_ms += t.matching_rate_ms;
+    timing.add(m.match(*q.scan, q.predicted, options).timings);
   }
-  const double n = double(std::max<std::size_t>(1, queries.size()));
-  for (double* v : {&sum.setup_ms, &sum.rotation_ms, &sum.search_ms, &sum.refinement_ms, &sum.covariance_ms,
-                    &sum.matching_rate_ms})
-    *v /= n;
-  return sum;
-}
-
-Json breakdown_json(const localizer::CsmTimings& t) {
-  Json j = Json::object();
-  j["setup_ms"] = t.setup_ms;
-  j["rotation_ms"] = t.rotation_ms;
-  j["search_ms"] = t.search_ms;
-  j["refinement_ms"] = t.refinement_ms;
-  j["covariance_ms"] = t.covariance_ms;
-  j["matching_rate_ms"] = t.matching_rate_ms;
-  return j;
+  return timing.mean();
 }
 
 }  // namespace
@@ -218,7 +198,7 @@ Json keyframe_bench_json(const KeyframeBenchResult& r) {
     if (row.median_ms_per_match) m["median_ms_per_match"] = *row.median_ms_per_match;
     if (row.mean_ms_per_match) m["mean_ms_per_match"] = *row.mean_ms_per_match;
     if (row.precompute_ms) m["precompute_ms"] = *row.precompute_ms;
-    if (row.breakdown) m["breakdown_mean_ms"] = breakdown_json(*row.breakdown);
+    if (row.breakdown) m["breakdown_mean_ms"] = timings_json(*row.breakdown);
     if (row.oracle) {
       Json o = Json::object();
       o["queries"] = row.oracle->queries;
@@ -256,15 +236,7 @@ std::string keyframe_bench_table(const KeyframeBenchResult& r) {
     out += line;
   }
   for (const BenchRow& row : r.rows) {
-    if (row.breakdown) {
-      const localizer::CsmTimings& t = *row.breakdown;
-      std::snprintf(line, sizeof line,
-                    "%s, mean ms per match: setup %.4f, rotation %.4f, search %.4f, refinement %.4f, covariance %.4f, "
-                    "matching rate %.4f\n",
-                    row.name.c_str(), t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms,
-                    t.matching_rate_ms);
-      out += line;
-    }
+    if (row.breakdown) out += row.name + ", mean ms per match: " + timings_text(*row.breakdown) + "\n";
     if (row.oracle) {
       std::snprintf(line, sizeof line,
                     "%s against the exhaustive oracle on %zu of the queries: %.3f ms vs %.3f ms, %.1fx faster, same "

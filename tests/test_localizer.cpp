@@ -222,3 +222,59 @@ TEST_CASE("log-odds mapping from scans at known poses puts the walls of a box ro
   CHECK(value(25.0, 0.0) == localizer::kFree);
   CHECK(value(25.0, 0.9) == localizer::kFree);
 }
+
+TEST_CASE("the search equals the oracle for every rotation group and block size, at the coarse heading step",
+          "[localizer][csm]") {
+  Bench b("worlds/corridor70.yaml");
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> dxy(-0.3, 0.3), dth(-0.2, 0.2);
+  for (const int group : {1, 3, 16, 64}) {
+    for (const int coarse : {2, 8, 32}) {
+      localizer::CsmConfig config;
+      config.linear_window_m = 0.4;
+      config.angular_window_rad = deg_to_rad(15.0);
+      config.rotation_group = group;
+      config.coarse_cells = coarse;
+      const localizer::CorrelativeScanMatcher matcher(b.field, config);
+      for (int k = 0; k < 4; ++k) {
+        const Pose2 truth = random_pose("corridor70", rng);
+        const auto scan = b.scan(truth);
+        const Pose2 predicted{truth.x + dxy(rng), truth.y + dxy(rng), truth.theta + dth(rng)};
+        const auto fast = matcher.match(scan, predicted);
+        const auto oracle = matcher.match_exhaustive(scan, predicted);
+        INFO("group " << group << ", coarse " << coarse << ", case " << k);
+        REQUIRE(fast.ok);
+        CHECK(fast.angular_step_rad >= config.min_angular_step_rad);
+        CHECK(fast.lattice_pose.x == oracle.lattice_pose.x);
+        CHECK(fast.lattice_pose.y == oracle.lattice_pose.y);
+        CHECK(fast.lattice_pose.theta == oracle.lattice_pose.theta);
+        CHECK(fast.score == oracle.score);
+      }
+    }
+  }
+}
+
+TEST_CASE("a profiled match gives the same answer, and its phases add up to at most its time", "[localizer][csm]") {
+  Bench b("worlds/office_loop.yaml");
+  const localizer::CorrelativeScanMatcher matcher(b.field, localizer::CsmConfig{});
+  const Pose2 truth{10.0, 2.1, 0.3};
+  const auto scan = b.scan(truth);
+  const Pose2 predicted{10.1, 2.0, 0.33};
+  localizer::MatchOptions profiled;
+  profiled.profile = true;
+  const auto plain = matcher.match(scan, predicted);
+  const auto timed = matcher.match(scan, predicted, profiled);
+  CHECK(timed.pose.x == plain.pose.x);
+  CHECK(timed.pose.y == plain.pose.y);
+  CHECK(timed.pose.theta == plain.pose.theta);
+  const auto& t = timed.timings;
+  for (const double v : {t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms,
+                         t.matching_rate_ms})
+    CHECK(v >= 0.0);
+  CHECK(t.rotation_ms > 0.0);
+  CHECK(t.search_ms > 0.0);
+  CHECK(t.setup_ms + t.rotation_ms + t.search_ms + t.refinement_ms + t.covariance_ms + t.matching_rate_ms <=
+        timed.elapsed_ms + 1e-9);
+  CHECK(plain.timings.search_ms == 0.0);
+  CHECK(plain.timings.rotation_ms == 0.0);
+}
