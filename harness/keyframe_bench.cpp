@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "harness/csm_timings.h"
-#include "harness/stopwatch.h"
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
+#include "harness/stopwatch.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/icp_matcher.h"
 #include "localizer/likelihood_field.h"
@@ -19,7 +19,6 @@ namespace hallway::harness {
 namespace {
 
 using localizer::Pose2;
-
 
 using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
 

@@ -107,8 +107,8 @@ PipelineBenchResult run_pipeline_bench(const PipelineBenchConfig& config) {
   r.all_serial = timed_run(sc, sc.variants, 1, scratch.path() / "jobs1");
   std::fprintf(stderr, "bench run: %s, every variant, --jobs %d\n", sc.name.c_str(), config.jobs);
   r.all_parallel = timed_run(sc, sc.variants, config.jobs, scratch.path() / "jobsN");
-  r.first_difference =
-      first_output_difference((scratch.path() / "jobs1" / sc.name).string(), (scratch.path() / "jobsN" / sc.name).string());
+  r.first_difference = first_output_difference((scratch.path() / "jobs1" / sc.name).string(),
+                                               (scratch.path() / "jobsN" / sc.name).string());
   r.identical = r.first_difference.empty();
   return r;
 }

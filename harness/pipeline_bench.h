@@ -29,7 +29,7 @@ struct PipelineBenchResult {
   std::string scenario;
   int seeds = 0;
   PipelineRun odometry_only, all_serial, all_parallel;
-  bool identical = false;      // the --jobs 1 and --jobs N outputs, times masked
+  bool identical = false;        // the --jobs 1 and --jobs N outputs, times masked
   std::string first_difference;  // when not identical: the file
 };
 

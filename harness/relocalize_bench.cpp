@@ -4,15 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "harness/stopwatch.h"
 #include "harness/keyframe_map.h"
 #include "harness/metrics.h"
+#include "harness/stopwatch.h"
 
 namespace hallway::harness {
-namespace {
-
-
-}  // namespace
 
 RelocalizeBenchResult run_relocalize_bench(const Dataset& d, const RelocalizeBenchConfig& config) {
   RelocalizeBenchResult r;

@@ -10,7 +10,6 @@
 
 namespace hallway::harness {
 
-
 std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer::OccupancyGrid& grid,
                                                                  const localizer::LocalizerConfig& config) {
   if (!config.recovery.enabled) return nullptr;

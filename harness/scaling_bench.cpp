@@ -5,17 +5,15 @@
 #include <cstdio>
 #include <random>
 
-#include "harness/stopwatch.h"
 #include "harness/metrics.h"
 #include "harness/run_loop.h"
 #include "harness/scenario.h"
+#include "harness/stopwatch.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/likelihood_field.h"
 
 namespace hallway::harness {
 namespace {
-
-
 
 ScalingRow measure(const Scenario& base, double length_m, int beams, double drive_m) {
   Scenario sc = base;
@@ -115,9 +113,9 @@ std::string scaling_table(const ScalingResult& result) {
   std::string out;
   char line[320];
   auto add = [&](const ScalingRow& r) {
-    std::snprintf(line, sizeof line, "%9.0f %6d %8d x %-4d %9.0f %9.0f %10.0f %10.3f %10.3f %8.3f %10.4f\n",
-                  r.length_m, r.beams, r.map_width, r.map_height, r.map_ms, r.field_ms, r.scans_per_s,
-                  r.median_ms_per_scan, r.mean_ms_per_scan, r.matching_rate, r.rmse_translation_m);
+    std::snprintf(line, sizeof line, "%9.0f %6d %8d x %-4d %9.0f %9.0f %10.0f %10.3f %10.3f %8.3f %10.4f\n", r.length_m,
+                  r.beams, r.map_width, r.map_height, r.map_ms, r.field_ms, r.scans_per_s, r.median_ms_per_scan,
+                  r.mean_ms_per_scan, r.matching_rate, r.rmse_translation_m);
     out += line;
   };
   std::snprintf(line, sizeof line, "%9s %6s %15s %9s %9s %10s %10s %10s %8s %10s\n", "length m", "beams", "map cells",

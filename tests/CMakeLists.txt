@@ -70,7 +70,8 @@ function(hallway_replay_test name dataset expect)
                    --out ${CMAKE_BINARY_DIR}/replay_results/${name} --no-figures
                    --expect ${PROJECT_SOURCE_DIR}/tests/expect/${expect} ${ARGN}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  # COST: the long tests start first, and the unit tests fill the other slot.
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 COST 20)
 endfunction()
 hallway_replay_test(replay_aces aces replay_aces.yaml)
 hallway_replay_test(replay_intel intel replay_intel.yaml)
@@ -84,13 +85,13 @@ hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yam
                     --variants csm,csm_linefit,csm_info --unknown-start)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
-foreach(scenario corridor70 corridor70_bare office_loop office_loop_map office_loop_kidnap corridor70_kidnap
+foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop office_loop_map corridor70_kidnap
                  corridor70_people corridor70_faults corridor70_mapped)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200)
+  set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200 COST 60)
 endforeach()
 
 hallway_test(test_disturbances

@@ -286,7 +286,7 @@ TEST_CASE("YAML nested a thousand levels deep is refused with a message that say
 }
 
 TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
-          "[harness][determinism][jobs]") {
+          "[harness][determinism][jobs][slow]") {
   test::TempDir dir("jobs");
   const std::string every = "variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]\nseeds: 3\n";
   const std::string known = short_scenario(dir, "known", every);

@@ -224,7 +224,7 @@ TEST_CASE("log-odds mapping from scans at known poses puts the walls of a box ro
 }
 
 TEST_CASE("the search equals the oracle for every rotation group and block size, at the coarse heading step",
-          "[localizer][csm]") {
+          "[localizer][csm][slow]") {
   Bench b("worlds/corridor70.yaml");
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> dxy(-0.3, 0.3), dth(-0.2, 0.2);

@@ -1,7 +1,6 @@
 // Cost and correctness that must not change with the size of the world (issue 11, item 5): the
 // exact distance transform under the likelihood field, and maps far longer than corridor70.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -75,7 +74,7 @@ TEST_CASE("the distance transform gives OpenCV's exact floats where OpenCV's is 
 }
 
 TEST_CASE("a corridor map 120,000 cells long has a finite, correct likelihood field to its far end",
-          "[localizer][field][scaling]") {
+          "[localizer][field][scaling][slow]") {
   // 6 km at 0.05 m: two walls 2 m apart. OpenCV's precise transform gave NaN beyond 46,341 cells.
   localizer::OccupancyGrid grid;
   grid.width = 120000;
@@ -97,7 +96,7 @@ TEST_CASE("a corridor map 120,000 cells long has a finite, correct likelihood fi
 }
 
 TEST_CASE("csm tracks at the far end of a corridor 104,000 cells long as well as in a short one",
-          "[harness][scaling]") {
+          "[harness][scaling][slow]") {
   // Before the exact transform a 2.8 km corridor matched 0 % of its endpoints and csm dead-reckoned.
   harness::Scenario sc = harness::load_scenario(HALLWAY_SOURCE_DIR "/scenarios/corridor70.yaml");
   sc.sim.kidnaps.clear();
@@ -126,12 +125,13 @@ TEST_CASE("a world whose map would not fit is refused by name, with the limit", 
   test::TempDir dir("huge_world");
   test::write_file(dir.file("huge.yaml"),
                    "name: huge\nwalls:\n  - {from: [0, 0], to: [9000, 0]}\n  - {from: [0, 0], to: [0, 9000]}\n");
-  test::write_file(dir.file("sc.yaml"), "world: huge.yaml\nstart: [1, 1, 0]\nroute: {waypoints: [[5, 1]]}\nvariants: [csm]\n");
+  test::write_file(dir.file("sc.yaml"),
+                   "world: huge.yaml\nstart: [1, 1, 0]\nroute: {waypoints: [[5, 1]]}\nvariants: [csm]\n");
   try {
     (void)harness::load_scenario(dir.file("sc.yaml"));
     FAIL("a 180,000 x 180,000-cell map was accepted");
   } catch (const sim::ConfigError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("sc.yaml") && Catch::Contains("world") &&
-                             Catch::Contains("at most 100,000,000"));
+    CHECK_THAT(e.what(),
+               Catch::Contains("sc.yaml") && Catch::Contains("world") && Catch::Contains("at most 100,000,000"));
   }
 }
