@@ -68,9 +68,11 @@ function(hallway_replay_test name dataset expect)
   add_test(NAME ${name}
            COMMAND hallway replay ${HALLWAY_DATASETS}/${dataset}
                    --out ${CMAKE_BINARY_DIR}/replay_results/${name} --no-figures
-                   --expect ${PROJECT_SOURCE_DIR}/tests/expect/${expect} ${ARGN}
+                   --expect ${PROJECT_SOURCE_DIR}/tests/expect/${expect} --jobs 1 ${ARGN}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # COST: the long tests start first, and the unit tests fill the other slot.
+  # COST: the long tests start first, and the unit tests fill the other slot. --jobs 1: CTest
+  # already runs one test per core, and two processes share this machine's cores better than four
+  # threads (measured: 4 % against 15 % slower per task).
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 COST 20)
 endfunction()
 hallway_replay_test(replay_aces aces replay_aces.yaml)
@@ -84,12 +86,13 @@ hallway_replay_test(replay_aces_start_offset aces replay_aces_start_offset.yaml
 hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yaml
                     --variants csm,csm_linefit,csm_info --unknown-start)
 
-# Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0).
+# Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
+# job each (see the replay tests above), the longest first.
 foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop office_loop_map corridor70_kidnap
                  corridor70_people corridor70_faults corridor70_mapped)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
-                   --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures
+                   --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures --jobs 1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200 COST 60)
 endforeach()
