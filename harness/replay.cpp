@@ -1,19 +1,18 @@
 #include "harness/replay.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "harness/dataset.h"
 #include "harness/figures.h"
 #include "harness/run_loop.h"
 #include "harness/staged_dir.h"
+#include "harness/stopwatch.h"
 #include "harness/trajectory_io.h"
 #include "sim/config_error.h"
 
 namespace hallway::harness {
 
-using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
@@ -36,7 +35,7 @@ RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::
   const TrackInput input{config, map, start.T_map_base, odom0, unknown_start, run.odometry,
                          [&](std::size_t i) -> const localizer::LaserScan& { return log.scans[start.scan + i].scan; }};
   track_variants(variants, input, jobs, run);
-  run.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  run.wall_time_s = ms_since(t_start) / 1000.0;
   return run;
 }
 
@@ -190,7 +189,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   write_reference(dir.path(), d, split);
   write_map(dir.path(), grid);
   if (options.figures) r.figures = draw_results_figures(dir.path(), 1600, d.name);
-  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  r.wall_s = ms_since(t_start) / 1000.0;
   write_text_file(dir.path() / "metrics.json", replay_metrics_json(r).dump());
   write_text_file(dir.path() / "report.md", replay_report_markdown(r));
   dir.commit();

@@ -61,10 +61,6 @@ class SensorLog {
   std::string line_;
 };
 
-}  // namespace
-
-namespace {
-
 // The files of the first seed's run, the ones that sit in the results folder.
 void write_first_run(const fs::path& dir, const Scenario& scenario, const RunRecord& run,
                      const localizer::OccupancyGrid& grid) {

@@ -40,6 +40,16 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return out;
 }
 
+// The value of a whole-number option, in [lo, hi].
+int whole_number(const std::string& option, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end || n < lo || n > hi)
+    throw std::invalid_argument("sweep: " + option + " expects a whole number in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "], got '" + v + "'");
+  return int(n);
+}
+
 SweepArgs parse_sweep_args(const std::vector<std::string>& args) {
   SweepArgs a;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -55,19 +65,9 @@ SweepArgs parse_sweep_args(const std::vector<std::string>& args) {
         throw std::invalid_argument("sweep: --set expects KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + v + "'");
       a.axes.push_back({v.substr(0, eq), split(v.substr(eq + 1), ',')});
     } else if (s == "--seeds") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 1000)
-        throw std::invalid_argument("sweep: --seeds expects a whole number in [1, 1000], got '" + v + "'");
-      a.seeds = int(n);
+      a.seeds = whole_number(s, value(), 1, 1000);
     } else if (s == "--jobs") {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 256)
-        throw std::invalid_argument("sweep: --jobs expects a whole number in [1, 256], got '" + v + "'");
-      a.jobs = int(n);
+      a.jobs = whole_number(s, value(), 1, 256);
     } else if (s == "--variants") {
       a.variants = split(value(), ',');
       for (const auto& v : a.variants)

@@ -153,21 +153,10 @@ TEST_CASE("a run writes the design's files; same seed gives byte-identical outpu
     INFO(f);
     CHECK(fs::file_size(a / f) > 0);
   }
-  // Wall-clock figures (ms per scan) are the only thing allowed to differ between equal runs.
-  auto masked = [](const std::string& text) {
-    const std::string json = std::regex_replace(text, std::regex("(_ms_per_scan|wall_s)\": [-0-9.e+]+"), "$1\": X");
-    return std::regex_replace(json, std::regex("[0-9.]+ ms"), "X ms");
-  };
-  for (const auto& entry : fs::directory_iterator(a)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "timing.csv") continue;
-    INFO(name);
-    const std::string ta = test::read_file((a / name).string()), tb = test::read_file((b / name).string());
-    if (name == "metrics.json" || name == "report.md")
-      CHECK(masked(ta) == masked(tb));
-    else
-      CHECK(ta == tb);
-  }
+  // Wall-clock figures (ms per scan, wall_s, timing.csv) are the only thing allowed to differ
+  // between equal runs: every other file, byte for byte (metrics.json and report.md with their
+  // times masked). Empty when none differs, else the first file that does.
+  CHECK(harness::first_output_difference(a.string(), b.string()).empty());
   // The route is tracked on the true pose, so the ground truth is the same for every seed; the
   // sensors and what the variants make of them are not.
   CHECK(test::read_file((a / "odometry.tum").string()) != test::read_file((c / "odometry.tum").string()));
