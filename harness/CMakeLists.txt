@@ -13,6 +13,7 @@ add_library(hallway_harness
   localizer_settings.cpp
   log_faults.cpp
   metrics.cpp
+  option_values.cpp
   parallel.cpp
   relation_metric.cpp
   replay.cpp
@@ -32,7 +33,7 @@ add_library(hallway::harness ALIAS hallway_harness)
 target_include_directories(hallway_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir, --jobs (parallel.h)
-target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render PRIVATE Threads::Threads)
+target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads)
 hallway_warnings(hallway_harness)
 
 add_executable(hallway main.cpp)

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
-#include <stdexcept>
 
 #include "harness/csm_timings.h"
 #include "harness/json.h"
@@ -17,65 +16,6 @@ namespace hallway::harness {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct BenchArgs {
-  std::string scenario = "scenarios/corridor70.yaml";
-  int scans = 400;
-  int oracle_scans = 60;
-  int repeat = 3;
-  std::string out;
-  double linear_window_m = -1.0;  // < 0: the scenario's
-  double angular_window_deg = -1.0;
-};
-
-BenchArgs parse_bench_args(const std::vector<std::string>& args) {
-  BenchArgs b;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "csm") continue;
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument("bench: option " + a + " needs a value");
-      return args[++i];
-    };
-    auto number = [&](int lo, int hi) {
-      const std::string v = value();
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < lo || n > hi)
-        throw std::invalid_argument("bench: option " + a + ": expected a whole number in [" + std::to_string(lo) +
-                                    ", " + std::to_string(hi) + "], got '" + v + "'");
-      return int(n);
-    };
-    auto real = [&](double lo, double hi) {
-      const std::string v = value();
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(x >= lo && x <= hi))
-        throw std::invalid_argument("bench: option " + a + ": expected a number in [" + std::to_string(lo) + ", " +
-                                    std::to_string(hi) + "], got '" + v + "'");
-      return x;
-    };
-    if (a == "--scenario")
-      b.scenario = value();
-    else if (a == "--scans")
-      b.scans = number(1, 100000);
-    else if (a == "--oracle-scans")
-      b.oracle_scans = number(1, 100000);
-    else if (a == "--repeat")
-      b.repeat = number(1, 100);
-    else if (a == "--out")
-      b.out = value();
-    else if (a == "--linear-window-m")
-      b.linear_window_m = real(0.0, 5.0);
-    else if (a == "--angular-window-deg")
-      b.angular_window_deg = real(0.0, 180.0);
-    else
-      throw std::invalid_argument(
-          "bench: unknown argument '" + a +
-          "'; allowed: csm --scenario --scans --oracle-scans --repeat --out --linear-window-m --angular-window-deg");
-  }
-  return b;
-}
 
 struct Sample {
   localizer::LaserScan scan;
@@ -151,8 +91,7 @@ Timing time_matches(const std::vector<Sample>& samples, int limit, int repeat, M
 
 }  // namespace
 
-int run_bench(const std::vector<std::string>& args) {
-  const BenchArgs b = parse_bench_args(args);
+int run_bench(const CsmBenchOptions& b) {
   Scenario sc = load_scenario(b.scenario);
   if (b.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = b.linear_window_m;
   if (b.angular_window_deg >= 0.0) sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(b.angular_window_deg);
@@ -214,7 +153,7 @@ int run_bench(const std::vector<std::string>& args) {
     j["breakdown_mean_ms"] = timings_json(timing.mean());
     out["beams_" + std::to_string(beams)] = j;
   }
-  if (!b.out.empty()) write_text_file(b.out, out.dump());
+  if (!b.out.empty()) write_text_file(b.out, dump_json(out));
   return 0;
 }
 

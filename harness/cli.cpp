@@ -1,10 +1,15 @@
+// The `hallway` command line: one CLI11 parser for every subcommand (each with --help and option
+// groups); the option values are checked by option_values.h with hallway's messages. Exit codes as
+// shared/docs/design.md says: 0 ran and every bound held, 1 a bound failed, 2 bad input (one
+// message, nothing written), 3 an I/O or environment failure.
 #include "harness/cli.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <sstream>
 
 #include "harness/bench.h"
@@ -14,22 +19,19 @@
 #include "harness/keyframe_bench.h"
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
+#include "harness/option_values.h"
 #include "harness/parallel.h"
 #include "harness/pipeline_bench.h"
 #include "harness/relocalize_bench.h"
-#include "harness/scaling_bench.h"
 #include "harness/replay.h"
 #include "harness/replay_expect.h"
+#include "harness/scaling_bench.h"
 #include "harness/scenario.h"
 #include "harness/scenario_runner.h"
-#include "harness/sweep.h"
 #include "harness/staged_dir.h"
+#include "harness/sweep.h"
 #include "localizer/variants.h"
 #include "sim/config_error.h"
-
-#ifndef HALLWAY_VERSION
-#define HALLWAY_VERSION "0.0.0"
-#endif
 
 namespace hallway::harness {
 namespace {
@@ -37,189 +39,22 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kOk = 0, kBoundFailed = 1, kBadInput = 2, kIoFailure = 3;
 
-const char* kUsage =
-    "hallway: a simulation-in-the-loop test bed for 2D-lidar localization in long corridors\n"
-    "\n"
-    "usage:\n"
-    "  hallway run SCENARIO.yaml|DIR ... [--out DIR] [--seed N] [--seeds N] [--variants a,b,...] [--no-figures]\n"
-    "              [--jobs N]\n"
-    "      Simulates each scenario (every *.yaml of a DIR), runs the localizer variants on the same readings\n"
-    "      and writes <out>/<scenario>/ (default out: results). --seed N runs seed N (with --seeds K:\n"
-    "      seeds N..N+K-1); --seeds K alone runs K seeds from the scenario's seed. --jobs N (default: the\n"
-    "      cores) runs seeds and variants N at a time; outputs are byte-identical for any N (times aside).\n"
-    "  hallway figures RESULTS_DIR [--width PX]   redraws the PNGs of a results folder from its files\n"
-    "  hallway figures --world WORLD.yaml [--out DIR] [--width PX]   draws world.png of a world file\n"
-    "  hallway replay DATASET_DIR [--out DIR] [--variants a,b,...] [--no-figures] [--skip-bad-lines]\n"
-    "                 [--resolution M] [--expect FILE.yaml] [--set KEY=VALUE ...]\n"
-    "                 [--every N] [--beam-dropout F] [--range-max M] [--odometry-bias F]\n"
-    "                 [--start-offset DX,DY,DTHETA_DEG] [--fault-seed N] [--unknown-start] [--jobs N]\n"
-    "      Replays a real log (a folder with one *.clf, *.relations and *.keyframes.txt, e.g.\n"
-    "      ../shared/datasets/aces) against a map from its even-numbered keyframes and writes\n"
-    "      <out>/<folder name>/ (default out: results, variants: all, resolution 0.05 m). Scores: APE at the\n"
-    "      odd-numbered keyframes, the benchmark relations, time per pose, matching rate. --expect FILE.yaml\n"
-    "      bounds the figures (exit 1 when one fails); --skip-bad-lines skips and counts malformed lines.\n"
-    "      --set KEY=VALUE (repeatable) sets a key of a scenario's localizer: block, e.g.\n"
-    "      --set localizer.csm.linear_window_m=0.4 (same names, ranges and units, degrees for *_deg keys).\n"
-    "      Faults on the replayed scans (the map stays clean), seeded by --fault-seed N (default 1):\n"
-    "      --every N keeps every N-th scan [1, 1000]; --beam-dropout F makes each reading a no-return with\n"
-    "      probability F in [0, 1); --range-max M makes readings beyond M m no-returns, (0, 1000];\n"
-    "      --odometry-bias F scales every odometry increment by 1 + F, [-0.5, 0.5]; --start-offset\n"
-    "      DX,DY,DTHETA_DEG starts the localizers at start ⊕ offset (robot frame; |DX|,|DY| <= 100 m,\n"
-    "      |DTHETA| <= 180 deg). metrics.json records localizer_config and faults. --unknown-start starts every\n"
-    "      variant without a pose (lost until its first whole-map fix; scored from that fix on).\n"
-    "  hallway bench keyframes DATASET_DIR [--matchers a,b] [--repeat N] [--out FILE.json] [--skip-bad-lines]\n"
-    "                          [--set KEY=VALUE ...] [--oracle-queries N]\n"
-    "      The keyframe-match protocol (shared/docs/keyframe-protocol.md): each matcher (default: csm, icp)\n"
-    "      matches the odd keyframes' scans from the odometry prediction against a map from the even ones.\n"
-    "      --set as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); the JSON records localizer_config.\n"
-    "      csm also reports where its time goes and, on N of the queries (default 20), the exhaustive oracle.\n"
-    "  hallway bench relocalize DATASET_DIR [--history K[,K...]] [--out FILE.json] [--skip-bad-lines]\n"
-    "                            [--set KEY=VALUE ...]\n"
-    "      Global localization on the keyframe protocol's map and queries with no prediction: each odd\n"
-    "      keyframe's scan (with --history K, and the K scans before it, joined by odometry) is matched\n"
-    "      over the whole map at every heading; found, ambiguous, success and wrong rates per history\n"
-    "      (default 0,10) and time per query.\n"
-    "  hallway bench scaling [--lengths M,M,...] [--beams N,N,...] [--drive-m M] [--scenario FILE] [--out FILE.json]\n"
-    "      Time per scan of csm against corridor length (default 70,700,1700,2800,7000 m, a 60 m drive each,\n"
-    "      doors every ~7 m) and beam count (default 180,541,1081), with map size and simulation throughput.\n"
-    "  hallway bench run SCENARIO.yaml [--jobs N] [--out FILE.json]\n"
-    "      The whole pipeline without figures: simulated scans/s and real-time factor with odometry only and\n"
-    "      with every variant, and the speed-up of --jobs N (default: the cores, at least 2) over --jobs 1,\n"
-    "      with a check that both wrote the same files (times aside).\n"
-    "  hallway bench [csm] [--scenario FILE] [--scans N] [--oracle-scans N] [--repeat N] [--out FILE.json]\n"
-    "                [--linear-window-m M] [--angular-window-deg D]\n"
-    "      Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, against the\n"
-    "      exhaustive oracle on the same scans, with the mean time of each phase of a match.\n"
-    "  hallway sweep SCENARIO.yaml --set KEY=V1,V2,... [--set ...] [--seeds N] [--variants a,b] [--jobs N]\n"
-    "                [--out FILE.json]\n"
-    "      Runs the scenario for every combination of values (KEY is a dotted path into its YAML, e.g.\n"
-    "      localizer.fusion.p) and prints each variant's RMSE (mean over seeds) as a table.\n"
-    "  hallway --help | --version\n"
-    "\n"
+const char* kFooter =
     "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr);\n"
-    "3 an I/O or environment failure (an unwritable --out, disk full, no GL for the figures)\n";
+    "3 an I/O or environment failure (an unwritable --out, disk full, no GL for the figures)";
 
-std::string usage() {
-  std::string list;
-  for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
-  return kUsage + std::string("variants: ") + list + "\n";
-}
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Splits "--key value" options from positional arguments; flags take no value.
-struct Args {
+// What the options of every subcommand collect, as text: option_values.h checks each value with
+// hallway's messages once the command is known.
+struct Texts {
   std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-  std::vector<std::string> flags;
-  std::vector<std::pair<std::string, std::string>> in_order;  // every valued option, repeats included
-
-  // Every value of a repeatable option (--set), in command-line order.
-  std::vector<std::string> all(const std::string& k) const {
-    std::vector<std::string> out;
-    for (const auto& [key, value] : in_order)
-      if (key == k) out.push_back(value);
-    return out;
-  }
-  bool flag(const std::string& f) const { return std::find(flags.begin(), flags.end(), f) != flags.end(); }
-  std::optional<std::string> option(const std::string& k) const {
-    const auto it = options.find(k);
-    return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
-  }
+  std::string out, seed, seeds, variants, jobs, world, width, resolution, expect, matchers, repeat, history,
+      oracle_queries, lengths, beams, drive_m, scenario, scans, oracle_scans, linear_window_m, angular_window_deg,
+      shard, figure;
+  std::vector<std::string> sets;
+  bool no_figures = false, skip_bad_lines = false, unknown_start = false;
+  // replay's faults
+  std::string every, beam_dropout, range_max, odometry_bias, start_offset, fault_seed;
 };
-
-Args parse(const std::vector<std::string>& args, std::size_t from, const std::vector<std::string>& valued,
-           const std::vector<std::string>& flags) {
-  Args a;
-  for (std::size_t i = from; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    if (s.rfind("--", 0) != 0) {
-      a.positional.push_back(s);
-      continue;
-    }
-    if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
-      a.flags.push_back(s);
-      continue;
-    }
-    if (std::find(valued.begin(), valued.end(), s) == valued.end()) {
-      std::string allowed;
-      for (const auto& v : valued) allowed += " " + v;
-      for (const auto& f : flags) allowed += " " + f;
-      throw UsageError("unknown option '" + s + "'; allowed here:" + allowed);
-    }
-    if (i + 1 >= args.size()) throw UsageError("option " + s + " needs a value");
-    a.options[s] = args[i + 1];
-    a.in_order.emplace_back(s, args[++i]);
-  }
-  return a;
-}
-
-long long parse_int(const std::string& option, const std::string& text, long long lo, long long hi) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || v < lo || v > hi)
-    throw UsageError("option " + option + ": expected a whole number in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got '" + text + "'");
-  return v;
-}
-
-double parse_number(const std::string& option, const std::string& text, double lo, double hi) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !(v >= lo && v <= hi))
-    throw UsageError("option " + option + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got '" + text + "'");
-  return v;
-}
-
-std::vector<std::string> parse_list(const std::string& option, const std::string& text,
-                                    const std::vector<std::string>& allowed) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string name; std::getline(s, name, ',');) {
-    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-      std::string list;
-      for (const auto& n : allowed) list += (list.empty() ? "" : ", ") + n;
-      throw UsageError("option " + option + ": unknown name '" + name + "'; expected one of " + list);
-    }
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
-  }
-  if (out.empty()) throw UsageError("option " + option + ": expected a comma-separated list");
-  return out;
-}
-
-// --jobs N: threads for independent work (default: the machine's cores).
-int parse_jobs(const Args& a) {
-  const auto v = a.option("--jobs");
-  return v ? int(parse_int("--jobs", *v, 1, 256)) : default_jobs();
-}
-
-std::vector<std::string> parse_variants(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string name; std::getline(s, name, ',');) {
-    if (!localizer::is_variant_name(name)) {
-      std::string list;
-      for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
-      throw UsageError("option --variants: unknown variant '" + name + "'; expected one of " + list);
-    }
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
-  }
-  if (out.empty()) throw UsageError("option --variants: expected a comma-separated list of variants");
-  return out;
-}
 
 std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
   std::vector<std::string> files;
@@ -237,19 +72,18 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
       throw UsageError(p + ": no such scenario file or folder");
     }
   }
-  if (files.empty()) throw UsageError("run: give at least one SCENARIO.yaml or folder (see hallway --help)");
+  if (files.empty()) throw UsageError("run: give at least one SCENARIO.yaml or folder (see hallway run --help)");
   return files;
 }
 
-int cmd_run(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 1, {"--out", "--seed", "--seeds", "--variants", "--jobs"}, {"--no-figures"});
+int cmd_run(const Texts& a) {
   RunOptions options;
-  options.jobs = parse_jobs(a);
-  if (auto o = a.option("--out")) options.out = *o;
-  if (auto s = a.option("--seed")) options.seed = std::uint64_t(parse_int("--seed", *s, 0, 2147483647));
-  if (auto s = a.option("--seeds")) options.seeds = int(parse_int("--seeds", *s, 1, 1000));
-  if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
-  options.figures = !a.flag("--no-figures");
+  options.jobs = parse_jobs(a.jobs);
+  if (!a.out.empty()) options.out = a.out;
+  if (!a.seed.empty()) options.seed = std::uint64_t(parse_whole_number("--seed", a.seed, 0, 2147483647));
+  if (!a.seeds.empty()) options.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.variants.empty()) options.variants = parse_variants(a.variants);
+  options.figures = !a.no_figures;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   // Load and check every scenario before anything is run or written.
   std::vector<Scenario> scenarios;
@@ -282,24 +116,28 @@ int cmd_run(const std::vector<std::string>& argv) {
   return all_passed ? kOk : kBoundFailed;
 }
 
-int cmd_figures(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 1, {"--world", "--out", "--width"}, {});
-  const int width = a.option("--width") ? int(parse_int("--width", *a.option("--width"), 200, 10000)) : 1600;
-  if (auto world = a.option("--world")) {
-    const fs::path out = a.option("--out") ? fs::path(*a.option("--out")) : fs::path(".");
-    const std::string file = draw_world_figure(*world, out, width);
-    std::cout << file << "\n";
+int figure_width(const Texts& a) {
+  return a.width.empty() ? 1600 : int(parse_whole_number("--width", a.width, 200, 8000));
+}
+
+int cmd_figures(const Texts& a) {
+  const int width = figure_width(a);
+  if (!a.world.empty()) {
+    if (!a.positional.empty()) throw UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
+    std::cout << draw_world_figure(a.world, a.out.empty() ? fs::path(".") : fs::path(a.out), width) << "\n";
     return kOk;
   }
   if (a.positional.size() != 1) throw UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
+  if (!a.out.empty()) throw UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
   const fs::path dir = a.positional[0];
   if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": not a results folder");
   for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
   return kOk;
 }
 
-std::string one_dataset(const Args& a, const std::string& command) {
-  if (a.positional.size() != 1) throw UsageError(command + ": give one DATASET_DIR (see hallway --help)");
+std::string one_dataset(const Texts& a, const std::string& command) {
+  if (a.positional.size() != 1)
+    throw UsageError(command + ": give one DATASET_DIR (see hallway " + command + " --help)");
   return a.positional[0];
 }
 
@@ -307,7 +145,8 @@ std::string one_dataset(const Args& a, const std::string& command) {
 void print_replay(const ReplayResult& r, const fs::path& dir) {
   if (r.skipped_lines) std::fprintf(stdout, "%-8s skipped %zu malformed lines\n", r.dataset.c_str(), r.skipped_lines);
   if (r.backward_stamps || r.repeated_stamps)
-    std::fprintf(stdout, "%-8s %zu scans stamped before the scan before them, %zu with the same stamp (file order kept)\n",
+    std::fprintf(stdout,
+                 "%-8s %zu scans stamped before the scan before them, %zu with the same stamp (file order kept)\n",
                  r.dataset.c_str(), r.backward_stamps, r.repeated_stamps);
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
@@ -339,45 +178,43 @@ localizer::Pose2 parse_offset(const std::string& text) {
 }
 
 // The fault options of hallway replay (log_faults.h), each range-checked.
-LogFaults parse_faults(const Args& a) {
+LogFaults parse_faults(const Texts& a) {
   LogFaults f;
-  if (auto v = a.option("--fault-seed")) f.fault_seed = std::uint64_t(parse_int("--fault-seed", *v, 0, 2147483647));
-  if (auto v = a.option("--every")) f.every = std::size_t(parse_int("--every", *v, 1, 1000));
-  if (auto v = a.option("--beam-dropout")) {
-    f.beam_dropout = parse_number("--beam-dropout", *v, 0.0, 1.0);
-    if (f.beam_dropout >= 1.0) throw UsageError("option --beam-dropout: expected a number in [0, 1), got '" + *v + "'");
+  if (!a.fault_seed.empty())
+    f.fault_seed = std::uint64_t(parse_whole_number("--fault-seed", a.fault_seed, 0, 2147483647));
+  if (!a.every.empty()) f.every = std::size_t(parse_whole_number("--every", a.every, 1, 1000));
+  if (!a.beam_dropout.empty()) {
+    f.beam_dropout = parse_number("--beam-dropout", a.beam_dropout, 0.0, 1.0);
+    if (f.beam_dropout >= 1.0)
+      throw UsageError("option --beam-dropout: expected a number in [0, 1), got '" + a.beam_dropout + "'");
   }
-  if (auto v = a.option("--range-max")) {
-    f.range_max_m = parse_number("--range-max", *v, 0.0, 1000.0);
-    if (f.range_max_m <= 0.0) throw UsageError("option --range-max: expected a number in (0, 1000], got '" + *v + "'");
+  if (!a.range_max.empty()) {
+    f.range_max_m = parse_number("--range-max", a.range_max, 0.0, 1000.0);
+    if (f.range_max_m <= 0.0)
+      throw UsageError("option --range-max: expected a number in (0, 1000], got '" + a.range_max + "'");
   }
-  if (auto v = a.option("--odometry-bias")) f.odometry_bias = parse_number("--odometry-bias", *v, -0.5, 0.5);
-  if (auto v = a.option("--start-offset")) f.start_offset = parse_offset(*v);
+  if (!a.odometry_bias.empty()) f.odometry_bias = parse_number("--odometry-bias", a.odometry_bias, -0.5, 0.5);
+  if (!a.start_offset.empty()) f.start_offset = parse_offset(a.start_offset);
   return f;
 }
 
-int cmd_replay(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 1,
-                       {"--out", "--variants", "--resolution", "--expect", "--set", "--every", "--beam-dropout",
-                        "--range-max", "--odometry-bias", "--start-offset", "--fault-seed", "--jobs"},
-                       {"--no-figures", "--skip-bad-lines", "--unknown-start"});
+int cmd_replay(const Texts& a) {
   const std::string folder = one_dataset(a, "replay");
   ReplayOptions options;
-  options.jobs = parse_jobs(a);
-  if (auto o = a.option("--out")) options.out = *o;
-  if (auto v = a.option("--variants")) options.variants = parse_variants(*v);
-  if (auto r = a.option("--resolution")) options.map.resolution_m = parse_number("--resolution", *r, 0.01, 1.0);
-  const LocalizerBlock settings =
-      apply_localizer_settings(a.all("--set"), {options.map.resolution_m, options.localizer});
+  options.jobs = parse_jobs(a.jobs);
+  if (!a.out.empty()) options.out = a.out;
+  if (!a.variants.empty()) options.variants = parse_variants(a.variants);
+  if (!a.resolution.empty()) options.map.resolution_m = parse_number("--resolution", a.resolution, 0.01, 1.0);
+  const LocalizerBlock settings = apply_localizer_settings(a.sets, {options.map.resolution_m, options.localizer});
   options.map.resolution_m = settings.map_resolution_m;
   options.localizer = settings.config;
   if (const std::string problem = search_work_problem(options.map.resolution_m, options.localizer); !problem.empty())
     throw UsageError("--resolution: " + problem);
   options.faults = parse_faults(a);
-  if (auto e = a.option("--expect")) options.expect = load_replay_expect(*e);
-  options.figures = !a.flag("--no-figures");
-  options.skip_bad_lines = a.flag("--skip-bad-lines");
-  options.unknown_start = a.flag("--unknown-start");
+  if (!a.expect.empty()) options.expect = load_replay_expect(a.expect);
+  options.figures = !a.no_figures;
+  options.skip_bad_lines = a.skip_bad_lines;
+  options.unknown_start = a.unknown_start;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::cerr << "replaying " << folder << "\n";
   const ReplayResult r = run_replay(folder, options);
@@ -385,124 +222,342 @@ int cmd_replay(const std::vector<std::string>& argv) {
   return r.passed ? kOk : kBoundFailed;
 }
 
-int cmd_bench_keyframes(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--matchers", "--repeat", "--set", "--oracle-queries"}, {"--skip-bad-lines"});
-  const std::string folder = one_dataset(a, "bench keyframes");
-  KeyframeBenchConfig config;
-  config.localizer = apply_localizer_settings(a.all("--set"), config.localizer);
-  if (auto m = a.option("--matchers")) config.matchers = parse_list("--matchers", *m, bench_matcher_names());
-  if (auto r = a.option("--repeat")) config.repeat = int(parse_int("--repeat", *r, 1, 100));
-  if (auto o = a.option("--oracle-queries")) config.oracle_queries = int(parse_int("--oracle-queries", *o, 0, 100000));
+Dataset dataset_for_bench(const Texts& a, const std::string& command) {
+  const std::string folder = one_dataset(a, command);
   DatasetConfig dc;
-  dc.log.skip_bad_lines = a.flag("--skip-bad-lines");
-  const Dataset d = load_dataset(folder, dc);
+  dc.log.skip_bad_lines = a.skip_bad_lines;
+  Dataset d = load_dataset(folder, dc);
   if (d.log.skipped_lines)
     std::fprintf(stdout, "%s: skipped %zu malformed lines\n", d.name.c_str(), d.log.skipped_lines);
-  const KeyframeBenchResult r = run_keyframe_bench(d, config);
-  std::fputs(keyframe_bench_table(r).c_str(), stdout);
+  return d;
+}
+
+// A bench's table on stdout, its JSON with --out.
+int finish_bench(const Texts& a, const std::string& table, const Json& json) {
+  std::fputs(table.c_str(), stdout);
   std::fflush(stdout);
-  if (auto o = a.option("--out")) write_text_file(*o, keyframe_bench_json(r).dump());
+  if (!a.out.empty()) write_text_file(a.out, dump_json(json));
   return kOk;
 }
 
-int cmd_bench_relocalize(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--history", "--set"}, {"--skip-bad-lines"});
-  const std::string folder = one_dataset(a, "bench relocalize");
+int cmd_bench_keyframes(const Texts& a) {
+  KeyframeBenchConfig config;
+  config.localizer = apply_localizer_settings(a.sets, config.localizer);
+  if (!a.matchers.empty()) config.matchers = parse_names("--matchers", a.matchers, bench_matcher_names());
+  if (!a.repeat.empty()) config.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  if (!a.oracle_queries.empty())
+    config.oracle_queries = int(parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
+  const KeyframeBenchResult r = run_keyframe_bench(dataset_for_bench(a, "bench keyframes"), config);
+  return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r));
+}
+
+int cmd_bench_relocalize(const Texts& a) {
   RelocalizeBenchConfig config;
-  config.localizer = apply_localizer_settings(a.all("--set"), config.localizer);
-  if (auto h = a.option("--history")) {
+  config.localizer = apply_localizer_settings(a.sets, config.localizer);
+  if (!a.history.empty()) {
     config.histories.clear();
-    std::stringstream s(*h);
-    for (std::string part; std::getline(s, part, ',');) config.histories.push_back(int(parse_int("--history", part, 0, 100)));
+    for (const auto& part : split_list(a.history))
+      config.histories.push_back(int(parse_whole_number("--history", part, 0, 100)));
     if (config.histories.empty()) throw UsageError("option --history: expected K or K1,K2,... in [0, 100]");
   }
-  DatasetConfig dc;
-  dc.log.skip_bad_lines = a.flag("--skip-bad-lines");
-  const Dataset d = load_dataset(folder, dc);
-  const RelocalizeBenchResult r = run_relocalize_bench(d, config);
-  std::fputs(relocalize_bench_table(r).c_str(), stdout);
-  std::fflush(stdout);
-  if (auto o = a.option("--out")) write_text_file(*o, relocalize_bench_json(r).dump());
-  return kOk;
+  const RelocalizeBenchResult r = run_relocalize_bench(dataset_for_bench(a, "bench relocalize"), config);
+  return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r));
 }
 
-// "A,B,C" as numbers, each in [lo, hi].
-std::vector<double> parse_numbers(const std::string& option, const std::string& text, double lo, double hi) {
-  std::vector<double> out;
-  std::stringstream s(text);
-  for (std::string part; std::getline(s, part, ',');) out.push_back(parse_number(option, part, lo, hi));
-  if (out.empty()) throw UsageError("option " + option + ": expected a comma-separated list of numbers");
-  return out;
-}
-
-int cmd_bench_scaling(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--lengths", "--beams", "--drive-m", "--scenario"}, {});
+int cmd_bench_scaling(const Texts& a) {
   if (!a.positional.empty()) throw UsageError("bench scaling: unexpected argument '" + a.positional.front() + "'");
   ScalingConfig config;
-  if (auto v = a.option("--scenario")) config.base_scenario = *v;
-  if (auto v = a.option("--lengths")) config.lengths_m = parse_numbers("--lengths", *v, 10.0, 10000.0);
-  if (auto v = a.option("--beams")) {
+  if (!a.scenario.empty()) config.base_scenario = a.scenario;
+  if (!a.lengths.empty()) config.lengths_m = parse_numbers("--lengths", a.lengths, 10.0, 10000.0);
+  if (!a.beams.empty()) {
     config.beams.clear();
-    for (const double b : parse_numbers("--beams", *v, 2.0, 4000.0)) {
+    for (const double b : parse_numbers("--beams", a.beams, 2.0, 4000.0)) {
       if (b != std::floor(b)) throw UsageError("option --beams: expected whole numbers in [2, 4000]");
       config.beams.push_back(int(b));
     }
   }
-  if (auto v = a.option("--drive-m")) config.drive_m = parse_number("--drive-m", *v, 1.0, 1000.0);
+  if (!a.drive_m.empty()) config.drive_m = parse_number("--drive-m", a.drive_m, 1.0, 1000.0);
   const ScalingResult r = run_scaling_bench(config);
-  std::fputs(scaling_table(r).c_str(), stdout);
-  std::fflush(stdout);
-  if (auto o = a.option("--out")) write_text_file(*o, scaling_json(r).dump());
-  return kOk;
+  return finish_bench(a, scaling_table(r), scaling_json(r));
 }
 
-int cmd_bench_run(const std::vector<std::string>& argv) {
-  const Args a = parse(argv, 2, {"--out", "--jobs"}, {});
+int cmd_bench_run(const Texts& a) {
   if (a.positional.size() != 1) throw UsageError("bench run: give one SCENARIO.yaml");
   PipelineBenchConfig config;
   config.scenario = a.positional.front();
-  config.jobs = a.option("--jobs") ? int(parse_int("--jobs", *a.option("--jobs"), 1, 256)) : std::max(2, default_jobs());
+  config.jobs = a.jobs.empty() ? std::max(2, default_jobs()) : parse_jobs(a.jobs);
   const PipelineBenchResult r = run_pipeline_bench(config);
-  std::fputs(pipeline_bench_table(r).c_str(), stdout);
-  std::fflush(stdout);
-  if (auto o = a.option("--out")) write_text_file(*o, pipeline_bench_json(r).dump());
-  return kOk;
+  return finish_bench(a, pipeline_bench_table(r), pipeline_bench_json(r));
+}
+
+int cmd_bench_csm(const Texts& a) {
+  if (!a.positional.empty()) throw UsageError("bench: unexpected argument '" + a.positional.front() + "'");
+  CsmBenchOptions o;
+  if (!a.scenario.empty()) o.scenario = a.scenario;
+  if (!a.scans.empty()) o.scans = int(parse_whole_number("--scans", a.scans, 1, 100000));
+  if (!a.oracle_scans.empty()) o.oracle_scans = int(parse_whole_number("--oracle-scans", a.oracle_scans, 1, 100000));
+  if (!a.repeat.empty()) o.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  o.out = a.out;
+  if (!a.linear_window_m.empty()) o.linear_window_m = parse_number("--linear-window-m", a.linear_window_m, 0.0, 5.0);
+  if (!a.angular_window_deg.empty())
+    o.angular_window_deg = parse_number("--angular-window-deg", a.angular_window_deg, 0.0, 180.0);
+  return run_bench(o);
+}
+
+int cmd_sweep(const Texts& a) {
+  SweepOptions o;
+  if (a.positional.size() > 1)
+    throw UsageError("sweep: give one SCENARIO.yaml (got " + std::to_string(a.positional.size()) + ")");
+  if (!a.positional.empty()) o.scenario = a.positional.front();
+  for (const auto& s : a.sets) o.axes.push_back(parse_sweep_axis(s));
+  if (!a.seeds.empty()) o.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.variants.empty()) o.variants = parse_variants(a.variants);
+  o.jobs = parse_jobs(a.jobs);
+  if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
+  o.out = a.out;
+  o.figure = a.figure;
+  return run_sweep(o);
+}
+
+int cmd_merge(const Texts& a) {
+  if (a.out.empty()) throw UsageError("merge: give --out FILE.json (the merged sweep)");
+  return run_merge(a.positional, a.out, a.figure);
+}
+
+// ---- The parser: every subcommand, its options in groups, and its help text. ----
+
+// An option whose value is kept as text; help starts with the value's name ("N threads ..."),
+// which becomes the option's metavariable in --help.
+CLI::Option* text(CLI::App* app, const std::string& name, std::string& into, const std::string& help,
+                  const std::string& group) {
+  const std::size_t space = help.find(' ');
+  return app->add_option(name, into, help.substr(space + 1))->group(group)->type_name(help.substr(0, space));
+}
+
+void add_jobs(CLI::App* app, Texts& t) {
+  text(app, "--jobs", t.jobs,
+       "N threads for independent work, [1, 256] (default: the cores); outputs are "
+       "byte-identical for any N, times aside",
+       "Speed");
+}
+
+void add_sets(CLI::App* app, Texts& t, const std::string& help) {
+  app->add_option("--set", t.sets, help)->group("Localizer")->type_name("KEY=VALUE")->allow_extra_args(false);
+}
+
+void add_replay(CLI::App& app, Texts& t) {
+  CLI::App* c = app.add_subcommand("replay",
+                                   "Replays a real log (a folder with one *.clf, *.relations and "
+                                   "*.keyframes.txt, e.g. ../shared/datasets/aces) against a map from "
+                                   "its even-numbered keyframes and writes <out>/<folder name>/. Scores: "
+                                   "APE at the odd-numbered keyframes, the benchmark relations, time per "
+                                   "pose, matching rate.");
+  c->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  text(c, "--out", t.out, "DIR results folder (default: results)", "Output");
+  c->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
+  text(c, "--expect", t.expect, "FILE.yaml bounds on the figures (exit 1 when one fails)", "Output");
+  text(c, "--variants", t.variants, "a,b,... localizer variants (default: all)", "Localizer");
+  text(c, "--resolution", t.resolution, "M map resolution, [0.01, 1] m (default 0.05)", "Localizer");
+  add_sets(c, t,
+           "a key of a scenario's localizer: block, e.g. localizer.csm.linear_window_m=0.4 (same names, "
+           "ranges and units; degrees for *_deg keys); repeatable");
+  c->add_flag("--unknown-start", t.unknown_start,
+              "start every variant without a pose (lost until its first "
+              "whole-map fix; scored from that fix on)")
+      ->group("Localizer");
+  c->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+  const std::string f = "Faults (on the replayed scans; the map stays clean)";
+  text(c, "--every", t.every, "N keep every N-th scan, [1, 1000]", f);
+  text(c, "--beam-dropout", t.beam_dropout, "F each reading a no-return with probability F, [0, 1)", f);
+  text(c, "--range-max", t.range_max, "M readings beyond M m become no-returns, (0, 1000]", f);
+  text(c, "--odometry-bias", t.odometry_bias, "F scale every odometry increment by 1 + F, [-0.5, 0.5]", f);
+  text(c, "--start-offset", t.start_offset,
+       "DX,DY,DTHETA_DEG start at start ⊕ offset (robot frame; |DX|,|DY| <= "
+       "100 m, |DTHETA| <= 180 deg)",
+       f);
+  text(c, "--fault-seed", t.fault_seed, "N seed of the faults (default 1)", f);
+  add_jobs(c, t);
+}
+
+void add_benches(CLI::App& app, Texts& t) {
+  CLI::App* bench = app.add_subcommand("bench",
+                                       "Performance figures measured in one run, so ratios compare like "
+                                       "with like; without a subcommand: bench csm.");
+  bench->require_subcommand(0, 1);
+  // bench [csm]: the same options on `bench` and on `bench csm`.
+  for (CLI::App* c : {bench, bench->add_subcommand("csm",
+                                                   "Times the correlative scan matcher on scans of a "
+                                                   "scenario, 541 and 180 beams, against the exhaustive "
+                                                   "oracle on the same scans, with the mean time of each "
+                                                   "phase of a match.")}) {
+    text(c, "--scenario", t.scenario, "FILE scenario whose scans are matched (default scenarios/corridor70.yaml)",
+         "Input");
+    text(c, "--scans", t.scans, "N timed scans, [1, 100000] (default 400)", "Input");
+    text(c, "--oracle-scans", t.oracle_scans, "N of them also matched by the oracle (default 60)", "Input");
+    text(c, "--repeat", t.repeat, "N timed loops, the median reported, [1, 100] (default 3)", "Input");
+    text(c, "--linear-window-m", t.linear_window_m, "M search window, [0, 5] m (default: the scenario's)", "Localizer");
+    text(c, "--angular-window-deg", t.angular_window_deg, "D search window, [0, 180] deg", "Localizer");
+    text(c, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  }
+  CLI::App* kf = bench->add_subcommand("keyframes",
+                                       "The keyframe-match protocol (shared/docs/keyframe-protocol.md): "
+                                       "each matcher matches the odd keyframes' scans from the odometry "
+                                       "prediction against a map from the even ones.");
+  kf->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  text(kf, "--matchers", t.matchers, "a,b matchers (default: csm, icp)", "Localizer");
+  text(kf, "--repeat", t.repeat, "N timed repeats, [1, 100]", "Input");
+  text(kf, "--oracle-queries", t.oracle_queries, "N queries also matched by the exhaustive oracle (default 20)",
+       "Input");
+  add_sets(kf, t, "a localizer key, as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); repeatable");
+  kf->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+  text(kf, "--out", t.out, "FILE.json the figures as JSON (records localizer_config)", "Output");
+  CLI::App* rl = bench->add_subcommand("relocalize",
+                                       "Global localization on the keyframe protocol's map and "
+                                       "queries with no prediction: found, ambiguous, success and "
+                                       "wrong rates per history length and time per query.");
+  rl->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  text(rl, "--history", t.history, "K[,K...] scans joined by odometry before each query, [0, 100] (default 0,10)",
+       "Input");
+  add_sets(rl, t, "a localizer key, as for replay; repeatable");
+  rl->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+  text(rl, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  CLI::App* sc = bench->add_subcommand("scaling",
+                                       "Time per scan of csm against corridor length (a 60 m drive each, "
+                                       "doors every ~7 m) and beam count, with map size and simulation "
+                                       "throughput.");
+  sc->add_option("ARGS", t.positional)->group("");
+  text(sc, "--lengths", t.lengths, "M,M,... corridor lengths, [10, 10000] m (default 70,700,1700,2800,7000)", "Input");
+  text(sc, "--beams", t.beams, "N,N,... beam counts, [2, 4000] (default 180,541,1081)", "Input");
+  text(sc, "--drive-m", t.drive_m, "M drive length, [1, 1000] m (default 60)", "Input");
+  text(sc, "--scenario", t.scenario, "FILE the scenario whose robot, lidar and localizer are used", "Input");
+  text(sc, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  CLI::App* run = bench->add_subcommand("run",
+                                        "The whole pipeline without figures: simulated scans/s and real-time "
+                                        "factor with odometry only and with every variant, and the speed-up "
+                                        "of --jobs N over --jobs 1, with a check that both wrote the same "
+                                        "files (times aside).");
+  run->add_option("SCENARIO", t.positional, "the scenario")->type_name("");
+  text(run, "--jobs", t.jobs, "N threads of the parallel run, [1, 256] (default: the cores, at least 2)", "Speed");
+  text(run, "--out", t.out, "FILE.json the figures as JSON", "Output");
+}
+
+void add_commands(CLI::App& app, Texts& t) {
+  CLI::App* run = app.add_subcommand("run",
+                                     "Simulates each scenario (every *.yaml of a DIR), runs the localizer "
+                                     "variants on the same readings and writes <out>/<scenario>/.");
+  run->add_option("SCENARIO", t.positional, "SCENARIO.yaml files or folders of them")->type_name("");
+  text(run, "--out", t.out, "DIR results folder (default: results)", "Output");
+  run->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
+  text(run, "--seed", t.seed, "N run seed N (with --seeds K: seeds N..N+K-1), [0, 2147483647]", "Seeds");
+  text(run, "--seeds", t.seeds, "K run K seeds from the scenario's seed (or --seed), [1, 1000]", "Seeds");
+  text(run, "--variants", t.variants, "a,b,... localizer variants (default: the scenario's)", "Localizer");
+  add_jobs(run, t);
+
+  add_replay(app, t);
+
+  CLI::App* fig = app.add_subcommand("figures",
+                                     "Redraws the PNGs of a results folder from its files, or draws "
+                                     "world.png of a world file (--world).");
+  fig->add_option("RESULTS_DIR", t.positional, "a results folder of run or replay")->type_name("");
+  text(fig, "--world", t.world, "WORLD.yaml draw this world's map instead", "Input");
+  text(fig, "--out", t.out, "DIR where world.png goes (default: .)", "Output");
+  text(fig, "--width", t.width, "PX image width, [200, 8000] (default 1600)", "Output");
+
+  add_benches(app, t);
+
+  CLI::App* sweep = app.add_subcommand("sweep",
+                                       "Runs the scenario for every combination of values and prints "
+                                       "each variant's RMSE (mean over seeds) as a table; --shard K/N runs "
+                                       "one of N disjoint parts, for hallway merge.");
+  sweep->add_option("SCENARIO", t.positional, "the scenario")->type_name("");
+  sweep
+      ->add_option("--set", t.sets,
+                   "KEY=V1,V2,... a dotted path into the scenario's YAML (e.g. "
+                   "localizer.fusion.p) and its values; repeatable, one axis each")
+      ->group("Grid")
+      ->type_name("")
+      ->allow_extra_args(false);
+  text(sweep, "--seeds", t.seeds, "N seeds per combination, [1, 1000] (default: the scenario's)", "Grid");
+  text(sweep, "--variants", t.variants, "a,b,... localizer variants (default: the scenario's)", "Grid");
+  text(sweep, "--shard", t.shard, "K/N run the K-th of N disjoint parts of the grid (needs --out)", "Cluster");
+  text(sweep, "--out", t.out, "FILE.json the table as JSON (with --shard: the shard, for merge)", "Output");
+  text(sweep, "--figure", t.figure, "FILE.png RMSE against each swept parameter, one line per variant", "Output");
+  add_jobs(sweep, t);
+
+  CLI::App* merge = app.add_subcommand("merge",
+                                       "Combines the shards of a sweep into exactly the JSON, table and "
+                                       "figure of the unsharded sweep.");
+  merge->add_option("SHARD", t.positional, "SHARD.json files, one per shard")->type_name("");
+  text(merge, "--out", t.out, "FILE.json the merged sweep", "Output");
+  text(merge, "--figure", t.figure, "FILE.png RMSE against each swept parameter, one line per variant", "Output");
+}
+
+// The command that ran: "run", "bench keyframes", ...
+std::vector<std::string> chosen(const CLI::App& app) {
+  std::vector<std::string> path;
+  const CLI::App* at = &app;
+  while (true) {
+    const auto subs = at->get_subcommands();
+    if (subs.empty()) return path;
+    at = subs.front();
+    path.push_back(at->get_name());
+  }
+}
+
+int dispatch(const std::vector<std::string>& path, const Texts& t) {
+  const std::string cmd = path.empty() ? "" : path[0], sub = path.size() > 1 ? path[1] : "";
+  if (cmd == "run") return cmd_run(t);
+  if (cmd == "replay") return cmd_replay(t);
+  if (cmd == "figures") return cmd_figures(t);
+  if (cmd == "sweep") return cmd_sweep(t);
+  if (cmd == "merge") return cmd_merge(t);
+  if (cmd == "bench" && sub == "keyframes") return cmd_bench_keyframes(t);
+  if (cmd == "bench" && sub == "relocalize") return cmd_bench_relocalize(t);
+  if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(t);
+  if (cmd == "bench" && sub == "run") return cmd_bench_run(t);
+  if (cmd == "bench") return cmd_bench_csm(t);
+  throw UsageError("no command given; see hallway --help");
+}
+
+std::string footer() {
+  std::string list;
+  for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
+  return std::string("\nvariants: ") + list + "\n" + kFooter + "\n";
 }
 
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
+  CLI::App app{"hallway: a simulation-in-the-loop test bed for 2D-lidar localization in long corridors", "hallway"};
+  app.set_version_flag("--version", std::string("hallway ") + HALLWAY_VERSION);
+  app.footer(footer());
+  app.require_subcommand(0, 1);
+  app.get_formatter()->column_width(32);
+  Texts texts;
+  add_commands(app, texts);
+  for (CLI::App* sub : app.get_subcommands({})) sub->footer(kFooter);
   try {
     if (args.empty()) throw UsageError("no command given; see hallway --help");
-    const std::string& cmd = args[0];
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << usage();
+    if (args[0] == "help") {
+      std::cout << app.help();
       return kOk;
     }
-    if (cmd == "--version") {
-      std::cout << "hallway " << HALLWAY_VERSION << "\n";
-      return kOk;
+    const auto commands = app.get_subcommands({});
+    if (args[0].rfind('-', 0) != 0 &&
+        std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == args[0]; }))
+      throw UsageError("unknown command '" + args[0] +
+                       "'; expected run, replay, figures, bench, sweep, merge, --help "
+                       "or --version");
+    try {
+      std::vector<std::string> reversed(args.rbegin(), args.rend());
+      app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) return app.exit(e, std::cout, std::cerr);  // --help, --version
+      std::string where = "hallway";
+      for (const auto& p : chosen(app)) where += " " + p;
+      throw UsageError(std::string(e.what()) + " (see " + where + " --help)");
     }
-    const auto asks_help = [&](std::size_t i) { return args.size() > i && (args[i] == "--help" || args[i] == "-h"); };
-    const bool keyframes = cmd == "bench" && args.size() > 1 && args[1] == "keyframes";
-    const bool relocalize = cmd == "bench" && args.size() > 1 && args[1] == "relocalize";
-    const bool scaling = cmd == "bench" && args.size() > 1 && args[1] == "scaling";
-    const bool pipeline = cmd == "bench" && args.size() > 1 && args[1] == "run";
-    if ((asks_help(1) && (cmd == "run" || cmd == "replay" || cmd == "figures" || cmd == "bench" || cmd == "sweep")) ||
-        ((keyframes || relocalize || scaling || pipeline) && asks_help(2))) {
-      std::cout << usage();
-      return kOk;
-    }
-    if (cmd == "run") return cmd_run(args);
-    if (cmd == "replay") return cmd_replay(args);
-    if (cmd == "figures") return cmd_figures(args);
-    if (keyframes) return cmd_bench_keyframes(args);
-    if (relocalize) return cmd_bench_relocalize(args);
-    if (scaling) return cmd_bench_scaling(args);
-    if (pipeline) return cmd_bench_run(args);
-    if (cmd == "sweep") return run_sweep(std::vector<std::string>(args.begin() + 1, args.end()));
-    if (cmd == "bench") return run_bench(std::vector<std::string>(args.begin() + 1, args.end()));
-    throw UsageError("unknown command '" + cmd + "'; expected run, replay, figures, bench, sweep, --help or --version");
+    return dispatch(chosen(app), texts);
   } catch (const UsageError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kBadInput;

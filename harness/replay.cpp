@@ -190,7 +190,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   write_map(dir.path(), grid);
   if (options.figures) r.figures = draw_results_figures(dir.path(), 1600, d.name);
   r.wall_s = ms_since(t_start) / 1000.0;
-  write_text_file(dir.path() / "metrics.json", replay_metrics_json(r).dump());
+  write_text_file(dir.path() / "metrics.json", dump_json(replay_metrics_json(r)));
   write_text_file(dir.path() / "report.md", replay_report_markdown(r));
   dir.commit();
   return r;

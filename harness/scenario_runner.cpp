@@ -170,7 +170,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   Json metrics = metrics_json(result, scenario.expect);
   // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.
   metrics["localizer_config"] = localizer_config_json({scenario.map_resolution_m, scenario.localizer});
-  write_text_file(dir.path() / "metrics.json", metrics.dump());
+  write_text_file(dir.path() / "metrics.json", dump_json(metrics));
   write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
   dir.commit();
   return result;

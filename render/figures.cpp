@@ -65,6 +65,22 @@ RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt,
   return render_to(opt, png_path, [&] { return draw_plot(fig, opt); });
 }
 
+RenderResult write_plot_stack_png(const std::vector<PlotFigure>& plots, const FigureOptions& opt,
+                                  const std::string& png_path) {
+  return render_to(opt, png_path, [&] {
+    Drawn all;
+    if (plots.empty()) all.error = "no plots to draw";
+    std::vector<cv::Mat> parts;
+    for (const PlotFigure& p : plots) {
+      Drawn d = draw_plot(p, opt);
+      if (!d.error.empty()) return d;
+      parts.push_back(d.bgr);
+    }
+    if (!parts.empty()) cv::vconcat(parts, all.bgr);
+    return all;
+  });
+}
+
 RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt,
                              const std::string& png_path) {
   return render_to(opt, png_path, [&] { return draw_strip(fig, opt); });

@@ -171,6 +171,11 @@ RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& pa
 RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt,
                             const std::string& png_path);
 
+// Several line plots stacked top to bottom in one image of opt.width_px (e.g. a sweep's RMSE
+// against each parameter, translation and rotation).
+RenderResult write_plot_stack_png(const std::vector<PlotFigure>& plots, const FigureOptions& opt,
+                                  const std::string& png_path);
+
 // Strips along the pose index, one per row, with labels and an x axis.
 RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt,
                              const std::string& png_path);

@@ -104,3 +104,7 @@ hallway_test(test_disturbances
 hallway_test(test_scaling
   SOURCES test_scaling.cpp
   LIBS hallway::localizer hallway::sim hallway::harness opencv_core opencv_imgproc)
+
+# A sweep in 4 shards under GNU parallel, merged, equals the unsharded sweep byte for byte.
+add_test(NAME sweep_shards_parallel COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_shards.sh $<TARGET_FILE:hallway>)
+set_tests_properties(sweep_shards_parallel PROPERTIES TIMEOUT 900 COST 30)

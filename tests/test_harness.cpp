@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -178,7 +179,23 @@ TEST_CASE("json output escapes text and writes non-finite numbers as null", "[ha
   j["a"] = "quote\" and \\ backslash\n";
   j["b"] = std::nan("");
   j["c"] = 0.125;
-  CHECK(j.dump() == "{\n  \"a\": \"quote\\\" and \\\\ backslash\\n\",\n  \"b\": null,\n  \"c\": 0.125\n}\n");
+  CHECK(harness::dump_json(j) ==
+        "{\n  \"a\": \"quote\\\" and \\\\ backslash\\n\",\n  \"b\": null,\n  \"c\": 0.125\n}\n");
+}
+
+TEST_CASE("json numbers print with 9 significant digits and integral ones as integers", "[harness][json]") {
+  harness::Json j = harness::Json::array();
+  for (const double v : {1.0 / 3.0, 3.0, -2.5e-7, 123456789.4, 1e300, -0.0}) j.push_back(v);
+  j.push_back(std::numeric_limits<double>::infinity());
+  j.push_back(std::size_t(42));
+  CHECK(harness::dump_json(j) ==
+        "[\n  0.333333333,\n  3,\n  -2.5e-07,\n  123456789,\n  1e+300,\n  0,\n  null,\n  42\n]\n");
+  // Invalid UTF-8 (a path from the user, say) is replaced, not thrown.
+  harness::Json s = harness::Json::object();
+  s["path"] = std::string("a\xff") + "b";
+  CHECK(harness::dump_json(s) ==
+        "{\n  \"path\": \"a\xef\xbf\xbd"
+        "b\"\n}\n");
 }
 
 TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[harness][sweep]") {
@@ -200,6 +217,66 @@ TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[h
   CHECK(equal_at_one == 2);
   CHECK(cli({"sweep", sc, "--set", "localizer.fusion.q=1"}).first == 2);
   CHECK(cli({"sweep", sc}).first == 2);
+}
+
+TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard sets are exit 2 naming the file",
+          "[harness][sweep][shard]") {
+  test::TempDir dir("sweep_shards");
+  const std::string sc = short_scenario(dir, "sh", "seeds: 2\n");
+  const std::vector<std::string> grid{"sweep",      sc,
+                                      "--set",      "localizer.fusion.p=1.0,0.3",
+                                      "--set",      "localizer.fusion.csm_covariance_scale=0.5,2",
+                                      "--variants", "csm,csm_linefit",
+                                      "--jobs",     "2"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = grid;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  REQUIRE(cli(with({"--out", dir.file("whole.json"), "--figure", dir.file("whole.png")})).first == 0);
+  // 4 combinations x 2 seeds = 8 tasks over 3 shards: 3, 3 and 2 tasks.
+  std::vector<std::string> merge{"merge"};
+  for (const char* k : {"1", "2", "3"}) {
+    const std::string part = dir.file(std::string("part") + k + ".json");
+    const auto [code, err] = cli(with({"--shard", std::string(k) + "/3", "--out", part}));
+    INFO(err);
+    REQUIRE(code == 0);
+    merge.push_back(part);
+  }
+  CHECK_THAT(test::read_file(dir.file("part3.json")), Catch::Contains("\"task\": 5") && Catch::Contains("\"task\": 2"));
+  CHECK_THAT(test::read_file(dir.file("part3.json")), !Catch::Contains("\"task\": 0,"));
+  std::vector<std::string> merged = merge;
+  merged.insert(merged.end(), {"--out", dir.file("merged.json"), "--figure", dir.file("merged.png")});
+  const auto [code, err] = cli(merged);
+  INFO(err);
+  REQUIRE(code == 0);
+  CHECK(test::read_file(dir.file("merged.json")) == test::read_file(dir.file("whole.json")));
+  CHECK(test::read_file(dir.file("merged.png")) == test::read_file(dir.file("whole.png")));
+  CHECK(test::read_file(dir.file("whole.png")).size() > 10000);
+
+  // A missing, duplicated, mismatched or foreign shard names the file (or the shard) and writes nothing.
+  const auto refused = [&](std::vector<std::string> files, const std::string& named) {
+    std::vector<std::string> a{"merge"};
+    a.insert(a.end(), files.begin(), files.end());
+    a.insert(a.end(), {"--out", dir.file("bad.json")});
+    const auto [c, e] = cli(a);
+    INFO(e);
+    CHECK(c == 2);
+    CHECK_THAT(e, Catch::Contains(named));
+    CHECK_FALSE(fs::exists(dir.file("bad.json")));
+  };
+  refused({merge[1], merge[2]}, "shard 3/3 is missing");
+  refused({merge[1], merge[2], merge[3], merge[2]}, "duplicated shard 2/3");
+  REQUIRE(
+      cli({"sweep", sc, "--set", "localizer.fusion.p=1.0,0.4", "--set", "localizer.fusion.csm_covariance_scale=0.5,2",
+           "--variants", "csm,csm_linefit", "--shard", "3/3", "--out", dir.file("other3.json")})
+          .first == 0);
+  refused({merge[1], merge[2], dir.file("other3.json")}, dir.file("other3.json") + ": mismatched shard");
+  refused({merge[1], merge[2], dir.file("whole.json")}, dir.file("whole.json") + ": not a sweep shard");
+  test::write_file(dir.file("cut.json"), test::read_file(merge[3]).substr(0, 100));
+  refused({merge[1], merge[2], dir.file("cut.json")}, dir.file("cut.json") + ": not a readable sweep shard");
+  CHECK(cli(with({"--shard", "4/3", "--out", dir.file("x.json")})).first == 2);
+  CHECK(cli(with({"--shard", "1/2"})).first == 2);  // a shard without --out would be lost
 }
 
 TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 12, item 2)", "[harness][loader]") {

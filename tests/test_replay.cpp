@@ -342,7 +342,7 @@ TEST_CASE("keyframe protocol: queries from odd keyframes, prediction and csm row
   CHECK(r.rows[0].precompute_ms);
   CHECK(r.rows[2].name == "prediction");
   CHECK_FALSE(r.rows[2].median_ms_per_match);
-  const std::string json = harness::keyframe_bench_json(r).dump();
+  const std::string json = harness::dump_json(harness::keyframe_bench_json(r));
   for (const char* key :
        {"\"dataset\": \"room\"", "\"queries\": ", "\"matchers\": {", "\"prediction\": {", "\"success_rate\"",
         "\"translation_median_m\"", "\"translation_rmse_m\"", "\"rotation_median_deg\"", "\"rotation_rmse_deg\"",
