@@ -3,6 +3,8 @@ add_library(hallway_harness
   carmen_log.cpp
   cli.cpp
   dataset.cpp
+  external_localizer.cpp
+  junit.cpp
   figures.cpp
   json.cpp
   keyframe_bench.cpp

@@ -15,7 +15,9 @@
 #include "harness/bench.h"
 #include "harness/carmen_log.h"
 #include "harness/dataset.h"
+#include "harness/external_localizer.h"
 #include "harness/figures.h"
+#include "harness/junit.h"
 #include "harness/keyframe_bench.h"
 #include "harness/localizer_settings.h"
 #include "harness/log_faults.h"
@@ -49,8 +51,8 @@ struct Texts {
   std::vector<std::string> positional;
   std::string out, seed, seeds, variants, jobs, world, width, resolution, expect, matchers, repeat, history,
       oracle_queries, lengths, beams, drive_m, scenario, scans, oracle_scans, linear_window_m, angular_window_deg,
-      shard, figure;
-  std::vector<std::string> sets;
+      shard, figure, junit, external_timeout_s;
+  std::vector<std::string> sets, externals;
   bool no_figures = false, skip_bad_lines = false, unknown_start = false;
   // replay's faults
   std::string every, beam_dropout, range_max, odometry_bias, start_offset, fault_seed;
@@ -76,8 +78,32 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
   return files;
 }
 
+// --external NAME=COMMAND ... and --external-timeout-s S.
+std::vector<ExternalSpec> parse_externals(const Texts& a, double& timeout_s) {
+  std::vector<ExternalSpec> specs;
+  for (const auto& text : a.externals) {
+    specs.push_back(parse_external(text));
+    for (std::size_t i = 0; i + 1 < specs.size(); ++i)
+      if (specs[i].name == specs.back().name)
+        throw UsageError("option --external: the name '" + specs.back().name + "' is given twice");
+  }
+  if (!a.external_timeout_s.empty()) {
+    timeout_s = parse_number("--external-timeout-s", a.external_timeout_s, 0.0, 3600.0);
+    if (timeout_s <= 0.0)
+      throw UsageError("option --external-timeout-s: expected a number in (0, 3600], got '" + a.external_timeout_s +
+                       "'");
+  }
+  return specs;
+}
+
+void print_external_failures(const std::string& source, const std::map<std::string, std::string>& failures) {
+  for (const auto& [name, why] : failures)
+    std::fprintf(stdout, "%-14s %-14s FAILED: %s\n", source.c_str(), name.c_str(), why.c_str());
+}
+
 int cmd_run(const Texts& a) {
   RunOptions options;
+  options.externals = parse_externals(a, options.external_timeout_s);
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
   if (!a.seed.empty()) options.seed = std::uint64_t(parse_whole_number("--seed", a.seed, 0, 2147483647));
@@ -95,9 +121,12 @@ int cmd_run(const Texts& a) {
     names[scenarios.back().name] = f;
   }
   bool all_passed = true;
+  std::vector<JunitSuite> suites;
   for (const auto& sc : scenarios) {
     std::cerr << "running " << sc.name << " (" << sc.file << ")\n";
     const ScenarioResult r = run_scenario(sc, options);
+    suites.push_back({sc.name, r.checks, r.external_failures, r.wall_s});
+    print_external_failures(sc.name, r.external_failures);
     for (const auto& name : r.variants) {
       const auto& m = r.mean.at(name);
       std::fprintf(stdout, "%-14s %-14s rmse %.4f m %.3f deg  %.3f ms/scan (median %.3f)  matching %.1f %%\n",
@@ -113,6 +142,7 @@ int cmd_run(const Texts& a) {
     std::fflush(stdout);
     all_passed = all_passed && r.passed;
   }
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
   return all_passed ? kOk : kBoundFailed;
 }
 
@@ -201,6 +231,7 @@ LogFaults parse_faults(const Texts& a) {
 int cmd_replay(const Texts& a) {
   const std::string folder = one_dataset(a, "replay");
   ReplayOptions options;
+  options.externals = parse_externals(a, options.external_timeout_s);
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);
@@ -218,7 +249,9 @@ int cmd_replay(const Texts& a) {
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::cerr << "replaying " << folder << "\n";
   const ReplayResult r = run_replay(folder, options);
+  print_external_failures(r.dataset, r.external_failures);
   print_replay(r, options.out / r.dataset);
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml({{r.dataset, r.checks, r.external_failures, r.wall_s}}));
   return r.passed ? kOk : kBoundFailed;
 }
 
@@ -345,6 +378,20 @@ void add_sets(CLI::App* app, Texts& t, const std::string& help) {
   app->add_option("--set", t.sets, help)->group("Localizer")->type_name("KEY=VALUE")->allow_extra_args(false);
 }
 
+// --external, --external-timeout-s and --junit: a localizer project's CI (README, "External localizers").
+void add_externals(CLI::App* app, Texts& t) {
+  app->add_option("--external", t.externals,
+                  "NAME=COMMAND one more variant: COMMAND (run by /bin/sh -c, once per run) speaks the line "
+                  "protocol of README on its stdin/stdout; repeatable")
+      ->group("External localizers")
+      ->type_name("NAME=COMMAND")
+      ->allow_extra_args(false);
+  text(app, "--external-timeout-s", t.external_timeout_s,
+       "S how long to wait for each answer of an external localizer, (0, 3600] (default 10)", "External localizers");
+  text(app, "--junit", t.junit, "FILE.xml every expect bound as a JUnit test case (suite: the scenario or dataset)",
+       "Output");
+}
+
 void add_replay(CLI::App& app, Texts& t) {
   CLI::App* c = app.add_subcommand("replay",
                                    "Replays a real log (a folder with one *.clf, *.relations and "
@@ -376,6 +423,7 @@ void add_replay(CLI::App& app, Texts& t) {
        "100 m, |DTHETA| <= 180 deg)",
        f);
   text(c, "--fault-seed", t.fault_seed, "N seed of the faults (default 1)", f);
+  add_externals(c, t);
   add_jobs(c, t);
 }
 
@@ -451,6 +499,7 @@ void add_commands(CLI::App& app, Texts& t) {
   text(run, "--seed", t.seed, "N run seed N (with --seeds K: seeds N..N+K-1), [0, 2147483647]", "Seeds");
   text(run, "--seeds", t.seeds, "K run K seeds from the scenario's seed (or --seed), [1, 1000]", "Seeds");
   text(run, "--variants", t.variants, "a,b,... localizer variants (default: the scenario's)", "Localizer");
+  add_externals(run, t);
   add_jobs(run, t);
 
   add_replay(app, t);

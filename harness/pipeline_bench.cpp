@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <random>
 #include <regex>
 
 #include "harness/scenario.h"
 #include "harness/scenario_runner.h"
+#include "harness/staged_dir.h"
 #include "harness/stopwatch.h"
 
 namespace hallway::harness {
@@ -47,26 +47,6 @@ PipelineRun timed_run(const Scenario& sc, const std::vector<std::string>& varian
   return r;
 }
 
-// A folder of this process under the system's temp folder, removed when done (and only it).
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("hallway_bench_run_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
 Json run_json(const PipelineRun& r) {
   Json j = Json::object();
   j["jobs"] = r.jobs;
@@ -100,7 +80,7 @@ PipelineBenchResult run_pipeline_bench(const PipelineBenchConfig& config) {
   PipelineBenchResult r;
   r.scenario = sc.name;
   r.seeds = int(sc.seeds.size());
-  const ScratchDir scratch;
+  const ScratchDir scratch("hallway-bench-run");
   std::fprintf(stderr, "bench run: %s, odometry only\n", sc.name.c_str());
   r.odometry_only = timed_run(sc, {"odometry"}, 1, scratch.path() / "odometry");
   std::fprintf(stderr, "bench run: %s, every variant, --jobs 1\n", sc.name.c_str());

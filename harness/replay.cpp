@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "harness/dataset.h"
 #include "harness/figures.h"
@@ -17,7 +18,8 @@ namespace fs = std::filesystem;
 
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
                      const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start,
-                     const std::function<void(const std::string&)>& progress, int jobs) {
+                     const std::function<void(const std::string&)>& progress, int jobs,
+                     const ExternalLocalizers* externals) {
   const auto t_start = Clock::now();
   RunRecord run;
   run.first_scan = start.scan;
@@ -32,8 +34,14 @@ RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::
   }
   if (progress) progress(log.path + ": " + std::to_string(run.odometry.size()) + " scans, " +
                          std::to_string(variants.size()) + " variants");
-  const TrackInput input{config, map, start.T_map_base, odom0, unknown_start, run.odometry,
-                         [&](std::size_t i) -> const localizer::LaserScan& { return log.scans[start.scan + i].scan; }};
+  const TrackInput input{config,
+                         map,
+                         start.T_map_base,
+                         odom0,
+                         unknown_start,
+                         run.odometry,
+                         [&](std::size_t i) -> const localizer::LaserScan& { return log.scans[start.scan + i].scan; },
+                         externals};
   track_variants(variants, input, jobs, run);
   run.wall_time_s = ms_since(t_start) / 1000.0;
   return run;
@@ -168,16 +176,27 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   const KeyframeSplit split = split_keyframes(d.keyframes);
   const localizer::OccupancyGrid grid = keyframe_map(d.log, split.map, options.map);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, options.localizer.field);
-  const std::vector<std::string> variants = options.variants.empty() ? localizer::variant_names() : options.variants;
+  std::vector<std::string> variants = options.variants.empty() ? localizer::variant_names() : options.variants;
+  for (const auto& e : options.externals) variants.push_back(e.name);
 
   const FaultedLog replayed = apply_log_faults(d.log, start.scan, start.T_map_base, options.faults);
   const ReplayStart replay_start{replayed.start_scan, replayed.T_map_start};
 
   StagedDir dir(options.out / d.name);
   const auto global = make_recovery_search(grid, options.localizer);
-  const RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
-                                   options.unknown_start, options.progress, options.jobs);
+  // The external localizers read the same map, from a scratch folder that outlives their runs.
+  std::optional<ScratchDir> scratch;
+  ExternalLocalizers externals{options.externals, options.external_timeout_s, {}};
+  if (!options.externals.empty()) {
+    scratch.emplace();
+    write_map(scratch->path(), grid);
+    externals.map_yaml = scratch->path() / "map.yaml";
+  }
+  RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
+                             options.unknown_start, options.progress, options.jobs, &externals);
+  const std::map<std::string, std::string> failures = take_failures(run);
   ReplayResult r = summary(d, replayed, run, grid, split);
+  r.external_failures = failures;
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;
   const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
@@ -185,6 +204,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   r.margin_note = options.expect.margin_note;
   r.checks = check_replay(options.expect, r.score.variants);
   for (const auto& c : r.checks) r.passed = r.passed && c.passed;
+  r.passed = r.passed && r.external_failures.empty();
   write_tracks(dir.path(), d, replayed, run, replay_start);
   write_reference(dir.path(), d, split);
   write_map(dir.path(), grid);

@@ -43,6 +43,9 @@ struct ReplayOptions {
   bool unknown_start = false;            // --unknown-start: no start pose, scored from the first fix
   std::function<void(const std::string&)> progress;
   int jobs = 1;  // --jobs: variants replayed at a time
+  // --external NAME=COMMAND: more variants, each a child process, after the others.
+  std::vector<ExternalSpec> externals;
+  double external_timeout_s = 10.0;  // --external-timeout-s
 };
 
 // Where a replay starts: the scan of the first keyframe and its corrected pose.
@@ -55,9 +58,11 @@ struct ReplayStart {
 // (a scan without odometry repeats the previous one's). Every variant sees the same readings.
 // unknown_start: the variants begin without a pose (--unknown-start) and are scored from their
 // first whole-map fix on. `jobs` variants run at a time (the tracks come out in `variants` order).
+// externals: the --external variants among `variants` (null: none).
 RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::vector<std::string>& variants,
                      const localizer::LocalizerConfig& config, const RunMap& map, bool unknown_start = false,
-                     const std::function<void(const std::string&)>& progress = {}, int jobs = 1);
+                     const std::function<void(const std::string&)>& progress = {}, int jobs = 1,
+                     const ExternalLocalizers* externals = nullptr);
 
 // Loads the dataset folder (LogError naming file and line on bad input), replays, scores and writes
 // <out>/<name>/ whole, or nothing when it throws.

@@ -101,6 +101,7 @@ Json replay_metrics_json(const ReplayResult& r) {
   j["variants"] = variants;
   j["wall_s"] = r.wall_s;
   j["expect"] = expect_json(r.margin_note, r.checks);
+  add_external_failures_json(j, r.external_failures);
   j["passed"] = r.passed;
   return j;
 }
@@ -213,6 +214,7 @@ std::string cost_markdown(const ReplayResult& r) {
 std::string replay_report_markdown(const ReplayResult& r) {
   std::string md = header_markdown(r) + accuracy_markdown(r) + relations_markdown(r) + cost_markdown(r);
   md += expect_markdown(r.margin_note, r.checks, r.passed);
+  md += external_failures_markdown(r.external_failures);
   if (!r.figures.empty()) {
     md += "## Figures\n\n";
     for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";

@@ -40,6 +40,7 @@ struct ReplayResult {
   bool passed = true;
   std::vector<std::string> figures;
   double wall_s = 0.0;
+  std::map<std::string, std::string> external_failures;  // external localizers that failed: variant -> why
 };
 
 Json replay_metrics_json(const ReplayResult& r);

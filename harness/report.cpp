@@ -110,8 +110,23 @@ Json metrics_json(const ScenarioResult& r, const Expectations& expect) {
   }
   j["per_seed"] = per_seed;
   j["expect"] = expect_json(expect.margin_note, r.checks);
+  add_external_failures_json(j, r.external_failures);
   j["passed"] = r.passed;
   return j;
+}
+
+void add_external_failures_json(Json& j, const std::map<std::string, std::string>& failures) {
+  if (failures.empty()) return;
+  Json f = Json::object();
+  for (const auto& [name, why] : failures) f[name] = why;
+  j["external_failures"] = f;
+}
+
+std::string external_failures_markdown(const std::map<std::string, std::string>& failures) {
+  if (failures.empty()) return "";
+  std::string md = "## External localizers that FAILED\n\nLeft out of every table above.\n\n";
+  for (const auto& [name, why] : failures) md += "- " + name + ": " + why + "\n";
+  return md + "\n";
 }
 
 std::string expect_markdown(const std::string& margin_note, const std::vector<Check>& checks, bool passed) {
@@ -167,6 +182,7 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
       "\nTime per pose is the wall time of the variant's update on one core; the matching rate is the share of "
       "scan endpoints within one cell of an occupied cell at the estimate.\n\n";
   md += expect_markdown(expect.margin_note, r.checks, r.passed);
+  md += external_failures_markdown(r.external_failures);
   if (!r.figures.empty()) {
     md += "## Figures\n\n";
     for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";

@@ -24,7 +24,14 @@ struct ScenarioResult {
   std::vector<Check> checks;
   bool passed = true;
   std::vector<std::string> figures;  // PNG file names written beside report.md
+  // External localizers that failed (left out of the scores, any seed): variant -> why.
+  std::map<std::string, std::string> external_failures;
+  double wall_s = 0.0;
 };
+
+// metrics.json's `external_failures` block and report.md's section on them (nothing when none).
+void add_external_failures_json(Json& j, const std::map<std::string, std::string>& failures);
+std::string external_failures_markdown(const std::map<std::string, std::string>& failures);
 
 // The `eq13` block of a variant: baseline csm, the ratios in percent and their change from 100 %.
 Json eq13_json(double translation_percent, const std::optional<double>& rotation_percent);

@@ -23,23 +23,44 @@ std::unique_ptr<localizer::GlobalLocalizer> make_recovery_search(const localizer
 }
 
 VariantTrack track_variant(const std::string& name, const TrackInput& input) {
-  const auto localizer = localizer::make_localizer(name, input.config, input.map.field, input.map.global);
-  if (input.unknown_start)
-    localizer->reset_unknown(input.odom);
-  else
-    localizer->reset(input.T_map_base, input.odom);
-  VariantTrack track{name, {}};
+  const ExternalSpec* external = input.externals ? input.externals->find(name) : nullptr;
+  const std::unique_ptr<localizer::Localizer> localizer =
+      external ? std::make_unique<ExternalLocalizer>(*external, *input.externals)
+               : localizer::make_localizer(name, input.config, input.map.field, input.map.global);
+  VariantTrack track{name, {}, {}};
   track.scans.reserve(input.odometry.size());
-  for (std::size_t i = 0; i < input.odometry.size(); ++i) {
-    const localizer::LaserScan& scan = input.scan_at(i);
-    const auto t0 = Clock::now();
-    ScanRecord rec;
-    rec.estimate = localizer->update(scan, input.odometry[i]);
-    rec.ms = ms_since(t0);
-    rec.matching_rate = localizer::matching_rate(input.map.field, scan, rec.estimate.pose);
-    track.scans.push_back(rec);
+  try {
+    if (input.unknown_start)
+      localizer->reset_unknown(input.odom);
+    else
+      localizer->reset(input.T_map_base, input.odom);
+    for (std::size_t i = 0; i < input.odometry.size(); ++i) {
+      const localizer::LaserScan& scan = input.scan_at(i);
+      const auto t0 = Clock::now();
+      ScanRecord rec;
+      rec.estimate = localizer->update(scan, input.odometry[i]);
+      rec.ms = ms_since(t0);
+      rec.matching_rate = localizer::matching_rate(input.map.field, scan, rec.estimate.pose);
+      track.scans.push_back(rec);
+    }
+    if (external) static_cast<ExternalLocalizer&>(*localizer).finish();
+  } catch (const ExternalFailure& e) {
+    track.failure = e.what();
   }
   return track;
+}
+
+std::map<std::string, std::string> take_failures(RunRecord& run) {
+  std::map<std::string, std::string> failures;
+  std::vector<VariantTrack> kept;
+  for (auto& t : run.variants) {
+    if (t.failure.empty())
+      kept.push_back(std::move(t));
+    else
+      failures[t.name] = t.failure;
+  }
+  run.variants = std::move(kept);
+  return failures;
 }
 
 void track_variants(const std::vector<std::string>& variants, const TrackInput& input, int jobs, RunRecord& run) {

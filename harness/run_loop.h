@@ -3,10 +3,12 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "harness/external_localizer.h"
 #include "harness/run_record.h"
 #include "harness/scenario.h"
 #include "localizer/likelihood_field.h"
@@ -44,11 +46,17 @@ struct TrackInput {
   bool unknown_start = false;
   const std::vector<localizer::Pose2>& odometry;  // per scan
   std::function<const localizer::LaserScan&(std::size_t)> scan_at;
+  const ExternalLocalizers* externals = nullptr;  // --external variants, by name (null: none)
 };
 
 // One variant over every scan: reset (or reset_unknown), then per scan update() timed alone (wall
-// clock around the call) and the estimate's matching rate on the field.
+// clock around the call; for an external localizer the round trip to its answer) and the
+// estimate's matching rate on the field, measured the same way for every variant. An external
+// localizer that fails returns its track so far with `failure` set.
 VariantTrack track_variant(const std::string& name, const TrackInput& input);
+
+// Removes the failed tracks (external localizers) from run.variants; returns name -> why.
+std::map<std::string, std::string> take_failures(RunRecord& run);
 
 // Every variant over the same scans, `jobs` at a time; the tracks are appended to run.variants in
 // the order of `variants`, whatever jobs is.

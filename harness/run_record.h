@@ -21,6 +21,9 @@ struct ScanRecord {
 struct VariantTrack {
   std::string name;
   std::vector<ScanRecord> scans;
+  // An external localizer that failed (external_localizer.h): why; its scans are then incomplete
+  // and the variant is left out of the scores (take_failures in run_loop.h).
+  std::string failure;
 };
 
 struct RunRecord {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <fstream>
 #include <mutex>
+#include <optional>
 
 #include "harness/carmen_log.h"
 #include "harness/figures.h"
@@ -10,6 +11,7 @@
 #include "harness/parallel.h"
 #include "harness/run_loop.h"
 #include "harness/staged_dir.h"
+#include "harness/stopwatch.h"
 #include "harness/trajectory_io.h"
 
 namespace hallway::harness {
@@ -26,7 +28,9 @@ std::vector<std::uint64_t> seeds_for(const Scenario& scenario, const RunOptions&
 }
 
 std::vector<std::string> variants_for(const Scenario& scenario, const RunOptions& options) {
-  return options.variants.empty() ? scenario.variants : options.variants;
+  std::vector<std::string> variants = options.variants.empty() ? scenario.variants : options.variants;
+  for (const auto& e : options.externals) variants.push_back(e.name);
+  return variants;
 }
 
 namespace {
@@ -86,6 +90,25 @@ void write_first_run(const fs::path& dir, const Scenario& scenario, const RunRec
   write_map(dir, grid);
 }
 
+// An external variant that failed on any seed leaves the scores of every seed, so that its mean is
+// over the same seeds as the others' or not there at all; the first seed's message is kept.
+void drop_failed_variants(const std::vector<std::uint64_t>& seeds,
+                          const std::vector<std::vector<std::string>>& failures, ScenarioResult& result) {
+  std::vector<std::string> kept;
+  for (std::size_t v = 0; v < result.variants.size(); ++v) {
+    std::string why;
+    for (std::size_t i = 0; i < seeds.size() && why.empty(); ++i)
+      if (!failures[i][v].empty()) why = "seed " + std::to_string(seeds[i]) + ": " + failures[i][v];
+    if (why.empty()) {
+      kept.push_back(result.variants[v]);
+      continue;
+    }
+    result.external_failures[result.variants[v]] = why;
+    for (SeedMetrics& s : result.seeds) s.variants.erase(result.variants[v]);
+  }
+  result.variants = kept;
+}
+
 }  // namespace
 
 ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options) {
@@ -97,6 +120,15 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
   const auto global = make_recovery_search(grid, scenario.localizer);
   const RunMap map{field, global.get()};
+  // The external localizers read the same map, from a scratch folder that outlives their runs.
+  std::optional<ScratchDir> scratch;
+  ExternalLocalizers externals{options.externals, options.external_timeout_s, {}};
+  if (!options.externals.empty()) {
+    scratch.emplace();
+    write_map(scratch->path(), grid);
+    externals.map_yaml = scratch->path() / "map.yaml";
+  }
+  const auto t_start = Clock::now();
 
   StagedDir dir(options.out / scenario.name);
   const fs::path clf_path = dir.path() / "sensors.clf";
@@ -118,6 +150,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   std::vector<RecordedSimulation> recorded(seeds.size());
   std::vector<std::vector<VariantTrack>> tracks(seeds.size(), std::vector<VariantTrack>(V));
   std::vector<std::atomic<std::size_t>> left(seeds.size());
+  std::vector<std::vector<std::string>> failures(seeds.size(), std::vector<std::string>(V));
   result.seeds.resize(seeds.size());
   result.runs.resize(seeds.size());
   FirstError error;
@@ -125,6 +158,9 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
     RunRecord run = std::move(recorded[i].run);
     recorded[i].scans = {};
     run.variants = std::move(tracks[i]);
+    for (const auto& [name, why] : take_failures(run))
+      for (std::size_t v = 0; v < V; ++v)
+        if (result.variants[v] == name) failures[i][v] = why;
     if (i == 0) write_first_run(dir.path(), scenario, run, grid);
     result.seeds[i] = score_run(run);
     run.variants.clear();  // the summaries stay; the per-scan tracks are written already
@@ -151,7 +187,9 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
               [&, i, v] {
                 if (error.any()) return;
                 try {
-                  tracks[i][v] = track_variant(result.variants[v], simulation_input(scenario, recorded[i], map));
+                  TrackInput input = simulation_input(scenario, recorded[i], map);
+                  input.externals = &externals;
+                  tracks[i][v] = track_variant(result.variants[v], input);
                   if (--left[i] == 0) finish_seed(i);
                 } catch (...) {
                   error.record(i * (V + 1) + 1 + v, std::current_exception());
@@ -163,9 +201,12 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
     queue.wait();
   }
   error.rethrow();
+  drop_failed_variants(seeds, failures, result);
   result.mean = mean_over_seeds(result.seeds, result.variants);
   result.checks = check_expectations(scenario.expect, result.mean);
   for (const auto& c : result.checks) result.passed = result.passed && c.passed;
+  result.passed = result.passed && result.external_failures.empty();
+  result.wall_s = ms_since(t_start) / 1000.0;
   if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
   Json metrics = metrics_json(result, scenario.expect);
   // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.

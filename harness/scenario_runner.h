@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/external_localizer.h"
 #include "harness/report.h"
 #include "harness/scenario.h"
 
@@ -21,6 +22,9 @@ struct RunOptions {
   bool figures = true;
   int jobs = 1;  // --jobs: simulations and (seed, variant) tracks at a time; outputs do not depend on it
   std::function<void(const std::string&)> progress;
+  // --external NAME=COMMAND: more variants, each a child process per (seed) run, after the others.
+  std::vector<ExternalSpec> externals;
+  double external_timeout_s = 10.0;  // --external-timeout-s
 };
 
 // The seeds and variants a scenario runs with under the options.

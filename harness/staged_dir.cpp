@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <mutex>
@@ -137,6 +138,17 @@ void write_text_file(const fs::path& path, const std::string& text) {
   if (!out) throw IoError("cannot write " + path.string());
   out << text;
   if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
+}
+
+ScratchDir::ScratchDir(const std::string& prefix) {
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (!mkdtemp(pattern.data())) throw IoError("cannot create a temporary folder " + pattern + ": " + std::strerror(errno));
+  path_ = pattern;
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
 }
 
 }  // namespace hallway::harness

@@ -57,4 +57,19 @@ void install_interrupt_cleanup();
 // Writes text to a file; throws IoError naming the path when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
+// A new folder of this process under the system's temp folder (prefix-XXXXXX, mkdtemp), removed
+// with its contents when this goes out of scope: the maps handed to external localizers, the
+// runs of `bench run`. Only hallway's own files are meant to go there.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& prefix = "hallway");
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace hallway::harness

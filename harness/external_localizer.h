@@ -1,0 +1,80 @@
+// Any localizer as the unit under test (`--external NAME=COMMAND`): COMMAND runs as a child process
+// per run (`/bin/sh -c COMMAND`) and speaks a line protocol over its stdin and stdout (README,
+// "External localizers"):
+//
+//   hallway -> child                                  child -> hallway
+//   hallway-external 1
+//   map /abs/path/map.yaml        (map_server YAML)
+//   start X Y THETA | start unknown
+//   ODOM x y theta 0 0 0 0 hallway 0                  (the odometry at the start pose)
+//   ODOM x y theta tv rv accel t host t               (per scan, CARMEN: the odometry at the scan)
+//   ROBOTLASER1 ...                                   X Y THETA   (T_map_base: m, m, rad)
+//   ...
+//   end                                               (the child exits, status 0)
+//
+// A child that exits early, stays silent past the timeout, or answers anything but three finite
+// numbers fails its own variant (ExternalFailure); the other variants are not affected.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "localizer/localizer.h"
+
+namespace hallway::harness {
+
+struct ExternalSpec {
+  std::string name;     // the variant's name in every output: [a-z][a-z0-9_]*, not a built-in variant
+  std::string command;  // run by /bin/sh -c
+};
+
+// The external variants of a run and what every child gets.
+struct ExternalLocalizers {
+  std::vector<ExternalSpec> specs;
+  double timeout_s = 10.0;         // per answer (and for the exit after `end`)
+  std::filesystem::path map_yaml;  // the localizer's map, map_server format
+  const ExternalSpec* find(const std::string& name) const;
+};
+
+// "NAME=COMMAND" of --external; UsageError (option_values.h) on a bad name or an empty command.
+ExternalSpec parse_external(const std::string& text);
+
+class ExternalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A localizer behind the protocol. reset() starts the child; update() sends one scan and waits for
+// its pose; finish() sends `end` and waits for a clean exit. Each throws ExternalFailure naming the
+// variant. The destructor kills a child that is still running.
+class ExternalLocalizer : public localizer::Localizer {
+ public:
+  ExternalLocalizer(const ExternalSpec& spec, const ExternalLocalizers& setup);
+  ~ExternalLocalizer() override;
+  ExternalLocalizer(const ExternalLocalizer&) = delete;
+  ExternalLocalizer& operator=(const ExternalLocalizer&) = delete;
+
+  const std::string& name() const override { return spec_.name; }
+  void reset(const localizer::Pose2& T_map_base, const localizer::Pose2& odom) override;
+  void reset_unknown(const localizer::Pose2& odom) override;
+  localizer::Estimate update(const localizer::LaserScan& scan, const localizer::Pose2& odom) override;
+  void finish();
+
+ private:
+  class Process;
+  void start(const std::string& start_line, const localizer::Pose2& odom);
+  [[noreturn]] void fail(const std::string& what) const;
+
+  ExternalSpec spec_;
+  const ExternalLocalizers& setup_;
+  std::unique_ptr<Process> process_;
+  localizer::Pose2 last_odom_;
+  double last_stamp_s_ = 0.0;
+  bool first_scan_ = true;
+  std::size_t scans_ = 0;
+};
+
+}  // namespace hallway::harness
