@@ -235,6 +235,7 @@ class LogParser {
     } else {
       ++log_.ignored_lines;
       ++log_.ignored_types[std::string(type)];
+      if (type == "PARAM" && f.size() >= 3) log_.params[std::string(f.token(1))] = std::string(f.token(2));
     }
   }
 
@@ -379,9 +380,16 @@ void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan&
   out += std::to_string(n);
   for (float r : scan.ranges_m) append_fields(out, {std::isfinite(r) ? double(r) : max_range}, 3);
   out += " 0";
-  append_fields(out, {pose.x, pose.y, pose.theta, pose.x, pose.y, pose.theta}, 6);
+  const localizer::Pose2 laser = pose * scan.T_base_laser;  // CARMEN's laser pose: the laser's centre
+  append_fields(out, {laser.x, laser.y, laser.theta, pose.x, pose.y, pose.theta}, 6);
   append_fields(out, {0.0, 0.0, 0.0, 0.0, 0.0}, 6);
   append_stamp_tail(out, scan.stamp_s);
+}
+
+void write_carmen_param_line(std::string& out, const std::string& name, double value, double stamp_s) {
+  out += "PARAM " + name;
+  append_fields(out, {value}, 6);
+  append_stamp_tail(out, stamp_s);
 }
 
 }  // namespace hallway::harness

@@ -16,7 +16,9 @@
 //       host logger_timestamp                                            (n + k + 13 tokens)
 //
 // Lines starting with '#' and blank lines are skipped; any other message type (PARAM, SYNC,
-// TRUEPOS, NMEA, ...) is skipped and counted in CarmenLog::ignored_lines.
+// TRUEPOS, NMEA, ...) is skipped and counted in CarmenLog::ignored_lines. A PARAM line's name and
+// value ("PARAM name value ...") are also kept in CarmenLog::params; the replay does not apply
+// them (a FLASER scan's mount stays the identity).
 //
 // Interpretation chosen where the format leaves it open:
 // - Records keep file order. Timestamps are never used to reorder (the Intel log has stamps up
@@ -114,6 +116,7 @@ struct CarmenLog {
   std::size_t comment_lines = 0;                     // '#' lines and blank lines
   std::size_t ignored_lines = 0;                     // messages of other types
   std::map<std::string, std::size_t> ignored_types;  // type -> count
+  std::map<std::string, std::string> params;         // PARAM name -> value (the last one given)
   std::size_t skipped_lines = 0;                     // malformed lines skipped (skip_bad_lines only)
   std::vector<std::string> skipped_messages;         // the first few of them
 
@@ -160,10 +163,15 @@ void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, doub
 // ROBOTLASER1 with laser_type 0, start_angle = scan.angle_min_rad, field_of_view = (n - 1) ·
 // increment, angular_resolution = increment, maximum_range = scan.range_max_m (0 if that is not
 // finite, which the reader takes as "not stated"), accuracy 0, remission_mode 0, no remissions;
-// laser pose and robot pose are both `pose` (so the SLAM benchmark's evaluator reads it whichever
-// it takes; scan.T_base_laser is not written and reads back as the identity); velocities,
-// safety distances and turn axis 0; ipc_timestamp = scan.stamp_s. A reading that is not finite is
-// written as maximum_range.
+// robot pose = `pose` (T_odom_base or T_map_base) and laser pose = pose ⊕ scan.T_base_laser, the
+// laser's centre as CARMEN states it (so the mount reads back as scan.T_base_laser; with the
+// identity mount of a FLASER log both poses are `pose`); velocities, safety distances and turn
+// axis 0; ipc_timestamp = scan.stamp_s. A reading that is not finite is written as maximum_range.
 void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan& scan, const localizer::Pose2& pose);
+
+// PARAM name value ipc_timestamp hallway logger_timestamp, as CARMEN's logger writes its
+// parameters (carmen_logwrite_write_param: "PARAM module_variable value ipc_time host time");
+// value with 6 decimals.
+void write_carmen_param_line(std::string& out, const std::string& name, double value, double stamp_s = 0.0);
 
 }  // namespace hallway::harness

@@ -244,6 +244,17 @@ std::vector<RelationLine> read_relations(const std::string& path) {
   return out;
 }
 
+std::string relations_text(const std::vector<Relation>& relations) {
+  std::string out;
+  char line[256];
+  for (const Relation& r : relations) {
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f 0.000000 0.000000 0.000000 %.6f\n", r.from_stamp_s,
+                  r.to_stamp_s, r.T_from_to.x, r.T_from_to.y, r.T_from_to.theta);
+    out += line;
+  }
+  return out;
+}
+
 std::vector<Keyframe> read_keyframes(const std::string& path) {
   std::vector<Keyframe> out;
   for_each_data_line(path, [&](const std::vector<std::string_view>& f, std::size_t line) {

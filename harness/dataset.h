@@ -46,6 +46,9 @@ struct Keyframe {
 // Both readers skip blank lines and lines starting with '#', and throw LogError naming
 // "path:line" for a line with the wrong number of fields or a field that is not a number.
 std::vector<RelationLine> read_relations(const std::string& path);
+// Relations in the `.relations` format, no header: "t1 t2 x y z roll pitch yaw" with the stamps
+// from_stamp_s and to_stamp_s, z, roll and pitch 0, every field with 6 decimals.
+std::string relations_text(const std::vector<Relation>& relations);
 std::vector<Keyframe> read_keyframes(const std::string& path);
 
 struct DatasetConfig {

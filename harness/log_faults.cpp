@@ -60,6 +60,7 @@ FaultedLog apply_log_faults(const CarmenLog& log, std::size_t start_scan, const 
   out.log.comment_lines = log.comment_lines;
   out.log.ignored_lines = log.ignored_lines;
   out.log.ignored_types = log.ignored_types;
+  out.log.params = log.params;
   out.log.skipped_lines = log.skipped_lines;
   out.log.skipped_messages = log.skipped_messages;
   out.log.no_return_m = log.no_return_m;

@@ -46,11 +46,21 @@ ReplayStart start_of(const Dataset& d) {
   return {d.keyframes.front().scan_index, d.keyframes.front().pose};
 }
 
-// <variant>.clf: the replayed scans as ROBOTLASER1 lines whose laser and robot pose are both the
-// variant's estimate, for evaluators that read CARMEN logs (e.g. the benchmark's own).
+// <variant>.clf: the replayed scans as ROBOTLASER1 lines, in the log's file order, whose robot pose
+// is the variant's estimate (T_map_base) and laser pose the estimate ⊕ the scan's mount, for
+// evaluators that read CARMEN logs (e.g. the benchmark's own, which reads either pose).
 std::string estimate_log(const Dataset& d, const CarmenLog& replayed, const RunRecord& run, const VariantTrack& track) {
-  std::string out = "# hallway replay of " + d.name + " (" + d.log_path + "), variant " + track.name +
-                    "\n# ROBOTLASER1 per scan; laser pose = robot pose = the estimate\n";
+  bool mounted = false;
+  for (std::size_t i = 0; i < track.scans.size(); ++i) {
+    const localizer::Pose2& m = replayed.scans[run.first_scan + i].scan.T_base_laser;
+    mounted = mounted || m.x != 0.0 || m.y != 0.0 || m.theta != 0.0;
+  }
+  std::string out =
+      "# hallway replay of " + d.name + " (" + d.log_path + "), variant " + track.name +
+      "\n# ROBOTLASER1 per replayed scan, in the log's file order (stamps may step back, as Intel's do)" +
+      "\n# robot pose = the estimate (the keyframes' map frame), laser pose = robot pose + the scan's mount\n" +
+      (mounted ? "# the log's laser lines state a mount\n"
+               : "# the log states no laser mount (mount zero): laser pose = robot pose = the estimate\n");
   for (std::size_t i = 0; i < track.scans.size(); ++i)
     write_carmen_robotlaser1_line(out, replayed.scans[run.first_scan + i].scan, track.scans[i].estimate.pose);
   return out;
@@ -96,6 +106,18 @@ void write_tracks(const fs::path& dir, const Dataset& d, const FaultedLog& repla
   }
   write_text_file(dir / "per_scan.csv", with_source_index(per_scan_csv(run), replayed.source_scan));
   write_text_file(dir / "timing.csv", with_source_index(timing_csv(run), replayed.source_scan));
+}
+
+// relations_scored.relations: the relations the replay scored, in the input's format, each stamp
+// the one its scan has in the log and in <variant>.clf, so that the benchmark's metricEvaluator
+// scores the same relations (README).
+void write_scored_relations(const fs::path& dir, const CarmenLog& replayed, const std::vector<Relation>& scored) {
+  std::vector<Relation> out = scored;
+  for (Relation& r : out) {
+    r.from_stamp_s = replayed.scans.at(r.from_scan).ipc_stamp_s;
+    r.to_stamp_s = replayed.scans.at(r.to_scan).ipc_stamp_s;
+  }
+  write_text_file(dir / "relations_scored.relations", relations_text(out));
 }
 
 void write_reference(const fs::path& dir, const Dataset& d, const KeyframeSplit& split) {
@@ -181,12 +203,14 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;
   const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
-  r.score = score_replay(run, keyframes_in(split.held_out, index), relations_in(d.relations, index));
+  const std::vector<Relation> relations = relations_in(d.relations, index);
+  r.score = score_replay(run, keyframes_in(split.held_out, index), relations);
   r.margin_note = options.expect.margin_note;
   r.checks = check_replay(options.expect, r.score.variants);
   for (const auto& c : r.checks) r.passed = r.passed && c.passed;
   write_tracks(dir.path(), d, replayed, run, replay_start);
   write_reference(dir.path(), d, split);
+  write_scored_relations(dir.path(), replayed.log, scored_relations(run, relations));
   write_map(dir.path(), grid);
   if (options.figures) r.figures = draw_results_figures(dir.path(), 1600, d.name);
   r.wall_s = ms_since(t_start) / 1000.0;

@@ -48,12 +48,17 @@ std::vector<Pose2> poses_by_scan_index(const RunRecord& run, const VariantTrack&
   return poses;
 }
 
-ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held_out,
-                         const std::vector<Relation>& relations, const std::string& baseline) {
-  ReplayScore score;
+std::vector<Relation> scored_relations(const RunRecord& run, const std::vector<Relation>& relations) {
   std::vector<Relation> scored;
   for (const Relation& r : relations)
     if (in_replay(run, r.from_scan) && in_replay(run, r.to_scan)) scored.push_back(r);
+  return scored;
+}
+
+ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held_out,
+                         const std::vector<Relation>& relations, const std::string& baseline) {
+  ReplayScore score;
+  const std::vector<Relation> scored = scored_relations(run, relations);
   score.relations_scored = scored.size();
   score.relations_excluded = relations.size() - scored.size();
   const SeedMetrics per_scan = score_run(run, baseline);  // time and matching rate; no truth here

@@ -42,6 +42,10 @@ struct ReplayScore {
 // The estimate of a track at every source scan index; scans outside the replay get the identity.
 std::vector<localizer::Pose2> poses_by_scan_index(const RunRecord& run, const VariantTrack& track);
 
+// The relations whose two scans were both replayed, in the order given: those score_replay scores
+// (a variant without a start pose only those from its first fix on).
+std::vector<Relation> scored_relations(const RunRecord& run, const std::vector<Relation>& relations);
+
 // Scores every track of the replay. held_out: the keyframes scored by APE; relations: all of the
 // dataset's, those reaching outside the replayed scans are counted as excluded, not scored.
 ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held_out,

@@ -1,8 +1,10 @@
 #include "harness/scenario_runner.h"
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
 #include <mutex>
+#include <optional>
 
 #include "harness/carmen_log.h"
 #include "harness/figures.h"
@@ -31,25 +33,58 @@ std::vector<std::string> variants_for(const Scenario& scenario, const RunOptions
 
 namespace {
 
-// sensors.clf: the simulated readings as a CARMEN log. The robot pose of each line is the
-// odometry (what a real robot would log); the laser mount is stated in the header.
+// ODOM's tv and rv (m/s, rad/s): the finite difference of two consecutive odometry readings over
+// their stamps. tv = ±|Δxy| / Δt, the chord from the earlier pose to the later, negative when it
+// points behind the earlier pose (reversing); rv = wrap(θ₂ − θ₁) / Δt. No earlier reading, or a
+// stamp not after it, gives 0.
+struct OdomVelocity {
+  double tv_mps = 0.0;
+  double rv_radps = 0.0;
+};
+
+OdomVelocity odometry_velocity(const localizer::Pose2& from, double from_s, const localizer::Pose2& to, double to_s) {
+  const double dt = to_s - from_s;
+  if (!(dt > 0.0)) return {};
+  const localizer::Pose2 d = localizer::between(from, to);
+  return {std::copysign(std::hypot(d.x, d.y), d.x) / dt, localizer::wrap_angle(to.theta - from.theta) / dt};
+}
+
+// sensors.clf: the simulated readings as a CARMEN log, in time order. The robot pose of each line
+// is the odometry (what a real robot would log), the ROBOTLASER1 laser pose that pose ⊕ the mount.
+// A PARAM block first states the mount and the laser, by the names CARMEN's param server gives
+// them and GMapping's CarmenConfiguration reads (robot_frontlaser_offset, ...).
 class SensorLog {
  public:
   explicit SensorLog(const fs::path& path, const sim::LidarDef& lidar) : out_(path, std::ios::binary) {
     if (!out_) throw std::runtime_error("cannot write " + path.string());
-    char header[256];
+    char header[512];
     std::snprintf(header, sizeof header,
-                  "# hallway simulated log: ODOM at the odometry rate, ROBOTLASER1 per scan\n"
+                  "# hallway simulated log: ODOM at the odometry rate, ROBOTLASER1 per scan, in time order\n"
+                  "# ODOM tv rv: finite differences of consecutive ODOM poses over their stamps (first line 0)\n"
+                  "# ROBOTLASER1: robot pose = odometry, laser pose = robot pose + mount (the laser's centre)\n"
                   "# laser mount on the robot (x y theta): %.6f %.6f %.6f\n",
                   lidar.T_base_laser.x, lidar.T_base_laser.y, lidar.T_base_laser.theta);
-    out_ << header;
+    std::string text = header;
+    // CARMEN's units: offsets in metres and radians, field of view and resolution in degrees.
+    write_carmen_param_line(text, "robot_frontlaser_offset", lidar.T_base_laser.x);
+    write_carmen_param_line(text, "robot_frontlaser_side_offset", lidar.T_base_laser.y);
+    write_carmen_param_line(text, "robot_frontlaser_angular_offset", lidar.T_base_laser.theta);
+    write_carmen_param_line(text, "laser_front_laser_fov",
+                            localizer::rad_to_deg((lidar.beams() - 1) * lidar.resolution_rad));
+    write_carmen_param_line(text, "laser_front_laser_resolution", localizer::rad_to_deg(lidar.resolution_rad));
+    write_carmen_param_line(text, "robot_front_laser_max", lidar.range_max_m);
+    out_ << text;
   }
   void add(const sim::Reading& r) {
     line_.clear();
-    if (r.kind == sim::Reading::Kind::kOdometry)
-      write_carmen_odom_line(line_, r.odom, r.stamp_s);
-    else
+    if (r.kind == sim::Reading::Kind::kOdometry) {
+      const OdomVelocity v =
+          last_odom_ ? odometry_velocity(last_odom_->odom, last_odom_->stamp_s, r.odom, r.stamp_s) : OdomVelocity{};
+      write_carmen_odom_line(line_, r.odom, r.stamp_s, v.tv_mps, v.rv_radps);
+      last_odom_ = OdomStamp{r.odom, r.stamp_s};
+    } else {
       write_carmen_robotlaser1_line(line_, *r.scan, r.odom);
+    }
     out_ << line_;
   }
   void close(const fs::path& path) {
@@ -57,8 +92,13 @@ class SensorLog {
   }
 
  private:
+  struct OdomStamp {
+    localizer::Pose2 odom;
+    double stamp_s = 0.0;
+  };
   std::ofstream out_;
   std::string line_;
+  std::optional<OdomStamp> last_odom_;
 };
 
 // The files of the first seed's run, the ones that sit in the results folder.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,8 +15,11 @@ namespace hallway::harness {
 
 std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses) {
   std::string out = "# t x y z qx qy qz qw\n";
+  std::vector<std::size_t> order(std::min(poses.size(), stamps_s.size()));
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stamps_s[a] < stamps_s[b]; });
   char line[256];
-  for (std::size_t i = 0; i < poses.size() && i < stamps_s.size(); ++i) {
+  for (const std::size_t i : order) {
     const auto& p = poses[i];
     std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamps_s[i], p.x, p.y, std::sin(0.5 * p.theta),
                   std::cos(0.5 * p.theta));

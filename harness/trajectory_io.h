@@ -14,6 +14,9 @@
 
 namespace hallway::harness {
 
+// Rows sorted by stamp, stably (equal stamps keep their order), since TUM readers expect stamps
+// in increasing order; a log whose stamps step back (Intel) is replayed in file order, so its
+// poses come in that order.
 std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses);
 // Throws std::runtime_error naming the file and line on a malformed line.
 void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses);

@@ -1,17 +1,22 @@
 // The glue: scenario loading and its errors, the run loop's outputs, metrics (eqs 11-13),
 // determinism of whole runs, and the command line's exit codes.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <regex>
 #include <sstream>
 
 #include "cli_support.h"
+#include "harness/carmen_log.h"
 #include "harness/cli.h"
 #include "harness/json.h"
 #include "harness/metrics.h"
 #include "harness/pipeline_bench.h"
 #include "harness/scenario.h"
+#include "harness/trajectory_io.h"
 #include "sim/config_error.h"
 #include "test_support.h"
 
@@ -162,6 +167,75 @@ TEST_CASE("a run writes the design's files; same seed gives byte-identical outpu
   CHECK(test::read_file((a / "odometry.tum").string()) != test::read_file((c / "odometry.tum").string()));
   CHECK(test::read_file((a / "csm.tum").string()) != test::read_file((c / "csm.tum").string()));
   CHECK(test::read_file((a / "sensors.clf").string()) != test::read_file((c / "sensors.clf").string()));
+}
+
+TEST_CASE("sensors.clf reads as CARMEN readers read it: PARAM block, laser pose = robot pose + mount, ODOM velocities",
+          "[harness][clf]") {
+  test::TempDir dir("sensors_clf");
+  // A mount off the default (0.1, 0, 0) in all three components, so each must come from the config.
+  const localizer::Pose2 mount{0.12, -0.03, localizer::deg_to_rad(2.0)};
+  const std::string sc = short_scenario(dir, "clf", "lidar: {mount: [0.12, -0.03, 2.0]}\n");
+  const auto [code, err] = cli({"run", sc, "--out", dir.file("out"), "--variants", "odometry", "--no-figures"});
+  INFO(err);
+  REQUIRE(code == 0);
+  const fs::path out = dir.path() / "out" / "clf";
+  const std::string text = test::read_file((out / "sensors.clf").string());
+  const harness::CarmenLog log = harness::read_carmen_log((out / "sensors.clf").string());
+
+  // The PARAM block comes before the first message, one line per name, "PARAM name value ..." as
+  // GMapping's CarmenConfiguration and CARMEN's readers take it (offsets m and rad, angles deg).
+  REQUIRE(text.find("\nPARAM ") != std::string::npos);
+  CHECK(text.find("\nPARAM ") < text.find("\nODOM "));
+  CHECK(text.rfind("\nPARAM ") < text.find("\nROBOTLASER1 "));
+  const std::map<std::string, double> params{{"robot_frontlaser_offset", mount.x},
+                                             {"robot_frontlaser_side_offset", mount.y},
+                                             {"robot_frontlaser_angular_offset", mount.theta},
+                                             {"laser_front_laser_fov", 270.0},
+                                             {"laser_front_laser_resolution", 0.5},
+                                             {"robot_front_laser_max", 20.0}};
+  for (const auto& [name, value] : params) {
+    INFO(name);
+    REQUIRE(log.params.count(name) == 1);
+    CHECK(std::stod(log.params.at(name)) == Approx(value).margin(1e-6));
+  }
+
+  // Every scan: ROBOTLASER1 whose laser pose is the robot pose (the odometry) ⊕ the mount, so the
+  // reader's robot_pose⁻¹ ⊕ laser_pose gives the mount back; its beams match the PARAM block.
+  REQUIRE(log.scans.size() > 50);
+  for (const harness::CarmenScan& s : log.scans) {
+    INFO("line " << s.line);
+    CHECK(s.type == harness::CarmenMessage::kRobotLaser1);
+    CHECK(test::pose_near(s.scan.T_base_laser, mount, 1e-5, 1e-5));
+    CHECK(s.scan.ranges_m.size() == 541);
+    CHECK(localizer::rad_to_deg(s.scan.angle_increment_rad) == Approx(0.5));
+    CHECK(s.scan.range_max_m == Approx(20.0));
+  }
+
+  // ODOM tv and rv against the motion: the first line is 0; integrated over the stamps they give the
+  // true path length and turn (ground_truth.tum, at the scans) within the odometry's own error.
+  REQUIRE(log.odoms.size() > 100);
+  CHECK(log.odoms.front().tv_mps == 0.0);
+  CHECK(log.odoms.front().rv_radps == 0.0);
+  double distance_m = 0.0, turn_rad = 0.0, tv_max = 0.0;
+  for (std::size_t i = 1; i < log.odoms.size(); ++i) {
+    const double dt = log.odoms[i].ipc_stamp_s - log.odoms[i - 1].ipc_stamp_s;
+    REQUIRE(dt > 0.0);
+    distance_m += log.odoms[i].tv_mps * dt;
+    turn_rad += log.odoms[i].rv_radps * dt;
+    tv_max = std::max(tv_max, log.odoms[i].tv_mps);
+  }
+  std::vector<double> stamps;
+  std::vector<localizer::Pose2> truth;
+  harness::read_tum(out / "ground_truth.tum", stamps, truth);
+  double true_distance_m = 0.0, true_turn_rad = 0.0;
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    true_distance_m += std::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
+    true_turn_rad += localizer::wrap_angle(truth[i].theta - truth[i - 1].theta);
+  }
+  REQUIRE(true_distance_m > 3.0);
+  CHECK(distance_m == Approx(true_distance_m).epsilon(0.05));
+  CHECK(turn_rad == Approx(true_turn_rad).margin(0.1));
+  CHECK(tv_max == Approx(0.5).epsilon(0.2));  // the route's speed_mps
 }
 
 TEST_CASE("a failed expect bound gives exit 1 and passed: false", "[harness][expect]") {

@@ -198,6 +198,7 @@ TEST_CASE("comments, blank lines and other message types are skipped, file order
   CHECK(log.ignored_types.at("PARAM") == 1);
   CHECK(log.ignored_types.at("TRUEPOS") == 1);
   CHECK(log.ignored_types.at("SYNC") == 1);
+  CHECK(log.params.at("robot_front_laser_max") == "50.0");
   REQUIRE(log.records.size() == 4);
   CHECK(log.records[0].kind == CarmenRecord::Kind::kOdom);
   CHECK(log.records[1].kind == CarmenRecord::Kind::kScan);
@@ -307,13 +308,14 @@ TEST_CASE("no-return value: detected, rejected when rare, or configured", "[carm
   CHECK(c.no_return_readings == 300);  // 2.00 .. 2.29 (or 50.00) are 30 readings in each scan
 }
 
-TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back", "[carmen]") {
+TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back, the laser mount included", "[carmen]") {
   LaserScan scan;
   scan.stamp_s = 976052857.337530;
   scan.angle_min_rad = deg_to_rad(-135.0);
   scan.angle_increment_rad = deg_to_rad(0.5);
   scan.range_max_m = 20.0;
   for (int i = 0; i < 541; ++i) scan.ranges_m.push_back(i % 7 == 0 ? 20.0f : 0.5f + 0.0123f * i);
+  scan.T_base_laser = {0.1, -0.02, deg_to_rad(3.0)};  // written as laser pose = robot pose ⊕ mount
   const Pose2 pose{12.3456789, -0.5, wrap_angle(3.0)};
 
   std::string text;
@@ -339,7 +341,7 @@ TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back", "[carmen]") {
   CHECK(s.scan.valid(1));
   CHECK(pose_near(s.odom, pose, 1e-6, 1e-6));
   CHECK(pose_near(s.estimate, pose, 1e-6, 1e-6));
-  CHECK(pose_near(s.scan.T_base_laser, Pose2{}, 1e-12, 1e-12));
+  CHECK(pose_near(s.scan.T_base_laser, scan.T_base_laser, 2e-6, 2e-6));
   CHECK(std::abs(s.ipc_stamp_s - scan.stamp_s) < 1e-6);
   CHECK(std::abs(s.logger_stamp_s - scan.stamp_s) < 1e-6);
 }
@@ -359,6 +361,14 @@ TEST_CASE("the writer's lines are exact, deterministic text", "[carmen]") {
         "ROBOTLASER1 0 -0.500000000 0.500000000 0.250000000 20.000 0 0 3 1.000 2.500 20.000 0 "
         "1.000000 -2.000000 0.500000 1.000000 -2.000000 0.500000 0.000000 0.000000 0.000000 "
         "0.000000 0.000000 70.289900 hallway 70.289900\n");
+  // A PARAM line as CARMEN's logger writes one, its value read back by name.
+  std::string param;
+  hallway::harness::write_carmen_param_line(param, "robot_frontlaser_offset", 0.1);
+  CHECK(param == "PARAM robot_frontlaser_offset 0.100000 0.000000 hallway 0.000000\n");
+  const CarmenLog log = hallway::harness::parse_carmen_log(param + text, "param.clf");
+  CHECK(log.params.at("robot_frontlaser_offset") == "0.100000");
+  CHECK(log.ignored_types.at("PARAM") == 1);
+  REQUIRE(log.scans.size() == 1);
 }
 
 TEST_CASE("ROBOTLASER1 laser pose gives the mount; RAWLASER takes the latest ODOM", "[carmen]") {

@@ -24,6 +24,7 @@
 #include "harness/replay.h"
 #include "harness/replay_expect.h"
 #include "harness/replay_metrics.h"
+#include "harness/trajectory_io.h"
 #include "localizer/likelihood_field.h"
 #include "sim/config_error.h"
 #include "test_support.h"
@@ -254,6 +255,83 @@ TEST_CASE("hallway replay writes the design's outputs, figures included", "[repl
     INFO(f);
     CHECK(test::read_file((r / f).string()) == test::read_file((again / "room" / f).string()));
   }
+}
+
+TEST_CASE("TUM rows are sorted by stamp, stably, each with its own pose", "[replay][tum]") {
+  const std::string text = harness::tum_text({3.0, 1.0, 2.0, 1.0}, {{3, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1.5, 0, 0}});
+  CHECK(text ==
+        "# t x y z qx qy qz qw\n"
+        "1.000000 1.000000 0.000000 0 0 0 0.000000000 1.000000000\n"
+        "1.000000 1.500000 0.000000 0 0 0 0.000000000 1.000000000\n"
+        "2.000000 2.000000 0.000000 0 0 0 0.000000000 1.000000000\n"
+        "3.000000 3.000000 0.000000 0 0 0 0.000000000 1.000000000\n");
+}
+
+TEST_CASE("a log with a backward stamp: TUM files in stamp order, the CARMEN log and relations in file order",
+          "[replay][cli][tum]") {
+  test::TempDir dir("replay_backward");
+  const RoomLog room = write_room_dataset(dir, 60);
+  // Scan 7 (11.4 s, neither a keyframe nor in a relation) stamped before scan 6 (11.2 s), as
+  // Intel's are.
+  std::string clf = test::read_file(room.folder + "/room.clf");
+  const std::size_t at = clf.find(" 11.400000 bag 0\n");
+  REQUIRE(at != std::string::npos);
+  clf.replace(at, 10, " 11.050000");
+  test::write_file(room.folder + "/room.clf", clf);
+  const fs::path out = dir.path() / "out";
+  const auto [code, err] =
+      cli({"replay", room.folder, "--out", out.string(), "--variants", "odometry,csm", "--no-figures"});
+  INFO(err);
+  REQUIRE(code == 0);
+  const fs::path r = out / "room";
+  CHECK_THAT(test::read_file((r / "metrics.json").string()), Catch::Contains("\"backward_stamps\": 1"));
+
+  // TUM readers expect increasing stamps: every TUM file is sorted, and the moved row keeps its pose.
+  for (const char* f : {"csm.tum", "odometry.tum", "reference.tum"}) {
+    INFO(f);
+    std::vector<double> stamps;
+    std::vector<Pose2> poses;
+    harness::read_tum(r / f, stamps, poses);
+    REQUIRE(!stamps.empty());
+    CHECK(std::is_sorted(stamps.begin(), stamps.end()));
+  }
+  std::vector<double> stamps;
+  std::vector<Pose2> poses;
+  harness::read_tum(r / "csm.tum", stamps, poses);
+  REQUIRE(stamps.size() == 58);
+  const auto moved = std::find(stamps.begin(), stamps.end(), 11.05);
+  REQUIRE(moved != stamps.end());
+  CHECK(moved - stamps.begin() == 4);  // scans 2..5, then scan 7 (11.05 s), then scan 6 (11.2 s)
+  CHECK(test::pose_near(poses[std::size_t(moved - stamps.begin())], room.truth[7], 0.05, 0.02));
+
+  // The CARMEN log keeps the log's file order, and says so; the mount is zero, and it says that too.
+  const std::string estimate = test::read_file((r / "csm.clf").string());
+  CHECK_THAT(estimate, Catch::Contains("in the log's file order"));
+  CHECK_THAT(estimate, Catch::Contains("mount zero"));
+  const harness::CarmenLog csm = harness::read_carmen_log((r / "csm.clf").string());
+  REQUIRE(csm.scans.size() == 58);
+  CHECK(csm.backward_stamps == 1);
+  CHECK(csm.scans[5].ipc_stamp_s == 11.05);
+  for (const harness::CarmenScan& s : csm.scans) CHECK(test::pose_near(s.scan.T_base_laser, Pose2{}, 1e-9, 1e-9));
+
+  // relations_scored.relations: the input's relations the replay scored (all but the one reaching
+  // scan 0, before the first keyframe), in the input's format and order.
+  const std::vector<harness::RelationLine> input = harness::read_relations(room.folder + "/room.relations");
+  const std::vector<harness::RelationLine> scored =
+      harness::read_relations((r / "relations_scored.relations").string());
+  std::vector<harness::RelationLine> expected;
+  for (const auto& l : input)
+    if (l.stamp1_s != 10.0) expected.push_back(l);
+  REQUIRE(expected.size() == input.size() - 1);
+  REQUIRE(scored.size() == expected.size());
+  for (std::size_t i = 0; i < scored.size(); ++i) {
+    INFO("relation " << i);
+    CHECK(scored[i].stamp1_s == expected[i].stamp1_s);
+    CHECK(scored[i].stamp2_s == expected[i].stamp2_s);
+    CHECK(test::pose_near(scored[i].T_1_2, expected[i].T_1_2, 0.0, 0.0));
+  }
+  CHECK_THAT(test::read_file((r / "metrics.json").string()),
+             Catch::Contains("\"relations_scored\": " + std::to_string(scored.size())));
 }
 
 TEST_CASE("a bad dataset folder gives exit 2 naming file and line, and writes nothing", "[replay][cli][errors]") {
