@@ -362,6 +362,13 @@ BeamGeometry flaser_beam_geometry(std::size_t num_beams) {
   return {start, localizer::kPi / double(num_beams - 1)};
 }
 
+OdomVelocity odometry_velocity(const localizer::Pose2& from, double from_s, const localizer::Pose2& to, double to_s) {
+  const double dt = to_s - from_s;
+  if (!(dt > 0.0)) return {};
+  const localizer::Pose2 d = localizer::between(from, to);
+  return {std::copysign(std::hypot(d.x, d.y), d.x) / dt, localizer::wrap_angle(to.theta - from.theta) / dt};
+}
+
 void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s, double tv_mps,
                             double rv_radps) {
   out += "ODOM";

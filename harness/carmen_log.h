@@ -157,6 +157,17 @@ BeamGeometry flaser_beam_geometry(std::size_t num_beams);
 // is "hallway" and logger_timestamp repeats ipc_timestamp.
 
 // ODOM pose.x pose.y pose.theta tv rv 0 stamp hallway stamp
+// ODOM's tv and rv (m/s, rad/s): the finite difference of two consecutive odometry readings over
+// their stamps. tv = ±|Δxy| / Δt, the chord from the earlier pose to the later, negative when it
+// points behind the earlier pose (reversing); rv = wrap(θ₂ − θ₁) / Δt. No earlier reading, or a
+// stamp not after it, gives 0.
+struct OdomVelocity {
+  double tv_mps = 0.0;
+  double rv_radps = 0.0;
+};
+
+OdomVelocity odometry_velocity(const localizer::Pose2& from, double from_s, const localizer::Pose2& to, double to_s);
+
 void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s, double tv_mps = 0.0,
                             double rv_radps = 0.0);
 

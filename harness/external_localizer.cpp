@@ -182,10 +182,13 @@ ExternalSpec parse_external(const std::string& text) {
   const std::string name = eq == std::string::npos ? "" : text.substr(0, eq);
   const std::string command = eq == std::string::npos ? "" : text.substr(eq + 1);
   bool valid = !name.empty() && name.size() <= 40 && std::islower(static_cast<unsigned char>(name[0]));
-  for (const char c : name) valid = valid && (std::islower(static_cast<unsigned char>(c)) || std::isdigit(c) || c == '_');
+  for (const char c : name)
+    valid = valid && (std::islower(static_cast<unsigned char>(c)) || std::isdigit(c) || c == '_');
   if (!valid)
-    throw UsageError("option --external: expected NAME=COMMAND with NAME of lower-case letters, digits and _ (at "
-                     "most 40, starting with a letter), got '" + text + "'");
+    throw UsageError(
+        "option --external: expected NAME=COMMAND with NAME of lower-case letters, digits and _ (at "
+        "most 40, starting with a letter), got '" +
+        text + "'");
   if (localizer::is_variant_name(name) || name == "ground_truth")
     throw UsageError("option --external: '" + name + "' is a built-in variant; give the external one its own name");
   if (command.find_first_not_of(" \t") == std::string::npos)
@@ -211,8 +214,8 @@ void ExternalLocalizer::start(const std::string& start_line, const localizer::Po
   last_odom_ = odom;
   first_scan_ = true;
   scans_ = 0;
-  std::string header = "hallway-external 1\nmap " + std::filesystem::absolute(setup_.map_yaml).string() + "\n" +
-                       start_line + "\n";
+  std::string header =
+      "hallway-external 1\nmap " + std::filesystem::absolute(setup_.map_yaml).string() + "\n" + start_line + "\n";
   write_carmen_odom_line(header, odom, 0.0);  // the odometry at the start pose
   if (const std::string why = process_->send(header, deadline_after(setup_.timeout_s)); !why.empty())
     fail(why + " at the start");
@@ -226,17 +229,11 @@ void ExternalLocalizer::reset_unknown(const localizer::Pose2& odom) { start("sta
 
 localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, const localizer::Pose2& odom) {
   if (!process_) fail("was given a scan before it was started");
-  // tv and rv of the ODOM line: the odometry's motion since the previous scan over its time (m/s
-  // along the robot's heading, rad/s); 0 at the first scan.
-  double tv = 0.0, rv = 0.0;
-  const double dt = scan.stamp_s - last_stamp_s_;
-  if (!first_scan_ && dt > 0.0) {
-    const localizer::Pose2 step = localizer::between(last_odom_, odom);
-    tv = std::copysign(std::hypot(step.x, step.y), step.x) / dt;
-    rv = step.theta / dt;
-  }
+  // tv and rv of the ODOM line as in sensors.clf; 0 at the first scan.
+  const OdomVelocity v =
+      first_scan_ ? OdomVelocity{} : odometry_velocity(last_odom_, last_stamp_s_, odom, scan.stamp_s);
   std::string lines;
-  write_carmen_odom_line(lines, odom, scan.stamp_s, tv, rv);
+  write_carmen_odom_line(lines, odom, scan.stamp_s, v.tv_mps, v.rv_radps);
   write_carmen_robotlaser1_line(lines, scan, odom);
   const auto deadline = deadline_after(setup_.timeout_s);
   if (const std::string why = process_->send(lines, deadline); !why.empty())

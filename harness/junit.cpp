@@ -9,11 +9,21 @@ std::string escaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // XML 1.0 allows no control characters but tab, newline and carriage return.
         out += (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') ? '?' : c;
@@ -41,8 +51,8 @@ std::string test_case(const std::string& suite, const Check& c) {
   if (!c.ran)
     out += "<skipped message=\"the variant did not run\"/>";
   else if (!c.passed)
-    out += "<failure type=\"bound\" message=\"" + escaped(measured) + "\">" + escaped(c.what + ": " + measured) +
-           "</failure>";
+    out += "<failure type=\"bound\" message=\"" + escaped(measured) + "\">" +
+           escaped(case_name(c) + " failed: " + measured) + "</failure>";
   else
     out += "<system-out>" + escaped(measured) + "</system-out>";
   return out + "</testcase>\n";
@@ -65,8 +75,8 @@ std::string junit_xml(const std::vector<JunitSuite>& suites) {
     for (const auto& [variant, why] : s.external_failures) {
       ++t, ++f;
       cases += "    <testcase classname=\"" + escaped(s.name) + "\" name=\"" + escaped(variant) +
-               " external localizer ran\"><failure type=\"external\" message=\"" + escaped(why) + "\">" +
-               escaped(why) + "</failure></testcase>\n";
+               " external localizer ran\"><failure type=\"external\" message=\"" + escaped(why) + "\">" + escaped(why) +
+               "</failure></testcase>\n";
     }
     body += "  <testsuite name=\"" + escaped(s.name) + "\" tests=\"" + std::to_string(t) + "\" failures=\"" +
             std::to_string(f) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\" time=\"" +

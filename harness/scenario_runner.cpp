@@ -36,22 +36,6 @@ std::vector<std::string> variants_for(const Scenario& scenario, const RunOptions
 
 namespace {
 
-// ODOM's tv and rv (m/s, rad/s): the finite difference of two consecutive odometry readings over
-// their stamps. tv = ±|Δxy| / Δt, the chord from the earlier pose to the later, negative when it
-// points behind the earlier pose (reversing); rv = wrap(θ₂ − θ₁) / Δt. No earlier reading, or a
-// stamp not after it, gives 0.
-struct OdomVelocity {
-  double tv_mps = 0.0;
-  double rv_radps = 0.0;
-};
-
-OdomVelocity odometry_velocity(const localizer::Pose2& from, double from_s, const localizer::Pose2& to, double to_s) {
-  const double dt = to_s - from_s;
-  if (!(dt > 0.0)) return {};
-  const localizer::Pose2 d = localizer::between(from, to);
-  return {std::copysign(std::hypot(d.x, d.y), d.x) / dt, localizer::wrap_angle(to.theta - from.theta) / dt};
-}
-
 // sensors.clf: the simulated readings as a CARMEN log, in time order. The robot pose of each line
 // is the odometry (what a real robot would log), the ROBOTLASER1 laser pose that pose ⊕ the mount.
 // A PARAM block first states the mount and the laser, by the names CARMEN's param server gives

@@ -30,8 +30,11 @@ hallway_test(test_sim
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness
-  SOURCES test_harness.cpp
+  SOURCES test_harness.cpp test_external.cpp
   LIBS hallway::harness)
+# The example external localizer that test_external.cpp runs end to end.
+target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")
+add_dependencies(test_harness external_csm)
 
 hallway_test(test_localizer
   SOURCES test_localizer.cpp
@@ -108,3 +111,9 @@ hallway_test(test_scaling
 # A sweep in 4 shards under GNU parallel, merged, equals the unsharded sweep byte for byte.
 add_test(NAME sweep_shards_parallel COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_shards.sh $<TARGET_FILE:hallway>)
 set_tests_properties(sweep_shards_parallel PROPERTIES TIMEOUT 900 COST 30)
+
+# --junit read by a real XML parser (Python's xml.etree), for a run and a short replay.
+add_test(NAME junit_xml
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/junit_check.sh $<TARGET_FILE:hallway> $<TARGET_FILE:external_csm>
+                 ${HALLWAY_DATASETS})
+set_tests_properties(junit_xml PROPERTIES TIMEOUT 600 COST 20)

@@ -1,0 +1,123 @@
+// --external NAME=COMMAND (README, "External localizers"): the example client tracks as well as the
+// variant it wraps, and a child that crashes, hangs, answers garbage or does not exist fails its
+// own variant only, with a message naming it, exit 1; bad --external options are exit 2.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <regex>
+
+#include "cli_support.h"
+#include "test_support.h"
+
+namespace hallway {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string short_run(const test::TempDir& dir) {
+  const std::string path = dir.file("short.yaml");
+  test::write_file(path, "world: " + test::source_path("worlds/office_loop.yaml") +
+                             "\nstart: [2.0, 2.0, 0.0]\nroute:\n  speed_mps: 0.5\n  waypoints: [[8.0, 2.0], [8.0, "
+                             "2.5]]\nvariants: [odometry, csm]\nseeds: 2\n");
+  return path;
+}
+
+// variants.<name>.rmse_translation_m of a metrics.json (-1 when absent).
+double rmse_of(const std::string& metrics, const std::string& name) {
+  const std::regex re("\"" + name + "\": \\{\\s*\"rmse_translation_m\": ([0-9.e-]+)");
+  std::smatch m;
+  return std::regex_search(metrics, m, re) ? std::stod(m[1]) : -1.0;
+}
+
+}  // namespace
+
+TEST_CASE("the example external localizer tracks as well as the csm it wraps", "[external]") {
+  test::TempDir dir("external_ok");
+  const auto [code, err] = test::cli({"run", short_run(dir), "--out", dir.file("out"), "--no-figures", "--variants",
+                                      "csm", "--external", std::string("ext_csm=") + HALLWAY_EXTERNAL_CSM});
+  INFO(err);
+  REQUIRE(code == 0);
+  const std::string metrics = test::read_file(dir.file("out/short/metrics.json"));
+  const double csm = rmse_of(metrics, "csm"), ext = rmse_of(metrics, "ext_csm");
+  INFO(metrics.substr(0, 2000));
+  REQUIRE(csm > 0.0);
+  REQUIRE(ext > 0.0);
+  // The same matcher with the defaults, fed through CARMEN lines (ranges rounded to 1 mm).
+  CHECK(std::abs(ext - csm) <= 0.2 * csm + 0.002);
+  CHECK(fs::exists(dir.file("out/short/ext_csm.tum")));
+  CHECK_THAT(test::read_file(dir.file("out/short/per_scan.csv")), Catch::Contains("ext_csm"));
+  CHECK_THAT(metrics, !Catch::Contains("external_failures"));
+}
+
+TEST_CASE("an external localizer that crashes hangs answers garbage or is missing fails only its own variant",
+          "[external]") {
+  test::TempDir dir("external_bad");
+  const std::string garbage = "while read l; do case $l in ROBOTLASER1*) echo 1 2 nope;; esac; done";
+  const std::string early = "read a; read b; read c; read d; echo 1 2 3; exit 0";  // answers once, then exits
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto [code, err] = test::cli({"run",
+                                      short_run(dir),
+                                      "--out",
+                                      dir.file("out"),
+                                      "--no-figures",
+                                      "--variants",
+                                      "csm",
+                                      "--external-timeout-s",
+                                      "0.5",
+                                      "--external",
+                                      "crash=exit 3",
+                                      "--external",
+                                      "hang=sleep 30",
+                                      "--external",
+                                      "garbage=" + garbage,
+                                      "--external",
+                                      "missing=/no/such/program",
+                                      "--external",
+                                      "early=" + early,
+                                      "--junit",
+                                      dir.file("junit.xml")});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(err);
+  CHECK(code == 1);
+  CHECK(s < 20.0);  // the hanging child was given up on (and killed), not waited for
+  const std::string metrics = test::read_file(dir.file("out/short/metrics.json"));
+  CHECK(rmse_of(metrics, "csm") > 0.0);  // the built-in variant finished
+  CHECK_THAT(metrics, Catch::Contains("\"external_failures\"") && Catch::Contains("\"passed\": false"));
+  CHECK_THAT(metrics, Catch::Contains("external localizer crash (exit 3) closed its output before answering "
+                                      "(exit status 3) at scan 0"));
+  CHECK_THAT(metrics, Catch::Contains("external localizer hang (sleep 30) gave no answer within the timeout"));
+  CHECK_THAT(metrics, Catch::Contains("answered '1 2 nope' at scan 0; expected one line 'X Y THETA'"));
+  CHECK_THAT(metrics, Catch::Contains("exit status 127: command not found?"));
+  CHECK_THAT(metrics, Catch::Contains("external localizer early") && Catch::Contains("at scan 1"));
+  for (const char* name : {"crash", "hang", "garbage", "missing", "early"}) {
+    INFO(name);
+    CHECK(rmse_of(metrics, name) < 0.0);  // left out of the scores
+    CHECK_THAT(test::read_file(dir.file("junit.xml")), Catch::Contains(std::string(name) + " external localizer ran"));
+  }
+  CHECK(fs::is_empty(fs::temp_directory_path()) == false);  // (sanity) and no scratch folder was left behind:
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    CHECK(e.path().filename().string().rfind("hallway-external-", 0) != 0);
+}
+
+TEST_CASE("bad external options are exit 2 naming the option and write nothing", "[external][cli]") {
+  test::TempDir dir("external_args");
+  const std::string sc = short_run(dir);
+  for (const auto& [value, says] :
+       std::vector<std::pair<std::string, std::string>>{{"csm=cat", "is a built-in variant"},
+                                                        {"Ext=cat", "lower-case letters"},
+                                                        {"ext=", "the COMMAND is empty"},
+                                                        {"noequals", "expected NAME=COMMAND"}}) {
+    INFO(value);
+    const auto [code, err] = test::cli({"run", sc, "--out", dir.file("out"), "--external", value});
+    CHECK(code == 2);
+    CHECK_THAT(err, Catch::Contains("option --external") && Catch::Contains(says));
+  }
+  const auto [code, err] =
+      test::cli({"run", sc, "--out", dir.file("out"), "--external", "a=cat", "--external", "a=cat"});
+  CHECK(code == 2);
+  CHECK_THAT(err, Catch::Contains("given twice"));
+  CHECK(test::cli({"run", sc, "--out", dir.file("out"), "--external-timeout-s", "0"}).first == 2);
+  CHECK_FALSE(fs::exists(dir.file("out")));
+}
+
+}  // namespace hallway
