@@ -5,7 +5,7 @@
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
-  nlohmann-json3-dev libcli11-dev parallel)
+  nlohmann-json3-dev libcli11-dev parallel python3)
 case "${1:-}" in
   "") ;;
   --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
