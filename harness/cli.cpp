@@ -228,8 +228,21 @@ LogFaults parse_faults(const Texts& a) {
   return f;
 }
 
+// The dataset folders of a replay, each named by its folder (the outputs' folder name), no name twice.
+std::vector<std::string> dataset_folders(const Texts& a) {
+  if (a.positional.empty()) throw UsageError("replay: give at least one DATASET_DIR (see hallway replay --help)");
+  std::map<std::string, std::string> names;
+  for (const auto& f : a.positional) {
+    const std::string name = fs::path(f).lexically_normal().filename().string();
+    const std::string key = name.empty() ? fs::path(f).lexically_normal().parent_path().filename().string() : name;
+    if (names.count(key)) throw UsageError(f + ": same dataset name as " + names[key] + " (outputs would collide)");
+    names[key] = f;
+  }
+  return a.positional;
+}
+
 int cmd_replay(const Texts& a) {
-  const std::string folder = one_dataset(a, "replay");
+  const std::vector<std::string> folders = dataset_folders(a);
   ReplayOptions options;
   options.externals = parse_externals(a, options.external_timeout_s);
   options.jobs = parse_jobs(a.jobs);
@@ -243,16 +256,25 @@ int cmd_replay(const Texts& a) {
     throw UsageError("--resolution: " + problem);
   options.faults = parse_faults(a);
   if (!a.expect.empty()) options.expect = load_replay_expect(a.expect);
+  if (folders.size() > 1 && !options.expect.dataset.empty())
+    throw UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
+                     "'; replay that dataset alone, or give an --expect file without a dataset key");
   options.figures = !a.no_figures;
   options.skip_bad_lines = a.skip_bad_lines;
   options.unknown_start = a.unknown_start;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  std::cerr << "replaying " << folder << "\n";
-  const ReplayResult r = run_replay(folder, options);
-  print_external_failures(r.dataset, r.external_failures);
-  print_replay(r, options.out / r.dataset);
-  if (!a.junit.empty()) write_text_file(a.junit, junit_xml({{r.dataset, r.checks, r.external_failures, r.wall_s}}));
-  return r.passed ? kOk : kBoundFailed;
+  bool all_passed = true;
+  std::vector<JunitSuite> suites;
+  for (const auto& folder : folders) {
+    std::cerr << "replaying " << folder << "\n";
+    const ReplayResult r = run_replay(folder, options);
+    print_external_failures(r.dataset, r.external_failures);
+    print_replay(r, options.out / r.dataset);
+    suites.push_back({r.dataset, r.checks, r.external_failures, r.wall_s});
+    all_passed = all_passed && r.passed;
+  }
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
+  return all_passed ? kOk : kBoundFailed;
 }
 
 Dataset dataset_for_bench(const Texts& a, const std::string& command) {
@@ -399,7 +421,7 @@ void add_replay(CLI::App& app, Texts& t) {
                                    "its even-numbered keyframes and writes <out>/<folder name>/. Scores: "
                                    "APE at the odd-numbered keyframes, the benchmark relations, time per "
                                    "pose, matching rate.");
-  c->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  c->add_option("DATASET_DIR", t.positional, "dataset folders, each replayed in turn")->type_name("");
   text(c, "--out", t.out, "DIR results folder (default: results)", "Output");
   c->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
   text(c, "--expect", t.expect, "FILE.yaml bounds on the figures (exit 1 when one fails)", "Output");

@@ -26,10 +26,18 @@ run_code=$?
 "$hallway" replay "$datasets/aces" --out "$work/out" --no-figures --every 50 --variants csm \
   --expect tests/expect/replay_aces.yaml --external "ext_csm=$external" --junit "$work/replay.xml" >/dev/null 2>&1
 replay_code=$?
+# Two datasets in one replay: one suite each (no bounds; the crashing localizer fails in both). The
+# second is ACES again under another name, which is cheaper than another log.
+ln -s "$(cd "$datasets/aces" && pwd)" "$work/aces_again"
+"$hallway" replay "$datasets/aces" "$work/aces_again" --out "$work/out2" --no-figures --every 100 --variants csm \
+  --external "crash=exit 3" --junit "$work/two.xml" >/dev/null 2>&1
+two_code=$?
 set -e
+[ "$two_code" = 1 ] || { echo "junit_check: two-dataset replay exit $two_code, expected 1"; exit 1; }
+[ -s "$work/out2/aces/metrics.json" ] && [ -s "$work/out2/aces_again/metrics.json" ]
 [ "$run_code" = 1 ] || { echo "junit_check: run exit $run_code, expected 1"; exit 1; }
 [ "$replay_code" = 1 ] || { echo "junit_check: replay exit $replay_code, expected 1"; exit 1; }
-python3 - "$work/run.xml" "$work/replay.xml" <<'PY'
+python3 - "$work/run.xml" "$work/replay.xml" "$work/two.xml" <<'PY'
 import sys
 import xml.etree.ElementTree as ET
 
@@ -62,6 +70,9 @@ skipped = [c for c in tc if c.find("skipped") is not None]
 assert len(skipped) > 0  # bounds on variants that did not run (only csm and ext_csm did)
 assert any(c.get("name") == "csm relations_count >= 1277" for c in failed), [c.get("name") for c in failed]
 assert all(c.get("classname") == "aces" for c in tc)
+two = ET.parse(sys.argv[3]).getroot()
+assert [s.get("name") for s in two.findall("testsuite")] == ["aces", "aces_again"]
+assert all(s.find("testcase/failure") is not None for s in two.findall("testsuite"))
 print("junit_check: %d run cases, %d replay cases (%d failed, %d skipped) parsed" %
       (len(cases(sys.argv[1], "short")[0]), len(tc), len(failed), len(skipped)))
 PY
