@@ -2,6 +2,7 @@ add_library(hallway_harness
   bench.cpp
   carmen_log.cpp
   cli.cpp
+  cli_commands.cpp
   dataset.cpp
   external_localizer.cpp
   junit.cpp
