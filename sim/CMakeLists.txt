@@ -7,7 +7,9 @@ add_library(hallway_sim
   simulation.cpp
   wheel_odometry.cpp
   world.cpp
+  world_keys.cpp
   world_loader.cpp
+  yaml_keys.cpp
   yaml_reader.cpp
 )
 add_library(hallway::sim ALIAS hallway_sim)

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "localizer/pose2.h"
+#include "sim/world_keys.h"
 #include "sim/yaml_reader.h"
 
 namespace hallway::sim {
@@ -68,17 +69,17 @@ std::optional<std::pair<std::uint64_t, std::uint64_t>> image_header_size(const f
 
 localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) {
   const std::string image = y.required_string("image");
-  const double resolution = y.required_number("resolution", 0.001, 10.0);
+  const double resolution = y.required_number("resolution");
   if (resolution < kMinFeature)
     y.fail("resolution", "occupied cells become Box2D boxes, so a cell must be at least " + kMinFeatureText + "; got " +
                              std::to_string(resolution));
   const std::vector<double> origin = y.numbers("origin", 3);
   if (std::abs(origin[0]) > kMaxExtent || std::abs(origin[1]) > kMaxExtent)
     y.fail("origin", "coordinates must be within ±10000 m");
-  const double occupied_thresh = y.number("occupied_thresh", 0.65, 0.0, 1.0);
-  const double free_thresh = y.number("free_thresh", 0.196, 0.0, 1.0);
-  const bool negate = y.integer("negate", 0, 0, 1) == 1;
-  y.choice("mode", "trinary", {"trinary", "scale", "raw"});
+  const double occupied_thresh = y.number("occupied_thresh");
+  const double free_thresh = y.number("free_thresh");
+  const bool negate = y.integer("negate") == 1;
+  y.choice("mode");
   if (free_thresh > occupied_thresh) y.fail("free_thresh", "must not exceed occupied_thresh");
   if (origin[2] != 0.0)
     y.fail("origin", "a rotated map origin (yaw != 0) is not supported; got yaw " + std::to_string(origin[2]));
@@ -124,17 +125,17 @@ WallDef read_wall(YamlMap& y) {
   w.from = checked_point(y, "from");
   w.to = checked_point(y, "to");
   if ((w.to - w.from).norm() < kMinFeature) y.fail("to", "a wall must be at least " + kMinFeatureText + " long");
-  w.thickness_m = y.number("thickness", 0.2, 0.0, 5.0, true);
+  w.thickness_m = y.number("thickness", w.thickness_m);
   if (w.thickness_m < kMinFeature) y.fail("thickness", "must be at least " + kMinFeatureText);
-  const std::string side = y.choice("side", "center", {"left", "right", "center"});
+  const std::string side = y.choice("side");
   w.side = side == "left" ? WallDef::Side::kLeft : side == "right" ? WallDef::Side::kRight : WallDef::Side::kCenter;
   const double length = (w.to - w.from).norm();
   for (auto& o : y.maps("openings")) {
     OpeningDef d;
     d.at_m = o.required_number("at", 0.0, length);
-    d.width_m = o.number("width", 0.9, 0.0, length, true);
-    d.recess_m = o.number("recess", 0.0, 0.0, 5.0);
-    d.leaf_thickness_m = o.number("leaf_thickness", 0.05, 0.0, 1.0, true);
+    d.width_m = o.number("width", d.width_m, 0.0, length, true);
+    d.recess_m = o.number("recess", d.recess_m);
+    d.leaf_thickness_m = o.number("leaf_thickness", d.leaf_thickness_m);
     if (d.at_m - 0.5 * d.width_m < -1e-9 || d.at_m + 0.5 * d.width_m > length + 1e-9)
       o.fail("at", "the opening must lie within the wall (length " + std::to_string(length) + " m)");
     if (d.recess_m > 0.0 && w.side == WallDef::Side::kCenter)
@@ -205,14 +206,15 @@ localizer::ConvexPolygon read_polygon(YamlMap& y) {
 }  // namespace
 
 localizer::OccupancyGrid load_ros_map(const std::string& yaml_path) {
-  YamlMap y(load_yaml_file(yaml_path), yaml_path);
+  YamlMap y(load_yaml_file(yaml_path), yaml_path, "", &map_server_keys());
   auto grid = read_ros_map(y, yaml_path);
   y.finish();
   return grid;
 }
 
 WorldDef load_world(const std::string& path) {
-  YamlMap y(load_yaml_file(path), path);
+  const YAML::Node root = load_yaml_file(path);
+  YamlMap y(root, path, "", root["image"] ? &world_map_server_keys() : &world_keys());
   WorldDef world;
   world.file = path;
   world.name = y.string("name", fs::path(path).stem().string());
@@ -236,14 +238,14 @@ void read_primitives(YamlMap& y, localizer::Geometry& geometry) {
     const Eigen::Vector2d c = checked_point(b, "center");
     const Eigen::Vector2d size = b.vec2("size");
     if (!(size.minCoeff() >= kMinFeature)) b.fail("size", "both sides must be at least " + kMinFeatureText);
-    const double yaw = localizer::deg_to_rad(b.number("yaw_deg", 0.0, -360.0, 360.0));
+    const double yaw = localizer::deg_to_rad(b.number("yaw_deg"));
     b.finish();
     geometry.polygons.push_back(localizer::make_box(c, size, yaw));
   }
   for (auto& c : y.maps("cylinders")) {
     localizer::Circle circle;
     circle.center = checked_point(c, "center");
-    circle.radius_m = c.required_number("radius", 0.0, 100.0, true);
+    circle.radius_m = c.required_number("radius");
     c.finish();
     geometry.circles.push_back(circle);
   }

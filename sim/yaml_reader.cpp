@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <yaml-cpp/depthguard.h>
 
@@ -53,8 +54,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
 }
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string where)
-    : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)) {
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string where, const KeyBlock* keys)
+    : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)), keys_(keys) {
   if (!node_.IsMap()) {
     throw ConfigError(file_ + ":" + std::to_string(node_.Mark().line + 1) + ": " +
                       (where_.empty() ? "document" : "key '" + where_ + "'") + ": expected a map, got " + show(node_));
@@ -78,9 +79,76 @@ void YamlMap::fail_at(const YAML::Node& at, const std::string& key, const std::s
 bool YamlMap::has(const std::string& key) const { return bool(node_[key]); }
 
 YAML::Node YamlMap::node(const std::string& key) {
-  used_.insert(key);
+  mark(key);
   return node_[key];
 }
+
+bool YamlMap::present(const std::string& key) {
+  mark(key);
+  return has(key);
+}
+
+// A loader asking for a key its block has no row for is a bug of the loader or the table, not of
+// the user's file: the table would then not list every accepted key.
+const KeySpec& YamlMap::spec(const std::string& key) const {
+  if (!keys_) throw std::logic_error("key table: no block for '" + key_path(key) + "'");
+  const KeySpec* k = keys_->find(key);
+  if (!k) throw std::logic_error("key table: block '" + keys_->id + "' has no row for key '" + key + "'");
+  return *k;
+}
+
+void YamlMap::mark(const std::string& key) {
+  if (keys_) spec(key);
+  used_.insert(key);
+}
+
+const KeySpec& YamlMap::ranged(const std::string& key) const {
+  const KeySpec& k = spec(key);
+  if (!k.has_range) throw std::logic_error("key table: key '" + key_path(key) + "' has no range");
+  return k;
+}
+
+const KeyBlock* YamlMap::child(const std::string& key) const { return keys_ ? spec(key).block : nullptr; }
+
+double YamlMap::number(const std::string& key, double fallback) {
+  const KeySpec& k = ranged(key);
+  return number(key, fallback, k.lo, k.hi, k.lo_open);
+}
+
+double YamlMap::number(const std::string& key) {
+  const KeySpec& k = ranged(key);
+  if (!k.default_number) throw std::logic_error("key table: key '" + key_path(key) + "' has no default");
+  return number(key, *k.default_number);
+}
+
+double YamlMap::required_number(const std::string& key) {
+  const KeySpec& k = ranged(key);
+  return required_number(key, k.lo, k.hi, k.lo_open);
+}
+
+double YamlMap::degrees(const std::string& key, double fallback_rad) {
+  const KeySpec& k = ranged(key);
+  return degrees(key, fallback_rad, k.lo, k.hi, k.lo_open);
+}
+
+double YamlMap::degrees(const std::string& key) { return localizer::deg_to_rad(number(key)); }
+
+int YamlMap::integer(const std::string& key, int fallback) {
+  const KeySpec& k = ranged(key);
+  return integer(key, fallback, int(k.lo), int(k.hi));
+}
+
+int YamlMap::integer(const std::string& key) {
+  const KeySpec& k = ranged(key);
+  if (!k.default_number) throw std::logic_error("key table: key '" + key_path(key) + "' has no default");
+  return integer(key, int(*k.default_number));
+}
+
+std::string YamlMap::choice(const std::string& key, const std::string& fallback) {
+  return choice(key, fallback, spec(key).names);
+}
+
+std::string YamlMap::choice(const std::string& key) { return choice(key, spec(key).default_text); }
 
 double YamlMap::to_number(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) fail_at(n, key, "expected a number, got " + show(n));
@@ -93,7 +161,7 @@ double YamlMap::to_number(const YAML::Node& n, const std::string& key) const {
 
 double YamlMap::number(const std::string& key, double fallback, double lo, double hi, bool lo_open) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return fallback;
   }
   return required_number(key, lo, hi, lo_open);
@@ -117,7 +185,7 @@ double YamlMap::degrees(const std::string& key, double fallback_rad, double lo_d
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return fallback;
   }
   const YAML::Node n = node(key);
@@ -131,7 +199,7 @@ int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
 
 bool YamlMap::boolean(const std::string& key, bool fallback) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return fallback;
   }
   const YAML::Node n = node(key);
@@ -145,7 +213,7 @@ bool YamlMap::boolean(const std::string& key, bool fallback) {
 
 std::string YamlMap::string(const std::string& key, const std::string& fallback) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return fallback;
   }
   return required_string(key);
@@ -199,12 +267,12 @@ Eigen::Vector2d YamlMap::vec2(const std::string& key) {
 YamlMap YamlMap::map(const std::string& key) {
   const YAML::Node n = node(key);
   if (!n) fail(key, "missing; expected a map");
-  return YamlMap(n, file_, key_path(key));
+  return YamlMap(n, file_, key_path(key), child(key));
 }
 
 std::optional<YamlMap> YamlMap::optional_map(const std::string& key) {
   if (!has(key)) {
-    used_.insert(key);
+    mark(key);
     return std::nullopt;
   }
   return map(key);
@@ -216,7 +284,7 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) {
   if (!n) return out;
   if (!n.IsSequence()) fail_at(n, key, "expected a list of maps, got " + show(n));
   for (std::size_t i = 0; i < n.size(); ++i)
-    out.emplace_back(n[i], file_, key_path(key) + "[" + std::to_string(i) + "]");
+    out.emplace_back(n[i], file_, key_path(key) + "[" + std::to_string(i) + "]", child(key));
   return out;
 }
 

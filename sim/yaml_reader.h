@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/config_error.h"
+#include "sim/yaml_keys.h"
 
 namespace hallway::sim {
 
@@ -27,17 +28,33 @@ YAML::Node load_yaml_file(const std::string& path);
 
 class YamlMap {
  public:
-  // node must be a map; context is the path of the file (and the key path, for messages).
-  YamlMap(YAML::Node node, std::string file, std::string where = "");
+  // node must be a map; context is the path of the file (and the key path, for messages). With
+  // keys (yaml_keys.h), every key asked for must have a row there, sub-maps get the row's block,
+  // and the overloads without a range below take range, choices and default from the row.
+  YamlMap(YAML::Node node, std::string file, std::string where = "", const KeyBlock* keys = nullptr);
+  void use_keys(const KeyBlock& keys) { keys_ = &keys; }
+  const KeyBlock* keys() const { return keys_; }
 
   bool has(const std::string& key) const;
   YAML::Node node(const std::string& key);  // marks the key as used; null node when absent
+  bool present(const std::string& key);      // marks the key as used; whether it is there
 
   double number(const std::string& key, double fallback, double lo, double hi, bool lo_open = false);
   double required_number(const std::string& key, double lo, double hi, bool lo_open = false);
   // An angle given in degrees under key, returned in radians; fallback and result in radians.
   double degrees(const std::string& key, double fallback_rad, double lo_deg, double hi_deg, bool lo_open = false);
   int integer(const std::string& key, int fallback, int lo, int hi);
+  // The same with the key table's range (and its default when no fallback is given).
+  double number(const std::string& key, double fallback);
+  double number(const std::string& key);
+  double required_number(const std::string& key);
+  double degrees(const std::string& key, double fallback_rad);
+  double degrees(const std::string& key);
+  int integer(const std::string& key, int fallback);
+  int integer(const std::string& key);
+  std::string choice(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key);
+  const KeySpec& spec(const std::string& key) const;  // the key's row; logic_error without one
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string required_string(const std::string& key);
@@ -58,12 +75,16 @@ class YamlMap {
 
  private:
   std::string key_path(const std::string& key) const;
+  void mark(const std::string& key);  // used, after checking the key table has it
+  const KeySpec& ranged(const std::string& key) const;
+  const KeyBlock* child(const std::string& key) const;
   double to_number(const YAML::Node& n, const std::string& key) const;
 
   YAML::Node node_;
   std::string file_;
   std::string where_;
   std::set<std::string> used_;
+  const KeyBlock* keys_ = nullptr;
 };
 
 // A list [x, y] (or a longer fixed-size list) of numbers, with a message naming key on failure.

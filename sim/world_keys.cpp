@@ -1,0 +1,186 @@
+#include "sim/world_keys.h"
+
+#include <box2d/b2_settings.h>
+
+#include <string>
+
+#include "sim/world.h"
+
+namespace hallway::sim {
+namespace {
+
+using K = KeySpec;
+
+// A wall of a ±10000 m world is at most this long (its diagonal), m.
+constexpr double kMaxWallLength = 28285.0;
+const char* const kMinFeatureNote = "at least 0.02 m (Box2D welds shorter edges)";
+const char* const kExtentNote = "coordinates within ±10000 m";
+
+const KeyBlock& opening_keys() {
+  static const OpeningDef d;
+  static const KeyBlock b{"walls.openings",
+                          "A door or gap in the wall, placed along it",
+                          {
+                              K::number("at", "m", 0.0)
+                                  .must()
+                                  .in(0.0, kMaxWallLength)
+                                  .within("at most the wall's length; the opening must lie within the wall")
+                                  .about("distance of the opening's centre from the wall's `from` end")
+                                  .eg("1.5"),
+                              K::number("width", "m", d.width_m)
+                                  .above(0.0, kMaxWallLength)
+                                  .within(std::string("at most the wall's length, and ") + kMinFeatureNote)
+                                  .about("width of the opening along the wall")
+                                  .eg("1.2"),
+                              K::number("recess", "m", d.recess_m)
+                                  .in(0.0, 5.0)
+                                  .also(std::string("0 or ") + kMinFeatureNote + "; needs the wall's side")
+                                  .about("> 0: a closed door set back this far behind the wall face; 0: an open gap")
+                                  .eg("0.15"),
+                              K::number("leaf_thickness", "m", d.leaf_thickness_m)
+                                  .above(0.0, 1.0)
+                                  .also(kMinFeatureNote)
+                                  .about("thickness of the door leaf of a recessed door")
+                                  .eg("0.04"),
+                          }};
+  return b;
+}
+
+const KeyBlock& wall_keys() {
+  static const WallDef w;
+  static const KeyBlock b{
+      "walls",
+      "A straight wall: its face runs from `from` to `to`, its body lies on `side` of that line",
+      {
+          K::numbers("from", 2, "m").must().also(kExtentNote).about("start of the wall face [x, y]").eg("[0, 1.1]"),
+          K::numbers("to", 2, "m")
+              .must()
+              .also(std::string(kExtentNote) + "; the wall " + kMinFeatureNote + " long")
+              .about("end of the wall face [x, y]")
+              .eg("[70, 1.1]"),
+          K::number("thickness", "m", w.thickness_m)
+              .above(0.0, 5.0)
+              .also(kMinFeatureNote)
+              .about("thickness of the wall's body behind its face")
+              .eg("0.1"),
+          K::choice("side", "center", {"left", "right", "center"})
+              .about("where the body lies, walking from -> to (center: on both sides of the line)")
+              .eg("left"),
+          K::maps("openings", opening_keys()).about("doors and gaps; they must not overlap").eg("[{at: 5, width: 1}]"),
+      }};
+  return b;
+}
+
+const KeyBlock& box_keys() {
+  static const KeyBlock b{
+      "boxes",
+      "A rectangular obstacle",
+      {
+          K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[12.5, -0.65]"),
+          K::numbers("size", 2, "m").must().also(kMinFeatureNote).about("[length, width]").eg("[0.5, 0.5]"),
+          K::number("yaw_deg", "deg", 0.0).in(-360.0, 360.0).about("rotation counter-clockwise").eg("8"),
+      }};
+  return b;
+}
+
+const KeyBlock& cylinder_keys() {
+  static const KeyBlock b{
+      "cylinders",
+      "A round obstacle (a pillar, a bin)",
+      {
+          K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[27.5, 0.8]"),
+          K::number("radius", "m", 0.0).must().above(0.0, 100.0).about("radius").eg("0.15"),
+      }};
+  return b;
+}
+
+const KeyBlock& polygon_keys() {
+  static const KeyBlock b{"polygons",
+                          "A convex polygon obstacle (split a concave one into several)",
+                          {
+                              K::points("points", "m")
+                                  .must()
+                                  .also("3 to " + std::to_string(b2_maxPolygonVertices) +
+                                        " points, convex, every edge " + kMinFeatureNote + "; " + kExtentNote)
+                                  .about("the corners [[x, y], ...], in either turning direction")
+                                  .eg("[[0, 0], [1, 0], [0.5, 1]]"),
+                          }};
+  return b;
+}
+
+std::vector<KeySpec> primitive_rows() {
+  return {
+      K::maps("walls", wall_keys()).about("straight walls").eg("[{from: [0, 1], to: [10, 1]}]"),
+      K::maps("boxes", box_keys()).about("rectangular obstacles").eg("[{center: [2, 0], size: [0.5, 0.5]}]"),
+      K::maps("cylinders", cylinder_keys()).about("round obstacles").eg("[{center: [3, 0.5], radius: 0.2}]"),
+      K::maps("polygons", polygon_keys()).about("convex obstacles").eg("[{points: [[0, 0], [1, 0], [0.5, 1]]}]"),
+  };
+}
+
+KeySpec name_row() {
+  return K::text("name", "")
+      .no_default()
+      .about("the world's name in reports (default: the file name without .yaml)")
+      .eg("corridor70");
+}
+
+// map_server's own keys (http://wiki.ros.org/map_server, "YAML format"); its defaults for the
+// thresholds, since a map_server YAML may leave them out.
+std::vector<KeySpec> map_server_rows() {
+  return {
+      K::text("image", "").must().about("the PGM or PNG image, relative to the YAML's folder").eg("office_map.pgm"),
+      K::number("resolution", "m", 0.0)
+          .must()
+          .in(0.001, 10.0)
+          .also(std::string("a cell ") + kMinFeatureNote + "; the image within ±10000 m and 10^8 cells")
+          .about("size of one pixel (cell)")
+          .eg("0.05"),
+      K::numbers("origin", 3, "m, m, rad")
+          .must()
+          .also("x and y within ±10000 m; yaw must be 0 (a rotated origin is not supported)")
+          .about("pose of the lower-left pixel [x, y, yaw]")
+          .eg("[-10, -10, 0]"),
+      K::number("occupied_thresh", "", 0.65).in(0.0, 1.0).about("occupancy above this: occupied").eg("0.7"),
+      K::number("free_thresh", "", 0.196)
+          .in(0.0, 1.0)
+          .also("at most occupied_thresh")
+          .about("occupancy below this: free (between the thresholds: unknown)")
+          .eg("0.25"),
+      K::integer("negate", 0).in(0, 1).about("1: white is occupied (occupancy = value / 255)").eg("1"),
+      K::choice("mode", "trinary", {"trinary", "scale", "raw"})
+          .about("map_server's interpretation; read for compatibility, every mode is read as trinary")
+          .eg("scale"),
+  };
+}
+
+}  // namespace
+
+const KeyBlock& primitive_keys() {
+  static const KeyBlock b{"clutter", "Static shapes as in a world file", primitive_rows()};
+  return b;
+}
+
+const KeyBlock& world_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock w{"world", "A world of primitives (give walls, boxes, cylinders or polygons, at least one)", {name_row()}};
+    for (auto& k : primitive_rows()) w.keys.push_back(k);
+    return w;
+  }();
+  return b;
+}
+
+const KeyBlock& world_map_server_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock w{"world (map_server)", "A world given as a ROS map_server map (a world with `image:`)", {name_row()}};
+    for (auto& k : map_server_rows()) w.keys.push_back(k);
+    return w;
+  }();
+  return b;
+}
+
+const KeyBlock& map_server_keys() {
+  static const KeyBlock b{"map_server", "A ROS map_server YAML", map_server_rows()};
+  return b;
+}
+
+}  // namespace hallway::sim
