@@ -10,6 +10,7 @@ add_library(hallway_harness
   relocalize_bench.cpp
   scaling_bench.cpp
   keyframe_map.cpp
+  localizer_keys.cpp
   localizer_settings.cpp
   log_faults.cpp
   metrics.cpp
@@ -23,6 +24,8 @@ add_library(hallway_harness
   report.cpp
   run_loop.cpp
   scenario.cpp
+  scenario_disturbance_keys.cpp
+  scenario_keys.cpp
   scenario_disturbances.cpp
   scenario_runner.cpp
   staged_dir.cpp

@@ -8,8 +8,10 @@
 // on top of the previous result, so a repeated key takes its last value.
 //
 // localizer_keys() is the one table of the block's keys: the writer of `localizer_config` in
-// metrics.json and the bench JSON lists exactly its rows, and a test checks that every row is
-// accepted by --set and reads back what was set, and that every key the reader accepts has a row.
+// metrics.json and the bench JSON lists exactly its rows, the reader (read_localizer) takes each
+// key's range from its row through localizer_block(), and docs/yaml-reference.md and the JSON
+// Schemas are printed from it (tools/gen_docs.cpp). A test checks that every row is accepted by
+// --set and reads back what was set, and that every key the reader accepts has a row.
 #pragma once
 
 #include <string>
@@ -18,6 +20,7 @@
 
 #include "harness/json.h"
 #include "localizer/variants.h"
+#include "sim/yaml_keys.h"
 
 namespace hallway::harness {
 
@@ -34,10 +37,15 @@ struct LocalizerKey {
   std::string key;                               // full dotted name, e.g. "localizer.csm.linear_window_m"
   SettingValue (*get)(const LocalizerBlock& b);  // the value as YAML would give it
   std::string example;                           // a legal value unlike the default (for the round-trip test)
+  sim::KeySpec spec;  // type, unit, range and doc; its name and default come from key and get
 };
 
 // Every key of the block, in the order of the YAML reader.
 const std::vector<LocalizerKey>& localizer_keys();
+
+// The rows as the key table's blocks: `localizer` (its keys and one map per section) and
+// `localizer.csm`, `localizer.gate`, ... Defaults are get(LocalizerBlock{}), the structs' own.
+const sim::KeyBlock& localizer_block();
 
 // Applies "KEY=VALUE" settings in order. Throws sim::ConfigError with one message naming the
 // option, the key and what is allowed ("option --set localizer.csm.x=1: key 'localizer.csm.x':

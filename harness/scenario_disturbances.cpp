@@ -32,12 +32,10 @@ void check_body_position(YamlMap& y, const std::string& key, const Eigen::Vector
 
 namespace {
 
-constexpr double kMaxRunSeconds = 86400.0;
-
 sim::TimeWindow read_window(YamlMap& y) {
   sim::TimeWindow w;
-  w.at_s = y.required_number("at_s", 0.0, kMaxRunSeconds);
-  w.duration_s = y.required_number("duration_s", 0.0, 3600.0, true);
+  w.at_s = y.required_number("at_s");
+  w.duration_s = y.required_number("duration_s");
   return w;
 }
 
@@ -49,10 +47,10 @@ void read_people(YamlMap& y, Scenario& sc, const WorldExtent& extent) {
     person.to = p.vec2("to");
     if (!extent.contains(person.to)) p.fail("to", "outside the world's extent " + extent.text);
     if ((person.to - person.from).norm() < 0.1) p.fail("to", "a walk must be at least 0.1 m long");
-    person.speed_mps = p.number("speed_mps", person.speed_mps, 0.0, 3.0, true);
-    person.radius_m = p.number("radius_m", person.radius_m, 0.05, 1.0);
-    person.start_s = p.number("start_s", person.start_s, 0.0, kMaxRunSeconds);
-    person.pause_s = p.number("pause_s", person.pause_s, 0.0, 3600.0);
+    person.speed_mps = p.number("speed_mps", person.speed_mps);
+    person.radius_m = p.number("radius_m", person.radius_m);
+    person.start_s = p.number("start_s", person.start_s);
+    person.pause_s = p.number("pause_s", person.pause_s);
     p.finish();
     sc.sim.people.push_back(person);
   }
@@ -66,39 +64,39 @@ void read_faults(YamlMap y, sim::Faults& f) {
   for (auto& d : y.maps("dust")) {
     sim::DustBurst b;
     b.window = read_window(d);
-    b.fraction = d.number("fraction", b.fraction, 0.0, 1.0, true);
-    b.max_range_m = d.number("max_range_m", b.max_range_m, 0.0, 100.0, true);
+    b.fraction = d.number("fraction", b.fraction);
+    b.max_range_m = d.number("max_range_m", b.max_range_m);
     d.finish();
     f.dust.push_back(b);
   }
   for (auto& s : y.maps("wheel_slip")) {
     sim::WheelSlip w;
     w.window = read_window(s);
-    w.slip = s.number("slip", w.slip, 0.0, 1.0, true);
+    w.slip = s.number("slip", w.slip);
     s.finish();
     f.wheel_slip.push_back(w);
   }
   for (auto& p : y.maps("push")) {
     sim::Push push;
     push.window = read_window(p);
-    push.v_mps = p.number("v_mps", push.v_mps, -0.7, 0.7);
-    push.w_rad_s = deg_to_rad(p.number("w_deg_s", 0.0, -180.0, 180.0));
+    push.v_mps = p.number("v_mps", push.v_mps);
+    push.w_rad_s = p.degrees("w_deg_s", push.w_rad_s);
     p.finish();
     f.push.push_back(push);
   }
   // The replay fault of the same name (hallway replay --beam-dropout).
-  f.beam_dropout = y.number("beam_dropout", 0.0, 0.0, 0.999);
+  f.beam_dropout = y.number("beam_dropout", f.beam_dropout);
   y.finish();
 }
 
 void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
-  if (y.choice("source", "world", {"world", "mapping_drive"}) == "world") {
+  if (y.choice("source") == "world") {
     y.finish();
     return;
   }
   sim::MappingDrive d;
   d.start = sc.sim.start;
-  if (y.has("start")) {
+  if (y.present("start")) {
     const auto s = y.numbers("start", 3);
     d.start = {s[0], s[1], deg_to_rad(s[2])};
     check_body_position(y, "start", d.start.translation(), sc.world, extent);
@@ -115,11 +113,11 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
   }
   if (d.waypoints.empty()) y.fail("waypoints", "the mapping drive needs waypoints (the route has none)");
   d.speed_mps = y.number("speed_mps", d.speed_mps, 0.0, sc.sim.robot.max_speed_mps, true);
-  d.seed = std::uint64_t(y.integer("seed", int(d.seed), 0, 2147483647));
-  d.scan_spacing_m = y.number("scan_spacing_m", d.scan_spacing_m, 0.01, 10.0);
-  d.translation_sigma_m = y.number("translation_sigma_m", d.translation_sigma_m, 0.0, 1.0);
-  d.rotation_sigma_rad = y.degrees("rotation_sigma_deg", d.rotation_sigma_rad, 0.0, 10.0);
-  d.correlation_m = y.number("correlation_m", d.correlation_m, 0.0, 1e4, true);
+  d.seed = std::uint64_t(y.integer("seed", int(d.seed)));
+  d.scan_spacing_m = y.number("scan_spacing_m", d.scan_spacing_m);
+  d.translation_sigma_m = y.number("translation_sigma_m", d.translation_sigma_m);
+  d.rotation_sigma_rad = y.degrees("rotation_sigma_deg", d.rotation_sigma_rad);
+  d.correlation_m = y.number("correlation_m", d.correlation_m);
   y.finish();
   sc.mapping_drive = d;
 }
