@@ -34,6 +34,7 @@ add_subdirectory(localizer)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(harness)
+add_subdirectory(tools)
 
 if(HALLWAY_BUILD_TESTS)
   enable_testing()
