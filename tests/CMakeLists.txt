@@ -57,6 +57,14 @@ hallway_test(test_replay
   SOURCES test_replay.cpp
   LIBS hallway::harness)
 
+# The key table against the loaders, the committed reference and schemas, and the example files.
+hallway_test(test_yaml_keys
+  SOURCES test_yaml_keys.cpp test_yaml_docs.cpp
+  LIBS hallway::harness)
+
+# docs/yaml-reference.md and docs/*.schema.json are what hallway_docs prints from the key table.
+add_test(NAME docs_up_to_date COMMAND hallway_docs --check ${PROJECT_SOURCE_DIR}/docs)
+
 hallway_test(test_mapping
   SOURCES test_mapping.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
