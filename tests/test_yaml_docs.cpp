@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness/replay_expect.h"
 #include "harness/scenario_keys.h"
 #include "json_schema_lite.h"
 #include "sim/world_keys.h"
@@ -91,6 +92,8 @@ TEST_CASE("the committed JSON Schemas hold every key with the table's default ra
   const Json world = read_json(kSource / "docs/hallway-world.schema.json");
   check_block_schema(sim::world_map_server_keys(), world["then"], "world (map_server)");
   check_block_schema(sim::world_keys(), world["else"], "world");
+  const Json expect = read_json(kSource / "docs/hallway-replay-expect.schema.json");
+  check_block_schema(harness::replay_expect_keys(), expect, "replay expect");
 }
 
 TEST_CASE("the committed reference documents every key of every block with its default and range", "[keys][docs]") {
@@ -99,6 +102,7 @@ TEST_CASE("the committed reference documents every key of every block with its d
   blocks_of(harness::scenario_keys(), blocks);
   blocks_of(sim::world_keys(), blocks);
   blocks_of(sim::world_map_server_keys(), blocks);
+  blocks_of(harness::replay_expect_keys(), blocks);
   for (const auto* b : blocks) {
     const std::size_t at = doc.find("### `" + b->id + "`\n");
     INFO("block " << b->id);
@@ -116,11 +120,13 @@ TEST_CASE("the committed reference documents every key of every block with its d
   }
 }
 
-TEST_CASE("the example scenarios and worlds are valid by the JSON Schemas", "[keys][docs]") {
+TEST_CASE("the example scenarios worlds and replay bounds are valid by the JSON Schemas", "[keys][docs]") {
   const Json scenario = read_json(kSource / "docs/hallway-scenario.schema.json");
   const Json world = read_json(kSource / "docs/hallway-world.schema.json");
+  const Json expect = read_json(kSource / "docs/hallway-replay-expect.schema.json");
   std::size_t files = 0;
-  for (const auto& [folder, schema] : {std::pair{"scenarios", &scenario}, std::pair{"worlds", &world}}) {
+  for (const auto& [folder, schema] :
+       {std::pair{"scenarios", &scenario}, std::pair{"worlds", &world}, std::pair{"tests/expect", &expect}}) {
     for (const auto& e : fs::directory_iterator(kSource / folder)) {
       if (e.path().extension() != ".yaml") continue;
       const auto problems = problems_of(*schema, yaml_file_json(e.path()));
@@ -129,7 +135,7 @@ TEST_CASE("the example scenarios and worlds are valid by the JSON Schemas", "[ke
       ++files;
     }
   }
-  CHECK(files >= 13);
+  CHECK(files >= 14);
   for (const char* f : test::kScenarioFixtures) CHECK(problems_of(scenario, tools::yaml_text_to_json(f)).empty());
   CHECK(problems_of(world, tools::yaml_text_to_json(test::kWorldFixture)).empty());
 }

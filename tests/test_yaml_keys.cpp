@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/replay_expect.h"
 #include "harness/scenario.h"
 #include "harness/scenario_keys.h"
 #include "sim/config_error.h"
@@ -77,6 +78,13 @@ Loader map_server_loader() {
   return {"map_server", {root}, [](const YAML::Node& r) {
             return error_of([&] { sim::load_ros_map(write_temp("map.yaml", r)); });
           }};
+}
+
+Loader replay_expect_loader() {
+  return {
+      "replay expect",
+      {YAML::Load("dataset: aces\nmargin: m\ncsm: {max_ape_rmse_translation_m: 1}\n")},
+      [](const YAML::Node& r) { return error_of([&] { harness::load_replay_expect(write_temp("expect.yaml", r)); }); }};
 }
 
 std::vector<Place> places(const Loader& l, const std::vector<const sim::KeyBlock*>& roots) {
@@ -154,7 +162,10 @@ void check_key(const Loader& l, const Place& p, const KeySpec& k) {
   switch (k.type) {
     case KeyType::kNumber:
     case KeyType::kInteger:
-      check_range(l, p, k);
+      if (k.has_range)
+        check_range(l, p, k);
+      else  // any finite number
+        check_refused(l, p, k, "not_a_number");
       break;
     case KeyType::kBoolean:
       check_accepted(l, p, k, "true", true);
@@ -210,7 +221,8 @@ struct Case {
 std::vector<Case> cases() {
   return {{scenario_loader(), {&harness::scenario_keys(), &harness::scenario_keys()}},
           {world_loader(), {&sim::world_keys(), &sim::world_map_server_keys()}},
-          {map_server_loader(), {&sim::map_server_keys()}}};
+          {map_server_loader(), {&sim::map_server_keys()}},
+          {replay_expect_loader(), {&harness::replay_expect_keys()}}};
 }
 
 }  // namespace
@@ -236,7 +248,7 @@ TEST_CASE("every key of the key table is accepted at its default example and ran
         check_key(c.loader, p, k);
         ++keys;
       }
-  CHECK(keys > 230);  // 202 scenario keys (the clutter shapes once), 35 of worlds
+  CHECK(keys > 230);  // 202 scenario keys, 35 of worlds and map_server files, the replay bounds
 }
 
 TEST_CASE("every block's allowed here list is exactly the key table's names for it", "[keys]") {

@@ -1,5 +1,5 @@
-// hallway_docs: prints docs/yaml-reference.md and the two JSON Schemas from the key table.
-//   hallway_docs --write DIR   writes the three files into DIR (docs/ of the source tree)
+// hallway_docs: prints docs/yaml-reference.md and the three JSON Schemas from the key table.
+//   hallway_docs --write DIR   writes the four files into DIR (docs/ of the source tree)
 //   hallway_docs --check DIR   exit 1, naming the first differing line, when DIR's copies differ
 // CTest runs --check (docs_up_to_date), so a key table change without regenerated docs fails.
 #include <fstream>
@@ -19,7 +19,8 @@ using Files = std::vector<std::pair<std::string, std::string>>;  // file name, c
 Files generated() {
   return {{"yaml-reference.md", hallway::tools::reference_markdown()},
           {"hallway-scenario.schema.json", hallway::tools::scenario_schema().dump(2) + "\n"},
-          {"hallway-world.schema.json", hallway::tools::world_schema().dump(2) + "\n"}};
+          {"hallway-world.schema.json", hallway::tools::world_schema().dump(2) + "\n"},
+          {"hallway-replay-expect.schema.json", hallway::tools::replay_expect_schema().dump(2) + "\n"}};
 }
 
 std::string read_file(const std::string& path) {

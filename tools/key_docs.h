@@ -19,6 +19,7 @@ std::string reference_markdown();
 // docs/hallway-scenario.schema.json and docs/hallway-world.schema.json (JSON Schema draft-07).
 nlohmann::ordered_json scenario_schema();
 nlohmann::ordered_json world_schema();
+nlohmann::ordered_json replay_expect_schema();                    // docs/hallway-replay-expect.schema.json
 nlohmann::ordered_json block_schema(const sim::KeyBlock& block);  // one map's object schema
 
 }  // namespace hallway::tools

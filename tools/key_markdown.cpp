@@ -1,6 +1,7 @@
 // docs/yaml-reference.md: one section per block of the key table, one table row per key.
 #include <sstream>
 
+#include "harness/replay_expect.h"
 #include "harness/scenario_keys.h"
 #include "sim/world_keys.h"
 #include "tools/key_docs.h"
@@ -90,8 +91,8 @@ The `localizer:` block is also what `--set localizer.KEY=VALUE` of `hallway repl
 `--set localizer.csm.linear_window_m=0.4`), ranges and units; `hallway sweep --set KEY=V1,V2`
 takes any scenario key by its dotted path (`localizer.fusion.p`, `lidar.rate_hz`).
 
-JSON Schemas (draft-07) of both file kinds, for editors: `docs/hallway-scenario.schema.json` and
-`docs/hallway-world.schema.json`. With yaml-language-server (VS Code's YAML extension, and other
+JSON Schemas (draft-07) of the file kinds, for editors: `docs/hallway-scenario.schema.json`,
+`docs/hallway-world.schema.json` and `docs/hallway-replay-expect.schema.json`. With yaml-language-server (VS Code's YAML extension, and other
 editors using it), put a modeline at the top of the file, the path relative to the file:
 
 ```yaml
@@ -99,7 +100,8 @@ editors using it), put a modeline at the top of the file, the path relative to t
 ```
 
 or map them once in the editor's settings (`yaml.schemas`: `{"docs/hallway-scenario.schema.json":
-"scenarios/*.yaml", "docs/hallway-world.schema.json": "worlds/*.yaml"}`). A schema cannot check
+"scenarios/*.yaml", "docs/hallway-world.schema.json": "worlds/*.yaml",
+"docs/hallway-replay-expect.schema.json": "tests/expect/*.yaml"}`). A schema cannot check
 what depends on another file or key (a start inside the world, a speed under the robot's top
 speed, a map small enough): the "allowed" column names those checks, which the loader makes.
 
@@ -117,10 +119,14 @@ std::string reference_markdown() {
   counts_table(out, scenario);
   out << "World files (a world of primitives, or one with `image:`, a map_server map):\n\n";
   counts_table(out, world);
+  out << "Replay bound files:\n\n";
+  counts_table(out, blocks_under(harness::replay_expect_keys()));
   out << "## Scenario files (`scenarios/*.yaml`)\n\n";
   for (const auto* b : scenario) block_section(out, *b);
   out << "## World files (`worlds/*.yaml`)\n\n";
   for (const auto* b : world) block_section(out, *b);
+  out << "## Replay bound files (`hallway replay --expect FILE.yaml`, e.g. `tests/expect/*.yaml`)\n\n";
+  for (const auto* b : blocks_under(harness::replay_expect_keys())) block_section(out, *b);
   std::string s = out.str();
   s.pop_back();  // one newline at the end
   return s;

@@ -3,6 +3,7 @@
 // `description` and editors then show no help on the key.
 #include <algorithm>
 
+#include "harness/replay_expect.h"
 #include "harness/scenario_keys.h"
 #include "sim/world_keys.h"
 #include "tools/key_docs.h"
@@ -98,6 +99,14 @@ Json scenario_schema() {
          {"$id", "https://hallway.invalid/docs/hallway-scenario.schema.json"},
          {"title", "hallway scenario"}};
   j.update(block_schema(harness::scenario_keys()));
+  return j;
+}
+
+Json replay_expect_schema() {
+  Json j{{"$schema", kDialect},
+         {"$id", "https://hallway.invalid/docs/hallway-replay-expect.schema.json"},
+         {"title", "hallway replay bounds"}};
+  j.update(block_schema(harness::replay_expect_keys()));
   return j;
 }
 
