@@ -280,9 +280,10 @@ std::vector<LocalizerKey> icp_rows() {
 }  // namespace
 
 // THE KEY TABLE. One row per key of the `localizer:` block that read_localizer (scenario.cpp)
-// accepts: the dotted name, a getter in YAML units (rad_to_deg for *_deg keys) and an example value
-// (legal, unlike the default). A new config field that the reader learns needs a row here too: the
-// test "every key the --set reader accepts has a row in the key table" fails until it has one.
+// accepts: the dotted name, a getter in YAML units (rad_to_deg for *_deg keys), an example value
+// (legal, unlike the default) and the spec (type, unit, range, doc) the reader checks against. A new
+// config field that the reader learns needs a row here too: the reader's YamlMap refuses to read a
+// key without one (logic_error), and the key table tests (tests/test_yaml_keys.cpp) fail.
 const std::vector<LocalizerKey>& localizer_keys() {
   static const std::vector<LocalizerKey> keys = [] {
     std::vector<LocalizerKey> all;

@@ -4,22 +4,14 @@
 #include <sstream>
 
 #include "harness/scenario.h"
-#include "localizer/pose2.h"
 #include "sim/config_error.h"
 #include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
 
-using localizer::rad_to_deg;
-using B = LocalizerBlock;
-
 constexpr const char* kPrefix = "localizer.";
 constexpr const char* kSetFile = "--set";  // the YamlMap "file" of a --set document (stripped from messages)
-
-}  // namespace
-
-namespace {
 
 // {parts[i]: {parts[i+1]: ... value}}: the nested maps of a dotted path.
 YAML::Node nest(const std::vector<std::string>& parts, std::size_t i, const YAML::Node& value) {

@@ -50,7 +50,7 @@ const KeyBlock& wall_keys() {
   static const WallDef w;
   static const KeyBlock b{
       "walls",
-      "A straight wall: its face runs from `from` to `to`, its body lies on `side` of that line",
+      "A straight wall (a world's, or a scenario's clutter): its face runs from `from` to `to`, its body on `side`",
       {
           K::numbers("from", 2, "m").must().also(kExtentNote).about("start of the wall face [x, y]").eg("[0, 1.1]"),
           K::numbers("to", 2, "m")
@@ -74,7 +74,7 @@ const KeyBlock& wall_keys() {
 const KeyBlock& box_keys() {
   static const KeyBlock b{
       "boxes",
-      "A rectangular obstacle",
+      "A rectangular obstacle (a world's, or a scenario's clutter)",
       {
           K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[12.5, -0.65]"),
           K::numbers("size", 2, "m").must().also(kMinFeatureNote).about("[length, width]").eg("[0.5, 0.5]"),
@@ -86,7 +86,7 @@ const KeyBlock& box_keys() {
 const KeyBlock& cylinder_keys() {
   static const KeyBlock b{
       "cylinders",
-      "A round obstacle (a pillar, a bin)",
+      "A round obstacle, a pillar or a bin (a world's, or a scenario's clutter)",
       {
           K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[27.5, 0.8]"),
           K::number("radius", "m", 0.0).must().above(0.0, 100.0).about("radius").eg("0.15"),
@@ -95,16 +95,17 @@ const KeyBlock& cylinder_keys() {
 }
 
 const KeyBlock& polygon_keys() {
-  static const KeyBlock b{"polygons",
-                          "A convex polygon obstacle (split a concave one into several)",
-                          {
-                              K::points("points", "m")
-                                  .must()
-                                  .also("3 to " + std::to_string(b2_maxPolygonVertices) +
-                                        " points, convex, every edge " + kMinFeatureNote + "; " + kExtentNote)
-                                  .about("the corners [[x, y], ...], in either turning direction")
-                                  .eg("[[0, 0], [1, 0], [0.5, 1]]"),
-                          }};
+  static const KeyBlock b{
+      "polygons",
+      "A convex polygon obstacle (a world's, or a scenario's clutter); split a concave one into several",
+      {
+          K::points("points", "m")
+              .must()
+              .also("3 to " + std::to_string(b2_maxPolygonVertices) + " points, convex, every edge " + kMinFeatureNote +
+                    "; " + kExtentNote)
+              .about("the corners [[x, y], ...], in either turning direction")
+              .eg("[[0, 0], [1, 0], [0.5, 1]]"),
+      }};
   return b;
 }
 

@@ -1,6 +1,7 @@
 // The key table (sim/yaml_keys.h) against the loaders: every row is accepted at its default, its
 // example and its range edges, refused just outside its range with the key named, and every
 // block's "allowed here:" list is exactly its rows. The fixtures hold every block of the table.
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -56,10 +57,22 @@ Loader scenario_loader() {
   return l;
 }
 
+// One folder per process (CTest may run the test cases of this file side by side), removed at exit.
+const fs::path& temp_dir() {
+  struct Dir {
+    fs::path path;
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Dir dir{fs::temp_directory_path() / ("hallway_key_table_test." + std::to_string(::getpid()))};
+  return dir.path;
+}
+
 std::string write_temp(const std::string& name, const YAML::Node& root) {
-  const fs::path dir = fs::temp_directory_path() / "hallway_key_table_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
+  fs::create_directories(temp_dir());
+  const fs::path path = temp_dir() / name;
   std::ofstream(path) << YAML::Dump(root) << "\n";
   return path.string();
 }
