@@ -177,20 +177,25 @@ const ExternalSpec* ExternalLocalizers::find(const std::string& name) const {
   return nullptr;
 }
 
-ExternalSpec parse_external(const std::string& text) {
-  const auto eq = text.find('=');
-  const std::string name = eq == std::string::npos ? "" : text.substr(0, eq);
-  const std::string command = eq == std::string::npos ? "" : text.substr(eq + 1);
+std::string external_name_problem(const std::string& name) {
   bool valid = !name.empty() && name.size() <= 40 && std::islower(static_cast<unsigned char>(name[0]));
   for (const char c : name)
     valid = valid && (std::islower(static_cast<unsigned char>(c)) || std::isdigit(c) || c == '_');
   if (!valid)
-    throw UsageError(
-        "option --external: expected NAME=COMMAND with NAME of lower-case letters, digits and _ (at "
-        "most 40, starting with a letter), got '" +
-        text + "'");
+    return "expected a name of lower-case letters, digits and _ (at most 40, starting with a letter), got '" + name +
+           "'";
   if (localizer::is_variant_name(name) || name == "ground_truth")
-    throw UsageError("option --external: '" + name + "' is a built-in variant; give the external one its own name");
+    return "'" + name + "' is a built-in variant; give the external one its own name";
+  return "";
+}
+
+ExternalSpec parse_external(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos)
+    throw UsageError("option --external: expected NAME=COMMAND, got '" + text + "'");
+  const std::string name = text.substr(0, eq), command = text.substr(eq + 1);
+  if (const std::string problem = external_name_problem(name); !problem.empty())
+    throw UsageError("option --external: " + problem);
   if (command.find_first_not_of(" \t") == std::string::npos)
     throw UsageError("option --external " + name + ": the COMMAND is empty");
   return {name, command};

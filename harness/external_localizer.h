@@ -39,6 +39,8 @@ struct ExternalLocalizers {
   const ExternalSpec* find(const std::string& name) const;
 };
 
+// Why NAME cannot name an external variant ("" when it can).
+std::string external_name_problem(const std::string& name);
 // "NAME=COMMAND" of --external; UsageError (option_values.h) on a bad name or an empty command.
 ExternalSpec parse_external(const std::string& text);
 

@@ -1,11 +1,11 @@
 #include "harness/scenario.h"
 
-#include "harness/scenario_disturbances.h"
-
 #include <cstdio>
 #include <filesystem>
 
+#include "harness/external_localizer.h"
 #include "harness/localizer_settings.h"
+#include "harness/scenario_disturbances.h"
 #include "harness/scenario_keys.h"
 #include "localizer/geometry.h"
 #include "localizer/pose2.h"
@@ -162,21 +162,16 @@ void read_environment(YamlMap& c, localizer::EnvironmentConfig& e) {
 void read_fusion(YamlMap& c, localizer::FusionConfig& f) {
   f.p = c.number("p", f.p);
   auto& o = f.odometry;
-  o.translation_sigma_per_sqrt_m =
-      c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m);
-  o.rotation_sigma_per_sqrt_m =
-      c.degrees("odometry_rotation_sigma_deg_per_sqrt_m", o.rotation_sigma_per_sqrt_m);
-  o.rotation_sigma_per_sqrt_rad =
-      c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad);
+  o.translation_sigma_per_sqrt_m = c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m);
+  o.rotation_sigma_per_sqrt_m = c.degrees("odometry_rotation_sigma_deg_per_sqrt_m", o.rotation_sigma_per_sqrt_m);
+  o.rotation_sigma_per_sqrt_rad = c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad);
   o.translation_floor_m = c.number("odometry_translation_floor_m", o.translation_floor_m);
   o.rotation_floor_rad = c.degrees("odometry_rotation_floor_deg", o.rotation_floor_rad);
   f.csm_covariance_scale = c.number("csm_covariance_scale", f.csm_covariance_scale);
   f.csm_translation_floor_m = c.number("csm_translation_floor_m", f.csm_translation_floor_m);
   f.csm_rotation_floor_rad = c.degrees("csm_rotation_floor_deg", f.csm_rotation_floor_rad);
-  f.initial_translation_sigma_m =
-      c.number("initial_translation_sigma_m", f.initial_translation_sigma_m);
-  f.initial_rotation_sigma_rad =
-      c.degrees("initial_rotation_sigma_deg", f.initial_rotation_sigma_rad);
+  f.initial_translation_sigma_m = c.number("initial_translation_sigma_m", f.initial_translation_sigma_m);
+  f.initial_rotation_sigma_rad = c.degrees("initial_rotation_sigma_deg", f.initial_rotation_sigma_rad);
 }
 
 void read_ransac(YamlMap& c, localizer::RansacLineConfig& r) {
@@ -225,6 +220,8 @@ void check_variant(YamlMap& y, const std::string& key, const std::string& name) 
   y.fail(key, "unknown variant '" + name + "'; expected one of " + list);
 }
 
+VariantBound read_variant_bound(YamlMap& v, const std::string& name);
+
 Expectations read_expect(YamlMap y) {
   Expectations e;
   e.margin_note = y.string("margin", "");
@@ -239,24 +236,30 @@ Expectations read_expect(YamlMap y) {
     r.finish();
     e.ratios.push_back(b);
   }
-  for (const auto& name : localizer::variant_names()) {
-    auto m = y.optional_map(name);
-    if (!m) continue;
-    YamlMap& v = *m;
-    VariantBound b;
-    b.variant = name;
-    b.max_rmse_translation_m = optional_bound(v, "max_rmse_translation_m");
-    b.max_rmse_rotation_deg = optional_bound(v, "max_rmse_rotation_deg");
-    b.max_kidnap_unrecovered = optional_bound(v, "max_kidnap_unrecovered");
-    b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s");
-    b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s");
-    b.max_wrong_fix_s = optional_bound(v, "max_wrong_fix_s");
-    b.max_ended_lost = optional_bound(v, "max_ended_lost");  // [0, 1]: 0 allowed
-    v.finish();
-    e.variants.push_back(b);
+  for (const auto& name : localizer::variant_names())
+    if (auto m = y.optional_map(name)) e.variants.push_back(read_variant_bound(*m, name));
+  // Bounds on --external localizers, by the NAME they will be given (skipped in a run without it).
+  for (auto& m : y.maps("externals")) {
+    const std::string name = m.required_string("variant");
+    if (const std::string problem = external_name_problem(name); !problem.empty()) m.fail("variant", problem);
+    e.variants.push_back(read_variant_bound(m, name));
   }
   y.finish();
   return e;
+}
+
+VariantBound read_variant_bound(YamlMap& v, const std::string& name) {
+  VariantBound b;
+  b.variant = name;
+  b.max_rmse_translation_m = optional_bound(v, "max_rmse_translation_m");
+  b.max_rmse_rotation_deg = optional_bound(v, "max_rmse_rotation_deg");
+  b.max_kidnap_unrecovered = optional_bound(v, "max_kidnap_unrecovered");
+  b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s");
+  b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s");
+  b.max_wrong_fix_s = optional_bound(v, "max_wrong_fix_s");
+  b.max_ended_lost = optional_bound(v, "max_ended_lost");  // [0, 1]: 0 allowed
+  v.finish();
+  return b;
 }
 
 }  // namespace
@@ -273,8 +276,8 @@ std::string search_work_problem(double map_resolution_m, const localizer::Locali
                   keys);
     return what;
   };
-  std::string problem = check("csm.linear_window_m, csm.angular_window_deg", lc.csm.linear_window_m,
-                              lc.csm.angular_window_rad);
+  std::string problem =
+      check("csm.linear_window_m, csm.angular_window_deg", lc.csm.linear_window_m, lc.csm.angular_window_rad);
   if (problem.empty())
     problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", lc.gate.lost_linear_window_m,
                     lc.gate.lost_angular_window_rad);

@@ -256,6 +256,23 @@ const KeyBlock& variant_bound_keys() {
   return b;
 }
 
+// expect.externals: the same bounds for an --external localizer, named by its variant key.
+const KeyBlock& external_bound_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock e{"expect.externals",
+               "Bounds on an --external NAME=COMMAND localizer (README, External localizers); skipped (JUnit: "
+               "skipped) in a run without that NAME",
+               {K::text("variant", "")
+                    .must()
+                    .about("the NAME of --external NAME=COMMAND: lower-case letters, digits and _, not a built-in "
+                           "variant")
+                    .eg("mine")}};
+    for (const K& k : variant_bound_keys().keys) e.keys.push_back(k);
+    return e;
+  }();
+  return b;
+}
+
 const KeyBlock& expect_keys() {
   static const KeyBlock b = [] {
     KeyBlock e{"expect",
@@ -267,6 +284,9 @@ const KeyBlock& expect_keys() {
                    K::maps("ratios", ratio_keys())
                        .about("ratio bounds")
                        .eg("[{variant: csm_linefit, over: csm, max_translation: 1.1}]"),
+                   K::maps("externals", external_bound_keys())
+                       .about("bounds on --external localizers")
+                       .eg("[{variant: mine, max_rmse_translation_m: 0.03}]"),
                }};
     for (const std::string& name : localizer::variant_names())
       e.keys.push_back(

@@ -105,6 +105,7 @@ TEST_CASE("bad external options are exit 2 naming the option and write nothing",
   for (const auto& [value, says] :
        std::vector<std::pair<std::string, std::string>>{{"csm=cat", "is a built-in variant"},
                                                         {"Ext=cat", "lower-case letters"},
+           {"9=cat", "starting with a letter"},
                                                         {"ext=", "the COMMAND is empty"},
                                                         {"noequals", "expected NAME=COMMAND"}}) {
     INFO(value);
