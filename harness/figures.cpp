@@ -104,7 +104,7 @@ void check(const render::RenderResult& r) {
 namespace {
 
 // What the estimates are drawn against: ground truth as a line under them (a simulated run), or
-// the keyframes as dots over them (a log replay).
+// the keyframes as dots under them (a log replay).
 struct Reference {
   std::vector<render::Polyline> lines;
   std::vector<render::PointSet> points;
@@ -189,7 +189,12 @@ std::vector<std::string> draw_figures(const fs::path& dir, const std::string& na
   std::vector<std::string> written;
   const render::GridLayer map = grid_layer(grid);
   render::TrajectoryFigure traj = trajectory_figure(name + ": trajectories", map, reference);
-  for (const auto& v : table.variants) traj.lines.push_back(polyline(v, table.poses.at(v)));
+  for (const auto& v : table.variants) {
+    // The localizers are the estimates to tell apart; dead reckoning's drift would always be
+    // "where they differ most" (see render::TrajectoryFigure::compare_lines).
+    if (v != "odometry") traj.compare_lines.push_back(int(traj.lines.size()));
+    traj.lines.push_back(polyline(v, table.poses.at(v)));
+  }
   check(render::write_trajectory_png(traj, opt, (dir / "trajectory.png").string()));
   written.push_back("trajectory.png");
   draw_error_figures(dir, name, curves, opt, written);
@@ -331,9 +336,12 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
   const PerScan table = read_per_scan(dir / "per_scan.csv");
   const KeyframeSplit split = split_keyframes(keyframes);
   Reference reference;
-  reference.points.push_back(keyframe_points("map keyframes", {120, 120, 120}, 2.0f, split.map));
+  // Small, and drawn under the estimates: each dot only needs to peek out beside a 1.8 px line.
+  // Light magenta is no variant's colour, and stands out from the map's greys (grey did not) and
+  // from the dark estimate lines over it.
+  reference.points.push_back(keyframe_points("map keyframes", {255, 70, 255}, 2.5f, split.map));
   reference.points.push_back(
-      keyframe_points("held-out keyframes", variant_color("ground_truth"), 3.0f, split.held_out));
+      keyframe_points("held-out keyframes", variant_color("ground_truth"), 2.5f, split.held_out));
   ErrorCurves curves;
   curves.x_label = "keyframe number";
   curves.where = " at the held-out keyframes";

@@ -15,6 +15,7 @@ add_library(hallway_render
   ticks.cpp
   trajectory_figure.cpp
   trajectory_layout.cpp
+  trajectory_zoom.cpp
 )
 add_library(hallway::render ALIAS hallway_render)
 target_include_directories(hallway_render PUBLIC ${PROJECT_SOURCE_DIR})

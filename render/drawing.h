@@ -16,6 +16,8 @@ struct Drawn {
 };
 
 Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt);
+// One figure, with its zoom panel below when the compared estimates overlap.
+Drawn draw_trajectory(const TrajectoryFigure& fig, const FigureOptions& opt);
 Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt);
 Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt);
 

@@ -52,7 +52,7 @@ RenderResult render_to(const FigureOptions& opt, const std::string& png_path,
 
 RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt,
                                   const std::string& png_path) {
-  return render_to(opt, png_path, [&] { return draw_trajectory_panels({fig}, opt); });
+  return render_to(opt, png_path, [&] { return draw_trajectory(fig, opt); });
 }
 
 RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels,

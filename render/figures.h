@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,11 +41,26 @@ struct PointSet {
   float radius_px = 3.0f;
 };
 
+// A window of the map frame in metres; set when x0_m < x1_m and y0_m < y1_m.
+struct ViewBox {
+  double x0_m = 0.0, y0_m = 0.0, x1_m = 0.0, y1_m = 0.0;
+  bool valid() const { return x0_m < x1_m && y0_m < y1_m; }
+};
+
 struct TrajectoryFigure {
   std::string title;
   GridLayer map;                // may be empty (width 0): then the extent of the lines is used
   std::vector<Polyline> lines;  // drawn in order, later on top; start and end markers on each
+  // Drawn under every line, so that reference dots never hide an estimate.
   std::vector<PointSet> points;
+  // Indices into `lines` of the estimates a reader must tell apart (the localizers; not the
+  // reference, not dead reckoning, whose metres of drift would always be "where they differ
+  // most"). Lines of equal length are taken as sampled at the same instants. When these lie on
+  // top of each other at the overview's scale, write_trajectory_png adds a zoom panel below the
+  // overview on the window where they differ most, and a box on the overview marks it.
+  std::vector<int> compare_lines;
+  ViewBox view;                   // when valid, the metres to show instead of the map's extent
+  bool start_end_markers = true;  // the markers and their legend entries
 };
 
 // Points (x[i], y[i]) for i below the shorter of the two; with x empty, x is the index of y.
@@ -119,15 +135,23 @@ struct FigureBands {
   PixelRect y_title;
 };
 
+// A legend entry as drawn: its label and the pixels of its swatch (its glyph, in its colour).
+struct LegendItem {
+  std::string label;
+  Color color;
+  PixelRect swatch;
+};
+
 struct TrajectoryLayout {
   int width_px = 0;
-  int height_px = 0;
+  int height_px = 0;  // of the whole image: with a zoom panel below the overview, that included
   FigureBands bands;
   // The metres visible in bands.plot; equal metres per pixel on x and y.
   double min_x_m = 0.0, max_x_m = 1.0, min_y_m = 0.0, max_y_m = 1.0;
   double px_per_m = 1.0;
   double x_tick_step_m = 1.0, y_tick_step_m = 1.0;
   double scale_bar_m = 1.0;
+  std::vector<LegendItem> legend;  // in bands.legend, left to right and row by row
   // Map frame metres to continuous image coordinates {column, row}.
   std::array<double, 2> to_pixel(double x_m, double y_m) const;
 };
@@ -156,10 +180,39 @@ TrajectoryLayout trajectory_layout(const TrajectoryFigure& fig, const FigureOpti
 // One layout per panel, panels side by side in one image of opt.width_px, all of equal height.
 std::vector<TrajectoryLayout> trajectory_panels_layout(const std::vector<TrajectoryFigure>& panels,
                                                        const FigureOptions& opt);
+
+// Where the compared estimates (TrajectoryFigure::compare_lines) differ most. The spread at pose
+// i is the largest distance of an estimate's pose i from their mean there; it is averaged over a
+// short run of poses (a hundredth of the route, 1 to 25 poses) so that the window shows a stretch
+// where they differ rather than a single outlier. The window is centred on the estimates' mean at
+// the peak and sized so that the estimates' ±spread band spans about a quarter of its height.
+struct ZoomWindow {
+  // Compared estimates exist, differ, their median spread is under 3 line widths at the
+  // overview's scale (they read as one line), and the zoom magnifies at least 2 times.
+  bool shown = false;
+  ViewBox view;           // the metres of the zoom panel, kZoomAspect wide per unit high
+  std::size_t peak = 0;   // pose index of the largest (averaged) spread
+  std::size_t first = 0;  // the route through the window: poses first .. last
+  std::size_t last = 0;
+  double spread_m = 0.0;       // the averaged spread at the peak
+  double spread_px = 0.0;      // the same at the overview's scale
+  double magnification = 1.0;  // zoom panel pixels per metre over the overview's
+};
+
+constexpr double kZoomAspect = 3.0;
+
+struct TrajectoryZoom {
+  ZoomWindow window;
+  TrajectoryLayout panel;  // the zoom panel below the overview; zero size unless window.shown
+};
+
+// The zoom of write_trajectory_png, and where its panel lands in the image.
+TrajectoryZoom trajectory_zoom_layout(const TrajectoryFigure& fig, const FigureOptions& opt);
 PlotLayout plot_layout(const PlotFigure& fig, const FigureOptions& opt);
 StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt);
 
-// Map in grey, lines in their colours, legend, start/end markers, scale bar, metre axes.
+// Map in grey, points, lines in their colours, legend, start/end markers, scale bar, metre axes;
+// and, when the compared estimates overlap, the zoom panel below (trajectory_zoom_layout).
 RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt,
                                   const std::string& png_path);
 

@@ -9,6 +9,18 @@ namespace hallway::render {
 
 namespace {
 
+// Three dots at the size drawn in the plot (a 2 px keyframe dot looks like a 2 px dot here too,
+// so the reader knows what to look for), at least 2 px so that none reads as nothing. One dot
+// enlarged to a third of a font, as before, matched nothing in the plot.
+void draw_dots(GlCanvas& canvas, const Box& b, const LegendEntry& e, const Style& style) {
+  const double r = std::clamp(e.size_px, 2.0, (b.y1 - b.y0) / 2), mid_y = (b.y0 + b.y1) / 2;
+  const double step = std::max(2.5 * r, style.font / 3.0);
+  const double cx = (b.x0 + b.x1) / 2;
+  for (int i = -1; i <= 1; ++i) {
+    canvas.disc({std::clamp(cx + i * step, b.x0 + r, b.x1 - r), mid_y}, r, e.color);
+  }
+}
+
 void draw_swatch(GlCanvas& canvas, const LegendPlace& p, const Style& style) {
   const Box& b = p.swatch;
   const Vec2 mid{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
@@ -17,8 +29,8 @@ void draw_swatch(GlCanvas& canvas, const LegendPlace& p, const Style& style) {
     case Glyph::kLine:
       canvas.segment({b.x0, mid.y}, {b.x1, mid.y}, e.color, std::max(2.0, e.size_px));
       break;
-    case Glyph::kDisc:  // at least a third of a font, or a small dot would read as nothing
-      canvas.disc(mid, std::clamp(e.size_px, style.font / 3.0, (b.y1 - b.y0) / 2), e.color);
+    case Glyph::kDisc:
+      draw_dots(canvas, b, e, style);
       break;
     case Glyph::kScaleBar: {
       const double tick = 0.3 * style.font, w = std::max(2.0, style.font / 7.0);

@@ -1,5 +1,7 @@
-// Trajectory figure drawing (the paper's figs 8, 9, 14, 16): map, lines, points, start and end
-// markers, then axes, scale bar and legend over them, then text.
+// Trajectory figure drawing (the paper's figs 8, 9, 14, 16): map, points, lines, start and end
+// markers, then axes, scale bar and legend over them, then text; and the zoom panel below
+// (trajectory_zoom.cpp says why a zoom). Points go under the lines: they are reference dots
+// (keyframes), and an estimate hidden under them could not be judged against them.
 #include <algorithm>
 #include <cmath>
 
@@ -111,9 +113,9 @@ void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFig
   const Style style(opt);
   canvas.set_clip(l.bands.plot);
   draw_map(canvas, l, fig.map, opt);
-  draw_lines(canvas, l, fig);
   draw_points(canvas, l, fig);
-  draw_markers(canvas, l, fig, style);
+  draw_lines(canvas, l, fig);
+  if (fig.start_end_markers) draw_markers(canvas, l, fig, style);
   canvas.reset_clip();
   draw_axes(canvas, trajectory_axes(l), style, texts);
   const PixelRect& leg = l.bands.legend;
@@ -136,24 +138,52 @@ std::string check_panels(const std::vector<TrajectoryFigure>& panels, const Figu
   return "";
 }
 
-}  // namespace
+// The zoom's window on the overview: a dark frame, at least a few pixels across so that a window
+// of centimetres on a long route still shows where it is.
+void draw_zoom_box(GlCanvas& canvas, const TrajectoryLayout& l, const ViewBox& v, const Style& style) {
+  const auto a = l.to_pixel(v.x0_m, v.y1_m), b = l.to_pixel(v.x1_m, v.y0_m);
+  const double w = std::max(2.0, style.font / 8.0), min_half = 1.5 * w + 2.0;
+  const double cx = (a[0] + b[0]) / 2, cy = (a[1] + b[1]) / 2;
+  const double hx = std::max(min_half, (b[0] - a[0]) / 2), hy = std::max(min_half, (b[1] - a[1]) / 2);
+  canvas.set_clip(l.bands.plot);
+  canvas.outline_rect({cx - hx, cy - hy, cx + hx, cy + hy}, style.marker_outline, w);
+  canvas.reset_clip();
+}
 
-Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels,
-                             const FigureOptions& opt) {
-  Drawn d;
-  d.error = check_panels(panels, opt);
-  if (!d.error.empty()) return d;
-  const std::vector<TrajectoryLayout> layouts = trajectory_panels_layout(panels, opt);
-  int height = 0;
-  for (const TrajectoryLayout& l : layouts) height = std::max(height, l.height_px);
+// Each figure i drawn at layouts[i] on one canvas `height` tall; the first gets the zoom box.
+Drawn draw_on_canvas(const std::vector<TrajectoryFigure>& figs, const std::vector<TrajectoryLayout>& layouts,
+                     int height, const FigureOptions& opt, const ZoomWindow* zoom) {
   GlCanvas canvas(opt.width_px, height, supersample_for(opt.width_px, height));
   if (!canvas.ok()) return {{}, canvas.error()};
   canvas.clear(opt.background);
   std::vector<TextItem> texts;
-  for (size_t i = 0; i < panels.size(); ++i) draw_panel(canvas, layouts[i], panels[i], opt, texts);
+  for (size_t i = 0; i < figs.size(); ++i) draw_panel(canvas, layouts[i], figs[i], opt, texts);
+  if (zoom != nullptr) draw_zoom_box(canvas, layouts[0], zoom->view, Style(opt));
+  Drawn d;
   d.bgr = canvas.to_bgr();
   draw_texts(d.bgr, texts);
   return d;
+}
+
+}  // namespace
+
+Drawn draw_trajectory_panels(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt) {
+  const std::string error = check_panels(panels, opt);
+  if (!error.empty()) return {{}, error};
+  const std::vector<TrajectoryLayout> layouts = trajectory_panels_layout(panels, opt);
+  int height = 0;
+  for (const TrajectoryLayout& l : layouts) height = std::max(height, l.height_px);
+  return draw_on_canvas(panels, layouts, height, opt, nullptr);
+}
+
+Drawn draw_trajectory(const TrajectoryFigure& fig, const FigureOptions& opt) {
+  const TrajectoryZoom zoom = trajectory_zoom_layout(fig, opt);
+  if (!zoom.window.shown) return draw_trajectory_panels({fig}, opt);
+  const std::string error = check_panels({fig}, opt);
+  if (!error.empty()) return {{}, error};
+  const std::vector<TrajectoryFigure> figs{fig, zoom_figure(fig, zoom.window, Style(opt))};
+  const std::vector<TrajectoryLayout> layouts{trajectory_overview_layout(fig, opt), zoom.panel};
+  return draw_on_canvas(figs, layouts, zoom.panel.height_px, opt, &zoom.window);
 }
 
 }  // namespace hallway::render

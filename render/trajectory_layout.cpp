@@ -29,6 +29,7 @@ Extent map_extent(const GridLayer& map) {
 // With a map, lines may stray a little beyond it (a quarter of its span, at least 2 m) before the
 // view stops following them, so that one diverged estimate cannot shrink the map to a dot.
 Extent view_extent(const TrajectoryFigure& fig) {
+  if (fig.view.valid()) return {fig.view.x0_m, fig.view.y0_m, fig.view.x1_m, fig.view.y1_m};
   Extent data;
   for (const Polyline& l : fig.lines) data.add(l.points_m);
   for (const PointSet& p : fig.points) data.add(p.points_m);
@@ -79,12 +80,12 @@ void set_ticks(TrajectoryLayout& l, const Style& style) {
   }
 }
 
-TrajectoryLayout layout_pass(const TrajectoryFigure& fig, const Style& style, int x, int w,
-                             int min_height_px, int y_labels_w) {
+TrajectoryLayout layout_pass(const TrajectoryFigure& fig, const Style& style, int x, int y, int w, int min_height_px,
+                             int y_labels_w) {
   TrajectoryLayout l;
   const Extent view = view_extent(fig);
   BandSpec spec;
-  spec.panel = {x, 0, w, 0};
+  spec.panel = {x, y, w, 0};
   spec.title = !fig.title.empty();
   spec.y_labels_w = y_labels_w;
   layout_columns(spec, style, l.bands);
@@ -100,9 +101,15 @@ TrajectoryLayout layout_pass(const TrajectoryFigure& fig, const Style& style, in
     layout_rows(spec, s.plot_h, style, l.bands);
   }
   l.width_px = x + w;
-  l.height_px = l.bands.panel.h;
+  l.height_px = y + l.bands.panel.h;
   set_visible_range(l, view);
   set_ticks(l, style);
+  const PixelRect& band = l.bands.legend;
+  for (const LegendPlace& p : layout_legend(legend, band.x, band.y, band.w, style).places) {
+    const int x0 = int(std::floor(p.swatch.x0)), y0 = int(std::floor(p.swatch.y0));
+    const int x1 = int(std::ceil(p.swatch.x1)), y1 = int(std::ceil(p.swatch.y1));
+    l.legend.push_back({p.entry.label, p.entry.color, {x0, y0, x1 - x0, y1 - y0}});
+  }
   return l;
 }
 
@@ -131,7 +138,7 @@ std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const Tr
   for (const PointSet& p : fig.points) {
     if (!p.label.empty()) entries.push_back({p.label, p.color, Glyph::kDisc, p.radius_px});
   }
-  if (any_line) {
+  if (any_line && fig.start_end_markers) {
     const double r = marker_radius_px(2.0, style);
     entries.push_back({"start", style.neutral, Glyph::kStart, r});
     entries.push_back({"end", style.neutral, Glyph::kEnd, r});
@@ -143,20 +150,27 @@ std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const Tr
 
 // The y tick labels' width feeds back into the plot's width and so into the scale: repeat with
 // the widest labels seen until they fit (widths only grow, so this settles within a few passes).
-TrajectoryLayout layout_trajectory_panel(const TrajectoryFigure& fig, const Style& style, int x,
-                                         int w, int min_height_px) {
+TrajectoryLayout layout_trajectory_panel(const TrajectoryFigure& fig, const Style& style, int x, int w,
+                                         int min_height_px, int y) {
   int labels_w = measure_text("-10", style.label()).w;
-  TrajectoryLayout l = layout_pass(fig, style, x, w, min_height_px, labels_w);
+  TrajectoryLayout l = layout_pass(fig, style, x, y, w, min_height_px, labels_w);
   for (int i = 0; i < 4 && y_labels_width(l, style) > labels_w; ++i) {
     labels_w = y_labels_width(l, style);
-    l = layout_pass(fig, style, x, w, min_height_px, labels_w);
+    l = layout_pass(fig, style, x, y, w, min_height_px, labels_w);
   }
   return l;
 }
 
-TrajectoryLayout trajectory_layout(const TrajectoryFigure& fig, const FigureOptions& opt) {
+TrajectoryLayout trajectory_overview_layout(const TrajectoryFigure& fig, const FigureOptions& opt) {
   const int w = std::clamp(opt.width_px, kMinWidthPx, kMaxWidthPx);
   return layout_trajectory_panel(fig, Style(opt), 0, w, 0);
+}
+
+TrajectoryLayout trajectory_layout(const TrajectoryFigure& fig, const FigureOptions& opt) {
+  TrajectoryLayout l = trajectory_overview_layout(fig, opt);
+  const TrajectoryZoom zoom = trajectory_zoom_layout(fig, opt);
+  if (zoom.window.shown) l.height_px = zoom.panel.height_px;
+  return l;
 }
 
 std::vector<TrajectoryLayout> trajectory_panels_layout(const std::vector<TrajectoryFigure>& panels,

@@ -18,7 +18,7 @@ function(hallway_test name)
 endfunction()
 
 hallway_test(test_render
-  SOURCES test_render.cpp
+  SOURCES test_render.cpp test_render_trajectory.cpp
   LIBS hallway::render opencv_core opencv_imgcodecs)
 
 hallway_test(test_logs
