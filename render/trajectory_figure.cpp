@@ -138,11 +138,11 @@ std::string check_panels(const std::vector<TrajectoryFigure>& panels, const Figu
   return "";
 }
 
-// The zoom's window on the overview: a dark frame, at least a few pixels across so that a window
-// of centimetres on a long route still shows where it is.
+// The zoom's window on the overview: a dark frame, at least about two fonts across, so that a
+// window of centimetres on a long route still shows, and is not lost in a start or end marker.
 void draw_zoom_box(GlCanvas& canvas, const TrajectoryLayout& l, const ViewBox& v, const Style& style) {
   const auto a = l.to_pixel(v.x0_m, v.y1_m), b = l.to_pixel(v.x1_m, v.y0_m);
-  const double w = std::max(2.0, style.font / 8.0), min_half = 1.5 * w + 2.0;
+  const double w = std::max(2.0, style.font / 8.0), min_half = std::max(1.5 * w + 2.0, 0.9 * style.font);
   const double cx = (a[0] + b[0]) / 2, cy = (a[1] + b[1]) / 2;
   const double hx = std::max(min_half, (b[0] - a[0]) / 2), hy = std::max(min_half, (b[1] - a[1]) / 2);
   canvas.set_clip(l.bands.plot);

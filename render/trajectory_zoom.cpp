@@ -149,16 +149,25 @@ ZoomWindow choose_zoom_window(const TrajectoryFigure& fig, const TrajectoryLayou
   return w;
 }
 
-// Where each line is at the peak pose, as a rimmed dot in its colour. In a corridor the estimates
-// differ mostly along the route (one is a centimetre ahead of another), which no amount of zoom
-// turns into separate lines; dots at one instant show that difference as distance.
+// Where each line is at the peak pose, as a dot in its colour. In a corridor the estimates differ
+// mostly along the route (one is a centimetre ahead of another), which no amount of zoom turns
+// into separate lines; dots at one instant show that difference as distance. Each dot is 1.5 px
+// smaller than the one before, all rims go first, so dots at the same place nest as rings and
+// every colour still shows.
 void add_instant_dots(TrajectoryFigure& z, const TrajectoryFigure& fig, std::size_t n, std::size_t peak,
                       const Style& style) {
-  const float r = float(0.25 * style.font), rim = r + std::max(1.0f, 0.2f * r);
-  for (const Polyline& line : fig.lines) {
-    if (line.points_m.size() != n || !usable(line.points_m[peak])) continue;
-    z.points.push_back({"", style.marker_outline, {line.points_m[peak]}, rim});
-    z.points.push_back({"", line.color, {line.points_m[peak]}, r});
+  std::vector<const Polyline*> dotted;
+  for (const Polyline& line : fig.lines)
+    if (line.points_m.size() == n && usable(line.points_m[peak])) dotted.push_back(&line);
+  const double step = 1.5, smallest = std::max(2.5, 0.25 * style.font);
+  const double largest = std::max(0.4 * style.font, smallest + step * (double(dotted.size()) - 1));
+  for (std::size_t k = 0; k < dotted.size(); ++k) {
+    const float r = float(largest - step * double(k));
+    z.points.push_back({"", style.marker_outline, {dotted[k]->points_m[peak]}, r + 1.0f});
+  }
+  for (std::size_t k = 0; k < dotted.size(); ++k) {
+    const float r = float(largest - step * double(k));
+    z.points.push_back({"", dotted[k]->color, {dotted[k]->points_m[peak]}, r});
   }
 }
 

@@ -120,7 +120,7 @@ TEST_CASE("overlapping estimates get a zoom panel below the overview that shows 
   for (const Color c : {kRed, kBlue, kGreen}) CHECK(column_has(img, zx, z.y, z.y + z.h, c, 30));
   // The box on the overview marks the window.
   const auto at = overview.to_pixel(25.0, 2.0);
-  const PixelRect around{int(at[0]) - 12, int(at[1]) - 12, 24, 24};
+  const PixelRect around{int(at[0]) - 20, int(at[1]) - 20, 40, 40};
   CHECK(pixels_near(img, around, kDark, 30) > 10);
 }
 
