@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "render/map_image.h"
 #include "render/trajectory_parts.h"
 
 namespace hallway::render {
@@ -149,6 +150,30 @@ ZoomWindow choose_zoom_window(const TrajectoryFigure& fig, const TrajectoryLayou
   return w;
 }
 
+// The cells of `map` under `v` and one more around: the zoom draws at up to thousands of pixels per
+// metre, where the whole map would be drawn unpooled (300 MB for a 10^8-cell map).
+GridLayer cropped_map(const GridLayer& map, const ViewBox& v) {
+  GridLayer out;
+  out.resolution_m = map.resolution_m;
+  if (!has_map(map) || !check_map(map).empty()) return out;  // a broken map is reported by the overview
+  auto cell = [&](double m, double origin, int size) {
+    return int(std::clamp(std::floor((m - origin) / map.resolution_m), -1.0, double(size)));
+  };
+  const int c0 = std::max(0, cell(v.x0_m, map.origin_x_m, map.width) - 1);
+  const int c1 = std::min(map.width - 1, cell(v.x1_m, map.origin_x_m, map.width) + 1);
+  const int r0 = std::max(0, cell(v.y0_m, map.origin_y_m, map.height) - 1);
+  const int r1 = std::min(map.height - 1, cell(v.y1_m, map.origin_y_m, map.height) + 1);
+  if (c0 > c1 || r0 > r1) return out;
+  out.width = c1 - c0 + 1, out.height = r1 - r0 + 1;
+  out.origin_x_m = map.origin_x_m + c0 * map.resolution_m;
+  out.origin_y_m = map.origin_y_m + r0 * map.resolution_m;
+  for (int r = r0; r <= r1; ++r) {
+    const auto row = map.cells.begin() + long(r) * map.width;
+    out.cells.insert(out.cells.end(), row + c0, row + c1 + 1);
+  }
+  return out;
+}
+
 // Where each line is at the peak pose, as a dot in its colour. In a corridor the estimates differ
 // mostly along the route (one is a centimetre ahead of another), which no amount of zoom turns
 // into separate lines; dots at one instant show that difference as distance. Each dot is 1.5 px
@@ -175,7 +200,7 @@ TrajectoryFigure zoom_figure(const TrajectoryFigure& fig, const ZoomWindow& wind
   TrajectoryFigure z;
   z.title = "zoom on the box above: estimates up to " + spread_text(window.spread_m) + " from their mean (dots: pose " +
             std::to_string(window.peak) + ")";
-  z.map = fig.map;
+  z.map = cropped_map(fig.map, window.view);
   z.view = window.view;
   z.start_end_markers = false;
   // Lines sampled like the compared ones are cut to the route through the window (one pose more

@@ -99,7 +99,9 @@ TEST_CASE("the legend has an entry for map keyframes whose swatch shows its colo
 
 TEST_CASE("overlapping estimates get a zoom panel below the overview that shows each colour") {
   TempDir dir;
-  const TrajectoryFigure fig = overlapping_estimates();
+  TrajectoryFigure fig = overlapping_estimates();
+  // One occupied cell, [25.10, 25.15) x [2.05, 2.10) m, inside the zoom's window.
+  fig.map.cells[size_t(41) * size_t(fig.map.width) + 502] = 100;
   const FigureOptions opt;
   const TrajectoryZoom zoom = trajectory_zoom_layout(fig, opt);
   REQUIRE(zoom.window.shown);
@@ -118,6 +120,9 @@ TEST_CASE("overlapping estimates get a zoom panel below the overview that shows 
   const PixelRect& z = zoom.panel.bands.plot;
   const int zx = int(zoom.panel.to_pixel(25.0, 2.0)[0]);
   for (const Color c : {kRed, kBlue, kGreen}) CHECK(column_has(img, zx, z.y, z.y + z.h, c, 30));
+  // The zoom draws the map where it is: the cell, and free space beside it.
+  CHECK(near_color(pixel_at(img, zoom.panel.to_pixel(25.125, 2.075)), opt.map_occupied, 2));
+  CHECK(near_color(pixel_at(img, zoom.panel.to_pixel(25.0, 2.075)), opt.map_free, 2));
   // The box on the overview marks the window.
   const auto at = overview.to_pixel(25.0, 2.0);
   const PixelRect around{int(at[0]) - 20, int(at[1]) - 20, 40, 40};
