@@ -50,6 +50,7 @@ expect:
   margin: none
   ratios: [{variant: csm_linefit, over: csm, max_translation: 2}]
   csm: {max_rmse_translation_m: 1}
+  externals: [{variant: mine, max_rmse_translation_m: 1}]
 )",
     R"(world: ../worlds/corridor70.yaml
 start: [1.0, 0.0, 0.0]
