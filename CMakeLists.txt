@@ -13,6 +13,17 @@ option(HALLWAY_BUILD_TESTS "Build the Catch2 tests" ON)
 # The libFuzzer targets (clang only; tools/fuzz.sh sets it with the sanitizer flags).
 option(HALLWAY_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 
+# Precompiled third-party headers, per library: Eigen/Core reaches nearly every file through
+# localizer/pose2.h, and the harness's files parse nlohmann-json and yaml-cpp; parsing them once per
+# library instead of once per file shortens the build (CI runs two builds). Off: plain includes.
+option(HALLWAY_PCH "Precompile the heavy third-party headers of each library" ON)
+function(hallway_pch target)
+  if(HALLWAY_PCH)
+    target_precompile_headers(${target} PRIVATE <algorithm> <cmath> <functional> <map> <memory> <string> <vector>
+                              ${ARGN})
+  endif()
+endfunction()
+
 # Warnings are set per target, never globally.
 function(hallway_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

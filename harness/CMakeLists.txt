@@ -41,6 +41,7 @@ target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VE
 find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir, --jobs (parallel.h)
 target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads)
 hallway_warnings(hallway_harness)
+hallway_pch(hallway_harness <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <filesystem>)
 
 add_executable(hallway main.cpp)
 target_link_libraries(hallway PRIVATE hallway::harness)

@@ -21,3 +21,4 @@ target_include_directories(hallway_localizer PUBLIC ${PROJECT_SOURCE_DIR})
 # The unit under test depends on Eigen and OpenCV's imgproc (ICP's nearest-surface labels) only.
 target_link_libraries(hallway_localizer PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
 hallway_warnings(hallway_localizer)
+hallway_pch(hallway_localizer <Eigen/Core> <opencv2/core.hpp>)

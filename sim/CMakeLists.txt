@@ -18,3 +18,4 @@ target_include_directories(hallway_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_sim PUBLIC hallway::localizer box2d::box2d yaml-cpp Eigen3::Eigen
                                   PRIVATE opencv_core opencv_imgcodecs)
 hallway_warnings(hallway_sim)
+hallway_pch(hallway_sim <Eigen/Core> <box2d/box2d.h> <yaml-cpp/yaml.h>)
