@@ -347,6 +347,7 @@ int cmd_sweep(const CommandTexts& a) {
   if (!a.variants.empty()) o.variants = parse_variants(a.variants);
   o.jobs = parse_jobs(a.jobs);
   if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
+  o.sharded = !a.shard.empty();
   o.out = a.out;
   o.figure = a.figure;
   return run_sweep(o);

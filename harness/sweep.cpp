@@ -296,7 +296,7 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
 int run_sweep(const SweepOptions& o) {
   if (o.scenario.empty() || o.axes.empty())
     throw UsageError("sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
-  const bool sharded = o.shards > 1 || o.shard > 1;
+  const bool sharded = o.sharded;
   if (sharded && o.out.empty()) throw UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
   if (sharded && !o.figure.empty())
     throw UsageError("sweep: --figure is drawn by the whole sweep; give it to hallway merge instead of --shard");

@@ -23,8 +23,9 @@ struct SweepOptions {
   // within) with t mod N = K - 1. Round robin over the whole grid, so every shard gets a near-equal
   // share of combinations and seeds.
   int shard = 1, shards = 1;
-  std::string out;     // FILE.json: the sweep's JSON, or with --shard the shard's (what merge reads)
-  std::string figure;  // FILE.png: RMSE against each swept parameter, one line per variant
+  bool sharded = false;  // --shard given (also 1/1: a one-task Slurm array still writes a shard)
+  std::string out;       // FILE.json: the sweep's JSON, or with --shard the shard's (what merge reads)
+  std::string figure;    // FILE.png: RMSE against each swept parameter, one line per variant
 };
 
 // "KEY=V1,V2,..." of --set (UsageError on a malformed one).

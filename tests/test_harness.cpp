@@ -350,6 +350,10 @@ TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard set
   test::write_file(dir.file("cut.json"), test::read_file(merge[3]).substr(0, 100));
   refused({merge[1], merge[2], dir.file("cut.json")}, dir.file("cut.json") + ": not a readable sweep shard");
   CHECK(cli(with({"--shard", "4/3", "--out", dir.file("x.json")})).first == 2);
+  // One shard of one (a one-task job array) is still a shard, and merges alone.
+  REQUIRE(cli(with({"--shard", "1/1", "--out", dir.file("only.json")})).first == 0);
+  REQUIRE(cli({"merge", dir.file("only.json"), "--out", dir.file("only_merged.json")}).first == 0);
+  CHECK(test::read_file(dir.file("only_merged.json")) == test::read_file(dir.file("whole.json")));
   CHECK(cli(with({"--shard", "1/2"})).first == 2);  // a shard without --out would be lost
 }
 
