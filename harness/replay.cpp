@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <optional>
 
 #include "harness/dataset.h"
 #include "harness/figures.h"
@@ -32,8 +31,9 @@ RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::
     run.stamps_s.push_back(s.ipc_stamp_s);
     run.odometry.push_back(odom);
   }
-  if (progress) progress(log.path + ": " + std::to_string(run.odometry.size()) + " scans, " +
-                         std::to_string(variants.size()) + " variants");
+  if (progress)
+    progress(log.path + ": " + std::to_string(run.odometry.size()) + " scans, " + std::to_string(variants.size()) +
+             " variants");
   const TrackInput input{config,
                          map,
                          start.T_map_base,
@@ -206,14 +206,8 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
 
   StagedDir dir(options.out / d.name);
   const auto global = make_recovery_search(grid, options.localizer);
-  // The external localizers read the same map, from a scratch folder that outlives their runs.
-  std::optional<ScratchDir> scratch;
-  ExternalLocalizers externals{options.externals, options.external_timeout_s, {}};
-  if (!options.externals.empty()) {
-    scratch.emplace();
-    write_map(scratch->path(), grid);
-    externals.map_yaml = scratch->path() / "map.yaml";
-  }
+  const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
+  const ExternalLocalizers& externals = external_run.externals;
   RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
                              options.unknown_start, options.progress, options.jobs, &externals);
   const std::map<std::string, std::string> failures = take_failures(run);

@@ -7,6 +7,7 @@
 
 #include "harness/parallel.h"
 #include "harness/stopwatch.h"
+#include "harness/trajectory_io.h"
 
 namespace hallway::harness {
 
@@ -48,6 +49,14 @@ VariantTrack track_variant(const std::string& name, const TrackInput& input) {
     track.failure = e.what();
   }
   return track;
+}
+
+ExternalRun::ExternalRun(const std::vector<ExternalSpec>& specs, double timeout_s, const localizer::OccupancyGrid& grid)
+    : externals{specs, timeout_s, {}} {
+  if (specs.empty()) return;
+  scratch.emplace("hallway-external");
+  write_map(scratch->path(), grid);
+  externals.map_yaml = scratch->path() / "map.yaml";
 }
 
 std::map<std::string, std::string> take_failures(RunRecord& run) {
@@ -110,7 +119,12 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
 }
 
 TrackInput simulation_input(const Scenario& scenario, const RecordedSimulation& recorded, const RunMap& map) {
-  return {scenario.localizer, map,  scenario.sim.start, {}, scenario.unknown_start, recorded.run.odometry,
+  return {scenario.localizer,
+          map,
+          scenario.sim.start,
+          {},
+          scenario.unknown_start,
+          recorded.run.odometry,
           [&recorded](std::size_t i) -> const localizer::LaserScan& { return recorded.scans[i]; }};
 }
 

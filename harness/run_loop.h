@@ -5,12 +5,14 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "harness/external_localizer.h"
 #include "harness/run_record.h"
 #include "harness/scenario.h"
+#include "harness/staged_dir.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/localizer.h"
 #include "localizer/variants.h"
@@ -54,6 +56,16 @@ struct TrackInput {
 // estimate's matching rate on the field, measured the same way for every variant. An external
 // localizer that fails returns its track so far with `failure` set.
 VariantTrack track_variant(const std::string& name, const TrackInput& input);
+
+// The --external localizers of one source with the map they read (map_server files in a scratch
+// folder that lives, and is removed, with this object; none without externals).
+struct ExternalRun {
+  ExternalRun(const std::vector<ExternalSpec>& specs, double timeout_s, const localizer::OccupancyGrid& grid);
+  ExternalRun(const ExternalRun&) = delete;
+  ExternalRun& operator=(const ExternalRun&) = delete;
+  std::optional<ScratchDir> scratch;
+  ExternalLocalizers externals;
+};
 
 // Removes the failed tracks (external localizers) from run.variants; returns name -> why.
 std::map<std::string, std::string> take_failures(RunRecord& run);

@@ -143,14 +143,8 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
   const auto global = make_recovery_search(grid, scenario.localizer);
   const RunMap map{field, global.get()};
-  // The external localizers read the same map, from a scratch folder that outlives their runs.
-  std::optional<ScratchDir> scratch;
-  ExternalLocalizers externals{options.externals, options.external_timeout_s, {}};
-  if (!options.externals.empty()) {
-    scratch.emplace();
-    write_map(scratch->path(), grid);
-    externals.map_yaml = scratch->path() / "map.yaml";
-  }
+  const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
+  const ExternalLocalizers& externals = external_run.externals;
   const auto t_start = Clock::now();
 
   StagedDir dir(options.out / scenario.name);

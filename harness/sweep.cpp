@@ -51,6 +51,29 @@ std::string digest(const std::string& text) {
   return buf;
 }
 
+// Every combination of the axes' values, the first axis varying slowest.
+std::vector<std::vector<std::string>> combinations_of(const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<std::string>> combinations{{}};
+  for (const auto& axis : axes) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& c : combinations)
+      for (const auto& v : axis.values) {
+        next.push_back(c);
+        next.back().push_back(v);
+      }
+    combinations = next;
+  }
+  return combinations;
+}
+
+// The (combination, seed index) tasks, combinations in order, seeds within.
+std::vector<std::pair<std::size_t, std::size_t>> tasks_of(const std::vector<std::size_t>& seed_count) {
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+  for (std::size_t c = 0; c < seed_count.size(); ++c)
+    for (std::size_t k = 0; k < seed_count[c]; ++k) tasks.emplace_back(c, k);
+  return tasks;
+}
+
 // Sets root[k1][k2]... = value, creating maps on the way.
 void set_path(YAML::Node root, const std::string& key, const std::string& value) {
   const auto parts = split_list(key, '.');
@@ -71,16 +94,7 @@ std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
   g.scenario_digest = digest(std::string(std::istreambuf_iterator<char>(in), {}));
   g.axes = o.axes;
   g.seeds_option = o.seeds;
-  g.combinations = {{}};
-  for (const auto& axis : o.axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : g.combinations)
-      for (const auto& v : axis.values) {
-        next.push_back(c);
-        next.back().push_back(v);
-      }
-    g.combinations = next;
-  }
+  g.combinations = combinations_of(o.axes);
   std::vector<Scenario> scenarios;
   for (const auto& c : g.combinations) {
     YAML::Node root = YAML::Clone(base);
@@ -91,8 +105,7 @@ std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
   }
   g.scenario_name = scenarios.front().name;
   g.variants = o.variants.empty() ? scenarios.front().variants : o.variants;
-  for (std::size_t c = 0; c < scenarios.size(); ++c)
-    for (std::size_t k = 0; k < g.seed_count[c]; ++k) g.tasks.emplace_back(c, k);
+  g.tasks = tasks_of(g.seed_count);
   return scenarios;
 }
 
@@ -258,20 +271,10 @@ Grid grid_from_json(const Json& j) {
   g.seeds_option = j.at("seeds_option").get<int>();
   g.first_seed = j.at("first_seed").get<std::vector<std::uint64_t>>();
   g.seed_count = j.at("seed_count").get<std::vector<std::size_t>>();
-  g.combinations = {{}};
-  for (const auto& axis : g.axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : g.combinations)
-      for (const auto& v : axis.values) {
-        next.push_back(c);
-        next.back().push_back(v);
-      }
-    g.combinations = next;
-  }
+  g.combinations = combinations_of(g.axes);
   if (g.combinations.size() != g.seed_count.size() || g.first_seed.size() != g.seed_count.size())
     throw std::runtime_error("seed_count and first_seed need one entry per combination");
-  for (std::size_t c = 0; c < g.seed_count.size(); ++c)
-    for (std::size_t k = 0; k < g.seed_count[c]; ++k) g.tasks.emplace_back(c, k);
+  g.tasks = tasks_of(g.seed_count);
   return g;
 }
 
