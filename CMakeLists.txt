@@ -10,6 +10,11 @@ endif()
 
 option(HALLWAY_WERROR "Treat compiler warnings as errors" OFF)
 option(HALLWAY_BUILD_TESTS "Build the Catch2 tests" ON)
+# The figures (render/, headless OpenGL through OSMesa). Off: no OSMesa needed; runs and replays
+# write every file but the PNGs and say so, `hallway figures` and `sweep --figure` are refused.
+option(HALLWAY_BUILD_RENDER "Build the figures (render/, needs OSMesa)" ON)
+# The CARMEN logs the replay tests read (aces/, intel/; ../shared/datasets beside a clone).
+set(HALLWAY_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "Folder of the shared CARMEN logs")
 # The libFuzzer targets (clang only; tools/fuzz.sh sets it with the sanitizer flags).
 option(HALLWAY_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
 
@@ -38,14 +43,38 @@ find_package(box2d CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)  # every JSON file (harness/json.h)
 find_package(CLI11 2.1 CONFIG REQUIRED)          # the command line (harness/cli.cpp)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+if(HALLWAY_BUILD_RENDER)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
 
 add_subdirectory(localizer)
 add_subdirectory(sim)
-add_subdirectory(render)
+if(HALLWAY_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(harness)
 add_subdirectory(tools)
+
+# `cmake --install`: the hallway command and the unit under test, the localizer library with its
+# headers (include/hallway/localizer/*.h) and an exported target, so another project writes
+#   find_package(hallway 0.1 REQUIRED)
+#   target_link_libraries(mine PRIVATE hallway::localizer)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(HALLWAY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hallway)
+install(TARGETS hallway_localizer EXPORT hallwayTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hallway)
+install(DIRECTORY localizer/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hallway/localizer FILES_MATCHING PATTERN "*.h")
+install(TARGETS hallway RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT hallwayTargets NAMESPACE hallway:: DESTINATION ${HALLWAY_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/hallwayConfig.cmake.in ${PROJECT_BINARY_DIR}/hallwayConfig.cmake
+                              INSTALL_DESTINATION ${HALLWAY_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hallwayConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hallwayConfig.cmake ${PROJECT_BINARY_DIR}/hallwayConfigVersion.cmake
+        DESTINATION ${HALLWAY_INSTALL_CMAKEDIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(HALLWAY_BUILD_TESTS)
   enable_testing()

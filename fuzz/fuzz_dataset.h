@@ -30,8 +30,7 @@ inline const std::filesystem::path& dataset_dir() {
     const std::filesystem::path d = work_dir().path() / "mini";
     std::filesystem::create_directories(d);
     write_bytes(d / "mini.clf", mini_log());
-    write_bytes(d / "mini.relations",
-                "100.100000 100.300000 0.1 0 0 0 0 0\n100.300000 100.900000 0.3 0 0 0 0 0\n");
+    write_bytes(d / "mini.relations", "100.100000 100.300000 0.1 0 0 0 0 0\n100.300000 100.900000 0.3 0 0 0 0 0\n");
     write_bytes(d / "mini.keyframes.txt", "100.100000 0 0 0 0 0 0 0\n100.500000 2 0.2 0 0 0.2 0 0\n");
     return d;
   }();

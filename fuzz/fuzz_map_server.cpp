@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   constexpr std::string_view kMarker = "\n#image\n";
   const std::size_t cut = input.find(kMarker);
   const std::string_view yaml = input.substr(0, cut);
-  const std::string_view image = cut == std::string_view::npos ? std::string_view() : input.substr(cut + kMarker.size());
+  const std::string_view image =
+      cut == std::string_view::npos ? std::string_view() : input.substr(cut + kMarker.size());
   fuzz::write_bytes(dir / "map.yaml", yaml);
   fuzz::write_bytes(dir / "map.pgm", image);
   fuzz::write_bytes(dir / "map.png", image);

@@ -6,7 +6,6 @@ add_library(hallway_harness
   dataset.cpp
   external_localizer.cpp
   junit.cpp
-  figures.cpp
   json.cpp
   keyframe_bench.cpp
   pipeline_bench.cpp
@@ -36,10 +35,16 @@ add_library(hallway_harness
   trajectory_io.cpp
 )
 add_library(hallway::harness ALIAS hallway_harness)
-target_include_directories(hallway_harness PUBLIC ${PROJECT_SOURCE_DIR})
+if(HALLWAY_BUILD_RENDER)
+  target_sources(hallway_harness PRIVATE figures.cpp)
+  target_link_libraries(hallway_harness PUBLIC hallway::render)
+else()
+  target_sources(hallway_harness PRIVATE figures_off.cpp)
+endif()
+target_include_directories(hallway_harness PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir, --jobs (parallel.h)
-target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim hallway::render nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads)
+target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads)
 hallway_warnings(hallway_harness)
 hallway_pch(hallway_harness <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <filesystem>)
 

@@ -91,7 +91,8 @@ class LineFields {
     std::vector<float> r(n);
     for (std::size_t k = 0; k < n; ++k) {
       const double v = number(first + k);
-      if (v < 0.0) fail(std::string(type()) + " reading " + std::to_string(k + 1) + " is negative: " + std::to_string(v));
+      if (v < 0.0)
+        fail(std::string(type()) + " reading " + std::to_string(k + 1) + " is negative: " + std::to_string(v));
       r[k] = static_cast<float>(std::min(v, double(std::numeric_limits<float>::max())));
     }
     return r;

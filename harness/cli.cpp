@@ -23,8 +23,6 @@
 namespace hallway::harness {
 namespace {
 
-constexpr int kOk = 0, kBadInput = 2, kIoFailure = 3;
-
 const char* kFooter =
     "exit status: 0 all ran and every expect bound held; 1 a bound failed; 2 bad input (message on stderr);\n"
     "3 an I/O or environment failure (an unwritable --out, disk full, no GL for the figures)";
@@ -246,7 +244,7 @@ int run_cli(const std::vector<std::string>& args) {
     if (args.empty()) throw UsageError("no command given; see hallway --help");
     if (args[0] == "help") {
       std::cout << app.help();
-      return kOk;
+      return kExitOk;
     }
     const auto commands = app.get_subcommands({});
     if (args[0].rfind('-', 0) != 0 &&
@@ -266,22 +264,22 @@ int run_cli(const std::vector<std::string>& args) {
     return run_command(chosen(app), texts);
   } catch (const UsageError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   } catch (const sim::ConfigError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   } catch (const LogError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   } catch (const IoError& e) {
     std::cerr << "hallway: I/O failure: " << e.what() << "\n";
-    return kIoFailure;
+    return kExitIoFailure;
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "hallway: I/O failure: " << e.what() << "\n";
-    return kIoFailure;
+    return kExitIoFailure;
   } catch (const std::exception& e) {
     std::cerr << "hallway: error: " << e.what() << "\n";
-    return kBadInput;
+    return kExitBadInput;
   }
 }
 

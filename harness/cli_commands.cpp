@@ -9,6 +9,7 @@
 
 #include "harness/bench.h"
 #include "harness/carmen_log.h"
+#include "harness/cli.h"
 #include "harness/dataset.h"
 #include "harness/external_localizer.h"
 #include "harness/figures.h"
@@ -34,7 +35,14 @@ namespace hallway::harness {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kOk = 0, kBoundFailed = 1;
+
+// Figures unless --no-figures; a hallway built without them says once that it writes none.
+bool wants_figures(const CommandTexts& a) {
+  if (a.no_figures) return false;
+  if (figures_built()) return true;
+  std::cerr << "hallway: built without figures (HALLWAY_BUILD_RENDER=OFF): no PNG is written\n";
+  return false;
+}
 
 std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
   std::vector<std::string> files;
@@ -87,7 +95,7 @@ int cmd_run(const CommandTexts& a) {
   if (!a.seed.empty()) options.seed = std::uint64_t(parse_whole_number("--seed", a.seed, 0, 2147483647));
   if (!a.seeds.empty()) options.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);
-  options.figures = !a.no_figures;
+  options.figures = wants_figures(a);
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   // Load and check every scenario before anything is run or written.
   std::vector<Scenario> scenarios;
@@ -121,7 +129,7 @@ int cmd_run(const CommandTexts& a) {
     all_passed = all_passed && r.passed;
   }
   if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
-  return all_passed ? kOk : kBoundFailed;
+  return all_passed ? kExitOk : kExitBoundFailed;
 }
 
 int figure_width(const CommandTexts& a) {
@@ -133,14 +141,14 @@ int cmd_figures(const CommandTexts& a) {
   if (!a.world.empty()) {
     if (!a.positional.empty()) throw UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
     std::cout << draw_world_figure(a.world, a.out.empty() ? fs::path(".") : fs::path(a.out), width) << "\n";
-    return kOk;
+    return kExitOk;
   }
   if (a.positional.size() != 1) throw UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
   if (!a.out.empty()) throw UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
   const fs::path dir = a.positional[0];
   if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": not a results folder");
   for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
-  return kOk;
+  return kExitOk;
 }
 
 std::string one_dataset(const CommandTexts& a, const std::string& command) {
@@ -237,7 +245,7 @@ int cmd_replay(const CommandTexts& a) {
   if (folders.size() > 1 && !options.expect.dataset.empty())
     throw UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
                      "'; replay that dataset alone, or give an --expect file without a dataset key");
-  options.figures = !a.no_figures;
+  options.figures = wants_figures(a);
   options.skip_bad_lines = a.skip_bad_lines;
   options.unknown_start = a.unknown_start;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -252,7 +260,7 @@ int cmd_replay(const CommandTexts& a) {
     all_passed = all_passed && r.passed;
   }
   if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
-  return all_passed ? kOk : kBoundFailed;
+  return all_passed ? kExitOk : kExitBoundFailed;
 }
 
 Dataset dataset_for_bench(const CommandTexts& a, const std::string& command) {
@@ -270,7 +278,7 @@ int finish_bench(const CommandTexts& a, const std::string& table, const Json& js
   std::fputs(table.c_str(), stdout);
   std::fflush(stdout);
   if (!a.out.empty()) write_text_file(a.out, dump_json(json));
-  return kOk;
+  return kExitOk;
 }
 
 int cmd_bench_keyframes(const CommandTexts& a) {

@@ -189,8 +189,9 @@ void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampInde
   for (const Keyframe& k : keyframes) {
     // The map spans the keyframes: one at x = 1e6 would ask for 25 GB (issue 12, item 3).
     if (std::abs(k.pose.x) > 10000.0 || std::abs(k.pose.y) > 10000.0)
-      fail_at(path, k.line, "pose (" + std::to_string(k.pose.x) + ", " + std::to_string(k.pose.y) +
-                                ") is beyond ±10000 m, the extent a map may span");
+      fail_at(path, k.line,
+              "pose (" + std::to_string(k.pose.x) + ", " + std::to_string(k.pose.y) +
+                  ") is beyond ±10000 m, the extent a map may span");
     const std::size_t scan = match_stamp(stamps, k.stamp_s, k.stamp_decimals, path, k.line, "ipc_timestamp");
     if (scan != k.scan_index) {
       fail_at(path, k.line,

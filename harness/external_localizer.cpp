@@ -191,8 +191,7 @@ std::string external_name_problem(const std::string& name) {
 
 ExternalSpec parse_external(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos)
-    throw UsageError("option --external: expected NAME=COMMAND, got '" + text + "'");
+  if (eq == std::string::npos) throw UsageError("option --external: expected NAME=COMMAND, got '" + text + "'");
   const std::string name = text.substr(0, eq), command = text.substr(eq + 1);
   if (const std::string problem = external_name_problem(name); !problem.empty())
     throw UsageError("option --external: " + problem);

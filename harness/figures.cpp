@@ -12,12 +12,19 @@
 #include "harness/metrics.h"
 #include "harness/staged_dir.h"
 #include "harness/trajectory_io.h"
+#include "render/figures.h"
 #include "sim/world_loader.h"
 
 namespace hallway::harness {
 
 namespace fs = std::filesystem;
 
+bool figures_built() { return true; }
+
+namespace {
+
+// The colour of a trajectory in every figure: ground truth red, csm blue, csm_linefit indigo
+// (the paper's figs 8-9), the others distinct.
 render::Color variant_color(const std::string& name) {
   static const std::map<std::string, render::Color> fixed{{"ground_truth", {220, 30, 30}}, {"csm", {30, 90, 220}},
                                                           {"csm_linefit", {75, 0, 130}},   {"odometry", {240, 150, 20}},
@@ -28,8 +35,6 @@ render::Color variant_color(const std::string& name) {
   for (const char c : name) h = (h ^ std::uint8_t(c)) * 16777619u;
   return {std::uint8_t(60 + h % 150), std::uint8_t(60 + (h >> 8) % 150), std::uint8_t(60 + (h >> 16) % 150)};
 }
-
-namespace {
 
 struct PerScan {
   std::vector<std::size_t> index;  // the first column: the source's scan index
@@ -134,9 +139,8 @@ void draw_error_figures(const fs::path& dir, const std::string& name, const Erro
                         const render::FigureOptions& opt, std::vector<std::string>& written) {
   // Dead reckoning drifts by metres and would flatten the localizers' centimetre curves to the
   // axis; its RMSE stays in report.md.
-  const bool omit_odometry =
-      curves.variants.size() > 1 &&
-      std::find(curves.variants.begin(), curves.variants.end(), "odometry") != curves.variants.end();
+  const bool omit_odometry = curves.variants.size() > 1 && std::find(curves.variants.begin(), curves.variants.end(),
+                                                                     "odometry") != curves.variants.end();
   const std::string note = omit_odometry ? ", odometry omitted" : "";
   render::PlotFigure trans, rot;
   trans.title = name + ": translation error" + curves.where + " (eq 11 terms" + note + ")";
@@ -220,7 +224,8 @@ void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std:
     std::stringstream header(line);
     for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
   }
-  if (columns.size() < 5 || (columns.size() - 5) % 2 != 0) throw std::runtime_error(path.string() + ":1: unexpected header");
+  if (columns.size() < 5 || (columns.size() - 5) % 2 != 0)
+    throw std::runtime_error(path.string() + ":1: unexpected header");
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
@@ -391,6 +396,16 @@ std::string draw_world_figure(const std::string& world_yaml, const fs::path& out
   const fs::path path = out_dir / "world.png";
   check(render::write_trajectory_png(fig, opt, path.string()));
   return path.string();
+}
+
+void write_line_plots_png(const std::vector<LinePlot>& plots, const std::string& png) {
+  std::vector<render::PlotFigure> figures;
+  for (const LinePlot& p : plots) {
+    render::PlotFigure f{p.title, p.x_label, p.y_label, {}};
+    for (const LinePlot::Series& s : p.series) f.series.push_back({s.variant, variant_color(s.variant), s.x, s.y});
+    figures.push_back(f);
+  }
+  check(render::write_plot_stack_png(figures, render::FigureOptions{}, png));
 }
 
 }  // namespace hallway::harness

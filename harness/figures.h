@@ -7,13 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "render/figures.h"
-
 namespace hallway::harness {
 
-// The colour of a trajectory in every figure: ground truth red, csm blue, csm_linefit indigo
-// (the paper's figs 8-9), the others distinct.
-render::Color variant_color(const std::string& name);
+// False when hallway was built without figures (CMake HALLWAY_BUILD_RENDER=OFF, no OSMesa): the
+// functions below then throw IoError saying so, and runs and replays write no PNG.
+bool figures_built();
 
 // Draws trajectory.png, translation_error.png, rotation_error.png, environment.png and, where
 // both CSM- and ICP-based fusion ran, fusion_comparison.png. A run's errors are taken at every pose
@@ -31,5 +29,19 @@ namespace hallway::harness {
 // world.png of a world file: its rasterized map at 0.05 m, for checking a world by eye. Returns
 // the path written: out_dir/world.png.
 std::string draw_world_figure(const std::string& world_yaml, const std::filesystem::path& out_dir, int width_px = 1600);
+
+// A line plot for the figures the harness describes without render's types (a sweep's RMSE
+// against each parameter): each series is one variant, drawn in the variant's colour.
+struct LinePlot {
+  struct Series {
+    std::string variant;
+    std::vector<double> x, y;
+  };
+  std::string title, x_label, y_label;  // labels with units
+  std::vector<Series> series;
+};
+
+// The plots stacked in one PNG at png. Throws IoError when it cannot be drawn or written.
+void write_line_plots_png(const std::vector<LinePlot>& plots, const std::string& png);
 
 }  // namespace hallway::harness

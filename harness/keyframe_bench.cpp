@@ -24,7 +24,7 @@ using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
 
 struct BenchMatcher {
   MatchFn match;
-  double build_ms = 0.0;  // the matcher's own tables
+  double build_ms = 0.0;                                         // the matcher's own tables
   std::shared_ptr<const localizer::CorrelativeScanMatcher> csm;  // set for csm: the oracle and the breakdown
 };
 
@@ -71,8 +71,8 @@ BenchRow time_matcher(const std::string& name, const BenchMatcher& matcher, cons
 
 // The oracle on evenly spaced queries, with the matcher timed on the same ones, and the mean time
 // of each phase of a match over every query (one profiled loop, after the timed ones).
-OracleComparison compare_with_oracle(const localizer::CorrelativeScanMatcher& m, const std::vector<KeyframeQuery>& queries,
-                                     int count) {
+OracleComparison compare_with_oracle(const localizer::CorrelativeScanMatcher& m,
+                                     const std::vector<KeyframeQuery>& queries, int count) {
   OracleComparison c;
   std::vector<double> oracle_ms, matcher_ms;
   const std::size_t stride = std::max<std::size_t>(1, queries.size() / std::size_t(std::max(1, count)));
@@ -92,7 +92,8 @@ OracleComparison compare_with_oracle(const localizer::CorrelativeScanMatcher& m,
   return c;
 }
 
-localizer::CsmTimings mean_breakdown(const localizer::CorrelativeScanMatcher& m, const std::vector<KeyframeQuery>& queries) {
+localizer::CsmTimings mean_breakdown(const localizer::CorrelativeScanMatcher& m,
+                                     const std::vector<KeyframeQuery>& queries) {
   TimingMean timing;
   for (const KeyframeQuery& q : queries) {
     localizer::MatchOptions options{&q.prior_covariance};

@@ -85,7 +85,7 @@ struct BenchRow {
   std::optional<double> median_ms_per_match;  // absent for the prediction
   std::optional<double> mean_ms_per_match;
   std::optional<double> precompute_ms;
-  std::optional<OracleComparison> oracle;           // csm
+  std::optional<OracleComparison> oracle;          // csm
   std::optional<localizer::CsmTimings> breakdown;  // csm: mean ms per match in each phase
 };
 

@@ -50,6 +50,14 @@ double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.e
 
 }  // namespace
 
+Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline) {
+  Eq13Percent p;
+  const double bt = sum(baseline.translation_m), br = sum(baseline.rotation_deg);
+  if (bt > 0.0) p.translation = 100.0 * sum(variant.translation_m) / bt;
+  if (br > 0.0) p.rotation = 100.0 * sum(variant.rotation_deg) / br;
+  return p;
+}
+
 std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track) {
   if (!run.unknown_start) return 0;
   for (std::size_t i = 0; i < track.scans.size(); ++i)
@@ -159,8 +167,9 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
     // Without a start pose a variant is scored from its first fix on (metrics.h).
     const std::size_t from = std::min(first_scored_scan(run, track), run.truth.size());
     const std::vector<localizer::Pose2> poses = poses_of(track);
-    const PoseErrors e = pose_errors(std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
-                                     std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
+    const PoseErrors e = pose_errors(
+        std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
+        std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
     m.rmse_translation_m = rmse(e.translation_m);
     m.rmse_rotation_deg = rmse(e.rotation_deg);
     std::vector<double> ms, rate;
@@ -191,10 +200,10 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
     out.variants[track.name] = m;
   }
   if (const auto base = errors.find(baseline); base != errors.end()) {
-    const double bt = sum(base->second.translation_m), br = sum(base->second.rotation_deg);
     for (auto& [name, m] : out.variants) {
-      if (bt > 0.0) m.eq13_translation_percent = 100.0 * sum(errors[name].translation_m) / bt;
-      if (br > 0.0) m.eq13_rotation_percent = 100.0 * sum(errors[name].rotation_deg) / br;
+      const Eq13Percent p = eq13_percent(errors[name], base->second);
+      m.eq13_translation_percent = p.translation;
+      m.eq13_rotation_percent = p.rotation;
     }
   }
   return out;

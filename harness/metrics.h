@@ -25,6 +25,13 @@ double rmse(const std::vector<double>& errors);
 double median(std::vector<double> values);
 double mean(const std::vector<double>& values);
 
+// Eq 13: a variant's per-pose errors summed, over the baseline's summed over the same poses (percent);
+// nullopt where the baseline's sum is 0. Runs and replays both score with it.
+struct Eq13Percent {
+  std::optional<double> translation, rotation;
+};
+Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline);
+
 // Tracking health of a variant over its scans (localizer/tracking.h): scans whose match failed the
 // gate, episodes of being lost (entries into the lost state) and scans spent lost. Means over seeds
 // where several seeds ran.

@@ -20,7 +20,7 @@ std::string unit_of(const std::string& metric) {
   return "";
 }
 
-const sim::KeyBlock& variant_bound_keys() {
+const sim::KeyBlock& replay_variant_bound_keys() {
   static const sim::KeyBlock b = [] {
     sim::KeyBlock k{
         "<variant>", "Bounds on one variant's figures in the replay's metrics.json; absent: not bounded", {}};
@@ -56,7 +56,7 @@ const sim::KeyBlock& replay_expect_keys() {
                     {sim::KeySpec::text("dataset", "").about("the replayed folder must have this name").eg("aces"),
                      sim::KeySpec::text("margin", "").about("how the bounds were set").eg("measured x 1.25")}};
     for (const std::string& name : localizer::variant_names())
-      k.keys.push_back(sim::KeySpec::map(name, variant_bound_keys())
+      k.keys.push_back(sim::KeySpec::map(name, replay_variant_bound_keys())
                            .about("bounds of " + name)
                            .eg("{max_ape_rmse_translation_m: 0.07}"));
     return k;

@@ -27,16 +27,14 @@ std::pair<std::vector<Pose2>, std::vector<Pose2>> at_keyframes(const RunRecord& 
   return out;
 }
 
-double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
-
 void add_eq13(std::map<std::string, ReplayVariantMetrics>& out, const std::map<std::string, PoseErrors>& errors,
               const std::string& baseline) {
   const auto base = errors.find(baseline);
   if (base == errors.end()) return;
-  const double bt = sum(base->second.translation_m), br = sum(base->second.rotation_deg);
   for (auto& [name, m] : out) {
-    if (bt > 0.0) m.eq13_translation_percent = 100.0 * sum(errors.at(name).translation_m) / bt;
-    if (br > 0.0) m.eq13_rotation_percent = 100.0 * sum(errors.at(name).rotation_deg) / br;
+    const Eq13Percent p = eq13_percent(errors.at(name), base->second);
+    m.eq13_translation_percent = p.translation;
+    m.eq13_rotation_percent = p.rotation;
   }
 }
 

@@ -8,12 +8,6 @@
 namespace hallway::harness {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 // The paper's figures for a dataset it reports (section IV.B, Tables 4 and 5). Its datasets are
 // ACES-Building and MIT-Killian-Court; Intel is not among them.
 struct PaperFigures {
@@ -108,19 +102,19 @@ Json replay_metrics_json(const ReplayResult& r) {
 
 namespace {
 
-std::string optional_percent(const std::optional<double>& v) { return v ? fmt("%.2f %%", *v) : "-"; }
+std::string optional_percent(const std::optional<double>& v) { return v ? format_number("%.2f %%", *v) : "-"; }
 
 // One line on the injected faults (log_faults.h), so a faulted report is not read as a clean one.
 std::string faults_markdown(const LogFaults& f) {
   std::string md = "Faults injected into the replayed scans (fault seed " + std::to_string(f.fault_seed) + "):";
   if (f.every > 1) md += " every " + std::to_string(f.every) + "th scan kept;";
-  if (f.beam_dropout > 0.0) md += fmt(" beam dropout %.3g;", f.beam_dropout);
-  if (std::isfinite(f.range_max_m)) md += fmt(" readings beyond %.3g m dropped;", f.range_max_m);
-  if (f.odometry_bias != 0.0) md += fmt(" odometry increments scaled by %.4g;", 1.0 + f.odometry_bias);
+  if (f.beam_dropout > 0.0) md += format_number(" beam dropout %.3g;", f.beam_dropout);
+  if (std::isfinite(f.range_max_m)) md += format_number(" readings beyond %.3g m dropped;", f.range_max_m);
+  if (f.odometry_bias != 0.0) md += format_number(" odometry increments scaled by %.4g;", 1.0 + f.odometry_bias);
   const localizer::Pose2& o = f.start_offset;
   if (o.x != 0.0 || o.y != 0.0 || o.theta != 0.0)
-    md +=
-        fmt(" start offset (%.3g m, ", o.x) + fmt("%.3g m, ", o.y) + fmt("%.3g deg);", localizer::rad_to_deg(o.theta));
+    md += format_number(" start offset (%.3g m, ", o.x) + format_number("%.3g m, ", o.y) +
+          format_number("%.3g deg);", localizer::rad_to_deg(o.theta));
   md.back() = '.';
   return md + " The map is the clean log's.\n\n";
 }
@@ -135,7 +129,7 @@ std::string header_markdown(const ReplayResult& r) {
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
           std::to_string(r.repeated_stamps) + " the same (file order is kept)";
   md += ".\n\n";
-  md += "Map: log-odds occupancy at " + fmt("%.3f m", r.map_resolution_m) + " from the scans of the " +
+  md += "Map: log-odds occupancy at " + format_number("%.3f m", r.map_resolution_m) + " from the scans of the " +
         std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
         std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +
         std::to_string(r.score.relations_scored) + " of " + std::to_string(r.relations) + " benchmark relations";
@@ -154,16 +148,17 @@ std::string accuracy_markdown(const ReplayResult& r) {
       "eq 13 rotation vs csm | judged long straight |\n|---|---:|---:|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
-    md += "| " + name + " | " + fmt("%.4f", m.ape.rmse_translation_m) + " | " + fmt("%.3f", m.ape.rmse_rotation_deg) +
-          " | " + optional_percent(m.eq13_translation_percent) + " | " + optional_percent(m.eq13_rotation_percent) +
-          " | " + fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
+    md += "| " + name + " | " + format_number("%.4f", m.ape.rmse_translation_m) + " | " +
+          format_number("%.3f", m.ape.rmse_rotation_deg) + " | " + optional_percent(m.eq13_translation_percent) +
+          " | " + optional_percent(m.eq13_rotation_percent) + " | " +
+          format_number("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
   }
   if (const PaperFigures* p = paper_figures(r.dataset))
     md += std::string("| paper, ") + p->name + ", csm_linefit vs csm | | | " +
-          fmt("%.2f %%", 100.0 - p->translation_decrease_percent) + " (" +
-          fmt("-%.2f %%", p->translation_decrease_percent) + ") | " +
-          fmt("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" + fmt("-%.2f %%", p->rotation_decrease_percent) +
-          ") | |\n";
+          format_number("%.2f %%", 100.0 - p->translation_decrease_percent) + " (" +
+          format_number("-%.2f %%", p->translation_decrease_percent) + ") | " +
+          format_number("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" +
+          format_number("-%.2f %%", p->rotation_decrease_percent) + ") | |\n";
   md +=
       "\nEq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
       "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
@@ -180,10 +175,10 @@ std::string relations_markdown(const ReplayResult& r) {
       "rotation² mean [deg²] |\n|---|---:|---:|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
     const RelationMetric& m = r.score.variants.at(name).relations;
-    md += "| " + name + " | " + std::to_string(m.count) + " | " + fmt("%.4f", m.translation_mean_m) + " ± " +
-          fmt("%.4f", m.translation_std_m) + " | " + fmt("%.5f", m.translation_sq_mean_m2) + " | " +
-          fmt("%.3f", m.rotation_mean_deg) + " ± " + fmt("%.3f", m.rotation_std_deg) + " | " +
-          fmt("%.3f", m.rotation_sq_mean_deg2) + " |\n";
+    md += "| " + name + " | " + std::to_string(m.count) + " | " + format_number("%.4f", m.translation_mean_m) + " ± " +
+          format_number("%.4f", m.translation_std_m) + " | " + format_number("%.5f", m.translation_sq_mean_m2) + " | " +
+          format_number("%.3f", m.rotation_mean_deg) + " ± " + format_number("%.3f", m.rotation_std_deg) + " | " +
+          format_number("%.3f", m.rotation_sq_mean_deg2) + " |\n";
   }
   return md + "\n";
 }
@@ -193,14 +188,15 @@ std::string cost_markdown(const ReplayResult& r) {
   md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
-    md += "| " + name + " | " + fmt("%.3f ms", m.mean_ms_per_scan) + " | " + fmt("%.3f ms", m.median_ms_per_scan) +
-          " | " + fmt("%.2f %%", 100.0 * m.matching_rate) + " |\n";
+    md += "| " + name + " | " + format_number("%.3f ms", m.mean_ms_per_scan) + " | " +
+          format_number("%.3f ms", m.median_ms_per_scan) + " | " + format_number("%.2f %%", 100.0 * m.matching_rate) +
+          " |\n";
   }
   if (const PaperFigures* p = paper_figures(r.dataset)) {
-    md += std::string("| paper, ") + p->name + ", ICP-based | " + fmt("%.3f ms", p->icp_ms) + " | | " +
-          fmt("%.2f %%", p->icp_matching_percent) + " |\n";
-    md += std::string("| paper, ") + p->name + ", CSM-based | " + fmt("%.3f ms", p->csm_ms) + " | | " +
-          fmt("%.2f %%", p->csm_matching_percent) + " |\n";
+    md += std::string("| paper, ") + p->name + ", ICP-based | " + format_number("%.3f ms", p->icp_ms) + " | | " +
+          format_number("%.2f %%", p->icp_matching_percent) + " |\n";
+    md += std::string("| paper, ") + p->name + ", CSM-based | " + format_number("%.3f ms", p->csm_ms) + " | | " +
+          format_number("%.2f %%", p->csm_matching_percent) + " |\n";
   }
   md +=
       "\nTime per pose: wall time of the variant's update on one core (the paper's \"average output time of "

@@ -21,7 +21,7 @@ struct ReplayResult {
   std::size_t log_scans = 0;
   std::size_t first_scan = 0;  // the first keyframe's scan, where the replay starts
   std::size_t replayed_scans = 0;
-  std::size_t skipped_lines = 0;  // malformed log lines skipped (--skip-bad-lines)
+  std::size_t skipped_lines = 0;    // malformed log lines skipped (--skip-bad-lines)
   std::size_t backward_stamps = 0;  // scans stamped before the previous one (CarmenLog)
   std::size_t repeated_stamps = 0;  // scans stamped the same as the previous one
   std::vector<std::string> skipped_messages;

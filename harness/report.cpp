@@ -66,15 +66,11 @@ Json expect_json(const std::string& margin_note, const std::vector<Check>& check
   return e;
 }
 
-namespace {
-
-std::string fmt(const char* f, double v) {
+std::string format_number(const char* printf_format, double value) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
+  std::snprintf(buf, sizeof buf, printf_format, value);
   return buf;
 }
-
-}  // namespace
 
 Json metrics_json(const ScenarioResult& r, const Expectations& expect) {
   Json j = Json::object();
@@ -135,7 +131,8 @@ std::string expect_markdown(const std::string& margin_note, const std::vector<Ch
   if (!margin_note.empty()) md += margin_note + "\n\n";
   md += "| check | value | bound | result |\n|---|---:|---:|---|\n";
   for (const auto& c : checks)
-    md += "| " + c.what + " | " + (c.ran ? fmt("%.4f", c.value) : "not run") + " | " + fmt("%.4f", c.bound) + " | " +
+    md += "| " + c.what + " | " + (c.ran ? format_number("%.4f", c.value) : "not run") + " | " +
+          format_number("%.4f", c.bound) + " | " +
           (!c.ran     ? "skipped"
            : c.passed ? "ok"
                       : "FAILED") +
@@ -159,10 +156,11 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
     const auto it = r.mean.find(name);
     if (it == r.mean.end()) continue;
     const VariantMetrics& m = it->second;
-    md += "| " + name + " | " + fmt("%.4f", m.rmse_translation_m) + " | " + fmt("%.3f", m.rmse_rotation_deg) + " | " +
-          (m.eq13_translation_percent ? fmt("%.1f %%", *m.eq13_translation_percent) : "-") + " | " +
-          (m.eq13_rotation_percent ? fmt("%.1f %%", *m.eq13_rotation_percent) : "-") + " | " +
-          fmt("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
+    md += "| " + name + " | " + format_number("%.4f", m.rmse_translation_m) + " | " +
+          format_number("%.3f", m.rmse_rotation_deg) + " | " +
+          (m.eq13_translation_percent ? format_number("%.1f %%", *m.eq13_translation_percent) : "-") + " | " +
+          (m.eq13_rotation_percent ? format_number("%.1f %%", *m.eq13_rotation_percent) : "-") + " | " +
+          format_number("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
   }
   md +=
       "\nEq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
@@ -175,8 +173,9 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
     const auto it = r.mean.find(name);
     if (it == r.mean.end()) continue;
     const VariantMetrics& m = it->second;
-    md += "| " + name + " | " + fmt("%.3f ms", m.mean_ms_per_scan) + " | " + fmt("%.3f ms", m.median_ms_per_scan) +
-          " | " + fmt("%.2f %%", 100.0 * m.matching_rate) + " |\n";
+    md += "| " + name + " | " + format_number("%.3f ms", m.mean_ms_per_scan) + " | " +
+          format_number("%.3f ms", m.median_ms_per_scan) + " | " + format_number("%.2f %%", 100.0 * m.matching_rate) +
+          " |\n";
   }
   md +=
       "\nTime per pose is the wall time of the variant's update on one core; the matching rate is the share of "

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +27,9 @@ struct ScenarioResult {
   std::map<std::string, std::string> external_failures;
   double wall_s = 0.0;
 };
+
+// One number for report.md with a printf format ("%.4f"), for runs and replays alike.
+std::string format_number(const char* printf_format, double value);
 
 // metrics.json's `external_failures` block and report.md's section on them (nothing when none).
 void add_external_failures_json(Json& j, const std::map<std::string, std::string>& failures);

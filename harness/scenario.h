@@ -2,6 +2,8 @@
 // variants run with which settings, and the bounds CI asserts (`expect:`).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,8 +14,6 @@
 #include "sim/simulation.h"
 #include "sim/world.h"
 #include "sim/yaml_reader.h"
-
-#include <yaml-cpp/yaml.h>
 
 namespace hallway::harness {
 

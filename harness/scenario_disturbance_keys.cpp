@@ -13,9 +13,6 @@ using K = sim::KeySpec;
 using localizer::rad_to_deg;
 using sim::KeyBlock;
 
-constexpr double kDay = 86400.0;  // s; no run, fault or person is timed later than a day
-const char* const kInWorld = "inside the world's extent and not inside an obstacle";
-
 const KeyBlock& person_keys() {
   static const sim::Pedestrian p;
   static const KeyBlock b{

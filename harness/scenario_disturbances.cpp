@@ -108,7 +108,8 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
     for (const auto& p : w) {
       const auto v = sim::read_numbers(y, p, "waypoints", 2);
       d.waypoints.emplace_back(v[0], v[1]);
-      if (!extent.contains(d.waypoints.back())) y.fail("waypoints", "a waypoint is outside the world's extent " + extent.text);
+      if (!extent.contains(d.waypoints.back()))
+        y.fail("waypoints", "a waypoint is outside the world's extent " + extent.text);
     }
   }
   if (d.waypoints.empty()) y.fail("waypoints", "the mapping drive needs waypoints (the route has none)");
@@ -137,7 +138,8 @@ void read_disturbances(YamlMap& y, Scenario& sc) {
 
 localizer::OccupancyGrid scenario_map(const Scenario& scenario) {
   if (scenario.mapping_drive)
-    return sim::map_from_mapping_drive(scenario.world, scenario.sim, *scenario.mapping_drive, scenario.map_resolution_m);
+    return sim::map_from_mapping_drive(scenario.world, scenario.sim, *scenario.mapping_drive,
+                                       scenario.map_resolution_m);
   return sim::world_map(scenario.world, scenario.map_resolution_m);
 }
 

@@ -29,8 +29,8 @@ struct WorldExtent {
 
 // A position a body is put at (the robot's start, a kidnap, a person's path): inside the extent
 // and not inside an obstacle; otherwise a ConfigError naming key.
-void check_body_position(sim::YamlMap& y, const std::string& key, const Eigen::Vector2d& p,
-                         const sim::WorldDef& world, const WorldExtent& extent);
+void check_body_position(sim::YamlMap& y, const std::string& key, const Eigen::Vector2d& p, const sim::WorldDef& world,
+                         const WorldExtent& extent);
 
 // Reads people, faults, clutter and map (each optional) into the scenario; call after the
 // world, the robot and the route are read.

@@ -12,9 +12,7 @@ using K = sim::KeySpec;
 using localizer::rad_to_deg;
 using sim::KeyBlock;
 
-constexpr double kDay = 86400.0;  // s; no run, fault or person is timed later than a day
 constexpr double kMaxSeed = 2147483647.0;
-const char* const kInWorld = "inside the world's extent and not inside an obstacle";
 
 const sim::SimConfig& sim_defaults() {
   static const sim::SimConfig s;

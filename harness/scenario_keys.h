@@ -11,6 +11,10 @@ namespace hallway::harness {
 
 const sim::KeyBlock& scenario_keys();
 
+// Shared by the rows of scenario_keys.cpp and scenario_disturbance_keys.cpp.
+inline constexpr double kDay = 86400.0;  // s; no run, fault or person is timed later than a day
+inline constexpr const char* kInWorld = "inside the world's extent and not inside an obstacle";
+
 // people, faults, clutter and map (scenario_disturbance_keys.cpp), rows of scenario_keys().
 std::vector<sim::KeySpec> disturbance_rows();
 

@@ -142,7 +142,8 @@ void write_text_file(const fs::path& path, const std::string& text) {
 
 ScratchDir::ScratchDir(const std::string& prefix) {
   std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
-  if (!mkdtemp(pattern.data())) throw IoError("cannot create a temporary folder " + pattern + ": " + std::strerror(errno));
+  if (!mkdtemp(pattern.data()))
+    throw IoError("cannot create a temporary folder " + pattern + ": " + std::strerror(errno));
   path_ = pattern;
 }
 

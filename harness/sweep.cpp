@@ -177,7 +177,7 @@ double numeric(const std::string& text) {
 // numbers are placed at 0, 1, 2, ... in the order given, named in the axis title.
 void draw_sweep_figure(const Grid& g, const std::vector<std::map<std::string, VariantMetrics>>& means,
                        const std::string& png) {
-  std::vector<render::PlotFigure> plots;
+  std::vector<LinePlot> plots;
   for (std::size_t a = 0; a < g.axes.size(); ++a) {
     const SweepAxis& axis = g.axes[a];
     std::vector<double> x;
@@ -190,10 +190,9 @@ void draw_sweep_figure(const Grid& g, const std::vector<std::map<std::string, Va
     }
     const std::string x_label = axis.key + (numbers ? "" : " (" + order + ")");
     const std::string over = g.axes.size() > 1 ? ", mean over the other parameters" : "";
-    render::PlotFigure trans{
+    LinePlot trans{
         g.scenario_name + ": translation RMSE against " + axis.key + over, x_label, "translation RMSE [m]", {}};
-    render::PlotFigure rot{
-        g.scenario_name + ": rotation RMSE against " + axis.key + over, x_label, "rotation RMSE [deg]", {}};
+    LinePlot rot{g.scenario_name + ": rotation RMSE against " + axis.key + over, x_label, "rotation RMSE [deg]", {}};
     for (const auto& v : g.variants) {
       std::vector<double> t(axis.values.size(), 0.0), r(axis.values.size(), 0.0), n(axis.values.size(), 0.0);
       for (std::size_t c = 0; c < g.combinations.size(); ++c) {
@@ -204,14 +203,13 @@ void draw_sweep_figure(const Grid& g, const std::vector<std::map<std::string, Va
         n[i] += 1.0;
       }
       for (std::size_t i = 0; i < n.size(); ++i) t[i] /= n[i], r[i] /= n[i];
-      trans.series.push_back({v, variant_color(v), x, t});
-      rot.series.push_back({v, variant_color(v), x, r});
+      trans.series.push_back({v, x, t});
+      rot.series.push_back({v, x, r});
     }
     plots.push_back(trans);
     plots.push_back(rot);
   }
-  const render::RenderResult r = render::write_plot_stack_png(plots, render::FigureOptions{}, png);
-  if (!r.ok) throw IoError(r.error);
+  write_line_plots_png(plots, png);
 }
 
 // The table on stdout, the JSON (--out) and the figure (--figure) of a whole sweep.

@@ -17,7 +17,8 @@ add_library(hallway_localizer
   weighted_line_fit.cpp
 )
 add_library(hallway::localizer ALIAS hallway_localizer)
-target_include_directories(hallway_localizer PUBLIC ${PROJECT_SOURCE_DIR})
+set_target_properties(hallway_localizer PROPERTIES EXPORT_NAME localizer)  # hallway::localizer when installed
+target_include_directories(hallway_localizer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # The unit under test depends on Eigen and OpenCV's imgproc (ICP's nearest-surface labels) only.
 target_link_libraries(hallway_localizer PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
 hallway_warnings(hallway_localizer)

@@ -54,8 +54,8 @@
 namespace hallway::localizer {
 
 struct CsmConfig {
-  double linear_window_m = 0.30;          // ± in x and in y around the prediction
-  double angular_window_rad = 0.10472;    // ± around the predicted heading (6 deg)
+  double linear_window_m = 0.30;        // ± in x and in y around the prediction
+  double angular_window_rad = 0.10472;  // ± around the predicted heading (6 deg)
   // The heading lattice (issue 11, item 1). Automatic: one cell at the farthest endpoint, but no
   // finer than min_angular_step_rad: the headings between lattice steps are the continuous
   // refinement's (pose_refinement.h, within ± half a step), so the discrete search no longer grows
@@ -63,10 +63,10 @@ struct CsmConfig {
   // corridor70_faults: 0.15 deg gives the RMSE of 0.05 deg (csm 0.0101 vs 0.0100 m, 0.030 deg
   // both), 0.25 deg lets rotation grow to 0.040 deg; on ACES's keyframe protocol 0.15 deg takes
   // 0.43 instead of 0.86 ms per match at the same 95.5 % success.
-  double angular_step_rad = 0.0;               // 0: resolution / farthest endpoint range, clamped
+  double angular_step_rad = 0.0;                // 0: resolution / farthest endpoint range, clamped
   double min_angular_step_rad = 0.00261799388;  // clamp of the automatic step (0.15 deg)
-  double max_angular_step_rad = 0.01745;  // (1 deg)
-  int coarse_cells = 8;                   // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
+  double max_angular_step_rad = 0.01745;        // (1 deg)
+  int coarse_cells = 8;  // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
   // Rotations sharing one lowest-resolution bound (1: none). Exactness does not depend on it, only
   // speed: 16 measured 0.43 ms per match on ACES's keyframe protocol where 8 took 0.62 and 4 0.62.
   int rotation_group = 16;

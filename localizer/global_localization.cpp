@@ -72,9 +72,9 @@ struct GlobalLocalizer::Tables {
   int reach = 0;  // cells: the farthest point offset plus one
   double res = 0.1;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  std::vector<ScoreTable> levels;                // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
-  std::vector<ScoreTable> free;  // unpadded; free[l](i, j) = 1 when some cell of the block from (i, j) is free
-  int rotations = 0;             // headings of the lattice, k · step for k in [0, rotations)
+  std::vector<ScoreTable> levels;  // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
+  std::vector<ScoreTable> free;    // unpadded; free[l](i, j) = 1 when some cell of the block from (i, j) is free
+  int rotations = 0;               // headings of the lattice, k · step for k in [0, rotations)
   double step = 0.0;
 
   const ScoreTable& level(int l) {
@@ -371,8 +371,8 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
     hypotheses.push_back({pose, score, pose, score});
     if (int(hypotheses.size()) >= config_.max_hypotheses) break;
   }
-  result.unlisted_bound = int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score
-                                                                         : double(threshold) * to_score;
+  result.unlisted_bound =
+      int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score : double(threshold) * to_score;
   if (hypotheses.empty()) {
     result.elapsed_ms = ms_since(t0);
     return result;

@@ -33,9 +33,9 @@
 // (refined) score found_margin below, or, where the best fits almost perfectly (simulation: 0.998
 // against 0.989 in office_loop), a misfit 1 − score at least found_misfit_ratio times the best's
 // with the gap worth found_misfit_beams endpoints. A twin place (0.998 against 0.997) stays
-// ambiguous; real scans (ACES: 0.90 against 0.87) are judged by the margin; *ambiguous* when one is (the hypotheses are returned, best first); *none* when
-// nothing reaches min_score. Without a scan to refine the search scores decide. Every distinct
-// place not listed scores below unlisted_bound on the search lattice.
+// ambiguous; real scans (ACES: 0.90 against 0.87) are judged by the margin; *ambiguous* when one is (the hypotheses are
+// returned, best first); *none* when nothing reaches min_score. Without a scan to refine the search scores decide.
+// Every distinct place not listed scores below unlisted_bound on the search lattice.
 //
 // Refinement. The found (or best) lattice pose is refined as in tracking: the tracking matcher
 // (CorrelativeScanMatcher on the full-resolution field, with its sub-cell refinement) searches a
@@ -62,25 +62,25 @@
 namespace hallway::localizer {
 
 struct GlobalSearchConfig {
-  double resolution_m = 0.15;         // search lattice (the map is max-pooled to a multiple of its cell)
-  double sigma_m = 0.15;              // smear of the search's likelihood field
-  double step_range_m = 8.0;          // heading step = resolution / this, rounded to divide 2π
-  double max_range_m = 30.0;          // endpoints farther from the query's origin are left out
-  double voxel_m = 0.20;              // the query cloud keeps one point per voxel ...
-  int max_points = 120;               // ... and at most this many (evenly spaced)
-  int rotation_group = 8;             // headings sharing one top-level bound
-  int top_level = 6;                  // top blocks of 2^top_level search cells
-  double candidate_margin = 0.05;     // search-score margin within which places become hypotheses
-  double found_margin = 0.015;        // (refined) score margin of the best over every distinct rival
-  double found_misfit_ratio = 3.0;    // ... or: the rival's misfit (1 − score) this many times the best's
-  double found_misfit_beams = 3.0;    // ... and the gap worth this many endpoints
-  double min_score = 0.35;            // a best below this is no fix at all
-  double distinct_m = 1.0;            // hypotheses farther apart than this ...
-  double distinct_rad = 0.261799388;  // ... or than this (15 deg) are distinct
-  int max_hypotheses = 5;             // hypotheses returned at most (the best included)
-  bool free_space_only = true;        // positions on free cells of the map only
-  double refine_window_m = 0.30;      // refinement window around the lattice winner, ± in x and y
-  double refine_window_rad = 0.174533;  // ± 10 deg; 0: two heading steps of the search
+  double resolution_m = 0.15;               // search lattice (the map is max-pooled to a multiple of its cell)
+  double sigma_m = 0.15;                    // smear of the search's likelihood field
+  double step_range_m = 8.0;                // heading step = resolution / this, rounded to divide 2π
+  double max_range_m = 30.0;                // endpoints farther from the query's origin are left out
+  double voxel_m = 0.20;                    // the query cloud keeps one point per voxel ...
+  int max_points = 120;                     // ... and at most this many (evenly spaced)
+  int rotation_group = 8;                   // headings sharing one top-level bound
+  int top_level = 6;                        // top blocks of 2^top_level search cells
+  double candidate_margin = 0.05;           // search-score margin within which places become hypotheses
+  double found_margin = 0.015;              // (refined) score margin of the best over every distinct rival
+  double found_misfit_ratio = 3.0;          // ... or: the rival's misfit (1 − score) this many times the best's
+  double found_misfit_beams = 3.0;          // ... and the gap worth this many endpoints
+  double min_score = 0.35;                  // a best below this is no fix at all
+  double distinct_m = 1.0;                  // hypotheses farther apart than this ...
+  double distinct_rad = 0.261799388;        // ... or than this (15 deg) are distinct
+  int max_hypotheses = 5;                   // hypotheses returned at most (the best included)
+  bool free_space_only = true;              // positions on free cells of the map only
+  double refine_window_m = 0.30;            // refinement window around the lattice winner, ± in x and y
+  double refine_window_rad = 0.174533;      // ± 10 deg; 0: two heading steps of the search
   double refine_min_step_rad = 0.00349066;  // the refinement's heading step is at least this (0.2 deg)
   std::int64_t max_table_bytes = std::int64_t(1) << 30;  // precomputed tables larger than this are refused
 };
@@ -97,18 +97,18 @@ struct Hypothesis {
 
 struct GlobalResult {
   GlobalVerdict verdict = GlobalVerdict::kNone;
-  Pose2 pose;                           // the best pose, refined (lattice_pose if not refined)
-  Pose2 lattice_pose;                   // the search's best
-  double score = 0.0;                   // search score of lattice_pose (0 with verdict none)
-  double refined_score = 0.0;           // the decision score of the best (refined, or the search's)
-  double runner_up_score = 0.0;         // ... of the best distinct rival listed (0: none)
-  std::vector<Hypothesis> hypotheses;   // distinct places, best first
-  double unlisted_bound = 0.0;          // every distinct place not listed scores below this (search)
-  int points = 0;                       // query points searched
-  int decision_points = 0;              // endpoints behind the decision scores (the refined scan's)
-  int rotations = 0;                    // headings of the lattice
-  std::int64_t nodes = 0;               // bounds computed
-  std::int64_t leaves = 0;              // lattice poses scored
+  Pose2 pose;                          // the best pose, refined (lattice_pose if not refined)
+  Pose2 lattice_pose;                  // the search's best
+  double score = 0.0;                  // search score of lattice_pose (0 with verdict none)
+  double refined_score = 0.0;          // the decision score of the best (refined, or the search's)
+  double runner_up_score = 0.0;        // ... of the best distinct rival listed (0: none)
+  std::vector<Hypothesis> hypotheses;  // distinct places, best first
+  double unlisted_bound = 0.0;         // every distinct place not listed scores below this (search)
+  int points = 0;                      // query points searched
+  int decision_points = 0;             // endpoints behind the decision scores (the refined scan's)
+  int rotations = 0;                   // headings of the lattice
+  std::int64_t nodes = 0;              // bounds computed
+  std::int64_t leaves = 0;             // lattice poses scored
   double elapsed_ms = 0.0;
 };
 

@@ -23,8 +23,8 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
       surface[std::size_t(iy) * grid.width + ix] =
-          grid.at(ix, iy) == kOccupied && !(occupied(ix - 1, iy) && occupied(ix + 1, iy) && occupied(ix, iy - 1) &&
-                                            occupied(ix, iy + 1));
+          grid.at(ix, iy) == kOccupied &&
+          !(occupied(ix - 1, iy) && occupied(ix + 1, iy) && occupied(ix, iy - 1) && occupied(ix, iy + 1));
     }
   }
   const std::vector<float> dist = euclidean_distance_transform(surface, grid.width, grid.height);

@@ -7,22 +7,22 @@
 namespace hallway::localizer {
 namespace {
 
-struct Hypothesis {
+struct LineHypothesis {
   Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
   double offset = 0.0;  // normal · p = offset on the line
   int count = 0;
 };
 
-int count_inliers(const std::vector<ScanPoint>& points, const std::vector<int>& pool, const Hypothesis& h,
+int count_inliers(const std::vector<ScanPoint>& points, const std::vector<int>& pool, const LineHypothesis& h,
                   double tolerance) {
   int n = 0;
   for (int i : pool) n += std::abs(h.normal.dot(points[i].p) - h.offset) < tolerance;
   return n;
 }
 
-Hypothesis best_of_draws(const std::vector<ScanPoint>& points, const std::vector<int>& pool,
-                         const RansacLineConfig& config, std::mt19937& rng, int& trials) {
-  Hypothesis best;
+LineHypothesis best_of_draws(const std::vector<ScanPoint>& points, const std::vector<int>& pool,
+                             const RansacLineConfig& config, std::mt19937& rng, int& trials) {
+  LineHypothesis best;
   std::uniform_int_distribution<int> pick(0, int(pool.size()) - 1);
   for (int t = 0; t < config.max_trials; ++t) {
     ++trials;
@@ -30,7 +30,7 @@ Hypothesis best_of_draws(const std::vector<ScanPoint>& points, const std::vector
     const Eigen::Vector2d b = points[pool[std::size_t(pick(rng))]].p;
     const Eigen::Vector2d ab = b - a;
     if (ab.norm() < 1e-3) continue;
-    Hypothesis h;
+    LineHypothesis h;
     h.normal = Eigen::Vector2d(-ab.y(), ab.x()).normalized();
     h.offset = h.normal.dot(a);
     h.count = count_inliers(points, pool, h, config.inlier_distance_m);
@@ -40,7 +40,7 @@ Hypothesis best_of_draws(const std::vector<ScanPoint>& points, const std::vector
 }
 
 // Inliers of the hypothesis (pool positions, in beam order).
-std::vector<int> inliers_of(const std::vector<ScanPoint>& points, const std::vector<int>& pool, const Hypothesis& h,
+std::vector<int> inliers_of(const std::vector<ScanPoint>& points, const std::vector<int>& pool, const LineHypothesis& h,
                             double tolerance) {
   std::vector<int> in;
   for (int i : pool)
@@ -48,12 +48,12 @@ std::vector<int> inliers_of(const std::vector<ScanPoint>& points, const std::vec
   return in;
 }
 
-Hypothesis refit(const std::vector<ScanPoint>& points, const std::vector<int>& in) {
+LineHypothesis refit(const std::vector<ScanPoint>& points, const std::vector<int>& in) {
   std::vector<Eigen::Vector2d> xy;
   for (int i : in) xy.push_back(points[i].p);
   double alpha = 0.0, r = 0.0;
   fit_normal_form(xy, std::vector<double>(xy.size(), 1.0), alpha, r);
-  Hypothesis h;
+  LineHypothesis h;
   h.normal = {std::cos(alpha), std::sin(alpha)};
   h.offset = r;
   return h;
@@ -95,7 +95,7 @@ RansacResult extract_lines_ransac(const std::vector<ScanPoint>& points, const Ra
   for (std::size_t i = 0; i < points.size(); ++i) pool[i] = int(i);
   const int min_inliers = std::max(2, config.min_inliers);
   while (int(pool.size()) >= min_inliers && int(result.lines.size()) < config.max_lines) {
-    const Hypothesis h = best_of_draws(points, pool, config, rng, result.trials);
+    const LineHypothesis h = best_of_draws(points, pool, config, rng, result.trials);
     if (h.count < min_inliers) break;
     std::vector<int> in = inliers_of(points, pool, h, config.inlier_distance_m);
     const std::vector<int> refined = inliers_of(points, pool, refit(points, in), config.inlier_distance_m);

@@ -72,17 +72,17 @@ struct GateConfig {
 };
 
 struct RecoveryConfig {
-  bool enabled = true;                  // a lost variant asks the whole-map search (when it has one)
-  int history_scans = 10;               // scans before the current one joined into the query
-  int every_scans = 5;                  // while lost, one search every this many scans
+  bool enabled = true;     // a lost variant asks the whole-map search (when it has one)
+  int history_scans = 10;  // scans before the current one joined into the query
+  int every_scans = 5;     // while lost, one search every this many scans
   // While tracking, one search every this many scans (0: never): a found fix far from the
   // prediction (beyond the search's distinct_m / distinct_rad) whose refined score is clearly
   // better than the prediction's (GlobalLocalizer::clearly_better), confirmed by the next check
   // within confirm_m / confirm_rad through the odometry, re-initialises the variant there.
   int check_every_scans = 0;
   double confirm_m = 0.3;
-  double confirm_rad = 0.0872665;  // 5 deg
-  double fix_translation_sigma_m = 0.10;  // belief σ after a fix
+  double confirm_rad = 0.0872665;             // 5 deg
+  double fix_translation_sigma_m = 0.10;      // belief σ after a fix
   double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
 };
 

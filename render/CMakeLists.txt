@@ -18,7 +18,7 @@ add_library(hallway_render
   trajectory_zoom.cpp
 )
 add_library(hallway::render ALIAS hallway_render)
-target_include_directories(hallway_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hallway_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hallway_render PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs)
 hallway_warnings(hallway_render)
 hallway_pch(hallway_render <opencv2/core.hpp>)

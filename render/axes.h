@@ -42,14 +42,11 @@ struct Axes {
 // Light lines at the y ticks, drawn under the data.
 void draw_grid(GlCanvas& canvas, const Axes& axes, const Style& style);
 // Frame, outward ticks and their labels, axis titles; drawn over the data.
-void draw_axes(GlCanvas& canvas, const Axes& axes, const Style& style,
-               std::vector<TextItem>& texts);
-void draw_x_axis(GlCanvas& canvas, const Axes& axes, const Style& style,
-                 std::vector<TextItem>& texts);
+void draw_axes(GlCanvas& canvas, const Axes& axes, const Style& style, std::vector<TextItem>& texts);
+void draw_x_axis(GlCanvas& canvas, const Axes& axes, const Style& style, std::vector<TextItem>& texts);
 
 // The figure's title, centred in its band and shortened to fit.
-void add_title(const std::string& title, const FigureBands& bands, const Style& style,
-               std::vector<TextItem>& texts);
+void add_title(const std::string& title, const FigureBands& bands, const Style& style, std::vector<TextItem>& texts);
 // "no data" in the middle of the plot, so an empty figure is not mistaken for a broken one.
 void add_no_data(const FigureBands& bands, const Style& style, std::vector<TextItem>& texts);
 

@@ -15,14 +15,13 @@ namespace {
 
 std::string check_options(const FigureOptions& opt) {
   if (opt.width_px < kMinWidthPx || opt.width_px > kMaxWidthPx) {
-    return "width_px " + std::to_string(opt.width_px) + " is outside [" +
-           std::to_string(kMinWidthPx) + ", " + std::to_string(kMaxWidthPx) + "]";
+    return "width_px " + std::to_string(opt.width_px) + " is outside [" + std::to_string(kMinWidthPx) + ", " +
+           std::to_string(kMaxWidthPx) + "]";
   }
   return "";
 }
 
-RenderResult render_to(const FigureOptions& opt, const std::string& png_path,
-                       const std::function<Drawn()>& draw) {
+RenderResult render_to(const FigureOptions& opt, const std::string& png_path, const std::function<Drawn()>& draw) {
   const auto start = std::chrono::steady_clock::now();
   RenderResult r;
   try {
@@ -43,25 +42,22 @@ RenderResult render_to(const FigureOptions& opt, const std::string& png_path,
     r.error += " (for '" + png_path + "')";
   }
   r.ok = r.error.empty();
-  r.elapsed_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  r.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
 }  // namespace
 
-RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt,
-                                  const std::string& png_path) {
+RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt, const std::string& png_path) {
   return render_to(opt, png_path, [&] { return draw_trajectory(fig, opt); });
 }
 
-RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels,
-                                         const FigureOptions& opt, const std::string& png_path) {
+RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt,
+                                         const std::string& png_path) {
   return render_to(opt, png_path, [&] { return draw_trajectory_panels(panels, opt); });
 }
 
-RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt,
-                            const std::string& png_path) {
+RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt, const std::string& png_path) {
   return render_to(opt, png_path, [&] { return draw_plot(fig, opt); });
 }
 
@@ -81,8 +77,7 @@ RenderResult write_plot_stack_png(const std::vector<PlotFigure>& plots, const Fi
   });
 }
 
-RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt,
-                             const std::string& png_path) {
+RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt, const std::string& png_path) {
   return render_to(opt, png_path, [&] { return draw_strip(fig, opt); });
 }
 

@@ -213,16 +213,14 @@ StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt);
 
 // Map in grey, points, lines in their colours, legend, start/end markers, scale bar, metre axes;
 // and, when the compared estimates overlap, the zoom panel below (trajectory_zoom_layout).
-RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt,
-                                  const std::string& png_path);
+RenderResult write_trajectory_png(const TrajectoryFigure& fig, const FigureOptions& opt, const std::string& png_path);
 
 // Several trajectory panels side by side (fig 14 of the paper), each with its own title.
-RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels,
-                                         const FigureOptions& opt, const std::string& png_path);
+RenderResult write_trajectory_panels_png(const std::vector<TrajectoryFigure>& panels, const FigureOptions& opt,
+                                         const std::string& png_path);
 
 // Line plot: axes, ticks, tick labels, axis titles, legend.
-RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt,
-                            const std::string& png_path);
+RenderResult write_plot_png(const PlotFigure& fig, const FigureOptions& opt, const std::string& png_path);
 
 // Several line plots stacked top to bottom in one image of opt.width_px (e.g. a sweep's RMSE
 // against each parameter, translation and rotation).
@@ -230,7 +228,6 @@ RenderResult write_plot_stack_png(const std::vector<PlotFigure>& plots, const Fi
                                   const std::string& png_path);
 
 // Strips along the pose index, one per row, with labels and an x axis.
-RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt,
-                             const std::string& png_path);
+RenderResult write_strip_png(const StripFigure& fig, const FigureOptions& opt, const std::string& png_path);
 
 }  // namespace hallway::render

@@ -42,13 +42,9 @@ Vec2 tamed(Vec2 p) {
 
 }  // namespace
 
-Box grown(const Box& b, double margin) {
-  return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
-}
+Box grown(const Box& b, double margin) { return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin}; }
 
-bool contains(const Box& b, Vec2 p) {
-  return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1;
-}
+bool contains(const Box& b, Vec2 p) { return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1; }
 
 std::vector<std::vector<Vec2>> clip_polyline(const std::vector<Vec2>& points, const Box& box) {
   std::vector<std::vector<Vec2>> pieces;

@@ -17,9 +17,7 @@ struct Box {
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
 };
 
-inline Box to_box(const PixelRect& r) {
-  return {double(r.x), double(r.y), double(r.x + r.w), double(r.y + r.h)};
-}
+inline Box to_box(const PixelRect& r) { return {double(r.x), double(r.y), double(r.x + r.w), double(r.y + r.h)}; }
 
 Box grown(const Box& b, double margin);
 bool contains(const Box& b, Vec2 p);

@@ -41,8 +41,7 @@ GlCanvas::GlCanvas(int width_px, int height_px, int supersample)
   OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
   OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
   if (w < 1 || h < 1 || (max_w > 0 && w > max_w) || (max_h > 0 && h > max_h)) {
-    error_ = "canvas of " + std::to_string(w) + " x " + std::to_string(h) +
-             " px is outside what OSMesa supports";
+    error_ = "canvas of " + std::to_string(w) + " x " + std::to_string(h) + " px is outside what OSMesa supports";
     return;
   }
   pixels_.assign(size_t(w) * size_t(h) * 4, 0);
@@ -125,14 +124,12 @@ void GlCanvas::image(const RgbImage& img, const Box& dest) {
   const int tile = std::clamp(int(max_tex), 64, 4096);
   for (int row0 = 0; row0 < img.height; row0 += tile) {
     for (int col0 = 0; col0 < img.width; col0 += tile) {
-      image_tile(img, col0, row0, std::min(tile, img.width - col0),
-                 std::min(tile, img.height - row0), dest);
+      image_tile(img, col0, row0, std::min(tile, img.width - col0), std::min(tile, img.height - row0), dest);
     }
   }
 }
 
-void GlCanvas::image_tile(const RgbImage& img, int col0, int row0, int cols, int rows,
-                          const Box& dest) {
+void GlCanvas::image_tile(const RgbImage& img, int col0, int row0, int cols, int rows, const Box& dest) {
   std::vector<std::uint8_t> texels(size_t(cols) * size_t(rows) * 3);
   for (int r = 0; r < rows; ++r) {
     const auto* src = &img.rgb[(size_t(row0 + r) * size_t(img.width) + size_t(col0)) * 3];
@@ -168,8 +165,7 @@ cv::Mat GlCanvas::to_bgr() const {
   glFinish();
   const int s = supersample_;
   // A view of pixels_, no copy. Averaging down before flipping keeps the full-size passes to one.
-  const cv::Mat rgba(height_px_ * s, width_px_ * s, CV_8UC4,
-                     const_cast<std::uint8_t*>(pixels_.data()));
+  const cv::Mat rgba(height_px_ * s, width_px_ * s, CV_8UC4, const_cast<std::uint8_t*>(pixels_.data()));
   cv::Mat small, flipped, bgr;
   if (s > 1) {
     cv::resize(rgba, small, cv::Size(width_px_, height_px_), 0, 0, cv::INTER_AREA);

@@ -50,8 +50,7 @@ void draw_swatch(GlCanvas& canvas, const LegendPlace& p, const Style& style) {
 
 }  // namespace
 
-LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y, int width,
-                           const Style& style) {
+LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y, int width, const Style& style) {
   LegendLayout legend;
   if (entries.empty()) return legend;
   const int swatch_w = style.px(2.2), inner = style.px(0.5), spacing = style.px(1.5);
@@ -69,17 +68,15 @@ LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y
     }
     const double mid = cy + row_h / 2.0;
     const double half = 0.35 * row_h;
-    legend.places.push_back({placed,
-                             {double(cx), mid - half, double(cx + sw), mid + half},
-                             {double(cx + sw + inner), mid}});
+    legend.places.push_back(
+        {placed, {double(cx), mid - half, double(cx + sw), mid + half}, {double(cx + sw + inner), mid}});
     cx += w + spacing;
   }
   legend.height = cy + row_h - y;
   return legend;
 }
 
-void draw_legend(GlCanvas& canvas, const LegendLayout& legend, const Style& style,
-                 std::vector<TextItem>& texts) {
+void draw_legend(GlCanvas& canvas, const LegendLayout& legend, const Style& style, std::vector<TextItem>& texts) {
   for (const LegendPlace& p : legend.places) {
     draw_swatch(canvas, p, style);
     add_text(texts, p.entry.label, p.text_anchor, HAlign::kLeft, VAlign::kMiddle, style.label());

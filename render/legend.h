@@ -31,9 +31,7 @@ struct LegendLayout {
   int height = 0;
 };
 
-LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y, int width,
-                           const Style& style);
-void draw_legend(GlCanvas& canvas, const LegendLayout& legend, const Style& style,
-                 std::vector<TextItem>& texts);
+LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int x, int y, int width, const Style& style);
+void draw_legend(GlCanvas& canvas, const LegendLayout& legend, const Style& style, std::vector<TextItem>& texts);
 
 }  // namespace hallway::render

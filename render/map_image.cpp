@@ -13,9 +13,7 @@ int darkness(std::uint8_t cell) { return cell <= 100 ? 2 * cell : 101; }
 Color cell_color(std::uint8_t cell, const FigureOptions& opt) {
   if (cell > 100) return opt.map_unknown;
   const double t = cell / 100.0;
-  auto mix = [t](std::uint8_t a, std::uint8_t b) {
-    return std::uint8_t(std::lround(a + t * (double(b) - double(a))));
-  };
+  auto mix = [t](std::uint8_t a, std::uint8_t b) { return std::uint8_t(std::lround(a + t * (double(b) - double(a)))); };
   const Color f = opt.map_free, o = opt.map_occupied;
   return {mix(f.r, o.r), mix(f.g, o.g), mix(f.b, o.b)};
 }

@@ -20,9 +20,7 @@ constexpr double kHeadroom = 0.05;
 constexpr double kAspect = 0.42;
 
 double x_of(const Series& s, size_t i) { return s.x.empty() ? double(i) : s.x[i]; }
-size_t count(const Series& s) {
-  return s.x.empty() ? s.y.size() : std::min(s.x.size(), s.y.size());
-}
+size_t count(const Series& s) { return s.x.empty() ? s.y.size() : std::min(s.x.size(), s.y.size()); }
 
 Extent data_extent(const PlotFigure& fig) {
   Extent e;
@@ -120,8 +118,7 @@ void draw_series(GlCanvas& canvas, const PlotLayout& l, const Series& s, const S
 
 std::array<double, 2> PlotLayout::to_pixel(double x, double y) const {
   const PixelRect& p = bands.plot;
-  return {p.x + (x - min_x) / (max_x - min_x) * p.w,
-          p.y + p.h - (y - min_y) / (max_y - min_y) * p.h};
+  return {p.x + (x - min_x) / (max_x - min_x) * p.w, p.y + p.h - (y - min_y) / (max_y - min_y) * p.h};
 }
 
 PlotLayout plot_layout(const PlotFigure& fig, const FigureOptions& opt) {
@@ -150,8 +147,7 @@ Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt) {
   std::vector<TextItem> texts;
   draw_axes(canvas, axes, style, texts);
   const PixelRect& leg = l.bands.legend;
-  draw_legend(canvas, layout_legend(plot_legend(fig, style), leg.x, leg.y, leg.w, style), style,
-              texts);
+  draw_legend(canvas, layout_legend(plot_legend(fig, style), leg.x, leg.y, leg.w, style), style, texts);
   add_title(fig.title, l.bands, style, texts);
   if (!data_extent(fig).valid()) add_no_data(l.bands, style, texts);
   Drawn d;

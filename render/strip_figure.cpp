@@ -29,8 +29,7 @@ int labels_width(const StripFigure& fig, int width, const Style& style) {
   return std::min(w, width / 3);  // longer labels run off to the left edge rather than squeeze
 }
 
-void draw_runs(GlCanvas& canvas, const StripLayout& l, const PixelRect& strip,
-               const StripRow& row) {
+void draw_runs(GlCanvas& canvas, const StripLayout& l, const PixelRect& strip, const StripRow& row) {
   const double cell_w = double(strip.w) / std::max(1, l.cells);
   for (size_t i = 0; i < row.flags.size();) {
     if (row.flags[i] == 0) {
@@ -78,8 +77,7 @@ StripLayout strip_layout(const StripFigure& fig, const FigureOptions& opt) {
   const int rows = std::max<int>(1, int(fig.rows.size()));
   l.height_px = layout_rows(spec, rows * row_h + (rows - 1) * gap, style, l.bands);
   for (size_t i = 0; i < fig.rows.size(); ++i) {
-    l.rows.push_back(
-        {l.bands.plot.x, l.bands.plot.y + int(i) * (row_h + gap), l.bands.plot.w, row_h});
+    l.rows.push_back({l.bands.plot.x, l.bands.plot.y + int(i) * (row_h + gap), l.bands.plot.w, row_h});
   }
   const double px_per_cell = double(l.bands.plot.w) / std::max(1, l.cells);
   l.x_tick_step = std::max(1.0, x_tick_step(0.0, std::max(1, l.cells - 1), px_per_cell, style));
@@ -100,8 +98,7 @@ Drawn draw_strip(const StripFigure& fig, const FigureOptions& opt) {
     draw_runs(canvas, l, strip, fig.rows[i]);
     canvas.outline_rect(to_box(strip), kStripRim, 1.0);
     add_text(texts, fit_text(fig.rows[i].label, l.bands.y_tick_labels.w, style.label()),
-             {label_right, strip.y + strip.h / 2.0}, HAlign::kRight, VAlign::kMiddle,
-             style.label());
+             {label_right, strip.y + strip.h / 2.0}, HAlign::kRight, VAlign::kMiddle, style.label());
   }
   draw_x_axis(canvas, strip_axes(l, fig), style, texts);
   add_title(fig.title, l.bands, style, texts);

@@ -14,15 +14,11 @@ constexpr int kMinFontPx = 12;
 constexpr int kMaxFontPx = 64;
 // Rendering at twice the size and averaging down gives clean lines; very large figures render at
 // 1x instead, to keep the canvas (width x height x 4 bytes x factor^2) below about 128 MB.
-inline int supersample_for(int width_px, int height_px) {
-  return double(width_px) * double(height_px) <= 8e6 ? 2 : 1;
-}
+inline int supersample_for(int width_px, int height_px) { return double(width_px) * double(height_px) <= 8e6 ? 2 : 1; }
 
 struct Style {
   explicit Style(const FigureOptions& opt)
-      : font(std::clamp(opt.font_px, kMinFontPx, kMaxFontPx)),
-        background(opt.background),
-        text_color(opt.text) {}
+      : font(std::clamp(opt.font_px, kMinFontPx, kMaxFontPx)), background(opt.background), text_color(opt.text) {}
 
   int font;
   Color background;

@@ -42,8 +42,8 @@ cv::Point box_origin(const TextItem& item, int w, int h, double middle) {
 void put_line(cv::Mat& img, const std::string& text, cv::Point top_left, const TextStyle& style) {
   const FontParams f = font_params(style);
   const cv::Point baseline(top_left.x, top_left.y + f.cap_px);
-  cv::putText(img, text, baseline, kFace, f.scale,
-              cv::Scalar(style.color.b, style.color.g, style.color.r), f.thickness, cv::LINE_AA);
+  cv::putText(img, text, baseline, kFace, f.scale, cv::Scalar(style.color.b, style.color.g, style.color.r), f.thickness,
+              cv::LINE_AA);
 }
 
 // Rotates the image region under the text to horizontal, writes, and rotates it back, so the

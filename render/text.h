@@ -37,8 +37,8 @@ struct TextSize {
   int cap = 0;  // cap height
 };
 
-inline void add_text(std::vector<TextItem>& texts, std::string text, Vec2 anchor, HAlign h,
-                     VAlign v, const TextStyle& style, bool vertical = false) {
+inline void add_text(std::vector<TextItem>& texts, std::string text, Vec2 anchor, HAlign h, VAlign v,
+                     const TextStyle& style, bool vertical = false) {
   texts.push_back({std::move(text), anchor, h, v, style, vertical});
 }
 

@@ -22,8 +22,7 @@ Vec2 pixel(const TrajectoryLayout& l, const std::array<double, 2>& p) {
   return {px[0], px[1]};
 }
 
-void draw_map(GlCanvas& canvas, const TrajectoryLayout& l, const GridLayer& map,
-              const FigureOptions& opt) {
+void draw_map(GlCanvas& canvas, const TrajectoryLayout& l, const GridLayer& map, const FigureOptions& opt) {
   if (!has_map(map)) return;
   // Cells smaller than a rendered pixel are pooled first; see map_image.
   const double cell_px = map.resolution_m * l.px_per_m * canvas.supersample();
@@ -42,8 +41,7 @@ std::vector<Vec2> pixels(const TrajectoryLayout& l, const std::vector<std::array
   return out;
 }
 
-const std::array<double, 2>* first_finite(const std::vector<std::array<double, 2>>& pts,
-                                          bool from_end) {
+const std::array<double, 2>* first_finite(const std::vector<std::array<double, 2>>& pts, bool from_end) {
   for (size_t i = 0; i < pts.size(); ++i) {
     const auto& p = pts[from_end ? pts.size() - 1 - i : i];
     if (std::isfinite(p[0]) && std::isfinite(p[1])) return &p;
@@ -71,8 +69,7 @@ void draw_points(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFi
   }
 }
 
-void draw_markers(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig,
-                  const Style& style) {
+void draw_markers(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig, const Style& style) {
   for (const Polyline& line : fig.lines) {
     const double r = marker_radius_px(std::clamp(double(line.width_px), 0.5, 20.0), style);
     const Box clip = grown(to_box(l.bands.plot), r + 2.0);
@@ -108,8 +105,8 @@ bool has_data(const TrajectoryFigure& fig) {
   return has_map(fig.map);
 }
 
-void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig,
-                const FigureOptions& opt, std::vector<TextItem>& texts) {
+void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFigure& fig, const FigureOptions& opt,
+                std::vector<TextItem>& texts) {
   const Style style(opt);
   canvas.set_clip(l.bands.plot);
   draw_map(canvas, l, fig.map, opt);
@@ -119,8 +116,7 @@ void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFig
   canvas.reset_clip();
   draw_axes(canvas, trajectory_axes(l), style, texts);
   const PixelRect& leg = l.bands.legend;
-  draw_legend(canvas, layout_legend(trajectory_legend(fig, l, style), leg.x, leg.y, leg.w, style),
-              style, texts);
+  draw_legend(canvas, layout_legend(trajectory_legend(fig, l, style), leg.x, leg.y, leg.w, style), style, texts);
   add_title(fig.title, l.bands, style, texts);
   if (!has_data(fig)) add_no_data(l.bands, style, texts);
 }

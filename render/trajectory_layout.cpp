@@ -21,8 +21,7 @@ Extent map_extent(const GridLayer& map) {
   Extent e;
   if (!has_map(map) || !check_map(map).empty()) return e;
   e.add(map.origin_x_m, map.origin_y_m);
-  e.add(map.origin_x_m + map.width * map.resolution_m,
-        map.origin_y_m + map.height * map.resolution_m);
+  e.add(map.origin_x_m + map.width * map.resolution_m, map.origin_y_m + map.height * map.resolution_m);
   return e;
 }
 
@@ -120,20 +119,17 @@ int y_labels_width(const TrajectoryLayout& l, const Style& style) {
 }  // namespace
 
 std::array<double, 2> TrajectoryLayout::to_pixel(double x_m, double y_m) const {
-  return {bands.plot.x + (x_m - min_x_m) * px_per_m,
-          bands.plot.y + bands.plot.h - (y_m - min_y_m) * px_per_m};
+  return {bands.plot.x + (x_m - min_x_m) * px_per_m, bands.plot.y + bands.plot.h - (y_m - min_y_m) * px_per_m};
 }
 
-std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const TrajectoryLayout& l,
-                                           const Style& style) {
+std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const TrajectoryLayout& l, const Style& style) {
   std::vector<LegendEntry> entries;
   bool any_line = false;
   for (const Polyline& line : fig.lines) {
     Extent e;
     e.add(line.points_m);
     any_line = any_line || e.valid();
-    if (!line.label.empty())
-      entries.push_back({line.label, line.color, Glyph::kLine, line.width_px});
+    if (!line.label.empty()) entries.push_back({line.label, line.color, Glyph::kLine, line.width_px});
   }
   for (const PointSet& p : fig.points) {
     if (!p.label.empty()) entries.push_back({p.label, p.color, Glyph::kDisc, p.radius_px});

@@ -11,8 +11,7 @@ namespace hallway::render {
 
 // Lines and point sets with a label, "start" and "end" when any line has a point, and the scale
 // bar (l.scale_bar_m at l.px_per_m) last.
-std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const TrajectoryLayout& l,
-                                           const Style& style);
+std::vector<LegendEntry> trajectory_legend(const TrajectoryFigure& fig, const TrajectoryLayout& l, const Style& style);
 
 // Lays out one panel of x-extent [x, x + w) starting at row y. With min_height_px > 0 the plot
 // grows (letterboxed) so that the panel is at least that tall.

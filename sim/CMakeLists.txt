@@ -13,7 +13,7 @@ add_library(hallway_sim
   yaml_reader.cpp
 )
 add_library(hallway::sim ALIAS hallway_sim)
-target_include_directories(hallway_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hallway_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # OpenCV's imgcodecs reads map_server images (PGM/PNG) for map worlds.
 target_link_libraries(hallway_sim PUBLIC hallway::localizer box2d::box2d yaml-cpp Eigen3::Eigen
                                   PRIVATE opencv_core opencv_imgcodecs)

@@ -32,10 +32,10 @@ inline constexpr std::uint16_t kPersonCategory = 0x0004;
 struct Pedestrian {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();  // walks from → to → from → ... for the whole run
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
-  double speed_mps = 1.2;   // a typical walking pace
-  double radius_m = 0.25;   // a person seen at lidar height (shoulders), as a circle
-  double start_s = 0.0;     // stands at `from` until then
-  double pause_s = 1.0;     // at each end of the path
+  double speed_mps = 1.2;  // a typical walking pace
+  double radius_m = 0.25;  // a person seen at lidar height (shoulders), as a circle
+  double start_s = 0.0;    // stands at `from` until then
+  double pause_s = 1.0;    // at each end of the path
   double mass_kg = 70.0;
 };
 
@@ -58,7 +58,7 @@ struct WheelSlip {
 
 struct Push {
   TimeWindow window;
-  double v_mps = 0.3;       // the command during the window, replacing the route's
+  double v_mps = 0.3;  // the command during the window, replacing the route's
   double w_rad_s = 0.0;
 };
 
@@ -93,9 +93,9 @@ class Crowd {
   struct Walker {
     Pedestrian def;
     b2Body* body = nullptr;
-    bool outbound = true;      // heading to `to`
+    bool outbound = true;  // heading to `to`
     double pause_until_s = 0.0;
-    double waited_s = 0.0;     // for the robot, in a row
+    double waited_s = 0.0;  // for the robot, in a row
   };
   std::vector<Walker> walkers_;
 };

@@ -3,9 +3,9 @@
 // with the mid-step heading. Being dynamic, the body stops at a wall while the wheels keep turning.
 #pragma once
 
-#include <cstdint>
-
 #include <box2d/box2d.h>
+
+#include <cstdint>
 
 #include "localizer/pose2.h"
 

@@ -25,13 +25,13 @@
 namespace hallway::sim {
 
 struct MappingDrive {
-  localizer::Pose2 start;                 // T_world_base at the drive's start
+  localizer::Pose2 start;                  // T_world_base at the drive's start
   std::vector<Eigen::Vector2d> waypoints;  // the drive's route
   double speed_mps = 0.5;
-  std::uint64_t seed = 1000;               // the drive's own seed, apart from the run's seeds
-  double scan_spacing_m = 0.2;             // a scan is inserted every this far travelled
-  double translation_sigma_m = 0.03;       // σ of the x and y error
-  double rotation_sigma_rad = 0.00524;     // σ of the heading error (0.3 deg)
+  std::uint64_t seed = 1000;            // the drive's own seed, apart from the run's seeds
+  double scan_spacing_m = 0.2;          // a scan is inserted every this far travelled
+  double translation_sigma_m = 0.03;    // σ of the x and y error
+  double rotation_sigma_rad = 0.00524;  // σ of the heading error (0.3 deg)
   double correlation_m = 10.0;
 };
 

@@ -3,9 +3,8 @@
 // correction), or play a timed list of velocity commands.
 #pragma once
 
-#include <algorithm>
-
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "localizer/pose2.h"

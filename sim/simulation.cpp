@@ -32,10 +32,14 @@ PathTracker make_tracker(const SimConfig& c) {
 }  // namespace
 
 Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint64_t seed)
-    : config_(config), rng_(seed), world_(b2Vec2(0.0f, 0.0f)), fault_rng_(seed ^ 0x9e3779b97f4a7c15ULL),
+    : config_(config),
+      rng_(seed),
+      world_(b2Vec2(0.0f, 0.0f)),
+      fault_rng_(seed ^ 0x9e3779b97f4a7c15ULL),
       tracker_(make_tracker(config)) {
   add_static_geometry(world_, world.geometry);
-  if (!config_.clutter.polygons.empty() || !config_.clutter.circles.empty()) add_static_geometry(world_, config_.clutter);
+  if (!config_.clutter.polygons.empty() || !config_.clutter.circles.empty())
+    add_static_geometry(world_, config_.clutter);
   if (!config_.people.empty()) crowd_ = std::make_unique<Crowd>(world_, config_.people);
   robot_ = std::make_unique<Kobuki>(world_, config_.robot, config_.start);
   odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.encoders, config_.gyro, config_.heading, rng_);

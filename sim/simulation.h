@@ -49,7 +49,7 @@ struct SimConfig {
   // The world that fights back (sim/disturbances.h): none of it is in the localizer's map.
   std::vector<Pedestrian> people;
   Faults faults;
-  localizer::Geometry clutter;       // static shapes added to the world only
+  localizer::Geometry clutter;          // static shapes added to the world only
   double people_stop_distance_m = 0.6;  // the robot waits while a person is this close ahead
 };
 

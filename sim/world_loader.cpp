@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <utility>
-#include <opencv2/imgcodecs.hpp>
 
 #include "localizer/pose2.h"
 #include "sim/world_keys.h"
@@ -40,7 +40,8 @@ std::optional<std::pair<std::uint64_t, std::uint64_t>> image_header_size(const f
   in.read(head, sizeof head);
   const std::streamsize got = in.gcount();
   const auto* u = reinterpret_cast<const unsigned char*>(head);
-  if (got == 24 && u[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') {  // IHDR: width, height (big-endian)
+  if (got == 24 && u[0] == 0x89 && head[1] == 'P' && head[2] == 'N' &&
+      head[3] == 'G') {  // IHDR: width, height (big-endian)
     auto be32 = [&](int i) {
       return (std::uint64_t(u[i]) << 24) | (std::uint64_t(u[i + 1]) << 16) | (std::uint64_t(u[i + 2]) << 8) | u[i + 3];
     };

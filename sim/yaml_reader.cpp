@@ -1,12 +1,12 @@
 #include "sim/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/depthguard.h>
 
 #include "localizer/pose2.h"
 

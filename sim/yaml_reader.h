@@ -37,7 +37,7 @@ class YamlMap {
 
   bool has(const std::string& key) const;
   YAML::Node node(const std::string& key);  // marks the key as used; null node when absent
-  bool present(const std::string& key);      // marks the key as used; whether it is there
+  bool present(const std::string& key);     // marks the key as used; whether it is there
 
   double number(const std::string& key, double fallback, double lo, double hi, bool lo_open = false);
   double required_number(const std::string& key, double lo, double hi, bool lo_open = false);

@@ -4,43 +4,54 @@ include(Catch)
 add_library(hallway_test_main STATIC test_main.cpp)
 target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 
-# One test executable per library, plus the scenario tests of the harness.
+# One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
+# (ctest -L unit: every Catch test but whole drives, the fuzz regressions, the docs, the tools'
+# scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's bounds),
+# `replay` (the real logs). SLOW: the executable has [slow] tests.
 function(hallway_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SLOW" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hallway_test_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     HALLWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HALLWAY_DATASETS_DIR="${HALLWAY_DATASETS_DIR}"
     HALLWAY_BINARY="$<TARGET_FILE:hallway>")
   hallway_warnings(${name})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(T_SLOW)
+    catch_discover_tests(${name} TEST_SPEC "~[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS scenario)
+  else()
+    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
+  endif()
 endfunction()
 
-hallway_test(test_render
-  SOURCES test_render.cpp test_render_trajectory.cpp
-  LIBS hallway::render opencv_core opencv_imgcodecs)
+if(HALLWAY_BUILD_RENDER)
+  hallway_test(test_render
+    SOURCES test_render.cpp test_render_trajectory.cpp
+    LIBS hallway::render opencv_core opencv_imgcodecs)
+endif()
 
 hallway_test(test_logs
   SOURCES test_logs.cpp
   LIBS hallway::harness)
 
-hallway_test(test_sim
+hallway_test(test_sim SLOW
   SOURCES test_sim.cpp
   LIBS hallway::sim hallway::harness)
 
-hallway_test(test_harness
+hallway_test(test_harness SLOW
   SOURCES test_harness.cpp test_external.cpp
   LIBS hallway::harness)
 # The example external localizer that test_external.cpp runs end to end.
 target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")
 add_dependencies(test_harness external_csm)
 
-hallway_test(test_localizer
+hallway_test(test_localizer SLOW
   SOURCES test_localizer.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
-hallway_test(test_fusion
+hallway_test(test_fusion SLOW
   SOURCES test_localizer_fusion.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
@@ -52,7 +63,7 @@ hallway_test(test_tracking
   SOURCES test_tracking.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
-hallway_test(test_global
+hallway_test(test_global SLOW
   SOURCES test_global.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
@@ -67,24 +78,24 @@ hallway_test(test_yaml_keys
 
 # docs/yaml-reference.md and docs/*.schema.json are what hallway_docs prints from the key table.
 add_test(NAME docs_up_to_date COMMAND hallway_docs --check ${PROJECT_SOURCE_DIR}/docs)
+set_tests_properties(docs_up_to_date PROPERTIES LABELS unit)
 
-hallway_test(test_mapping
+hallway_test(test_mapping SLOW
   SOURCES test_mapping.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 # Real-log replays: all of ACES and Intel, every variant, and one faulted replay of each (the two
 # fused variants under one injected fault), against the bounds of tests/expect/ (exit 0).
-set(HALLWAY_DATASETS ${PROJECT_SOURCE_DIR}/../shared/datasets)
 function(hallway_replay_test name dataset expect)
   add_test(NAME ${name}
-           COMMAND hallway replay ${HALLWAY_DATASETS}/${dataset}
+           COMMAND hallway replay ${HALLWAY_DATASETS_DIR}/${dataset}
                    --out ${CMAKE_BINARY_DIR}/replay_results/${name} --no-figures
                    --expect ${PROJECT_SOURCE_DIR}/tests/expect/${expect} --jobs 1 ${ARGN}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # COST: the long tests start first, and the unit tests fill the other slot. --jobs 1: CTest
   # already runs one test per core, and two processes share this machine's cores better than four
   # threads (measured: 4 % against 15 % slower per task).
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900 COST 20)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 COST 20 LABELS replay)
 endfunction()
 hallway_replay_test(replay_aces aces replay_aces.yaml)
 hallway_replay_test(replay_intel intel replay_intel.yaml)
@@ -105,23 +116,28 @@ foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop offic
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures --jobs 1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200 COST 60)
+  set_tests_properties(scenario_${scenario} PROPERTIES TIMEOUT 1200 COST 60 LABELS scenario)
 endforeach()
 
 hallway_test(test_disturbances
   SOURCES test_disturbances.cpp
   LIBS hallway::sim hallway::harness)
 
-hallway_test(test_scaling
+hallway_test(test_scaling SLOW
   SOURCES test_scaling.cpp
   LIBS hallway::localizer hallway::sim hallway::harness opencv_core opencv_imgproc)
 
 # A sweep in 4 shards under GNU parallel, merged, equals the unsharded sweep byte for byte.
 add_test(NAME sweep_shards_parallel COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_shards.sh $<TARGET_FILE:hallway>)
-set_tests_properties(sweep_shards_parallel PROPERTIES TIMEOUT 900 COST 30)
+set_tests_properties(sweep_shards_parallel PROPERTIES TIMEOUT 900 COST 30 LABELS scenario)
 
 # --junit read by a real XML parser (Python's xml.etree), for a run and a short replay.
 add_test(NAME junit_xml
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/junit_check.sh $<TARGET_FILE:hallway> $<TARGET_FILE:external_csm>
-                 ${HALLWAY_DATASETS})
-set_tests_properties(junit_xml PROPERTIES TIMEOUT 600 COST 20)
+                 ${HALLWAY_DATASETS_DIR})
+set_tests_properties(junit_xml PROPERTIES TIMEOUT 600 COST 20 LABELS scenario)
+
+# `cmake --install`, then another project's find_package(hallway) and hallway::localizer.
+add_test(NAME install_find_package
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_find_package PROPERTIES TIMEOUT 300 LABELS install)

@@ -68,8 +68,7 @@ Drive run(const sim::WorldDef& world, const sim::SimConfig& c, std::uint64_t see
 
 }  // namespace
 
-TEST_CASE("the lidar sees a person the map does not have, and the robot waits for one in its way",
-          "[sim][people]") {
+TEST_CASE("the lidar sees a person the map does not have, and the robot waits for one in its way", "[sim][people]") {
   sim::SimConfig c = quiet();
   c.waypoints = {{15.0, 0.0}};
   c.max_duration_s = 30.0;
@@ -220,11 +219,11 @@ TEST_CASE("a mapping drive's map has the world's walls, bent by its pose error, 
 
 TEST_CASE("people, faults and map keys out of range are exit 2 naming the key", "[harness][config]") {
   test::TempDir dir("disturbance_keys");
-  const std::string head = "world: " + test::source_path("worlds/corridor70.yaml") +
-                           "\nstart: [1, 0, 0]\nroute: {waypoints: [[3, 0]]}\n";
+  const std::string head =
+      "world: " + test::source_path("worlds/corridor70.yaml") + "\nstart: [1, 0, 0]\nroute: {waypoints: [[3, 0]]}\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"people: [{from: [35.0, -1.1], to: [30.0, 0.0]}]\n", "from"},   // inside the south wall
-      {"people: [{from: [1.0, 0.5], to: [900.0, 0.0]}]\n", "to"},      // outside the world
+      {"people: [{from: [35.0, -1.1], to: [30.0, 0.0]}]\n", "from"},  // inside the south wall
+      {"people: [{from: [1.0, 0.5], to: [900.0, 0.0]}]\n", "to"},     // outside the world
       {"people: [{from: [1.0, 0.5], to: [2.0, 0.5], speed_mps: 0}]\n", "speed_mps"},
       {"faults: {wheel_slip: [{at_s: 1, duration_s: 1, slip: 1.5}]}\n", "slip"},
       {"faults: {lidar_blind: [{at_s: 1}]}\n", "duration_s"},

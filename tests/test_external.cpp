@@ -3,6 +3,7 @@
 // own variant only, with a message naming it, exit 1; bad --external options are exit 2.
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 
@@ -53,7 +54,17 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
           "[external]") {
   test::TempDir dir("external_bad");
   const std::string garbage = "while read l; do case $l in ROBOTLASER1*) echo 1 2 nope;; esac; done";
-  const std::string early = "read a; read b; read c; read d; echo 1 2 3; exit 0";  // answers once, then exits
+  // Reads the four header lines and scan 0's ODOM and ROBOTLASER1, answers scan 0, then exits: scan 1
+  // fails whether hallway's write meets the closed socket or its read meets the end of the output.
+  // (Answering before scan 0 was read raced hallway's first write: "at scan 0" or "at scan 1".)
+  const std::string early = "read a; read b; read c; read d; read e; read f; echo 1 2 3; exit 0";
+  // The scratch folders go to a temp folder of this test's own, so 'none left behind' is exact even
+  // while other tests run beside this one.
+  const fs::path tmp = dir.file("tmp");
+  fs::create_directories(tmp);
+  const char* old_tmpdir = std::getenv("TMPDIR");
+  const std::string saved = old_tmpdir ? old_tmpdir : "";
+  ::setenv("TMPDIR", tmp.c_str(), 1);
   const auto t0 = std::chrono::steady_clock::now();
   const auto [code, err] = test::cli({"run",
                                       short_run(dir),
@@ -77,6 +88,10 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
                                       "--junit",
                                       dir.file("junit.xml")});
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (old_tmpdir)
+    ::setenv("TMPDIR", saved.c_str(), 1);
+  else
+    ::unsetenv("TMPDIR");
   INFO(err);
   CHECK(code == 1);
   CHECK(s < 20.0);  // the hanging child was given up on (and killed), not waited for
@@ -94,9 +109,7 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
     CHECK(rmse_of(metrics, name) < 0.0);  // left out of the scores
     CHECK_THAT(test::read_file(dir.file("junit.xml")), Catch::Contains(std::string(name) + " external localizer ran"));
   }
-  CHECK(fs::is_empty(fs::temp_directory_path()) == false);  // (sanity) and no scratch folder was left behind:
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
-    CHECK(e.path().filename().string().rfind("hallway-external-", 0) != 0);
+  CHECK(fs::is_empty(tmp));  // no scratch folder was left behind
 }
 
 TEST_CASE("bad external options are exit 2 naming the option and write nothing", "[external][cli]") {
@@ -105,7 +118,7 @@ TEST_CASE("bad external options are exit 2 naming the option and write nothing",
   for (const auto& [value, says] :
        std::vector<std::pair<std::string, std::string>>{{"csm=cat", "is a built-in variant"},
                                                         {"Ext=cat", "lower-case letters"},
-           {"9=cat", "starting with a letter"},
+                                                        {"9=cat", "starting with a letter"},
                                                         {"ext=", "the COMMAND is empty"},
                                                         {"noequals", "expected NAME=COMMAND"}}) {
     INFO(value);

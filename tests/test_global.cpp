@@ -75,7 +75,9 @@ TEST_CASE("a scan at a known place of office_loop is found there from any headin
     const localizer::GlobalResult r = global.locate(cloud_of(scan), &scan);
     INFO("heading " << deg << " verdict " << localizer::global_verdict_name(r.verdict) << " at " << r.pose.x << ", "
                     << r.pose.y << ", score " << r.score);
-    for (const auto& h : r.hypotheses) UNSCOPED_INFO("hyp " << h.refined_pose.x << " " << h.refined_pose.y << " " << h.refined_pose.theta << " " << h.refined_score);
+    for (const auto& h : r.hypotheses)
+      UNSCOPED_INFO("hyp " << h.refined_pose.x << " " << h.refined_pose.y << " " << h.refined_pose.theta << " "
+                           << h.refined_score);
     CHECK(r.verdict == GlobalVerdict::kFound);
     CHECK(translation_error(r.pose, truth) < 0.05);
     CHECK(rotation_error_deg(r.pose, truth) < 0.5);
@@ -165,7 +167,8 @@ variants: [odometry, csm]
   CHECK(odometry.kidnap->longest_confident_wrong_s > 10.0);
 }
 
-TEST_CASE("a variant started without a pose fixes itself on the first scans and then tracks", "[global][unknown][slow]") {
+TEST_CASE("a variant started without a pose fixes itself on the first scans and then tracks",
+          "[global][unknown][slow]") {
   const harness::Scenario sc = scenario_of(R"(
 world: ../worlds/office_loop.yaml
 start: [38.0, 8.0, 90.0]
@@ -179,7 +182,7 @@ variants: [csm, csm_info]
     INFO(v);
     REQUIRE(r.tracking.first_fix_s);
     CHECK(*r.tracking.first_fix_s < 5.0);  // measured 3.0 s: the first searches are ambiguous
-    CHECK(r.rmse_translation_m < 0.03);  // from the first fix on
+    CHECK(r.rmse_translation_m < 0.03);    // from the first fix on
     CHECK(r.tracking.relocalizations >= 1.0);
   }
 }
@@ -189,7 +192,7 @@ TEST_CASE("the voxel filter keeps one point per cell on both sides of the axes (
   test::Bench bench("worlds/office_loop.yaml", noiseless());
   const localizer::GlobalLocalizer global(bench.grid, {}, {});
   // Four quadrants, two points in one voxel each (voxel 0.2 m): four kept, in input order.
-  const std::vector<Eigen::Vector2d> cloud = {{0.31, 0.31}, {0.33, 0.35}, {-0.31, 0.31}, {-0.33, 0.35},
+  const std::vector<Eigen::Vector2d> cloud = {{0.31, 0.31},   {0.33, 0.35},   {-0.31, 0.31}, {-0.33, 0.35},
                                               {-0.31, -0.31}, {-0.35, -0.33}, {0.31, -0.31}, {0.35, -0.33}};
   const auto kept = global.search_points(cloud);
   REQUIRE(kept.size() == 4);

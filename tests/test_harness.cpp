@@ -63,8 +63,9 @@ TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, li
       {"wrong_type", "seeds: many\n", ok_route, "seeds"},
       {"negative_resolution", "localizer:\n  map_resolution_m: -0.05\n", ok_route, "map_resolution_m"},
       // A search that would be hours per scan (issue 12, item 9): 2.9e10 poses at 5 mm.
-      {"search_too_wide", "localizer:\n  map_resolution_m: 0.005\n  csm: {linear_window_m: 5, angular_window_deg: 180}\n",
-       ok_route, "poses per scan"},
+      {"search_too_wide",
+       "localizer:\n  map_resolution_m: 0.005\n  csm: {linear_window_m: 5, angular_window_deg: 180}\n", ok_route,
+       "poses per scan"},
       {"lost_search_too_wide", "localizer:\n  map_resolution_m: 0.01\n", ok_route, "gate.lost_linear_window_m"},
       {"zero_beams", "lidar:\n  fov_deg: 0\n", ok_route, "fov_deg"},
       {"bad_rate", "lidar:\n  rate_hz: 30\n", ok_route, "rate_hz"},
@@ -414,8 +415,9 @@ TEST_CASE("a world whose map would pass 10^8 cells is refused naming the world k
   CHECK(message.find("100,000,000") != std::string::npos);
   // The same world at 1 m per cell is 20002 x 20002 cells: too many still; a 2 km world at 1 m is not.
   test::write_file(dir.file("w.yaml"), "name: big\nwalls:\n  - {from: [-1000, -1000], to: [1000, 1000]}\n");
-  test::write_file(dir.file("s.yaml"), "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n"
-                                       "localizer: {map_resolution_m: 1.0}\n");
+  test::write_file(dir.file("s.yaml"),
+                   "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n"
+                   "localizer: {map_resolution_m: 1.0}\n");
   CHECK(load_error(dir.file("s.yaml")).empty());
 }
 

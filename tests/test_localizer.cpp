@@ -268,8 +268,7 @@ TEST_CASE("a profiled match gives the same answer, and its phases add up to at m
   CHECK(timed.pose.y == plain.pose.y);
   CHECK(timed.pose.theta == plain.pose.theta);
   const auto& t = timed.timings;
-  for (const double v : {t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms,
-                         t.matching_rate_ms})
+  for (const double v : {t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms, t.matching_rate_ms})
     CHECK(v >= 0.0);
   CHECK(t.rotation_ms > 0.0);
   CHECK(t.search_ms > 0.0);

@@ -842,15 +842,13 @@ TEST_CASE("a nan or inf pose in a keyframes file is exit 2 naming file, line and
   }
 }
 
-TEST_CASE("keyframes out of log order are refused naming the line; a log with no scan is named itself",
-          "[dataset]") {
+TEST_CASE("keyframes out of log order are refused naming the line; a log with no scan is named itself", "[dataset]") {
   TempDir dir("keyframe_order");
   dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.000000") + "\n" +
                            flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n" +
                            flaser_line(180, {}, {2, 0, 0}, "976052859.000000") + "\n");
   dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
-  dir.write("toy.keyframes.txt",
-            "976052857.0 0 0 0 0 0 0 0\n976052859.0 2 2 0 0 2 0 0\n976052858.0 1 1 0 0 1 0 0\n");
+  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052859.0 2 2 0 0 2 0 0\n976052858.0 1 1 0 0 1 0 0\n");
   std::string message = load_error_of(dir.path());
   INFO(message);
   CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);

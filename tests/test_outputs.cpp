@@ -119,14 +119,13 @@ TEST_CASE("a folder hallway did not write is not replaced: exit 2 naming it, not
   CHECK(fs::exists(mine / "metrics.json"));
 }
 
-TEST_CASE("an --out that cannot be written is exit 3 (I/O), not 2 (bad input), and leaves nothing",
-          "[outputs]") {
+TEST_CASE("an --out that cannot be written is exit 3 (I/O), not 2 (bad input), and leaves nothing", "[outputs]") {
   test::TempDir out("io");
   const fs::path file = out.path() / "a_file";
   test::write_file(file.string(), "not a folder\n");
-  const auto [code, err] = test::cli({"run", test::source_path("scenarios/corridor70_bare.yaml"), "--out",
-                                      (file / "results").string(), "--no-figures", "--seeds", "1", "--variants",
-                                      "odometry"});
+  const auto [code, err] =
+      test::cli({"run", test::source_path("scenarios/corridor70_bare.yaml"), "--out", (file / "results").string(),
+                 "--no-figures", "--seeds", "1", "--variants", "odometry"});
   CHECK(code == 3);
   CHECK(err.find("I/O failure") != std::string::npos);
   CHECK(err.find(file.string()) != std::string::npos);

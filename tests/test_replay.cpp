@@ -522,7 +522,8 @@ TEST_CASE("every key the --set reader accepts has a row in the key table", "[set
   CHECK(leaves == rows.size());  // and no row names a key the reader does not read
 }
 
-TEST_CASE("settings given with --set convert degrees, apply in order and names option, key and what is allowed", "[settings]") {
+TEST_CASE("settings given with --set convert degrees, apply in order and names option, key and what is allowed",
+          "[settings]") {
   harness::LocalizerBlock b = harness::apply_localizer_settings(
       {"localizer.csm.angular_window_deg=10", "localizer.fusion.p=0.5", "localizer.fusion.p=0.7",
        "localizer.map_resolution_m=0.1", "localizer.environment.pairing=longest"},
