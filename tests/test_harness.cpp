@@ -295,7 +295,7 @@ TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[h
 }
 
 TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard sets are exit 2 naming the file",
-          "[harness][sweep][shard]") {
+          "[harness][sweep][shard][slow]") {
   test::TempDir dir("sweep_shards");
   const std::string sc = short_scenario(dir, "sh", "seeds: 2\n");
   const std::vector<std::string> grid{"sweep",      sc,

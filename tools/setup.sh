@@ -4,7 +4,7 @@
 #   tools/setup.sh --sanitize  and clang-14 with its sanitizer and libFuzzer runtimes
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 set -euo pipefail
-packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
+packages=(cmake ninja-build g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
   nlohmann-json3-dev libcli11-dev parallel python3)
 case "${1:-}" in
   "") ;;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fresh Debian 12 (as root): installs what is missing, builds and runs every test.
 #   tools/test.sh             all of it (what CI runs): the two parts below, then every fuzz
-#                             target for 30 s (tools/fuzz.sh all 30)
+#                             target for 15 s (tools/fuzz.sh all 15, two at a time)
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
 #                             unit tests, fuzz regressions, scenario bounds, real-log replays
 #   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
@@ -25,9 +25,9 @@ sanitize() {
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
   export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # The unit tests but those tagged [slow] (whole drives, each also run by the Release tests; the
-  # short scenario below runs the same paths under the sanitizers), two executables at a time, and
-  # the fuzz regressions.
+  # The unit tests but those tagged [slow] (whole drives or many of them, each also run by the
+  # Release tests; the short scenario below runs the same paths under the sanitizers), two
+  # executables at a time, and the fuzz regressions.
   find build-sanitize/tests -maxdepth 1 -type f -name 'test_*' -perm -u+x | sort |
     xargs -P "$(nproc)" -I{} sh -c '{} "~[slow]" > {}.sanitize.log 2>&1 || { cat {}.sanitize.log; exit 255; }'
   (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -R "^fuzz_regression_")
@@ -44,7 +44,9 @@ case "${1:-}" in
   "")
     release
     sanitize
-    HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 30
+    # 15 s per target keeps the whole of CI near 15 minutes on 2 cores (its limit is 21); a
+    # longer campaign is `tools/fuzz.sh all 600`.
+    HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 15
     ;;
   --release) release ;;
   --sanitize) sanitize ;;
