@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz/fuzz_support.h"
-#include "harness/carmen_log.h"
+#include "harness/formats/carmen_log.h"
 
 namespace fs = std::filesystem;
 using namespace hallway;

@@ -3,7 +3,7 @@
 #include <string_view>
 
 #include "fuzz/fuzz_dataset.h"
-#include "harness/dataset.h"
+#include "harness/formats/dataset.h"
 
 using namespace hallway;
 

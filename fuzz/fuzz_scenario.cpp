@@ -4,7 +4,7 @@
 #include <string>
 
 #include "fuzz/fuzz_support.h"
-#include "harness/scenario.h"
+#include "harness/simulate/scenario.h"
 
 namespace fs = std::filesystem;
 using namespace hallway;

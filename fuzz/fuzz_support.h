@@ -21,7 +21,7 @@
 #include <string>
 #include <string_view>
 
-#include "harness/carmen_log.h"
+#include "harness/formats/carmen_log.h"
 #include "sim/config_error.h"
 #include "sim/simulation.h"
 #include "sim/world_loader.h"

@@ -1,45 +1,34 @@
-add_library(hallway_harness
-  bench.cpp
-  carmen_log.cpp
-  cli.cpp
-  cli_commands.cpp
-  dataset.cpp
-  external_localizer.cpp
-  junit.cpp
-  json.cpp
-  keyframe_bench.cpp
-  pipeline_bench.cpp
-  relocalize_bench.cpp
-  scaling_bench.cpp
-  keyframe_map.cpp
-  localizer_keys.cpp
-  localizer_settings.cpp
-  log_faults.cpp
-  metrics.cpp
-  option_values.cpp
-  parallel.cpp
-  relation_metric.cpp
-  replay.cpp
-  replay_expect.cpp
-  replay_metrics.cpp
-  replay_report.cpp
-  report.cpp
-  run_loop.cpp
-  scenario.cpp
-  scenario_disturbance_keys.cpp
-  scenario_keys.cpp
-  scenario_disturbances.cpp
-  scenario_runner.cpp
-  staged_dir.cpp
-  sweep.cpp
-  trajectory_io.cpp
+# harness/: everything around the unit under test, in rooms; dependencies point down this list
+# (formats at the bottom, app at the top). One library, one source group per room.
+set(HALLWAY_HARNESS_ROOMS
+  # formats/: the files hallway reads and writes (CARMEN logs, dataset folders, TUM/CARMEN
+  # trajectories and map_server maps, JSON) and the all-or-nothing output folder
+  formats/carmen_log.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
+  # run/: one localizer run over a stream of readings (the run loop, its record, the localizer
+  # block of a scenario, external localizers, --jobs)
+  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_settings.cpp run/parallel.cpp run/run_loop.cpp
+  # eval/: scoring (eqs 11-13, the relation metric, APE), bounds, metrics.json/report.md, JUnit
+  eval/junit.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
+  eval/replay_report.cpp eval/report.cpp
+  # simulate/: scenarios (YAML, key table, disturbances), `hallway run` and `hallway sweep`
+  simulate/scenario.cpp simulate/scenario_disturbance_keys.cpp simulate/scenario_disturbances.cpp
+  simulate/scenario_keys.cpp simulate/scenario_runner.cpp simulate/sweep.cpp
+  # replay/: real logs: `hallway replay`, the keyframe map, injected log faults
+  replay/keyframe_map.cpp replay/log_faults.cpp replay/replay.cpp
+  # bench/: `hallway bench ...`
+  bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
+  bench/scaling_bench.cpp
+  # app/: the command line (CLI11) and its commands
+  app/cli.cpp app/cli_commands.cpp app/option_values.cpp
 )
+add_library(hallway_harness ${HALLWAY_HARNESS_ROOMS})
+source_group(TREE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${HALLWAY_HARNESS_ROOMS})
 add_library(hallway::harness ALIAS hallway_harness)
 if(HALLWAY_BUILD_RENDER)
-  target_sources(hallway_harness PRIVATE figures.cpp)
+  target_sources(hallway_harness PRIVATE figures/figures.cpp)
   target_link_libraries(hallway_harness PUBLIC hallway::render)
 else()
-  target_sources(hallway_harness PRIVATE figures_off.cpp)
+  target_sources(hallway_harness PRIVATE figures/figures_off.cpp)
 endif()
 target_include_directories(hallway_harness PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
@@ -48,6 +37,6 @@ target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim nlo
 hallway_warnings(hallway_harness)
 hallway_pch(hallway_harness <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <filesystem>)
 
-add_executable(hallway main.cpp)
+add_executable(hallway app/main.cpp)
 target_link_libraries(hallway PRIVATE hallway::harness)
 hallway_warnings(hallway)

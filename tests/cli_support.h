@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "harness/cli.h"
+#include "harness/app/cli.h"
 
 namespace hallway::test {
 

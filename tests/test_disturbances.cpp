@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli_support.h"
-#include "harness/scenario.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/geometry.h"
 #include "localizer/occupancy_grid.h"
 #include "sim/disturbances.h"

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <random>
 
-#include "harness/metrics.h"
-#include "harness/run_loop.h"
-#include "harness/scenario.h"
+#include "harness/eval/metrics.h"
+#include "harness/run/run_loop.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/global_localization.h"
 #include "sim/world_loader.h"
 #include "test_world.h"

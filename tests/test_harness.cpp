@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "cli_support.h"
-#include "harness/carmen_log.h"
-#include "harness/cli.h"
-#include "harness/json.h"
-#include "harness/metrics.h"
-#include "harness/pipeline_bench.h"
-#include "harness/scenario.h"
-#include "harness/trajectory_io.h"
+#include "harness/app/cli.h"
+#include "harness/bench/pipeline_bench.h"
+#include "harness/eval/metrics.h"
+#include "harness/formats/carmen_log.h"
+#include "harness/formats/json.h"
+#include "harness/formats/trajectory_io.h"
+#include "harness/simulate/scenario.h"
 #include "sim/config_error.h"
 #include "test_support.h"
 

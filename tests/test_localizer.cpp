@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "harness/scenario.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/scenario.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/environment_measure.h"
 #include "localizer/icp_matcher.h"
 #include "localizer/likelihood_field.h"

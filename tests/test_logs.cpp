@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "harness/carmen_log.h"
-#include "harness/dataset.h"
-#include "harness/log_faults.h"
-#include "harness/relation_metric.h"
+#include "harness/eval/relation_metric.h"
+#include "harness/formats/carmen_log.h"
+#include "harness/formats/dataset.h"
+#include "harness/replay/log_faults.h"
 #include "localizer/pose2.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// Output folders (harness/staged_dir.h): interrupted runs leave nothing, stale staging folders of
+// Output folders (harness/formats/staged_dir.h): interrupted runs leave nothing, stale staging folders of
 // dead runs are removed, and a folder that hallway did not write is never replaced.
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cli_support.h"
-#include "harness/staged_dir.h"
+#include "harness/formats/staged_dir.h"
 #include "test_support.h"
 
 using namespace hallway;

@@ -6,10 +6,10 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "harness/metrics.h"
-#include "harness/run_loop.h"
-#include "harness/scaling_bench.h"
-#include "harness/scenario.h"
+#include "harness/bench/scaling_bench.h"
+#include "harness/eval/metrics.h"
+#include "harness/run/run_loop.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/distance_transform.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"

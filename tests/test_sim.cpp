@@ -5,7 +5,7 @@
 #include <functional>
 #include <numeric>
 
-#include "harness/scenario.h"
+#include "harness/simulate/scenario.h"
 #include "localizer/geometry.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"

@@ -5,8 +5,8 @@
 #include <limits>
 #include <random>
 
-#include "harness/dataset.h"
-#include "harness/keyframe_map.h"
+#include "harness/formats/dataset.h"
+#include "harness/replay/keyframe_map.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/tracking.h"

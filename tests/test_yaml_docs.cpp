@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/replay_expect.h"
-#include "harness/scenario_keys.h"
+#include "harness/eval/replay_expect.h"
+#include "harness/simulate/scenario_keys.h"
 #include "json_schema_lite.h"
 #include "sim/world_keys.h"
 #include "tools/yaml_json.h"

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/replay_expect.h"
-#include "harness/scenario.h"
-#include "harness/scenario_keys.h"
+#include "harness/eval/replay_expect.h"
+#include "harness/simulate/scenario.h"
+#include "harness/simulate/scenario_keys.h"
 #include "sim/config_error.h"
 #include "sim/world_keys.h"
 #include "sim/world_loader.h"

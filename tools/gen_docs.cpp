@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "harness/json.h"
+#include "harness/formats/json.h"
 #include "tools/key_docs.h"
 
 namespace {

@@ -3,8 +3,8 @@
 // `description` and editors then show no help on the key.
 #include <algorithm>
 
-#include "harness/replay_expect.h"
-#include "harness/scenario_keys.h"
+#include "harness/eval/replay_expect.h"
+#include "harness/simulate/scenario_keys.h"
 #include "sim/world_keys.h"
 #include "tools/key_docs.h"
 #include "tools/yaml_json.h"

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "harness/carmen_log.h"
+#include "harness/formats/carmen_log.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/variants.h"
 #include "sim/world_loader.h"

@@ -1,0 +1,386 @@
+#include "harness/app/cli_commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "harness/app/cli.h"
+#include "harness/app/option_values.h"
+#include "harness/bench/bench.h"
+#include "harness/bench/keyframe_bench.h"
+#include "harness/bench/pipeline_bench.h"
+#include "harness/bench/relocalize_bench.h"
+#include "harness/bench/scaling_bench.h"
+#include "harness/eval/junit.h"
+#include "harness/eval/replay_expect.h"
+#include "harness/figures/figures.h"
+#include "harness/formats/carmen_log.h"
+#include "harness/formats/dataset.h"
+#include "harness/formats/staged_dir.h"
+#include "harness/replay/log_faults.h"
+#include "harness/replay/replay.h"
+#include "harness/run/external_localizer.h"
+#include "harness/run/localizer_settings.h"
+#include "harness/run/parallel.h"
+#include "harness/simulate/scenario.h"
+#include "harness/simulate/scenario_runner.h"
+#include "harness/simulate/sweep.h"
+#include "localizer/variants.h"
+#include "sim/config_error.h"
+
+namespace hallway::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Figures unless --no-figures; a hallway built without them says once that it writes none.
+bool wants_figures(const CommandTexts& a) {
+  if (a.no_figures) return false;
+  if (figures_built()) return true;
+  std::cerr << "hallway: built without figures (HALLWAY_BUILD_RENDER=OFF): no PNG is written\n";
+  return false;
+}
+
+std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const auto& p : paths) {
+    if (fs::is_directory(p)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(p))
+        if (e.is_regular_file() && e.path().extension() == ".yaml") in_dir.push_back(e.path().string());
+      std::sort(in_dir.begin(), in_dir.end());
+      if (in_dir.empty()) throw UsageError(p + ": no *.yaml scenario in this folder");
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else if (fs::exists(p)) {
+      files.push_back(p);
+    } else {
+      throw UsageError(p + ": no such scenario file or folder");
+    }
+  }
+  if (files.empty()) throw UsageError("run: give at least one SCENARIO.yaml or folder (see hallway run --help)");
+  return files;
+}
+
+// --external NAME=COMMAND ... and --external-timeout-s S.
+std::vector<ExternalSpec> parse_externals(const CommandTexts& a, double& timeout_s) {
+  std::vector<ExternalSpec> specs;
+  for (const auto& text : a.externals) {
+    specs.push_back(parse_external(text));
+    for (std::size_t i = 0; i + 1 < specs.size(); ++i)
+      if (specs[i].name == specs.back().name)
+        throw UsageError("option --external: the name '" + specs.back().name + "' is given twice");
+  }
+  if (!a.external_timeout_s.empty()) {
+    timeout_s = parse_number("--external-timeout-s", a.external_timeout_s, 0.0, 3600.0);
+    if (timeout_s <= 0.0)
+      throw UsageError("option --external-timeout-s: expected a number in (0, 3600], got '" + a.external_timeout_s +
+                       "'");
+  }
+  return specs;
+}
+
+void print_external_failures(const std::string& source, const std::map<std::string, std::string>& failures) {
+  for (const auto& [name, why] : failures)
+    std::fprintf(stdout, "%-14s %-14s FAILED: %s\n", source.c_str(), name.c_str(), why.c_str());
+}
+
+int cmd_run(const CommandTexts& a) {
+  RunOptions options;
+  options.externals = parse_externals(a, options.external_timeout_s);
+  options.jobs = parse_jobs(a.jobs);
+  if (!a.out.empty()) options.out = a.out;
+  if (!a.seed.empty()) options.seed = std::uint64_t(parse_whole_number("--seed", a.seed, 0, 2147483647));
+  if (!a.seeds.empty()) options.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.variants.empty()) options.variants = parse_variants(a.variants);
+  options.figures = wants_figures(a);
+  options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  // Load and check every scenario before anything is run or written.
+  std::vector<Scenario> scenarios;
+  std::map<std::string, std::string> names;
+  for (const auto& f : scenario_files(a.positional)) {
+    scenarios.push_back(load_scenario(f));
+    if (names.count(scenarios.back().name))
+      throw UsageError(f + ": same scenario name as " + names[scenarios.back().name] + " (outputs would collide)");
+    names[scenarios.back().name] = f;
+  }
+  bool all_passed = true;
+  std::vector<JunitSuite> suites;
+  for (const auto& sc : scenarios) {
+    std::cerr << "running " << sc.name << " (" << sc.file << ")\n";
+    const ScenarioResult r = run_scenario(sc, options);
+    suites.push_back({sc.name, r.checks, r.external_failures, r.wall_s});
+    print_external_failures(sc.name, r.external_failures);
+    for (const auto& name : r.variants) {
+      const auto& m = r.mean.at(name);
+      std::fprintf(stdout, "%-14s %-14s rmse %.4f m %.3f deg  %.3f ms/scan (median %.3f)  matching %.1f %%\n",
+                   sc.name.c_str(), name.c_str(), m.rmse_translation_m, m.rmse_rotation_deg, m.mean_ms_per_scan,
+                   m.median_ms_per_scan, 100.0 * m.matching_rate);
+    }
+    for (const auto& c : r.checks)
+      if (!c.passed)
+        std::fprintf(stdout, "%-14s bound FAILED: %s = %.4f > %.4f\n", sc.name.c_str(), c.what.c_str(), c.value,
+                     c.bound);
+    std::fprintf(stdout, "%-14s %s -> %s\n", sc.name.c_str(), r.passed ? "passed" : "FAILED",
+                 (options.out / sc.name).string().c_str());
+    std::fflush(stdout);
+    all_passed = all_passed && r.passed;
+  }
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
+  return all_passed ? kExitOk : kExitBoundFailed;
+}
+
+int figure_width(const CommandTexts& a) {
+  return a.width.empty() ? 1600 : int(parse_whole_number("--width", a.width, 200, 8000));
+}
+
+int cmd_figures(const CommandTexts& a) {
+  const int width = figure_width(a);
+  if (!a.world.empty()) {
+    if (!a.positional.empty()) throw UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
+    std::cout << draw_world_figure(a.world, a.out.empty() ? fs::path(".") : fs::path(a.out), width) << "\n";
+    return kExitOk;
+  }
+  if (a.positional.size() != 1) throw UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
+  if (!a.out.empty()) throw UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
+  const fs::path dir = a.positional[0];
+  if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": not a results folder");
+  for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
+  return kExitOk;
+}
+
+std::string one_dataset(const CommandTexts& a, const std::string& command) {
+  if (a.positional.size() != 1)
+    throw UsageError(command + ": give one DATASET_DIR (see hallway " + command + " --help)");
+  return a.positional[0];
+}
+
+// One line per variant, the failed bounds, and where the results went.
+void print_replay(const ReplayResult& r, const fs::path& dir) {
+  if (r.skipped_lines) std::fprintf(stdout, "%-8s skipped %zu malformed lines\n", r.dataset.c_str(), r.skipped_lines);
+  if (r.backward_stamps || r.repeated_stamps)
+    std::fprintf(stdout,
+                 "%-8s %zu scans stamped before the scan before them, %zu with the same stamp (file order kept)\n",
+                 r.dataset.c_str(), r.backward_stamps, r.repeated_stamps);
+  for (const auto& name : r.variants) {
+    const ReplayVariantMetrics& m = r.score.variants.at(name);
+    std::fprintf(stdout,
+                 "%-8s %-12s ape %.4f m %.3f deg  relations %.4f m %.3f deg  %.3f ms/scan (median %.3f)  "
+                 "matching %.1f %%\n",
+                 r.dataset.c_str(), name.c_str(), m.ape.rmse_translation_m, m.ape.rmse_rotation_deg,
+                 m.relations.translation_mean_m, m.relations.rotation_mean_deg, m.mean_ms_per_scan,
+                 m.median_ms_per_scan, 100.0 * m.matching_rate);
+  }
+  for (const auto& c : r.checks)
+    if (!c.passed)
+      std::fprintf(stdout, "%-8s bound FAILED: %s %.4f (value %.4f)\n", r.dataset.c_str(), c.what.c_str(), c.bound,
+                   c.value);
+  std::fprintf(stdout, "%-8s %s -> %s\n", r.dataset.c_str(), r.passed ? "passed" : "FAILED", dir.string().c_str());
+  std::fflush(stdout);
+}
+
+// "DX,DY,DTHETA_DEG" of --start-offset: metres, metres, degrees.
+localizer::Pose2 parse_offset(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  for (std::string p; std::getline(s, p, ',');) parts.push_back(p);
+  if (parts.size() != 3)
+    throw UsageError("option --start-offset: expected DX,DY,DTHETA_DEG (metres, metres, degrees), got '" + text + "'");
+  return {parse_number("--start-offset", parts[0], -100.0, 100.0),
+          parse_number("--start-offset", parts[1], -100.0, 100.0),
+          localizer::deg_to_rad(parse_number("--start-offset", parts[2], -180.0, 180.0))};
+}
+
+// The fault options of hallway replay (log_faults.h), each range-checked.
+LogFaults parse_faults(const CommandTexts& a) {
+  LogFaults f;
+  if (!a.fault_seed.empty())
+    f.fault_seed = std::uint64_t(parse_whole_number("--fault-seed", a.fault_seed, 0, 2147483647));
+  if (!a.every.empty()) f.every = std::size_t(parse_whole_number("--every", a.every, 1, 1000));
+  if (!a.beam_dropout.empty()) {
+    f.beam_dropout = parse_number("--beam-dropout", a.beam_dropout, 0.0, 1.0);
+    if (f.beam_dropout >= 1.0)
+      throw UsageError("option --beam-dropout: expected a number in [0, 1), got '" + a.beam_dropout + "'");
+  }
+  if (!a.range_max.empty()) {
+    f.range_max_m = parse_number("--range-max", a.range_max, 0.0, 1000.0);
+    if (f.range_max_m <= 0.0)
+      throw UsageError("option --range-max: expected a number in (0, 1000], got '" + a.range_max + "'");
+  }
+  if (!a.odometry_bias.empty()) f.odometry_bias = parse_number("--odometry-bias", a.odometry_bias, -0.5, 0.5);
+  if (!a.start_offset.empty()) f.start_offset = parse_offset(a.start_offset);
+  return f;
+}
+
+// The dataset folders of a replay, each named by its folder (the outputs' folder name), no name twice.
+std::vector<std::string> dataset_folders(const CommandTexts& a) {
+  if (a.positional.empty()) throw UsageError("replay: give at least one DATASET_DIR (see hallway replay --help)");
+  std::map<std::string, std::string> names;
+  for (const auto& f : a.positional) {
+    const std::string name = fs::path(f).lexically_normal().filename().string();
+    const std::string key = name.empty() ? fs::path(f).lexically_normal().parent_path().filename().string() : name;
+    if (names.count(key)) throw UsageError(f + ": same dataset name as " + names[key] + " (outputs would collide)");
+    names[key] = f;
+  }
+  return a.positional;
+}
+
+int cmd_replay(const CommandTexts& a) {
+  const std::vector<std::string> folders = dataset_folders(a);
+  ReplayOptions options;
+  options.externals = parse_externals(a, options.external_timeout_s);
+  options.jobs = parse_jobs(a.jobs);
+  if (!a.out.empty()) options.out = a.out;
+  if (!a.variants.empty()) options.variants = parse_variants(a.variants);
+  if (!a.resolution.empty()) options.map.resolution_m = parse_number("--resolution", a.resolution, 0.01, 1.0);
+  const LocalizerBlock settings = apply_localizer_settings(a.sets, {options.map.resolution_m, options.localizer});
+  options.map.resolution_m = settings.map_resolution_m;
+  options.localizer = settings.config;
+  if (const std::string problem = search_work_problem(options.map.resolution_m, options.localizer); !problem.empty())
+    throw UsageError("--resolution: " + problem);
+  options.faults = parse_faults(a);
+  if (!a.expect.empty()) options.expect = load_replay_expect(a.expect);
+  if (folders.size() > 1 && !options.expect.dataset.empty())
+    throw UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
+                     "'; replay that dataset alone, or give an --expect file without a dataset key");
+  options.figures = wants_figures(a);
+  options.skip_bad_lines = a.skip_bad_lines;
+  options.unknown_start = a.unknown_start;
+  options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  bool all_passed = true;
+  std::vector<JunitSuite> suites;
+  for (const auto& folder : folders) {
+    std::cerr << "replaying " << folder << "\n";
+    const ReplayResult r = run_replay(folder, options);
+    print_external_failures(r.dataset, r.external_failures);
+    print_replay(r, options.out / r.dataset);
+    suites.push_back({r.dataset, r.checks, r.external_failures, r.wall_s});
+    all_passed = all_passed && r.passed;
+  }
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(suites));
+  return all_passed ? kExitOk : kExitBoundFailed;
+}
+
+Dataset dataset_for_bench(const CommandTexts& a, const std::string& command) {
+  const std::string folder = one_dataset(a, command);
+  DatasetConfig dc;
+  dc.log.skip_bad_lines = a.skip_bad_lines;
+  Dataset d = load_dataset(folder, dc);
+  if (d.log.skipped_lines)
+    std::fprintf(stdout, "%s: skipped %zu malformed lines\n", d.name.c_str(), d.log.skipped_lines);
+  return d;
+}
+
+// A bench's table on stdout, its JSON with --out.
+int finish_bench(const CommandTexts& a, const std::string& table, const Json& json) {
+  std::fputs(table.c_str(), stdout);
+  std::fflush(stdout);
+  if (!a.out.empty()) write_text_file(a.out, dump_json(json));
+  return kExitOk;
+}
+
+int cmd_bench_keyframes(const CommandTexts& a) {
+  KeyframeBenchConfig config;
+  config.localizer = apply_localizer_settings(a.sets, config.localizer);
+  if (!a.matchers.empty()) config.matchers = parse_names("--matchers", a.matchers, bench_matcher_names());
+  if (!a.repeat.empty()) config.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  if (!a.oracle_queries.empty())
+    config.oracle_queries = int(parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
+  const KeyframeBenchResult r = run_keyframe_bench(dataset_for_bench(a, "bench keyframes"), config);
+  return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r));
+}
+
+int cmd_bench_relocalize(const CommandTexts& a) {
+  RelocalizeBenchConfig config;
+  config.localizer = apply_localizer_settings(a.sets, config.localizer);
+  if (!a.history.empty()) {
+    config.histories.clear();
+    for (const auto& part : split_list(a.history))
+      config.histories.push_back(int(parse_whole_number("--history", part, 0, 100)));
+    if (config.histories.empty()) throw UsageError("option --history: expected K or K1,K2,... in [0, 100]");
+  }
+  const RelocalizeBenchResult r = run_relocalize_bench(dataset_for_bench(a, "bench relocalize"), config);
+  return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r));
+}
+
+int cmd_bench_scaling(const CommandTexts& a) {
+  if (!a.positional.empty()) throw UsageError("bench scaling: unexpected argument '" + a.positional.front() + "'");
+  ScalingConfig config;
+  if (!a.scenario.empty()) config.base_scenario = a.scenario;
+  if (!a.lengths.empty()) config.lengths_m = parse_numbers("--lengths", a.lengths, 10.0, 10000.0);
+  if (!a.beams.empty()) {
+    config.beams.clear();
+    for (const double b : parse_numbers("--beams", a.beams, 2.0, 4000.0)) {
+      if (b != std::floor(b)) throw UsageError("option --beams: expected whole numbers in [2, 4000]");
+      config.beams.push_back(int(b));
+    }
+  }
+  if (!a.drive_m.empty()) config.drive_m = parse_number("--drive-m", a.drive_m, 1.0, 1000.0);
+  const ScalingResult r = run_scaling_bench(config);
+  return finish_bench(a, scaling_table(r), scaling_json(r));
+}
+
+int cmd_bench_run(const CommandTexts& a) {
+  if (a.positional.size() != 1) throw UsageError("bench run: give one SCENARIO.yaml");
+  PipelineBenchConfig config;
+  config.scenario = a.positional.front();
+  config.jobs = a.jobs.empty() ? std::max(2, default_jobs()) : parse_jobs(a.jobs);
+  const PipelineBenchResult r = run_pipeline_bench(config);
+  return finish_bench(a, pipeline_bench_table(r), pipeline_bench_json(r));
+}
+
+int cmd_bench_csm(const CommandTexts& a) {
+  if (!a.positional.empty()) throw UsageError("bench: unexpected argument '" + a.positional.front() + "'");
+  CsmBenchOptions o;
+  if (!a.scenario.empty()) o.scenario = a.scenario;
+  if (!a.scans.empty()) o.scans = int(parse_whole_number("--scans", a.scans, 1, 100000));
+  if (!a.oracle_scans.empty()) o.oracle_scans = int(parse_whole_number("--oracle-scans", a.oracle_scans, 1, 100000));
+  if (!a.repeat.empty()) o.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  o.out = a.out;
+  if (!a.linear_window_m.empty()) o.linear_window_m = parse_number("--linear-window-m", a.linear_window_m, 0.0, 5.0);
+  if (!a.angular_window_deg.empty())
+    o.angular_window_deg = parse_number("--angular-window-deg", a.angular_window_deg, 0.0, 180.0);
+  return run_bench(o);
+}
+
+int cmd_sweep(const CommandTexts& a) {
+  SweepOptions o;
+  if (a.positional.size() > 1)
+    throw UsageError("sweep: give one SCENARIO.yaml (got " + std::to_string(a.positional.size()) + ")");
+  if (!a.positional.empty()) o.scenario = a.positional.front();
+  for (const auto& s : a.sets) o.axes.push_back(parse_sweep_axis(s));
+  if (!a.seeds.empty()) o.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.variants.empty()) o.variants = parse_variants(a.variants);
+  o.jobs = parse_jobs(a.jobs);
+  if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
+  o.sharded = !a.shard.empty();
+  o.out = a.out;
+  o.figure = a.figure;
+  return run_sweep(o);
+}
+
+int cmd_merge(const CommandTexts& a) {
+  if (a.out.empty()) throw UsageError("merge: give --out FILE.json (the merged sweep)");
+  return run_merge(a.positional, a.out, a.figure);
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& path, const CommandTexts& t) {
+  const std::string cmd = path.empty() ? "" : path[0], sub = path.size() > 1 ? path[1] : "";
+  if (cmd == "run") return cmd_run(t);
+  if (cmd == "replay") return cmd_replay(t);
+  if (cmd == "figures") return cmd_figures(t);
+  if (cmd == "sweep") return cmd_sweep(t);
+  if (cmd == "merge") return cmd_merge(t);
+  if (cmd == "bench" && sub == "keyframes") return cmd_bench_keyframes(t);
+  if (cmd == "bench" && sub == "relocalize") return cmd_bench_relocalize(t);
+  if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(t);
+  if (cmd == "bench" && sub == "run") return cmd_bench_run(t);
+  if (cmd == "bench") return cmd_bench_csm(t);
+  throw UsageError("no command given; see hallway --help");
+}
+
+}  // namespace hallway::harness

@@ -1,0 +1,160 @@
+#include "harness/bench/bench.h"
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "harness/bench/csm_timings.h"
+#include "harness/eval/metrics.h"
+#include "harness/formats/json.h"
+#include "harness/formats/staged_dir.h"
+#include "harness/simulate/scenario.h"
+#include "localizer/correlative_scan_matcher.h"
+#include "sim/simulation.h"
+
+namespace hallway::harness {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Sample {
+  localizer::LaserScan scan;
+  localizer::Pose2 truth;
+  localizer::Pose2 predicted;
+};
+
+// The paper's datasets have 180 beams 1 deg apart from -90 deg: every other LMS111 beam inside ±90 deg.
+localizer::LaserScan to_180_beams(const localizer::LaserScan& s) {
+  localizer::LaserScan out = s;
+  out.ranges_m.clear();
+  const double step = localizer::deg_to_rad(1.0);
+  out.angle_min_rad = -localizer::kPi / 2;
+  out.angle_increment_rad = step;
+  for (int k = 0; k < 180; ++k) {
+    const double bearing = out.angle_min_rad + k * step;
+    const long i = std::lround((bearing - s.angle_min_rad) / s.angle_increment_rad);
+    out.ranges_m.push_back(i >= 0 && i < long(s.ranges_m.size()) ? s.ranges_m[std::size_t(i)] : float(s.range_max_m));
+  }
+  return out;
+}
+
+// Scans spread over the whole route, each predicted from the truth with an odometry-like error
+// well inside the window.
+std::vector<Sample> collect(const Scenario& sc, int count) {
+  sim::Simulation simulation(sc.world, sc.sim, sc.seeds.front());
+  std::vector<Sample> all;
+  sim::Reading r;
+  while (simulation.next(r))
+    if (r.kind == sim::Reading::Kind::kScan) all.push_back({*r.scan, r.truth, r.truth});
+  std::vector<Sample> picked;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> dxy(-0.1, 0.1), dth(-0.03, 0.03);
+  const double stride = double(all.size()) / double(count);
+  for (int k = 0; k < count && !all.empty(); ++k) {
+    Sample s = all[std::min(all.size() - 1, std::size_t(k * stride))];
+    s.predicted = {s.truth.x + dxy(rng), s.truth.y + dxy(rng), s.truth.theta + dth(rng)};
+    picked.push_back(s);
+  }
+  return picked;
+}
+
+struct Timing {
+  double median_ms = 0.0;
+  double mean_ms = 0.0;
+  double candidates = 0.0;
+  double rmse_m = 0.0;
+};
+
+template <typename Match>
+Timing time_matches(const std::vector<Sample>& samples, int limit, int repeat, Match match) {
+  std::vector<double> medians, means;
+  Timing t;
+  for (int rep = 0; rep < repeat; ++rep) {
+    std::vector<double> ms, err;
+    double cand = 0.0;
+    for (int i = 0; i < int(samples.size()) && i < limit; ++i) {
+      const auto t0 = Clock::now();
+      const localizer::CsmResult r = match(samples[std::size_t(i)]);
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      cand += double(r.candidates);
+      err.push_back(std::hypot(r.pose.x - samples[std::size_t(i)].truth.x, r.pose.y - samples[std::size_t(i)].truth.y));
+    }
+    medians.push_back(median(ms));
+    means.push_back(mean(ms));
+    t.candidates = cand / double(ms.size());
+    t.rmse_m = rmse(err);
+  }
+  t.median_ms = median(medians);
+  t.mean_ms = median(means);
+  return t;
+}
+
+}  // namespace
+
+int run_bench(const CsmBenchOptions& b) {
+  Scenario sc = load_scenario(b.scenario);
+  if (b.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = b.linear_window_m;
+  if (b.angular_window_deg >= 0.0) sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(b.angular_window_deg);
+  const auto grid = scenario_map(sc);
+  const auto t0 = Clock::now();
+  const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
+  const localizer::CorrelativeScanMatcher matcher(field, sc.localizer.csm);
+  const double precompute_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  std::fprintf(stderr, "bench: simulating %s for scans\n", sc.name.c_str());
+  std::vector<Sample> samples = collect(sc, b.scans);
+  std::vector<Sample> narrow = samples;
+  for (auto& s : narrow) s.scan = to_180_beams(s.scan);
+
+  Json out = Json::object();
+  out["scenario"] = sc.name;
+  out["scans"] = int(samples.size());
+  out["precompute_ms"] = precompute_ms;
+  std::printf(
+      "csm on %s, %zu scans, median of %d timed loops; window ±%.2f m ±%.1f deg; map %dx%d cells, "
+      "precompute %.1f ms\n",
+      sc.name.c_str(), samples.size(), b.repeat, sc.localizer.csm.linear_window_m,
+      localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
+  std::printf("%-8s %-22s %12s %12s %14s %10s\n", "beams", "matcher", "median ms", "mean ms", "candidates", "rmse m");
+  for (const auto* set : {&samples, &narrow}) {
+    const int beams = int(set->front().scan.ranges_m.size());
+    auto fast = [&](const Sample& s) { return matcher.match(s.scan, s.predicted); };
+    auto oracle = [&](const Sample& s) { return matcher.match_exhaustive(s.scan, s.predicted); };
+    const Timing tf = time_matches(*set, b.scans, b.repeat, fast);
+    const Timing to = time_matches(*set, b.oracle_scans, 1, oracle);
+    // Exactness on the same scans: the multi-resolution pose equals the oracle's.
+    int equal = 0;
+    for (int i = 0; i < int(set->size()) && i < b.oracle_scans; ++i) {
+      const auto a = fast((*set)[std::size_t(i)]), o = oracle((*set)[std::size_t(i)]);
+      equal += (a.pose.x == o.pose.x && a.pose.y == o.pose.y && a.pose.theta == o.pose.theta) ? 1 : 0;
+    }
+    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "multi-resolution", tf.median_ms, tf.mean_ms,
+                tf.candidates, tf.rmse_m);
+    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms,
+                to.candidates, to.rmse_m);
+    std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
+                to.median_ms / tf.median_ms, equal, std::min(int(set->size()), b.oracle_scans));
+    // Where the time goes: one profiled pass over the timed scans, mean ms per match per phase.
+    TimingMean timing;
+    for (int i = 0; i < int(set->size()) && i < b.scans; ++i) {
+      localizer::MatchOptions options;
+      options.profile = true;
+      timing.add(matcher.match((*set)[std::size_t(i)].scan, (*set)[std::size_t(i)].predicted, options).timings);
+    }
+    std::printf("%-8d mean ms per match: %s\n", beams, timings_text(timing.mean()).c_str());
+    Json j = Json::object();
+    j["median_ms"] = tf.median_ms;
+    j["mean_ms"] = tf.mean_ms;
+    j["candidates"] = tf.candidates;
+    j["oracle_median_ms"] = to.median_ms;
+    j["oracle_candidates"] = to.candidates;
+    j["speedup"] = to.median_ms / tf.median_ms;
+    j["equal_to_oracle"] = equal;
+    j["oracle_scans"] = std::min(int(set->size()), b.oracle_scans);
+    j["breakdown_mean_ms"] = timings_json(timing.mean());
+    out["beams_" + std::to_string(beams)] = j;
+  }
+  if (!b.out.empty()) write_text_file(b.out, dump_json(out));
+  return 0;
+}
+
+}  // namespace hallway::harness

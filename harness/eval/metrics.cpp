@@ -1,0 +1,320 @@
+#include "harness/eval/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace hallway::harness {
+
+PoseErrors pose_errors(const std::vector<localizer::Pose2>& estimate, const std::vector<localizer::Pose2>& truth) {
+  PoseErrors e;
+  const std::size_t n = std::min(estimate.size(), truth.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    e.translation_m.push_back(std::hypot(estimate[i].x - truth[i].x, estimate[i].y - truth[i].y));
+    e.rotation_deg.push_back(
+        std::abs(localizer::rad_to_deg(localizer::wrap_angle(estimate[i].theta - truth[i].theta))));
+  }
+  return e;
+}
+
+double rmse(const std::vector<double>& errors) {
+  if (errors.empty()) return 0.0;
+  double s = 0.0;
+  for (double e : errors) s += e * e;
+  return std::sqrt(s / double(errors.size()));
+}
+
+double mean(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(mid)));
+}
+
+namespace {
+
+std::vector<localizer::Pose2> poses_of(const VariantTrack& track) {
+  std::vector<localizer::Pose2> poses;
+  for (const auto& s : track.scans) poses.push_back(s.estimate.pose);
+  return poses;
+}
+
+double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+}  // namespace
+
+Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline) {
+  Eq13Percent p;
+  const double bt = sum(baseline.translation_m), br = sum(baseline.rotation_deg);
+  if (bt > 0.0) p.translation = 100.0 * sum(variant.translation_m) / bt;
+  if (br > 0.0) p.rotation = 100.0 * sum(variant.rotation_deg) / br;
+  return p;
+}
+
+std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track) {
+  if (!run.unknown_start) return 0;
+  for (std::size_t i = 0; i < track.scans.size(); ++i)
+    if (track.scans[i].estimate.relocalized) return i;
+  return 0;
+}
+
+TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track) {
+  TrackingHealth h;
+  bool was_lost = false;
+  for (std::size_t i = 0; i < track.scans.size(); ++i) {
+    const ScanRecord& s = track.scans[i];
+    if (s.estimate.relocalized) {
+      h.relocalizations += 1.0;
+      if (run.unknown_start && !h.first_fix_s && i < run.stamps_s.size())
+        h.first_fix_s = run.stamps_s[i] - run.stamps_s.front();
+    }
+    const bool lost = s.estimate.state == localizer::TrackState::kLost;
+    h.rejected_scans += s.estimate.state == localizer::TrackState::kRejected ? 1.0 : 0.0;
+    h.lost_scans += lost ? 1.0 : 0.0;
+    h.lost_episodes += lost && !was_lost ? 1.0 : 0.0;
+    was_lost = lost;
+  }
+  h.ended_lost = was_lost ? 1.0 : 0.0;
+  if (run.unknown_start && !h.first_fix_s) h.first_fix_s = INFINITY;  // never fixed: fails any bound
+  return h;
+}
+
+std::optional<double> KidnapMetrics::median_detection_s() const {
+  return detection_s.empty() ? std::nullopt : std::optional<double>(median(detection_s));
+}
+std::optional<double> KidnapMetrics::median_recovery_s() const {
+  return recovery_s.empty() ? std::nullopt : std::optional<double>(median(recovery_s));
+}
+
+namespace {
+
+bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, double deg) {
+  return std::hypot(a.x - b.x, a.y - b.y) <= m &&
+         std::abs(localizer::rad_to_deg(localizer::wrap_angle(a.theta - b.theta))) <= deg;
+}
+
+}  // namespace
+
+KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
+  KidnapMetrics k;
+  const std::size_t n = std::min(track.scans.size(), std::min(run.truth.size(), run.stamps_s.size()));
+  constexpr double kHold_s = 2.0;
+  for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) {
+    const double t0 = run.kidnap_times_s[e];
+    const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+    k.events += 1.0;
+    k.event_detected_at_s.push_back(NAN);
+    k.event_recovered_at_s.push_back(NAN);
+    bool detected = false;
+    double close_since = -1.0;  // start of the current close stretch; < 0: none
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = run.stamps_s[i];
+      if (t < t0 || t >= t1) continue;
+      const localizer::Estimate& est = track.scans[i].estimate;
+      if (!detected && (est.state == localizer::TrackState::kLost || est.relocalized)) {
+        detected = true;
+        k.detected += 1.0;
+        k.detection_s.push_back(t - t0);
+        k.event_detected_at_s.back() = t;
+      }
+      if (!close_to(est.pose, run.truth[i], 0.10, 1.0)) {
+        close_since = -1.0;
+        continue;
+      }
+      if (close_since < 0.0) close_since = t;
+      if (t - close_since >= kHold_s) {
+        k.recovered += 1.0;
+        k.recovery_s.push_back(close_since - t0);
+        k.recovered_in_2s += close_since - t0 <= kHold_s ? 1.0 : 0.0;
+        k.event_recovered_at_s.back() = close_since;
+        break;
+      }
+    }
+  }
+  double wrong_since = -1.0;
+  bool from_fix = false;  // the current wrong stretch began with a relocalization
+  for (std::size_t i = 0; i < n; ++i) {
+    const localizer::Estimate& est = track.scans[i].estimate;
+    const bool wrong = est.state == localizer::TrackState::kTracking && !close_to(est.pose, run.truth[i], 0.5, 5.0);
+    if (!wrong) {
+      wrong_since = -1.0;
+      continue;
+    }
+    if (wrong_since < 0.0) {
+      wrong_since = run.stamps_s[i];
+      from_fix = est.relocalized;
+    }
+    k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, run.stamps_s[i] - wrong_since);
+    if (from_fix) k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, run.stamps_s[i] - wrong_since);
+  }
+  return k;
+}
+
+SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
+  SeedMetrics out;
+  out.seed = run.seed;
+  out.scans = run.stamps_s.size();
+  std::map<std::string, PoseErrors> errors;
+  for (const auto& track : run.variants) {
+    VariantMetrics m;
+    // Without a start pose a variant is scored from its first fix on (metrics.h).
+    const std::size_t from = std::min(first_scored_scan(run, track), run.truth.size());
+    const std::vector<localizer::Pose2> poses = poses_of(track);
+    const PoseErrors e = pose_errors(
+        std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
+        std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
+    m.rmse_translation_m = rmse(e.translation_m);
+    m.rmse_rotation_deg = rmse(e.rotation_deg);
+    std::vector<double> ms, rate;
+    std::size_t straight = 0;
+    for (const auto& s : track.scans) {
+      ms.push_back(s.ms);
+      rate.push_back(s.matching_rate);
+      straight += s.estimate.long_straight ? 1 : 0;
+    }
+    m.mean_ms_per_scan = mean(ms);
+    m.median_ms_per_scan = median(ms);
+    m.matching_rate = mean(rate);
+    m.long_straight_rate = track.scans.empty() ? 0.0 : double(straight) / double(track.scans.size());
+    m.tracking = tracking_health(run, track);
+    if (!run.kidnap_times_s.empty() && !run.truth.empty()) {
+      m.kidnap = kidnap_metrics(run, track);
+      std::vector<localizer::Pose2> tracked, truth;
+      for (std::size_t i = 0; i < std::min(track.scans.size(), run.truth.size()); ++i) {
+        if (track.scans[i].estimate.state != localizer::TrackState::kTracking) continue;
+        tracked.push_back(track.scans[i].estimate.pose);
+        truth.push_back(run.truth[i]);
+      }
+      const PoseErrors te = pose_errors(tracked, truth);
+      m.rmse_tracking_translation_m = rmse(te.translation_m);
+      m.rmse_tracking_rotation_deg = rmse(te.rotation_deg);
+    }
+    errors[track.name] = e;
+    out.variants[track.name] = m;
+  }
+  if (const auto base = errors.find(baseline); base != errors.end()) {
+    for (auto& [name, m] : out.variants) {
+      const Eq13Percent p = eq13_percent(errors[name], base->second);
+      m.eq13_translation_percent = p.translation;
+      m.eq13_rotation_percent = p.rotation;
+    }
+  }
+  return out;
+}
+
+std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetrics>& seeds,
+                                                      const std::vector<std::string>& order) {
+  std::map<std::string, VariantMetrics> out;
+  for (const auto& name : order) {
+    VariantMetrics m;
+    std::vector<double> t13, r13, fixes, tracking_t, tracking_r;
+    double n = 0.0;
+    for (const auto& s : seeds) {
+      const auto it = s.variants.find(name);
+      if (it == s.variants.end()) continue;
+      const VariantMetrics& v = it->second;
+      m.rmse_translation_m += v.rmse_translation_m;
+      m.rmse_rotation_deg += v.rmse_rotation_deg;
+      m.mean_ms_per_scan += v.mean_ms_per_scan;
+      m.median_ms_per_scan += v.median_ms_per_scan;
+      m.matching_rate += v.matching_rate;
+      m.long_straight_rate += v.long_straight_rate;
+      m.tracking.rejected_scans += v.tracking.rejected_scans;
+      m.tracking.lost_episodes += v.tracking.lost_episodes;
+      m.tracking.lost_scans += v.tracking.lost_scans;
+      m.tracking.relocalizations += v.tracking.relocalizations;
+      m.tracking.ended_lost += v.tracking.ended_lost;
+      if (v.kidnap) {
+        if (!m.kidnap) m.kidnap = KidnapMetrics{};
+        KidnapMetrics& k = *m.kidnap;  // pooled: counts summed, times concatenated, longest the max
+        k.events += v.kidnap->events;
+        k.detected += v.kidnap->detected;
+        k.recovered += v.kidnap->recovered;
+        k.recovered_in_2s += v.kidnap->recovered_in_2s;
+        k.detection_s.insert(k.detection_s.end(), v.kidnap->detection_s.begin(), v.kidnap->detection_s.end());
+        k.recovery_s.insert(k.recovery_s.end(), v.kidnap->recovery_s.begin(), v.kidnap->recovery_s.end());
+        k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, v.kidnap->longest_confident_wrong_s);
+        k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, v.kidnap->longest_wrong_fix_s);
+        tracking_t.push_back(v.rmse_tracking_translation_m.value_or(0.0));
+        tracking_r.push_back(v.rmse_tracking_rotation_deg.value_or(0.0));
+      }
+      if (v.tracking.first_fix_s) {
+        fixes.push_back(*v.tracking.first_fix_s);
+      }
+      if (v.eq13_translation_percent) t13.push_back(*v.eq13_translation_percent);
+      if (v.eq13_rotation_percent) r13.push_back(*v.eq13_rotation_percent);
+      n += 1.0;
+    }
+    if (n == 0.0) continue;
+    m.rmse_translation_m /= n;
+    m.rmse_rotation_deg /= n;
+    m.mean_ms_per_scan /= n;
+    m.median_ms_per_scan /= n;
+    m.matching_rate /= n;
+    m.long_straight_rate /= n;
+    m.tracking.rejected_scans /= n;
+    m.tracking.lost_episodes /= n;
+    m.tracking.lost_scans /= n;
+    m.tracking.relocalizations /= n;
+    m.tracking.ended_lost /= n;
+    if (!fixes.empty()) m.tracking.first_fix_s = mean(fixes);
+    if (!tracking_t.empty()) {
+      m.rmse_tracking_translation_m = mean(tracking_t);
+      m.rmse_tracking_rotation_deg = mean(tracking_r);
+    }
+    if (!t13.empty()) m.eq13_translation_percent = mean(t13);
+    if (!r13.empty()) m.eq13_rotation_percent = mean(r13);
+    out[name] = m;
+  }
+  return out;
+}
+
+std::vector<Check> check_expectations(const Expectations& expect,
+                                      const std::map<std::string, VariantMetrics>& mean_metrics) {
+  std::vector<Check> checks;
+  auto add = [&](const std::string& what, bool ran, double value, double bound) {
+    checks.push_back({what, value, bound, !ran || value <= bound, ran});
+  };
+  for (const auto& b : expect.variants) {
+    const auto it = mean_metrics.find(b.variant);
+    const bool ran = it != mean_metrics.end();
+    if (b.max_rmse_translation_m)
+      add(b.variant + " rmse_translation_m", ran, ran ? it->second.rmse_translation_m : 0.0, *b.max_rmse_translation_m);
+    if (b.max_rmse_rotation_deg)
+      add(b.variant + " rmse_rotation_deg", ran, ran ? it->second.rmse_rotation_deg : 0.0, *b.max_rmse_rotation_deg);
+    const KidnapMetrics none;
+    const KidnapMetrics& k = ran && it->second.kidnap ? *it->second.kidnap : none;
+    if (b.max_kidnap_unrecovered)
+      add(b.variant + " kidnap_unrecovered", ran, k.events > 0.0 ? 1.0 - k.recovered_in_2s / k.events : 0.0,
+          *b.max_kidnap_unrecovered);
+    if (b.max_kidnap_median_recovery_s)
+      add(b.variant + " kidnap_median_recovery_s", ran, k.median_recovery_s().value_or(INFINITY),
+          *b.max_kidnap_median_recovery_s);
+    if (b.max_confident_wrong_s)
+      add(b.variant + " confident_wrong_s", ran, k.longest_confident_wrong_s, *b.max_confident_wrong_s);
+    if (b.max_wrong_fix_s) add(b.variant + " wrong_fix_s", ran, k.longest_wrong_fix_s, *b.max_wrong_fix_s);
+    if (b.max_ended_lost)
+      add(b.variant + " ended_lost", ran, ran ? it->second.tracking.ended_lost : 0.0, *b.max_ended_lost);
+  }
+  for (const auto& r : expect.ratios) {
+    const auto a = mean_metrics.find(r.variant), b = mean_metrics.find(r.over);
+    const bool ran = a != mean_metrics.end() && b != mean_metrics.end();
+    auto ratio = [](double x, double y) { return y > 0.0 ? x / y : (x > 0.0 ? INFINITY : 0.0); };
+    if (r.max_translation)
+      add(r.variant + "/" + r.over + " rmse_translation ratio", ran,
+          ran ? ratio(a->second.rmse_translation_m, b->second.rmse_translation_m) : 0.0, *r.max_translation);
+    if (r.max_rotation)
+      add(r.variant + "/" + r.over + " rmse_rotation ratio", ran,
+          ran ? ratio(a->second.rmse_rotation_deg, b->second.rmse_rotation_deg) : 0.0, *r.max_rotation);
+  }
+  return checks;
+}
+
+}  // namespace hallway::harness

@@ -1,0 +1,80 @@
+// Scoring of a log replay (README "Protocol for real logs"): eqs 11-12 at the held-out keyframes
+// (APE against their corrected poses, in the keyframes' map frame, no alignment: the replay starts
+// at the first keyframe's corrected pose), eq 13 against `csm` on the same keyframes, the relation
+// metric of Kümmerle et al. 2009 over the benchmark relations, time per pose and matching rate
+// over every replayed scan (Table 5); and the bounds of a `--expect` file.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/eval/metrics.h"
+#include "harness/eval/relation_metric.h"
+#include "harness/formats/dataset.h"
+#include "harness/run/run_record.h"
+
+namespace hallway::harness {
+
+struct ReplayVariantMetrics {
+  ApeResult ape;  // eqs 11-12 at the held-out keyframes
+  // eq 13 at the held-out keyframes: Σ errors of this variant / Σ errors of csm, percent.
+  std::optional<double> eq13_translation_percent;
+  std::optional<double> eq13_rotation_percent;
+  RelationMetric relations;  // per-relation error lists dropped after scoring
+  double mean_ms_per_scan = 0.0;
+  double median_ms_per_scan = 0.0;
+  double matching_rate = 0.0;       // mean over the replayed scans
+  double long_straight_rate = 0.0;  // fraction of the replayed scans judged long straight
+  TrackingHealth tracking;
+  std::size_t keyframes_scored = 0;  // held-out keyframes in its APE (from its first fix without a start pose)
+};
+
+struct ReplayScore {
+  std::map<std::string, ReplayVariantMetrics> variants;
+  std::size_t held_out = 0;  // keyframes scored (those inside the replay)
+  std::size_t relations_scored = 0;
+  std::size_t relations_excluded = 0;  // a scan outside the replay (before the first keyframe)
+};
+
+// The estimate of a track at every source scan index; scans outside the replay get the identity.
+std::vector<localizer::Pose2> poses_by_scan_index(const RunRecord& run, const VariantTrack& track);
+
+// The relations whose two scans were both replayed, in the order given: those score_replay scores
+// (a variant without a start pose only those from its first fix on).
+std::vector<Relation> scored_relations(const RunRecord& run, const std::vector<Relation>& relations);
+
+// Scores every track of the replay. held_out: the keyframes scored by APE; relations: all of the
+// dataset's, those reaching outside the replayed scans are counted as excluded, not scored.
+ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held_out,
+                         const std::vector<Relation>& relations, const std::string& baseline = "csm");
+
+// The figures a `--expect` bound can name (README): ape_rmse_translation_m, ape_rmse_rotation_deg,
+// relations_count, relations_translation_mean_m, relations_translation_std_m,
+// relations_rotation_mean_deg, relations_rotation_std_deg, matching_rate,
+// eq13_translation_percent, eq13_rotation_percent. Absent (nullopt) for an unknown name or an
+// eq 13 figure without a baseline.
+const std::vector<std::string>& replay_metric_names();
+std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name);
+
+// One bound of a `--expect` file: variant's figure at most (or at least) bound.
+struct ReplayBound {
+  std::string variant;
+  std::string metric;  // one of replay_metric_names()
+  bool at_most = true;
+  double bound = 0.0;
+};
+
+struct ReplayExpectations {
+  std::string file;
+  std::string margin_note;  // how the bounds were set
+  std::string dataset;      // when set, the replayed dataset must have this name
+  std::vector<ReplayBound> bounds;
+};
+
+// A bound on a variant that did not run is reported as skipped (ran = false).
+std::vector<Check> check_replay(const ReplayExpectations& expect, const std::map<std::string, ReplayVariantMetrics>& m);
+
+}  // namespace hallway::harness

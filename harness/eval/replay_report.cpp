@@ -1,0 +1,221 @@
+#include "harness/eval/replay_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "harness/eval/report.h"
+
+namespace hallway::harness {
+namespace {
+
+// The paper's figures for a dataset it reports (section IV.B, Tables 4 and 5). Its datasets are
+// ACES-Building and MIT-Killian-Court; Intel is not among them.
+struct PaperFigures {
+  const char* name;
+  double translation_decrease_percent;  // Table 4: csm_linefit against csm, eq 13 as a decrease
+  double rotation_decrease_percent;
+  double icp_ms, icp_matching_percent;  // Table 5, "average output time of single pose"
+  double csm_ms, csm_matching_percent;
+};
+
+const PaperFigures* paper_figures(const std::string& dataset) {
+  static const PaperFigures aces{"ACES-Building", 23.22, 24.14, 3.281, 77.31, 5.866, 95.53};
+  return dataset == "aces" ? &aces : nullptr;
+}
+
+Json relations_json(const RelationMetric& m) {
+  Json j = Json::object();
+  j["count"] = m.count;
+  j["translation_mean_m"] = m.translation_mean_m;
+  j["translation_std_m"] = m.translation_std_m;
+  j["translation_sq_mean_m2"] = m.translation_sq_mean_m2;
+  j["translation_sq_std_m2"] = m.translation_sq_std_m2;
+  j["rotation_mean_deg"] = m.rotation_mean_deg;
+  j["rotation_std_deg"] = m.rotation_std_deg;
+  j["rotation_sq_mean_deg2"] = m.rotation_sq_mean_deg2;
+  j["rotation_sq_std_deg2"] = m.rotation_sq_std_deg2;
+  return j;
+}
+
+Json replay_variant_json(const ReplayVariantMetrics& m) {
+  Json j = Json::object();
+  j["ape_rmse_translation_m"] = m.ape.rmse_translation_m;
+  j["ape_rmse_rotation_deg"] = m.ape.rmse_rotation_deg;
+  j["ape_count"] = m.ape.count;
+  j["relations"] = relations_json(m.relations);
+  add_cost_json(j, m);
+  return j;
+}
+
+Json log_json(const ReplayResult& r) {
+  Json j = Json::object();
+  j["path"] = r.log_path;
+  j["scans"] = r.log_scans;
+  j["no_return_m"] = r.no_return_m;
+  j["skipped_lines"] = r.skipped_lines;
+  j["backward_stamps"] = r.backward_stamps;
+  j["repeated_stamps"] = r.repeated_stamps;
+  Json skipped = Json::array();
+  for (const auto& s : r.skipped_messages) skipped.push_back(s);
+  j["skipped_messages"] = skipped;
+  return j;
+}
+
+Json reference_json(const ReplayResult& r) {
+  Json j = Json::object();
+  j["keyframes"] = r.keyframes;
+  j["map_keyframes"] = r.map_keyframes;
+  j["held_out_keyframes"] = r.score.held_out;
+  j["relations"] = r.relations;
+  j["relations_scored"] = r.score.relations_scored;
+  j["relations_excluded"] = r.score.relations_excluded;
+  Json map = Json::object();
+  map["resolution_m"] = r.map_resolution_m;
+  map["width"] = r.map_width;
+  map["height"] = r.map_height;
+  j["map"] = map;
+  return j;
+}
+
+}  // namespace
+
+Json replay_metrics_json(const ReplayResult& r) {
+  Json j = Json::object();
+  j["dataset"] = r.dataset;
+  j["source"] = "carmen_log";
+  j["log"] = log_json(r);
+  j["first_scan"] = r.first_scan;
+  j["scans"] = r.replayed_scans;
+  j["seeds"] = Json::array();
+  j["reference"] = reference_json(r);
+  j["localizer_config"] = localizer_config_json(r.localizer);  // every key, as --set takes it
+  j["faults"] = log_faults_json(r.faults);
+  Json variants = Json::object();
+  for (const auto& name : r.variants) variants[name] = replay_variant_json(r.score.variants.at(name));
+  j["variants"] = variants;
+  j["wall_s"] = r.wall_s;
+  j["expect"] = expect_json(r.margin_note, r.checks);
+  add_external_failures_json(j, r.external_failures);
+  j["passed"] = r.passed;
+  return j;
+}
+
+namespace {
+
+std::string optional_percent(const std::optional<double>& v) { return v ? format_number("%.2f %%", *v) : "-"; }
+
+// One line on the injected faults (log_faults.h), so a faulted report is not read as a clean one.
+std::string faults_markdown(const LogFaults& f) {
+  std::string md = "Faults injected into the replayed scans (fault seed " + std::to_string(f.fault_seed) + "):";
+  if (f.every > 1) md += " every " + std::to_string(f.every) + "th scan kept;";
+  if (f.beam_dropout > 0.0) md += format_number(" beam dropout %.3g;", f.beam_dropout);
+  if (std::isfinite(f.range_max_m)) md += format_number(" readings beyond %.3g m dropped;", f.range_max_m);
+  if (f.odometry_bias != 0.0) md += format_number(" odometry increments scaled by %.4g;", 1.0 + f.odometry_bias);
+  const localizer::Pose2& o = f.start_offset;
+  if (o.x != 0.0 || o.y != 0.0 || o.theta != 0.0)
+    md += format_number(" start offset (%.3g m, ", o.x) + format_number("%.3g m, ", o.y) +
+          format_number("%.3g deg);", localizer::rad_to_deg(o.theta));
+  md.back() = '.';
+  return md + " The map is the clean log's.\n\n";
+}
+
+std::string header_markdown(const ReplayResult& r) {
+  std::string md = "# " + r.dataset + " (hallway replay)\n\n";
+  md += "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
+        std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
+        " (the first keyframe, at its corrected pose)";
+  md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
+  if (r.backward_stamps || r.repeated_stamps)
+    md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
+          std::to_string(r.repeated_stamps) + " the same (file order is kept)";
+  md += ".\n\n";
+  md += "Map: log-odds occupancy at " + format_number("%.3f m", r.map_resolution_m) + " from the scans of the " +
+        std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
+        std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +
+        std::to_string(r.score.relations_scored) + " of " + std::to_string(r.relations) + " benchmark relations";
+  const std::string outside = r.faults.every > 1
+                                  ? " reach scans outside the replay: before the first keyframe, or dropped by --every"
+                                  : " reach scans before the first keyframe";
+  md += r.score.relations_excluded ? " (" + std::to_string(r.score.relations_excluded) + outside + ").\n\n" : ".\n\n";
+  if (r.faults.any()) md += faults_markdown(r.faults);
+  return md;
+}
+
+std::string accuracy_markdown(const ReplayResult& r) {
+  std::string md = "## Accuracy at the held-out keyframes (eqs 11-13; the paper's Table 4)\n\n";
+  md +=
+      "| variant | APE translation RMSE [m] (eq 11) | APE rotation RMSE [deg] (eq 12) | eq 13 translation vs csm | "
+      "eq 13 rotation vs csm | judged long straight |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const auto& name : r.variants) {
+    const ReplayVariantMetrics& m = r.score.variants.at(name);
+    md += "| " + name + " | " + format_number("%.4f", m.ape.rmse_translation_m) + " | " +
+          format_number("%.3f", m.ape.rmse_rotation_deg) + " | " + optional_percent(m.eq13_translation_percent) +
+          " | " + optional_percent(m.eq13_rotation_percent) + " | " +
+          format_number("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
+  }
+  if (const PaperFigures* p = paper_figures(r.dataset))
+    md += std::string("| paper, ") + p->name + ", csm_linefit vs csm | | | " +
+          format_number("%.2f %%", 100.0 - p->translation_decrease_percent) + " (" +
+          format_number("-%.2f %%", p->translation_decrease_percent) + ") | " +
+          format_number("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" +
+          format_number("-%.2f %%", p->rotation_decrease_percent) + ") | |\n";
+  md +=
+      "\nEq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
+      "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
+      "corrected keyframes.\n\n";
+  if (const auto it = r.score.variants.find("csm_linefit"); it != r.score.variants.end())
+    md += paper_claim_markdown(it->second.eq13_translation_percent, it->second.eq13_rotation_percent);
+  return md;
+}
+
+std::string relations_markdown(const ReplayResult& r) {
+  std::string md = "## Relation metric (Kümmerle et al. 2009)\n\n";
+  md +=
+      "| variant | relations | translation mean ± std [m] | translation² mean [m²] | rotation mean ± std [deg] | "
+      "rotation² mean [deg²] |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const auto& name : r.variants) {
+    const RelationMetric& m = r.score.variants.at(name).relations;
+    md += "| " + name + " | " + std::to_string(m.count) + " | " + format_number("%.4f", m.translation_mean_m) + " ± " +
+          format_number("%.4f", m.translation_std_m) + " | " + format_number("%.5f", m.translation_sq_mean_m2) + " | " +
+          format_number("%.3f", m.rotation_mean_deg) + " ± " + format_number("%.3f", m.rotation_std_deg) + " | " +
+          format_number("%.3f", m.rotation_sq_mean_deg2) + " |\n";
+  }
+  return md + "\n";
+}
+
+std::string cost_markdown(const ReplayResult& r) {
+  std::string md = "## Cost (the paper's Table 5)\n\n";
+  md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
+  for (const auto& name : r.variants) {
+    const ReplayVariantMetrics& m = r.score.variants.at(name);
+    md += "| " + name + " | " + format_number("%.3f ms", m.mean_ms_per_scan) + " | " +
+          format_number("%.3f ms", m.median_ms_per_scan) + " | " + format_number("%.2f %%", 100.0 * m.matching_rate) +
+          " |\n";
+  }
+  if (const PaperFigures* p = paper_figures(r.dataset)) {
+    md += std::string("| paper, ") + p->name + ", ICP-based | " + format_number("%.3f ms", p->icp_ms) + " | | " +
+          format_number("%.2f %%", p->icp_matching_percent) + " |\n";
+    md += std::string("| paper, ") + p->name + ", CSM-based | " + format_number("%.3f ms", p->csm_ms) + " | | " +
+          format_number("%.2f %%", p->csm_matching_percent) + " |\n";
+  }
+  md +=
+      "\nTime per pose: wall time of the variant's update on one core (the paper's \"average output time of "
+      "single pose\" is a mean). Matching rate: the share of scan endpoints within one cell of an occupied cell "
+      "at the estimate, averaged over the replayed scans.\n\n";
+  return md;
+}
+
+}  // namespace
+
+std::string replay_report_markdown(const ReplayResult& r) {
+  std::string md = header_markdown(r) + accuracy_markdown(r) + relations_markdown(r) + cost_markdown(r);
+  md += expect_markdown(r.margin_note, r.checks, r.passed);
+  md += external_failures_markdown(r.external_failures);
+  if (!r.figures.empty()) {
+    md += "## Figures\n\n";
+    for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";
+  }
+  return md;
+}
+
+}  // namespace hallway::harness

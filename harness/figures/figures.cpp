@@ -1,0 +1,411 @@
+#include "harness/figures/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "harness/eval/metrics.h"
+#include "harness/formats/staged_dir.h"
+#include "harness/formats/trajectory_io.h"
+#include "harness/replay/keyframe_map.h"
+#include "render/figures.h"
+#include "sim/world_loader.h"
+
+namespace hallway::harness {
+
+namespace fs = std::filesystem;
+
+bool figures_built() { return true; }
+
+namespace {
+
+// The colour of a trajectory in every figure: ground truth red, csm blue, csm_linefit indigo
+// (the paper's figs 8-9), the others distinct.
+render::Color variant_color(const std::string& name) {
+  static const std::map<std::string, render::Color> fixed{{"ground_truth", {220, 30, 30}}, {"csm", {30, 90, 220}},
+                                                          {"csm_linefit", {75, 0, 130}},   {"odometry", {240, 150, 20}},
+                                                          {"icp_ransac", {20, 160, 60}},   {"csm_info", {0, 170, 190}}};
+  if (const auto it = fixed.find(name); it != fixed.end()) return it->second;
+  // Others: a stable colour from the name.
+  std::uint32_t h = 2166136261u;
+  for (const char c : name) h = (h ^ std::uint8_t(c)) * 16777619u;
+  return {std::uint8_t(60 + h % 150), std::uint8_t(60 + (h >> 8) % 150), std::uint8_t(60 + (h >> 16) % 150)};
+}
+
+struct PerScan {
+  std::vector<std::size_t> index;  // the first column: the source's scan index
+  std::vector<std::string> variants;
+  std::map<std::string, std::vector<localizer::Pose2>> poses;
+  std::map<std::string, std::vector<std::uint8_t>> long_straight;
+};
+
+PerScan read_per_scan(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  PerScan table;
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  const std::size_t fields = kPerScanVariantFields;
+  if (columns.size() < 2 || (columns.size() - 2) % fields != 0)
+    throw std::runtime_error(path.string() + ":1: unexpected header");
+  for (std::size_t c = 2; c < columns.size(); c += fields) {
+    const std::string name = columns[c].substr(0, columns[c].rfind('.'));
+    table.variants.push_back(name);
+  }
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() != columns.size())
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": expected " +
+                               std::to_string(columns.size()) + " columns");
+    table.index.push_back(std::size_t(v[0]));
+    for (std::size_t k = 0; k < table.variants.size(); ++k) {
+      const std::size_t c = 2 + k * fields;
+      table.poses[table.variants[k]].push_back({v[c], v[c + 1], v[c + 2]});
+      table.long_straight[table.variants[k]].push_back(v[c + 4] != 0.0 ? 1 : 0);
+    }
+  }
+  return table;
+}
+
+render::GridLayer grid_layer(const localizer::OccupancyGrid& grid) {
+  render::GridLayer layer;
+  layer.width = grid.width;
+  layer.height = grid.height;
+  layer.resolution_m = grid.resolution_m;
+  layer.origin_x_m = grid.origin_m.x();
+  layer.origin_y_m = grid.origin_m.y();
+  layer.cells = grid.cells;
+  return layer;
+}
+
+// Ground truth is drawn first and wider, so it shows as a red band under the estimates.
+render::Polyline polyline(const std::string& label, const std::vector<localizer::Pose2>& poses) {
+  render::Polyline line;
+  line.label = label;
+  line.color = variant_color(label);
+  line.width_px = label == "ground_truth" ? 5.0f : 1.8f;
+  for (const auto& p : poses) line.points_m.push_back({p.x, p.y});
+  return line;
+}
+
+// A figure that cannot be drawn or written is an environment failure (no GL, an unwritable file).
+void check(const render::RenderResult& r) {
+  if (!r.ok) throw IoError(r.error);
+}
+
+}  // namespace
+
+namespace {
+
+// What the estimates are drawn against: ground truth as a line under them (a simulated run), or
+// the keyframes as dots under them (a log replay).
+struct Reference {
+  std::vector<render::Polyline> lines;
+  std::vector<render::PointSet> points;
+};
+
+// The error curves of the error figures: per variant, x (pose index or keyframe number) and the
+// errors there.
+struct ErrorCurves {
+  std::string x_label;
+  std::string where;  // appended to the titles, e.g. " at the held-out keyframes"
+  std::vector<std::string> variants;
+  std::map<std::string, std::vector<double>> x;
+  std::map<std::string, PoseErrors> errors;
+};
+
+render::TrajectoryFigure trajectory_figure(const std::string& title, const render::GridLayer& map,
+                                           const Reference& reference) {
+  render::TrajectoryFigure fig;
+  fig.title = title;
+  fig.map = map;
+  fig.lines = reference.lines;
+  fig.points = reference.points;
+  return fig;
+}
+
+void draw_error_figures(const fs::path& dir, const std::string& name, const ErrorCurves& curves,
+                        const render::FigureOptions& opt, std::vector<std::string>& written) {
+  // Dead reckoning drifts by metres and would flatten the localizers' centimetre curves to the
+  // axis; its RMSE stays in report.md.
+  const bool omit_odometry = curves.variants.size() > 1 && std::find(curves.variants.begin(), curves.variants.end(),
+                                                                     "odometry") != curves.variants.end();
+  const std::string note = omit_odometry ? ", odometry omitted" : "";
+  render::PlotFigure trans, rot;
+  trans.title = name + ": translation error" + curves.where + " (eq 11 terms" + note + ")";
+  trans.x_label = curves.x_label;
+  trans.y_label = "translation error [m]";
+  rot.title = name + ": rotation error" + curves.where + " (eq 12 terms" + note + ")";
+  rot.x_label = curves.x_label;
+  rot.y_label = "rotation error [deg]";
+  for (const auto& v : curves.variants) {
+    if (omit_odometry && v == "odometry") continue;
+    const PoseErrors& e = curves.errors.at(v);
+    trans.series.push_back({v, variant_color(v), curves.x.at(v), e.translation_m});
+    rot.series.push_back({v, variant_color(v), curves.x.at(v), e.rotation_deg});
+  }
+  check(render::write_plot_png(trans, opt, (dir / "translation_error.png").string()));
+  check(render::write_plot_png(rot, opt, (dir / "rotation_error.png").string()));
+  written.push_back("translation_error.png");
+  written.push_back("rotation_error.png");
+}
+
+void draw_environment_figure(const fs::path& dir, const std::string& name, const PerScan& table,
+                             const render::FigureOptions& opt, std::vector<std::string>& written) {
+  render::StripFigure env;
+  env.title = name + ": scans judged long straight (Algorithm 3)";
+  env.x_label = "pose index";
+  for (const auto& v : table.variants) env.rows.push_back({v, variant_color(v), table.long_straight.at(v)});
+  check(render::write_strip_png(env, opt, (dir / "environment.png").string()));
+  written.push_back("environment.png");
+}
+
+void draw_fusion_comparison(const fs::path& dir, const render::GridLayer& map, const Reference& reference,
+                            const PerScan& table, const render::FigureOptions& opt, std::vector<std::string>& written) {
+  if (!table.poses.count("csm_linefit") || !table.poses.count("icp_ransac")) return;
+  std::vector<render::TrajectoryFigure> panels;
+  for (const char* v : {"csm_linefit", "icp_ransac"}) {
+    const std::string kind = std::string(v) == "csm_linefit" ? "CSM" : "ICP";
+    panels.push_back(trajectory_figure(kind + "-based fusion (" + v + ")", map, reference));
+    panels.back().lines.push_back(polyline(v, table.poses.at(v)));
+  }
+  check(render::write_trajectory_panels_png(panels, opt, (dir / "fusion_comparison.png").string()));
+  written.push_back("fusion_comparison.png");
+}
+
+// The figures of a results folder, whatever its source.
+std::vector<std::string> draw_figures(const fs::path& dir, const std::string& name,
+                                      const localizer::OccupancyGrid& grid, const Reference& reference,
+                                      const PerScan& table, const ErrorCurves& curves, int width_px) {
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  std::vector<std::string> written;
+  const render::GridLayer map = grid_layer(grid);
+  render::TrajectoryFigure traj = trajectory_figure(name + ": trajectories", map, reference);
+  for (const auto& v : table.variants) {
+    // The localizers are the estimates to tell apart; dead reckoning's drift would always be
+    // "where they differ most" (see render::TrajectoryFigure::compare_lines).
+    if (v != "odometry") traj.compare_lines.push_back(int(traj.lines.size()));
+    traj.lines.push_back(polyline(v, table.poses.at(v)));
+  }
+  check(render::write_trajectory_png(traj, opt, (dir / "trajectory.png").string()));
+  written.push_back("trajectory.png");
+  draw_error_figures(dir, name, curves, opt, written);
+  draw_environment_figure(dir, name, table, opt, written);
+  draw_fusion_comparison(dir, map, reference, table, opt, written);
+  return written;
+}
+
+// kidnap.png of a run with kidnaps.csv: translation error over time per variant, the kidnap
+// instants as black verticals, each variant's detection (ticks at the top) and recovery (ticks at
+// the bottom) in its colour. The trajectory figure shows the jumps (ground truth's straight
+// segments between the kidnap poses).
+void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std::vector<double>& stamps,
+                        const std::vector<localizer::Pose2>& truth, const PerScan& table, int width_px,
+                        std::vector<std::string>& written) {
+  const fs::path path = dir / "kidnaps.csv";
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::stringstream header(line);
+    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  }
+  if (columns.size() < 5 || (columns.size() - 5) % 2 != 0)
+    throw std::runtime_error(path.string() + ":1: unexpected header");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line + ",");  // keeps a trailing empty cell
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (cells.size() != columns.size())
+      throw std::runtime_error(path.string() + ":" + std::to_string(rows.size() + 2) + ": expected " +
+                               std::to_string(columns.size()) + " columns");
+    rows.push_back(cells);
+  }
+  render::PlotFigure fig;
+  fig.title = name + ": translation error over time and the kidnaps";
+  fig.x_label = "time [s]";
+  fig.y_label = "translation error [m]";
+  double y_max = 0.0;
+  std::vector<std::string> shown;
+  for (const auto& v : table.variants) {
+    if (v == "odometry") continue;
+    const PoseErrors e = pose_errors(table.poses.at(v), truth);
+    for (double t : e.translation_m) y_max = std::max(y_max, t);
+    fig.series.push_back({v, variant_color(v), stamps, e.translation_m});
+    shown.push_back(v);
+  }
+  if (y_max <= 0.0) y_max = 1.0;
+  render::Series kidnaps{"kidnap", {0, 0, 0}, {}, {}};
+  for (const auto& r : rows) {
+    const double t = std::strtod(r[1].c_str(), nullptr);
+    kidnaps.x.insert(kidnaps.x.end(), {t, t, NAN});
+    kidnaps.y.insert(kidnaps.y.end(), {0.0, y_max, NAN});
+  }
+  fig.series.push_back(kidnaps);
+  for (const auto& v : shown) {
+    const auto c = std::find(columns.begin(), columns.end(), v + ".detected_at_s");
+    if (c == columns.end()) continue;
+    const std::size_t col = std::size_t(c - columns.begin());
+    render::Series ticks{v + " detected (top) / recovered (bottom)", variant_color(v), {}, {}};
+    for (const auto& r : rows) {
+      if (!r[col].empty()) {
+        const double t = std::strtod(r[col].c_str(), nullptr);
+        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+        ticks.y.insert(ticks.y.end(), {0.92 * y_max, y_max, NAN});
+      }
+      if (!r[col + 1].empty()) {
+        const double t = std::strtod(r[col + 1].c_str(), nullptr);
+        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+        ticks.y.insert(ticks.y.end(), {0.0, 0.08 * y_max, NAN});
+      }
+    }
+    fig.series.push_back(ticks);
+  }
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  check(render::write_plot_png(fig, opt, (dir / "kidnap.png").string()));
+  written.push_back("kidnap.png");
+}
+
+// A simulated run: errors at every pose against ground_truth.tum.
+std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string& name, int width_px) {
+  std::vector<double> stamps;
+  std::vector<localizer::Pose2> truth;
+  read_tum(dir / "ground_truth.tum", stamps, truth);
+  const PerScan table = read_per_scan(dir / "per_scan.csv");
+  Reference reference;
+  reference.lines.push_back(polyline("ground_truth", truth));
+  ErrorCurves curves;
+  curves.x_label = "pose index";
+  curves.variants = table.variants;
+  for (const auto& v : table.variants) {
+    curves.errors[v] = pose_errors(table.poses.at(v), truth);
+    for (std::size_t i = 0; i < curves.errors[v].translation_m.size(); ++i) curves.x[v].push_back(double(i));
+  }
+  std::vector<std::string> written =
+      draw_figures(dir, name, sim::load_ros_map((dir / "map.yaml").string()), reference, table, curves, width_px);
+  draw_kidnap_figure(dir, name, stamps, truth, table, width_px, written);
+  return written;
+}
+
+// The part of a log's map that holds occupied cells, plus margin_m: rays of no-returns clear free
+// space far beyond the walls (30 m), which would otherwise shrink the building in the figure.
+localizer::OccupancyGrid crop_to_occupied(const localizer::OccupancyGrid& grid, double margin_m) {
+  int x0 = grid.width, y0 = grid.height, x1 = -1, y1 = -1;
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix)
+      if (grid.at(ix, iy) == localizer::kOccupied) {
+        x0 = std::min(x0, ix), x1 = std::max(x1, ix), y0 = std::min(y0, iy), y1 = std::max(y1, iy);
+      }
+  if (x1 < 0) return grid;
+  const int m = int(std::ceil(margin_m / grid.resolution_m));
+  x0 = std::max(0, x0 - m), y0 = std::max(0, y0 - m);
+  x1 = std::min(grid.width - 1, x1 + m), y1 = std::min(grid.height - 1, y1 + m);
+  localizer::OccupancyGrid out;
+  out.width = x1 - x0 + 1;
+  out.height = y1 - y0 + 1;
+  out.resolution_m = grid.resolution_m;
+  out.origin_m = grid.origin_m + grid.resolution_m * Eigen::Vector2d(x0, y0);
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) out.cells.push_back(grid.at(ix, iy));
+  return out;
+}
+
+render::PointSet keyframe_points(const std::string& label, render::Color color, float radius_px,
+                                 const std::vector<Keyframe>& keyframes) {
+  render::PointSet set{label, color, {}, radius_px};
+  for (const Keyframe& k : keyframes) set.points_m.push_back({k.pose.x, k.pose.y});
+  return set;
+}
+
+// A log replay: errors at the held-out keyframes of keyframes.csv. Dead reckoning is drawn in the
+// trajectory figure but left out of the error figures, whose scale it would set alone (tens of
+// metres after a few minutes of a real log).
+std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::string& name, int width_px) {
+  const std::vector<Keyframe> keyframes = read_keyframes_csv(dir / "keyframes.csv");
+  const PerScan table = read_per_scan(dir / "per_scan.csv");
+  const KeyframeSplit split = split_keyframes(keyframes);
+  Reference reference;
+  // Small, and drawn under the estimates: each dot only needs to peek out beside a 1.8 px line.
+  // Light magenta is no variant's colour, and stands out from the map's greys (grey did not) and
+  // from the dark estimate lines over it.
+  reference.points.push_back(keyframe_points("map keyframes", {255, 70, 255}, 2.5f, split.map));
+  reference.points.push_back(
+      keyframe_points("held-out keyframes", variant_color("ground_truth"), 2.5f, split.held_out));
+  ErrorCurves curves;
+  curves.x_label = "keyframe number";
+  curves.where = " at the held-out keyframes";
+  // Rows by scan index: a faulted replay (--every N) leaves gaps between the indices.
+  const auto row_of = [&](std::size_t scan) -> std::optional<std::size_t> {
+    const auto it = std::lower_bound(table.index.begin(), table.index.end(), scan);
+    if (it == table.index.end() || *it != scan) return std::nullopt;
+    return std::size_t(it - table.index.begin());
+  };
+  for (const auto& v : table.variants) {
+    curves.variants.push_back(v);
+    std::vector<localizer::Pose2> estimate, reference_poses;
+    for (std::size_t k = 0; k < split.held_out.size(); ++k) {
+      const std::optional<std::size_t> found = row_of(split.held_out[k].scan_index);
+      if (!found) continue;
+      const std::size_t row = *found;
+      estimate.push_back(table.poses.at(v)[row]);
+      reference_poses.push_back(split.held_out[k].pose);
+      curves.x[v].push_back(double(split.held_out_numbers[k]));
+    }
+    curves.errors[v] = pose_errors(estimate, reference_poses);
+  }
+  const localizer::OccupancyGrid map = crop_to_occupied(sim::load_ros_map((dir / "map.yaml").string()), 2.0);
+  return draw_figures(dir, name, map, reference, table, curves, width_px);
+}
+
+}  // namespace
+
+std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px, const std::string& title_name) {
+  const std::string name = title_name.empty() ? dir.filename().string() : title_name;
+  if (fs::exists(dir / "keyframes.csv")) return draw_replay_figures(dir, name, width_px);
+  return draw_run_figures(dir, name, width_px);
+}
+
+}  // namespace hallway::harness
+
+namespace hallway::harness {
+
+std::string draw_world_figure(const std::string& world_yaml, const fs::path& out_dir, int width_px) {
+  const sim::WorldDef world = sim::load_world(world_yaml);
+  render::TrajectoryFigure fig;
+  fig.title = "world " + world.name + " (" + world_yaml + ")";
+  fig.map = grid_layer(sim::world_map(world, 0.05));
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  fs::create_directories(out_dir);
+  const fs::path path = out_dir / "world.png";
+  check(render::write_trajectory_png(fig, opt, path.string()));
+  return path.string();
+}
+
+void write_line_plots_png(const std::vector<LinePlot>& plots, const std::string& png) {
+  std::vector<render::PlotFigure> figures;
+  for (const LinePlot& p : plots) {
+    render::PlotFigure f{p.title, p.x_label, p.y_label, {}};
+    for (const LinePlot::Series& s : p.series) f.series.push_back({s.variant, variant_color(s.variant), s.x, s.y});
+    figures.push_back(f);
+  }
+  check(render::write_plot_stack_png(figures, render::FigureOptions{}, png));
+}
+
+}  // namespace hallway::harness

@@ -1,0 +1,77 @@
+// A real-log dataset folder (layout of ../shared/datasets/README.md): exactly one CARMEN log
+// `*.clf`, one benchmark relations file `*.relations` and one corrected-keyframes file
+// `*.keyframes.txt`. The folder's name is the dataset's name.
+//
+// Relations and keyframes refer to scans by ipc_timestamp. The stamps are usually the same decimal
+// strings as the FLASER stamps, so they are matched by exact equality of the parsed doubles.
+// Failing that, a scan within the stamp's tolerance is taken if it is the only scan that close.
+// The tolerance is half a unit of the stamp's last written digit (a stamp written with 5 decimals,
+// as published relation files often are, is ±0.5e-5 s) or DatasetConfig::stamp_tolerance_s,
+// whichever is larger. A stamp that matches no scan, or two, is an error naming its file and line.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "harness/eval/relation_metric.h"
+#include "harness/formats/carmen_log.h"
+#include "localizer/pose2.h"
+
+namespace hallway::harness {
+
+// One line of a `.relations` file: "t1 t2 x y z roll pitch yaw"; z, roll and pitch are read and
+// dropped (they are 0 in the benchmark's planar relations).
+struct RelationLine {
+  double stamp1_s = 0.0;
+  double stamp2_s = 0.0;
+  int stamp1_decimals = 6;  // decimals as written ("90.2396" has 4); sets the match tolerance
+  int stamp2_decimals = 6;
+  localizer::Pose2 T_1_2;  // the robot at stamp2 in the frame of the robot at stamp1
+  std::size_t line = 0;    // 1-based
+};
+
+// One line of a `.keyframes.txt` file:
+// "ipc_timestamp scan_index x y theta odom_x odom_y odom_theta".
+struct Keyframe {
+  double stamp_s = 0.0;
+  int stamp_decimals = 6;         // decimals as written; sets the match tolerance
+  std::size_t scan_index = 0;     // 0-based among the scans of the log
+  localizer::Pose2 pose;          // the corrected pose, T_map_base in the reference's own frame
+  localizer::Pose2 odom_columns;  // the file's odom columns; they repeat `pose` and are NOT the raw
+                                  // odometry (take that from the log's scan at scan_index)
+  std::size_t line = 0;           // 1-based
+};
+
+// Both readers skip blank lines and lines starting with '#', and throw LogError naming
+// "path:line" for a line with the wrong number of fields or a field that is not a number.
+std::vector<RelationLine> read_relations(const std::string& path);
+// Relations in the `.relations` format, no header: "t1 t2 x y z roll pitch yaw" with the stamps
+// from_stamp_s and to_stamp_s, z, roll and pitch 0, every field with 6 decimals.
+std::string relations_text(const std::vector<Relation>& relations);
+std::vector<Keyframe> read_keyframes(const std::string& path);
+
+struct DatasetConfig {
+  CarmenReaderConfig log;
+  // Fallback when no scan stamp equals a reference stamp exactly. Must stay below half the
+  // closest spacing of two scans (Intel has a pair 6 µs apart); default 1 µs.
+  double stamp_tolerance_s = 1e-6;
+};
+
+struct Dataset {
+  std::string name;  // the folder's name, e.g. "aces"
+  std::string folder;
+  std::string log_path;
+  std::string relations_path;
+  std::string keyframes_path;
+  CarmenLog log;
+  std::vector<Relation> relations;  // file order, scan indices resolved
+  std::vector<Keyframe> keyframes;  // file order; scan_index checked against the stamp
+};
+
+// Loads a dataset folder. Throws LogError naming the folder if it is missing or does not hold
+// exactly one file of each kind, and naming file:line for a malformed line, a stamp that matches
+// no scan, or a keyframe whose scan_index disagrees with the scan its stamp matches.
+Dataset load_dataset(const std::string& folder, const DatasetConfig& config = {});
+
+}  // namespace hallway::harness

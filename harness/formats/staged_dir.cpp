@@ -1,0 +1,155 @@
+#include "harness/formats/staged_dir.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
+
+#include "sim/config_error.h"
+
+namespace hallway::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The staging folders of this process that exist now, for the interrupt cleanup.
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::set<fs::path>& registry() {
+  static std::set<fs::path> paths;
+  return paths;
+}
+
+const std::string kStagingInfix = ".staging-";
+
+// Removes .NAME.staging-PID folders beside the target whose process is gone.
+void remove_stale_staging(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + kStagingInfix;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(prefix, 0) != 0 || !entry.is_directory(ec)) continue;
+    const std::string digits = file.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(digits.c_str(), nullptr, 10);
+    if (pid <= 0 || pid == long(::getpid())) continue;
+    if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    fs::remove_all(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
+bool is_hallway_results_folder(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return false;
+  if (fs::exists(path / kResultsMarker, ec)) return true;
+  std::ifstream in(path / "metrics.json", std::ios::binary);
+  if (!in) return false;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("\"variants\"") != std::string::npos && text.find("\"passed\"") != std::string::npos;
+}
+
+StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
+    throw sim::ConfigError(target_.string() + ": exists and is not a hallway results folder (no " + kResultsMarker +
+                           " and no metrics.json of ours); refusing to replace it. Move it, or choose "
+                           "another --out");
+  const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
+  try {
+    fs::create_directories(parent);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot create the output folder " + parent.string() + ": " + e.code().message());
+  }
+  remove_stale_staging(parent, target_.filename().string());
+  staging_ = parent / ("." + target_.filename().string() + kStagingInfix + std::to_string(::getpid()));
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    registry().insert(staging_);
+  }
+  try {
+    fs::remove_all(staging_);
+    fs::create_directories(staging_);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot create the staging folder " + staging_.string() + ": " + e.code().message());
+  }
+  write_text_file(staging_ / kResultsMarker, "written by hallway; this folder may be replaced by a later run\n");
+}
+
+StagedDir::~StagedDir() {
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    registry().erase(staging_);
+  }
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void StagedDir::commit() {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
+    throw sim::ConfigError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
+                           "refusing to replace it (the results stay out of place)");
+  try {
+    fs::remove_all(target_);
+    fs::rename(staging_, target_);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot put the results in place at " + target_.string() + ": " + e.code().message());
+  }
+  registry().erase(staging_);
+  committed_ = true;
+}
+
+void install_interrupt_cleanup() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) return;
+  std::thread([set] {
+    int sig = 0;
+    if (sigwait(&set, &sig) != 0) return;
+    {
+      std::lock_guard<std::mutex> lock(registry_mutex());
+      std::error_code ec;
+      for (const auto& p : registry()) fs::remove_all(p, ec);
+    }
+    std::_Exit(128 + sig);
+  }).detach();
+}
+
+void write_text_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw IoError("cannot write " + path.string());
+  out << text;
+  if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
+}
+
+ScratchDir::ScratchDir(const std::string& prefix) {
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (!mkdtemp(pattern.data()))
+    throw IoError("cannot create a temporary folder " + pattern + ": " + std::strerror(errno));
+  path_ = pattern;
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+}  // namespace hallway::harness

@@ -1,0 +1,54 @@
+// Trajectory and map files of the results folder: TUM trajectories ("t x y z qx qy qz qw", z = 0,
+// yaw as a quaternion about z), the localizer's map as a map_server pair (map.pgm + map.yaml), and
+// the per-scan table (per_scan.csv) that figures are redrawn from.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "harness/formats/dataset.h"
+#include "harness/run/run_record.h"
+#include "localizer/occupancy_grid.h"
+#include "localizer/pose2.h"
+
+namespace hallway::harness {
+
+// Rows sorted by stamp, stably (equal stamps keep their order), since TUM readers expect stamps
+// in increasing order; a log whose stamps step back (Intel) is replayed in file order, so its
+// poses come in that order.
+std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses);
+// Throws std::runtime_error naming the file and line on a malformed line.
+void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses);
+
+// map.pgm (P5, row 0 at the top, 0 occupied, 254 free, 205 unknown) and map.yaml beside it.
+void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid);
+
+// One row per scan: index (the source's scan index, run.first_scan + row), stamp, and per variant
+// x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance).
+// The per-variant columns of per_scan.csv, in order (written by per_scan_csv, read by figures).
+// state is tracking, rejected or lost (localizer/tracking.h).
+inline constexpr const char* kPerScanVariantColumns[] = {
+    "x", "y", "theta", "matching_rate", "long_straight", "env_measure", "env_distance", "state"};
+inline constexpr std::size_t kPerScanVariantFields = sizeof(kPerScanVariantColumns) / sizeof(kPerScanVariantColumns[0]);
+
+std::string per_scan_csv(const RunRecord& run);
+
+// kidnaps.csv of a run with kidnaps (issue 10, item 6): one row per kidnap, `event,at_s,x,y,theta_deg`
+// (the pose after it) and per variant `<v>.detected_at_s,<v>.recovered_at_s` (empty: never;
+// metrics.h KidnapMetrics). Read back by the kidnap figure.
+struct KidnapEvent {
+  double at_s = 0.0;
+  localizer::Pose2 pose;
+};
+std::string kidnaps_csv(const RunRecord& run, const std::vector<KidnapEvent>& kidnaps);
+// Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
+std::string timing_csv(const RunRecord& run);
+
+// keyframes.csv of a replay: every keyframe in file order, "keyframe,scan_index,stamp_s,x,y,theta,use"
+// with use = map (even keyframe numbers, they built the map) or score (odd, held out).
+std::string keyframes_csv(const std::vector<Keyframe>& keyframes);
+// Reads it back (Keyframe::line = the CSV line); throws std::runtime_error naming file and line.
+std::vector<Keyframe> read_keyframes_csv(const std::filesystem::path& path);
+
+}  // namespace hallway::harness

@@ -1,0 +1,38 @@
+// The real-log protocol's use of the corrected keyframes (README "Protocol for real logs" and
+// ../shared/docs/keyframe-protocol.md): the even-numbered keyframes (the 0th, 2nd, 4th ... line of
+// the keyframes file) build the map, log-odds occupancy from their scans at their corrected poses
+// (in keyframe order, with the surface-keeping insertion of localizer::LogOddsConfig); the
+// odd-numbered ones are held out, their scans never touch the map, and scores are taken there.
+//
+// The logs state no laser mount, so the laser sits at the robot pose (the reader gives FLASER scans
+// T_base_laser = identity); readings at or above the log's no-return value only clear free space
+// (LaserScan::range_max_m, set by the reader).
+#pragma once
+
+#include <vector>
+
+#include "harness/formats/carmen_log.h"
+#include "harness/formats/dataset.h"
+#include "localizer/occupancy_grid.h"
+
+namespace hallway::harness {
+
+struct KeyframeSplit {
+  std::vector<Keyframe> map;                  // keyframes 0, 2, 4, ...
+  std::vector<Keyframe> held_out;             // keyframes 1, 3, 5, ...
+  std::vector<std::size_t> held_out_numbers;  // their 0-based positions in the keyframes file
+};
+
+KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes);
+
+struct KeyframeMapConfig {
+  double resolution_m = 0.05;
+  localizer::LogOddsConfig log_odds;  // localizer::build_from_scans defaults
+  double margin_m = 1.0;              // free border around the scanned extent
+};
+
+// Log-odds occupancy from the scans of `keyframes` (log.scans[k.scan_index]) at k.pose.
+localizer::OccupancyGrid keyframe_map(const CarmenLog& log, const std::vector<Keyframe>& keyframes,
+                                      const KeyframeMapConfig& config = {});
+
+}  // namespace hallway::harness

@@ -1,0 +1,413 @@
+#include "harness/simulate/scenario.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "harness/run/external_localizer.h"
+#include "harness/run/localizer_settings.h"
+#include "harness/simulate/scenario_disturbances.h"
+#include "harness/simulate/scenario_keys.h"
+#include "localizer/geometry.h"
+#include "localizer/pose2.h"
+#include "sim/world_loader.h"
+#include "sim/yaml_reader.h"
+
+namespace hallway::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using localizer::deg_to_rad;
+using sim::YamlMap;
+
+void read_robot(YamlMap y, sim::KobukiDef& r) {
+  r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps);
+  r.max_turn_rate_rad_s = deg_to_rad(y.number("max_turn_rate_deg_s"));
+  r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2);
+  r.max_turn_accel_rad_s2 = y.degrees("max_turn_accel_deg_s2", r.max_turn_accel_rad_s2);
+  y.finish();
+}
+
+void read_encoders(YamlMap y, sim::EncoderDef& e) {
+  e.scale_sigma = y.number("scale_sigma", e.scale_sigma);
+  e.slip_sigma_sqrt_m = y.number("slip_sigma_sqrt_m", e.slip_sigma_sqrt_m);
+  y.finish();
+}
+
+void read_gyro(YamlMap y, sim::GyroDef& g) {
+  g.noise_sigma_rad_s = y.degrees("noise_sigma_deg_s", g.noise_sigma_rad_s);
+  g.bias_rad_s = y.degrees("bias_deg_s", g.bias_rad_s);
+  g.bias_sigma_rad_s = y.degrees("bias_sigma_deg_s", g.bias_sigma_rad_s);
+  y.finish();
+}
+
+void read_lidar(YamlMap y, sim::LidarDef& l) {
+  const double res = y.number("resolution_deg");
+  if (res != 0.25 && res != 0.5)
+    y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
+  l.resolution_rad = deg_to_rad(res);
+  l.fov_rad = deg_to_rad(y.number("fov_deg"));
+  const double rate = y.number("rate_hz", l.rate_hz);
+  if (rate != 25.0 && rate != 50.0) y.fail("rate_hz", "the LMS111 scans at 25 or 50 Hz, got " + std::to_string(rate));
+  l.rate_hz = rate;
+  l.range_min_m = y.number("range_min_m", l.range_min_m);
+  l.range_max_m = y.number("range_max_m", l.range_max_m);
+  if (l.range_min_m >= l.range_max_m) y.fail("range_min_m", "must be below range_max_m");
+  l.range_sigma_m = y.number("range_sigma_m", l.range_sigma_m);
+  l.bearing_sigma_rad = y.degrees("bearing_sigma_deg", l.bearing_sigma_rad);
+  l.systematic_m = y.number("systematic_m", l.systematic_m);
+  if (y.present("mount")) {
+    const auto m = y.numbers("mount", 3);
+    l.T_base_laser = {m[0], m[1], deg_to_rad(m[2])};
+  }
+  y.finish();
+}
+
+void read_route(YamlMap y, sim::SimConfig& s) {
+  const double limit = s.robot.max_speed_mps;
+  s.tracker.cruise_speed_mps = y.number("speed_mps", s.tracker.cruise_speed_mps, 0.0, 1e9, true);
+  if (s.tracker.cruise_speed_mps > limit)
+    y.fail("speed_mps", "above the robot's top speed; expected a number in (0, " + std::to_string(limit) + "]");
+  const double turn_deg_s = *y.spec("turn_rate_deg_s").default_number;  // narrowed to the robot's below
+  s.tracker.turn_rate_rad_s = deg_to_rad(y.number("turn_rate_deg_s", turn_deg_s, 0.0, 1e9, true));
+  if (s.tracker.turn_rate_rad_s > s.robot.max_turn_rate_rad_s + 1e-12)
+    y.fail("turn_rate_deg_s", "above the robot's top turn rate (" +
+                                  std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
+  s.tracker.reach_tolerance_m = y.number("reach_tolerance_m", s.tracker.reach_tolerance_m);
+  if (const YAML::Node w = y.node("waypoints")) {
+    if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
+    for (const auto& p : w) {
+      const auto v = sim::read_numbers(y, p, "waypoints", 2);
+      s.waypoints.emplace_back(v[0], v[1]);
+    }
+  }
+  for (auto& c : y.maps("commands")) {
+    sim::VelocityCommand cmd;
+    cmd.duration_s = c.required_number("duration_s");
+    cmd.v_mps = c.number("v_mps", cmd.v_mps, -limit, limit);
+    const double max_w_deg_s = localizer::rad_to_deg(s.robot.max_turn_rate_rad_s);
+    cmd.w_rad_s = deg_to_rad(c.number("w_deg_s", localizer::rad_to_deg(cmd.w_rad_s), -max_w_deg_s, max_w_deg_s));
+    c.finish();
+    s.commands.push_back(cmd);
+  }
+  if (s.waypoints.empty() == s.commands.empty())
+    y.fail("waypoints", "a route gives either waypoints or commands (exactly one of them)");
+  y.finish();
+}
+
+void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
+  csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m);
+  csm.angular_window_rad = c.degrees("angular_window_deg", csm.angular_window_rad);
+  csm.angular_step_rad = c.degrees("angular_step_deg", csm.angular_step_rad);
+  csm.min_angular_step_rad = c.degrees("min_angular_step_deg", csm.min_angular_step_rad);
+  csm.max_angular_step_rad = std::max(csm.max_angular_step_rad, csm.min_angular_step_rad);
+  csm.rotation_group = c.integer("rotation_group", csm.rotation_group);
+  // At least 2: one cell is no hierarchy at all, an exhaustive search (issue 12, item 9).
+  csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells);
+  csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood);
+  csm.prior_weight = c.number("prior_weight", csm.prior_weight);
+  csm.refine = c.boolean("refine", csm.refine);
+}
+
+void read_gate(YamlMap& c, localizer::GateConfig& g) {
+  g.min_score = c.number("min_score", g.min_score);
+  g.min_matching_rate = c.number("min_matching_rate", g.min_matching_rate);
+  g.max_translation_sigma_m = c.number("max_translation_sigma_m", g.max_translation_sigma_m);
+  g.max_mahalanobis = c.number("max_mahalanobis", g.max_mahalanobis);
+  g.lost_after_rejections = c.integer("lost_after_rejections", g.lost_after_rejections);
+  g.lost_translation_sigma_m = c.number("lost_translation_sigma_m", g.lost_translation_sigma_m);
+  g.lost_linear_window_m = c.number("lost_linear_window_m", g.lost_linear_window_m);
+  g.lost_angular_window_rad = c.degrees("lost_angular_window_deg", g.lost_angular_window_rad);
+  g.found_margin = c.number("found_margin", g.found_margin);
+  g.found_after_scans = c.integer("found_after_scans", g.found_after_scans);
+  g.found_agreement_m = c.number("found_agreement_m", g.found_agreement_m);
+  g.found_agreement_rad = c.degrees("found_agreement_deg", g.found_agreement_rad);
+}
+
+void read_recovery(YamlMap& c, localizer::RecoveryConfig& r, localizer::GlobalSearchConfig& g) {
+  r.enabled = c.boolean("enabled", r.enabled);
+  r.history_scans = c.integer("history_scans", r.history_scans);
+  r.every_scans = c.integer("every_scans", r.every_scans);
+  r.check_every_scans = c.integer("check_every_scans", r.check_every_scans);
+  g.resolution_m = c.number("search_resolution_m", g.resolution_m);
+  g.found_margin = c.number("found_margin", g.found_margin);
+  g.min_score = c.number("min_score", g.min_score);
+}
+
+void read_segmentation(YamlMap& c, localizer::SegmentationConfig& g) {
+  g.max_missing_beams = c.integer("max_missing_beams", g.max_missing_beams);
+  g.breakpoint_lambda_rad = c.degrees("breakpoint_lambda_deg", g.breakpoint_lambda_rad);
+  g.breakpoint_sigma_m = c.number("breakpoint_sigma_m", g.breakpoint_sigma_m);
+  g.split_distance_m = c.number("split_distance_m", g.split_distance_m);
+  g.min_points = c.integer("min_points", g.min_points);
+  g.min_length_m = c.number("min_length_m", g.min_length_m);
+}
+
+void read_linefit(YamlMap& c, localizer::LineFitConfig& f) {
+  f.range_sigma_m = c.number("range_sigma_m", f.range_sigma_m);
+  f.bearing_sigma_rad = c.degrees("bearing_sigma_deg", f.bearing_sigma_rad);
+  f.max_iterations = c.integer("max_iterations", f.max_iterations);
+  f.tolerance_rad = c.degrees("tolerance_deg", f.tolerance_rad);
+}
+
+void read_environment(YamlMap& c, localizer::EnvironmentConfig& e) {
+  e.varsigma = c.number("varsigma", e.varsigma);
+  e.d_m = c.number("d_m", e.d_m);
+  e.max_range_m = c.number("max_range_m", e.max_range_m);
+  const std::string current = e.pairing == localizer::LinePairing::kAllAdjacent ? "adjacent" : "longest";
+  const std::string pairing = c.choice("pairing", current);
+  e.pairing =
+      pairing == "adjacent" ? localizer::LinePairing::kAllAdjacent : localizer::LinePairing::kLongestAndNeighbours;
+}
+
+void read_fusion(YamlMap& c, localizer::FusionConfig& f) {
+  f.p = c.number("p", f.p);
+  auto& o = f.odometry;
+  o.translation_sigma_per_sqrt_m = c.number("odometry_translation_sigma_m_per_sqrt_m", o.translation_sigma_per_sqrt_m);
+  o.rotation_sigma_per_sqrt_m = c.degrees("odometry_rotation_sigma_deg_per_sqrt_m", o.rotation_sigma_per_sqrt_m);
+  o.rotation_sigma_per_sqrt_rad = c.number("odometry_rotation_sigma_rad_per_sqrt_rad", o.rotation_sigma_per_sqrt_rad);
+  o.translation_floor_m = c.number("odometry_translation_floor_m", o.translation_floor_m);
+  o.rotation_floor_rad = c.degrees("odometry_rotation_floor_deg", o.rotation_floor_rad);
+  f.csm_covariance_scale = c.number("csm_covariance_scale", f.csm_covariance_scale);
+  f.csm_translation_floor_m = c.number("csm_translation_floor_m", f.csm_translation_floor_m);
+  f.csm_rotation_floor_rad = c.degrees("csm_rotation_floor_deg", f.csm_rotation_floor_rad);
+  f.initial_translation_sigma_m = c.number("initial_translation_sigma_m", f.initial_translation_sigma_m);
+  f.initial_rotation_sigma_rad = c.degrees("initial_rotation_sigma_deg", f.initial_rotation_sigma_rad);
+}
+
+void read_ransac(YamlMap& c, localizer::RansacLineConfig& r) {
+  r.max_trials = c.integer("max_trials", r.max_trials);
+  r.inlier_distance_m = c.number("inlier_distance_m", r.inlier_distance_m);
+  r.min_inliers = c.integer("min_inliers", r.min_inliers);
+  r.max_point_gap_m = c.number("max_point_gap_m", r.max_point_gap_m);
+  r.min_length_m = c.number("min_length_m", r.min_length_m);
+  r.max_lines = c.integer("max_lines", r.max_lines);
+  r.seed = std::uint32_t(c.integer("seed", int(r.seed)));
+}
+
+void read_icp(YamlMap& c, localizer::IcpConfig& i) {
+  i.max_iterations = c.integer("max_iterations", i.max_iterations);
+  i.max_correspondence_m = c.number("max_correspondence_m", i.max_correspondence_m);
+  i.translation_tolerance_m = c.number("translation_tolerance_m", i.translation_tolerance_m);
+  i.rotation_tolerance_rad = c.degrees("rotation_tolerance_deg", i.rotation_tolerance_rad);
+  i.degenerate_ratio = c.number("degenerate_ratio", i.degenerate_ratio);
+  i.normal_radius_m = c.number("normal_radius_m", i.normal_radius_m);
+  i.max_flatness = c.number("max_flatness", i.max_flatness);
+  i.min_inliers = c.integer("min_inliers", i.min_inliers);
+  i.measurement_sigma_m = c.number("measurement_sigma_m", i.measurement_sigma_m);
+  i.prior_point_sigma_m = c.number("prior_point_sigma_m", i.prior_point_sigma_m);
+  i.measurement_sigma_rad = c.degrees("measurement_sigma_deg", i.measurement_sigma_rad);
+}
+
+// An optional sub-map read by read(), which must leave no key unread.
+template <typename Read>
+void read_section(YamlMap& y, const std::string& key, Read read) {
+  if (auto m = y.optional_map(key)) {
+    read(*m);
+    m->finish();
+  }
+}
+
+// An upper bound, (0, hi] in the key table; absent: not bounded.
+std::optional<double> optional_bound(YamlMap& y, const std::string& key) {
+  if (!y.present(key)) return std::nullopt;
+  return y.required_number(key);
+}
+
+void check_variant(YamlMap& y, const std::string& key, const std::string& name) {
+  if (localizer::is_variant_name(name)) return;
+  std::string list;
+  for (const auto& n : localizer::variant_names()) list += (list.empty() ? "" : ", ") + n;
+  y.fail(key, "unknown variant '" + name + "'; expected one of " + list);
+}
+
+VariantBound read_variant_bound(YamlMap& v, const std::string& name);
+
+Expectations read_expect(YamlMap y) {
+  Expectations e;
+  e.margin_note = y.string("margin", "");
+  for (auto& r : y.maps("ratios")) {
+    RatioBound b;
+    b.variant = r.required_string("variant");
+    check_variant(r, "variant", b.variant);
+    b.over = r.required_string("over");
+    check_variant(r, "over", b.over);
+    b.max_translation = optional_bound(r, "max_translation");
+    b.max_rotation = optional_bound(r, "max_rotation");
+    r.finish();
+    e.ratios.push_back(b);
+  }
+  for (const auto& name : localizer::variant_names())
+    if (auto m = y.optional_map(name)) e.variants.push_back(read_variant_bound(*m, name));
+  // Bounds on --external localizers, by the NAME they will be given (skipped in a run without it).
+  for (auto& m : y.maps("externals")) {
+    const std::string name = m.required_string("variant");
+    if (const std::string problem = external_name_problem(name); !problem.empty()) m.fail("variant", problem);
+    e.variants.push_back(read_variant_bound(m, name));
+  }
+  y.finish();
+  return e;
+}
+
+VariantBound read_variant_bound(YamlMap& v, const std::string& name) {
+  VariantBound b;
+  b.variant = name;
+  b.max_rmse_translation_m = optional_bound(v, "max_rmse_translation_m");
+  b.max_rmse_rotation_deg = optional_bound(v, "max_rmse_rotation_deg");
+  b.max_kidnap_unrecovered = optional_bound(v, "max_kidnap_unrecovered");
+  b.max_kidnap_median_recovery_s = optional_bound(v, "max_kidnap_median_recovery_s");
+  b.max_confident_wrong_s = optional_bound(v, "max_confident_wrong_s");
+  b.max_wrong_fix_s = optional_bound(v, "max_wrong_fix_s");
+  b.max_ended_lost = optional_bound(v, "max_ended_lost");  // [0, 1]: 0 allowed
+  v.finish();
+  return b;
+}
+
+}  // namespace
+
+std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& lc) {
+  const auto check = [&](const char* keys, double linear_m, double angular_rad) -> std::string {
+    const double poses = localizer::csm_window_poses(lc.csm, linear_m, angular_rad, map_resolution_m);
+    if (poses <= localizer::kMaxCsmWindowPoses) return "";
+    char what[400];
+    std::snprintf(what, sizeof what,
+                  "a search of ±%.3g m and ±%.3g deg at map_resolution_m %.3g would score %.3g poses per scan; at most "
+                  "%.0e are allowed (%s, map_resolution_m or csm.angular_step_deg)",
+                  linear_m, localizer::rad_to_deg(angular_rad), map_resolution_m, poses, localizer::kMaxCsmWindowPoses,
+                  keys);
+    return what;
+  };
+  std::string problem =
+      check("csm.linear_window_m, csm.angular_window_deg", lc.csm.linear_window_m, lc.csm.angular_window_rad);
+  if (problem.empty())
+    problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", lc.gate.lost_linear_window_m,
+                    lc.gate.lost_angular_window_rad);
+  return problem;
+}
+
+void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& lc) {
+  y.use_keys(localizer_block());  // a --set document comes without the scenario's table
+  map_resolution_m = y.number("map_resolution_m", map_resolution_m);
+  // At most 0.5 m: a flatter field leaves the branch and bound nothing to prune (issue 12, item 9).
+  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m);
+  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
+  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
+  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });
+  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, lc.environment); });
+  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
+  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
+  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
+  read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
+  read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, lc.recovery, lc.global); });
+  if (const std::string problem = search_work_problem(map_resolution_m, lc); !problem.empty())
+    y.fail(problem.find("gate.lost_") != std::string::npos ? "gate" : "csm", problem);
+  y.finish();
+}
+
+Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
+
+// The start and the waypoints must lie in the world (its geometry's bounding box), and the start
+// must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
+// out on the first step, and a waypoint at 1e300 makes a run that drives off for ever (issue 12,
+// item 7).
+static void check_route_in_world(YamlMap& y, const Scenario& sc) {
+  const WorldExtent extent(sc.world);
+  check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent);
+  for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
+    if (!extent.contains(sc.sim.waypoints[i]))
+      y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent.text);
+}
+
+// The localizer's map of the world (rasterized at map_resolution_m, with rasterize's 1 m margin)
+// must stay within kMaxMapCells: a wall from (-10000, -10000) to (10000, 10000) at 0.05 m would
+// ask for 160 GB (issue 12, item 3). A map_server world keeps its own grid when the resolutions
+// agree, and its image was bounded when it was read.
+constexpr double kMaxMapCells = 1e8;
+
+static void check_map_size(YamlMap& y, const Scenario& sc) {
+  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+  if (b.empty || (sc.world.grid && std::abs(sc.world.grid->resolution_m - sc.map_resolution_m) < 1e-12)) return;
+  const Eigen::Vector2d extent = (b.max - b.min).array() + 2.0;
+  const double cells = std::ceil(extent.x() / sc.map_resolution_m) * std::ceil(extent.y() / sc.map_resolution_m);
+  if (cells > kMaxMapCells) {
+    char what[300];
+    std::snprintf(what, sizeof what,
+                  "the world's map at %.3f m per cell would be %.0f x %.0f cells; at most 100,000,000 are allowed "
+                  "(a coarser localizer.map_resolution_m, or a smaller world)",
+                  sc.map_resolution_m, std::ceil(extent.x() / sc.map_resolution_m),
+                  std::ceil(extent.y() / sc.map_resolution_m));
+    y.fail("world", what);
+  }
+}
+
+// `kidnap:` a list of {at_s, pose: [x, y, deg], resume_waypoint: N (1-based, optional)}, in
+// increasing time, each pose inside the world and clear of its obstacles.
+static void read_kidnaps(YamlMap& y, Scenario& sc) {
+  const WorldExtent extent(sc.world);
+  double last = -1.0;
+  for (auto& k : y.maps("kidnap")) {
+    sim::Kidnap kidnap;
+    kidnap.at_s = k.required_number("at_s");
+    if (kidnap.at_s <= last) k.fail("at_s", "kidnap times must increase");
+    last = kidnap.at_s;
+    const auto p = k.numbers("pose", 3);
+    kidnap.pose = {p[0], p[1], deg_to_rad(p[2])};
+    check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
+    if (k.present("resume_waypoint")) {
+      const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
+      kidnap.resume_waypoint = std::size_t(w - 1);
+    }
+    k.finish();
+    sc.sim.kidnaps.push_back(kidnap);
+  }
+}
+
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
+  YamlMap y(root, path, "", &scenario_keys());
+  Scenario sc;
+  sc.file = path;
+  sc.name = fs::path(path).stem().string();
+  sc.description = y.string("description", "");
+  const std::string world = y.required_string("world");
+  const fs::path world_path = fs::path(path).parent_path() / world;
+  try {
+    sc.world = sim::load_world(world_path.lexically_normal().string());
+  } catch (const sim::ConfigError& e) {
+    // Keep the world's own message (its file and line) and say which scenario referred to it.
+    y.fail("world", std::string(e.what()));
+  }
+  const int seed = y.integer("seed");
+  const int seeds = y.integer("seeds");
+  for (int i = 0; i < seeds; ++i) sc.seeds.push_back(std::uint64_t(seed) + std::uint64_t(i));  // no int overflow
+  if (auto m = y.optional_map("robot")) read_robot(*m, sc.sim.robot);
+  if (auto m = y.optional_map("encoders")) read_encoders(*m, sc.sim.encoders);
+  if (auto m = y.optional_map("gyro")) read_gyro(*m, sc.sim.gyro);
+  const std::string heading = y.choice("odometry_heading");
+  sc.sim.heading = heading == "gyro" ? sim::HeadingSource::kGyro : sim::HeadingSource::kWheels;
+  if (auto m = y.optional_map("lidar")) read_lidar(*m, sc.sim.lidar);
+  const auto start = y.numbers("start", 3);
+  sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
+  read_route(y.map("route"), sc.sim);
+  check_route_in_world(y, sc);
+  sc.sim.max_duration_s = y.number("max_duration_s");
+  sc.unknown_start = y.choice("localizer_start") == "unknown";
+  read_kidnaps(y, sc);
+  read_disturbances(y, sc);
+  if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
+  check_map_size(y, sc);
+  const YAML::Node variants = y.node("variants");
+  if (variants) {
+    if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");
+    for (const auto& v : variants) {
+      const std::string name = v.IsScalar() ? v.Scalar() : "";
+      check_variant(y, "variants", name);
+      sc.variants.push_back(name);
+    }
+  } else {
+    sc.variants = {"odometry", "csm"};
+  }
+  if (auto m = y.optional_map("expect")) sc.expect = read_expect(*m);
+  y.finish();
+  return sc;
+}
+
+}  // namespace hallway::harness

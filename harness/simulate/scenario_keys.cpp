@@ -1,0 +1,360 @@
+#include "harness/simulate/scenario_keys.h"
+
+#include "harness/run/localizer_settings.h"
+#include "harness/simulate/scenario.h"
+#include "localizer/pose2.h"
+#include "sim/world_keys.h"
+
+namespace hallway::harness {
+namespace {
+
+using K = sim::KeySpec;
+using localizer::rad_to_deg;
+using sim::KeyBlock;
+
+constexpr double kMaxSeed = 2147483647.0;
+
+const sim::SimConfig& sim_defaults() {
+  static const sim::SimConfig s;
+  return s;
+}
+
+const KeyBlock& robot_keys() {
+  const sim::KobukiDef& r = sim_defaults().robot;
+  static const KeyBlock b{
+      "robot",
+      "The TurtleBot2 (Kobuki) base's limits",
+      {
+          K::number("max_speed_mps", "m/s", r.max_speed_mps).above(0.0, 0.7).about("top speed").eg("0.5"),
+          // The struct's 3.14159265358979 rad/s, given in the YAML as a round 180.
+          K::number("max_turn_rate_deg_s", "deg/s", 180.0).above(0.0, 180.0).about("top turn rate").eg("90"),
+          K::number("max_accel_mps2", "m/s²", r.max_accel_mps2).above(0.0, 10.0).about("acceleration limit").eg("0.5"),
+          K::number("max_turn_accel_deg_s2", "deg/s²", rad_to_deg(r.max_turn_accel_rad_s2))
+              .above(0.0, 3600.0)
+              .about("angular acceleration limit")
+              .eg("180"),
+      }};
+  return b;
+}
+
+const KeyBlock& encoder_keys() {
+  const sim::EncoderDef& e = sim_defaults().encoders;
+  static const KeyBlock b{"encoders",
+                          "Wheel encoder errors",
+                          {
+                              K::number("scale_sigma", "", e.scale_sigma)
+                                  .in(0.0, 0.2)
+                                  .about("σ of each wheel's scale error, drawn once per run")
+                                  .eg("0.005"),
+                              K::number("slip_sigma_sqrt_m", "m/√m", e.slip_sigma_sqrt_m)
+                                  .in(0.0, 0.5)
+                                  .about("random-walk slip per square root of the distance travelled")
+                                  .eg("0.01"),
+                          }};
+  return b;
+}
+
+const KeyBlock& gyro_keys() {
+  const sim::GyroDef& g = sim_defaults().gyro;
+  static const KeyBlock b{
+      "gyro",
+      "The base's yaw-rate gyro",
+      {
+          K::number("noise_sigma_deg_s", "deg/s", rad_to_deg(g.noise_sigma_rad_s))
+              .in(0.0, 10.0)
+              .about("white noise of each rate sample")
+              .eg("0.2"),
+          K::number("bias_deg_s", "deg/s", rad_to_deg(g.bias_rad_s)).in(-10.0, 10.0).about("constant bias").eg("0.05"),
+          K::number("bias_sigma_deg_s", "deg/s", rad_to_deg(g.bias_sigma_rad_s))
+              .in(0.0, 10.0)
+              .about("σ of the run-to-run bias, drawn once per run")
+              .eg("0.02"),
+      }};
+  return b;
+}
+
+const KeyBlock& lidar_keys() {
+  const sim::LidarDef& l = sim_defaults().lidar;
+  static const KeyBlock b{
+      "lidar",
+      "The SICK LMS111",
+      {
+          // The struct's radians are truncated decimals; the YAML's defaults are the round degrees.
+          K::number("resolution_deg", "deg", 0.5)
+              .in(0.25, 0.5)
+              .one_of({0.25, 0.5})
+              .about("angle between beams")
+              .eg("0.25"),
+          K::number("fov_deg", "deg", 270.0).in(1.0, 270.0).about("field of view, centred ahead").eg("180"),
+          K::number("rate_hz", "Hz", l.rate_hz).in(25.0, 50.0).one_of({25.0, 50.0}).about("scans per second").eg("50"),
+          K::number("range_min_m", "m", l.range_min_m)
+              .in(0.0, 20.0)
+              .also("below range_max_m")
+              .about("closer returns are no-returns")
+              .eg("0.1"),
+          K::number("range_max_m", "m", l.range_max_m).above(0.0, 20.0).about("farthest return").eg("10"),
+          K::number("range_sigma_m", "m", l.range_sigma_m)
+              .in(0.0, 1.0)
+              .about("σ of the range error ε_ρ (eq 6)")
+              .eg("0.02"),
+          K::number("bearing_sigma_deg", "deg", rad_to_deg(l.bearing_sigma_rad))
+              .in(0.0, 5.0)
+              .about("σ of the bearing error ε_β (eq 6)")
+              .eg("0.05"),
+          K::number("systematic_m", "m", l.systematic_m)
+              .in(0.0, 0.1)
+              .about("bound of a fixed per-beam bias")
+              .eg("0.01"),
+          [&] {
+            K k = K::numbers("mount", 3, "m, m, deg").about("the laser on the base [x, y, yaw]").eg("[0.15, 0, 0]");
+            k.default_text = "[" + sim::number_text(l.T_base_laser.x) + ", " + sim::number_text(l.T_base_laser.y) +
+                             ", " + sim::number_text(rad_to_deg(l.T_base_laser.theta)) + "]";
+            return k;
+          }(),
+      }};
+  return b;
+}
+
+const KeyBlock& command_keys() {
+  static const sim::VelocityCommand c;
+  static const KeyBlock b{"route.commands",
+                          "One velocity command, held for its duration",
+                          {
+                              K::number("duration_s", "s", 0.0).must().above(0.0, 1e5).about("how long").eg("4"),
+                              K::number("v_mps", "m/s", c.v_mps)
+                                  .in(-0.7, 0.7)
+                                  .within("within ± robot.max_speed_mps")
+                                  .about("forward speed")
+                                  .eg("0.3"),
+                              K::number("w_deg_s", "deg/s", rad_to_deg(c.w_rad_s))
+                                  .in(-180.0, 180.0)
+                                  .within("within ± robot.max_turn_rate_deg_s")
+                                  .about("turn rate, counter-clockwise")
+                                  .eg("-20"),
+                          }};
+  return b;
+}
+
+const KeyBlock& route_keys() {
+  const sim::TrackerDef& t = sim_defaults().tracker;
+  static const KeyBlock b{
+      "route",
+      "How the robot drives: waypoints or timed velocity commands (exactly one of them)",
+      {
+          K::number("speed_mps", "m/s", t.cruise_speed_mps)
+              .above(0.0, 0.7)
+              .within("at most robot.max_speed_mps")
+              .about("cruise speed between waypoints")
+              .eg("0.3"),
+          // The scenario's own default (the tracker's 1 rad/s, as a round 57.3 deg/s).
+          K::number("turn_rate_deg_s", "deg/s", 57.3)
+              .above(0.0, 180.0)
+              .within("at most robot.max_turn_rate_deg_s")
+              .about("turn rate when turning in place at a waypoint")
+              .eg("45"),
+          K::number("reach_tolerance_m", "m", t.reach_tolerance_m)
+              .in(0.01, 5.0)
+              .about("a waypoint counts as reached within this distance")
+              .eg("0.2"),
+          K::points("waypoints", "m")
+              .also("inside the world's extent")
+              .about("the points to drive through")
+              .eg("[[68.5, 0], [1.5, 0]]"),
+          K::maps("commands", command_keys()).about("timed velocity commands").eg("[{duration_s: 4, v_mps: 0.3}]"),
+      }};
+  return b;
+}
+
+const KeyBlock& kidnap_keys() {
+  static const KeyBlock b{"kidnap",
+                          "The robot lifted and put down elsewhere (in increasing time)",
+                          {
+                              K::number("at_s", "s", 0.0)
+                                  .must()
+                                  .above(0.0, kDay)
+                                  .also("later than the kidnap before")
+                                  .about("when")
+                                  .eg("40"),
+                              K::numbers("pose", 3, "m, m, deg")
+                                  .must()
+                                  .also(kInWorld)
+                                  .about("where it is put down [x, y, yaw]")
+                                  .eg("[30, 0, 180]"),
+                              K::integer("resume_waypoint", 1)
+                                  .no_default()
+                                  .in(1.0, kMaxSeed)
+                                  .within("at most the number of waypoints")
+                                  .about("the waypoint (1-based) to drive to next; absent: the route goes on")
+                                  .eg("1"),
+                          }};
+  return b;
+}
+
+const KeyBlock& ratio_keys() {
+  const std::vector<std::string>& names = localizer::variant_names();
+  static const KeyBlock b{"expect.ratios",
+                          "A bound on one variant's RMSE over another's",
+                          {
+                              K::choice("variant", "", names).must().about("the variant bounded").eg("csm_linefit"),
+                              K::choice("over", "", names).must().about("the baseline").eg("csm"),
+                              K::number("max_translation", "", 0.0)
+                                  .no_default()
+                                  .above(0.0, 100.0)
+                                  .about("translation RMSE ratio at most")
+                                  .eg("1.1"),
+                              K::number("max_rotation", "", 0.0)
+                                  .no_default()
+                                  .above(0.0, 100.0)
+                                  .about("rotation RMSE ratio at most")
+                                  .eg("1.2"),
+                          }};
+  return b;
+}
+
+const KeyBlock& variant_bound_keys() {
+  static const KeyBlock b{"expect.<variant>",
+                          "Bounds on one variant's metrics (metrics.json), means over the seeds; absent: not bounded",
+                          {
+                              K::number("max_rmse_translation_m", "m", 0.0)
+                                  .no_default()
+                                  .above(0.0, 1e3)
+                                  .about("translation RMSE")
+                                  .eg("0.013"),
+                              K::number("max_rmse_rotation_deg", "deg", 0.0)
+                                  .no_default()
+                                  .above(0.0, 360.0)
+                                  .about("rotation RMSE")
+                                  .eg("0.04"),
+                              K::number("max_kidnap_unrecovered", "", 0.0)
+                                  .no_default()
+                                  .above(0.0, 1.0)
+                                  .about("fraction of kidnaps not recovered within 2 s")
+                                  .eg("0.5"),
+                              K::number("max_kidnap_median_recovery_s", "s", 0.0)
+                                  .no_default()
+                                  .above(0.0, 1e5)
+                                  .about("median recovery time")
+                                  .eg("3"),
+                              K::number("max_confident_wrong_s", "s", 0.0)
+                                  .no_default()
+                                  .above(0.0, 1e5)
+                                  .about("longest stretch confidently wrong")
+                                  .eg("2"),
+                              K::number("max_wrong_fix_s", "s", 0.0)
+                                  .no_default()
+                                  .above(0.0, 1e5)
+                                  .about("longest stretch on a wrong fix")
+                                  .eg("2"),
+                              K::number("max_ended_lost", "", 0.0)
+                                  .no_default()
+                                  .in(0.0, 1.0)
+                                  .about("fraction of seeds that end the run lost (0 allowed)")
+                                  .eg("0"),
+                          }};
+  return b;
+}
+
+// expect.externals: the same bounds for an --external localizer, named by its variant key.
+const KeyBlock& external_bound_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock e{"expect.externals",
+               "Bounds on an --external NAME=COMMAND localizer (README, External localizers); skipped (JUnit: "
+               "skipped) in a run without that NAME",
+               {K::text("variant", "")
+                    .must()
+                    .about("the NAME of --external NAME=COMMAND: lower-case letters, digits and _, not a built-in "
+                           "variant")
+                    .eg("mine")}};
+    for (const K& k : variant_bound_keys().keys) e.keys.push_back(k);
+    return e;
+  }();
+  return b;
+}
+
+const KeyBlock& expect_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock e{"expect",
+               "The bounds CI asserts (exit status 1 when one fails)",
+               {
+                   K::text("margin", "")
+                       .about("how the bounds were set (from measurement, with what margin)")
+                       .eg("measured on 2026-12-15, plus 30 %"),
+                   K::maps("ratios", ratio_keys())
+                       .about("ratio bounds")
+                       .eg("[{variant: csm_linefit, over: csm, max_translation: 1.1}]"),
+                   K::maps("externals", external_bound_keys())
+                       .about("bounds on --external localizers")
+                       .eg("[{variant: mine, max_rmse_translation_m: 0.03}]"),
+               }};
+    for (const std::string& name : localizer::variant_names())
+      e.keys.push_back(
+          K::map(name, variant_bound_keys()).about("bounds of " + name).eg("{max_rmse_translation_m: 0.02}"));
+    return e;
+  }();
+  return b;
+}
+
+std::vector<K> simulation_rows() {
+  const sim::SimConfig& s = sim_defaults();
+  return {
+      K::map("robot", robot_keys()).about("the base's limits").eg("{max_speed_mps: 0.5}"),
+      K::map("encoders", encoder_keys()).about("wheel encoder errors").eg("{scale_sigma: 0.005}"),
+      K::map("gyro", gyro_keys()).about("gyro errors").eg("{bias_deg_s: 0.05}"),
+      K::choice("odometry_heading", s.heading == sim::HeadingSource::kGyro ? "gyro" : "wheels", {"gyro", "wheels"})
+          .about("the odometry's heading from the gyro or from the wheels alone")
+          .eg("wheels"),
+      K::map("lidar", lidar_keys()).about("the laser scanner").eg("{rate_hz: 50}"),
+      K::numbers("start", 3, "m, m, deg")
+          .must()
+          .also(kInWorld)
+          .about("the robot's start pose [x, y, yaw]")
+          .eg("[1, 0, 0]"),
+      K::map("route", route_keys()).must().about("how the robot drives").eg("{waypoints: [[68.5, 0]]}"),
+      // The scenario's own limit (SimConfig's 3600 s is for code that builds a SimConfig itself).
+      K::number("max_duration_s", "s", 1800.0)
+          .above(0.0, kDay)
+          .about("the run stops here even if the route is not done")
+          .eg("600"),
+      K::choice("localizer_start", "known", {"known", "unknown"})
+          .about("unknown: the variants begin without a pose and must localize globally")
+          .eg("unknown"),
+      K::maps("kidnap", kidnap_keys()).about("kidnaps").eg("[{at_s: 40, pose: [30, 0, 180]}]"),
+  };
+}
+
+}  // namespace
+
+const KeyBlock& scenario_keys() {
+  static const KeyBlock b = [] {
+    KeyBlock r{"scenario",
+               "A scenario: world, robot, sensors, route, the localizer variants and the bounds CI asserts",
+               {
+                   K::text("description", "").about("free text for the report").eg("corridor70 there and back"),
+                   K::text("world", "")
+                       .must()
+                       .about("the world file, relative to the scenario's folder")
+                       .eg("../worlds/corridor70.yaml"),
+                   K::integer("seed", 1.0).in(0.0, kMaxSeed).about("the first seed (--seed overrides)").eg("7"),
+                   K::integer("seeds", 1.0)
+                       .in(1.0, 1000.0)
+                       .about("seeds run: seed .. seed + seeds - 1 (--seeds overrides)")
+                       .eg("5"),
+               }};
+    for (auto& k : simulation_rows()) r.keys.push_back(k);
+    for (auto& k : disturbance_rows()) r.keys.push_back(k);
+    r.keys.push_back(K::map("localizer", localizer_block())
+                         .about("the localizer's settings (also --set localizer.KEY=V)")
+                         .eg("{map_resolution_m: 0.05}"));
+    K variants = K::name_list("variants", localizer::variant_names())
+                     .about("the localizer variants run")
+                     .eg("[odometry, csm, csm_linefit]");
+    variants.default_text = "[odometry, csm]";
+    r.keys.push_back(variants);
+    r.keys.push_back(
+        K::map("expect", expect_keys()).about("bounds CI asserts").eg("{csm: {max_rmse_translation_m: 0.013}}"));
+    return r;
+  }();
+  return b;
+}
+
+}  // namespace hallway::harness

@@ -1,0 +1,237 @@
+#include "harness/simulate/scenario_runner.h"
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <optional>
+
+#include "harness/figures/figures.h"
+#include "harness/formats/carmen_log.h"
+#include "harness/formats/staged_dir.h"
+#include "harness/formats/trajectory_io.h"
+#include "harness/run/localizer_settings.h"
+#include "harness/run/parallel.h"
+#include "harness/run/run_loop.h"
+#include "harness/run/stopwatch.h"
+
+namespace hallway::harness {
+
+namespace fs = std::filesystem;
+
+std::vector<std::uint64_t> seeds_for(const Scenario& scenario, const RunOptions& options) {
+  const std::uint64_t first = options.seed ? *options.seed : scenario.seeds.front();
+  const int count = options.seed ? (options.seeds ? *options.seeds : 1)
+                                 : (options.seeds ? *options.seeds : int(scenario.seeds.size()));
+  std::vector<std::uint64_t> seeds;
+  for (int i = 0; i < count; ++i) seeds.push_back(first + std::uint64_t(i));
+  return seeds;
+}
+
+std::vector<std::string> variants_for(const Scenario& scenario, const RunOptions& options) {
+  std::vector<std::string> variants = options.variants.empty() ? scenario.variants : options.variants;
+  for (const auto& e : options.externals) variants.push_back(e.name);
+  return variants;
+}
+
+namespace {
+
+// sensors.clf: the simulated readings as a CARMEN log, in time order. The robot pose of each line
+// is the odometry (what a real robot would log), the ROBOTLASER1 laser pose that pose ⊕ the mount.
+// A PARAM block first states the mount and the laser, by the names CARMEN's param server gives
+// them and GMapping's CarmenConfiguration reads (robot_frontlaser_offset, ...).
+class SensorLog {
+ public:
+  explicit SensorLog(const fs::path& path, const sim::LidarDef& lidar) : out_(path, std::ios::binary) {
+    if (!out_) throw std::runtime_error("cannot write " + path.string());
+    char header[512];
+    std::snprintf(header, sizeof header,
+                  "# hallway simulated log: ODOM at the odometry rate, ROBOTLASER1 per scan, in time order\n"
+                  "# ODOM tv rv: finite differences of consecutive ODOM poses over their stamps (first line 0)\n"
+                  "# ROBOTLASER1: robot pose = odometry, laser pose = robot pose + mount (the laser's centre)\n"
+                  "# laser mount on the robot (x y theta): %.6f %.6f %.6f\n",
+                  lidar.T_base_laser.x, lidar.T_base_laser.y, lidar.T_base_laser.theta);
+    std::string text = header;
+    // CARMEN's units: offsets in metres and radians, field of view and resolution in degrees.
+    write_carmen_param_line(text, "robot_frontlaser_offset", lidar.T_base_laser.x);
+    write_carmen_param_line(text, "robot_frontlaser_side_offset", lidar.T_base_laser.y);
+    write_carmen_param_line(text, "robot_frontlaser_angular_offset", lidar.T_base_laser.theta);
+    write_carmen_param_line(text, "laser_front_laser_fov",
+                            localizer::rad_to_deg((lidar.beams() - 1) * lidar.resolution_rad));
+    write_carmen_param_line(text, "laser_front_laser_resolution", localizer::rad_to_deg(lidar.resolution_rad));
+    write_carmen_param_line(text, "robot_front_laser_max", lidar.range_max_m);
+    out_ << text;
+  }
+  void add(const sim::Reading& r) {
+    line_.clear();
+    if (r.kind == sim::Reading::Kind::kOdometry) {
+      const OdomVelocity v =
+          last_odom_ ? odometry_velocity(last_odom_->odom, last_odom_->stamp_s, r.odom, r.stamp_s) : OdomVelocity{};
+      write_carmen_odom_line(line_, r.odom, r.stamp_s, v.tv_mps, v.rv_radps);
+      last_odom_ = OdomStamp{r.odom, r.stamp_s};
+    } else {
+      write_carmen_robotlaser1_line(line_, *r.scan, r.odom);
+    }
+    out_ << line_;
+  }
+  void close(const fs::path& path) {
+    if (!out_.flush()) throw std::runtime_error("cannot write " + path.string());
+  }
+
+ private:
+  struct OdomStamp {
+    localizer::Pose2 odom;
+    double stamp_s = 0.0;
+  };
+  std::ofstream out_;
+  std::string line_;
+  std::optional<OdomStamp> last_odom_;
+};
+
+// The files of the first seed's run, the ones that sit in the results folder.
+void write_first_run(const fs::path& dir, const Scenario& scenario, const RunRecord& run,
+                     const localizer::OccupancyGrid& grid) {
+  write_text_file(dir / "ground_truth.tum", tum_text(run.stamps_s, run.truth));
+  // Dead reckoning in the map frame (the `odometry` variant's track, written even when that
+  // variant does not run).
+  std::vector<localizer::Pose2> dead_reckoning;
+  for (const auto& odom : run.odometry) dead_reckoning.push_back(scenario.sim.start * odom);
+  write_text_file(dir / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
+  for (const auto& track : run.variants) {
+    if (track.name == "odometry") continue;
+    std::vector<localizer::Pose2> poses;
+    for (const auto& s : track.scans) poses.push_back(s.estimate.pose);
+    write_text_file(dir / (track.name + ".tum"), tum_text(run.stamps_s, poses));
+  }
+  write_text_file(dir / "per_scan.csv", per_scan_csv(run));
+  write_text_file(dir / "timing.csv", timing_csv(run));
+  if (!scenario.sim.kidnaps.empty()) {
+    std::vector<KidnapEvent> events;
+    for (const sim::Kidnap& k : scenario.sim.kidnaps) events.push_back({k.at_s, k.pose});
+    write_text_file(dir / "kidnaps.csv", kidnaps_csv(run, events));
+  }
+  write_map(dir, grid);
+}
+
+// An external variant that failed on any seed leaves the scores of every seed, so that its mean is
+// over the same seeds as the others' or not there at all; the first seed's message is kept.
+void drop_failed_variants(const std::vector<std::uint64_t>& seeds,
+                          const std::vector<std::vector<std::string>>& failures, ScenarioResult& result) {
+  std::vector<std::string> kept;
+  for (std::size_t v = 0; v < result.variants.size(); ++v) {
+    std::string why;
+    for (std::size_t i = 0; i < seeds.size() && why.empty(); ++i)
+      if (!failures[i][v].empty()) why = "seed " + std::to_string(seeds[i]) + ": " + failures[i][v];
+    if (why.empty()) {
+      kept.push_back(result.variants[v]);
+      continue;
+    }
+    result.external_failures[result.variants[v]] = why;
+    for (SeedMetrics& s : result.seeds) s.variants.erase(result.variants[v]);
+  }
+  result.variants = kept;
+}
+
+}  // namespace
+
+ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+  ScenarioResult result;
+  result.name = scenario.name;
+  result.description = scenario.description;
+  result.variants = variants_for(scenario, options);
+  const localizer::OccupancyGrid grid = scenario_map(scenario);
+  const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
+  const auto global = make_recovery_search(grid, scenario.localizer);
+  const RunMap map{field, global.get()};
+  const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
+  const ExternalLocalizers& externals = external_run.externals;
+  const auto t_start = Clock::now();
+
+  StagedDir dir(options.out / scenario.name);
+  const fs::path clf_path = dir.path() / "sensors.clf";
+  SensorLog clf(clf_path, scenario.sim.lidar);
+  std::mutex progress_mutex;
+  RunHooks hooks;
+  if (options.progress)
+    hooks.on_progress = [&](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(line);
+    };
+
+  // Each seed is simulated once and its readings kept; then each variant runs over them alone. A
+  // seed's variants go before the next seed's simulation (urgent), and the last of them scores the
+  // seed and frees its readings, so at most about `jobs` recordings are held at a time. Every
+  // result has its slot (seed, variant), so the outputs do not depend on options.jobs.
+  const std::vector<std::uint64_t> seeds = seeds_for(scenario, options);
+  const std::size_t V = result.variants.size();
+  std::vector<RecordedSimulation> recorded(seeds.size());
+  std::vector<std::vector<VariantTrack>> tracks(seeds.size(), std::vector<VariantTrack>(V));
+  std::vector<std::atomic<std::size_t>> left(seeds.size());
+  std::vector<std::vector<std::string>> failures(seeds.size(), std::vector<std::string>(V));
+  result.seeds.resize(seeds.size());
+  result.runs.resize(seeds.size());
+  FirstError error;
+  auto finish_seed = [&](std::size_t i) {
+    RunRecord run = std::move(recorded[i].run);
+    recorded[i].scans = {};
+    run.variants = std::move(tracks[i]);
+    for (const auto& [name, why] : take_failures(run))
+      for (std::size_t v = 0; v < V; ++v)
+        if (result.variants[v] == name) failures[i][v] = why;
+    if (i == 0) write_first_run(dir.path(), scenario, run, grid);
+    result.seeds[i] = score_run(run);
+    run.variants.clear();  // the summaries stay; the per-scan tracks are written already
+    result.runs[i] = std::move(run);
+  };
+  {
+    WorkQueue queue(std::max(1, options.jobs));
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      left[i] = V;
+      queue.push([&, i] {
+        if (error.any()) return;
+        try {
+          RunHooks h = hooks;
+          if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
+          recorded[i] = record_simulation(scenario, seeds[i], h);
+          if (i == 0) clf.close(clf_path);
+          if (V == 0) finish_seed(i);
+        } catch (...) {
+          error.record(i * (V + 1), std::current_exception());
+          return;
+        }
+        for (std::size_t v = 0; v < V; ++v)
+          queue.push(
+              [&, i, v] {
+                if (error.any()) return;
+                try {
+                  TrackInput input = simulation_input(scenario, recorded[i], map);
+                  input.externals = &externals;
+                  tracks[i][v] = track_variant(result.variants[v], input);
+                  if (--left[i] == 0) finish_seed(i);
+                } catch (...) {
+                  error.record(i * (V + 1) + 1 + v, std::current_exception());
+                }
+              },
+              true);
+      });
+    }
+    queue.wait();
+  }
+  error.rethrow();
+  drop_failed_variants(seeds, failures, result);
+  result.mean = mean_over_seeds(result.seeds, result.variants);
+  result.checks = check_expectations(scenario.expect, result.mean);
+  for (const auto& c : result.checks) result.passed = result.passed && c.passed;
+  result.passed = result.passed && result.external_failures.empty();
+  result.wall_s = ms_since(t_start) / 1000.0;
+  if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
+  Json metrics = metrics_json(result, scenario.expect);
+  // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.
+  metrics["localizer_config"] = localizer_config_json({scenario.map_resolution_m, scenario.localizer});
+  write_text_file(dir.path() / "metrics.json", dump_json(metrics));
+  write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
+  dir.commit();
+  return result;
+}
+
+}  // namespace hallway::harness

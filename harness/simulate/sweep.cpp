@@ -1,0 +1,402 @@
+#include "harness/simulate/sweep.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "harness/app/option_values.h"
+#include "harness/eval/metrics.h"
+#include "harness/figures/figures.h"
+#include "harness/formats/json.h"
+#include "harness/formats/staged_dir.h"
+#include "harness/run/parallel.h"
+#include "harness/run/run_loop.h"
+#include "harness/simulate/scenario.h"
+#include "localizer/variants.h"
+#include "sim/config_error.h"
+#include "sim/yaml_reader.h"
+
+namespace hallway::harness {
+namespace {
+
+// The sweep's grid: every combination of the axes' values (the first axis varying slowest), each
+// with its seeds. Tasks are (combination, seed index) pairs in that order.
+struct Grid {
+  std::string scenario_name;
+  std::string scenario_digest;  // FNV-1a of the scenario file's text: shards of another file do not merge
+  std::vector<SweepAxis> axes;
+  std::vector<std::string> variants;
+  int seeds_option = 0;  // --seeds (0: the scenario's)
+  std::vector<std::vector<std::string>> combinations;
+  std::vector<std::uint64_t> first_seed;  // per combination
+  std::vector<std::size_t> seed_count;    // per combination
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+};
+
+// What a task measured: per variant, the figures the sweep tabulates.
+struct Cell {
+  double rmse_translation_m = 0.0, rmse_rotation_deg = 0.0, long_straight_rate = 0.0;
+};
+using TaskResult = std::map<std::string, Cell>;
+
+std::string digest(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : text) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// Every combination of the axes' values, the first axis varying slowest.
+std::vector<std::vector<std::string>> combinations_of(const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<std::string>> combinations{{}};
+  for (const auto& axis : axes) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& c : combinations)
+      for (const auto& v : axis.values) {
+        next.push_back(c);
+        next.back().push_back(v);
+      }
+    combinations = next;
+  }
+  return combinations;
+}
+
+// The (combination, seed index) tasks, combinations in order, seeds within.
+std::vector<std::pair<std::size_t, std::size_t>> tasks_of(const std::vector<std::size_t>& seed_count) {
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+  for (std::size_t c = 0; c < seed_count.size(); ++c)
+    for (std::size_t k = 0; k < seed_count[c]; ++k) tasks.emplace_back(c, k);
+  return tasks;
+}
+
+// Sets root[k1][k2]... = value, creating maps on the way.
+void set_path(YAML::Node root, const std::string& key, const std::string& value) {
+  const auto parts = split_list(key, '.');
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (node[parts[i]] && !node[parts[i]].IsMap())
+      throw sim::ConfigError("sweep: --set " + key + ": '" + parts[i] + "' is not a map in the scenario");
+    YAML::Node child = node[parts[i]];
+    node.reset(child);  // yaml-cpp's operator= would overwrite the node's content instead
+  }
+  node[parts.back()] = YAML::Load(value);
+}
+
+// Loads (and so checks) every combination's scenario before any runs.
+std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
+  const YAML::Node base = sim::load_yaml_file(o.scenario);
+  std::ifstream in(o.scenario, std::ios::binary);
+  g.scenario_digest = digest(std::string(std::istreambuf_iterator<char>(in), {}));
+  g.axes = o.axes;
+  g.seeds_option = o.seeds;
+  g.combinations = combinations_of(o.axes);
+  std::vector<Scenario> scenarios;
+  for (const auto& c : g.combinations) {
+    YAML::Node root = YAML::Clone(base);
+    for (std::size_t i = 0; i < o.axes.size(); ++i) set_path(root, o.axes[i].key, c[i]);
+    scenarios.push_back(scenario_from_yaml(root, o.scenario));
+    g.first_seed.push_back(scenarios.back().seeds.front());
+    g.seed_count.push_back(std::size_t(o.seeds > 0 ? o.seeds : int(scenarios.back().seeds.size())));
+  }
+  g.scenario_name = scenarios.front().name;
+  g.variants = o.variants.empty() ? scenarios.front().variants : o.variants;
+  g.tasks = tasks_of(g.seed_count);
+  return scenarios;
+}
+
+// Runs the tasks of `selected` (indices into g.tasks), each on its own slot, --jobs at a time.
+std::map<std::size_t, TaskResult> run_tasks(const std::vector<Scenario>& scenarios, const Grid& g,
+                                            const std::vector<std::size_t>& selected, int jobs) {
+  struct CombinationMap {
+    localizer::LikelihoodField field;
+    std::unique_ptr<localizer::GlobalLocalizer> global;
+  };
+  std::set<std::size_t> used;
+  for (const std::size_t t : selected) used.insert(g.tasks[t].first);
+  const std::vector<std::size_t> combos(used.begin(), used.end());
+  std::vector<CombinationMap> maps(scenarios.size());
+  run_indexed(combos.size(), jobs, [&](std::size_t i) {
+    const Scenario& sc = scenarios[combos[i]];
+    const auto grid = scenario_map(sc);
+    maps[combos[i]].field = localizer::make_likelihood_field(grid, sc.localizer.field);
+    maps[combos[i]].global = make_recovery_search(grid, sc.localizer);
+  });
+  std::vector<TaskResult> slots(selected.size());
+  run_indexed(selected.size(), jobs, [&](std::size_t i) {
+    const auto [c, k] = g.tasks[selected[i]];
+    const Scenario& sc = scenarios[c];
+    const SeedMetrics m = score_run(
+        run_simulation(sc, g.first_seed[c] + std::uint64_t(k), g.variants, {maps[c].field, maps[c].global.get()}));
+    for (const auto& v : g.variants) {
+      const VariantMetrics& vm = m.variants.at(v);
+      slots[i][v] = {vm.rmse_translation_m, vm.rmse_rotation_deg, vm.long_straight_rate};
+    }
+  });
+  std::map<std::size_t, TaskResult> out;
+  for (std::size_t i = 0; i < selected.size(); ++i) out[selected[i]] = slots[i];
+  return out;
+}
+
+// Means over seeds per combination, through mean_over_seeds (so a sweep's figures are the run's).
+std::vector<std::map<std::string, VariantMetrics>> combination_means(const Grid& g,
+                                                                     const std::map<std::size_t, TaskResult>& done) {
+  std::vector<std::vector<SeedMetrics>> per_seed(g.combinations.size());
+  for (const auto& [t, result] : done) {
+    SeedMetrics s;
+    for (const auto& [v, cell] : result) {
+      VariantMetrics& vm = s.variants[v];
+      vm.rmse_translation_m = cell.rmse_translation_m;
+      vm.rmse_rotation_deg = cell.rmse_rotation_deg;
+      vm.long_straight_rate = cell.long_straight_rate;
+    }
+    per_seed[g.tasks[t].first].push_back(s);
+  }
+  std::vector<std::map<std::string, VariantMetrics>> means;
+  for (const auto& seeds : per_seed) means.push_back(mean_over_seeds(seeds, g.variants));
+  return means;
+}
+
+// A swept value as a number for the figure's x axis, or NaN when it is not one.
+double numeric(const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const double v = std::stod(text, &used);
+    return used == text.size() ? v : std::nan("");
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
+// Per swept parameter, RMSE (translation, then rotation) against its values, one line per variant;
+// with several axes each point is the mean over the other axes' values. Values that are not all
+// numbers are placed at 0, 1, 2, ... in the order given, named in the axis title.
+void draw_sweep_figure(const Grid& g, const std::vector<std::map<std::string, VariantMetrics>>& means,
+                       const std::string& png) {
+  std::vector<LinePlot> plots;
+  for (std::size_t a = 0; a < g.axes.size(); ++a) {
+    const SweepAxis& axis = g.axes[a];
+    std::vector<double> x;
+    bool numbers = true;
+    for (const auto& v : axis.values) numbers = numbers && std::isfinite(numeric(v));
+    std::string order;
+    for (std::size_t i = 0; i < axis.values.size(); ++i) {
+      x.push_back(numbers ? numeric(axis.values[i]) : double(i));
+      order += (i ? ", " : "") + std::to_string(i) + " = " + axis.values[i];
+    }
+    const std::string x_label = axis.key + (numbers ? "" : " (" + order + ")");
+    const std::string over = g.axes.size() > 1 ? ", mean over the other parameters" : "";
+    LinePlot trans{
+        g.scenario_name + ": translation RMSE against " + axis.key + over, x_label, "translation RMSE [m]", {}};
+    LinePlot rot{g.scenario_name + ": rotation RMSE against " + axis.key + over, x_label, "rotation RMSE [deg]", {}};
+    for (const auto& v : g.variants) {
+      std::vector<double> t(axis.values.size(), 0.0), r(axis.values.size(), 0.0), n(axis.values.size(), 0.0);
+      for (std::size_t c = 0; c < g.combinations.size(); ++c) {
+        std::size_t i = 0;
+        while (g.combinations[c][a] != axis.values[i]) ++i;
+        t[i] += means[c].at(v).rmse_translation_m;
+        r[i] += means[c].at(v).rmse_rotation_deg;
+        n[i] += 1.0;
+      }
+      for (std::size_t i = 0; i < n.size(); ++i) t[i] /= n[i], r[i] /= n[i];
+      trans.series.push_back({v, x, t});
+      rot.series.push_back({v, x, r});
+    }
+    plots.push_back(trans);
+    plots.push_back(rot);
+  }
+  write_line_plots_png(plots, png);
+}
+
+// The table on stdout, the JSON (--out) and the figure (--figure) of a whole sweep.
+void report(const Grid& g, const std::map<std::size_t, TaskResult>& done, const std::string& out,
+            const std::string& figure) {
+  const auto means = combination_means(g, done);
+  std::string header = "|", rule = "|";
+  for (const auto& axis : g.axes) header += " " + axis.key + " |", rule += "---|";
+  for (const auto& v : g.variants) header += " " + v + " [m / deg] |", rule += "---:|";
+  std::printf("%s\n%s\n", header.c_str(), rule.c_str());
+  Json rows = Json::array();
+  for (std::size_t c = 0; c < g.combinations.size(); ++c) {
+    Json row = Json::object();
+    std::string line = "|";
+    for (std::size_t i = 0; i < g.axes.size(); ++i) {
+      row[g.axes[i].key] = g.combinations[c][i];
+      line += " " + g.combinations[c][i] + " |";
+    }
+    for (const auto& v : g.variants) {
+      const VariantMetrics& m = means[c].at(v);
+      char cell[64];
+      std::snprintf(cell, sizeof cell, " %.4f / %.3f |", m.rmse_translation_m, m.rmse_rotation_deg);
+      line += cell;
+      row[v] = Json{{"rmse_translation_m", m.rmse_translation_m},
+                    {"rmse_rotation_deg", m.rmse_rotation_deg},
+                    {"long_straight_rate", m.long_straight_rate}};
+    }
+    rows.push_back(row);
+    std::printf("%s\n", line.c_str());
+  }
+  std::fflush(stdout);
+  if (!out.empty()) {
+    Json j = Json::object();
+    j["scenario"] = g.scenario_name;
+    j["seeds"] = g.seeds_option > 0 ? std::size_t(g.seeds_option) : g.seed_count.front();
+    j["rows"] = rows;
+    write_text_file(out, dump_json(j));
+  }
+  if (!figure.empty()) draw_sweep_figure(g, means, figure);
+}
+
+// What a shard must agree on with the others to merge: the grid, not the results.
+Json grid_json(const Grid& g) {
+  Json axes = Json::array();
+  for (const auto& a : g.axes) axes.push_back(Json{{"key", a.key}, {"values", a.values}});
+  return Json{{"scenario", g.scenario_name}, {"scenario_digest", g.scenario_digest}, {"axes", axes},
+              {"variants", g.variants},      {"seeds_option", g.seeds_option},       {"first_seed", g.first_seed},
+              {"seed_count", g.seed_count}};
+}
+
+Grid grid_from_json(const Json& j) {
+  Grid g;
+  g.scenario_name = j.at("scenario").get<std::string>();
+  g.scenario_digest = j.at("scenario_digest").get<std::string>();
+  for (const auto& a : j.at("axes")) g.axes.push_back({a.at("key"), a.at("values")});
+  g.variants = j.at("variants").get<std::vector<std::string>>();
+  g.seeds_option = j.at("seeds_option").get<int>();
+  g.first_seed = j.at("first_seed").get<std::vector<std::uint64_t>>();
+  g.seed_count = j.at("seed_count").get<std::vector<std::size_t>>();
+  g.combinations = combinations_of(g.axes);
+  if (g.combinations.size() != g.seed_count.size() || g.first_seed.size() != g.seed_count.size())
+    throw std::runtime_error("seed_count and first_seed need one entry per combination");
+  g.tasks = tasks_of(g.seed_count);
+  return g;
+}
+
+}  // namespace
+
+SweepAxis parse_sweep_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw UsageError("option --set: expected KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + text + "'");
+  SweepAxis axis{text.substr(0, eq), split_list(text.substr(eq + 1))};
+  if (axis.values.empty()) throw UsageError("option --set " + axis.key + ": expected at least one value");
+  return axis;
+}
+
+void parse_shard(const std::string& text, int& shard, int& shards) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw UsageError("option --shard: expected K/N (e.g. 2/4), got '" + text + "'");
+  shards = int(parse_whole_number("--shard", text.substr(slash + 1), 1, 10000));
+  shard = int(parse_whole_number("--shard", text.substr(0, slash), 1, shards));
+}
+
+int run_sweep(const SweepOptions& o) {
+  if (o.scenario.empty() || o.axes.empty())
+    throw UsageError("sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
+  const bool sharded = o.sharded;
+  if (sharded && o.out.empty()) throw UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
+  if (sharded && !o.figure.empty())
+    throw UsageError("sweep: --figure is drawn by the whole sweep; give it to hallway merge instead of --shard");
+  Grid g;
+  const std::vector<Scenario> scenarios = load_grid(o, g);
+  std::vector<std::size_t> selected;
+  for (std::size_t t = 0; t < g.tasks.size(); ++t)
+    if (t % std::size_t(o.shards) == std::size_t(o.shard - 1)) selected.push_back(t);
+  const auto done = run_tasks(scenarios, g, selected, o.jobs);
+  if (!sharded) {
+    report(g, done, o.out, o.figure);
+    return 0;
+  }
+  // A shard keeps every figure exactly (17 significant digits), so the merge's means are the
+  // unsharded sweep's to the last bit.
+  Json tasks = Json::array();
+  for (const auto& [t, result] : done) {
+    Json variants = Json::object();
+    for (const auto& [v, cell] : result)
+      variants[v] = Json{{"rmse_translation_m", cell.rmse_translation_m},
+                         {"rmse_rotation_deg", cell.rmse_rotation_deg},
+                         {"long_straight_rate", cell.long_straight_rate}};
+    tasks.push_back(Json{
+        {"task", t}, {"combination", g.tasks[t].first}, {"seed_index", g.tasks[t].second}, {"variants", variants}});
+  }
+  Json j = Json::object();
+  j["sweep_shard"] = Json{{"shard", o.shard}, {"shards", o.shards}};
+  j["grid"] = grid_json(g);
+  j["tasks"] = tasks;
+  write_text_file(o.out, j.dump(2) + "\n");
+  std::printf("%s shard %d/%d: %zu of %zu tasks -> %s\n", g.scenario_name.c_str(), o.shard, o.shards, selected.size(),
+              g.tasks.size(), o.out.c_str());
+  std::fflush(stdout);
+  return 0;
+}
+
+int run_merge(const std::vector<std::string>& files, const std::string& out, const std::string& figure) {
+  if (files.empty()) throw UsageError("merge: give the SHARD.json files of one sweep (see hallway merge --help)");
+  std::optional<Grid> grid;
+  Json first_grid;
+  int shards = 0;
+  std::map<int, std::string> seen;  // shard number -> file
+  std::map<std::size_t, TaskResult> done;
+  for (const auto& file : files) {
+    Json j;
+    try {
+      std::ifstream in(file, std::ios::binary);
+      if (!in) throw UsageError(file + ": cannot read this shard file");
+      j = Json::parse(in);
+      if (!j.is_object() || !j.contains("sweep_shard"))
+        throw UsageError(file +
+                         ": not a sweep shard (no sweep_shard key; write shards with hallway sweep --shard K/N)");
+      const int k = j.at("sweep_shard").at("shard").get<int>(), n = j.at("sweep_shard").at("shards").get<int>();
+      if (!grid) {
+        grid = grid_from_json(j.at("grid"));
+        first_grid = j.at("grid");
+        shards = n;
+      } else if (j.at("grid") != first_grid || n != shards) {
+        throw UsageError(file +
+                         ": mismatched shard: its sweep (scenario, --set values, seeds, variants or shard count)"
+                         " differs from " +
+                         files.front() + "'s");
+      }
+      if (k < 1 || k > n)
+        throw UsageError(file + ": shard number " + std::to_string(k) + " outside 1.." + std::to_string(n));
+      if (seen.count(k))
+        throw UsageError(file + ": duplicated shard " + std::to_string(k) + "/" + std::to_string(n) + " (also " +
+                         seen[k] + ")");
+      seen[k] = file;
+      for (const auto& task : j.at("tasks")) {
+        const std::size_t t = task.at("task").get<std::size_t>();
+        if (t >= grid->tasks.size() || t % std::size_t(n) != std::size_t(k - 1) ||
+            task.at("combination").get<std::size_t>() != grid->tasks[t].first ||
+            task.at("seed_index").get<std::size_t>() != grid->tasks[t].second || done.count(t))
+          throw UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) +
+                           "/" + std::to_string(n));
+        TaskResult r;
+        for (const auto& v : grid->variants) {
+          const Json& c = task.at("variants").at(v);
+          r[v] = {c.at("rmse_translation_m").get<double>(), c.at("rmse_rotation_deg").get<double>(),
+                  c.at("long_straight_rate").get<double>()};
+        }
+        done[t] = r;
+      }
+    } catch (const Json::exception& e) {
+      throw UsageError(file + ": not a readable sweep shard: " + e.what());
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const UsageError*>(&e)) throw;
+      throw UsageError(file + ": not a readable sweep shard: " + e.what());
+    }
+  }
+  for (int k = 1; k <= shards; ++k)
+    if (!seen.count(k))
+      throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(shards) + " is missing");
+  for (std::size_t t = 0; t < grid->tasks.size(); ++t)
+    if (!done.count(t))
+      throw UsageError(seen[int(t % std::size_t(shards)) + 1] + ": task " + std::to_string(t) + " is missing");
+  report(*grid, done, out, figure);
+  return 0;
+}
+
+}  // namespace hallway::harness
