@@ -1,7 +1,5 @@
-// Helpers shared by the render tests: temporary folders, synthetic maps, pixel colour checks.
+// Helpers shared by the render tests: synthetic maps, pixel colour checks (temporary folders: temp_dir.h).
 #pragma once
-
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <string>
 
 #include "render/figures.h"
+#include "temp_dir.h"
 
 namespace render_test {
 
@@ -22,21 +21,7 @@ constexpr Color kRed{200, 30, 30};
 constexpr Color kBlue{30, 60, 200};
 constexpr Color kGreen{20, 150, 60};
 
-// A fresh directory per test case, removed at the end.
-struct TempDir {
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("hallway_render_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  fs::path path;
-};
+using hallway::test::TempDir;
 
 // A rectangular room of free cells with walls of `wall_cells` around it and an unknown band
 // along the top of the map.

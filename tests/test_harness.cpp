@@ -207,7 +207,7 @@ TEST_CASE("sensors.clf reads as CARMEN readers read it: PARAM block, laser pose 
   for (const harness::CarmenScan& s : log.scans) {
     INFO("line " << s.line);
     CHECK(s.type == harness::CarmenMessage::kRobotLaser1);
-    CHECK(test::pose_near(s.scan.T_base_laser, mount, 1e-5, 1e-5));
+    CHECK_THAT(s.scan.T_base_laser, test::pose_near(mount, 1e-5, 1e-5));
     CHECK(s.scan.ranges_m.size() == 541);
     CHECK(localizer::rad_to_deg(s.scan.angle_increment_rad) == Approx(0.5));
     CHECK(s.scan.range_max_m == Approx(20.0));

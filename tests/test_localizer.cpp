@@ -84,7 +84,7 @@ TEST_CASE("csm recovers the true pose from perturbed starts in office_loop, in b
         const auto r = matcher.match(scan, start);
         INFO("truth " << truth.x << "," << truth.y << " offset " << sign * offset.x << "," << sign * offset.y << ","
                       << sign * offset.theta << " -> " << r.pose.x << "," << r.pose.y << "," << r.pose.theta);
-        CHECK(test::pose_near(r.pose, truth, 0.05, deg_to_rad(0.5)));
+        CHECK_THAT(r.pose, test::pose_near(truth, 0.05, deg_to_rad(0.5)));
       }
     }
   }

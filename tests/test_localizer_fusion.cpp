@@ -3,7 +3,6 @@
 // the LMS111 noise of eq 6 for the estimators, the simulator for the scene judgements.
 #include <algorithm>
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,6 +25,7 @@
 #include "sim/config_error.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
+#include "test_support.h"
 
 namespace {
 
@@ -33,10 +33,7 @@ namespace fs = std::filesystem;
 using namespace hallway::localizer;
 using hallway::harness::Scenario;
 
-bool pose_near(const Pose2& a, const Pose2& b, double translation_tol_m, double rotation_tol_rad) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= translation_tol_m &&
-         std::abs(wrap_angle(a.theta - b.theta)) <= rotation_tol_rad;
-}
+using hallway::test::pose_near;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -326,8 +323,8 @@ TEST_CASE("eq 10 interpolates positions and averages headings on the circle acro
   CHECK(std::abs(wrap_angle(half.theta - kPi)) < 1e-9);  // not 0, which a linear mean gives
   const Pose2 quarter = fuse_eq10(csm, pred, 0.25);
   CHECK(rad_to_deg(wrap_angle(quarter.theta - pred.theta)) == Approx(-0.5).margin(0.01));
-  CHECK(pose_near(fuse_eq10(csm, pred, 1.0), csm, 1e-12, 1e-12));
-  CHECK(pose_near(fuse_eq10(csm, pred, 0.0), pred, 1e-12, 1e-12));
+  CHECK_THAT(fuse_eq10(csm, pred, 1.0), pose_near(csm, 1e-12, 1e-12));
+  CHECK_THAT(fuse_eq10(csm, pred, 0.0), pose_near(pred, 1e-12, 1e-12));
 }
 
 TEST_CASE("information-weighted fusion takes CSM across a bare corridor and odometry along it") {
@@ -525,8 +522,8 @@ Recovery recovery_rates(double t_m, double r_rad, int poses) {
       ++rec.csm.total;
       ++rec.icp_cross.total;
       const Pose2 by_icp = icp.match(s->scan, start).pose;
-      rec.icp.hits += pose_near(by_icp, s->truth, 0.05, deg_to_rad(1.0));
-      rec.csm.hits += pose_near(csm.match(s->scan, start).pose, s->truth, 0.05, deg_to_rad(1.0));
+      rec.icp.hits += pose_near(s->truth, 0.05, deg_to_rad(1.0)).match(by_icp);
+      rec.csm.hits += pose_near(s->truth, 0.05, deg_to_rad(1.0)).match(csm.match(s->scan, start).pose);
       const Pose2 err = between(s->truth, by_icp);  // in the robot frame: y is across the heading
       rec.icp_cross.hits += std::abs(err.y) <= 0.05 && std::abs(err.theta) <= deg_to_rad(1.0);
     }
@@ -618,10 +615,9 @@ TEST_CASE("line fitting and the environment measure see walls in every office_lo
 // ---------------------------------------------------------------------------------------------
 // YAML.
 
-std::string write_scenario(const std::string& file, const std::string& localizer_block) {
-  const fs::path dir = fs::temp_directory_path() / "hallway_test_fusion";
-  fs::create_directories(dir);
-  const fs::path p = dir / file;
+std::string write_scenario(const hallway::test::TempDir& dir, const std::string& file,
+                           const std::string& localizer_block) {
+  const fs::path p = dir.path() / file;
   std::ofstream(p) << "world: " << HALLWAY_SOURCE_DIR << "/worlds/corridor70_bare.yaml\n"
                    << "start: [1.0, 0.0, 0.0]\n"
                    << "route:\n  waypoints: [[5.0, 0.0]]\n"
@@ -631,7 +627,8 @@ std::string write_scenario(const std::string& file, const std::string& localizer
 }
 
 TEST_CASE("the scenario loader reads the fusion settings, converts degrees once and rejects unknown keys") {
-  const std::string ok = write_scenario("ok.yaml",
+  const hallway::test::TempDir dir("fusion_yaml");
+  const std::string ok = write_scenario(dir, "ok.yaml",
                                         "  environment: {varsigma: 0.7, d_m: 0.5, max_range_m: 8.0, pairing: longest}\n"
                                         "  fusion: {p: 0.2, csm_rotation_floor_deg: 0.5}\n"
                                         "  segmentation: {breakpoint_lambda_deg: 10.0, min_points: 6}\n"
@@ -652,9 +649,10 @@ TEST_CASE("the scenario loader reads the fusion settings, converts degrees once 
   CHECK(c.ransac.seed == 42u);
   CHECK(c.icp.max_iterations == 12);
   CHECK(c.icp.rotation_tolerance_rad == Approx(deg_to_rad(0.01)));
-  CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario("typo.yaml", "  environment: {varsigmaa: 0.7}\n")),
-                  hallway::sim::ConfigError);
-  CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario("range.yaml", "  fusion: {p: 1.5}\n")),
+  CHECK_THROWS_AS(
+      hallway::harness::load_scenario(write_scenario(dir, "typo.yaml", "  environment: {varsigmaa: 0.7}\n")),
+      hallway::sim::ConfigError);
+  CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario(dir, "range.yaml", "  fusion: {p: 1.5}\n")),
                   hallway::sim::ConfigError);
 }
 

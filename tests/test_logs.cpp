@@ -17,6 +17,7 @@
 #include "harness/log_faults.h"
 #include "harness/relation_metric.h"
 #include "localizer/pose2.h"
+#include "test_support.h"
 
 namespace {
 
@@ -42,32 +43,8 @@ std::string load_error_of(const std::string& folder) {
 }
 using hallway::localizer::wrap_angle;
 
-bool pose_near(const Pose2& a, const Pose2& b, double translation_tol_m, double rotation_tol_rad) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= translation_tol_m &&
-         std::abs(wrap_angle(a.theta - b.theta)) <= rotation_tol_rad;
-}
-
-// A scratch directory of its own per test, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name) : path_(fs::temp_directory_path() / ("hallway_test_logs_" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& file, const std::string& text) const {
-    const fs::path p = path_ / file;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using hallway::test::pose_near;
+using hallway::test::TempDir;
 
 std::string join(const std::vector<std::string>& tokens) {
   std::string s;
@@ -111,8 +88,8 @@ TEST_CASE("FLASER: every field of a 180-beam line is read", "[carmen]") {
   CHECK(s.type == CarmenMessage::kFlaser);
   REQUIRE(s.scan.ranges_m.size() == 180);
   for (int i = 0; i < 180; ++i) CHECK(s.scan.ranges_m[i] == Approx(0.5 + 0.01 * i).margin(1e-6));
-  CHECK(pose_near(s.estimate, est, 1e-9, 1e-9));
-  CHECK(pose_near(s.odom, odom, 1e-9, 1e-9));
+  CHECK_THAT(s.estimate, pose_near(est, 1e-9, 1e-9));
+  CHECK_THAT(s.odom, pose_near(odom, 1e-9, 1e-9));
   CHECK(std::abs(s.ipc_stamp_s - 976052857.337530) < 1e-6);
   CHECK(s.scan.stamp_s == s.ipc_stamp_s);
   CHECK(s.ipc_stamp_s == 976052857.337530);  // the same decimal string gives the same double
@@ -123,7 +100,7 @@ TEST_CASE("FLASER: every field of a 180-beam line is read", "[carmen]") {
   CHECK(s.scan.angle_increment_rad == Approx(deg_to_rad(1.0)).margin(1e-12));
   CHECK(s.scan.bearing(179) == Approx(deg_to_rad(89.0)).margin(1e-12));
   CHECK(s.scan.range_min_m == 0.0);
-  CHECK(pose_near(s.scan.T_base_laser, Pose2{}, 0.0, 0.0));
+  CHECK_THAT(s.scan.T_base_laser, pose_near(Pose2{}, 0.0, 0.0));
   // 0.5 ... 2.29: the maximum occurs once in 180 readings (0.56 % >= 0.1 %), so it is detected as
   // the no-return value; a lone maximum in a larger file would not be (see below).
   CHECK(log.no_return_m == Approx(2.29).margin(1e-6));
@@ -170,7 +147,7 @@ TEST_CASE("ODOM: every field is read", "[carmen]") {
       "ODOM -0.000602 0.012727 -1.570796 0.250000 -0.125000 0.500000 70.179699 bag 70.5\n", "odom.clf");
   REQUIRE(log.odoms.size() == 1);
   const auto& o = log.odoms[0];
-  CHECK(pose_near(o.pose, Pose2{-0.000602, 0.012727, -1.570796}, 1e-12, 1e-12));
+  CHECK_THAT(o.pose, pose_near(Pose2{-0.000602, 0.012727, -1.570796}, 1e-12, 1e-12));
   CHECK(o.tv_mps == 0.25);
   CHECK(o.rv_radps == -0.125);
   CHECK(o.accel_mps2 == 0.5);
@@ -324,7 +301,7 @@ TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back, the laser mount
   const CarmenLog log = hallway::harness::parse_carmen_log(text, "sensors.clf");
 
   REQUIRE(log.odoms.size() == 1);
-  CHECK(pose_near(log.odoms[0].pose, Pose2{1.0, 2.0, -0.5}, 1e-9, 1e-9));
+  CHECK_THAT(log.odoms[0].pose, pose_near(Pose2{1.0, 2.0, -0.5}, 1e-9, 1e-9));
   CHECK(log.odoms[0].tv_mps == Approx(0.3));
   CHECK(log.odoms[0].rv_radps == Approx(-0.1));
   CHECK(std::abs(log.odoms[0].ipc_stamp_s - 976052857.2) < 1e-6);
@@ -339,9 +316,9 @@ TEST_CASE("ROBOTLASER1 and ODOM written by the writer read back, the laser mount
   CHECK(s.scan.range_max_m == 20.0);
   CHECK_FALSE(s.scan.valid(0));
   CHECK(s.scan.valid(1));
-  CHECK(pose_near(s.odom, pose, 1e-6, 1e-6));
-  CHECK(pose_near(s.estimate, pose, 1e-6, 1e-6));
-  CHECK(pose_near(s.scan.T_base_laser, scan.T_base_laser, 2e-6, 2e-6));
+  CHECK_THAT(s.odom, pose_near(pose, 1e-6, 1e-6));
+  CHECK_THAT(s.estimate, pose_near(pose, 1e-6, 1e-6));
+  CHECK_THAT(s.scan.T_base_laser, pose_near(scan.T_base_laser, 2e-6, 2e-6));
   CHECK(std::abs(s.ipc_stamp_s - scan.stamp_s) < 1e-6);
   CHECK(std::abs(s.logger_stamp_s - scan.stamp_s) < 1e-6);
 }
@@ -386,15 +363,15 @@ TEST_CASE("ROBOTLASER1 laser pose gives the mount; RAWLASER takes the latest ODO
   CHECK(log.scans[0].scan.angle_increment_rad == 0.5);
   CHECK_FALSE(log.scans[0].scan.valid(2));
   CHECK(log.scans[1].has_odom);
-  CHECK(pose_near(log.scans[1].odom, Pose2{1, 2, 0.5}, 0.0, 0.0));
+  CHECK_THAT(log.scans[1].odom, pose_near(Pose2{1, 2, 0.5}, 0.0, 0.0));
   CHECK(log.scans[1].ipc_stamp_s == 6.0);
   CHECK(log.scans[1].scan.valid(2));
   // ROBOTLASER1 with maximum_range 0: not stated, so the detected value applies to it: the
   // largest reading of the unstated scans (2.0), 1 of 2 readings.
   CHECK(log.scans[2].type == CarmenMessage::kRobotLaser1);
   CHECK(log.scans[2].scan.range_max_m == 2.0);
-  CHECK(pose_near(log.scans[2].scan.T_base_laser, Pose2{0.2, 0.0, 0.0}, 1e-12, 1e-12));
-  CHECK(pose_near(log.scans[2].odom, Pose2{1, 0, 0}, 0.0, 0.0));
+  CHECK_THAT(log.scans[2].scan.T_base_laser, pose_near(Pose2{0.2, 0.0, 0.0}, 1e-12, 1e-12));
+  CHECK_THAT(log.scans[2].odom, pose_near(Pose2{1, 0, 0}, 0.0, 0.0));
 }
 
 TEST_CASE("relation metric returns a constant per-step error", "[metric]") {
@@ -478,43 +455,44 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
   dir.write("toy.keyframes.txt",
             "# header 1\n# header 2\n"
             "976052857.337536 1 5 6 0.5 5 6 0.5\n");
-  const auto d = hallway::harness::load_dataset(dir.path() + "/");
-  CHECK(d.name == "hallway_test_logs_dataset_ok");
+  const auto d = hallway::harness::load_dataset(dir.path().string() + "/");
+  CHECK(d.name == dir.path().filename().string());  // the folder's name, the trailing "/" aside
+  CHECK(d.name.rfind("hallway_test_dataset_ok_", 0) == 0);
   CHECK(d.log.scans.size() == 3);
   REQUIRE(d.relations.size() == 2);
   CHECK(d.relations[0].from_scan == 0);
   CHECK(d.relations[0].to_scan == 1);
-  CHECK(pose_near(d.relations[0].T_from_to, Pose2{1.0, 0.0, 0.1}, 0.0, 0.0));
+  CHECK_THAT(d.relations[0].T_from_to, pose_near(Pose2{1.0, 0.0, 0.1}, 0.0, 0.0));
   CHECK(d.relations[1].from_scan == 2);
   CHECK(d.relations[1].to_scan == 0);
   REQUIRE(d.keyframes.size() == 1);
   CHECK(d.keyframes[0].scan_index == 1);
   CHECK(d.keyframes[0].line == 3);
-  CHECK(pose_near(d.keyframes[0].pose, Pose2{5, 6, 0.5}, 0.0, 0.0));
+  CHECK_THAT(d.keyframes[0].pose, pose_near(Pose2{5, 6, 0.5}, 0.0, 0.0));
   const auto m =
       hallway::harness::relation_metric({d.log.scans[0].odom, d.log.scans[1].odom, d.log.scans[2].odom}, d.relations);
   CHECK(m.translation_errors_m[0] == Approx(0.0).margin(1e-12));
   CHECK(m.rotation_errors_deg[0] == Approx(hallway::localizer::rad_to_deg(0.1)));
 
-  const auto message_of = [&]() { return load_error_of(dir.path()); };
+  const auto message_of = [&]() { return load_error_of(dir.path().string()); };
   // The close pair (6 µs apart) with a stamp between them: neither within 1 µs -> no match.
   dir.write("toy.relations", "976052857.337530 976052857.337533 1 0 0 0 0 0\n");
-  CHECK(message_of() == dir.path() +
+  CHECK(message_of() == dir.path().string() +
                             "/toy.relations:1: timestamp2 976052857.337533 matches no "
                             "scan of the log");
   dir.write("toy.relations", "1 2 3\n");
-  CHECK(message_of() == dir.path() + "/toy.relations:1: expects 8 fields (t1 t2 x y z roll pitch yaw), got 3");
+  CHECK(message_of() == dir.path().string() + "/toy.relations:1: expects 8 fields (t1 t2 x y z roll pitch yaw), got 3");
   dir.write("toy.relations", "976052857.337530 976052857.337536 1.0 0.0 0 0 0 0.1\n");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 2 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() == dir.path() + "/toy.keyframes.txt:3: scan_index 2 but the stamp is that of scan 1");
+  CHECK(message_of() == dir.path().string() + "/toy.keyframes.txt:3: scan_index 2 but the stamp is that of scan 1");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 x 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() == dir.path() + "/toy.keyframes.txt:3: field 2 is not a non-negative integer: 'x'");
+  CHECK(message_of() == dir.path().string() + "/toy.keyframes.txt:3: field 2 is not a non-negative integer: 'x'");
   dir.write("other.relations", "");
-  CHECK(message_of() == dir.path() + ": more than one *.relations file: other.relations toy.relations");
-  fs::remove(fs::path(dir.path()) / "other.relations");
-  fs::remove(fs::path(dir.path()) / "toy.clf");
-  CHECK(message_of() == dir.path() + ": no *.clf file");
-  CHECK_THROWS_WITH(hallway::harness::load_dataset(dir.path() + "/nope"),
+  CHECK(message_of() == dir.path().string() + ": more than one *.relations file: other.relations toy.relations");
+  fs::remove(dir.path() / "other.relations");
+  fs::remove(dir.path() / "toy.clf");
+  CHECK(message_of() == dir.path().string() + ": no *.clf file");
+  CHECK_THROWS_WITH(hallway::harness::load_dataset(dir.path().string() + "/nope"),
                     Catch::Contains("nope: no such dataset folder"));
 }
 
@@ -536,10 +514,10 @@ TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
   CHECK(std::abs(first.ipc_stamp_s - 70.289900) < 1e-6);
   CHECK(first.scan.ranges_m.size() == 180);
   CHECK(first.scan.ranges_m[0] == Approx(46.56).margin(1e-5));
-  CHECK(pose_near(first.odom, Pose2{-0.000602, 0.012727, -1.570796}, 1e-9, 1e-9));
+  CHECK_THAT(first.odom, pose_near(Pose2{-0.000602, 0.012727, -1.570796}, 1e-9, 1e-9));
   CHECK(std::abs(d.log.scans.back().ipc_stamp_s - 1435.809999) < 1e-6);
   // The first keyframe's raw odometry (README: about (-0.14, -0.90, -2.05)).
-  CHECK(pose_near(d.log.scans[136].odom, Pose2{-0.14, -0.90, -2.05}, 0.01, 0.01));
+  CHECK_THAT(d.log.scans[136].odom, pose_near(Pose2{-0.14, -0.90, -2.05}, 0.01, 0.01));
 }
 
 TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
@@ -613,16 +591,16 @@ TEST_CASE("a stamp matches the only scan within half a unit of its last written 
                            flaser_line(180, {}, {1, 0, 0}, "976052857.337536") + "\n" +
                            flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n");
   dir.write("toy.keyframes.txt", "# h\n# h\n976052858.0 2 5 6 0.5 5 6 0.5\n");  // 1 decimal, exact
-  const auto message_of = [&]() { return load_error_of(dir.path()); };
+  const auto message_of = [&]() { return load_error_of(dir.path().string()); };
   // 5 decimals: ±5 µs; .337536 is 4 µs away, .337530 10 µs.
   dir.write("toy.relations", "976052857.33754 976052858.00000 1 0 0 0 0 0\n");
-  const auto d = hallway::harness::load_dataset(dir.path());
+  const auto d = hallway::harness::load_dataset(dir.path().string());
   REQUIRE(d.relations.size() == 1);
   CHECK(d.relations[0].from_scan == 1);
   CHECK(d.relations[0].to_scan == 2);
   // 4 decimals: ±50 µs holds both scans of the close pair: two matches, exit 2 naming the line.
   dir.write("toy.relations", "976052857.3375 976052858.00000 1 0 0 0 0 0\n");
-  CHECK(message_of() == dir.path() +
+  CHECK(message_of() == dir.path().string() +
                             "/toy.relations:1: timestamp1 976052857.3375 matches 2 scans of the log within "
                             "5e-05 s; write more decimals");
   // 6 decimals: the stated 1 µs tolerance; 3 µs from either scan is none.
@@ -633,15 +611,15 @@ TEST_CASE("a stamp matches the only scan within half a unit of its last written 
 TEST_CASE("ACES relations and keyframes rounded to 5 decimals resolve to the same scans", "[dataset][real]") {
   const std::string aces = kSourceDir + "/../shared/datasets/aces";
   TempDir dir("dataset_aces_5_decimals");
-  fs::create_symlink(fs::absolute(aces + "/aces.clf"), fs::path(dir.path()) / "aces.clf");
+  fs::create_symlink(fs::absolute(aces + "/aces.clf"), dir.path() / "aces.clf");
   const std::string relations = read_text(aces + "/aces.relations");
   const std::string keyframes = read_text(aces + "/aces.keyframes.txt");
   dir.write("aces.relations", rounded_to_5_decimals(relations, 2));
   dir.write("aces.keyframes.txt", rounded_to_5_decimals(keyframes, 1));
-  REQUIRE(read_text(dir.path() + "/aces.relations") != relations);  // the copy did lose digits
+  REQUIRE(read_text(dir.path().string() + "/aces.relations") != relations);  // the copy did lose digits
 
   const auto original = hallway::harness::load_dataset(aces);
-  const auto rounded = hallway::harness::load_dataset(dir.path());
+  const auto rounded = hallway::harness::load_dataset(dir.path().string());
   REQUIRE(rounded.relations.size() == original.relations.size());
   for (std::size_t i = 0; i < original.relations.size(); ++i) {
     INFO("relation " << i);
@@ -680,7 +658,7 @@ TEST_CASE("no fault: the faulted log is the log", "[faults][real]") {
   const auto f = apply_log_faults(aces_log(), 136, Pose2{1, 2, 0.5}, none);
   CHECK(same_readings(f.log, aces_log()));
   CHECK(f.start_scan == 136);
-  CHECK(pose_near(f.T_map_start, Pose2{1, 2, 0.5}, 0.0, 0.0));
+  CHECK_THAT(f.T_map_start, pose_near(Pose2{1, 2, 0.5}, 0.0, 0.0));
   REQUIRE(f.source_scan.size() == aces_log().scans.size());
   CHECK(f.source_scan.back() == aces_log().scans.size() - 1);
 }
@@ -760,7 +738,7 @@ TEST_CASE("every N keeps the start scan and every N-th after it, each with its o
     const std::size_t source = i < 136 ? i : 136 + 4 * (i - 136);
     REQUIRE(f.source_scan[i] == source);
     CHECK(f.log.scans[i].scan_index == i);
-    CHECK(pose_near(f.log.scans[i].odom, log.scans[source].odom, 0.0, 0.0));
+    CHECK_THAT(f.log.scans[i].odom, pose_near(log.scans[source].odom, 0.0, 0.0));
     CHECK(f.log.scans[i].ipc_stamp_s == log.scans[source].ipc_stamp_s);
   }
   const auto index = hallway::harness::faulted_index(f, log.scans.size());
@@ -783,16 +761,16 @@ TEST_CASE("odometry bias scales every increment's translation and rotation by 1 
   LogFaults faults;
   faults.odometry_bias = 0.05;
   const auto f = apply_log_faults(log, 0, {}, faults);
-  CHECK(pose_near(f.log.scans[0].odom, log.scans[0].odom, 0.0, 0.0));  // the first pose stays
+  CHECK_THAT(f.log.scans[0].odom, pose_near(log.scans[0].odom, 0.0, 0.0));  // the first pose stays
   for (std::size_t i = 1; i < 20; ++i) {
     if (i == 7 || i == 8) continue;
     INFO("scan " << i);
     const Pose2 d = hallway::localizer::between(f.log.scans[i - 1].odom, f.log.scans[i].odom);
-    CHECK(pose_near(d, Pose2{0.105, 0.0, i <= 10 ? 0.0 : 0.021}, 1e-12, 1e-12));
+    CHECK_THAT(d, pose_near(Pose2{0.105, 0.0, i <= 10 ? 0.0 : 0.021}, 1e-12, 1e-12));
   }
   // Across the scan without odometry: two increments, each scaled.
   const Pose2 d = hallway::localizer::between(f.log.scans[6].odom, f.log.scans[8].odom);
-  CHECK(pose_near(d, Pose2{0.21, 0.0, 0.0}, 1e-12, 1e-12));
+  CHECK_THAT(d, pose_near(Pose2{0.21, 0.0, 0.0}, 1e-12, 1e-12));
 }
 
 TEST_CASE("the start offset composes with the start pose in the robot frame", "[faults]") {
@@ -802,7 +780,7 @@ TEST_CASE("the start offset composes with the start pose in the robot frame", "[
   faults.start_offset = {0.3, -0.3, deg_to_rad(5.0)};
   const auto f = apply_log_faults(log, 1, Pose2{1.0, 2.0, kPi / 2}, faults);
   // Facing +y: forward 0.3 is +y, right 0.3 is +x.
-  CHECK(pose_near(f.T_map_start, Pose2{1.3, 2.3, kPi / 2 + deg_to_rad(5.0)}, 1e-12, 1e-12));
+  CHECK_THAT(f.T_map_start, pose_near(Pose2{1.3, 2.3, kPi / 2 + deg_to_rad(5.0)}, 1e-12, 1e-12));
   CHECK(f.start_scan == 1);
 }
 
@@ -813,7 +791,7 @@ TEST_CASE("nan and inf in a log line are malformed: exit 2 naming file and line,
   for (const std::string& bad : {flaser_line(180, {}, {0, 0, 0}, "nan"), flaser_line(180, {}, {0, 0, 0}, "inf")}) {
     dir.write("toy.clf", good + "\n" + bad + "\n");
     try {
-      hallway::harness::read_carmen_log(dir.path() + "/toy.clf");
+      hallway::harness::read_carmen_log(dir.path().string() + "/toy.clf");
       FAIL("no error");
     } catch (const LogError& e) {
       INFO(e.what());
@@ -822,7 +800,7 @@ TEST_CASE("nan and inf in a log line are malformed: exit 2 naming file and line,
     }
     CarmenReaderConfig skip;
     skip.skip_bad_lines = true;
-    const CarmenLog log = hallway::harness::read_carmen_log(dir.path() + "/toy.clf", skip);
+    const CarmenLog log = hallway::harness::read_carmen_log(dir.path().string() + "/toy.clf", skip);
     CHECK(log.scans.size() == 1);
     CHECK(log.skipped_lines == 1);
   }
@@ -835,7 +813,7 @@ TEST_CASE("a nan or inf pose in a keyframes file is exit 2 naming file, line and
   dir.write("toy.relations", "976052857.337530 976052858.000000 1 0 0 0 0 0\n");
   for (const char* bad : {"nan", "inf"}) {
     dir.write("toy.keyframes.txt", std::string("# h\n# h\n976052858.0 1 ") + bad + " 6 0.5 5 6 0.5\n");
-    const std::string message = load_error_of(dir.path());
+    const std::string message = load_error_of(dir.path().string());
     INFO(message);
     CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);
     CHECK(message.find("not finite") != std::string::npos);
@@ -849,16 +827,16 @@ TEST_CASE("keyframes out of log order are refused naming the line; a log with no
                            flaser_line(180, {}, {2, 0, 0}, "976052859.000000") + "\n");
   dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
   dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052859.0 2 2 0 0 2 0 0\n976052858.0 1 1 0 0 1 0 0\n");
-  std::string message = load_error_of(dir.path());
+  std::string message = load_error_of(dir.path().string());
   INFO(message);
   CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);
   CHECK(message.find("does not increase") != std::string::npos);
   // The same keyframe twice is refused the same way.
   dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052857.0 0 0 0 0 0 0 0\n");
-  CHECK(load_error_of(dir.path()).find("toy.keyframes.txt:2") != std::string::npos);
+  CHECK(load_error_of(dir.path().string()).find("toy.keyframes.txt:2") != std::string::npos);
   // A .clf of binary garbage is reported against the log, not against the relations.
   dir.write("toy.clf", std::string("\x01\x02\xff\xfe garbage \x7f\n", 15));
-  message = load_error_of(dir.path());
+  message = load_error_of(dir.path().string());
   CHECK(message.find("toy.clf") != std::string::npos);
   CHECK(message.find("toy.relations") == std::string::npos);
 }
@@ -894,7 +872,7 @@ TEST_CASE("a keyframe beyond ±10000 m and a log without a single return are ref
                            flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n");
   dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
   dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1000000 0 0 1 0 0\n");
-  std::string message = load_error_of(dir.path());
+  std::string message = load_error_of(dir.path().string());
   INFO(message);
   CHECK(message.find("toy.keyframes.txt:2") != std::string::npos);
   CHECK(message.find("10000 m") != std::string::npos);
@@ -907,7 +885,7 @@ TEST_CASE("a keyframe beyond ±10000 m and a log without a single return are ref
   const std::string zeros1 = zeros("0", "976052857.000000"), zeros2 = zeros("1", "976052858.000000");
   dir.write("toy.clf", zeros1 + "\n" + zeros2 + "\n");
   dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1 0 0 1 0 0\n");
-  message = load_error_of(dir.path());
+  message = load_error_of(dir.path().string());
   CHECK(message.find("toy.clf") != std::string::npos);
   CHECK(message.find("no reading in the file is a return") != std::string::npos);
 }

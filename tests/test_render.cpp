@@ -47,7 +47,7 @@ TEST_CASE("nice tick steps are 1, 2 or 5 times a power of ten") {
 }
 
 TEST_CASE("trajectory pixels have the series, map and background colours at layout positions") {
-  TempDir dir;
+  const TempDir dir("render");
   const TrajectoryFigure fig = office_figure();
   const FigureOptions opt;
   const std::string path = dir.file("office.png");
@@ -77,7 +77,7 @@ TEST_CASE("trajectory pixels have the series, map and background colours at layo
 }
 
 TEST_CASE("a 70 m x 2 m corridor is letterboxed, keeps equal scale and shows its axes") {
-  TempDir dir;
+  const TempDir dir("render");
   TrajectoryFigure fig;
   fig.map = room_map(70.0, 2.0, 0.05, 2, 0);
   fig.lines.push_back({"ground truth", kGreen, {{1.0, 1.0}, {69.0, 1.0}}, 3.0f});
@@ -97,7 +97,7 @@ TEST_CASE("a 70 m x 2 m corridor is letterboxed, keeps equal scale and shows its
 }
 
 TEST_CASE("panels share the width and each draws its own lines") {
-  TempDir dir;
+  const TempDir dir("render");
   std::vector<TrajectoryFigure> panels(3, office_figure());
   panels[1].lines[0].color = kGreen;
   FigureOptions opt;
@@ -117,7 +117,7 @@ TEST_CASE("panels share the width and each draws its own lines") {
 }
 
 TEST_CASE("a plot's known maximum reaches the row the layout predicts; labels are drawn") {
-  TempDir dir;
+  const TempDir dir("render");
   PlotFigure fig;
   fig.title = "translation error";
   fig.x_label = "pose index";
@@ -152,7 +152,7 @@ TEST_CASE("a plot's known maximum reaches the row the layout predicts; labels ar
 }
 
 TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
-  TempDir dir;
+  const TempDir dir("render");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::vector<Series>> cases = {
       {},
@@ -178,7 +178,7 @@ TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
 }
 
 TEST_CASE("a single point of a plot is drawn as a dot") {
-  TempDir dir;
+  const TempDir dir("render");
   PlotFigure fig;
   fig.series.push_back({"one", kRed, {3.0}, {2.0}});
   const FigureOptions opt;
@@ -189,7 +189,7 @@ TEST_CASE("a single point of a plot is drawn as a dot") {
 }
 
 TEST_CASE("strip cells are coloured where flags are set") {
-  TempDir dir;
+  const TempDir dir("render");
   StripFigure fig;
   fig.title = "long straight";
   fig.x_label = "pose index";
@@ -214,7 +214,7 @@ TEST_CASE("strip cells are coloured where flags are set") {
 }
 
 TEST_CASE("the same input gives byte-identical PNGs") {
-  TempDir dir;
+  const TempDir dir("render");
   const TrajectoryFigure fig = office_figure();
   REQUIRE(write_trajectory_png(fig, FigureOptions{}, dir.file("a.png")).ok);
   REQUIRE(write_trajectory_png(fig, FigureOptions{}, dir.file("b.png")).ok);
@@ -225,8 +225,8 @@ TEST_CASE("the same input gives byte-identical PNGs") {
 }
 
 TEST_CASE("failures come back in the result, naming the path") {
-  TempDir dir;
-  const std::string bad = (dir.path / "no_such_dir" / "fig.png").string();
+  const TempDir dir("render");
+  const std::string bad = (dir.path() / "no_such_dir" / "fig.png").string();
   const RenderResult r = write_trajectory_png(office_figure(), FigureOptions{}, bad);
   CHECK_FALSE(r.ok);
   CHECK(r.error.find(bad) != std::string::npos);
@@ -248,7 +248,7 @@ TEST_CASE("failures come back in the result, naming the path") {
 }
 
 TEST_CASE("empty figures, zero-size maps and far-away points still render") {
-  TempDir dir;
+  const TempDir dir("render");
   CHECK(write_trajectory_png(TrajectoryFigure{}, FigureOptions{}, dir.file("empty.png")).ok);
   CHECK(write_strip_png(StripFigure{}, FigureOptions{}, dir.file("strip.png")).ok);
 

@@ -54,7 +54,7 @@ int pixels_near(const cv::Mat& img, const PixelRect& r, Color c, int tol) {
 }  // namespace
 
 TEST_CASE("an estimate line stays visible on top of a keyframe dot where they cross") {
-  TempDir dir;
+  const TempDir dir("render");
   TrajectoryFigure fig;
   fig.map = room_map(40.0, 30.0, 0.1, 5, 0);
   fig.lines.push_back({"csm", kBlue, {{5.0, 10.0}, {35.0, 10.0}}, 2.0f});
@@ -71,7 +71,7 @@ TEST_CASE("an estimate line stays visible on top of a keyframe dot where they cr
 }
 
 TEST_CASE("the legend has an entry for map keyframes whose swatch shows its colour") {
-  TempDir dir;
+  const TempDir dir("render");
   TrajectoryFigure fig;
   fig.map = room_map(40.0, 30.0, 0.1, 5, 0);
   fig.lines.push_back({"csm", kBlue, {{5.0, 10.0}, {35.0, 10.0}}, 1.8f});
@@ -98,7 +98,7 @@ TEST_CASE("the legend has an entry for map keyframes whose swatch shows its colo
 }
 
 TEST_CASE("overlapping estimates get a zoom panel below the overview that shows each colour") {
-  TempDir dir;
+  const TempDir dir("render");
   TrajectoryFigure fig = overlapping_estimates();
   // One occupied cell, [25.10, 25.15) x [2.05, 2.10) m, inside the zoom's window.
   fig.map.cells[size_t(41) * size_t(fig.map.width) + 502] = 100;
@@ -166,7 +166,7 @@ TEST_CASE("estimates apart at the overview's scale, or not compared, get no zoom
 }
 
 TEST_CASE("a figure with a zoom gives byte-identical PNGs") {
-  TempDir dir;
+  const TempDir dir("render");
   const TrajectoryFigure fig = overlapping_estimates();
   REQUIRE(write_trajectory_png(fig, FigureOptions{}, dir.file("a.png")).ok);
   REQUIRE(write_trajectory_png(fig, FigureOptions{}, dir.file("b.png")).ok);

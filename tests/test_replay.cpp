@@ -191,11 +191,11 @@ TEST_CASE("replay starts at the first keyframe in its frame and csm follows the 
   REQUIRE(run.stamps_s.size() == room.truth.size() - 2);
   REQUIRE(run.variants.size() == 2);
   // Dead reckoning starts on the keyframe's pose (map frame, not the odometry frame) and drifts.
-  CHECK(test::pose_near(run.variants[0].scans.front().estimate.pose, room.truth[2], 1e-6, 1e-6));
-  CHECK_FALSE(test::pose_near(run.variants[0].scans.back().estimate.pose, room.truth.back(), 0.1, 0.05));
+  CHECK_THAT(run.variants[0].scans.front().estimate.pose, test::pose_near(room.truth[2], 1e-6, 1e-6));
+  CHECK_THAT(run.variants[0].scans.back().estimate.pose, !test::pose_near(room.truth.back(), 0.1, 0.05));
   for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
     INFO("scan " << i + 2);
-    CHECK(test::pose_near(run.variants[1].scans[i].estimate.pose, room.truth[i + 2], 0.05, 0.02));
+    CHECK_THAT(run.variants[1].scans[i].estimate.pose, test::pose_near(room.truth[i + 2], 0.05, 0.02));
   }
 
   const harness::ReplayScore score = harness::score_replay(run, split.held_out, d.relations);
@@ -241,7 +241,7 @@ TEST_CASE("hallway replay writes the design's outputs, figures included", "[repl
   const harness::CarmenLog clf = harness::read_carmen_log((r / "csm.clf").string());
   REQUIRE(clf.scans.size() == 58);
   CHECK(clf.scans.front().type == harness::CarmenMessage::kRobotLaser1);
-  CHECK(test::pose_near(clf.scans.front().odom, room.truth[2], 0.03, 0.02));
+  CHECK_THAT(clf.scans.front().odom, test::pose_near(room.truth[2], 0.03, 0.02));
   CHECK(clf.scans.front().ipc_stamp_s == 10.4);
   // Figures are redrawn from the folder's files alone.
   const auto [redraw, redraw_err] = cli({"figures", r.string()});
@@ -302,7 +302,7 @@ TEST_CASE("a log with a backward stamp: TUM files in stamp order, the CARMEN log
   const auto moved = std::find(stamps.begin(), stamps.end(), 11.05);
   REQUIRE(moved != stamps.end());
   CHECK(moved - stamps.begin() == 4);  // scans 2..5, then scan 7 (11.05 s), then scan 6 (11.2 s)
-  CHECK(test::pose_near(poses[std::size_t(moved - stamps.begin())], room.truth[7], 0.05, 0.02));
+  CHECK_THAT(poses[std::size_t(moved - stamps.begin())], test::pose_near(room.truth[7], 0.05, 0.02));
 
   // The CARMEN log keeps the log's file order, and says so; the mount is zero, and it says that too.
   const std::string estimate = test::read_file((r / "csm.clf").string());
@@ -312,7 +312,7 @@ TEST_CASE("a log with a backward stamp: TUM files in stamp order, the CARMEN log
   REQUIRE(csm.scans.size() == 58);
   CHECK(csm.backward_stamps == 1);
   CHECK(csm.scans[5].ipc_stamp_s == 11.05);
-  for (const harness::CarmenScan& s : csm.scans) CHECK(test::pose_near(s.scan.T_base_laser, Pose2{}, 1e-9, 1e-9));
+  for (const harness::CarmenScan& s : csm.scans) CHECK_THAT(s.scan.T_base_laser, test::pose_near(Pose2{}, 1e-9, 1e-9));
 
   // relations_scored.relations: the input's relations the replay scored (all but the one reaching
   // scan 0, before the first keyframe), in the input's format and order.
@@ -328,7 +328,7 @@ TEST_CASE("a log with a backward stamp: TUM files in stamp order, the CARMEN log
     INFO("relation " << i);
     CHECK(scored[i].stamp1_s == expected[i].stamp1_s);
     CHECK(scored[i].stamp2_s == expected[i].stamp2_s);
-    CHECK(test::pose_near(scored[i].T_1_2, expected[i].T_1_2, 0.0, 0.0));
+    CHECK_THAT(scored[i].T_1_2, test::pose_near(expected[i].T_1_2, 0.0, 0.0));
   }
   CHECK_THAT(test::read_file((r / "metrics.json").string()),
              Catch::Contains("\"relations_scored\": " + std::to_string(scored.size())));
@@ -405,8 +405,8 @@ TEST_CASE("keyframe protocol: queries from odd keyframes, prediction and csm row
   REQUIRE(queries.size() == room.keyframes / 2);
   // pred = C(k-1) ⊕ (O(k-1)⁻¹ ⊕ O(k)): the odometry drift between two keyframes only.
   CHECK(queries.front().keyframe == 1);
-  CHECK(test::pose_near(queries.front().predicted, queries.front().reference, 0.02, 0.01));
-  CHECK_FALSE(test::pose_near(queries.front().predicted, queries.front().reference, 1e-4, 1e-4));
+  CHECK_THAT(queries.front().predicted, test::pose_near(queries.front().reference, 0.02, 0.01));
+  CHECK_THAT(queries.front().predicted, !test::pose_near(queries.front().reference, 1e-4, 1e-4));
 
   harness::KeyframeBenchConfig config;
   config.matchers = {"csm", "icp"};

@@ -165,14 +165,14 @@ TEST_CASE("noise-free drive: 10 m straight and a full turn end within 1 cm and 0
   SECTION("straight") {
     c.commands = {{20.0, 0.5, 0.0}, {2.0, 0.0, 0.0}};
     const auto [truth, odom] = drive(open, c, 1);
-    CHECK(test::pose_near(truth, {-10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
-    CHECK(test::pose_near(odom, {10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
+    CHECK_THAT(truth, test::pose_near({-10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
+    CHECK_THAT(odom, test::pose_near({10.0, 0.0, 0.0}, 0.01, deg_to_rad(0.5)));
   }
   SECTION("turn in place") {
     c.commands = {{8.0, 0.0, localizer::kPi / 4.0}, {2.0, 0.0, 0.0}};
     const auto [truth, odom] = drive(open, c, 1);
-    CHECK(test::pose_near(truth, c.start, 0.01, deg_to_rad(0.5)));
-    CHECK(test::pose_near(odom, {}, 0.01, deg_to_rad(0.5)));
+    CHECK_THAT(truth, test::pose_near(c.start, 0.01, deg_to_rad(0.5)));
+    CHECK_THAT(odom, test::pose_near({}, 0.01, deg_to_rad(0.5)));
   }
 }
 

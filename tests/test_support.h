@@ -1,50 +1,61 @@
-// Shared helpers of the tests: pose comparison with separate tolerances, temporary folders, files.
+// Shared helpers of the tests: the pose matcher and how a pose prints, temporary folders and files
+// (temp_dir.h), source paths.
 #pragma once
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "localizer/pose2.h"
+#include "temp_dir.h"
+
+// How a pose prints in a failed assertion: x and y in m, theta in rad and deg.
+namespace Catch {
+template <>
+struct StringMaker<hallway::localizer::Pose2> {
+  static std::string convert(const hallway::localizer::Pose2& p) {
+    char text[160];
+    std::snprintf(text, sizeof text, "{x %.10g m, y %.10g m, theta %.10g rad (%.6g deg)}", p.x, p.y, p.theta,
+                  hallway::localizer::rad_to_deg(p.theta));
+    return text;
+  }
+};
+}  // namespace Catch
 
 namespace hallway::test {
 
-// True when a and b agree within tol_m in translation and tol_rad in (wrapped) rotation.
-inline bool pose_near(const localizer::Pose2& a, const localizer::Pose2& b, double tol_m, double tol_rad) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= tol_m && std::abs(localizer::wrap_angle(a.theta - b.theta)) <= tol_rad;
-}
-
-// A fresh empty folder under the system temp folder, removed when the object goes.
-class TempDir {
+// Matches a pose within tol_m of the expected one in translation (Euclidean) and within tol_rad in
+// (wrapped) rotation: CHECK_THAT(estimate, test::pose_near(truth, 0.05, deg_to_rad(0.5))). Symmetric
+// in the two poses. match() alone answers the same question where a test counts hits.
+class PoseNear : public Catch::MatcherBase<localizer::Pose2> {
  public:
-  explicit TempDir(const std::string& tag) {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("hallway_test_" + tag + "_" + std::to_string(rd()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
+  PoseNear(const localizer::Pose2& expected, double tol_m, double tol_rad)
+      : expected_(expected), tol_m_(tol_m), tol_rad_(tol_rad) {}
+
+  bool match(const localizer::Pose2& p) const override {
+    return std::hypot(p.x - expected_.x, p.y - expected_.y) <= tol_m_ &&
+           std::abs(localizer::wrap_angle(p.theta - expected_.theta)) <= tol_rad_;
   }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
+
+  std::string describe() const override {
+    // "<pose> near <expected> within ...", negated "<pose> not near <expected> within ...".
+    char text[160];
+    std::snprintf(text, sizeof text, " within %.6g m and %.6g rad (%.6g deg)", tol_m_, tol_rad_,
+                  localizer::rad_to_deg(tol_rad_));
+    return "near " + Catch::StringMaker<localizer::Pose2>::convert(expected_) + text;
   }
-  const std::filesystem::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
 
  private:
-  std::filesystem::path path_;
+  localizer::Pose2 expected_;
+  double tol_m_;
+  double tol_rad_;
 };
 
-inline void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+inline PoseNear pose_near(const localizer::Pose2& expected, double tol_m, double tol_rad) {
+  return PoseNear(expected, tol_m, tol_rad);
 }
 
 inline std::string source_path(const std::string& relative) { return std::string(HALLWAY_SOURCE_DIR) + "/" + relative; }

@@ -193,9 +193,9 @@ TEST_CASE("refinement puts 95 % of sub-cell truths near corners within 1 cm and 
       INFO(name << " case " << k << " truth " << truth.x << "," << truth.y << "," << truth.theta << " refined "
                 << r.pose.x << "," << r.pose.y << "," << r.pose.theta);
       REQUIRE(r.ok);
-      lattice_off += !test::pose_near(r.lattice_pose, truth, 0.01, deg_to_rad(0.1));
-      within += test::pose_near(r.pose, truth, 0.01, deg_to_rad(0.1));
-      CHECK(test::pose_near(r.pose, truth, 0.02, deg_to_rad(0.2)));
+      lattice_off += !test::pose_near(truth, 0.01, deg_to_rad(0.1)).match(r.lattice_pose);
+      within += test::pose_near(truth, 0.01, deg_to_rad(0.1)).match(r.pose);
+      CHECK_THAT(r.pose, test::pose_near(truth, 0.02, deg_to_rad(0.2)));
       ++cases;
     }
     CHECK(cases == 40);
@@ -248,10 +248,10 @@ TEST_CASE("a variant started 1 m and 20 deg off near a corner is lost, widens it
       const auto e = loc->update(w.scan(truth), {0.02 * k, 0.0, 0.0});
       lost += e.state == localizer::TrackState::kLost;
       if (recovered_at < 0 && e.state == localizer::TrackState::kTracking &&
-          test::pose_near(e.pose, truth, 0.1, deg_to_rad(1.0)))
+          test::pose_near(truth, 0.1, deg_to_rad(1.0)).match(e.pose))
         recovered_at = k;
       if (recovered_at >= 0 && k > recovered_at + 20) {
-        CHECK(test::pose_near(e.pose, truth, 0.1, deg_to_rad(1.0)));
+        CHECK_THAT(e.pose, test::pose_near(truth, 0.1, deg_to_rad(1.0)));
         break;
       }
     }

@@ -1,7 +1,6 @@
 // The key table (sim/yaml_keys.h) against the loaders: every row is accepted at its default, its
 // example and its range edges, refused just outside its range with the key named, and every
 // block's "allowed here:" list is exactly its rows. The fixtures hold every block of the table.
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -18,6 +17,7 @@
 #include "sim/config_error.h"
 #include "sim/world_keys.h"
 #include "sim/world_loader.h"
+#include "test_support.h"
 #include "yaml_key_fixtures.h"
 
 using namespace hallway;
@@ -59,15 +59,8 @@ Loader scenario_loader() {
 
 // One folder per process (CTest may run the test cases of this file side by side), removed at exit.
 const fs::path& temp_dir() {
-  struct Dir {
-    fs::path path;
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const Dir dir{fs::temp_directory_path() / ("hallway_key_table_test." + std::to_string(::getpid()))};
-  return dir.path;
+  static const test::TempDir dir("key_table");
+  return dir.path();
 }
 
 std::string write_temp(const std::string& name, const YAML::Node& root) {
