@@ -48,7 +48,7 @@ target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_F
 add_dependencies(test_harness external_csm)
 
 hallway_test(test_localizer SLOW
-  SOURCES test_localizer.cpp
+  SOURCES test_localizer.cpp test_pose2.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_fusion SLOW
