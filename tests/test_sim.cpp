@@ -1,9 +1,12 @@
 // The simulator: lidar geometry and noise (eq 6), drive and odometry, path tracking, determinism.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <numeric>
+#include <vector>
 
 #include "harness/scenario.h"
 #include "localizer/geometry.h"
@@ -243,6 +246,79 @@ TEST_CASE("the simulator is deterministic: same seed same readings, another seed
   };
   CHECK(hash_run(3) == hash_run(3));
   CHECK(hash_run(3) != hash_run(4));
+}
+
+namespace {
+
+// FNV-1a, 64 bits, over the exact bytes of the values mixed in.
+class Fnv1a64 {
+ public:
+  template <typename T>
+  void mix(T v) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (const unsigned char b : bytes) h_ = (h_ ^ b) * 1099511628211ull;
+  }
+  void mix(const Pose2& p) { mix(p.x), mix(p.y), mix(p.theta); }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
+
+// The hash of the flagship's (scenarios/corridor70.yaml) first `scans` lidar readings for seed: of
+// each, the stamp, the ground-truth pose, the odometry pose (doubles) and every range (floats).
+std::uint64_t flagship_readings_hash(std::uint64_t seed, std::size_t scans) {
+  const harness::Scenario sc = harness::load_scenario(test::source_path("scenarios/corridor70.yaml"));
+  sim::Simulation s(sc.world, sc.sim, seed);
+  sim::Reading r;
+  Fnv1a64 h;
+  std::size_t n = 0;
+  while (n < scans && s.next(r)) {
+    if (r.kind != sim::Reading::Kind::kScan) continue;
+    ++n;
+    h.mix(r.stamp_s);
+    h.mix(r.truth);
+    h.mix(r.odom);
+    if (!r.scan) FAIL("scan reading " << n << " without its scan");
+    for (const float v : r.scan->ranges_m) h.mix(v);
+  }
+  REQUIRE(n == scans);
+  return h.value();
+}
+
+}  // namespace
+
+// Golden values, as Box2D's determinism test keeps them: the simulator's readings must not change
+// unnoticed. They are the hashes of the Release build (the flags of CMakeLists.txt, x86-64) with
+// Debian 12's Box2D 2.4.1 and glibc's libm, the same with g++ 12.2 and with clang 14.0.6 (checked
+// on 2026-12-17). Other flags (-ffast-math, -march=native with FMA contraction), another libm or
+// another compiler may round differently: where __GNUC__ is not defined (neither g++ nor clang)
+// the test only checks that two runs in one process hash equal.
+// To update them deliberately: a change to sim/ (or to the flagship scenario or its world) that
+// changes readings updates these constants in the same commit, saying why in its message; the new
+// values are in this test's failure message (`tests/test_sim "[golden]"` in a Release build).
+TEST_CASE("the flagship's first 1000 lidar readings hash to the committed golden values per seed",
+          "[sim][determinism][golden]") {
+  constexpr std::size_t kScans = 1000;
+  struct Golden {
+    std::uint64_t seed;
+    std::uint64_t hash;
+  };
+  std::vector<std::uint64_t> hashes;
+  for (const Golden& g : {Golden{1, 0x0627a030647597b0ull}, Golden{2, 0x5250a4e7e58edbedull}}) {
+    const std::uint64_t hash = flagship_readings_hash(g.seed, kScans);
+    hashes.push_back(hash);
+    char hex[32];
+    std::snprintf(hex, sizeof hex, "0x%016llxull", static_cast<unsigned long long>(hash));
+    INFO("seed " << g.seed << ": hash " << hex);
+#if defined(__GNUC__)  // g++ and clang
+    CHECK(hash == g.hash);
+#else
+    CHECK(flagship_readings_hash(g.seed, kScans) == hash);
+#endif
+  }
+  CHECK(hashes[0] != hashes[1]);  // the seed reaches the readings
 }
 
 TEST_CASE("a map_server world becomes static geometry the lidar sees where the map has walls", "[sim][world]") {
