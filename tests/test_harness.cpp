@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -169,6 +171,72 @@ TEST_CASE("a run writes the design's files; same seed gives byte-identical outpu
   CHECK(test::read_file((a / "odometry.tum").string()) != test::read_file((c / "odometry.tum").string()));
   CHECK(test::read_file((a / "csm.tum").string()) != test::read_file((c / "csm.tum").string()));
   CHECK(test::read_file((a / "sensors.clf").string()) != test::read_file((c / "sensors.clf").string()));
+}
+
+namespace {
+
+// metrics.json without its wall-clock figures (the variants' mean_ms_per_scan and
+// median_ms_per_scan, a seed's simulation wall_s and source_wall_s): the rest is deterministic.
+nlohmann::json without_wall_clock(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json kept = nlohmann::json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string& key = it.key();
+      const bool timed = (key.size() >= 12 && key.compare(key.size() - 12, 12, "_ms_per_scan") == 0) ||
+                         (key.size() >= 6 && key.compare(key.size() - 6, 6, "wall_s") == 0);
+      if (!timed) kept[key] = without_wall_clock(it.value());
+    }
+    return kept;
+  }
+  if (j.is_array())
+    for (auto& e : j) e = without_wall_clock(e);
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("two hallway processes with the same seed write byte-identical trajectories and per-scan tables",
+          "[harness][determinism]") {
+  test::TempDir dir("determinism_processes");
+  const std::string sc = short_scenario(dir, "det2");
+  // The binary itself, once per process: nothing a process holds (a cache, a static, the heap's
+  // layout) can carry over from one run to the other, as it could with cli() in one process.
+  auto run = [&](const std::string& tag) {
+    const fs::path out = dir.path() / tag;
+    const std::string command = "\"" + std::string(HALLWAY_BINARY) + "\" run \"" + sc + "\" --out \"" + out.string() +
+                                "\" --seed 5 --no-figures --jobs 1 > \"" + dir.file(tag + ".log") + "\" 2>&1";
+    const int status = std::system(command.c_str());
+    INFO(command << "\n" << test::read_file(dir.file(tag + ".log")));
+    REQUIRE(status == 0);
+    return out / "det2";
+  };
+  const fs::path a = run("a"), b = run("b");
+  for (const char* f : {"per_scan.csv", "ground_truth.tum", "odometry.tum", "csm.tum", "sensors.clf"}) {
+    INFO(f);
+    const std::string ta = test::read_file((a / f).string());
+    CHECK(ta.size() > 100);
+    CHECK(ta == test::read_file((b / f).string()));
+  }
+  // Every other file but the wall-clock ones (timing.csv, report.md's "ms" and metrics.json's times).
+  std::size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    const std::string name = e.path().filename().string();
+    if (name == "timing.csv" || name == "report.md" || name == "metrics.json") continue;
+    INFO(name);
+    REQUIRE(fs::exists(b / name));
+    CHECK(test::read_file(e.path().string()) == test::read_file((b / name).string()));
+    ++compared;
+  }
+  CHECK(compared >= 5);
+  const nlohmann::json ma = nlohmann::json::parse(test::read_file((a / "metrics.json").string()));
+  const nlohmann::json mb = nlohmann::json::parse(test::read_file((b / "metrics.json").string()));
+  const nlohmann::json da = without_wall_clock(ma), db = without_wall_clock(mb);
+  CHECK(da.dump(1) == db.dump(1));
+  // The mask took the times and nothing else: they were there, and the scores still are.
+  CHECK(ma.dump().find("median_ms_per_scan") != std::string::npos);
+  CHECK(da.dump().find("_ms_per_scan") == std::string::npos);
+  CHECK(da.dump().find("wall_s") == std::string::npos);
+  CHECK(da.dump().find("rmse_translation_m") != std::string::npos);
 }
 
 TEST_CASE("sensors.clf reads as CARMEN readers read it: PARAM block, laser pose = robot pose + mount, ODOM velocities",
