@@ -285,10 +285,8 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   CsmResult result;
   result.pose = predicted;
   const double res = field_.resolution_m;
-  if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options)) {
-    result.elapsed_ms = elapsed_ms(t0);
+  if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options))
     return result;
-  }
 
   // Window and angular step (the farthest endpoint moves about one cell per step).
   Search s(points, predicted, field_);
@@ -377,9 +375,6 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   s.rotation_ms = nullptr;
   result.covariance = covariance(points, predicted, s, best);
   if (options.profile) timings.covariance_ms = lap();
-  result.matching_rate = localizer::matching_rate(field_, points, result.pose);
-  if (options.profile) timings.matching_rate_ms = lap();
-  result.elapsed_ms = elapsed_ms(t0);
   return result;
 }
 

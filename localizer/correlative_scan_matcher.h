@@ -99,17 +99,20 @@ struct MatchOptions {
   bool profile = false;
 };
 
-// Where a match's time went (MatchOptions::profile), in ms: the scan's endpoints and the search's
-// set-up, rotating the scan to the headings searched, the branch and bound's bounds and scores (the
-// rotations excluded), the sub-cell refinement, the covariance, the matching rate.
+// Where a match's time went (MatchOptions::profile, for `hallway bench`), in ms: the scan's
+// endpoints and the search's set-up, rotating the scan to the headings searched, the branch and
+// bound's bounds and scores (the rotations excluded), the sub-cell refinement, the covariance.
 struct CsmTimings {
   double setup_ms = 0.0;
   double rotation_ms = 0.0;
   double search_ms = 0.0;
   double refinement_ms = 0.0;
   double covariance_ms = 0.0;
-  double matching_rate_ms = 0.0;
 };
+
+// What a match found. Nothing here is measured for the harness: the time per pose and the matching
+// rate (design's Table 5 figures) are measured by the run loop around and after every variant's
+// update, the same way for CSM, ICP and external localizers (harness/run/run_loop.cpp).
 
 struct CsmResult {
   bool ok = false;             // false when the scan has no valid endpoint
@@ -119,13 +122,11 @@ struct CsmResult {
   double objective = 0.0;      // score − prior penalty at lattice_pose (eq 2); = score without prior
   double prior_penalty = 0.0;  // the prior's part of objective, in score units
   bool refined = false;        // pose moved off the lattice by the refinement
-  double matching_rate = 0.0;  // endpoints within one cell of an occupied cell
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, θ), m² and rad²
   std::int64_t candidates = 0;                           // poses scored at the finest resolution
   std::int64_t bounds = 0;                               // low-resolution blocks scored
   int points = 0;                                        // endpoints used
   double angular_step_rad = 0.0;
-  double elapsed_ms = 0.0;
   CsmTimings timings;  // zero unless MatchOptions::profile
 };
 

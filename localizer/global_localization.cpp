@@ -220,7 +220,6 @@ struct ByBound {
 
 GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan,
                                   bool exhaustive) const {
-  const auto t0 = Clock::now();
   Tables& t = *tables_;
   GlobalResult result;
   const std::vector<Eigen::Vector2d> points = search_points(cloud);
@@ -230,7 +229,6 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   result.points = n;
   result.rotations = n_rot;
   if (n == 0) {
-    result.elapsed_ms = ms_since(t0);
     return result;
   }
   // Offsets of every point under every heading, as flat indices into the padded tables relative to
@@ -374,7 +372,6 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   result.unlisted_bound =
       int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score : double(threshold) * to_score;
   if (hypotheses.empty()) {
-    result.elapsed_ms = ms_since(t0);
     return result;
   }
   result.lattice_pose = result.pose = hypotheses.front().pose;
@@ -411,7 +408,6 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
   result.verdict = best < min_sum ? GlobalVerdict::kNone : rival ? GlobalVerdict::kAmbiguous : GlobalVerdict::kFound;
   result.hypotheses = std::move(hypotheses);
-  result.elapsed_ms = ms_since(t0);
   return result;
 }
 

@@ -109,7 +109,6 @@ struct GlobalResult {
   int rotations = 0;                   // headings of the lattice
   std::int64_t nodes = 0;              // bounds computed
   std::int64_t leaves = 0;             // lattice poses scored
-  double elapsed_ms = 0.0;
 };
 
 // The query's points in the base frame of scans[query]: every scan's endpoints moved by the

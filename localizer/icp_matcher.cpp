@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -18,8 +17,6 @@ int NearestOccupiedLookup::nearest_to(const Eigen::Vector2d& q) const {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 std::vector<char> surface_mask(const LikelihoodField& field) {
   const int w = field.width, h = field.height;
@@ -181,7 +178,6 @@ IcpMatcher::IcpMatcher(const LikelihoodField& field, const IcpConfig& config)
 
 IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial,
                             const Eigen::Matrix3d* prior_covariance) const {
-  const auto t0 = Clock::now();
   IcpResult result;
   result.pose = initial;
   const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
@@ -228,7 +224,6 @@ IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial,
                              .asDiagonal();
   }
   result.rmse_m = final_ne.inliers > 0 ? std::sqrt(final_ne.squared_error / final_ne.inliers) : 0.0;
-  result.elapsed_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return result;
 }
 

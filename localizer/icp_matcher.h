@@ -85,7 +85,6 @@ struct IcpResult {
   // eigenvalue capped at 1 m² (rad² for rotation, via the range scale): a degenerate direction
   // reads as unknown, not as infinitely uncertain. Plus the measurement floors.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
-  double elapsed_ms = 0.0;
 };
 
 class IcpMatcher {

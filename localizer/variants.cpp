@@ -37,7 +37,9 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
   MatchOptions options = tracker.match_options();
   options.prior_in_refinement = prior_in_refinement;
   step.result = matcher.match(scan, tracker.predicted().pose, options);
-  step.evidence = {step.result.ok, step.result.pose, step.result.score, step.result.matching_rate,
+  // The gate's matching rate, computed here for CSM as for ICP (the matcher returns only what it found).
+  const double rate = step.result.ok ? matching_rate(matcher.field(), scan, step.result.pose) : 0.0;
+  step.evidence = {step.result.ok, step.result.pose, step.result.score, rate,
                    csm_measurement_covariance(step.result.covariance, fusion)};
   return step;
 }

@@ -1,6 +1,7 @@
 // The map, the likelihood field and correlative scan matching (Algorithm 1).
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <random>
 
 #include "harness/simulate/scenario.h"
@@ -263,17 +264,18 @@ TEST_CASE("a profiled match gives the same answer, and its phases add up to at m
   localizer::MatchOptions profiled;
   profiled.profile = true;
   const auto plain = matcher.match(scan, predicted);
+  const auto t0 = std::chrono::steady_clock::now();
   const auto timed = matcher.match(scan, predicted, profiled);
+  const double outside_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   CHECK(timed.pose.x == plain.pose.x);
   CHECK(timed.pose.y == plain.pose.y);
   CHECK(timed.pose.theta == plain.pose.theta);
   const auto& t = timed.timings;
-  for (const double v : {t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms, t.matching_rate_ms})
-    CHECK(v >= 0.0);
+  for (const double v : {t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms}) CHECK(v >= 0.0);
   CHECK(t.rotation_ms > 0.0);
   CHECK(t.search_ms > 0.0);
-  CHECK(t.setup_ms + t.rotation_ms + t.search_ms + t.refinement_ms + t.covariance_ms + t.matching_rate_ms <=
-        timed.elapsed_ms + 1e-9);
+  // The phases lie inside the call (the matcher no longer reports its own total: the harness times it).
+  CHECK(t.setup_ms + t.rotation_ms + t.search_ms + t.refinement_ms + t.covariance_ms <= outside_ms + 1e-9);
   CHECK(plain.timings.search_ms == 0.0);
   CHECK(plain.timings.rotation_ms == 0.0);
 }

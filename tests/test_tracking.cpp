@@ -214,8 +214,9 @@ TEST_CASE("the gate rejects a scan from another place of the map and accepts a g
   localizer::GateConfig gate;
   const Eigen::Matrix3d P = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.02 * 0.02).asDiagonal();
   auto evidence_at = [&](const Pose2& truth, const Pose2& predicted) {
-    const auto r = matcher.match(w.scan(truth), predicted, {&P});
-    return localizer::MatchEvidence{r.ok, r.pose, r.score, r.matching_rate,
+    const auto scan = w.scan(truth);
+    const auto r = matcher.match(scan, predicted, {&P});
+    return localizer::MatchEvidence{r.ok, r.pose, r.score, localizer::matching_rate(w.field, scan, r.pose),
                                     localizer::csm_measurement_covariance(r.covariance, fusion)};
   };
   const Pose2 good{36.5, 2.2, deg_to_rad(30.0)};

@@ -16,13 +16,12 @@ class TimingMean {
     sum_.search_ms += t.search_ms;
     sum_.refinement_ms += t.refinement_ms;
     sum_.covariance_ms += t.covariance_ms;
-    sum_.matching_rate_ms += t.matching_rate_ms;
     ++count_;
   }
   localizer::CsmTimings mean() const {
     const double n = count_ > 0 ? double(count_) : 1.0;
-    return {sum_.setup_ms / n,      sum_.rotation_ms / n,   sum_.search_ms / n,
-            sum_.refinement_ms / n, sum_.covariance_ms / n, sum_.matching_rate_ms / n};
+    return {sum_.setup_ms / n, sum_.rotation_ms / n, sum_.search_ms / n, sum_.refinement_ms / n,
+            sum_.covariance_ms / n};
   }
 
  private:
@@ -37,16 +36,14 @@ inline Json timings_json(const localizer::CsmTimings& t) {
   j["search_ms"] = t.search_ms;
   j["refinement_ms"] = t.refinement_ms;
   j["covariance_ms"] = t.covariance_ms;
-  j["matching_rate_ms"] = t.matching_rate_ms;
   return j;
 }
 
 // "setup 0.0040, rotation 0.0632, ..." for the tables.
 inline std::string timings_text(const localizer::CsmTimings& t) {
   char line[256];
-  std::snprintf(line, sizeof line,
-                "setup %.4f, rotation %.4f, search %.4f, refinement %.4f, covariance %.4f, matching rate %.4f",
-                t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms, t.matching_rate_ms);
+  std::snprintf(line, sizeof line, "setup %.4f, rotation %.4f, search %.4f, refinement %.4f, covariance %.4f",
+                t.setup_ms, t.rotation_ms, t.search_ms, t.refinement_ms, t.covariance_ms);
   return line;
 }
 
