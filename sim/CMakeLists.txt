@@ -3,6 +3,7 @@ add_library(hallway_sim
   kobuki.cpp
   mapping_drive.cpp
   lidar.cpp
+  map_server.cpp
   path_tracker.cpp
   simulation.cpp
   wheel_odometry.cpp

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "sim/map_server.h"
 #include "sim/world.h"
 
 namespace hallway::sim {
@@ -141,16 +142,17 @@ std::vector<KeySpec> map_server_rows() {
           .also("x and y within ±10000 m; yaw must be 0 (a rotated origin is not supported)")
           .about("pose of the lower-left pixel [x, y, yaw]")
           .eg("[-10, -10, 0]"),
-      K::number("occupied_thresh", "", 0.65).in(0.0, 1.0).about("occupancy above this: occupied").eg("0.7"),
-      K::number("free_thresh", "", 0.196)
+      K::number("occupied_thresh", "", kMapOccupiedThresh).in(0.0, 1.0).about("occupancy above this: occupied").eg("0.7"),
+      K::number("free_thresh", "", kMapFreeThresh)
           .in(0.0, 1.0)
           .also("at most occupied_thresh")
           .about("occupancy below this: free (between the thresholds: unknown)")
           .eg("0.25"),
       K::integer("negate", 0).in(0, 1).about("1: white is occupied (occupancy = value / 255)").eg("1"),
-      K::choice("mode", "trinary", {"trinary", "scale", "raw"})
-          .about("map_server's interpretation; read for compatibility, every mode is read as trinary")
-          .eg("scale"),
+      K::choice("mode", "trinary", {"trinary"})
+          .about("map_server's interpretation: trinary (occupied, free, unknown) is the one hallway reads; scale "
+                 "and raw are refused rather than read as trinary")
+          .eg("trinary"),
   };
 }
 

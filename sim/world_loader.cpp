@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "localizer/pose2.h"
+#include "sim/map_server.h"
 #include "sim/world_keys.h"
 #include "sim/yaml_reader.h"
 
@@ -102,16 +103,10 @@ localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) 
   grid.resolution_m = resolution;
   grid.origin_m = {origin[0], origin[1]};
   grid.cells.resize(std::size_t(img.cols) * img.rows);
-  // map_server: occupancy p = (255 - v) / 255, or v / 255 when negated; image row 0 is the top.
-  for (int r = 0; r < img.rows; ++r) {
-    for (int c = 0; c < img.cols; ++c) {
-      const int v = img.at<std::uint8_t>(r, c);
-      const double p = negate ? v / 255.0 : (255 - v) / 255.0;
-      grid.at(c, img.rows - 1 - r) = p > occupied_thresh ? localizer::kOccupied
-                                     : p < free_thresh   ? localizer::kFree
-                                                         : localizer::kUnknown;
-    }
-  }
+  // map_server's trinary rule (sim/map_server.h); image row 0 is the top.
+  for (int r = 0; r < img.rows; ++r)
+    for (int c = 0; c < img.cols; ++c)
+      grid.at(c, img.rows - 1 - r) = map_cell_of_pixel(img.at<std::uint8_t>(r, c), negate, occupied_thresh, free_thresh);
   return grid;
 }
 

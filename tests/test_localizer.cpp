@@ -1,6 +1,7 @@
 // The map, the likelihood field and correlative scan matching (Algorithm 1).
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <array>
 #include <chrono>
 #include <random>
 
@@ -9,6 +10,7 @@
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
 #include "sim/lidar.h"
+#include "sim/map_server.h"
 #include "sim/simulation.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
@@ -193,6 +195,28 @@ TEST_CASE("the map_server loader honours origin, resolution and negate", "[local
   const auto negated = sim::load_ros_map(dir.file("n.yaml"));
   CHECK(negated.at(1, 2) == localizer::kFree);
   CHECK(negated.at(0, 0) == localizer::kOccupied);
+}
+
+TEST_CASE("a map written in map_server format reads back as the same grid, and scale or raw mode is refused",
+          "[localizer][map]") {
+  test::TempDir dir("mapserver_roundtrip");
+  localizer::OccupancyGrid grid = localizer::make_grid({-1.3, 0.4}, {0.9, 1.6}, 0.05, 0.0);
+  std::mt19937 rng(7);
+  for (auto& c : grid.cells) c = std::array{localizer::kFree, localizer::kOccupied, localizer::kUnknown}[rng() % 3];
+  test::write_file(dir.file("map.pgm"), sim::map_server_pgm(grid));
+  test::write_file(dir.file("map.yaml"), sim::map_server_yaml(grid, "map.pgm"));
+  const auto back = sim::load_ros_map(dir.file("map.yaml"));
+  CHECK(back.width == grid.width);
+  CHECK(back.height == grid.height);
+  CHECK(back.resolution_m == Approx(grid.resolution_m).margin(1e-6));
+  CHECK(back.origin_m.x() == Approx(grid.origin_m.x()).margin(1e-6));
+  CHECK(back.origin_m.y() == Approx(grid.origin_m.y()).margin(1e-6));
+  CHECK(back.cells == grid.cells);
+  for (const char* mode : {"scale", "raw"}) {
+    test::write_file(dir.file("mode.yaml"), sim::map_server_yaml(grid, "map.pgm") + "mode: " + mode + "\n");
+    CHECK_THROWS_WITH(sim::load_ros_map(dir.file("mode.yaml")),
+                      Catch::Contains("mode") && Catch::Contains("trinary") && Catch::Contains(mode));
+  }
 }
 
 TEST_CASE("the likelihood field is the Gaussian smear of the distance to the nearest occupied cell",

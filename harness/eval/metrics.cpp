@@ -3,40 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace hallway::harness {
-
-PoseErrors pose_errors(const std::vector<localizer::Pose2>& estimate, const std::vector<localizer::Pose2>& truth) {
-  PoseErrors e;
-  const std::size_t n = std::min(estimate.size(), truth.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    e.translation_m.push_back(std::hypot(estimate[i].x - truth[i].x, estimate[i].y - truth[i].y));
-    e.rotation_deg.push_back(
-        std::abs(localizer::rad_to_deg(localizer::wrap_angle(estimate[i].theta - truth[i].theta))));
-  }
-  return e;
-}
-
-double rmse(const std::vector<double>& errors) {
-  if (errors.empty()) return 0.0;
-  double s = 0.0;
-  for (double e : errors) s += e * e;
-  return std::sqrt(s / double(errors.size()));
-}
-
-double mean(const std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(mid), values.end());
-  const double upper = values[mid];
-  if (values.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(mid)));
-}
 
 namespace {
 
@@ -46,17 +16,7 @@ std::vector<localizer::Pose2> poses_of(const VariantTrack& track) {
   return poses;
 }
 
-double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
-
 }  // namespace
-
-Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline) {
-  Eq13Percent p;
-  const double bt = sum(baseline.translation_m), br = sum(baseline.rotation_deg);
-  if (bt > 0.0) p.translation = 100.0 * sum(variant.translation_m) / bt;
-  if (br > 0.0) p.rotation = 100.0 * sum(variant.rotation_deg) / br;
-  return p;
-}
 
 std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track) {
   if (!run.unknown_start) return 0;
@@ -157,21 +117,12 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
   return k;
 }
 
-SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
+SeedMetrics score_scans(const RunRecord& run) {
   SeedMetrics out;
   out.seed = run.seed;
   out.scans = run.stamps_s.size();
-  std::map<std::string, PoseErrors> errors;
   for (const auto& track : run.variants) {
     VariantMetrics m;
-    // Without a start pose a variant is scored from its first fix on (metrics.h).
-    const std::size_t from = std::min(first_scored_scan(run, track), run.truth.size());
-    const std::vector<localizer::Pose2> poses = poses_of(track);
-    const PoseErrors e = pose_errors(
-        std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
-        std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
-    m.rmse_translation_m = rmse(e.translation_m);
-    m.rmse_rotation_deg = rmse(e.rotation_deg);
     std::vector<double> ms, rate;
     std::size_t straight = 0;
     for (const auto& s : track.scans) {
@@ -184,10 +135,28 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
     m.matching_rate = mean(rate);
     m.long_straight_rate = track.scans.empty() ? 0.0 : double(straight) / double(track.scans.size());
     m.tracking = tracking_health(run, track);
-    if (!run.kidnap_times_s.empty() && !run.truth.empty()) {
+    out.variants[track.name] = m;
+  }
+  return out;
+}
+
+SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
+  SeedMetrics out = score_scans(run);
+  std::map<std::string, PoseErrors> errors;
+  for (const auto& track : run.variants) {
+    VariantMetrics& m = out.variants.at(track.name);
+    // Without a start pose a variant is scored from its first fix on (metrics.h).
+    const std::size_t from = std::min(first_scored_scan(run, track), run.truth.size());
+    const std::vector<localizer::Pose2> poses = poses_of(track);
+    const PoseErrors e = pose_errors(
+        std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
+        std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
+    m.rmse_translation_m = rmse(e.translation_m);
+    m.rmse_rotation_deg = rmse(e.rotation_deg);
+    if (!run.kidnap_times_s.empty()) {
       m.kidnap = kidnap_metrics(run, track);
       std::vector<localizer::Pose2> tracked, truth;
-      for (std::size_t i = 0; i < std::min(track.scans.size(), run.truth.size()); ++i) {
+      for (std::size_t i = 0; i < track.scans.size(); ++i) {
         if (track.scans[i].estimate.state != localizer::TrackState::kTracking) continue;
         tracked.push_back(track.scans[i].estimate.pose);
         truth.push_back(run.truth[i]);
@@ -197,7 +166,6 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
       m.rmse_tracking_rotation_deg = rmse(te.rotation_deg);
     }
     errors[track.name] = e;
-    out.variants[track.name] = m;
   }
   if (const auto base = errors.find(baseline); base != errors.end()) {
     for (auto& [name, m] : out.variants) {

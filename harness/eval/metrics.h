@@ -1,7 +1,6 @@
-// Scoring (paper section IV.A): eq 11 translation RMSE (m), eq 12 rotation RMSE (deg, differences
-// wrapped to (-180, 180]), eq 13 the sum of a variant's per-pose errors over a baseline's (percent),
-// time per pose (mean and median ms) and average matching rate (Table 5); and the scenario's
-// expect bounds.
+// Scoring of a simulated run (paper section IV.A) with the equations of trajectory_error.h: eqs
+// 11-12 per variant, eq 13 against the baseline, time per pose (mean and median ms) and average
+// matching rate (Table 5), tracking health; and the scenario's expect bounds.
 #pragma once
 
 #include <map>
@@ -9,28 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "harness/eval/trajectory_error.h"
 #include "harness/run/run_record.h"
 #include "harness/simulate/scenario.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
-
-struct PoseErrors {
-  std::vector<double> translation_m;  // per pose
-  std::vector<double> rotation_deg;   // per pose, absolute, wrapped
-};
-
-PoseErrors pose_errors(const std::vector<localizer::Pose2>& estimate, const std::vector<localizer::Pose2>& truth);
-double rmse(const std::vector<double>& errors);
-double median(std::vector<double> values);
-double mean(const std::vector<double>& values);
-
-// Eq 13: a variant's per-pose errors summed, over the baseline's summed over the same poses (percent);
-// nullopt where the baseline's sum is 0. Runs and replays both score with it.
-struct Eq13Percent {
-  std::optional<double> translation, rotation;
-};
-Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline);
 
 // Tracking health of a variant over its scans (localizer/tracking.h): scans whose match failed the
 // gate, episodes of being lost (entries into the lost state) and scans spent lost. Means over seeds
@@ -96,6 +79,12 @@ struct SeedMetrics {
   std::map<std::string, VariantMetrics> variants;
 };
 
+// What every source has, truth or not: per variant time per pose, matching rate, long-straight
+// rate and tracking health (a replay's per-scan figures).
+SeedMetrics score_scans(const RunRecord& run);
+// A simulated run: score_scans, then eqs 11-13 against run.truth (one pose per scan: a variant
+// whose scans and the truth differ in number is std::invalid_argument, never truncated) and the
+// kidnap figures.
 SeedMetrics score_run(const RunRecord& run, const std::string& baseline = "csm");
 // The kidnap figures of one variant of a run with kidnaps (run.kidnap_times_s, run.truth).
 KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track);

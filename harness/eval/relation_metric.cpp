@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "harness/eval/trajectory_error.h"
+
 namespace hallway::harness {
 namespace {
 
@@ -67,22 +69,12 @@ RelationMetric relation_metric(const std::vector<Pose2>& poses, const std::vecto
 }
 
 ApeResult absolute_pose_error(const std::vector<Pose2>& estimate, const std::vector<Pose2>& reference) {
-  if (estimate.size() != reference.size()) {
-    throw std::invalid_argument("absolute_pose_error: " + std::to_string(estimate.size()) +
-                                " estimated poses against " + std::to_string(reference.size()) + " reference poses");
-  }
+  // Eqs 11-12 have one home, pose_errors and rmse (metrics.h), which runs score with too.
+  const PoseErrors e = pose_errors(estimate, reference);
   ApeResult r;
   r.count = estimate.size();
-  if (r.count == 0) return r;
-  double sum_t2 = 0.0, sum_r2 = 0.0;
-  for (std::size_t i = 0; i < r.count; ++i) {
-    const double dx = estimate[i].x - reference[i].x, dy = estimate[i].y - reference[i].y;
-    const double dtheta = localizer::wrap_angle(estimate[i].theta - reference[i].theta);
-    sum_t2 += dx * dx + dy * dy;
-    sum_r2 += dtheta * dtheta;
-  }
-  r.rmse_translation_m = std::sqrt(sum_t2 / double(r.count));                        // eq 11
-  r.rmse_rotation_deg = localizer::rad_to_deg(std::sqrt(sum_r2 / double(r.count)));  // eq 12
+  r.rmse_translation_m = rmse(e.translation_m);  // eq 11
+  r.rmse_rotation_deg = rmse(e.rotation_deg);    // eq 12
   return r;
 }
 

@@ -59,7 +59,7 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
   const std::vector<Relation> scored = scored_relations(run, relations);
   score.relations_scored = scored.size();
   score.relations_excluded = relations.size() - scored.size();
-  const SeedMetrics per_scan = score_run(run, baseline);  // time and matching rate; no truth here
+  const SeedMetrics per_scan = score_scans(run);  // time and matching rate; a log has no truth
   std::map<std::string, PoseErrors> errors;
   for (const VariantTrack& track : run.variants) {
     ReplayVariantMetrics m;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "harness/eval/metrics.h"
+#include "harness/formats/csv.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
 #include "harness/replay/keyframe_map.h"
@@ -34,48 +35,6 @@ render::Color variant_color(const std::string& name) {
   std::uint32_t h = 2166136261u;
   for (const char c : name) h = (h ^ std::uint8_t(c)) * 16777619u;
   return {std::uint8_t(60 + h % 150), std::uint8_t(60 + (h >> 8) % 150), std::uint8_t(60 + (h >> 16) % 150)};
-}
-
-struct PerScan {
-  std::vector<std::size_t> index;  // the first column: the source's scan index
-  std::vector<std::string> variants;
-  std::map<std::string, std::vector<localizer::Pose2>> poses;
-  std::map<std::string, std::vector<std::uint8_t>> long_straight;
-};
-
-PerScan read_per_scan(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
-  PerScan table;
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> columns;
-  std::stringstream header(line);
-  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
-  const std::size_t fields = kPerScanVariantFields;
-  if (columns.size() < 2 || (columns.size() - 2) % fields != 0)
-    throw std::runtime_error(path.string() + ":1: unexpected header");
-  for (std::size_t c = 2; c < columns.size(); c += fields) {
-    const std::string name = columns[c].substr(0, columns[c].rfind('.'));
-    table.variants.push_back(name);
-  }
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    std::vector<double> v;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() != columns.size())
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": expected " +
-                               std::to_string(columns.size()) + " columns");
-    table.index.push_back(std::size_t(v[0]));
-    for (std::size_t k = 0; k < table.variants.size(); ++k) {
-      const std::size_t c = 2 + k * fields;
-      table.poses[table.variants[k]].push_back({v[c], v[c + 1], v[c + 2]});
-      table.long_straight[table.variants[k]].push_back(v[c + 4] != 0.0 ? 1 : 0);
-    }
-  }
-  return table;
 }
 
 render::GridLayer grid_layer(const localizer::OccupancyGrid& grid) {
@@ -215,27 +174,11 @@ void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std:
                         const std::vector<localizer::Pose2>& truth, const PerScan& table, int width_px,
                         std::vector<std::string>& written) {
   const fs::path path = dir / "kidnaps.csv";
-  std::ifstream in(path);
-  if (!in) return;
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> columns;
-  {
-    std::stringstream header(line);
-    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
-  }
-  if (columns.size() < 5 || (columns.size() - 5) % 2 != 0)
-    throw std::runtime_error(path.string() + ":1: unexpected header");
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line + ",");  // keeps a trailing empty cell
-    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-    if (cells.size() != columns.size())
-      throw std::runtime_error(path.string() + ":" + std::to_string(rows.size() + 2) + ": expected " +
-                               std::to_string(columns.size()) + " columns");
-    rows.push_back(cells);
-  }
+  if (!fs::exists(path)) return;
+  const CsvTable t = read_csv(path);
+  if (t.columns.size() < 5 || (t.columns.size() - 5) % 2 != 0 || t.columns[1] != "at_s")
+    throw std::runtime_error(path.string() +
+                             ":1: expected the header event,at_s,x,y,theta_deg and two columns per variant");
   render::PlotFigure fig;
   fig.title = name + ": translation error over time and the kidnaps";
   fig.x_label = "time [s]";
@@ -245,32 +188,30 @@ void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std:
   for (const auto& v : table.variants) {
     if (v == "odometry") continue;
     const PoseErrors e = pose_errors(table.poses.at(v), truth);
-    for (double t : e.translation_m) y_max = std::max(y_max, t);
+    for (const double err_m : e.translation_m) y_max = std::max(y_max, err_m);
     fig.series.push_back({v, variant_color(v), stamps, e.translation_m});
     shown.push_back(v);
   }
   if (y_max <= 0.0) y_max = 1.0;
   render::Series kidnaps{"kidnap", {0, 0, 0}, {}, {}};
-  for (const auto& r : rows) {
-    const double t = std::strtod(r[1].c_str(), nullptr);
-    kidnaps.x.insert(kidnaps.x.end(), {t, t, NAN});
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double at = csv_number(t, r, 1);
+    kidnaps.x.insert(kidnaps.x.end(), {at, at, NAN});
     kidnaps.y.insert(kidnaps.y.end(), {0.0, y_max, NAN});
   }
   fig.series.push_back(kidnaps);
   for (const auto& v : shown) {
-    const auto c = std::find(columns.begin(), columns.end(), v + ".detected_at_s");
-    if (c == columns.end()) continue;
-    const std::size_t col = std::size_t(c - columns.begin());
+    const auto c = std::find(t.columns.begin(), t.columns.end(), v + ".detected_at_s");
+    if (c == t.columns.end()) continue;
+    const std::size_t col = std::size_t(c - t.columns.begin());
     render::Series ticks{v + " detected (top) / recovered (bottom)", variant_color(v), {}, {}};
-    for (const auto& r : rows) {
-      if (!r[col].empty()) {
-        const double t = std::strtod(r[col].c_str(), nullptr);
-        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      if (const std::optional<double> detected = csv_optional_number(t, r, col)) {
+        ticks.x.insert(ticks.x.end(), {*detected, *detected, NAN});
         ticks.y.insert(ticks.y.end(), {0.92 * y_max, y_max, NAN});
       }
-      if (!r[col + 1].empty()) {
-        const double t = std::strtod(r[col + 1].c_str(), nullptr);
-        ticks.x.insert(ticks.x.end(), {t, t, NAN});
+      if (const std::optional<double> recovered = csv_optional_number(t, r, col + 1)) {
+        ticks.x.insert(ticks.x.end(), {*recovered, *recovered, NAN});
         ticks.y.insert(ticks.y.end(), {0.0, 0.08 * y_max, NAN});
       }
     }
@@ -288,6 +229,9 @@ std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string
   std::vector<localizer::Pose2> truth;
   read_tum(dir / "ground_truth.tum", stamps, truth);
   const PerScan table = read_per_scan(dir / "per_scan.csv");
+  if (table.index.size() != truth.size())
+    throw std::runtime_error((dir / "per_scan.csv").string() + ": " + std::to_string(table.index.size()) +
+                             " rows, but ground_truth.tum beside it has " + std::to_string(truth.size()) + " poses");
   Reference reference;
   reference.lines.push_back(polyline("ground_truth", truth));
   ErrorCurves curves;

@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "harness/eval/metrics.h"
+#include "harness/formats/csv.h"
 #include "harness/formats/staged_dir.h"
+#include "sim/map_server.h"
 
 namespace hallway::harness {
 
@@ -37,10 +39,18 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
     ++number;
     if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
-    double t, x, y, z, qx, qy, qz, qw;
-    if (!(s >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
+    std::vector<double> v;
+    for (std::string field; s >> field;) {
+      const std::optional<double> n = whole_number(field);
+      if (!n)
+        throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": field " +
+                                 std::to_string(v.size() + 1) + " is '" + field.substr(0, 40) + "', not a number");
+      v.push_back(*n);
+    }
+    if (v.size() != 8)
       throw std::runtime_error(path.string() + ":" + std::to_string(number) +
-                               ": expected 8 numbers (t x y z qx qy qz qw)");
+                               ": expected 8 numbers (t x y z qx qy qz qw), got " + std::to_string(v.size()));
+    const double t = v[0], x = v[1], y = v[2], qz = v[6], qw = v[7];
     stamps_s.push_back(t);
     poses.push_back({x, y, 2.0 * std::atan2(qz, qw)});
     poses.back().theta = localizer::wrap_angle(poses.back().theta);
@@ -48,21 +58,54 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
 }
 
 void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid) {
-  std::string pgm = "P5\n" + std::to_string(grid.width) + " " + std::to_string(grid.height) + "\n255\n";
-  pgm.reserve(pgm.size() + grid.cells.size());
-  for (int iy = grid.height - 1; iy >= 0; --iy) {
-    for (int ix = 0; ix < grid.width; ++ix) {
-      const auto c = grid.at(ix, iy);
-      pgm += char(c == localizer::kOccupied ? 0 : c == localizer::kFree ? 254 : 205);
+  write_text_file(dir / "map.pgm", sim::map_server_pgm(grid));
+  write_text_file(dir / "map.yaml", sim::map_server_yaml(grid, "map.pgm"));
+}
+
+namespace {
+
+// The offset of a per-variant column in kPerScanVariantColumns.
+std::size_t per_scan_field(const std::string& name) {
+  for (std::size_t k = 0; k < kPerScanVariantFields; ++k)
+    if (name == kPerScanVariantColumns[k]) return k;
+  throw std::logic_error("per_scan.csv has no per-variant column " + name);
+}
+
+}  // namespace
+
+PerScan read_per_scan(const std::filesystem::path& path) {
+  const CsvTable t = read_csv(path);
+  const std::size_t fields = kPerScanVariantFields;
+  if (t.columns.size() < 2 || t.columns[0] != "index" || t.columns[1] != "stamp_s" ||
+      (t.columns.size() - 2) % fields != 0)
+    throw std::runtime_error(path.string() + ":1: expected the header index,stamp_s and " + std::to_string(fields) +
+                             " columns per variant (<variant>.x, <variant>.y, ...)");
+  PerScan table;
+  for (std::size_t c = 2; c < t.columns.size(); c += fields) {
+    const std::string name = t.columns[c].substr(0, t.columns[c].rfind('.'));
+    for (std::size_t k = 0; k < fields; ++k) {
+      const std::string expected = name + "." + kPerScanVariantColumns[k];
+      if (t.columns[c + k] != expected)
+        throw std::runtime_error(path.string() + ":1: column " + std::to_string(c + k + 1) + " is '" +
+                                 t.columns[c + k] + "', expected '" + expected + "'");
+    }
+    table.variants.push_back(name);
+  }
+  const std::size_t x = per_scan_field("x"), straight = per_scan_field("long_straight");
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double index = csv_number(t, r, 0);
+    if (index < 0.0 || index != std::floor(index))
+      throw std::runtime_error(path.string() + ":" + std::to_string(t.line_of(r)) +
+                               ": column 1 (index): expected a scan index (0, 1, ...), got '" + t.rows[r][0] + "'");
+    table.index.push_back(std::size_t(index));
+    for (std::size_t k = 0; k < table.variants.size(); ++k) {
+      const std::size_t c = 2 + k * fields;
+      table.poses[table.variants[k]].push_back(
+          {csv_number(t, r, c + x), csv_number(t, r, c + x + 1), csv_number(t, r, c + x + 2)});
+      table.long_straight[table.variants[k]].push_back(csv_number(t, r, c + straight) != 0.0 ? 1 : 0);
     }
   }
-  write_text_file(dir / "map.pgm", pgm);
-  char yaml[512];
-  std::snprintf(yaml, sizeof yaml,
-                "image: map.pgm\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
-                "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
-                grid.resolution_m, grid.origin_m.x(), grid.origin_m.y());
-  write_text_file(dir / "map.yaml", yaml);
+  return table;
 }
 
 std::string per_scan_csv(const RunRecord& run) {
@@ -138,8 +181,20 @@ std::string timing_csv(const RunRecord& run) {
 
 namespace hallway::harness {
 
+namespace {
+
+// keyframes.csv's columns, for its writer and its reader.
+const std::vector<std::string>& keyframes_columns() {
+  static const std::vector<std::string> c{"keyframe", "scan_index", "stamp_s", "x", "y", "theta", "use"};
+  return c;
+}
+
+}  // namespace
+
 std::string keyframes_csv(const std::vector<Keyframe>& keyframes) {
-  std::string out = "keyframe,scan_index,stamp_s,x,y,theta,use\n";
+  std::string out;
+  for (const std::string& c : keyframes_columns()) out += (out.empty() ? "" : ",") + c;
+  out += "\n";
   char buf[256];
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     const Keyframe& f = keyframes[k];
@@ -151,23 +206,21 @@ std::string keyframes_csv(const std::vector<Keyframe>& keyframes) {
 }
 
 std::vector<Keyframe> read_keyframes_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  const CsvTable t = read_csv(path);
+  if (t.columns != keyframes_columns())
+    throw std::runtime_error(path.string() + ":1: expected the header keyframe,scan_index,stamp_s,x,y,theta,use");
   std::vector<Keyframe> out;
-  std::string line;
-  std::getline(in, line);
-  for (std::size_t number = 2; std::getline(in, line); ++number) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    std::size_t k = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double k = csv_number(t, r, 0), scan = csv_number(t, r, 1);
+    if (k != double(out.size()) || scan < 0.0 || scan != std::floor(scan) || t.rows[r][6].empty())
+      throw std::runtime_error(path.string() + ":" + std::to_string(t.line_of(r)) +
+                               ": expected keyframes numbered 0, 1, ..., a scan index and a use");
     Keyframe f;
-    std::string use;
-    if (!(s >> k >> f.scan_index >> f.stamp_s >> f.pose.x >> f.pose.y >> f.pose.theta >> use) || k != out.size())
-      throw std::runtime_error(
-          path.string() + ":" + std::to_string(number) +
-          ": expected keyframe,scan_index,stamp_s,x,y,theta,use with keyframes numbered 0, 1, ...");
+    f.scan_index = std::size_t(scan);
+    f.stamp_s = csv_number(t, r, 2);
+    f.pose = {csv_number(t, r, 3), csv_number(t, r, 4), csv_number(t, r, 5)};
     f.odom_columns = f.pose;
-    f.line = number;
+    f.line = t.line_of(r);
     out.push_back(f);
   }
   return out;

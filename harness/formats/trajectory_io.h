@@ -3,7 +3,9 @@
 // the per-scan table (per_scan.csv) that figures are redrawn from.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,8 @@ namespace hallway::harness {
 // in increasing order; a log whose stamps step back (Intel) is replayed in file order, so its
 // poses come in that order.
 std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses);
-// Throws std::runtime_error naming the file and line on a malformed line.
+// Throws std::runtime_error naming the file and line on a malformed line (not 8 fields, or a field
+// that is not wholly a finite number).
 void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses);
 
 // map.pgm (P5, row 0 at the top, 0 occupied, 254 free, 205 unknown) and map.yaml beside it.
@@ -33,6 +36,17 @@ inline constexpr const char* kPerScanVariantColumns[] = {
 inline constexpr std::size_t kPerScanVariantFields = sizeof(kPerScanVariantColumns) / sizeof(kPerScanVariantColumns[0]);
 
 std::string per_scan_csv(const RunRecord& run);
+
+// per_scan.csv read back (by the figures), column by column against kPerScanVariantColumns: the
+// header must be index,stamp_s and each variant's columns in that order; every cell the reader uses
+// must be a number. Throws std::runtime_error naming the file, line and column.
+struct PerScan {
+  std::vector<std::size_t> index;  // the first column: the source's scan index
+  std::vector<std::string> variants;
+  std::map<std::string, std::vector<localizer::Pose2>> poses;
+  std::map<std::string, std::vector<std::uint8_t>> long_straight;
+};
+PerScan read_per_scan(const std::filesystem::path& path);
 
 // kidnaps.csv of a run with kidnaps (issue 10, item 6): one row per kidnap, `event,at_s,x,y,theta_deg`
 // (the pose after it) and per variant `<v>.detected_at_s,<v>.recovered_at_s` (empty: never;

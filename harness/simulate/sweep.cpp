@@ -10,12 +10,12 @@
 
 #include "harness/app/option_values.h"
 #include "harness/eval/metrics.h"
-#include "harness/figures/figures.h"
 #include "harness/formats/json.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/run/parallel.h"
 #include "harness/run/run_loop.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/sweep_figure.h"
 #include "localizer/variants.h"
 #include "sim/config_error.h"
 #include "sim/yaml_reader.h"
@@ -161,57 +161,6 @@ std::vector<std::map<std::string, VariantMetrics>> combination_means(const Grid&
   return means;
 }
 
-// A swept value as a number for the figure's x axis, or NaN when it is not one.
-double numeric(const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const double v = std::stod(text, &used);
-    return used == text.size() ? v : std::nan("");
-  } catch (const std::exception&) {
-    return std::nan("");
-  }
-}
-
-// Per swept parameter, RMSE (translation, then rotation) against its values, one line per variant;
-// with several axes each point is the mean over the other axes' values. Values that are not all
-// numbers are placed at 0, 1, 2, ... in the order given, named in the axis title.
-void draw_sweep_figure(const Grid& g, const std::vector<std::map<std::string, VariantMetrics>>& means,
-                       const std::string& png) {
-  std::vector<LinePlot> plots;
-  for (std::size_t a = 0; a < g.axes.size(); ++a) {
-    const SweepAxis& axis = g.axes[a];
-    std::vector<double> x;
-    bool numbers = true;
-    for (const auto& v : axis.values) numbers = numbers && std::isfinite(numeric(v));
-    std::string order;
-    for (std::size_t i = 0; i < axis.values.size(); ++i) {
-      x.push_back(numbers ? numeric(axis.values[i]) : double(i));
-      order += (i ? ", " : "") + std::to_string(i) + " = " + axis.values[i];
-    }
-    const std::string x_label = axis.key + (numbers ? "" : " (" + order + ")");
-    const std::string over = g.axes.size() > 1 ? ", mean over the other parameters" : "";
-    LinePlot trans{
-        g.scenario_name + ": translation RMSE against " + axis.key + over, x_label, "translation RMSE [m]", {}};
-    LinePlot rot{g.scenario_name + ": rotation RMSE against " + axis.key + over, x_label, "rotation RMSE [deg]", {}};
-    for (const auto& v : g.variants) {
-      std::vector<double> t(axis.values.size(), 0.0), r(axis.values.size(), 0.0), n(axis.values.size(), 0.0);
-      for (std::size_t c = 0; c < g.combinations.size(); ++c) {
-        std::size_t i = 0;
-        while (g.combinations[c][a] != axis.values[i]) ++i;
-        t[i] += means[c].at(v).rmse_translation_m;
-        r[i] += means[c].at(v).rmse_rotation_deg;
-        n[i] += 1.0;
-      }
-      for (std::size_t i = 0; i < n.size(); ++i) t[i] /= n[i], r[i] /= n[i];
-      trans.series.push_back({v, x, t});
-      rot.series.push_back({v, x, r});
-    }
-    plots.push_back(trans);
-    plots.push_back(rot);
-  }
-  write_line_plots_png(plots, png);
-}
-
 // The table on stdout, the JSON (--out) and the figure (--figure) of a whole sweep.
 void report(const Grid& g, const std::map<std::size_t, TaskResult>& done, const std::string& out,
             const std::string& figure) {
@@ -248,7 +197,7 @@ void report(const Grid& g, const std::map<std::size_t, TaskResult>& done, const 
     j["rows"] = rows;
     write_text_file(out, dump_json(j));
   }
-  if (!figure.empty()) draw_sweep_figure(g, means, figure);
+  if (!figure.empty()) draw_sweep_figure(g.scenario_name, g.axes, g.variants, g.combinations, means, figure);
 }
 
 // What a shard must agree on with the others to merge: the grid, not the results.
@@ -274,6 +223,26 @@ Grid grid_from_json(const Json& j) {
     throw std::runtime_error("seed_count and first_seed need one entry per combination");
   g.tasks = tasks_of(g.seed_count);
   return g;
+}
+
+// The tasks of shard k/n (file) into done, each checked to belong to that shard of the grid.
+void read_shard_tasks(const Json& j, const std::string& file, const Grid& grid, int k, int n,
+                      std::map<std::size_t, TaskResult>& done) {
+  for (const auto& task : j.at("tasks")) {
+    const std::size_t t = task.at("task").get<std::size_t>();
+    if (t >= grid.tasks.size() || t % std::size_t(n) != std::size_t(k - 1) ||
+        task.at("combination").get<std::size_t>() != grid.tasks[t].first ||
+        task.at("seed_index").get<std::size_t>() != grid.tasks[t].second || done.count(t))
+      throw UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) + "/" +
+                       std::to_string(n));
+    TaskResult r;
+    for (const auto& v : grid.variants) {
+      const Json& c = task.at("variants").at(v);
+      r[v] = {c.at("rmse_translation_m").get<double>(), c.at("rmse_rotation_deg").get<double>(),
+              c.at("long_straight_rate").get<double>()};
+    }
+    done[t] = r;
+  }
 }
 
 }  // namespace
@@ -367,21 +336,7 @@ int run_merge(const std::vector<std::string>& files, const std::string& out, con
         throw UsageError(file + ": duplicated shard " + std::to_string(k) + "/" + std::to_string(n) + " (also " +
                          seen[k] + ")");
       seen[k] = file;
-      for (const auto& task : j.at("tasks")) {
-        const std::size_t t = task.at("task").get<std::size_t>();
-        if (t >= grid->tasks.size() || t % std::size_t(n) != std::size_t(k - 1) ||
-            task.at("combination").get<std::size_t>() != grid->tasks[t].first ||
-            task.at("seed_index").get<std::size_t>() != grid->tasks[t].second || done.count(t))
-          throw UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) +
-                           "/" + std::to_string(n));
-        TaskResult r;
-        for (const auto& v : grid->variants) {
-          const Json& c = task.at("variants").at(v);
-          r[v] = {c.at("rmse_translation_m").get<double>(), c.at("rmse_rotation_deg").get<double>(),
-                  c.at("long_straight_rate").get<double>()};
-        }
-        done[t] = r;
-      }
+      read_shard_tasks(j, file, *grid, k, n, done);
     } catch (const Json::exception& e) {
       throw UsageError(file + ": not a readable sweep shard: " + e.what());
     } catch (const std::runtime_error& e) {
