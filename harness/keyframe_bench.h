@@ -48,7 +48,9 @@ LocalizerBlock keyframe_bench_localizer();
 
 struct KeyframeBenchConfig {
   LocalizerBlock localizer = keyframe_bench_localizer();
-  double success_translation_m = 0.10;        // success: error below this ...
+  double success_translation_m = 0.10;  // success: error below this ...
+  // 1 deg rounded to 9 digits, kept as every bench so far has counted with it (deg_to_rad(1.0) is
+  // 5e-10 rad smaller).
   double success_rotation_rad = 0.017453293;  // ... and below 1 deg
   int repeat = 3;                             // timed loops
   std::vector<std::string> matchers = {"csm", "icp"};

@@ -27,6 +27,7 @@ struct RelocalizeBenchConfig {
   localizer::GlobalSearchConfig search;
   std::vector<int> histories = {0, 10};
   double success_translation_m = 0.10;
+  // 1 and 5 deg rounded to 9 digits, kept as every bench so far has counted with them.
   double success_rotation_rad = 0.017453293;  // 1 deg
   double wrong_translation_m = 0.5;
   double wrong_rotation_rad = 0.087266463;  // 5 deg

@@ -21,7 +21,7 @@ using sim::YamlMap;
 
 void read_robot(YamlMap y, sim::KobukiDef& r) {
   r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps);
-  r.max_turn_rate_rad_s = deg_to_rad(y.number("max_turn_rate_deg_s"));
+  r.max_turn_rate_rad_s = y.degrees("max_turn_rate_deg_s", r.max_turn_rate_rad_s);
   r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2);
   r.max_turn_accel_rad_s2 = y.degrees("max_turn_accel_deg_s2", r.max_turn_accel_rad_s2);
   y.finish();
@@ -41,11 +41,13 @@ void read_gyro(YamlMap y, sim::GyroDef& g) {
 }
 
 void read_lidar(YamlMap y, sim::LidarDef& l) {
-  const double res = y.number("resolution_deg");
-  if (res != 0.25 && res != 0.5)
-    y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
-  l.resolution_rad = deg_to_rad(res);
-  l.fov_rad = deg_to_rad(y.number("fov_deg"));
+  if (y.has("resolution_deg")) {
+    const double res = y.required_number("resolution_deg");
+    if (res != 0.25 && res != 0.5)
+      y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
+  }
+  l.resolution_rad = y.degrees("resolution_deg", l.resolution_rad);
+  l.fov_rad = y.degrees("fov_deg", l.fov_rad);
   const double rate = y.number("rate_hz", l.rate_hz);
   if (rate != 25.0 && rate != 50.0) y.fail("rate_hz", "the LMS111 scans at 25 or 50 Hz, got " + std::to_string(rate));
   l.rate_hz = rate;
@@ -67,8 +69,8 @@ void read_route(YamlMap y, sim::SimConfig& s) {
   s.tracker.cruise_speed_mps = y.number("speed_mps", s.tracker.cruise_speed_mps, 0.0, 1e9, true);
   if (s.tracker.cruise_speed_mps > limit)
     y.fail("speed_mps", "above the robot's top speed; expected a number in (0, " + std::to_string(limit) + "]");
-  const double turn_deg_s = *y.spec("turn_rate_deg_s").default_number;  // narrowed to the robot's below
-  s.tracker.turn_rate_rad_s = deg_to_rad(y.number("turn_rate_deg_s", turn_deg_s, 0.0, 1e9, true));
+  // Narrowed to the robot's top turn rate below.
+  s.tracker.turn_rate_rad_s = y.degrees("turn_rate_deg_s", s.tracker.turn_rate_rad_s, 0.0, 1e9, true);
   if (s.tracker.turn_rate_rad_s > s.robot.max_turn_rate_rad_s + 1e-12)
     y.fail("turn_rate_deg_s", "above the robot's top turn rate (" +
                                   std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
@@ -85,7 +87,7 @@ void read_route(YamlMap y, sim::SimConfig& s) {
     cmd.duration_s = c.required_number("duration_s");
     cmd.v_mps = c.number("v_mps", cmd.v_mps, -limit, limit);
     const double max_w_deg_s = localizer::rad_to_deg(s.robot.max_turn_rate_rad_s);
-    cmd.w_rad_s = deg_to_rad(c.number("w_deg_s", localizer::rad_to_deg(cmd.w_rad_s), -max_w_deg_s, max_w_deg_s));
+    cmd.w_rad_s = c.degrees("w_deg_s", cmd.w_rad_s, -max_w_deg_s, max_w_deg_s);
     c.finish();
     s.commands.push_back(cmd);
   }
@@ -264,9 +266,9 @@ VariantBound read_variant_bound(YamlMap& v, const std::string& name) {
 
 }  // namespace
 
-std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& lc) {
+std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& config) {
   const auto check = [&](const char* keys, double linear_m, double angular_rad) -> std::string {
-    const double poses = localizer::csm_window_poses(lc.csm, linear_m, angular_rad, map_resolution_m);
+    const double poses = localizer::csm_window_poses(config.csm, linear_m, angular_rad, map_resolution_m);
     if (poses <= localizer::kMaxCsmWindowPoses) return "";
     char what[400];
     std::snprintf(what, sizeof what,
@@ -277,28 +279,28 @@ std::string search_work_problem(double map_resolution_m, const localizer::Locali
     return what;
   };
   std::string problem =
-      check("csm.linear_window_m, csm.angular_window_deg", lc.csm.linear_window_m, lc.csm.angular_window_rad);
+      check("csm.linear_window_m, csm.angular_window_deg", config.csm.linear_window_m, config.csm.angular_window_rad);
   if (problem.empty())
-    problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", lc.gate.lost_linear_window_m,
-                    lc.gate.lost_angular_window_rad);
+    problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", config.gate.lost_linear_window_m,
+                    config.gate.lost_angular_window_rad);
   return problem;
 }
 
-void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& lc) {
+void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config) {
   y.use_keys(localizer_block());  // a --set document comes without the scenario's table
   map_resolution_m = y.number("map_resolution_m", map_resolution_m);
   // At most 0.5 m: a flatter field leaves the branch and bound nothing to prune (issue 12, item 9).
-  lc.field.sigma_m = y.number("likelihood_sigma_m", lc.field.sigma_m);
-  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, lc.csm); });
-  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, lc.segmentation); });
-  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, lc.linefit); });
-  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, lc.environment); });
-  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, lc.fusion); });
-  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, lc.ransac); });
-  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, lc.icp); });
-  read_section(y, "gate", [&](YamlMap& c) { read_gate(c, lc.gate); });
-  read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, lc.recovery, lc.global); });
-  if (const std::string problem = search_work_problem(map_resolution_m, lc); !problem.empty())
+  config.field.sigma_m = y.number("likelihood_sigma_m", config.field.sigma_m);
+  read_section(y, "csm", [&](YamlMap& c) { read_csm(c, config.csm); });
+  read_section(y, "segmentation", [&](YamlMap& c) { read_segmentation(c, config.segmentation); });
+  read_section(y, "linefit", [&](YamlMap& c) { read_linefit(c, config.linefit); });
+  read_section(y, "environment", [&](YamlMap& c) { read_environment(c, config.environment); });
+  read_section(y, "fusion", [&](YamlMap& c) { read_fusion(c, config.fusion); });
+  read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, config.ransac); });
+  read_section(y, "icp", [&](YamlMap& c) { read_icp(c, config.icp); });
+  read_section(y, "gate", [&](YamlMap& c) { read_gate(c, config.gate); });
+  read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, config.recovery, config.global); });
+  if (const std::string problem = search_work_problem(map_resolution_m, config); !problem.empty())
     y.fail(problem.find("gate.lost_") != std::string::npos ? "gate" : "csm", problem);
   y.finish();
 }
@@ -388,22 +390,20 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
   read_route(y.map("route"), sc.sim);
   check_route_in_world(y, sc);
-  sc.sim.max_duration_s = y.number("max_duration_s");
+  sc.sim.max_duration_s = y.number("max_duration_s", sc.sim.max_duration_s);
   sc.unknown_start = y.choice("localizer_start") == "unknown";
   read_kidnaps(y, sc);
   read_disturbances(y, sc);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
   check_map_size(y, sc);
-  const YAML::Node variants = y.node("variants");
-  if (variants) {
+  if (const YAML::Node variants = y.node("variants")) {  // absent: Scenario's own default
     if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");
+    sc.variants.clear();
     for (const auto& v : variants) {
       const std::string name = v.IsScalar() ? v.Scalar() : "";
       check_variant(y, "variants", name);
       sc.variants.push_back(name);
     }
-  } else {
-    sc.variants = {"odometry", "csm"};
   }
   if (auto m = y.optional_map("expect")) sc.expect = read_expect(*m);
   y.finish();

@@ -55,7 +55,7 @@ struct Scenario {
   std::vector<std::uint64_t> seeds;  // default seeds, --seed/--seeds override
   double map_resolution_m = 0.05;
   localizer::LocalizerConfig localizer;
-  std::vector<std::string> variants;
+  std::vector<std::string> variants = {"odometry", "csm"};  // the localizer variants run
   Expectations expect;
   bool unknown_start = false;  // `localizer_start: unknown`: the variants begin without a pose
   // `map: {source: mapping_drive, ...}`: the localizer's map is made by a simulated mapping drive

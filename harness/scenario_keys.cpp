@@ -26,8 +26,10 @@ const KeyBlock& robot_keys() {
       "The TurtleBot2 (Kobuki) base's limits",
       {
           K::number("max_speed_mps", "m/s", r.max_speed_mps).above(0.0, 0.7).about("top speed").eg("0.5"),
-          // The struct's 3.14159265358979 rad/s, given in the YAML as a round 180.
-          K::number("max_turn_rate_deg_s", "deg/s", 180.0).above(0.0, 180.0).about("top turn rate").eg("90"),
+          K::number("max_turn_rate_deg_s", "deg/s", rad_to_deg(r.max_turn_rate_rad_s))
+              .above(0.0, 180.0)
+              .about("top turn rate")
+              .eg("90"),
           K::number("max_accel_mps2", "m/s²", r.max_accel_mps2).above(0.0, 10.0).about("acceleration limit").eg("0.5"),
           K::number("max_turn_accel_deg_s2", "deg/s²", rad_to_deg(r.max_turn_accel_rad_s2))
               .above(0.0, 3600.0)
@@ -79,13 +81,15 @@ const KeyBlock& lidar_keys() {
       "lidar",
       "The SICK LMS111",
       {
-          // The struct's radians are truncated decimals; the YAML's defaults are the round degrees.
-          K::number("resolution_deg", "deg", 0.5)
+          K::number("resolution_deg", "deg", rad_to_deg(l.resolution_rad))
               .in(0.25, 0.5)
               .one_of({0.25, 0.5})
               .about("angle between beams")
               .eg("0.25"),
-          K::number("fov_deg", "deg", 270.0).in(1.0, 270.0).about("field of view, centred ahead").eg("180"),
+          K::number("fov_deg", "deg", rad_to_deg(l.fov_rad))
+              .in(1.0, 270.0)
+              .about("field of view, centred ahead")
+              .eg("180"),
           K::number("rate_hz", "Hz", l.rate_hz).in(25.0, 50.0).one_of({25.0, 50.0}).about("scans per second").eg("50"),
           K::number("range_min_m", "m", l.range_min_m)
               .in(0.0, 20.0)
@@ -146,8 +150,7 @@ const KeyBlock& route_keys() {
               .within("at most robot.max_speed_mps")
               .about("cruise speed between waypoints")
               .eg("0.3"),
-          // The scenario's own default (the tracker's 1 rad/s, as a round 57.3 deg/s).
-          K::number("turn_rate_deg_s", "deg/s", 57.3)
+          K::number("turn_rate_deg_s", "deg/s", rad_to_deg(t.turn_rate_rad_s))
               .above(0.0, 180.0)
               .within("at most robot.max_turn_rate_deg_s")
               .about("turn rate when turning in place at a waypoint")
@@ -310,8 +313,7 @@ std::vector<K> simulation_rows() {
           .about("the robot's start pose [x, y, yaw]")
           .eg("[1, 0, 0]"),
       K::map("route", route_keys()).must().about("how the robot drives").eg("{waypoints: [[68.5, 0]]}"),
-      // The scenario's own limit (SimConfig's 3600 s is for code that builds a SimConfig itself).
-      K::number("max_duration_s", "s", 1800.0)
+      K::number("max_duration_s", "s", s.max_duration_s)
           .above(0.0, kDay)
           .about("the run stops here even if the route is not done")
           .eg("600"),
@@ -348,7 +350,9 @@ const KeyBlock& scenario_keys() {
     K variants = K::name_list("variants", localizer::variant_names())
                      .about("the localizer variants run")
                      .eg("[odometry, csm, csm_linefit]");
-    variants.default_text = "[odometry, csm]";
+    for (const std::string& name : Scenario{}.variants)
+      variants.default_text += (variants.default_text.empty() ? "[" : ", ") + name;
+    variants.default_text += "]";
     r.keys.push_back(variants);
     r.keys.push_back(
         K::map("expect", expect_keys()).about("bounds CI asserts").eg("{csm: {max_rmse_translation_m: 0.013}}"));

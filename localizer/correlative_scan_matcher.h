@@ -54,6 +54,9 @@
 namespace hallway::localizer {
 
 struct CsmConfig {
+  // Angles in radians here are degrees rounded to a few digits (0.10472 for 6 deg); every run so far has used
+  // exactly these values (metrics.json records them), so they stay: deg_to_rad(6.0) would change
+  // the outputs. New angles are written deg_to_rad(...).
   double linear_window_m = 0.30;        // ± in x and in y around the prediction
   double angular_window_rad = 0.10472;  // ± around the predicted heading (6 deg)
   // The heading lattice (issue 11, item 1). Automatic: one cell at the farthest endpoint, but no

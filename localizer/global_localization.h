@@ -62,6 +62,9 @@
 namespace hallway::localizer {
 
 struct GlobalSearchConfig {
+  // Angles in radians here are degrees rounded to a few digits (0.261799388 for 15 deg); every run so far has used
+  // exactly these values (metrics.json records them), so they stay: deg_to_rad(15.0) would change
+  // the outputs. New angles are written deg_to_rad(...).
   double resolution_m = 0.15;               // search lattice (the map is max-pooled to a multiple of its cell)
   double sigma_m = 0.15;                    // smear of the search's likelihood field
   double step_range_m = 8.0;                // heading step = resolution / this, rounded to divide 2π

@@ -9,8 +9,9 @@ namespace hallway::localizer {
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline double deg_to_rad(double deg) { return deg * kPi / 180.0; }
-inline double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+// constexpr, so a default member can say `deg_to_rad(270.0)` instead of a decimal literal.
+constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 // Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {

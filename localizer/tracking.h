@@ -57,6 +57,9 @@ enum class TrackState { kTracking, kRejected, kLost };
 const char* track_state_name(TrackState state);  // "tracking", "rejected", "lost"
 
 struct GateConfig {
+  // Angles in radians here are degrees rounded to a few digits (0.785398 for 45 deg); every run so far has used
+  // exactly these values (metrics.json records them), so they stay: deg_to_rad(45.0) would change
+  // the outputs. New angles are written deg_to_rad(...).
   double min_score = 0.25;                    // mean likelihood of the endpoints at the match, [0, 1]
   double min_matching_rate = 0.30;            // endpoints within one cell of an occupied cell, [0, 1]
   double max_translation_sigma_m = 0.5;       // largest σ of the match's translation covariance
@@ -72,6 +75,9 @@ struct GateConfig {
 };
 
 struct RecoveryConfig {
+  // Angles in radians here are degrees rounded to a few digits (0.0872665 for 5 deg); every run so far has used
+  // exactly these values (metrics.json records them), so they stay: deg_to_rad(5.0) would change
+  // the outputs. New angles are written deg_to_rad(...).
   bool enabled = true;     // a lost variant asks the whole-map search (when it has one)
   int history_scans = 10;  // scans before the current one joined into the query
   int every_scans = 5;     // while lost, one search every this many scans

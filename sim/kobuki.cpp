@@ -17,7 +17,7 @@ Kobuki::Kobuki(b2World& world, const KobukiDef& def, const localizer::Pose2& sta
   circle.m_radius = float(def.body_radius_m);
   b2FixtureDef fd;
   fd.shape = &circle;
-  fd.density = float(def.mass_kg / (3.14159265358979 * def.body_radius_m * def.body_radius_m));
+  fd.density = float(def.mass_kg / (localizer::kPi * def.body_radius_m * def.body_radius_m));
   fd.friction = 0.3f;
   fd.restitution = 0.0f;
   fd.filter.categoryBits = kRobotCategory;  // the lidar does not see its own robot

@@ -16,10 +16,12 @@ struct KobukiDef {
   double wheel_radius_m = 0.035;
   double body_radius_m = 0.178;
   double mass_kg = 2.4;
-  double max_speed_mps = 0.7;                     // per wheel and for the body
-  double max_turn_rate_rad_s = 3.14159265358979;  // 180 deg/s
-  double max_accel_mps2 = 1.0;                    // body acceleration limit
-  double max_turn_accel_rad_s2 = 6.0;             // angular acceleration limit
+  double max_speed_mps = 0.7;  // per wheel and for the body
+  // 180 deg/s rounded to 15 digits (7 ulps below kPi): every scenario without a `robot:` block has
+  // driven with this value, so it stays.
+  double max_turn_rate_rad_s = 3.14159265358979;
+  double max_accel_mps2 = 1.0;         // body acceleration limit
+  double max_turn_accel_rad_s2 = 6.0;  // angular acceleration limit
 };
 
 struct WheelSpeeds {

@@ -13,11 +13,11 @@ namespace hallway::sim {
 
 struct TrackerDef {
   double cruise_speed_mps = 0.5;
-  double turn_rate_rad_s = 1.0;          // turning in place
-  double reach_tolerance_m = 0.10;       // a waypoint counts as reached within this distance
-  double turn_in_place_above_rad = 0.5;  // heading error above which the robot stops and turns
-  double heading_gain = 2.0;             // rad/s per rad of heading error while driving
-  double slow_down_m = 0.5;              // approaching the final waypoint, slow down over this
+  double turn_rate_rad_s = localizer::deg_to_rad(57.3);  // turning in place (about 1 rad/s)
+  double reach_tolerance_m = 0.10;                       // a waypoint counts as reached within this distance
+  double turn_in_place_above_rad = 0.5;                  // heading error above which the robot stops and turns
+  double heading_gain = 2.0;                             // rad/s per rad of heading error while driving
+  double slow_down_m = 0.5;                              // approaching the final waypoint, slow down over this
 };
 
 struct VelocityCommand {

@@ -41,7 +41,7 @@ struct SimConfig {
   TrackerDef tracker;
   double physics_rate_hz = 100.0;  // Box2D steps per second
   double odometry_rate_hz = 50.0;  // odometry and gyro samples per second
-  double max_duration_s = 3600.0;  // the run stops here even if the route is not finished
+  double max_duration_s = 1800.0;  // the run stops here even if the route is not finished
   localizer::Pose2 start;          // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints

@@ -8,8 +8,8 @@
 //  - tests/test_yaml_keys.cpp, which loads every row at its default and its range edges, just
 //    outside them, and compares each block's "allowed here:" list with the block's rows.
 // Values are in the units of the YAML (degrees for *_deg keys); defaults are read from the C++
-// structs' own default members, not retyped, except where the loader's default is the scenario's
-// own (the row says so).
+// structs' own default members (rad_to_deg of a radian field), never retyped, and the loaders fall
+// back to the same members, so an empty block is the default-constructed struct.
 #pragma once
 
 #include <cstddef>

@@ -180,7 +180,11 @@ double YamlMap::required_number(const std::string& key, double lo, double hi, bo
 }
 
 double YamlMap::degrees(const std::string& key, double fallback_rad, double lo_deg, double hi_deg, bool lo_open) {
-  return localizer::deg_to_rad(number(key, localizer::rad_to_deg(fallback_rad), lo_deg, hi_deg, lo_open));
+  if (!has(key)) {  // the fallback itself, not its round trip through degrees (1 ulp off for some)
+    mark(key);
+    return fallback_rad;
+  }
+  return localizer::deg_to_rad(required_number(key, lo_deg, hi_deg, lo_open));
 }
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {

@@ -41,7 +41,8 @@ class YamlMap {
 
   double number(const std::string& key, double fallback, double lo, double hi, bool lo_open = false);
   double required_number(const std::string& key, double lo, double hi, bool lo_open = false);
-  // An angle given in degrees under key, returned in radians; fallback and result in radians.
+  // An angle given in degrees under key, returned in radians; fallback and result in radians (an
+  // absent key returns the fallback as it is).
   double degrees(const std::string& key, double fallback_rad, double lo_deg, double hi_deg, bool lo_open = false);
   int integer(const std::string& key, int fallback, int lo, int hi);
   // The same with the key table's range (and its default when no fallback is given).
