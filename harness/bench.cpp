@@ -91,17 +91,18 @@ Timing time_matches(const std::vector<Sample>& samples, int limit, int repeat, M
 
 }  // namespace
 
-int run_bench(const CsmBenchOptions& b) {
-  Scenario sc = load_scenario(b.scenario);
-  if (b.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = b.linear_window_m;
-  if (b.angular_window_deg >= 0.0) sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(b.angular_window_deg);
+int run_bench(const CsmBenchOptions& bench) {
+  Scenario sc = load_scenario(bench.scenario);
+  if (bench.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = bench.linear_window_m;
+  if (bench.angular_window_deg >= 0.0)
+    sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(bench.angular_window_deg);
   const auto grid = scenario_map(sc);
   const auto t0 = Clock::now();
   const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);
   const localizer::CorrelativeScanMatcher matcher(field, sc.localizer.csm);
   const double precompute_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::fprintf(stderr, "bench: simulating %s for scans\n", sc.name.c_str());
-  std::vector<Sample> samples = collect(sc, b.scans);
+  std::vector<Sample> samples = collect(sc, bench.scans);
   std::vector<Sample> narrow = samples;
   for (auto& s : narrow) s.scan = to_180_beams(s.scan);
 
@@ -112,18 +113,18 @@ int run_bench(const CsmBenchOptions& b) {
   std::printf(
       "csm on %s, %zu scans, median of %d timed loops; window ±%.2f m ±%.1f deg; map %dx%d cells, "
       "precompute %.1f ms\n",
-      sc.name.c_str(), samples.size(), b.repeat, sc.localizer.csm.linear_window_m,
+      sc.name.c_str(), samples.size(), bench.repeat, sc.localizer.csm.linear_window_m,
       localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
   std::printf("%-8s %-22s %12s %12s %14s %10s\n", "beams", "matcher", "median ms", "mean ms", "candidates", "rmse m");
   for (const auto* set : {&samples, &narrow}) {
     const int beams = int(set->front().scan.ranges_m.size());
     auto fast = [&](const Sample& s) { return matcher.match(s.scan, s.predicted); };
     auto oracle = [&](const Sample& s) { return matcher.match_exhaustive(s.scan, s.predicted); };
-    const Timing tf = time_matches(*set, b.scans, b.repeat, fast);
-    const Timing to = time_matches(*set, b.oracle_scans, 1, oracle);
+    const Timing tf = time_matches(*set, bench.scans, bench.repeat, fast);
+    const Timing to = time_matches(*set, bench.oracle_scans, 1, oracle);
     // Exactness on the same scans: the multi-resolution pose equals the oracle's.
     int equal = 0;
-    for (int i = 0; i < int(set->size()) && i < b.oracle_scans; ++i) {
+    for (int i = 0; i < int(set->size()) && i < bench.oracle_scans; ++i) {
       const auto a = fast((*set)[std::size_t(i)]), o = oracle((*set)[std::size_t(i)]);
       equal += (a.pose.x == o.pose.x && a.pose.y == o.pose.y && a.pose.theta == o.pose.theta) ? 1 : 0;
     }
@@ -132,10 +133,10 @@ int run_bench(const CsmBenchOptions& b) {
     std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms,
                 to.candidates, to.rmse_m);
     std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
-                to.median_ms / tf.median_ms, equal, std::min(int(set->size()), b.oracle_scans));
+                to.median_ms / tf.median_ms, equal, std::min(int(set->size()), bench.oracle_scans));
     // Where the time goes: one profiled pass over the timed scans, mean ms per match per phase.
     TimingMean timing;
-    for (int i = 0; i < int(set->size()) && i < b.scans; ++i) {
+    for (int i = 0; i < int(set->size()) && i < bench.scans; ++i) {
       localizer::MatchOptions options;
       options.profile = true;
       timing.add(matcher.match((*set)[std::size_t(i)].scan, (*set)[std::size_t(i)].predicted, options).timings);
@@ -149,11 +150,11 @@ int run_bench(const CsmBenchOptions& b) {
     j["oracle_candidates"] = to.candidates;
     j["speedup"] = to.median_ms / tf.median_ms;
     j["equal_to_oracle"] = equal;
-    j["oracle_scans"] = std::min(int(set->size()), b.oracle_scans);
+    j["oracle_scans"] = std::min(int(set->size()), bench.oracle_scans);
     j["breakdown_mean_ms"] = timings_json(timing.mean());
     out["beams_" + std::to_string(beams)] = j;
   }
-  if (!b.out.empty()) write_text_file(b.out, dump_json(out));
+  if (!bench.out.empty()) write_text_file(bench.out, dump_json(out));
   return 0;
 }
 

@@ -16,6 +16,6 @@ struct CsmBenchOptions {
 };
 
 // `hallway bench [csm]`. Prints a table on stdout; with out also JSON. Returns the exit code.
-int run_bench(const CsmBenchOptions& options);
+int run_bench(const CsmBenchOptions& bench);
 
 }  // namespace hallway::harness

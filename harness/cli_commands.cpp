@@ -368,18 +368,18 @@ int cmd_merge(const CommandTexts& a) {
 
 }  // namespace
 
-int run_command(const std::vector<std::string>& path, const CommandTexts& t) {
+int run_command(const std::vector<std::string>& path, const CommandTexts& texts) {
   const std::string cmd = path.empty() ? "" : path[0], sub = path.size() > 1 ? path[1] : "";
-  if (cmd == "run") return cmd_run(t);
-  if (cmd == "replay") return cmd_replay(t);
-  if (cmd == "figures") return cmd_figures(t);
-  if (cmd == "sweep") return cmd_sweep(t);
-  if (cmd == "merge") return cmd_merge(t);
-  if (cmd == "bench" && sub == "keyframes") return cmd_bench_keyframes(t);
-  if (cmd == "bench" && sub == "relocalize") return cmd_bench_relocalize(t);
-  if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(t);
-  if (cmd == "bench" && sub == "run") return cmd_bench_run(t);
-  if (cmd == "bench") return cmd_bench_csm(t);
+  if (cmd == "run") return cmd_run(texts);
+  if (cmd == "replay") return cmd_replay(texts);
+  if (cmd == "figures") return cmd_figures(texts);
+  if (cmd == "sweep") return cmd_sweep(texts);
+  if (cmd == "merge") return cmd_merge(texts);
+  if (cmd == "bench" && sub == "keyframes") return cmd_bench_keyframes(texts);
+  if (cmd == "bench" && sub == "relocalize") return cmd_bench_relocalize(texts);
+  if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(texts);
+  if (cmd == "bench" && sub == "run") return cmd_bench_run(texts);
+  if (cmd == "bench") return cmd_bench_csm(texts);
   throw UsageError("no command given; see hallway --help");
 }
 

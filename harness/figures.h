@@ -18,9 +18,9 @@ bool figures_built();
 // against ground_truth.tum; a replay's (a folder with keyframes.csv) at the held-out keyframes,
 // and its trajectory figure shows the keyframes as dots. Returns the file names written.
 // Throws std::runtime_error naming the file when a saved file is missing or malformed.
-// name titles the figures (default: the folder's name).
+// title_name titles the figures (default: the folder's name).
 std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600,
-                                              const std::string& name = "");
+                                              const std::string& title_name = "");
 
 }  // namespace hallway::harness
 

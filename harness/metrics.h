@@ -112,6 +112,7 @@ struct Check {
   bool ran = true;  // false when the variant was not run (then the check is skipped)
 };
 
-std::vector<Check> check_expectations(const Expectations& expect, const std::map<std::string, VariantMetrics>& mean);
+std::vector<Check> check_expectations(const Expectations& expect,
+                                      const std::map<std::string, VariantMetrics>& mean_metrics);
 
 }  // namespace hallway::harness

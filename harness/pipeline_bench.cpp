@@ -93,33 +93,33 @@ PipelineBenchResult run_pipeline_bench(const PipelineBenchConfig& config) {
   return r;
 }
 
-std::string pipeline_bench_table(const PipelineBenchResult& r) {
+std::string pipeline_bench_table(const PipelineBenchResult& result) {
   std::string out;
   char line[300];
-  std::snprintf(line, sizeof line, "%s, %d seeds, no figures\n%-34s %6s %10s %12s %14s %14s\n", r.scenario.c_str(),
-                r.seeds, "variants", "jobs", "wall s", "simulated s", "real-time x", "sim scans/s");
+  std::snprintf(line, sizeof line, "%s, %d seeds, no figures\n%-34s %6s %10s %12s %14s %14s\n", result.scenario.c_str(),
+                result.seeds, "variants", "jobs", "wall s", "simulated s", "real-time x", "sim scans/s");
   out += line;
-  for (const PipelineRun* run : {&r.odometry_only, &r.all_serial, &r.all_parallel}) {
+  for (const PipelineRun* run : {&result.odometry_only, &result.all_serial, &result.all_parallel}) {
     std::snprintf(line, sizeof line, "%-34s %6d %10.2f %12.1f %14.1f %14.0f\n", run->variants.c_str(), run->jobs,
                   run->wall_s, run->simulated_s, run->real_time_factor(), run->scans / std::max(run->source_s, 1e-9));
     out += line;
   }
-  std::snprintf(line, sizeof line, "--jobs %d over --jobs 1: %.2fx faster; outputs %s\n", r.all_parallel.jobs,
-                r.all_serial.wall_s / r.all_parallel.wall_s,
-                r.identical ? "identical (times aside)" : ("DIFFER in " + r.first_difference).c_str());
+  std::snprintf(line, sizeof line, "--jobs %d over --jobs 1: %.2fx faster; outputs %s\n", result.all_parallel.jobs,
+                result.all_serial.wall_s / result.all_parallel.wall_s,
+                result.identical ? "identical (times aside)" : ("DIFFER in " + result.first_difference).c_str());
   out += line;
   return out;
 }
 
-Json pipeline_bench_json(const PipelineBenchResult& r) {
+Json pipeline_bench_json(const PipelineBenchResult& result) {
   Json j = Json::object();
-  j["scenario"] = r.scenario;
-  j["seeds"] = r.seeds;
-  j["odometry_only"] = run_json(r.odometry_only);
-  j["all_variants_jobs_1"] = run_json(r.all_serial);
-  j["all_variants_jobs_n"] = run_json(r.all_parallel);
-  j["speedup_jobs_n_over_1"] = r.all_serial.wall_s / r.all_parallel.wall_s;
-  j["outputs_identical"] = r.identical;
+  j["scenario"] = result.scenario;
+  j["seeds"] = result.seeds;
+  j["odometry_only"] = run_json(result.odometry_only);
+  j["all_variants_jobs_1"] = run_json(result.all_serial);
+  j["all_variants_jobs_n"] = run_json(result.all_parallel);
+  j["speedup_jobs_n_over_1"] = result.all_serial.wall_s / result.all_parallel.wall_s;
+  j["outputs_identical"] = result.identical;
   return j;
 }
 

@@ -75,6 +75,7 @@ struct ReplayExpectations {
 };
 
 // A bound on a variant that did not run is reported as skipped (ran = false).
-std::vector<Check> check_replay(const ReplayExpectations& expect, const std::map<std::string, ReplayVariantMetrics>& m);
+std::vector<Check> check_replay(const ReplayExpectations& expect,
+                                const std::map<std::string, ReplayVariantMetrics>& metrics);
 
 }  // namespace hallway::harness

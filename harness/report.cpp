@@ -4,14 +4,15 @@
 
 namespace hallway::harness {
 
-std::string paper_claim_markdown(const std::optional<double>& t, const std::optional<double>& r) {
-  if (!t || !r) return "";
+std::string paper_claim_markdown(const std::optional<double>& translation_percent,
+                                 const std::optional<double>& rotation_percent) {
+  if (!translation_percent || !rotation_percent) return "";
   auto word = [](double p) { return p < 100.0 ? "better than" : (p > 100.0 ? "worse than" : "the same as"); };
   char line[400];
   std::snprintf(line, sizeof line,
                 "**The paper's claim, as measured here:** `csm_linefit` is %s `csm` in translation (eq 13 %.1f %%) "
                 "and %s `csm` in rotation (%.1f %%); the paper reports a decrease in both (72.7 %% / 74.2 %%).\n\n",
-                word(*t), *t, word(*r), *r);
+                word(*translation_percent), *translation_percent, word(*rotation_percent), *rotation_percent);
   return line;
 }
 

@@ -294,21 +294,21 @@ void parse_shard(const std::string& text, int& shard, int& shards) {
   shard = int(parse_whole_number("--shard", text.substr(0, slash), 1, shards));
 }
 
-int run_sweep(const SweepOptions& o) {
-  if (o.scenario.empty() || o.axes.empty())
+int run_sweep(const SweepOptions& options) {
+  if (options.scenario.empty() || options.axes.empty())
     throw UsageError("sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
-  const bool sharded = o.sharded;
-  if (sharded && o.out.empty()) throw UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
-  if (sharded && !o.figure.empty())
+  const bool sharded = options.sharded;
+  if (sharded && options.out.empty()) throw UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
+  if (sharded && !options.figure.empty())
     throw UsageError("sweep: --figure is drawn by the whole sweep; give it to hallway merge instead of --shard");
   Grid g;
-  const std::vector<Scenario> scenarios = load_grid(o, g);
+  const std::vector<Scenario> scenarios = load_grid(options, g);
   std::vector<std::size_t> selected;
   for (std::size_t t = 0; t < g.tasks.size(); ++t)
-    if (t % std::size_t(o.shards) == std::size_t(o.shard - 1)) selected.push_back(t);
-  const auto done = run_tasks(scenarios, g, selected, o.jobs);
+    if (t % std::size_t(options.shards) == std::size_t(options.shard - 1)) selected.push_back(t);
+  const auto done = run_tasks(scenarios, g, selected, options.jobs);
   if (!sharded) {
-    report(g, done, o.out, o.figure);
+    report(g, done, options.out, options.figure);
     return 0;
   }
   // A shard keeps every figure exactly (17 significant digits), so the merge's means are the
@@ -324,24 +324,24 @@ int run_sweep(const SweepOptions& o) {
         {"task", t}, {"combination", g.tasks[t].first}, {"seed_index", g.tasks[t].second}, {"variants", variants}});
   }
   Json j = Json::object();
-  j["sweep_shard"] = Json{{"shard", o.shard}, {"shards", o.shards}};
+  j["sweep_shard"] = Json{{"shard", options.shard}, {"shards", options.shards}};
   j["grid"] = grid_json(g);
   j["tasks"] = tasks;
-  write_text_file(o.out, j.dump(2) + "\n");
-  std::printf("%s shard %d/%d: %zu of %zu tasks -> %s\n", g.scenario_name.c_str(), o.shard, o.shards, selected.size(),
-              g.tasks.size(), o.out.c_str());
+  write_text_file(options.out, j.dump(2) + "\n");
+  std::printf("%s shard %d/%d: %zu of %zu tasks -> %s\n", g.scenario_name.c_str(), options.shard, options.shards,
+              selected.size(), g.tasks.size(), options.out.c_str());
   std::fflush(stdout);
   return 0;
 }
 
-int run_merge(const std::vector<std::string>& files, const std::string& out, const std::string& figure) {
-  if (files.empty()) throw UsageError("merge: give the SHARD.json files of one sweep (see hallway merge --help)");
+int run_merge(const std::vector<std::string>& shard_files, const std::string& out, const std::string& figure) {
+  if (shard_files.empty()) throw UsageError("merge: give the SHARD.json files of one sweep (see hallway merge --help)");
   std::optional<Grid> grid;
   Json first_grid;
   int shards = 0;
   std::map<int, std::string> seen;  // shard number -> file
   std::map<std::size_t, TaskResult> done;
-  for (const auto& file : files) {
+  for (const auto& file : shard_files) {
     Json j;
     try {
       std::ifstream in(file, std::ios::binary);
@@ -359,7 +359,7 @@ int run_merge(const std::vector<std::string>& files, const std::string& out, con
         throw UsageError(file +
                          ": mismatched shard: its sweep (scenario, --set values, seeds, variants or shard count)"
                          " differs from " +
-                         files.front() + "'s");
+                         shard_files.front() + "'s");
       }
       if (k < 1 || k > n)
         throw UsageError(file + ": shard number " + std::to_string(k) + " outside 1.." + std::to_string(n));

@@ -78,7 +78,7 @@ std::string per_scan_csv(const RunRecord& run) {
       const ScanRecord& r = v.scans[i];
       const auto& e = r.estimate;
       std::snprintf(buf, sizeof buf, ",%.6f,%.6f,%.6f,%.4f,%d,%.5f,%.5f,%s", e.pose.x, e.pose.y, e.pose.theta,
-                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance,
+                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance_m,
                     localizer::track_state_name(e.state));
       out += buf;
     }

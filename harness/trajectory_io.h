@@ -25,7 +25,7 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
 void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid);
 
 // One row per scan: index (the source's scan index, run.first_scan + row), stamp, and per variant
-// x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance).
+// x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance, m).
 // The per-variant columns of per_scan.csv, in order (written by per_scan_csv, read by figures).
 // state is tracking, rejected or lost (localizer/tracking.h).
 inline constexpr const char* kPerScanVariantColumns[] = {

@@ -236,19 +236,19 @@ CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, con
   level_table(top_level_);
 }
 
-CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& predicted,
+CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& T_map_base_predicted,
                                         const MatchOptions& options) const {
-  return run(scan_points_in_base(scan), predicted, options, false);
+  return run(scan_points_in_base(scan), T_map_base_predicted, options, false);
 }
 
-CsmResult CorrelativeScanMatcher::match_points(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
-                                               const MatchOptions& options) const {
-  return run(points, predicted, options, false);
+CsmResult CorrelativeScanMatcher::match_points(const std::vector<Eigen::Vector2d>& points_base,
+                                               const Pose2& T_map_base_predicted, const MatchOptions& options) const {
+  return run(points_base, T_map_base_predicted, options, false);
 }
 
-CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const Pose2& predicted,
+CsmResult CorrelativeScanMatcher::match_exhaustive(const LaserScan& scan, const Pose2& T_map_base_predicted,
                                                    const MatchOptions& options) const {
-  return run(scan_points_in_base(scan), predicted, options, true);
+  return run(scan_points_in_base(scan), T_map_base_predicted, options, true);
 }
 
 namespace {

@@ -179,24 +179,25 @@ NearestOccupiedLookup make_nearest_occupied_lookup(const LikelihoodField& field,
 IcpMatcher::IcpMatcher(const LikelihoodField& field, const IcpConfig& config)
     : config_(config), lookup_(make_nearest_occupied_lookup(field, config.normal_radius_m, config.max_flatness)) {}
 
-IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& initial,
+IcpResult IcpMatcher::match(const LaserScan& scan, const Pose2& T_map_base_initial,
                             const Eigen::Matrix3d* prior_covariance) const {
   const auto t0 = Clock::now();
   IcpResult result;
-  result.pose = initial;
+  result.pose = T_map_base_initial;
   const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
   result.points = int(points.size());
   double sq = 0.0;
   for (const auto& p : points) sq += p.squaredNorm();
   const double length_m = std::max(1.0, std::sqrt(sq / std::max<std::size_t>(1, points.size())));
-  Pose2 pose = initial;
+  Pose2 pose = T_map_base_initial;
   for (int it = 1; it <= config_.max_iterations; ++it) {
     NormalEquations ne = linearise(lookup_, points, pose, config_.max_correspondence_m);
     if (ne.inliers < config_.min_inliers) break;
     if (prior_covariance && prior_covariance->allFinite()) {
       // σ² Σ⁻¹ puts the prior in the units of the squared point-to-line residuals.
       const Eigen::Matrix3d L = config_.prior_point_sigma_m * config_.prior_point_sigma_m * prior_covariance->inverse();
-      const Eigen::Vector3d d(pose.x - initial.x, pose.y - initial.y, wrap_angle(pose.theta - initial.theta));
+      const Eigen::Vector3d d(pose.x - T_map_base_initial.x, pose.y - T_map_base_initial.y,
+                              wrap_angle(pose.theta - T_map_base_initial.theta));
       ne.H += L;
       ne.g += L * d;
     }

@@ -14,11 +14,11 @@
 namespace hallway::localizer {
 
 struct Estimate {
-  Pose2 pose;                  // T_map_base
-  bool long_straight = false;  // the variant judged the scene "long straight" (Algorithm 3)
-  double env_measure = 0.0;    // ℑ of eq 7 where the variant computes it, else 0
-  double env_distance = 0.0;   // D of eq 9 where the variant computes it, else 0
-  double score = 0.0;          // the matcher's score, where there is one
+  Pose2 pose;                   // T_map_base
+  bool long_straight = false;   // the variant judged the scene "long straight" (Algorithm 3)
+  double env_measure = 0.0;     // ℑ of eq 7 where the variant computes it, else 0
+  double env_distance_m = 0.0;  // D of eq 9 where the variant computes it, else 0
+  double score = 0.0;           // the matcher's score, where there is one
   // Tracking health (tracking.h): tracking, rejected (the match failed the gate and the pose is
   // the prediction) or lost (searching a wide window); dead reckoning is always tracking.
   TrackState state = TrackState::kTracking;

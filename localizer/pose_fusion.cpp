@@ -12,36 +12,39 @@ double circular_mean(double a_rad, double b_rad, double weight_a) {
   return std::atan2(s, c);
 }
 
-Pose2 fuse_eq10(const Pose2& csm, const Pose2& predicted, double p) {
+Pose2 fuse_eq10(const Pose2& T_map_base_csm, const Pose2& T_map_base_predicted, double p) {
+  const Pose2& csm = T_map_base_csm;
+  const Pose2& predicted = T_map_base_predicted;
   return {p * csm.x + (1.0 - p) * predicted.x, p * csm.y + (1.0 - p) * predicted.y,
           circular_mean(csm.theta, predicted.theta, p)};
 }
 
-Eigen::Matrix3d odometry_increment_covariance(const Pose2& increment, const OdometryNoiseModel& m) {
+Eigen::Matrix3d odometry_increment_covariance(const Pose2& increment, const OdometryNoiseModel& model) {
   const double d = std::hypot(increment.x, increment.y), turn = std::abs(increment.theta);
-  const double var_t = m.translation_sigma_per_sqrt_m * m.translation_sigma_per_sqrt_m * d +
-                       m.translation_floor_m * m.translation_floor_m;
-  const double var_r = m.rotation_sigma_per_sqrt_m * m.rotation_sigma_per_sqrt_m * d +
-                       m.rotation_sigma_per_sqrt_rad * m.rotation_sigma_per_sqrt_rad * turn +
-                       m.rotation_floor_rad * m.rotation_floor_rad;
+  const double var_t = model.translation_sigma_per_sqrt_m * model.translation_sigma_per_sqrt_m * d +
+                       model.translation_floor_m * model.translation_floor_m;
+  const double var_r = model.rotation_sigma_per_sqrt_m * model.rotation_sigma_per_sqrt_m * d +
+                       model.rotation_sigma_per_sqrt_rad * model.rotation_sigma_per_sqrt_rad * turn +
+                       model.rotation_floor_rad * model.rotation_floor_rad;
   return Eigen::Vector3d(var_t, var_t, var_r).asDiagonal();
 }
 
-GaussianPose propagate(const GaussianPose& from, const Pose2& u, const Eigen::Matrix3d& Q) {
+GaussianPose propagate(const GaussianPose& from, const Pose2& increment, const Eigen::Matrix3d& increment_covariance) {
   const double c = std::cos(from.pose.theta), s = std::sin(from.pose.theta);
   Eigen::Matrix3d J_pose = Eigen::Matrix3d::Identity();
-  J_pose(0, 2) = -s * u.x - c * u.y;
-  J_pose(1, 2) = c * u.x - s * u.y;
+  J_pose(0, 2) = -s * increment.x - c * increment.y;
+  J_pose(1, 2) = c * increment.x - s * increment.y;
   Eigen::Matrix3d J_inc = Eigen::Matrix3d::Identity();
   J_inc.topLeftCorner<2, 2>() << c, -s, s, c;
   GaussianPose to;
-  to.pose = from.pose * u;
-  to.covariance = J_pose * from.covariance * J_pose.transpose() + J_inc * Q * J_inc.transpose();
+  to.pose = from.pose * increment;
+  to.covariance = J_pose * from.covariance * J_pose.transpose() + J_inc * increment_covariance * J_inc.transpose();
   return to;
 }
 
 InformationFusionResult fuse_information(const GaussianPose& predicted, const Pose2& measured,
-                                         const Eigen::Matrix3d& R) {
+                                         const Eigen::Matrix3d& measurement_covariance) {
+  const Eigen::Matrix3d& R = measurement_covariance;
   InformationFusionResult out;
   const Eigen::Matrix3d& P = predicted.covariance;
   out.innovation = {measured.x - predicted.pose.x, measured.y - predicted.pose.y,

@@ -6,10 +6,10 @@
 
 namespace hallway::localizer {
 
-double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector2d& q, Eigen::Vector2d* gradient) {
+double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector2d& q_map, Eigen::Vector2d* gradient) {
   // Cell ix covers [origin + ix·res, origin + (ix + 1)·res); its value sits at the centre.
-  const double u = (q.x() - field.origin_m.x()) / field.resolution_m - 0.5;
-  const double v = (q.y() - field.origin_m.y()) / field.resolution_m - 0.5;
+  const double u = (q_map.x() - field.origin_m.x()) / field.resolution_m - 0.5;
+  const double v = (q_map.y() - field.origin_m.y()) / field.resolution_m - 0.5;
   if (gradient) gradient->setZero();
   if (!(u >= 0.0 && v >= 0.0 && u < field.width - 1 && v < field.height - 1)) return 0.0;
   const int ix = int(u), iy = int(v);
@@ -38,25 +38,26 @@ double objective(const LikelihoodField& field, const std::vector<Eigen::Vector2d
 
 }  // namespace
 
-RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
-                             const RefinementProblem& p) {
+RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
+                             const RefinementProblem& problem) {
   RefinementResult out;
-  out.pose = p.lattice_pose;
-  if (points.empty()) return out;
-  out.objective_lattice = out.objective = objective(field, points, p.lattice_pose, p);
-  const double inv_n = 1.0 / double(points.size());
+  out.pose = problem.lattice_pose;
+  if (points_base.empty()) return out;
+  out.objective_lattice = out.objective = objective(field, points_base, problem.lattice_pose, problem);
+  const double inv_n = 1.0 / double(points_base.size());
   // The data term's gradient in E is mean (1 − f)·∇f, the objective's is mean ∇f: near a match the
   // first is about mean(1 − f) times the second. The prior is scaled by that factor, at the lattice
   // pose, so that data and prior keep the balance the search gave them.
   double miss = 0.0;
-  for (const auto& q : points) miss += 1.0 - interpolated_likelihood(field, p.lattice_pose.transform(q), nullptr);
-  const Eigen::Matrix3d prior_gn = (miss * inv_n) * p.prior_information;
-  Pose2 x = p.lattice_pose;
-  for (int it = 0; it < p.max_iterations; ++it) {
+  for (const auto& q : points_base)
+    miss += 1.0 - interpolated_likelihood(field, problem.lattice_pose.transform(q), nullptr);
+  const Eigen::Matrix3d prior_gn = (miss * inv_n) * problem.prior_information;
+  Pose2 x = problem.lattice_pose;
+  for (int it = 0; it < problem.max_iterations; ++it) {
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     const double c = std::cos(x.theta), s = std::sin(x.theta);
-    for (const auto& q : points) {
+    for (const auto& q : points_base) {
       Eigen::Vector2d grad;
       const double f = interpolated_likelihood(field, x.transform(q), &grad);
       // r = 1 − f; ∂r/∂(x, y, θ) = −∇f · ∂q/∂(x, y, θ).
@@ -66,21 +67,24 @@ RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eig
       g += inv_n * J * (1.0 - f);
     }
     H += prior_gn;
-    g += prior_gn * delta(x, p.predicted);
+    g += prior_gn * delta(x, problem.predicted);
     H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
     const Eigen::Vector3d step = -H.ldlt().solve(g);
     if (!step.allFinite()) break;
-    const Pose2 next{std::clamp(x.x + step.x(), p.lattice_pose.x - p.half_cell_m, p.lattice_pose.x + p.half_cell_m),
-                     std::clamp(x.y + step.y(), p.lattice_pose.y - p.half_cell_m, p.lattice_pose.y + p.half_cell_m),
-                     wrap_angle(p.lattice_pose.theta + std::clamp(wrap_angle(x.theta + step.z() - p.lattice_pose.theta),
-                                                                  -p.half_step_rad, p.half_step_rad))};
+    const Pose2 next{
+        std::clamp(x.x + step.x(), problem.lattice_pose.x - problem.half_cell_m,
+                   problem.lattice_pose.x + problem.half_cell_m),
+        std::clamp(x.y + step.y(), problem.lattice_pose.y - problem.half_cell_m,
+                   problem.lattice_pose.y + problem.half_cell_m),
+        wrap_angle(problem.lattice_pose.theta + std::clamp(wrap_angle(x.theta + step.z() - problem.lattice_pose.theta),
+                                                           -problem.half_step_rad, problem.half_step_rad))};
     const bool small = std::abs(next.x - x.x) < 1e-5 && std::abs(next.y - x.y) < 1e-5 &&
                        std::abs(wrap_angle(next.theta - x.theta)) < 1e-6;
     x = next;
     out.iterations = it + 1;
     if (small) break;
   }
-  const double j = objective(field, points, x, p);
+  const double j = objective(field, points_base, x, problem);
   if (j >= out.objective_lattice) {
     out.pose = x;
     out.objective = j;

@@ -25,27 +25,28 @@ double max_translation_sigma(const Eigen::Matrix3d& covariance) {
   return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues()(1)));
 }
 
-GateVerdict gate_match(const MatchEvidence& m, const GaussianPose& predicted, bool lost, const GateConfig& g) {
+GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted, bool lost, const GateConfig& config) {
   GateVerdict v;
-  const double margin = lost ? g.found_margin : 0.0;
-  if (!m.ok || !m.covariance.allFinite()) {
+  const double margin = lost ? config.found_margin : 0.0;
+  if (!match.ok || !match.covariance.allFinite()) {
     v.reason = "no match";
     return v;
   }
-  const Eigen::Vector3d nu(m.pose.x - predicted.pose.x, m.pose.y - predicted.pose.y,
-                           wrap_angle(m.pose.theta - predicted.pose.theta));
-  const Eigen::Matrix3d S = predicted.covariance + m.covariance;
+  const Eigen::Vector3d nu(match.pose.x - predicted.pose.x, match.pose.y - predicted.pose.y,
+                           wrap_angle(match.pose.theta - predicted.pose.theta));
+  const Eigen::Matrix3d S = predicted.covariance + match.covariance;
   v.mahalanobis = std::sqrt(std::max(0.0, nu.dot(S.inverse() * nu)));
-  if (m.score < g.min_score + margin) {
+  if (match.score < config.min_score + margin) {
     v.reason = "score";
-  } else if (m.matching_rate < g.min_matching_rate + margin) {
+  } else if (match.matching_rate < config.min_matching_rate + margin) {
     v.reason = "matching rate";
-  } else if (m.spread_matters && max_translation_sigma(m.covariance) >
-                                     (lost ? std::min(g.max_translation_sigma_m, 0.8 * g.lost_translation_sigma_m)
-                                           : g.max_translation_sigma_m)) {
+  } else if (match.spread_matters &&
+             max_translation_sigma(match.covariance) >
+                 (lost ? std::min(config.max_translation_sigma_m, 0.8 * config.lost_translation_sigma_m)
+                       : config.max_translation_sigma_m)) {
     // A candidate must leave room below the lost bound, or the next prediction is lost again.
     v.reason = "spread";
-  } else if (!lost && !(v.mahalanobis <= g.max_mahalanobis)) {
+  } else if (!lost && !(v.mahalanobis <= config.max_mahalanobis)) {
     v.reason = "jump";
   } else {
     v.accepted = true;

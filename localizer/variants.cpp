@@ -47,7 +47,7 @@ Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, doub
   e.pose = tracker.belief().pose;
   e.long_straight = env.long_straight;
   e.env_measure = env.env_measure;
-  e.env_distance = env.env_distance_m;
+  e.env_distance_m = env.env_distance_m;
   e.score = score;
   e.state = tracker.state();
   return e;

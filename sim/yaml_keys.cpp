@@ -45,46 +45,46 @@ KeySpec KeySpec::text(std::string name, std::string fallback) {
   return k;
 }
 
-KeySpec KeySpec::choice(std::string name, std::string fallback, std::vector<std::string> names_) {
+KeySpec KeySpec::choice(std::string name, std::string fallback, std::vector<std::string> names) {
   KeySpec k = text(std::move(name), std::move(fallback));
   k.type = KeyType::kChoice;
-  k.names = std::move(names_);
+  k.names = std::move(names);
   return k;
 }
 
-KeySpec KeySpec::numbers(std::string name, std::size_t count_, std::string unit_) {
+KeySpec KeySpec::numbers(std::string name, std::size_t count, std::string unit) {
   KeySpec k;
   k.name = std::move(name);
   k.type = KeyType::kNumbers;
-  k.count = count_;
-  k.unit = std::move(unit_);
+  k.count = count;
+  k.unit = std::move(unit);
   return k;
 }
 
-KeySpec KeySpec::points(std::string name, std::string unit_) {
-  KeySpec k = numbers(std::move(name), 2, std::move(unit_));
+KeySpec KeySpec::points(std::string name, std::string unit) {
+  KeySpec k = numbers(std::move(name), 2, std::move(unit));
   k.type = KeyType::kPoints;
   return k;
 }
 
-KeySpec KeySpec::name_list(std::string name, std::vector<std::string> names_) {
+KeySpec KeySpec::name_list(std::string name, std::vector<std::string> names) {
   KeySpec k;
   k.name = std::move(name);
   k.type = KeyType::kNames;
-  k.names = std::move(names_);
+  k.names = std::move(names);
   return k;
 }
 
-KeySpec KeySpec::map(std::string name, const KeyBlock& block_) {
+KeySpec KeySpec::map(std::string name, const KeyBlock& block) {
   KeySpec k;
   k.name = std::move(name);
   k.type = KeyType::kMap;
-  k.block = &block_;
+  k.block = &block;
   return k;
 }
 
-KeySpec KeySpec::maps(std::string name, const KeyBlock& block_) {
-  KeySpec k = map(std::move(name), block_);
+KeySpec KeySpec::maps(std::string name, const KeyBlock& block) {
+  KeySpec k = map(std::move(name), block);
   k.type = KeyType::kMaps;
   return k;
 }

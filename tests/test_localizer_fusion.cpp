@@ -569,7 +569,7 @@ TEST_CASE("every variant builds, and the scene-judging ones report ℑ, D and th
       straight += e.long_straight;
       CHECK(e.env_measure >= 0.0);
       CHECK(e.env_measure <= 1.0);
-      CHECK(e.env_distance >= 0.0);
+      CHECK(e.env_distance_m >= 0.0);
     }
     const bool judges = name == "csm_linefit" || name == "icp_ransac" || name == "csm_info";
     if (judges) CHECK(straight >= 380);  // the start of the bare corridor
