@@ -3,10 +3,10 @@
 set(HALLWAY_HARNESS_ROOMS
   # formats/: the files hallway reads and writes (CARMEN logs, dataset folders, TUM/CARMEN
   # trajectories and map_server maps, JSON) and the all-or-nothing output folder
-  formats/carmen_log.cpp formats/csv.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
+  formats/carmen_log.cpp formats/carmen_writer.cpp formats/csv.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
   # run/: one localizer run over a stream of readings (the run loop, its record, the localizer
   # block of a scenario, external localizers, --jobs)
-  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_settings.cpp run/parallel.cpp run/run_loop.cpp
+  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_loop.cpp
   # eval/: scoring (eqs 11-13, the relation metric, APE), bounds, metrics.json/report.md, JUnit
   eval/junit.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
   eval/replay_report.cpp eval/report.cpp eval/trajectory_error.cpp

@@ -142,7 +142,10 @@ std::vector<KeySpec> map_server_rows() {
           .also("x and y within ±10000 m; yaw must be 0 (a rotated origin is not supported)")
           .about("pose of the lower-left pixel [x, y, yaw]")
           .eg("[-10, -10, 0]"),
-      K::number("occupied_thresh", "", kMapOccupiedThresh).in(0.0, 1.0).about("occupancy above this: occupied").eg("0.7"),
+      K::number("occupied_thresh", "", kMapOccupiedThresh)
+          .in(0.0, 1.0)
+          .about("occupancy above this: occupied")
+          .eg("0.7"),
       K::number("free_thresh", "", kMapFreeThresh)
           .in(0.0, 1.0)
           .also("at most occupied_thresh")

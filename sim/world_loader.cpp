@@ -106,7 +106,8 @@ localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) 
   // map_server's trinary rule (sim/map_server.h); image row 0 is the top.
   for (int r = 0; r < img.rows; ++r)
     for (int c = 0; c < img.cols; ++c)
-      grid.at(c, img.rows - 1 - r) = map_cell_of_pixel(img.at<std::uint8_t>(r, c), negate, occupied_thresh, free_thresh);
+      grid.at(c, img.rows - 1 - r) =
+          map_cell_of_pixel(img.at<std::uint8_t>(r, c), negate, occupied_thresh, free_thresh);
   return grid;
 }
 

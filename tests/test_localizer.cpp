@@ -1,7 +1,7 @@
 // The map, the likelihood field and correlative scan matching (Algorithm 1).
 #include <Eigen/Eigenvalues>
-#include <catch2/catch.hpp>
 #include <array>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <random>
 

@@ -13,6 +13,7 @@
 
 #include "cli_support.h"
 #include "harness/formats/staged_dir.h"
+#include "harness/formats/trajectory_io.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -137,4 +138,44 @@ TEST_CASE("a write that fails for lack of space is an IoError naming the file", 
   if (!fs::exists("/dev/full")) return;  // Linux only
   CHECK_THROWS_AS(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), harness::IoError);
   CHECK_THROWS_WITH(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), Catch::Contains("/dev/full"));
+}
+
+TEST_CASE("the readers of per_scan.csv, TUM and keyframes.csv name the file, line and column of a bad cell",
+          "[outputs][formats]") {
+  test::TempDir dir("strict_readers");
+  const std::string header =
+      "index,stamp_s,csm.x,csm.y,csm.theta,csm.matching_rate,csm.long_straight,csm.env_measure,"
+      "csm.env_distance,csm.state\n";
+  const std::string good = "0,0.000000,1.0,2.0,0.1,0.9,0,0.1,0.2,tracking\n";
+  test::write_file(dir.file("per_scan.csv"), header + good + "1,0.1,1.0,abc,0.1,0.9,0,0.1,0.2,tracking\n");
+  CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")),
+                    Catch::Contains("per_scan.csv:3: column 4 (csm.y): expected a number, got 'abc'"));
+  test::write_file(dir.file("per_scan.csv"), header + good + "1,0.1,1.0,2.0x,0.1,0.9,0,0.1,0.2,tracking\n");
+  CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")), Catch::Contains("got '2.0x'"));
+  test::write_file(dir.file("per_scan.csv"), header + "0,0.0,1.0,2.0,0.1,0.9,0,0.1,tracking\n");
+  CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")),
+                    Catch::Contains("per_scan.csv:2: expected 10 cells (the header's), got 9"));
+  std::string swapped = header;
+  swapped.replace(swapped.find("csm.theta"), 9, "csm.thetq");
+  test::write_file(dir.file("per_scan.csv"), swapped + good);
+  CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")),
+                    Catch::Contains("column 5 is 'csm.thetq', expected 'csm.theta'"));
+  test::write_file(dir.file("per_scan.csv"), header + good);
+  const harness::PerScan table = harness::read_per_scan(dir.file("per_scan.csv"));
+  REQUIRE(table.variants == std::vector<std::string>{"csm"});
+  CHECK_THAT(table.poses.at("csm").at(0), test::pose_near({1.0, 2.0, 0.1}, 0.0, 0.0));
+
+  std::vector<double> stamps;
+  std::vector<localizer::Pose2> poses;
+  test::write_file(dir.file("a.tum"), "# t x y z qx qy qz qw\n0.5 1 2 0 0 0 0 1\n0.6 1 2 0 0 0 0 one\n");
+  CHECK_THROWS_WITH(harness::read_tum(dir.file("a.tum"), stamps, poses),
+                    Catch::Contains("a.tum:3: field 8 is 'one', not a number"));
+  test::write_file(dir.file("a.tum"), "0.5 1 2 0 0 0 0 1 9\n");
+  CHECK_THROWS_WITH(harness::read_tum(dir.file("a.tum"), stamps, poses),
+                    Catch::Contains("a.tum:1: expected 8 numbers (t x y z qx qy qz qw), got 9"));
+
+  test::write_file(dir.file("keyframes.csv"),
+                   "keyframe,scan_index,stamp_s,x,y,theta,use\n0,10,1.0,1,2,0.5,map\n1,20,2.0,1,2,nan,score\n");
+  CHECK_THROWS_WITH(harness::read_keyframes_csv(dir.file("keyframes.csv")),
+                    Catch::Contains("keyframes.csv:3: column 6 (theta): expected a number, got 'nan'"));
 }

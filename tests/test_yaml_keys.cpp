@@ -13,8 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/run/localizer_settings.h"
 #include "harness/eval/replay_expect.h"
+#include "harness/run/localizer_settings.h"
 #include "harness/simulate/scenario.h"
 #include "harness/simulate/scenario_keys.h"
 #include "localizer/pose2.h"

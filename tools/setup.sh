@@ -3,14 +3,16 @@
 #   tools/setup.sh             what the Release build, its tests and the figures need
 #   tools/setup.sh --sanitize  and clang-14 with its sanitizer and libFuzzer runtimes
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
+#   tools/setup.sh --lint      what tools/lint.sh needs: clang-format, clang-tidy-14 (with clang-14)
 set -euo pipefail
 packages=(cmake ninja-build g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
   nlohmann-json3-dev libcli11-dev parallel python3)
 case "${1:-}" in
   "") ;;
   --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
+  --lint) packages=(cmake ninja-build python3 clang-14 clang-format clang-tidy-14) ;;
   *)
-    echo "usage: tools/setup.sh [--sanitize]" >&2
+    echo "usage: tools/setup.sh [--sanitize|--lint]" >&2
     exit 2
     ;;
 esac

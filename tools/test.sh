@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fresh Debian 12 (as root): installs what is missing, builds and runs every test.
-#   tools/test.sh             all of it (what CI runs): the two parts below, then every fuzz
+#   tools/test.sh             all of it (what CI runs): the source lint (tools/lint.sh: clang-format
+#                             and clang-tidy), the two parts below, then every fuzz
 #                             target for 15 s (tools/fuzz.sh all 15, two at a time)
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
 #                             unit tests, fuzz regressions, scenario bounds, real-log replays
@@ -42,6 +43,7 @@ sanitize() {
 
 case "${1:-}" in
   "")
+    bash tools/lint.sh
     release
     sanitize
     # 15 s per target keeps the whole of CI near 15 minutes on 2 cores (its limit is 21); a

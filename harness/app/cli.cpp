@@ -97,26 +97,30 @@ void add_replay(CLI::App& app, CommandTexts& t) {
   add_jobs(c, t);
 }
 
+// The options of `bench csm` (and of `bench` alone, which is bench csm).
+void add_bench_csm(CLI::App* c, CommandTexts& t) {
+  text(c, "--scenario", t.scenario, "FILE scenario whose scans are matched (default scenarios/corridor70.yaml)",
+       "Input");
+  text(c, "--scans", t.scans, "N timed scans, [1, 100000] (default 400)", "Input");
+  text(c, "--oracle-scans", t.oracle_scans, "N of them also matched by the oracle (default 60)", "Input");
+  text(c, "--repeat", t.repeat, "N timed loops, the median reported, [1, 100] (default 3)", "Input");
+  text(c, "--linear-window-m", t.linear_window_m, "M search window, [0, 5] m (default: the scenario's)", "Localizer");
+  text(c, "--angular-window-deg", t.angular_window_deg, "D search window, [0, 180] deg", "Localizer");
+  text(c, "--out", t.out, "FILE.json the figures as JSON", "Output");
+}
+
 void add_benches(CLI::App& app, CommandTexts& t) {
   CLI::App* bench = app.add_subcommand("bench",
                                        "Performance figures measured in one run, so ratios compare like "
                                        "with like; without a subcommand: bench csm.");
   bench->require_subcommand(0, 1);
   // bench [csm]: the same options on `bench` and on `bench csm`.
-  for (CLI::App* c : {bench, bench->add_subcommand("csm",
-                                                   "Times the correlative scan matcher on scans of a "
-                                                   "scenario, 541 and 180 beams, against the exhaustive "
-                                                   "oracle on the same scans, with the mean time of each "
-                                                   "phase of a match.")}) {
-    text(c, "--scenario", t.scenario, "FILE scenario whose scans are matched (default scenarios/corridor70.yaml)",
-         "Input");
-    text(c, "--scans", t.scans, "N timed scans, [1, 100000] (default 400)", "Input");
-    text(c, "--oracle-scans", t.oracle_scans, "N of them also matched by the oracle (default 60)", "Input");
-    text(c, "--repeat", t.repeat, "N timed loops, the median reported, [1, 100] (default 3)", "Input");
-    text(c, "--linear-window-m", t.linear_window_m, "M search window, [0, 5] m (default: the scenario's)", "Localizer");
-    text(c, "--angular-window-deg", t.angular_window_deg, "D search window, [0, 180] deg", "Localizer");
-    text(c, "--out", t.out, "FILE.json the figures as JSON", "Output");
-  }
+  add_bench_csm(bench, t);
+  add_bench_csm(bench->add_subcommand("csm",
+                                      "Times the correlative scan matcher on scans of a scenario, 541 and 180 beams, "
+                                      "against the exhaustive oracle on the same scans, with the mean time of each "
+                                      "phase of a match."),
+                t);
   CLI::App* kf = bench->add_subcommand("keyframes",
                                        "The keyframe-match protocol (shared/docs/keyframe-protocol.md): "
                                        "each matcher matches the odd keyframes' scans from the odometry "

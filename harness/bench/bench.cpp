@@ -89,6 +89,48 @@ Timing time_matches(const std::vector<Sample>& samples, int limit, int repeat, M
   return t;
 }
 
+// One beam count's figures: the timed matches, the oracle on the first oracle_scans, their
+// agreement, and the profiled phases; printed as a table row and returned as JSON.
+Json bench_beam_set(const std::vector<Sample>& set, const CsmBenchOptions& bench,
+                    const localizer::CorrelativeScanMatcher& matcher) {
+  const int beams = int(set.front().scan.ranges_m.size());
+  auto fast = [&](const Sample& s) { return matcher.match(s.scan, s.predicted); };
+  auto oracle = [&](const Sample& s) { return matcher.match_exhaustive(s.scan, s.predicted); };
+  const Timing tf = time_matches(set, bench.scans, bench.repeat, fast);
+  const Timing to = time_matches(set, bench.oracle_scans, 1, oracle);
+  // Exactness on the same scans: the multi-resolution pose equals the oracle's.
+  int equal = 0;
+  for (int i = 0; i < int(set.size()) && i < bench.oracle_scans; ++i) {
+    const auto a = fast(set[std::size_t(i)]), o = oracle(set[std::size_t(i)]);
+    equal += (a.pose.x == o.pose.x && a.pose.y == o.pose.y && a.pose.theta == o.pose.theta) ? 1 : 0;
+  }
+  std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "multi-resolution", tf.median_ms, tf.mean_ms,
+              tf.candidates, tf.rmse_m);
+  std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms,
+              to.candidates, to.rmse_m);
+  std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
+              to.median_ms / tf.median_ms, equal, std::min(int(set.size()), bench.oracle_scans));
+  // Where the time goes: one profiled pass over the timed scans, mean ms per match per phase.
+  TimingMean timing;
+  for (int i = 0; i < int(set.size()) && i < bench.scans; ++i) {
+    localizer::MatchOptions options;
+    options.profile = true;
+    timing.add(matcher.match(set[std::size_t(i)].scan, set[std::size_t(i)].predicted, options).timings);
+  }
+  std::printf("%-8d mean ms per match: %s\n", beams, timings_text(timing.mean()).c_str());
+  Json j = Json::object();
+  j["median_ms"] = tf.median_ms;
+  j["mean_ms"] = tf.mean_ms;
+  j["candidates"] = tf.candidates;
+  j["oracle_median_ms"] = to.median_ms;
+  j["oracle_candidates"] = to.candidates;
+  j["speedup"] = to.median_ms / tf.median_ms;
+  j["equal_to_oracle"] = equal;
+  j["oracle_scans"] = std::min(int(set.size()), bench.oracle_scans);
+  j["breakdown_mean_ms"] = timings_json(timing.mean());
+  return j;
+}
+
 }  // namespace
 
 int run_bench(const CsmBenchOptions& bench) {
@@ -116,44 +158,8 @@ int run_bench(const CsmBenchOptions& bench) {
       sc.name.c_str(), samples.size(), bench.repeat, sc.localizer.csm.linear_window_m,
       localizer::rad_to_deg(sc.localizer.csm.angular_window_rad), grid.width, grid.height, precompute_ms);
   std::printf("%-8s %-22s %12s %12s %14s %10s\n", "beams", "matcher", "median ms", "mean ms", "candidates", "rmse m");
-  for (const auto* set : {&samples, &narrow}) {
-    const int beams = int(set->front().scan.ranges_m.size());
-    auto fast = [&](const Sample& s) { return matcher.match(s.scan, s.predicted); };
-    auto oracle = [&](const Sample& s) { return matcher.match_exhaustive(s.scan, s.predicted); };
-    const Timing tf = time_matches(*set, bench.scans, bench.repeat, fast);
-    const Timing to = time_matches(*set, bench.oracle_scans, 1, oracle);
-    // Exactness on the same scans: the multi-resolution pose equals the oracle's.
-    int equal = 0;
-    for (int i = 0; i < int(set->size()) && i < bench.oracle_scans; ++i) {
-      const auto a = fast((*set)[std::size_t(i)]), o = oracle((*set)[std::size_t(i)]);
-      equal += (a.pose.x == o.pose.x && a.pose.y == o.pose.y && a.pose.theta == o.pose.theta) ? 1 : 0;
-    }
-    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "multi-resolution", tf.median_ms, tf.mean_ms,
-                tf.candidates, tf.rmse_m);
-    std::printf("%-8d %-22s %12.3f %12.3f %14.0f %10.4f\n", beams, "exhaustive (oracle)", to.median_ms, to.mean_ms,
-                to.candidates, to.rmse_m);
-    std::printf("%-8d speed-up over the oracle %.1fx; same pose as the oracle on %d/%d scans\n", beams,
-                to.median_ms / tf.median_ms, equal, std::min(int(set->size()), bench.oracle_scans));
-    // Where the time goes: one profiled pass over the timed scans, mean ms per match per phase.
-    TimingMean timing;
-    for (int i = 0; i < int(set->size()) && i < bench.scans; ++i) {
-      localizer::MatchOptions options;
-      options.profile = true;
-      timing.add(matcher.match((*set)[std::size_t(i)].scan, (*set)[std::size_t(i)].predicted, options).timings);
-    }
-    std::printf("%-8d mean ms per match: %s\n", beams, timings_text(timing.mean()).c_str());
-    Json j = Json::object();
-    j["median_ms"] = tf.median_ms;
-    j["mean_ms"] = tf.mean_ms;
-    j["candidates"] = tf.candidates;
-    j["oracle_median_ms"] = to.median_ms;
-    j["oracle_candidates"] = to.candidates;
-    j["speedup"] = to.median_ms / tf.median_ms;
-    j["equal_to_oracle"] = equal;
-    j["oracle_scans"] = std::min(int(set->size()), bench.oracle_scans);
-    j["breakdown_mean_ms"] = timings_json(timing.mean());
-    out["beams_" + std::to_string(beams)] = j;
-  }
+  for (const auto* set : {&samples, &narrow})
+    out["beams_" + std::to_string(set->front().scan.ranges_m.size())] = bench_beam_set(*set, bench, matcher);
   if (!bench.out.empty()) write_text_file(bench.out, dump_json(out));
   return 0;
 }

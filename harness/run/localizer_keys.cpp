@@ -279,7 +279,7 @@ std::vector<LocalizerKey> icp_rows() {
 
 }  // namespace
 
-// THE KEY TABLE. One row per key of the `localizer:` block that read_localizer (scenario.cpp)
+// THE KEY TABLE. One row per key of the `localizer:` block that read_localizer (localizer_reader.cpp)
 // accepts: the dotted name, a getter in YAML units (rad_to_deg for *_deg keys), an example value
 // (legal, unlike the default) and the spec (type, unit, range, doc) the reader checks against. A new
 // config field that the reader learns needs a row here too: the reader's YamlMap refuses to read a

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <sstream>
 
-#include "harness/simulate/scenario.h"
 #include "sim/config_error.h"
 #include "sim/yaml_reader.h"
 

@@ -3,7 +3,7 @@
 //
 // `--set localizer.csm.linear_window_m=0.4` (hallway replay, hallway bench keyframes) becomes the
 // one-key YAML document {csm: {linear_window_m: 0.4}} and is read by the scenario loader's own
-// reader (read_localizer in scenario.h), so ranges, units (degrees for *_deg keys) and the
+// reader (read_localizer, localizer_reader.cpp), so ranges, units (degrees for *_deg keys) and the
 // unknown-key error are those of a scenario file. The --set options apply in the order given, each
 // on top of the previous result, so a repeated key takes its last value.
 //
@@ -21,6 +21,7 @@
 #include "harness/formats/json.h"
 #include "localizer/variants.h"
 #include "sim/yaml_keys.h"
+#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 
@@ -56,5 +57,15 @@ LocalizerBlock apply_localizer_settings(const std::vector<std::string>& sets, Lo
 Json localizer_config_json(const LocalizerBlock& b);
 
 std::string setting_text(const SettingValue& v);  // "0.3", "true", "adjacent"
+
+// Reads a `localizer:` block (a scenario's, or a --set document). A key
+// that is absent keeps the value already in map_resolution_m or config, so the block applies on
+// top of any base; throws sim::ConfigError naming the key on a bad value or an unknown key.
+void read_localizer(sim::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
+
+// Empty when the tracking and lost search windows stay within localizer::kMaxCsmWindowPoses poses
+// at the map's resolution (issue 12, item 9: a wide window on a fine map is hours per scan);
+// otherwise the message, naming the keys. read_localizer and the replay's --resolution check it.
+std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& config);
 
 }  // namespace hallway::harness

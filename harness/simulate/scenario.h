@@ -73,14 +73,4 @@ Scenario load_scenario(const std::string& path);
 // in messages and anchors relative paths.
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path);
 
-// Reads a `localizer:` block (a scenario's, or a --set document of localizer_settings.h). A key
-// that is absent keeps the value already in map_resolution_m or config, so the block applies on
-// top of any base; throws sim::ConfigError naming the key on a bad value or an unknown key.
-void read_localizer(sim::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
-
-// Empty when the tracking and lost search windows stay within localizer::kMaxCsmWindowPoses poses
-// at the map's resolution (issue 12, item 9: a wide window on a fine map is hours per scan);
-// otherwise the message, naming the keys. read_localizer and the replay's --resolution check it.
-std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& config);
-
 }  // namespace hallway::harness

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <optional>
 
@@ -132,6 +133,76 @@ void drop_failed_variants(const std::vector<std::uint64_t>& seeds,
   result.variants = kept;
 }
 
+// Progress lines of the run's tasks, one at a time.
+RunHooks progress_hooks(const RunOptions& options, std::mutex& mutex) {
+  RunHooks hooks;
+  if (options.progress)
+    hooks.on_progress = [&options, &mutex](const std::string& line) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      options.progress(line);
+    };
+  return hooks;
+}
+
+// The tasks of a run, --jobs at a time: per seed `simulate(i)`, then per variant `track(i, v)`
+// (queued urgent, so a seed's variants go before the next seed's simulation), and `finish(i)`
+// once the last of seed i's variants is done (or right after its simulation when there are none).
+// At most about `jobs` recordings are held at a time, and every result has its slot (seed,
+// variant), so the outputs do not depend on jobs. The first exception in task order is rethrown
+// once every task has stopped.
+void run_seed_tasks(int jobs, std::size_t seeds, std::size_t variants, const std::function<void(std::size_t)>& simulate,
+                    const std::function<void(std::size_t, std::size_t)>& track,
+                    const std::function<void(std::size_t)>& finish) {
+  FirstError error;
+  std::vector<std::atomic<std::size_t>> left(seeds);
+  {
+    WorkQueue queue(std::max(1, jobs));
+    for (std::size_t i = 0; i < seeds; ++i) {
+      left[i] = variants;
+      queue.push([&, i] {
+        if (error.any()) return;
+        try {
+          simulate(i);
+          if (variants == 0) finish(i);
+        } catch (...) {
+          error.record(i * (variants + 1), std::current_exception());
+          return;
+        }
+        for (std::size_t v = 0; v < variants; ++v)
+          queue.push(
+              [&, i, v] {
+                if (error.any()) return;
+                try {
+                  track(i, v);
+                  if (--left[i] == 0) finish(i);
+                } catch (...) {
+                  error.record(i * (variants + 1) + 1 + v, std::current_exception());
+                }
+              },
+              true);
+      });
+    }
+    queue.wait();
+  }
+  error.rethrow();
+}
+
+// The means, the bounds and the files of a run whose seeds are scored: figures, metrics.json and
+// report.md, then the folder is put in place.
+void conclude(const Scenario& scenario, const RunOptions& options, StagedDir& dir, ScenarioResult& result) {
+  result.mean = mean_over_seeds(result.seeds, result.variants);
+  result.checks = check_expectations(scenario.expect, result.mean);
+  for (const auto& c : result.checks) result.passed = result.passed && c.passed;
+  result.passed = result.passed && result.external_failures.empty();
+  if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
+  Json metrics = metrics_json(result, scenario.expect);
+  // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.
+  metrics["localizer_config"] = localizer_config_json({scenario.map_resolution_m, scenario.localizer});
+  write_text_file(dir.path() / "metrics.json", dump_json(metrics));
+  write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
+  dir.commit();
+}
+
 }  // namespace
 
 ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options) {
@@ -151,26 +222,16 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const fs::path clf_path = dir.path() / "sensors.clf";
   SensorLog clf(clf_path, scenario.sim.lidar);
   std::mutex progress_mutex;
-  RunHooks hooks;
-  if (options.progress)
-    hooks.on_progress = [&](const std::string& line) {
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      options.progress(line);
-    };
-
-  // Each seed is simulated once and its readings kept; then each variant runs over them alone. A
-  // seed's variants go before the next seed's simulation (urgent), and the last of them scores the
-  // seed and frees its readings, so at most about `jobs` recordings are held at a time. Every
-  // result has its slot (seed, variant), so the outputs do not depend on options.jobs.
+  const RunHooks hooks = progress_hooks(options, progress_mutex);
+  // Each seed is simulated once, its readings kept for its variants (run_seed_tasks); the last of
+  // them scores the seed and frees the readings. Every result has its slot (seed, variant).
   const std::vector<std::uint64_t> seeds = seeds_for(scenario, options);
   const std::size_t V = result.variants.size();
   std::vector<RecordedSimulation> recorded(seeds.size());
   std::vector<std::vector<VariantTrack>> tracks(seeds.size(), std::vector<VariantTrack>(V));
-  std::vector<std::atomic<std::size_t>> left(seeds.size());
   std::vector<std::vector<std::string>> failures(seeds.size(), std::vector<std::string>(V));
   result.seeds.resize(seeds.size());
   result.runs.resize(seeds.size());
-  FirstError error;
   auto finish_seed = [&](std::size_t i) {
     RunRecord run = std::move(recorded[i].run);
     recorded[i].scans = {};
@@ -183,54 +244,23 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
     run.variants.clear();  // the summaries stay; the per-scan tracks are written already
     result.runs[i] = std::move(run);
   };
-  {
-    WorkQueue queue(std::max(1, options.jobs));
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      left[i] = V;
-      queue.push([&, i] {
-        if (error.any()) return;
-        try {
-          RunHooks h = hooks;
-          if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
-          recorded[i] = record_simulation(scenario, seeds[i], h);
-          if (i == 0) clf.close(clf_path);
-          if (V == 0) finish_seed(i);
-        } catch (...) {
-          error.record(i * (V + 1), std::current_exception());
-          return;
-        }
-        for (std::size_t v = 0; v < V; ++v)
-          queue.push(
-              [&, i, v] {
-                if (error.any()) return;
-                try {
-                  TrackInput input = simulation_input(scenario, recorded[i], map);
-                  input.externals = &externals;
-                  tracks[i][v] = track_variant(result.variants[v], input);
-                  if (--left[i] == 0) finish_seed(i);
-                } catch (...) {
-                  error.record(i * (V + 1) + 1 + v, std::current_exception());
-                }
-              },
-              true);
-      });
-    }
-    queue.wait();
-  }
-  error.rethrow();
+  run_seed_tasks(
+      options.jobs, seeds.size(), V,
+      [&](std::size_t i) {
+        RunHooks h = hooks;
+        if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
+        recorded[i] = record_simulation(scenario, seeds[i], h);
+        if (i == 0) clf.close(clf_path);
+      },
+      [&](std::size_t i, std::size_t v) {
+        TrackInput input = simulation_input(scenario, recorded[i], map);
+        input.externals = &externals;
+        tracks[i][v] = track_variant(result.variants[v], input);
+      },
+      finish_seed);
   drop_failed_variants(seeds, failures, result);
-  result.mean = mean_over_seeds(result.seeds, result.variants);
-  result.checks = check_expectations(scenario.expect, result.mean);
-  for (const auto& c : result.checks) result.passed = result.passed && c.passed;
-  result.passed = result.passed && result.external_failures.empty();
   result.wall_s = ms_since(t_start) / 1000.0;
-  if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
-  Json metrics = metrics_json(result, scenario.expect);
-  // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.
-  metrics["localizer_config"] = localizer_config_json({scenario.map_resolution_m, scenario.localizer});
-  write_text_file(dir.path() / "metrics.json", dump_json(metrics));
-  write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
-  dir.commit();
+  conclude(scenario, options, dir, result);
   return result;
 }
 
