@@ -196,7 +196,7 @@ nlohmann::json without_wall_clock(nlohmann::json j) {
 }  // namespace
 
 TEST_CASE("two hallway processes with the same seed write byte-identical trajectories and per-scan tables",
-          "[harness][determinism]") {
+          "[harness][determinism][slow]") {
   test::TempDir dir("determinism_processes");
   const std::string sc = short_scenario(dir, "det2");
   // The binary itself, once per process: nothing a process holds (a cache, a static, the heap's
@@ -341,7 +341,7 @@ TEST_CASE("json numbers print with 9 significant digits and integral ones as int
         "b\"\n}\n");
 }
 
-TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[harness][sweep]") {
+TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[harness][sweep][slow]") {
   test::TempDir dir("sweep");
   const std::string sc = short_scenario(dir, "sw");
   const std::string out = dir.file("sweep.json");

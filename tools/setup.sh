@@ -5,7 +5,7 @@
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 #   tools/setup.sh --lint      what tools/lint.sh needs: clang-format, clang-tidy-14 (with clang-14)
 set -euo pipefail
-packages=(cmake ninja-build g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
+packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
   nlohmann-json3-dev libcli11-dev parallel python3)
 case "${1:-}" in
   "") ;;

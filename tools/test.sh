@@ -2,7 +2,7 @@
 # Fresh Debian 12 (as root): installs what is missing, builds and runs every test.
 #   tools/test.sh             all of it (what CI runs): the source lint (tools/lint.sh: clang-format
 #                             and clang-tidy), the two parts below, then every fuzz
-#                             target for 15 s (tools/fuzz.sh all 15, two at a time)
+#                             target for 10 s (tools/fuzz.sh all 10, two at a time)
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
 #                             unit tests, fuzz regressions, scenario bounds, real-log replays
 #   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
@@ -11,6 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
+phase() { echo "test.sh: $1 at $(date -u +%T)"; }  # CI's log shows where its time went
 
 release() {
   bash tools/setup.sh
@@ -35,20 +36,29 @@ sanitize() {
   local out
   out="$(mktemp -d)"
   trap 'rm -rf "$out"' RETURN
-  ./build-sanitize/harness/hallway run tests/sanitize/short.yaml --out "$out"
-  ./build-sanitize/harness/hallway replay "${HALLWAY_DATASETS_DIR:-../shared/datasets}/aces" --out "$out" \
+  # The short scenario and the short replay at once, one per core.
+  ./build-sanitize/harness/hallway run tests/sanitize/short.yaml --out "$out/run" > "$out/run.log" 2>&1 &
+  local run_pid=$!
+  ./build-sanitize/harness/hallway replay "${HALLWAY_DATASETS_DIR:-../shared/datasets}/aces" --out "$out/replay" \
     --every 50 --variants odometry,csm,csm_linefit,icp_ransac,csm_info
+  wait "$run_pid" || { cat "$out/run.log"; exit 1; }
+  cat "$out/run.log"
   echo "sanitize: clean"
 }
 
 case "${1:-}" in
   "")
+    phase lint
     bash tools/lint.sh
+    phase release
     release
+    phase sanitize
     sanitize
-    # 15 s per target keeps the whole of CI near 15 minutes on 2 cores (its limit is 21); a
-    # longer campaign is `tools/fuzz.sh all 600`.
-    HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 15
+    # 10 s per target keeps the whole of CI within its 21-minute limit on 2 cores; a longer
+    # campaign is `tools/fuzz.sh all 600`.
+    phase fuzz
+    HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 10
+    phase done
     ;;
   --release) release ;;
   --sanitize) sanitize ;;
