@@ -497,7 +497,7 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
 }
 
 TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
-  const auto d = hallway::harness::load_dataset(kSourceDir + "/../shared/datasets/aces");
+  const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("aces"));
   CHECK(d.name == "aces");
   CHECK(d.log.scans.size() == 7374);
   CHECK(d.log.odoms.size() == 7375);
@@ -521,7 +521,7 @@ TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
 }
 
 TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
-  const auto d = hallway::harness::load_dataset(kSourceDir + "/../shared/datasets/intel");
+  const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("intel"));
   CHECK(d.name == "intel");
   CHECK(d.log.scans.size() == 13631);
   CHECK(d.log.odoms.size() == 26915);
@@ -609,7 +609,7 @@ TEST_CASE("a stamp matches the only scan within half a unit of its last written 
 }
 
 TEST_CASE("ACES relations and keyframes rounded to 5 decimals resolve to the same scans", "[dataset][real]") {
-  const std::string aces = kSourceDir + "/../shared/datasets/aces";
+  const std::string aces = hallway::test::dataset_path("aces");
   TempDir dir("dataset_aces_5_decimals");
   fs::create_symlink(fs::absolute(aces + "/aces.clf"), dir.path() / "aces.clf");
   const std::string relations = read_text(aces + "/aces.relations");
@@ -636,7 +636,7 @@ TEST_CASE("ACES relations and keyframes rounded to 5 decimals resolve to the sam
 namespace {
 
 const CarmenLog& aces_log() {
-  static const CarmenLog log = hallway::harness::read_carmen_log(kSourceDir + "/../shared/datasets/aces/aces.clf");
+  static const CarmenLog log = hallway::harness::read_carmen_log(hallway::test::dataset_path("aces/aces.clf"));
   return log;
 }
 

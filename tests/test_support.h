@@ -60,4 +60,9 @@ inline PoseNear pose_near(const localizer::Pose2& expected, double tol_m, double
 
 inline std::string source_path(const std::string& relative) { return std::string(HALLWAY_SOURCE_DIR) + "/" + relative; }
 
+// A file of the shared CARMEN logs: CMake's HALLWAY_DATASETS_DIR (default ../shared/datasets).
+inline std::string dataset_path(const std::string& relative) {
+  return std::string(HALLWAY_DATASETS_DIR) + "/" + relative;
+}
+
 }  // namespace hallway::test

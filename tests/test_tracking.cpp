@@ -104,7 +104,7 @@ TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (
 }
 
 TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyframe queries", "[tracking][prior]") {
-  const harness::Dataset d = harness::load_dataset(test::source_path("../shared/datasets/aces"), {});
+  const harness::Dataset d = harness::load_dataset(test::dataset_path("aces"), {});
   const harness::KeyframeSplit split = harness::split_keyframes(d.keyframes);
   const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, {});
