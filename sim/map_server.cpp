@@ -25,7 +25,7 @@ std::string map_server_yaml(const localizer::OccupancyGrid& grid, const std::str
   char yaml[512];
   std::snprintf(yaml, sizeof yaml,
                 "image: %s\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
-                "occupied_thresh: %.2f\nfree_thresh: %.3f\n",
+                "occupied_thresh: %g\nfree_thresh: %g\n",
                 image_file.c_str(), grid.resolution_m, grid.origin_m.x(), grid.origin_m.y(), kMapOccupiedThresh,
                 kMapFreeThresh);
   return yaml;
