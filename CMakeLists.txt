@@ -49,6 +49,8 @@ if(HALLWAY_BUILD_RENDER)
 endif()
 
 add_subdirectory(localizer)
+add_subdirectory(mapping)
+add_subdirectory(config)
 add_subdirectory(sim)
 if(HALLWAY_BUILD_RENDER)
   add_subdirectory(render)

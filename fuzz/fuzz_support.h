@@ -3,7 +3,7 @@
 //
 // The targets feed the loaders exactly what `hallway` feeds them, a file on disk, so the path
 // handling, size limits and error messages are fuzzed too. A loader may reject its input only
-// with hallway's own error types (sim::ConfigError for YAML, harness::LogError for logs and
+// with hallway's own error types (config::ConfigError for YAML, harness::LogError for logs and
 // dataset files), each naming the file: those are the exit-2 paths of the CLI. Any other
 // exception (std::out_of_range, yaml-cpp's, OpenCV's) escapes the target and libFuzzer reports
 // it as a crash, like an abort, a sanitizer report, a leak or a timeout.
@@ -21,8 +21,8 @@
 #include <string>
 #include <string_view>
 
+#include "config/config_error.h"
 #include "harness/formats/carmen_log.h"
-#include "sim/config_error.h"
 #include "sim/simulation.h"
 #include "sim/world_loader.h"
 
@@ -85,7 +85,7 @@ template <class Load>
 int run_one(Load&& load) {
   try {
     load();
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     check_names_a_file(e.what());
   } catch (const harness::LogError& e) {
     check_names_a_file(e.what());

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "mapping/log_odds_map.h"
+
 namespace hallway::sim {
 
 localizer::OccupancyGrid map_from_mapping_drive(const WorldDef& world, const SimConfig& robot,
@@ -39,9 +41,9 @@ localizer::OccupancyGrid map_from_mapping_drive(const WorldDef& world, const Sim
     scans.push_back(*r.scan);
     poses.push_back({r.truth.x + error[0], r.truth.y + error[1], localizer::wrap_angle(r.truth.theta + error[2])});
   }
-  std::vector<localizer::ScanAtPose> at;
+  std::vector<mapping::ScanAtPose> at;
   for (std::size_t i = 0; i < scans.size(); ++i) at.push_back({&scans[i], poses[i]});
-  return localizer::build_from_scans(at, resolution_m);
+  return mapping::build_from_scans(at, resolution_m);
 }
 
 }  // namespace hallway::sim

@@ -1,6 +1,6 @@
 // A localizer's map as a SLAM system would have made it (issue 12, item 6, corridor70_mapped): a
 // separate simulated mapping drive through the world, its scans inserted by log-odds
-// (localizer::build_from_scans, the real-log maps' rules) at poses with the error a SLAM
+// (mapping::build_from_scans, the real-log maps' rules) at poses with the error a SLAM
 // trajectory has. Walls come out slightly bent and doubled where the heading error drifts, cells
 // are missing where no beam reached and extra where the noise put hits, so a simulated run no
 // longer localizes against the exact geometry it is simulated in.

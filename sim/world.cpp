@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/rasterize.h"
+
 namespace hallway::sim {
 
 using localizer::Geometry;
@@ -69,7 +71,7 @@ Geometry geometry_from_grid(const localizer::OccupancyGrid& grid) {
 
 localizer::OccupancyGrid world_map(const WorldDef& world, double resolution_m) {
   if (world.grid && std::abs(world.grid->resolution_m - resolution_m) < 1e-12) return *world.grid;
-  return localizer::rasterize(world.geometry, resolution_m);
+  return mapping::rasterize(world.geometry, resolution_m);
 }
 
 }  // namespace hallway::sim

@@ -10,46 +10,47 @@
 namespace hallway::sim {
 namespace {
 
-using K = KeySpec;
+using K = config::KeySpec;
 
 // A wall of a ±10000 m world is at most this long (its diagonal), m.
 constexpr double kMaxWallLength = 28285.0;
 const char* const kMinFeatureNote = "at least 0.02 m (Box2D welds shorter edges)";
 const char* const kExtentNote = "coordinates within ±10000 m";
 
-const KeyBlock& opening_keys() {
+const config::KeyBlock& opening_keys() {
   static const OpeningDef d;
-  static const KeyBlock b{"walls.openings",
-                          "A door or gap in the wall, placed along it",
-                          {
-                              K::number("at", "m", 0.0)
-                                  .must()
-                                  .in(0.0, kMaxWallLength)
-                                  .within("at most the wall's length; the opening must lie within the wall")
-                                  .about("distance of the opening's centre from the wall's `from` end")
-                                  .eg("1.5"),
-                              K::number("width", "m", d.width_m)
-                                  .above(0.0, kMaxWallLength)
-                                  .within(std::string("at most the wall's length, and ") + kMinFeatureNote)
-                                  .about("width of the opening along the wall")
-                                  .eg("1.2"),
-                              K::number("recess", "m", d.recess_m)
-                                  .in(0.0, 5.0)
-                                  .also(std::string("0 or ") + kMinFeatureNote + "; needs the wall's side")
-                                  .about("> 0: a closed door set back this far behind the wall face; 0: an open gap")
-                                  .eg("0.15"),
-                              K::number("leaf_thickness", "m", d.leaf_thickness_m)
-                                  .above(0.0, 1.0)
-                                  .also(kMinFeatureNote)
-                                  .about("thickness of the door leaf of a recessed door")
-                                  .eg("0.04"),
-                          }};
+  static const config::KeyBlock b{
+      "walls.openings",
+      "A door or gap in the wall, placed along it",
+      {
+          K::number("at", "m", 0.0)
+              .must()
+              .in(0.0, kMaxWallLength)
+              .within("at most the wall's length; the opening must lie within the wall")
+              .about("distance of the opening's centre from the wall's `from` end")
+              .eg("1.5"),
+          K::number("width", "m", d.width_m)
+              .above(0.0, kMaxWallLength)
+              .within(std::string("at most the wall's length, and ") + kMinFeatureNote)
+              .about("width of the opening along the wall")
+              .eg("1.2"),
+          K::number("recess", "m", d.recess_m)
+              .in(0.0, 5.0)
+              .also(std::string("0 or ") + kMinFeatureNote + "; needs the wall's side")
+              .about("> 0: a closed door set back this far behind the wall face; 0: an open gap")
+              .eg("0.15"),
+          K::number("leaf_thickness", "m", d.leaf_thickness_m)
+              .above(0.0, 1.0)
+              .also(kMinFeatureNote)
+              .about("thickness of the door leaf of a recessed door")
+              .eg("0.04"),
+      }};
   return b;
 }
 
-const KeyBlock& wall_keys() {
+const config::KeyBlock& wall_keys() {
   static const WallDef w;
-  static const KeyBlock b{
+  static const config::KeyBlock b{
       "walls",
       "A straight wall (a world's, or a scenario's clutter): its face runs from `from` to `to`, its body on `side`",
       {
@@ -72,8 +73,8 @@ const KeyBlock& wall_keys() {
   return b;
 }
 
-const KeyBlock& box_keys() {
-  static const KeyBlock b{
+const config::KeyBlock& box_keys() {
+  static const config::KeyBlock b{
       "boxes",
       "A rectangular obstacle (a world's, or a scenario's clutter)",
       {
@@ -84,8 +85,8 @@ const KeyBlock& box_keys() {
   return b;
 }
 
-const KeyBlock& cylinder_keys() {
-  static const KeyBlock b{
+const config::KeyBlock& cylinder_keys() {
+  static const config::KeyBlock b{
       "cylinders",
       "A round obstacle, a pillar or a bin (a world's, or a scenario's clutter)",
       {
@@ -95,8 +96,8 @@ const KeyBlock& cylinder_keys() {
   return b;
 }
 
-const KeyBlock& polygon_keys() {
-  static const KeyBlock b{
+const config::KeyBlock& polygon_keys() {
+  static const config::KeyBlock b{
       "polygons",
       "A convex polygon obstacle (a world's, or a scenario's clutter); split a concave one into several",
       {
@@ -110,7 +111,7 @@ const KeyBlock& polygon_keys() {
   return b;
 }
 
-std::vector<KeySpec> primitive_rows() {
+std::vector<config::KeySpec> primitive_rows() {
   return {
       K::maps("walls", wall_keys()).about("straight walls").eg("[{from: [0, 1], to: [10, 1]}]"),
       K::maps("boxes", box_keys()).about("rectangular obstacles").eg("[{center: [2, 0], size: [0.5, 0.5]}]"),
@@ -119,7 +120,7 @@ std::vector<KeySpec> primitive_rows() {
   };
 }
 
-KeySpec name_row() {
+config::KeySpec name_row() {
   return K::text("name", "")
       .no_default()
       .about("the world's name in reports (default: the file name without .yaml)")
@@ -128,7 +129,7 @@ KeySpec name_row() {
 
 // map_server's own keys (http://wiki.ros.org/map_server, "YAML format"); its defaults for the
 // thresholds, since a map_server YAML may leave them out.
-std::vector<KeySpec> map_server_rows() {
+std::vector<config::KeySpec> map_server_rows() {
   return {
       K::text("image", "").must().about("the PGM or PNG image, relative to the YAML's folder").eg("office_map.pgm"),
       K::number("resolution", "m", 0.0)
@@ -161,31 +162,33 @@ std::vector<KeySpec> map_server_rows() {
 
 }  // namespace
 
-const KeyBlock& primitive_keys() {
-  static const KeyBlock b{"clutter", "Static shapes as in a world file", primitive_rows()};
+const config::KeyBlock& primitive_keys() {
+  static const config::KeyBlock b{"clutter", "Static shapes as in a world file", primitive_rows()};
   return b;
 }
 
-const KeyBlock& world_keys() {
-  static const KeyBlock b = [] {
-    KeyBlock w{"world", "A world of primitives (give walls, boxes, cylinders or polygons, at least one)", {name_row()}};
+const config::KeyBlock& world_keys() {
+  static const config::KeyBlock b = [] {
+    config::KeyBlock w{
+        "world", "A world of primitives (give walls, boxes, cylinders or polygons, at least one)", {name_row()}};
     for (auto& k : primitive_rows()) w.keys.push_back(k);
     return w;
   }();
   return b;
 }
 
-const KeyBlock& world_map_server_keys() {
-  static const KeyBlock b = [] {
-    KeyBlock w{"world (map_server)", "A world given as a ROS map_server map (a world with `image:`)", {name_row()}};
+const config::KeyBlock& world_map_server_keys() {
+  static const config::KeyBlock b = [] {
+    config::KeyBlock w{
+        "world (map_server)", "A world given as a ROS map_server map (a world with `image:`)", {name_row()}};
     for (auto& k : map_server_rows()) w.keys.push_back(k);
     return w;
   }();
   return b;
 }
 
-const KeyBlock& map_server_keys() {
-  static const KeyBlock b{"map_server", "A ROS map_server YAML", map_server_rows()};
+const config::KeyBlock& map_server_keys() {
+  static const config::KeyBlock b{"map_server", "A ROS map_server YAML", map_server_rows()};
   return b;
 }
 

@@ -2,13 +2,13 @@
 // primitives alone (a scenario's `clutter:`). sim/world_loader.cpp reads its keys through these.
 #pragma once
 
-#include "sim/yaml_keys.h"
+#include "config/yaml_keys.h"
 
 namespace hallway::sim {
 
-const KeyBlock& world_keys();             // walls, boxes, cylinders, polygons (and name)
-const KeyBlock& world_map_server_keys();  // a world given as a ROS map_server map (and name)
-const KeyBlock& map_server_keys();        // a map_server YAML alone (load_ros_map)
-const KeyBlock& primitive_keys();         // walls, boxes, cylinders, polygons
+const config::KeyBlock& world_keys();             // walls, boxes, cylinders, polygons (and name)
+const config::KeyBlock& world_map_server_keys();  // a world given as a ROS map_server map (and name)
+const config::KeyBlock& map_server_keys();        // a map_server YAML alone (load_ros_map)
+const config::KeyBlock& primitive_keys();         // walls, boxes, cylinders, polygons
 
 }  // namespace hallway::sim

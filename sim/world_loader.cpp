@@ -12,10 +12,10 @@
 #include <optional>
 #include <utility>
 
+#include "config/yaml_reader.h"
 #include "localizer/pose2.h"
 #include "sim/map_server.h"
 #include "sim/world_keys.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::sim {
 namespace {
@@ -69,7 +69,7 @@ std::optional<std::pair<std::uint64_t, std::uint64_t>> image_header_size(const f
   return std::make_pair(v[0], v[1]);
 }
 
-localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) {
+localizer::OccupancyGrid read_ros_map(config::YamlMap& y, const std::string& yaml_path) {
   const std::string image = y.required_string("image");
   const double resolution = y.required_number("resolution");
   if (resolution < kMinFeature)
@@ -111,13 +111,13 @@ localizer::OccupancyGrid read_ros_map(YamlMap& y, const std::string& yaml_path) 
   return grid;
 }
 
-Eigen::Vector2d checked_point(YamlMap& y, const std::string& key) {
+Eigen::Vector2d checked_point(config::YamlMap& y, const std::string& key) {
   const Eigen::Vector2d p = y.vec2(key);
   if (p.cwiseAbs().maxCoeff() > kMaxExtent) y.fail(key, "coordinates must be within ±10000 m");
   return p;
 }
 
-WallDef read_wall(YamlMap& y) {
+WallDef read_wall(config::YamlMap& y) {
   WallDef w;
   w.from = checked_point(y, "from");
   w.to = checked_point(y, "to");
@@ -166,13 +166,13 @@ WallDef read_wall(YamlMap& y) {
   return w;
 }
 
-localizer::ConvexPolygon read_polygon(YamlMap& y) {
+localizer::ConvexPolygon read_polygon(config::YamlMap& y) {
   const YAML::Node pts = y.node("points");
   if (!pts || !pts.IsSequence() || pts.size() < 3 || pts.size() > std::size_t(b2_maxPolygonVertices))
     y.fail("points", "expected a list of 3 to " + std::to_string(b2_maxPolygonVertices) + " [x, y] points");
   localizer::ConvexPolygon poly;
   for (const auto& p : pts) {
-    const auto v = read_numbers(y, p, "points", 2);
+    const auto v = config::read_numbers(y, p, "points", 2);
     poly.vertices.emplace_back(v[0], v[1]);
   }
   // Orient counter-clockwise and require convexity.
@@ -203,15 +203,15 @@ localizer::ConvexPolygon read_polygon(YamlMap& y) {
 }  // namespace
 
 localizer::OccupancyGrid load_ros_map(const std::string& yaml_path) {
-  YamlMap y(load_yaml_file(yaml_path), yaml_path, "", &map_server_keys());
+  config::YamlMap y(config::load_yaml_file(yaml_path), yaml_path, "", &map_server_keys());
   auto grid = read_ros_map(y, yaml_path);
   y.finish();
   return grid;
 }
 
 WorldDef load_world(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  YamlMap y(root, path, "", root["image"] ? &world_map_server_keys() : &world_keys());
+  const YAML::Node root = config::load_yaml_file(path);
+  config::YamlMap y(root, path, "", root["image"] ? &world_map_server_keys() : &world_keys());
   WorldDef world;
   world.file = path;
   world.name = y.string("name", fs::path(path).stem().string());
@@ -225,11 +225,11 @@ WorldDef load_world(const std::string& path) {
   read_primitives(y, world.geometry);
   y.finish();
   if (world.geometry.polygons.empty() && world.geometry.circles.empty())
-    throw ConfigError(path + ":1: the world has no geometry (walls, boxes, cylinders, polygons or image)");
+    throw config::ConfigError(path + ":1: the world has no geometry (walls, boxes, cylinders, polygons or image)");
   return world;
 }
 
-void read_primitives(YamlMap& y, localizer::Geometry& geometry) {
+void read_primitives(config::YamlMap& y, localizer::Geometry& geometry) {
   for (auto& w : y.maps("walls")) add_wall(read_wall(w), geometry);
   for (auto& b : y.maps("boxes")) {
     const Eigen::Vector2d c = checked_point(b, "center");

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "config/yaml_reader.h"
 #include "sim/world.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::sim {
 
@@ -14,7 +14,7 @@ WorldDef load_world(const std::string& path);
 
 // The primitives of a map (walls, boxes, cylinders, polygons), appended to geometry: a world's,
 // or a scenario's `clutter:` (in the simulated world, not in the map).
-void read_primitives(YamlMap& y, localizer::Geometry& geometry);
+void read_primitives(config::YamlMap& y, localizer::Geometry& geometry);
 
 // The map_server part alone: image path relative to the YAML's folder; PGM or PNG.
 localizer::OccupancyGrid load_ros_map(const std::string& yaml_path);

@@ -6,6 +6,7 @@
 #include "harness/eval/metrics.h"
 #include "harness/run/run_loop.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/simulation_run.h"
 #include "localizer/global_localization.h"
 #include "sim/world_loader.h"
 #include "test_world.h"

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli_support.h"
+#include "config/config_error.h"
 #include "harness/app/cli.h"
 #include "harness/bench/pipeline_bench.h"
 #include "harness/eval/metrics.h"
@@ -20,7 +21,6 @@
 #include "harness/formats/json.h"
 #include "harness/formats/trajectory_io.h"
 #include "harness/simulate/scenario.h"
-#include "sim/config_error.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -44,7 +44,7 @@ std::string short_scenario(const test::TempDir& dir, const std::string& name, co
 std::string load_error(const std::string& path) {
   try {
     harness::load_scenario(path);
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";

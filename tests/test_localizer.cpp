@@ -9,6 +9,8 @@
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
+#include "mapping/log_odds_map.h"
+#include "mapping/rasterize.h"
 #include "sim/lidar.h"
 #include "sim/map_server.h"
 #include "sim/simulation.h"
@@ -136,7 +138,7 @@ TEST_CASE("rasterization puts a known wall into exactly the cells it covers", "[
   // A wall from x = 1.0 to 3.0 between y = 0.5 and 0.7. Cell centres lie on multiples of 0.05, so
   // the faces run through the centres of the outermost cells: 41 x 5 cells overlap the wall.
   g.polygons.push_back(localizer::make_box({2.0, 0.6}, {2.0, 0.2}, 0.0));
-  const auto grid = localizer::rasterize(g, 0.05, 0.5);
+  const auto grid = mapping::rasterize(g, 0.05, 0.5);
   int occupied = 0, wrong = 0;
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
@@ -157,7 +159,7 @@ TEST_CASE("rasterization puts a known wall into exactly the cells it covers", "[
 TEST_CASE("the likelihood peaks on wall faces, not inside thick walls", "[localizer][field]") {
   localizer::Geometry g;
   g.polygons.push_back(localizer::make_box({0.0, 0.5}, {4.0, 1.0}, 0.0));  // face at y = 0, 1 m thick
-  const auto grid = localizer::rasterize(g, 0.05, 0.5);
+  const auto grid = mapping::rasterize(g, 0.05, 0.5);
   const auto field = localizer::make_likelihood_field(grid, {0.1});
   auto at = [&](double y) {
     const auto c = grid.cell_of({0.0, y});
@@ -233,10 +235,10 @@ TEST_CASE("log-odds mapping from scans at known poses puts the walls of a box ro
           "[localizer][map]") {
   Bench b("worlds/corridor70_bare.yaml");
   std::vector<localizer::LaserScan> scans;
-  std::vector<localizer::ScanAtPose> at;
+  std::vector<mapping::ScanAtPose> at;
   for (double x = 20.0; x <= 30.0; x += 1.0) scans.push_back(b.scan({x, 0.0, 0.0}));
   for (std::size_t k = 0; k < scans.size(); ++k) at.push_back({&scans[k], {20.0 + double(k), 0.0, 0.0}});
-  const auto grid = localizer::build_from_scans(at, 0.05);
+  const auto grid = mapping::build_from_scans(at, 0.05);
   // The wall faces are y = ±1: the cells just outside are occupied, the corridor centre free.
   auto value = [&](double x, double y) {
     const auto c = grid.cell_of({x, y});

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "config/config_error.h"
 #include "harness/simulate/scenario.h"
 #include "localizer/environment_measure.h"
 #include "localizer/icp_matcher.h"
@@ -22,7 +23,7 @@
 #include "localizer/scan_segmentation.h"
 #include "localizer/variants.h"
 #include "localizer/weighted_line_fit.h"
-#include "sim/config_error.h"
+#include "mapping/rasterize.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
 #include "test_support.h"
@@ -385,7 +386,7 @@ TEST_CASE("ransac extracts the walls of a corner, the same lines for the same se
 // ICP.
 
 LikelihoodField field_of(const Geometry& g) {
-  return make_likelihood_field(rasterize(g, 0.05), LikelihoodFieldConfig{});
+  return make_likelihood_field(hallway::mapping::rasterize(g, 0.05), LikelihoodFieldConfig{});
 }
 
 TEST_CASE("nearest-occupied lookup finds the wall's surface cell and its normal towards free space") {
@@ -651,9 +652,9 @@ TEST_CASE("the scenario loader reads the fusion settings, converts degrees once 
   CHECK(c.icp.rotation_tolerance_rad == Approx(deg_to_rad(0.01)));
   CHECK_THROWS_AS(
       hallway::harness::load_scenario(write_scenario(dir, "typo.yaml", "  environment: {varsigmaa: 0.7}\n")),
-      hallway::sim::ConfigError);
+      hallway::config::ConfigError);
   CHECK_THROWS_AS(hallway::harness::load_scenario(write_scenario(dir, "range.yaml", "  fusion: {p: 1.5}\n")),
-                  hallway::sim::ConfigError);
+                  hallway::config::ConfigError);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Maps built from scans at known poses (localizer::build_from_scans, the real logs' keyframe maps):
+// Maps built from scans at known poses (mapping::build_from_scans, the real logs' keyframe maps):
 // the insertion rules of LogOddsConfig, and a simulated corridor whose walls, seen by rays that run
 // along them, stay in the map (issue 9, item 8).
 #include <algorithm>
@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "localizer/occupancy_grid.h"
+#include "mapping/log_odds_map.h"
+#include "mapping/rasterize.h"
 #include "sim/lidar.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
@@ -31,10 +33,10 @@ localizer::LaserScan beams_along_x(const std::vector<float>& ranges_m, double ra
   return scan;
 }
 
-OccupancyGrid map_of(const std::vector<localizer::LaserScan>& scans, const localizer::LogOddsConfig& config = {}) {
-  std::vector<localizer::ScanAtPose> at;
+OccupancyGrid map_of(const std::vector<localizer::LaserScan>& scans, const mapping::LogOddsConfig& config = {}) {
+  std::vector<mapping::ScanAtPose> at;
   for (const auto& scan : scans) at.push_back({&scan, {}});
-  return localizer::build_from_scans(at, 0.05, config);
+  return mapping::build_from_scans(at, 0.05, config);
 }
 
 std::uint8_t value_at(const OccupancyGrid& grid, double x, double y) {
@@ -78,10 +80,10 @@ struct CorridorDrive {
     }
   }
 
-  OccupancyGrid map(const localizer::LogOddsConfig& config) const {
-    std::vector<localizer::ScanAtPose> at;
+  OccupancyGrid map(const mapping::LogOddsConfig& config) const {
+    std::vector<mapping::ScanAtPose> at;
     for (std::size_t k = 0; k < scans.size(); ++k) at.push_back({&scans[k], map_poses[k]});
-    return localizer::build_from_scans(at, 0.05, config);
+    return mapping::build_from_scans(at, 0.05, config);
   }
 };
 
@@ -187,7 +189,7 @@ TEST_CASE("a miss does not clear a cell that a beam of the same scan ends in", "
   const std::vector<localizer::LaserScan> scans = {beams_along_x({1.0f, 2.0f})};
   CHECK(value_at(map_of(scans), 1.0, 0.0) == localizer::kOccupied);
   // Beam by beam (the legacy insertion) the hit and the miss cancel to unknown.
-  CHECK(value_at(map_of(scans, localizer::legacy_log_odds()), 1.0, 0.0) == localizer::kUnknown);
+  CHECK(value_at(map_of(scans, mapping::legacy_log_odds()), 1.0, 0.0) == localizer::kUnknown);
 }
 
 TEST_CASE("a ray stops one cell short of its end cell, and three misses make a cell free", "[mapping]") {
@@ -213,10 +215,10 @@ TEST_CASE("a 70 m corridor mapped from a drive along it and half back keeps at l
   double worst_legacy = 1.0;
   for (const DriveDef& def : corridor_drives()) {
     const CorridorDrive drive(def);
-    const OccupancyGrid raster = localizer::rasterize(drive.world.geometry, 0.05);
+    const OccupancyGrid raster = mapping::rasterize(drive.world.geometry, 0.05);
     const std::vector<Eigen::Vector2i> faces = seen_wall_faces(drive, raster);
     const double kept = fraction_occupied(faces, raster, drive.map({}));
-    const double kept_legacy = fraction_occupied(faces, raster, drive.map(localizer::legacy_log_odds()));
+    const double kept_legacy = fraction_occupied(faces, raster, drive.map(mapping::legacy_log_odds()));
     INFO("walls shifted " << def.shift_y_m << " m: " << faces.size() << " seen wall-face cells, kept " << kept
                           << ", legacy " << kept_legacy);
     REQUIRE(faces.size() > 2 * 1300);  // both long faces, most of their 1400 cells each
@@ -231,7 +233,7 @@ TEST_CASE(
     "[mapping][corridor]") {
   for (const DriveDef& def : corridor_drives()) {
     const CorridorDrive drive(def);
-    const double near = fraction_near_raster(drive.map({}), localizer::rasterize(drive.world.geometry, 0.05));
+    const double near = fraction_near_raster(drive.map({}), mapping::rasterize(drive.world.geometry, 0.05));
     INFO("walls shifted " << def.shift_y_m << " m: " << near);
     CHECK(near >= 0.95);
   }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "config/config_error.h"
 #include "harness/app/cli.h"
 #include "harness/bench/keyframe_bench.h"
 #include "harness/eval/replay_expect.h"
@@ -26,7 +27,6 @@
 #include "harness/replay/replay.h"
 #include "harness/run/localizer_settings.h"
 #include "localizer/likelihood_field.h"
-#include "sim/config_error.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -458,7 +458,7 @@ bool same_value(const harness::SettingValue& a, const harness::SettingValue& b) 
 std::string config_error(const std::vector<std::string>& sets) {
   try {
     harness::apply_localizer_settings(sets, {});
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "no error";

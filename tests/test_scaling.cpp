@@ -6,14 +6,15 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "config/config_error.h"
 #include "harness/bench/scaling_bench.h"
 #include "harness/eval/metrics.h"
 #include "harness/run/run_loop.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/simulation_run.h"
 #include "localizer/distance_transform.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
-#include "sim/config_error.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -130,7 +131,7 @@ TEST_CASE("a world whose map would not fit is refused by name, with the limit", 
   try {
     (void)harness::load_scenario(dir.file("sc.yaml"));
     FAIL("a 180,000 x 180,000-cell map was accepted");
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     CHECK_THAT(e.what(),
                Catch::Contains("sc.yaml") && Catch::Contains("world") && Catch::Contains("at most 100,000,000"));
   }

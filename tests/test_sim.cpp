@@ -346,7 +346,7 @@ TEST_CASE("geometry Box2D would assert on is rejected by the world loader, namin
     test::write_file(path, text);
     try {
       sim::load_world(path);
-    } catch (const sim::ConfigError& e) {
+    } catch (const config::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -402,7 +402,7 @@ TEST_CASE("a map_server image whose header claims too many cells is refused by n
   auto error_of = [&]() {
     try {
       sim::load_world(dir.file("w.yaml"));
-    } catch (const sim::ConfigError& e) {
+    } catch (const config::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

@@ -19,8 +19,8 @@
 using namespace hallway;
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-using sim::KeySpec;
-using sim::KeyType;
+using config::KeySpec;
+using config::KeyType;
 
 namespace {
 
@@ -37,12 +37,12 @@ Json read_json(const fs::path& p) { return Json::parse(read_text(p)); }
 
 Json yaml_file_json(const fs::path& p) { return tools::yaml_to_json(YAML::LoadFile(p.string())); }
 
-Json number_json(double v) { return tools::yaml_text_to_json(sim::number_text(v)); }
+Json number_json(double v) { return tools::yaml_text_to_json(config::number_text(v)); }
 
 void check_key_schema(const KeySpec& k, const Json& s, const std::string& where);
 
 // The object schema of a block: its properties are the block's keys, in order, and nothing else.
-void check_block_schema(const sim::KeyBlock& b, const Json& s, const std::string& where) {
+void check_block_schema(const config::KeyBlock& b, const Json& s, const std::string& where) {
   INFO(where << " (block " << b.id << ")");
   REQUIRE(s.contains("properties"));
   std::vector<std::string> props, names, required, wanted;
@@ -74,7 +74,7 @@ void check_key_schema(const KeySpec& k, const Json& s, const std::string& where)
   if (k.type == KeyType::kMaps) check_block_schema(*k.block, s["items"], where + "[]");
 }
 
-void blocks_of(const sim::KeyBlock& b, std::vector<const sim::KeyBlock*>& out) {
+void blocks_of(const config::KeyBlock& b, std::vector<const config::KeyBlock*>& out) {
   if (std::find(out.begin(), out.end(), &b) != out.end()) return;
   out.push_back(&b);
   for (const KeySpec& k : b.keys)
@@ -98,7 +98,7 @@ TEST_CASE("the committed JSON Schemas hold every key with the table's default ra
 
 TEST_CASE("the committed reference documents every key of every block with its default and range", "[keys][docs]") {
   const std::string doc = read_text(kSource / "docs/yaml-reference.md");
-  std::vector<const sim::KeyBlock*> blocks;
+  std::vector<const config::KeyBlock*> blocks;
   blocks_of(harness::scenario_keys(), blocks);
   blocks_of(sim::world_keys(), blocks);
   blocks_of(sim::world_map_server_keys(), blocks);

@@ -1,4 +1,4 @@
-// The key table (sim/yaml_keys.h) against the loaders: every row is accepted at its default, its
+// The key table (config/yaml_keys.h) against the loaders: every row is accepted at its default, its
 // example and its range edges, refused just outside its range with the key named, and every
 // block's "allowed here:" list is exactly its rows. The fixtures hold every block of the table.
 // And one home per default: a block given empty is its default-constructed struct, field by field.
@@ -13,12 +13,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/config_error.h"
 #include "harness/eval/replay_expect.h"
 #include "harness/run/localizer_settings.h"
 #include "harness/simulate/scenario.h"
 #include "harness/simulate/scenario_keys.h"
 #include "localizer/pose2.h"
-#include "sim/config_error.h"
 #include "sim/world_keys.h"
 #include "sim/world_loader.h"
 #include "test_support.h"
@@ -26,8 +26,8 @@
 
 using namespace hallway;
 namespace fs = std::filesystem;
-using sim::KeySpec;
-using sim::KeyType;
+using config::KeySpec;
+using config::KeyType;
 using test::Place;
 
 namespace {
@@ -45,7 +45,7 @@ template <typename Load>
 std::string error_of(Load load) {
   try {
     load();
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   } catch (const std::logic_error& e) {  // a key the table lacks: a bug, reported as such
     return std::string("LOGIC ERROR ") + e.what();
@@ -97,7 +97,7 @@ Loader replay_expect_loader() {
       [](const YAML::Node& r) { return error_of([&] { harness::load_replay_expect(write_temp("expect.yaml", r)); }); }};
 }
 
-std::vector<Place> places(const Loader& l, const std::vector<const sim::KeyBlock*>& roots) {
+std::vector<Place> places(const Loader& l, const std::vector<const config::KeyBlock*>& roots) {
   std::vector<Place> out;
   for (std::size_t i = 0; i < l.fixtures.size(); ++i) test::find_places(*roots[i], l.fixtures[i], {}, i, out);
   return out;
@@ -225,7 +225,7 @@ void check_allowed(const Loader& l, const Place& p) {
 
 struct Case {
   Loader loader;
-  std::vector<const sim::KeyBlock*> roots;  // per fixture
+  std::vector<const config::KeyBlock*> roots;  // per fixture
 };
 
 std::vector<Case> cases() {
@@ -239,7 +239,7 @@ std::vector<Case> cases() {
 
 TEST_CASE("the key table fixtures load and hold every block of the table", "[keys]") {
   for (const Case& c : cases()) {
-    std::set<const sim::KeyBlock*> table, found;
+    std::set<const config::KeyBlock*> table, found;
     for (const auto* root : c.roots) test::table_blocks(*root, table);
     for (const Place& p : places(c.loader, c.roots)) found.insert(p.block);
     for (const auto& f : c.loader.fixtures) CHECK(c.loader.error(f).empty());
@@ -267,12 +267,12 @@ TEST_CASE("every block's allowed here list is exactly the key table's names for 
 }
 
 TEST_CASE("a key a loader reads without a row in the table is a logic error not a silent key", "[keys]") {
-  sim::KeyBlock block{"probe", "a block", {KeySpec::number("known", "m", 1.0).in(0.0, 2.0)}};
-  sim::YamlMap y(YAML::Load("{known: 1.5}"), "probe.yaml", "", &block);
+  config::KeyBlock block{"probe", "a block", {KeySpec::number("known", "m", 1.0).in(0.0, 2.0)}};
+  config::YamlMap y(YAML::Load("{known: 1.5}"), "probe.yaml", "", &block);
   CHECK(y.number("known") == 1.5);
   CHECK_THROWS_AS(y.number("unknown", 1.0), std::logic_error);
   CHECK_THROWS_WITH(y.number("known", 0.0, 0.0, 1.0), Catch::Contains("expected a number in [0, 1]"));
-  sim::YamlMap z(YAML::Load("{known: 3}"), "probe.yaml", "", &block);
+  config::YamlMap z(YAML::Load("{known: 3}"), "probe.yaml", "", &block);
   CHECK_THROWS_WITH(z.number("known"), "probe.yaml:1: key 'known': expected a number in [0, 2], got 3");
 }
 
@@ -527,23 +527,23 @@ TEST_CASE("empty blocks take every field from the default-constructed structs", 
 }
 
 TEST_CASE("the key table's defaults are the structs' own in the YAML's units", "[keys]") {
-  const auto row = [](const sim::KeyBlock& b, const std::string& name) {
+  const auto row = [](const config::KeyBlock& b, const std::string& name) {
     const KeySpec* k = b.find(name);
     REQUIRE(k);
     REQUIRE(k->default_number);
     return *k->default_number;
   };
   const sim::SimConfig def;
-  const sim::KeyBlock& top = harness::scenario_keys();
+  const config::KeyBlock& top = harness::scenario_keys();
   CHECK(row(top, "max_duration_s") == def.max_duration_s);
   // Given as rounded radians, printed as round degrees.
   CHECK(row(*top.find("robot")->block, "max_turn_rate_deg_s") == localizer::rad_to_deg(def.robot.max_turn_rate_rad_s));
-  CHECK(sim::number_text(row(*top.find("robot")->block, "max_turn_rate_deg_s")) == "180");
+  CHECK(config::number_text(row(*top.find("robot")->block, "max_turn_rate_deg_s")) == "180");
   CHECK(row(*top.find("route")->block, "turn_rate_deg_s") == 57.3);
   CHECK(localizer::deg_to_rad(row(*top.find("route")->block, "turn_rate_deg_s")) == def.tracker.turn_rate_rad_s);
   CHECK(row(*top.find("lidar")->block, "fov_deg") == 270.0);
   CHECK(localizer::deg_to_rad(row(*top.find("lidar")->block, "fov_deg")) == def.lidar.fov_rad);
   CHECK(row(*top.find("lidar")->block, "resolution_deg") == localizer::rad_to_deg(def.lidar.resolution_rad));
-  CHECK(sim::number_text(row(*top.find("lidar")->block, "resolution_deg")) == "0.5");
+  CHECK(config::number_text(row(*top.find("lidar")->block, "resolution_deg")) == "0.5");
   CHECK(def.lidar.beams() == 541);
 }

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "sim/yaml_keys.h"
+#include "config/yaml_keys.h"
 
 namespace hallway::test {
 
@@ -74,7 +74,7 @@ inline std::string map_server_fixture(const std::string& image) {
 // Where a block sits in a document: keys and list indices from the root.
 using Step = std::variant<std::string, int>;
 struct Place {
-  const sim::KeyBlock* block;
+  const config::KeyBlock* block;
   std::vector<Step> steps;
   std::size_t fixture;  // which document
 };
@@ -103,17 +103,17 @@ inline std::string key_path(const std::vector<Step>& steps, const std::string& k
 }
 
 // The first place of every block in the documents (block by block, depth first).
-inline void find_places(const sim::KeyBlock& block, const YAML::Node& node, std::vector<Step> steps,
+inline void find_places(const config::KeyBlock& block, const YAML::Node& node, std::vector<Step> steps,
                         std::size_t fixture, std::vector<Place>& out) {
   // A block seen before keeps its first place, but its sub-maps may be new here (route.commands).
   bool seen = false;
   for (const Place& p : out) seen = seen || p.block == &block;
   if (!seen) out.push_back({&block, steps, fixture});
-  for (const sim::KeySpec& k : block.keys) {
+  for (const config::KeySpec& k : block.keys) {
     if (!k.block || !node[k.name]) continue;
     std::vector<Step> next = steps;
     next.emplace_back(k.name);
-    if (k.type == sim::KeyType::kMaps) {
+    if (k.type == config::KeyType::kMaps) {
       if (node[k.name].size() == 0) continue;
       next.emplace_back(0);
       find_places(*k.block, node[k.name][0], next, fixture, out);
@@ -124,9 +124,9 @@ inline void find_places(const sim::KeyBlock& block, const YAML::Node& node, std:
 }
 
 // Every block reachable from root in the table.
-inline void table_blocks(const sim::KeyBlock& root, std::set<const sim::KeyBlock*>& out) {
+inline void table_blocks(const config::KeyBlock& root, std::set<const config::KeyBlock*>& out) {
   if (!out.insert(&root).second) return;
-  for (const sim::KeySpec& k : root.keys)
+  for (const config::KeySpec& k : root.keys)
     if (k.block) table_blocks(*k.block, out);
 }
 

@@ -13,8 +13,8 @@ namespace hallway::tools {
 namespace {
 
 using Json = nlohmann::ordered_json;
-using sim::KeySpec;
-using sim::KeyType;
+using config::KeySpec;
+using config::KeyType;
 
 constexpr const char* kDialect = "http://json-schema.org/draft-07/schema#";
 
@@ -29,12 +29,12 @@ std::string description(const KeySpec& k) {
 Json number_schema(const KeySpec& k) {
   Json j{{"type", k.type == KeyType::kInteger ? "integer" : "number"}};
   if (k.has_range) {
-    j[k.lo_open ? "exclusiveMinimum" : "minimum"] = yaml_text_to_json(sim::number_text(k.lo));
-    j["maximum"] = yaml_text_to_json(sim::number_text(k.hi));
+    j[k.lo_open ? "exclusiveMinimum" : "minimum"] = yaml_text_to_json(config::number_text(k.lo));
+    j["maximum"] = yaml_text_to_json(config::number_text(k.hi));
   }
   if (!k.only.empty()) {
     j["enum"] = Json::array();
-    for (double v : k.only) j["enum"].push_back(yaml_text_to_json(sim::number_text(v)));
+    for (double v : k.only) j["enum"].push_back(yaml_text_to_json(config::number_text(v)));
   }
   return j;
 }
@@ -81,7 +81,7 @@ Json key_schema(const KeySpec& k) {
 
 }  // namespace
 
-Json block_schema(const sim::KeyBlock& block) {
+Json block_schema(const config::KeyBlock& block) {
   Json props = Json::object();
   Json required = Json::array();
   for (const KeySpec& k : block.keys) {
@@ -122,10 +122,10 @@ Json world_schema() {
           {"else", block_schema(sim::world_keys())}};
 }
 
-std::vector<const sim::KeyBlock*> blocks_under(const sim::KeyBlock& root) {
-  std::vector<const sim::KeyBlock*> out{&root};
+std::vector<const config::KeyBlock*> blocks_under(const config::KeyBlock& root) {
+  std::vector<const config::KeyBlock*> out{&root};
   for (std::size_t i = 0; i < out.size(); ++i) {
-    std::vector<const sim::KeyBlock*> children;
+    std::vector<const config::KeyBlock*> children;
     for (const KeySpec& k : out[i]->keys)
       if (k.block && std::find(out.begin(), out.end(), k.block) == out.end() &&
           std::find(children.begin(), children.end(), k.block) == children.end())

@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "config/config_error.h"
 #include "harness/app/cli_commands.h"
 #include "harness/app/option_values.h"
 #include "harness/formats/carmen_log.h"
 #include "harness/formats/staged_dir.h"
 #include "localizer/variants.h"
-#include "sim/config_error.h"
 
 #ifndef HALLWAY_VERSION
 #error "HALLWAY_VERSION is defined by CMake from project(VERSION)"
@@ -245,7 +245,7 @@ int run_cli(const std::vector<std::string>& args) {
   add_commands(app, texts);
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kFooter);
   try {
-    if (args.empty()) throw UsageError("no command given; see hallway --help");
+    if (args.empty()) throw config::UsageError("no command given; see hallway --help");
     if (args[0] == "help") {
       std::cout << app.help();
       return kExitOk;
@@ -253,9 +253,9 @@ int run_cli(const std::vector<std::string>& args) {
     const auto commands = app.get_subcommands({});
     if (args[0].rfind('-', 0) != 0 &&
         std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == args[0]; }))
-      throw UsageError("unknown command '" + args[0] +
-                       "'; expected run, replay, figures, bench, sweep, merge, --help "
-                       "or --version");
+      throw config::UsageError("unknown command '" + args[0] +
+                               "'; expected run, replay, figures, bench, sweep, merge, --help "
+                               "or --version");
     try {
       std::vector<std::string> reversed(args.rbegin(), args.rend());
       app.parse(reversed);
@@ -263,13 +263,13 @@ int run_cli(const std::vector<std::string>& args) {
       if (e.get_exit_code() == 0) return app.exit(e, std::cout, std::cerr);  // --help, --version
       std::string where = "hallway";
       for (const auto& p : chosen(app)) where += " " + p;
-      throw UsageError(std::string(e.what()) + " (see " + where + " --help)");
+      throw config::UsageError(std::string(e.what()) + " (see " + where + " --help)");
     }
     return run_command(chosen(app), texts);
-  } catch (const UsageError& e) {
+  } catch (const config::UsageError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     std::cerr << "hallway: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const LogError& e) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "config/config_error.h"
 #include "harness/app/cli.h"
 #include "harness/app/option_values.h"
 #include "harness/bench/bench.h"
@@ -29,7 +30,6 @@
 #include "harness/simulate/scenario_runner.h"
 #include "harness/simulate/sweep.h"
 #include "localizer/variants.h"
-#include "sim/config_error.h"
 
 namespace hallway::harness {
 namespace {
@@ -52,15 +52,16 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
       for (const auto& e : fs::directory_iterator(p))
         if (e.is_regular_file() && e.path().extension() == ".yaml") in_dir.push_back(e.path().string());
       std::sort(in_dir.begin(), in_dir.end());
-      if (in_dir.empty()) throw UsageError(p + ": no *.yaml scenario in this folder");
+      if (in_dir.empty()) throw config::UsageError(p + ": no *.yaml scenario in this folder");
       files.insert(files.end(), in_dir.begin(), in_dir.end());
     } else if (fs::exists(p)) {
       files.push_back(p);
     } else {
-      throw UsageError(p + ": no such scenario file or folder");
+      throw config::UsageError(p + ": no such scenario file or folder");
     }
   }
-  if (files.empty()) throw UsageError("run: give at least one SCENARIO.yaml or folder (see hallway run --help)");
+  if (files.empty())
+    throw config::UsageError("run: give at least one SCENARIO.yaml or folder (see hallway run --help)");
   return files;
 }
 
@@ -71,13 +72,13 @@ std::vector<ExternalSpec> parse_externals(const CommandTexts& a, double& timeout
     specs.push_back(parse_external(text));
     for (std::size_t i = 0; i + 1 < specs.size(); ++i)
       if (specs[i].name == specs.back().name)
-        throw UsageError("option --external: the name '" + specs.back().name + "' is given twice");
+        throw config::UsageError("option --external: the name '" + specs.back().name + "' is given twice");
   }
   if (!a.external_timeout_s.empty()) {
-    timeout_s = parse_number("--external-timeout-s", a.external_timeout_s, 0.0, 3600.0);
+    timeout_s = config::parse_number("--external-timeout-s", a.external_timeout_s, 0.0, 3600.0);
     if (timeout_s <= 0.0)
-      throw UsageError("option --external-timeout-s: expected a number in (0, 3600], got '" + a.external_timeout_s +
-                       "'");
+      throw config::UsageError("option --external-timeout-s: expected a number in (0, 3600], got '" +
+                               a.external_timeout_s + "'");
   }
   return specs;
 }
@@ -92,8 +93,8 @@ int cmd_run(const CommandTexts& a) {
   options.externals = parse_externals(a, options.external_timeout_s);
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
-  if (!a.seed.empty()) options.seed = std::uint64_t(parse_whole_number("--seed", a.seed, 0, 2147483647));
-  if (!a.seeds.empty()) options.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.seed.empty()) options.seed = std::uint64_t(config::parse_whole_number("--seed", a.seed, 0, 2147483647));
+  if (!a.seeds.empty()) options.seeds = int(config::parse_whole_number("--seeds", a.seeds, 1, 1000));
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);
   options.figures = wants_figures(a);
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -103,7 +104,8 @@ int cmd_run(const CommandTexts& a) {
   for (const auto& f : scenario_files(a.positional)) {
     scenarios.push_back(load_scenario(f));
     if (names.count(scenarios.back().name))
-      throw UsageError(f + ": same scenario name as " + names[scenarios.back().name] + " (outputs would collide)");
+      throw config::UsageError(f + ": same scenario name as " + names[scenarios.back().name] +
+                               " (outputs would collide)");
     names[scenarios.back().name] = f;
   }
   bool all_passed = true;
@@ -133,27 +135,28 @@ int cmd_run(const CommandTexts& a) {
 }
 
 int figure_width(const CommandTexts& a) {
-  return a.width.empty() ? 1600 : int(parse_whole_number("--width", a.width, 200, 8000));
+  return a.width.empty() ? 1600 : int(config::parse_whole_number("--width", a.width, 200, 8000));
 }
 
 int cmd_figures(const CommandTexts& a) {
   const int width = figure_width(a);
   if (!a.world.empty()) {
-    if (!a.positional.empty()) throw UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
+    if (!a.positional.empty()) throw config::UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
     std::cout << draw_world_figure(a.world, a.out.empty() ? fs::path(".") : fs::path(a.out), width) << "\n";
     return kExitOk;
   }
-  if (a.positional.size() != 1) throw UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
-  if (!a.out.empty()) throw UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
+  if (a.positional.size() != 1) throw config::UsageError("figures: give one RESULTS_DIR, or --world WORLD.yaml");
+  if (!a.out.empty())
+    throw config::UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
   const fs::path dir = a.positional[0];
-  if (!fs::is_directory(dir)) throw UsageError(dir.string() + ": not a results folder");
+  if (!fs::is_directory(dir)) throw config::UsageError(dir.string() + ": not a results folder");
   for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
   return kExitOk;
 }
 
 std::string one_dataset(const CommandTexts& a, const std::string& command) {
   if (a.positional.size() != 1)
-    throw UsageError(command + ": give one DATASET_DIR (see hallway " + command + " --help)");
+    throw config::UsageError(command + ": give one DATASET_DIR (see hallway " + command + " --help)");
   return a.positional[0];
 }
 
@@ -187,41 +190,44 @@ localizer::Pose2 parse_offset(const std::string& text) {
   std::stringstream s(text);
   for (std::string p; std::getline(s, p, ',');) parts.push_back(p);
   if (parts.size() != 3)
-    throw UsageError("option --start-offset: expected DX,DY,DTHETA_DEG (metres, metres, degrees), got '" + text + "'");
-  return {parse_number("--start-offset", parts[0], -100.0, 100.0),
-          parse_number("--start-offset", parts[1], -100.0, 100.0),
-          localizer::deg_to_rad(parse_number("--start-offset", parts[2], -180.0, 180.0))};
+    throw config::UsageError("option --start-offset: expected DX,DY,DTHETA_DEG (metres, metres, degrees), got '" +
+                             text + "'");
+  return {config::parse_number("--start-offset", parts[0], -100.0, 100.0),
+          config::parse_number("--start-offset", parts[1], -100.0, 100.0),
+          localizer::deg_to_rad(config::parse_number("--start-offset", parts[2], -180.0, 180.0))};
 }
 
 // The fault options of hallway replay (log_faults.h), each range-checked.
 LogFaults parse_faults(const CommandTexts& a) {
   LogFaults f;
   if (!a.fault_seed.empty())
-    f.fault_seed = std::uint64_t(parse_whole_number("--fault-seed", a.fault_seed, 0, 2147483647));
-  if (!a.every.empty()) f.every = std::size_t(parse_whole_number("--every", a.every, 1, 1000));
+    f.fault_seed = std::uint64_t(config::parse_whole_number("--fault-seed", a.fault_seed, 0, 2147483647));
+  if (!a.every.empty()) f.every = std::size_t(config::parse_whole_number("--every", a.every, 1, 1000));
   if (!a.beam_dropout.empty()) {
-    f.beam_dropout = parse_number("--beam-dropout", a.beam_dropout, 0.0, 1.0);
+    f.beam_dropout = config::parse_number("--beam-dropout", a.beam_dropout, 0.0, 1.0);
     if (f.beam_dropout >= 1.0)
-      throw UsageError("option --beam-dropout: expected a number in [0, 1), got '" + a.beam_dropout + "'");
+      throw config::UsageError("option --beam-dropout: expected a number in [0, 1), got '" + a.beam_dropout + "'");
   }
   if (!a.range_max.empty()) {
-    f.range_max_m = parse_number("--range-max", a.range_max, 0.0, 1000.0);
+    f.range_max_m = config::parse_number("--range-max", a.range_max, 0.0, 1000.0);
     if (f.range_max_m <= 0.0)
-      throw UsageError("option --range-max: expected a number in (0, 1000], got '" + a.range_max + "'");
+      throw config::UsageError("option --range-max: expected a number in (0, 1000], got '" + a.range_max + "'");
   }
-  if (!a.odometry_bias.empty()) f.odometry_bias = parse_number("--odometry-bias", a.odometry_bias, -0.5, 0.5);
+  if (!a.odometry_bias.empty()) f.odometry_bias = config::parse_number("--odometry-bias", a.odometry_bias, -0.5, 0.5);
   if (!a.start_offset.empty()) f.start_offset = parse_offset(a.start_offset);
   return f;
 }
 
 // The dataset folders of a replay, each named by its folder (the outputs' folder name), no name twice.
 std::vector<std::string> dataset_folders(const CommandTexts& a) {
-  if (a.positional.empty()) throw UsageError("replay: give at least one DATASET_DIR (see hallway replay --help)");
+  if (a.positional.empty())
+    throw config::UsageError("replay: give at least one DATASET_DIR (see hallway replay --help)");
   std::map<std::string, std::string> names;
   for (const auto& f : a.positional) {
     const std::string name = fs::path(f).lexically_normal().filename().string();
     const std::string key = name.empty() ? fs::path(f).lexically_normal().parent_path().filename().string() : name;
-    if (names.count(key)) throw UsageError(f + ": same dataset name as " + names[key] + " (outputs would collide)");
+    if (names.count(key))
+      throw config::UsageError(f + ": same dataset name as " + names[key] + " (outputs would collide)");
     names[key] = f;
   }
   return a.positional;
@@ -234,17 +240,17 @@ int cmd_replay(const CommandTexts& a) {
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);
-  if (!a.resolution.empty()) options.map.resolution_m = parse_number("--resolution", a.resolution, 0.01, 1.0);
+  if (!a.resolution.empty()) options.map.resolution_m = config::parse_number("--resolution", a.resolution, 0.01, 1.0);
   const LocalizerBlock settings = apply_localizer_settings(a.sets, {options.map.resolution_m, options.localizer});
   options.map.resolution_m = settings.map_resolution_m;
   options.localizer = settings.config;
   if (const std::string problem = search_work_problem(options.map.resolution_m, options.localizer); !problem.empty())
-    throw UsageError("--resolution: " + problem);
+    throw config::UsageError("--resolution: " + problem);
   options.faults = parse_faults(a);
   if (!a.expect.empty()) options.expect = load_replay_expect(a.expect);
   if (folders.size() > 1 && !options.expect.dataset.empty())
-    throw UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
-                     "'; replay that dataset alone, or give an --expect file without a dataset key");
+    throw config::UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
+                             "'; replay that dataset alone, or give an --expect file without a dataset key");
   options.figures = wants_figures(a);
   options.skip_bad_lines = a.skip_bad_lines;
   options.unknown_start = a.unknown_start;
@@ -284,10 +290,10 @@ int finish_bench(const CommandTexts& a, const std::string& table, const Json& js
 int cmd_bench_keyframes(const CommandTexts& a) {
   KeyframeBenchConfig config;
   config.localizer = apply_localizer_settings(a.sets, config.localizer);
-  if (!a.matchers.empty()) config.matchers = parse_names("--matchers", a.matchers, bench_matcher_names());
-  if (!a.repeat.empty()) config.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  if (!a.matchers.empty()) config.matchers = config::parse_names("--matchers", a.matchers, bench_matcher_names());
+  if (!a.repeat.empty()) config.repeat = int(config::parse_whole_number("--repeat", a.repeat, 1, 100));
   if (!a.oracle_queries.empty())
-    config.oracle_queries = int(parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
+    config.oracle_queries = int(config::parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
   const KeyframeBenchResult r = run_keyframe_bench(dataset_for_bench(a, "bench keyframes"), config);
   return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r));
 }
@@ -297,33 +303,34 @@ int cmd_bench_relocalize(const CommandTexts& a) {
   config.localizer = apply_localizer_settings(a.sets, config.localizer);
   if (!a.history.empty()) {
     config.histories.clear();
-    for (const auto& part : split_list(a.history))
-      config.histories.push_back(int(parse_whole_number("--history", part, 0, 100)));
-    if (config.histories.empty()) throw UsageError("option --history: expected K or K1,K2,... in [0, 100]");
+    for (const auto& part : config::split_list(a.history))
+      config.histories.push_back(int(config::parse_whole_number("--history", part, 0, 100)));
+    if (config.histories.empty()) throw config::UsageError("option --history: expected K or K1,K2,... in [0, 100]");
   }
   const RelocalizeBenchResult r = run_relocalize_bench(dataset_for_bench(a, "bench relocalize"), config);
   return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r));
 }
 
 int cmd_bench_scaling(const CommandTexts& a) {
-  if (!a.positional.empty()) throw UsageError("bench scaling: unexpected argument '" + a.positional.front() + "'");
+  if (!a.positional.empty())
+    throw config::UsageError("bench scaling: unexpected argument '" + a.positional.front() + "'");
   ScalingConfig config;
   if (!a.scenario.empty()) config.base_scenario = a.scenario;
-  if (!a.lengths.empty()) config.lengths_m = parse_numbers("--lengths", a.lengths, 10.0, 10000.0);
+  if (!a.lengths.empty()) config.lengths_m = config::parse_numbers("--lengths", a.lengths, 10.0, 10000.0);
   if (!a.beams.empty()) {
     config.beams.clear();
-    for (const double b : parse_numbers("--beams", a.beams, 2.0, 4000.0)) {
-      if (b != std::floor(b)) throw UsageError("option --beams: expected whole numbers in [2, 4000]");
+    for (const double b : config::parse_numbers("--beams", a.beams, 2.0, 4000.0)) {
+      if (b != std::floor(b)) throw config::UsageError("option --beams: expected whole numbers in [2, 4000]");
       config.beams.push_back(int(b));
     }
   }
-  if (!a.drive_m.empty()) config.drive_m = parse_number("--drive-m", a.drive_m, 1.0, 1000.0);
+  if (!a.drive_m.empty()) config.drive_m = config::parse_number("--drive-m", a.drive_m, 1.0, 1000.0);
   const ScalingResult r = run_scaling_bench(config);
   return finish_bench(a, scaling_table(r), scaling_json(r));
 }
 
 int cmd_bench_run(const CommandTexts& a) {
-  if (a.positional.size() != 1) throw UsageError("bench run: give one SCENARIO.yaml");
+  if (a.positional.size() != 1) throw config::UsageError("bench run: give one SCENARIO.yaml");
   PipelineBenchConfig config;
   config.scenario = a.positional.front();
   config.jobs = a.jobs.empty() ? std::max(2, default_jobs()) : parse_jobs(a.jobs);
@@ -332,26 +339,28 @@ int cmd_bench_run(const CommandTexts& a) {
 }
 
 int cmd_bench_csm(const CommandTexts& a) {
-  if (!a.positional.empty()) throw UsageError("bench: unexpected argument '" + a.positional.front() + "'");
+  if (!a.positional.empty()) throw config::UsageError("bench: unexpected argument '" + a.positional.front() + "'");
   CsmBenchOptions o;
   if (!a.scenario.empty()) o.scenario = a.scenario;
-  if (!a.scans.empty()) o.scans = int(parse_whole_number("--scans", a.scans, 1, 100000));
-  if (!a.oracle_scans.empty()) o.oracle_scans = int(parse_whole_number("--oracle-scans", a.oracle_scans, 1, 100000));
-  if (!a.repeat.empty()) o.repeat = int(parse_whole_number("--repeat", a.repeat, 1, 100));
+  if (!a.scans.empty()) o.scans = int(config::parse_whole_number("--scans", a.scans, 1, 100000));
+  if (!a.oracle_scans.empty())
+    o.oracle_scans = int(config::parse_whole_number("--oracle-scans", a.oracle_scans, 1, 100000));
+  if (!a.repeat.empty()) o.repeat = int(config::parse_whole_number("--repeat", a.repeat, 1, 100));
   o.out = a.out;
-  if (!a.linear_window_m.empty()) o.linear_window_m = parse_number("--linear-window-m", a.linear_window_m, 0.0, 5.0);
+  if (!a.linear_window_m.empty())
+    o.linear_window_m = config::parse_number("--linear-window-m", a.linear_window_m, 0.0, 5.0);
   if (!a.angular_window_deg.empty())
-    o.angular_window_deg = parse_number("--angular-window-deg", a.angular_window_deg, 0.0, 180.0);
+    o.angular_window_deg = config::parse_number("--angular-window-deg", a.angular_window_deg, 0.0, 180.0);
   return run_bench(o);
 }
 
 int cmd_sweep(const CommandTexts& a) {
   SweepOptions o;
   if (a.positional.size() > 1)
-    throw UsageError("sweep: give one SCENARIO.yaml (got " + std::to_string(a.positional.size()) + ")");
+    throw config::UsageError("sweep: give one SCENARIO.yaml (got " + std::to_string(a.positional.size()) + ")");
   if (!a.positional.empty()) o.scenario = a.positional.front();
   for (const auto& s : a.sets) o.axes.push_back(parse_sweep_axis(s));
-  if (!a.seeds.empty()) o.seeds = int(parse_whole_number("--seeds", a.seeds, 1, 1000));
+  if (!a.seeds.empty()) o.seeds = int(config::parse_whole_number("--seeds", a.seeds, 1, 1000));
   if (!a.variants.empty()) o.variants = parse_variants(a.variants);
   o.jobs = parse_jobs(a.jobs);
   if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
@@ -362,7 +371,7 @@ int cmd_sweep(const CommandTexts& a) {
 }
 
 int cmd_merge(const CommandTexts& a) {
-  if (a.out.empty()) throw UsageError("merge: give --out FILE.json (the merged sweep)");
+  if (a.out.empty()) throw config::UsageError("merge: give --out FILE.json (the merged sweep)");
   return run_merge(a.positional, a.out, a.figure);
 }
 
@@ -380,7 +389,7 @@ int run_command(const std::vector<std::string>& path, const CommandTexts& texts)
   if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(texts);
   if (cmd == "bench" && sub == "run") return cmd_bench_run(texts);
   if (cmd == "bench") return cmd_bench_csm(texts);
-  throw UsageError("no command given; see hallway --help");
+  throw config::UsageError("no command given; see hallway --help");
 }
 
 }  // namespace hallway::harness

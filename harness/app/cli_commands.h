@@ -21,7 +21,7 @@ struct CommandTexts {
 };
 
 // Runs the command `path` ("run"; "bench", "keyframes"; ...). Throws UsageError and the errors of
-// the command (sim::ConfigError, LogError, IoError), which run_cli turns into exit codes.
+// the command (config::ConfigError, LogError, IoError), which run_cli turns into exit codes.
 int run_command(const std::vector<std::string>& path, const CommandTexts& texts);
 
 }  // namespace hallway::harness

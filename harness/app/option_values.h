@@ -1,34 +1,17 @@
-// The values of command-line options, checked: each reader names the option, the allowed range or
-// names and the text it got, and throws UsageError (exit 2). The command line's structure (which
-// options a command takes, --help) is CLI11's, in cli.cpp; these readers turn the texts it collects
-// into numbers and lists with hallway's messages.
+// The command-line values that know hallway itself: --variants (localizer/variants.h) and --jobs
+// (run/parallel.h); the generic readers and UsageError are config/option_values.h.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "config/option_values.h"
+
 namespace hallway::harness {
 
-// A bad command line: one message, exit status 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// A whole number in [lo, hi] ("option --every: expected a whole number in [1, 1000], got '0'").
-long long parse_whole_number(const std::string& option, const std::string& text, long long lo, long long hi);
-// A finite number in [lo, hi].
-double parse_number(const std::string& option, const std::string& text, double lo, double hi);
-// "A,B,C" as numbers, each in [lo, hi]; at least one.
-std::vector<double> parse_numbers(const std::string& option, const std::string& text, double lo, double hi);
-// "a,b,c", each one of `allowed`, repeats dropped, order kept; at least one.
-std::vector<std::string> parse_names(const std::string& option, const std::string& text,
-                                     const std::vector<std::string>& allowed);
 // --variants a,b,...: names of localizer/variants.h.
 std::vector<std::string> parse_variants(const std::string& text);
 // --jobs N in [1, 256]; empty text: the machine's cores (parallel.h default_jobs).
 int parse_jobs(const std::string& text);
-// "a,b,c" split at commas, empty items dropped.
-std::vector<std::string> split_list(const std::string& text, char separator = ',');
 
 }  // namespace hallway::harness

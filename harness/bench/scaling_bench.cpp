@@ -9,6 +9,7 @@
 #include "harness/run/run_loop.h"
 #include "harness/run/stopwatch.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/simulation_run.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/likelihood_field.h"
 

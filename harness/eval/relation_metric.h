@@ -14,18 +14,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "harness/formats/dataset.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
-
-// The pose of the robot at scan `to_scan` expressed in the frame of the robot at `from_scan`.
-struct Relation {
-  std::size_t from_scan = 0;  // 0-based scan index
-  std::size_t to_scan = 0;
-  localizer::Pose2 T_from_to;
-  double from_stamp_s = 0.0;  // the scans' ipc stamps, for reports; the metric does not use them
-  double to_stamp_s = 0.0;
-};
 
 struct RelationMetric {
   std::size_t count = 0;

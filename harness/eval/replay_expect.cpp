@@ -3,13 +3,13 @@
 #include <limits>
 #include <utility>
 
+#include "config/yaml_reader.h"
 #include "localizer/variants.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
 
-using sim::YamlMap;
+using config::YamlMap;
 
 // The unit of a figure, from its name's suffix (replay_metrics.h names them so).
 std::string unit_of(const std::string& metric) {
@@ -20,13 +20,13 @@ std::string unit_of(const std::string& metric) {
   return "";
 }
 
-const sim::KeyBlock& replay_variant_bound_keys() {
-  static const sim::KeyBlock b = [] {
-    sim::KeyBlock k{
+const config::KeyBlock& replay_variant_bound_keys() {
+  static const config::KeyBlock b = [] {
+    config::KeyBlock k{
         "<variant>", "Bounds on one variant's figures in the replay's metrics.json; absent: not bounded", {}};
     for (const std::string& metric : replay_metric_names())
       for (const bool at_most : {true, false})
-        k.keys.push_back(sim::KeySpec::number((at_most ? "max_" : "min_") + metric, unit_of(metric), 0.0)
+        k.keys.push_back(config::KeySpec::number((at_most ? "max_" : "min_") + metric, unit_of(metric), 0.0)
                              .no_default()
                              .also("any finite number")
                              .about(std::string(at_most ? "at most" : "at least") + " this " + metric)
@@ -49,14 +49,15 @@ void read_variant_bounds(YamlMap y, const std::string& variant, ReplayExpectatio
 
 }  // namespace
 
-const sim::KeyBlock& replay_expect_keys() {
-  static const sim::KeyBlock b = [] {
-    sim::KeyBlock k{"replay expect",
-                    "The bounds file of hallway replay --expect FILE.yaml",
-                    {sim::KeySpec::text("dataset", "").about("the replayed folder must have this name").eg("aces"),
-                     sim::KeySpec::text("margin", "").about("how the bounds were set").eg("measured x 1.25")}};
+const config::KeyBlock& replay_expect_keys() {
+  static const config::KeyBlock b = [] {
+    config::KeyBlock k{
+        "replay expect",
+        "The bounds file of hallway replay --expect FILE.yaml",
+        {config::KeySpec::text("dataset", "").about("the replayed folder must have this name").eg("aces"),
+         config::KeySpec::text("margin", "").about("how the bounds were set").eg("measured x 1.25")}};
     for (const std::string& name : localizer::variant_names())
-      k.keys.push_back(sim::KeySpec::map(name, replay_variant_bound_keys())
+      k.keys.push_back(config::KeySpec::map(name, replay_variant_bound_keys())
                            .about("bounds of " + name)
                            .eg("{max_ape_rmse_translation_m: 0.07}"));
     return k;
@@ -65,7 +66,7 @@ const sim::KeyBlock& replay_expect_keys() {
 }
 
 ReplayExpectations load_replay_expect(const std::string& path) {
-  YamlMap y(sim::load_yaml_file(path), path, "", &replay_expect_keys());
+  YamlMap y(config::load_yaml_file(path), path, "", &replay_expect_keys());
   ReplayExpectations e;
   e.file = path;
   e.dataset = y.string("dataset", "");

@@ -12,17 +12,17 @@
 
 #include <string>
 
+#include "config/yaml_keys.h"
 #include "harness/eval/replay_metrics.h"
-#include "sim/yaml_keys.h"
 
 namespace hallway::harness {
 
-// Throws sim::ConfigError naming file, line and key on any bad input (unknown key, variant or
+// Throws config::ConfigError naming file, line and key on any bad input (unknown key, variant or
 // figure, a value that is not a number).
 ReplayExpectations load_replay_expect(const std::string& path);
 
-// The key table (sim/yaml_keys.h) of the file: the loader reads through it, and hallway_docs
+// The key table (config/yaml_keys.h) of the file: the loader reads through it, and hallway_docs
 // prints it into docs/yaml-reference.md and docs/hallway-replay-expect.schema.json.
-const sim::KeyBlock& replay_expect_keys();
+const config::KeyBlock& replay_expect_keys();
 
 }  // namespace hallway::harness

@@ -10,9 +10,9 @@
 
 #include "harness/eval/metrics.h"
 #include "harness/formats/csv.h"
+#include "harness/formats/dataset.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
-#include "harness/replay/keyframe_map.h"
 #include "render/figures.h"
 #include "sim/world_loader.h"
 

@@ -303,4 +303,17 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   return d;
 }
 
+KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes) {
+  KeyframeSplit split;
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    if (k % 2 == 0) {
+      split.map.push_back(keyframes[k]);
+    } else {
+      split.held_out.push_back(keyframes[k]);
+      split.held_out_numbers.push_back(k);
+    }
+  }
+  return split;
+}
+
 }  // namespace hallway::harness

@@ -14,11 +14,19 @@
 #include <string>
 #include <vector>
 
-#include "harness/eval/relation_metric.h"
 #include "harness/formats/carmen_log.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
+
+// The pose of the robot at scan `to_scan` expressed in the frame of the robot at `from_scan`.
+struct Relation {
+  std::size_t from_scan = 0;  // 0-based scan index
+  std::size_t to_scan = 0;
+  localizer::Pose2 T_from_to;
+  double from_stamp_s = 0.0;  // the scans' ipc stamps, for reports; the metric does not use them
+  double to_stamp_s = 0.0;
+};
 
 // One line of a `.relations` file: "t1 t2 x y z roll pitch yaw"; z, roll and pitch are read and
 // dropped (they are 0 in the benchmark's planar relations).
@@ -42,6 +50,16 @@ struct Keyframe {
                                   // odometry (take that from the log's scan at scan_index)
   std::size_t line = 0;           // 1-based
 };
+
+// The keyframe protocol's split of the keyframes file (replay/keyframe_map.h): the even-numbered
+// keyframes build the map, the odd-numbered ones are held out and scored.
+struct KeyframeSplit {
+  std::vector<Keyframe> map;                  // keyframes 0, 2, 4, ...
+  std::vector<Keyframe> held_out;             // keyframes 1, 3, 5, ...
+  std::vector<std::size_t> held_out_numbers;  // their 0-based positions in the keyframes file
+};
+
+KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes);
 
 // Both readers skip blank lines and lines starting with '#', and throw LogError naming
 // "path:line" for a line with the wrong number of fields or a field that is not a number.

@@ -14,7 +14,7 @@
 #include <system_error>
 #include <thread>
 
-#include "sim/config_error.h"
+#include "config/config_error.h"
 
 namespace hallway::harness {
 
@@ -65,9 +65,9 @@ bool is_hallway_results_folder(const fs::path& path) {
 StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
-    throw sim::ConfigError(target_.string() + ": exists and is not a hallway results folder (no " + kResultsMarker +
-                           " and no metrics.json of ours); refusing to replace it. Move it, or choose "
-                           "another --out");
+    throw config::ConfigError(target_.string() + ": exists and is not a hallway results folder (no " + kResultsMarker +
+                              " and no metrics.json of ours); refusing to replace it. Move it, or choose "
+                              "another --out");
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
   try {
     fs::create_directories(parent);
@@ -103,8 +103,8 @@ void StagedDir::commit() {
   std::lock_guard<std::mutex> lock(registry_mutex());
   std::error_code ec;
   if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
-    throw sim::ConfigError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
-                           "refusing to replace it (the results stay out of place)");
+    throw config::ConfigError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
+                              "refusing to replace it (the results stay out of place)");
   try {
     fs::remove_all(target_);
     fs::rename(staging_, target_);

@@ -30,7 +30,7 @@ inline constexpr const char* kResultsMarker = ".hallway-results";
 
 class StagedDir {
  public:
-  // Throws sim::ConfigError when target exists and is not a hallway results folder, IoError when
+  // Throws config::ConfigError when target exists and is not a hallway results folder, IoError when
   // the staging folder cannot be made.
   explicit StagedDir(std::filesystem::path target);
   ~StagedDir();

@@ -8,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "harness/eval/metrics.h"
 #include "harness/formats/csv.h"
 #include "harness/formats/staged_dir.h"
 #include "sim/map_server.h"
@@ -107,79 +106,6 @@ PerScan read_per_scan(const std::filesystem::path& path) {
   }
   return table;
 }
-
-std::string per_scan_csv(const RunRecord& run) {
-  std::string out = "index,stamp_s";
-  for (const auto& v : run.variants)
-    for (const char* f : kPerScanVariantColumns) out += "," + v.name + "." + f;
-  out += "\n";
-  char buf[128];
-  for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%zu,%.6f", run.first_scan + i, run.stamps_s[i]);
-    out += buf;
-    for (const auto& v : run.variants) {
-      const ScanRecord& r = v.scans[i];
-      const auto& e = r.estimate;
-      std::snprintf(buf, sizeof buf, ",%.6f,%.6f,%.6f,%.4f,%d,%.5f,%.5f,%s", e.pose.x, e.pose.y, e.pose.theta,
-                    r.matching_rate, e.long_straight ? 1 : 0, e.env_measure, e.env_distance_m,
-                    localizer::track_state_name(e.state));
-      out += buf;
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-}  // namespace hallway::harness
-
-namespace hallway::harness {
-
-std::string kidnaps_csv(const RunRecord& run, const std::vector<KidnapEvent>& kidnaps) {
-  std::string out = "event,at_s,x,y,theta_deg";
-  std::vector<KidnapMetrics> per_variant;
-  for (const VariantTrack& v : run.variants) {
-    out += "," + v.name + ".detected_at_s," + v.name + ".recovered_at_s";
-    per_variant.push_back(kidnap_metrics(run, v));
-  }
-  out += "\n";
-  char buf[160];
-  auto cell = [&](double t) {
-    if (!std::isfinite(t)) return std::string(",");
-    std::snprintf(buf, sizeof buf, ",%.3f", t);
-    return std::string(buf);
-  };
-  for (std::size_t e = 0; e < kidnaps.size(); ++e) {
-    std::snprintf(buf, sizeof buf, "%zu,%.3f,%.4f,%.4f,%.3f", e + 1, kidnaps[e].at_s, kidnaps[e].pose.x,
-                  kidnaps[e].pose.y, localizer::rad_to_deg(kidnaps[e].pose.theta));
-    out += buf;
-    for (const KidnapMetrics& k : per_variant) {
-      out += cell(e < k.event_detected_at_s.size() ? k.event_detected_at_s[e] : NAN);
-      out += cell(e < k.event_recovered_at_s.size() ? k.event_recovered_at_s[e] : NAN);
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-std::string timing_csv(const RunRecord& run) {
-  std::string out = "index";
-  for (const auto& v : run.variants) out += "," + v.name + ".ms";
-  out += "\n";
-  char buf[64];
-  for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
-    out += std::to_string(run.first_scan + i);
-    for (const auto& v : run.variants) {
-      std::snprintf(buf, sizeof buf, ",%.4f", v.scans[i].ms);
-      out += buf;
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-}  // namespace hallway::harness
-
-namespace hallway::harness {
 
 namespace {
 

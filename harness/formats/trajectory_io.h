@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "harness/formats/dataset.h"
-#include "harness/run/run_record.h"
 #include "localizer/occupancy_grid.h"
 #include "localizer/pose2.h"
 
@@ -27,15 +26,12 @@ void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, 
 // map.pgm (P5, row 0 at the top, 0 occupied, 254 free, 205 unknown) and map.yaml beside it.
 void write_map(const std::filesystem::path& dir, const localizer::OccupancyGrid& grid);
 
-// One row per scan: index (the source's scan index, run.first_scan + row), stamp, and per variant
-// x, y, theta, matching rate, long_straight, ℑ (env_measure) and D (env_distance, m).
-// The per-variant columns of per_scan.csv, in order (written by per_scan_csv, read by figures).
+// The per-variant columns of per_scan.csv, in order (written by run/run_files.h per_scan_csv, read
+// back by read_per_scan for the figures).
 // state is tracking, rejected or lost (localizer/tracking.h).
 inline constexpr const char* kPerScanVariantColumns[] = {
     "x", "y", "theta", "matching_rate", "long_straight", "env_measure", "env_distance", "state"};
 inline constexpr std::size_t kPerScanVariantFields = sizeof(kPerScanVariantColumns) / sizeof(kPerScanVariantColumns[0]);
-
-std::string per_scan_csv(const RunRecord& run);
 
 // per_scan.csv read back (by the figures), column by column against kPerScanVariantColumns: the
 // header must be index,stamp_s and each variant's columns in that order; every cell the reader uses
@@ -47,17 +43,6 @@ struct PerScan {
   std::map<std::string, std::vector<std::uint8_t>> long_straight;
 };
 PerScan read_per_scan(const std::filesystem::path& path);
-
-// kidnaps.csv of a run with kidnaps (issue 10, item 6): one row per kidnap, `event,at_s,x,y,theta_deg`
-// (the pose after it) and per variant `<v>.detected_at_s,<v>.recovered_at_s` (empty: never;
-// metrics.h KidnapMetrics). Read back by the kidnap figure.
-struct KidnapEvent {
-  double at_s = 0.0;
-  localizer::Pose2 pose;
-};
-std::string kidnaps_csv(const RunRecord& run, const std::vector<KidnapEvent>& kidnaps);
-// Wall time of every update (timing.csv), kept apart so that per_scan.csv is deterministic.
-std::string timing_csv(const RunRecord& run);
 
 // keyframes.csv of a replay: every keyframe in file order, "keyframe,scan_index,stamp_s,x,y,theta,use"
 // with use = map (even keyframe numbers, they built the map) or score (odd, held out).

@@ -1,7 +1,7 @@
 // The real-log protocol's use of the corrected keyframes (README "Protocol for real logs" and
 // ../shared/docs/keyframe-protocol.md): the even-numbered keyframes (the 0th, 2nd, 4th ... line of
 // the keyframes file) build the map, log-odds occupancy from their scans at their corrected poses
-// (in keyframe order, with the surface-keeping insertion of localizer::LogOddsConfig); the
+// (in keyframe order, with the surface-keeping insertion of mapping::LogOddsConfig); the
 // odd-numbered ones are held out, their scans never touch the map, and scores are taken there.
 //
 // The logs state no laser mount, so the laser sits at the robot pose (the reader gives FLASER scans
@@ -14,21 +14,14 @@
 #include "harness/formats/carmen_log.h"
 #include "harness/formats/dataset.h"
 #include "localizer/occupancy_grid.h"
+#include "mapping/log_odds_map.h"
 
 namespace hallway::harness {
 
-struct KeyframeSplit {
-  std::vector<Keyframe> map;                  // keyframes 0, 2, 4, ...
-  std::vector<Keyframe> held_out;             // keyframes 1, 3, 5, ...
-  std::vector<std::size_t> held_out_numbers;  // their 0-based positions in the keyframes file
-};
-
-KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes);
-
 struct KeyframeMapConfig {
   double resolution_m = 0.05;
-  localizer::LogOddsConfig log_odds;  // localizer::build_from_scans defaults
-  double margin_m = 1.0;              // free border around the scanned extent
+  mapping::LogOddsConfig log_odds;  // mapping::build_from_scans defaults
+  double margin_m = 1.0;            // free border around the scanned extent
 };
 
 // Log-odds occupancy from the scans of `keyframes` (log.scans[k.scan_index]) at k.pose.

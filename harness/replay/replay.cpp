@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "config/config_error.h"
 #include "harness/figures/figures.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
+#include "harness/run/run_files.h"
 #include "harness/run/run_loop.h"
 #include "harness/run/stopwatch.h"
-#include "sim/config_error.h"
 
 namespace hallway::harness {
 
@@ -184,8 +185,8 @@ Dataset load_for_replay(const std::string& folder, const ReplayOptions& options)
   config.log.skip_bad_lines = options.skip_bad_lines;
   Dataset d = load_dataset(folder, config);
   if (!options.expect.dataset.empty() && options.expect.dataset != d.name)
-    throw sim::ConfigError(options.expect.file + ": key 'dataset': the bounds are for '" + options.expect.dataset +
-                           "', but the replayed folder is '" + d.name + "'");
+    throw config::ConfigError(options.expect.file + ": key 'dataset': the bounds are for '" + options.expect.dataset +
+                              "', but the replayed folder is '" + d.name + "'");
   return d;
 }
 

@@ -14,7 +14,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "harness/app/option_values.h"
+#include "config/option_values.h"
 #include "harness/formats/carmen_log.h"
 #include "localizer/variants.h"
 
@@ -191,12 +191,12 @@ std::string external_name_problem(const std::string& name) {
 
 ExternalSpec parse_external(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) throw UsageError("option --external: expected NAME=COMMAND, got '" + text + "'");
+  if (eq == std::string::npos) throw config::UsageError("option --external: expected NAME=COMMAND, got '" + text + "'");
   const std::string name = text.substr(0, eq), command = text.substr(eq + 1);
   if (const std::string problem = external_name_problem(name); !problem.empty())
-    throw UsageError("option --external: " + problem);
+    throw config::UsageError("option --external: " + problem);
   if (command.find_first_not_of(" \t") == std::string::npos)
-    throw UsageError("option --external " + name + ": the COMMAND is empty");
+    throw config::UsageError("option --external " + name + ": the COMMAND is empty");
   return {name, command};
 }
 

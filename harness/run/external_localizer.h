@@ -41,7 +41,7 @@ struct ExternalLocalizers {
 
 // Why NAME cannot name an external variant ("" when it can).
 std::string external_name_problem(const std::string& name);
-// "NAME=COMMAND" of --external; UsageError (option_values.h) on a bad name or an empty command.
+// "NAME=COMMAND" of --external; config::UsageError (config/option_values.h) on a bad name or an empty command.
 ExternalSpec parse_external(const std::string& text);
 
 class ExternalFailure : public std::runtime_error {

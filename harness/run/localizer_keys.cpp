@@ -9,7 +9,7 @@ namespace {
 
 using localizer::rad_to_deg;
 using B = LocalizerBlock;
-using K = sim::KeySpec;
+using K = config::KeySpec;
 
 // Row builders: the name and the default are filled in by localizer_block().
 K num(const char* unit, double lo, double hi, const char* doc) {
@@ -328,8 +328,8 @@ K full_spec(const LocalizerKey& row, const std::string& name) {
 }
 
 struct LocalizerBlocks {
-  std::vector<sim::KeyBlock> sections;
-  sim::KeyBlock top;
+  std::vector<config::KeyBlock> sections;
+  config::KeyBlock top;
 };
 
 LocalizerBlocks make_blocks() {
@@ -357,7 +357,7 @@ LocalizerBlocks make_blocks() {
 
 }  // namespace
 
-const sim::KeyBlock& localizer_block() {
+const config::KeyBlock& localizer_block() {
   static const LocalizerBlocks blocks = make_blocks();
   return blocks.top;
 }

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "config/yaml_reader.h"
 #include "harness/run/localizer_settings.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
 
-using sim::YamlMap;
+using config::YamlMap;
 
 void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.linear_window_m = c.number("linear_window_m", csm.linear_window_m);

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "sim/config_error.h"
-#include "sim/yaml_reader.h"
+#include "config/config_error.h"
+#include "config/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
@@ -40,25 +40,25 @@ void apply_one(const std::string& set, LocalizerBlock& b) {
   const std::string option = "option --set " + set + ": ";
   const std::size_t eq = set.find('=');
   if (eq == std::string::npos)
-    throw sim::ConfigError(option + "expected KEY=VALUE, e.g. localizer.csm.linear_window_m=0.4");
+    throw config::ConfigError(option + "expected KEY=VALUE, e.g. localizer.csm.linear_window_m=0.4");
   const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
   if (key.rfind(kPrefix, 0) != 0)
-    throw sim::ConfigError(option + "key '" + key +
-                           "': keys are the dotted names of a scenario's localizer: block and start with "
-                           "'localizer.' (e.g. localizer.csm.linear_window_m)");
+    throw config::ConfigError(option + "key '" + key +
+                              "': keys are the dotted names of a scenario's localizer: block and start with "
+                              "'localizer.' (e.g. localizer.csm.linear_window_m)");
   const std::vector<std::string> parts = split_dots(key.substr(std::string(kPrefix).size()));
   for (const auto& p : parts)
-    if (p.empty()) throw sim::ConfigError(option + "key '" + key + "': empty name between dots");
+    if (p.empty()) throw config::ConfigError(option + "key '" + key + "': empty name between dots");
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw sim::ConfigError(option + "key '" + key + "': the value is not YAML: " + e.msg);
+    throw config::ConfigError(option + "key '" + key + "': the value is not YAML: " + e.msg);
   }
   try {
-    read_localizer(sim::YamlMap(nest(parts, 0, value), kSetFile, "localizer"), b.map_resolution_m, b.config);
-  } catch (const sim::ConfigError& e) {
-    throw sim::ConfigError(option + reader_message(e.what()));
+    read_localizer(config::YamlMap(nest(parts, 0, value), kSetFile, "localizer"), b.map_resolution_m, b.config);
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(option + reader_message(e.what()));
   }
 }
 

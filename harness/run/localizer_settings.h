@@ -18,10 +18,10 @@
 #include <variant>
 #include <vector>
 
+#include "config/yaml_keys.h"
+#include "config/yaml_reader.h"
 #include "harness/formats/json.h"
 #include "localizer/variants.h"
-#include "sim/yaml_keys.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 
@@ -38,7 +38,7 @@ struct LocalizerKey {
   std::string key;                               // full dotted name, e.g. "localizer.csm.linear_window_m"
   SettingValue (*get)(const LocalizerBlock& b);  // the value as YAML would give it
   std::string example;                           // a legal value unlike the default (for the round-trip test)
-  sim::KeySpec spec;  // type, unit, range and doc; its name and default come from key and get
+  config::KeySpec spec;  // type, unit, range and doc; its name and default come from key and get
 };
 
 // Every key of the block, in the order of the YAML reader.
@@ -46,9 +46,9 @@ const std::vector<LocalizerKey>& localizer_keys();
 
 // The rows as the key table's blocks: `localizer` (its keys and one map per section) and
 // `localizer.csm`, `localizer.gate`, ... Defaults are get(LocalizerBlock{}), the structs' own.
-const sim::KeyBlock& localizer_block();
+const config::KeyBlock& localizer_block();
 
-// Applies "KEY=VALUE" settings in order. Throws sim::ConfigError with one message naming the
+// Applies "KEY=VALUE" settings in order. Throws config::ConfigError with one message naming the
 // option, the key and what is allowed ("option --set localizer.csm.x=1: key 'localizer.csm.x':
 // unknown key; allowed here: ...").
 LocalizerBlock apply_localizer_settings(const std::vector<std::string>& sets, LocalizerBlock base);
@@ -60,8 +60,8 @@ std::string setting_text(const SettingValue& v);  // "0.3", "true", "adjacent"
 
 // Reads a `localizer:` block (a scenario's, or a --set document). A key
 // that is absent keeps the value already in map_resolution_m or config, so the block applies on
-// top of any base; throws sim::ConfigError naming the key on a bad value or an unknown key.
-void read_localizer(sim::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
+// top of any base; throws config::ConfigError naming the key on a bad value or an unknown key.
+void read_localizer(config::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
 
 // Empty when the tracking and lost search windows stay within localizer::kMaxCsmWindowPoses poses
 // at the map's resolution (issue 12, item 9: a wide window on a fine map is hours per scan);

@@ -12,7 +12,6 @@
 #include "harness/formats/staged_dir.h"
 #include "harness/run/external_localizer.h"
 #include "harness/run/run_record.h"
-#include "harness/simulate/scenario.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/localizer.h"
 #include "localizer/variants.h"
@@ -73,20 +72,5 @@ std::map<std::string, std::string> take_failures(RunRecord& run);
 // Every variant over the same scans, `jobs` at a time; the tracks are appended to run.variants in
 // the order of `variants`, whatever jobs is.
 void track_variants(const std::vector<std::string>& variants, const TrackInput& input, int jobs, RunRecord& run);
-
-// A simulation's readings kept for the variants: the run's truth, odometry and stamps per scan, and
-// the scans themselves.
-struct RecordedSimulation {
-  RunRecord run;  // no variants yet
-  std::vector<localizer::LaserScan> scans;
-};
-RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t seed, const RunHooks& hooks = {});
-
-// The TrackInput of a recorded simulation (the variants start at the scenario's start pose).
-TrackInput simulation_input(const Scenario& scenario, const RecordedSimulation& recorded, const RunMap& map);
-
-// Runs the scenario's simulation with one seed and the given variants on the given map.
-RunRecord run_simulation(const Scenario& scenario, std::uint64_t seed, const std::vector<std::string>& variants,
-                         const RunMap& map, const RunHooks& hooks = {}, int jobs = 1);
 
 }  // namespace hallway::harness

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "config/yaml_reader.h"
 #include "harness/run/external_localizer.h"
 #include "harness/run/localizer_settings.h"
 #include "harness/simulate/scenario_disturbances.h"
@@ -10,14 +11,13 @@
 #include "localizer/geometry.h"
 #include "localizer/pose2.h"
 #include "sim/world_loader.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
 
 namespace fs = std::filesystem;
+using config::YamlMap;
 using localizer::deg_to_rad;
-using sim::YamlMap;
 
 void read_robot(YamlMap y, sim::KobukiDef& r) {
   r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps);
@@ -78,7 +78,7 @@ void read_route(YamlMap y, sim::SimConfig& s) {
   if (const YAML::Node w = y.node("waypoints")) {
     if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
     for (const auto& p : w) {
-      const auto v = sim::read_numbers(y, p, "waypoints", 2);
+      const auto v = config::read_numbers(y, p, "waypoints", 2);
       s.waypoints.emplace_back(v[0], v[1]);
     }
   }
@@ -153,7 +153,7 @@ VariantBound read_variant_bound(YamlMap& v, const std::string& name) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path) { return scenario_from_yaml(sim::load_yaml_file(path), path); }
+Scenario load_scenario(const std::string& path) { return scenario_from_yaml(config::load_yaml_file(path), path); }
 
 // The start and the waypoints must lie in the world (its geometry's bounding box), and the start
 // must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
@@ -221,7 +221,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   const fs::path world_path = fs::path(path).parent_path() / world;
   try {
     sc.world = sim::load_world(world_path.lexically_normal().string());
-  } catch (const sim::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     // Keep the world's own message (its file and line) and say which scenario referred to it.
     y.fail("world", std::string(e.what()));
   }

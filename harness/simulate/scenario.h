@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "config/yaml_reader.h"
 #include "localizer/variants.h"
 #include "sim/mapping_drive.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 
@@ -66,7 +66,7 @@ struct Scenario {
 // The localizer's map of a scenario: the world's (sim::world_map) or its mapping drive's.
 localizer::OccupancyGrid scenario_map(const Scenario& scenario);
 
-// Throws sim::ConfigError naming file, line and key on any bad input. Paths in the file (the
+// Throws config::ConfigError naming file, line and key on any bad input. Paths in the file (the
 // world) are relative to the scenario's folder.
 Scenario load_scenario(const std::string& path);
 // The same from an already parsed document (e.g. a sweep's modified copy); path names the file

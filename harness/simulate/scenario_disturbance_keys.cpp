@@ -9,9 +9,9 @@
 namespace hallway::harness {
 namespace {
 
-using K = sim::KeySpec;
+using K = config::KeySpec;
+using config::KeyBlock;
 using localizer::rad_to_deg;
-using sim::KeyBlock;
 
 const KeyBlock& person_keys() {
   static const sim::Pedestrian p;
@@ -147,7 +147,7 @@ const KeyBlock& mapping_drive_keys() {
 
 }  // namespace
 
-std::vector<sim::KeySpec> disturbance_rows() {
+std::vector<config::KeySpec> disturbance_rows() {
   return {
       K::maps("people", person_keys()).about("people walking").eg("[{from: [20, 0.5], to: [30, 0.5]}]"),
       K::map("faults", fault_keys()).about("sensor and motion faults").eg("{beam_dropout: 0.05}"),

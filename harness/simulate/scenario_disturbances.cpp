@@ -7,8 +7,8 @@
 
 namespace hallway::harness {
 
+using config::YamlMap;
 using localizer::deg_to_rad;
-using sim::YamlMap;
 
 WorldExtent::WorldExtent(const sim::WorldDef& world) : b(localizer::bounds_of(world.geometry)) {
   char buf[160];
@@ -106,7 +106,7 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
     if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
     d.waypoints.clear();
     for (const auto& p : w) {
-      const auto v = sim::read_numbers(y, p, "waypoints", 2);
+      const auto v = config::read_numbers(y, p, "waypoints", 2);
       d.waypoints.emplace_back(v[0], v[1]);
       if (!extent.contains(d.waypoints.back()))
         y.fail("waypoints", "a waypoint is outside the world's extent " + extent.text);

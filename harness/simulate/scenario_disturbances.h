@@ -12,10 +12,10 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "config/yaml_reader.h"
 #include "harness/simulate/scenario.h"
 #include "localizer/geometry.h"
 #include "sim/world.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 
@@ -29,11 +29,11 @@ struct WorldExtent {
 
 // A position a body is put at (the robot's start, a kidnap, a person's path): inside the extent
 // and not inside an obstacle; otherwise a ConfigError naming key.
-void check_body_position(sim::YamlMap& y, const std::string& key, const Eigen::Vector2d& p, const sim::WorldDef& world,
-                         const WorldExtent& extent);
+void check_body_position(config::YamlMap& y, const std::string& key, const Eigen::Vector2d& p,
+                         const sim::WorldDef& world, const WorldExtent& extent);
 
 // Reads people, faults, clutter and map (each optional) into the scenario; call after the
 // world, the robot and the route are read.
-void read_disturbances(sim::YamlMap& y, Scenario& sc);
+void read_disturbances(config::YamlMap& y, Scenario& sc);
 
 }  // namespace hallway::harness

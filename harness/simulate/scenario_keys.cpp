@@ -8,9 +8,9 @@
 namespace hallway::harness {
 namespace {
 
-using K = sim::KeySpec;
+using K = config::KeySpec;
+using config::KeyBlock;
 using localizer::rad_to_deg;
-using sim::KeyBlock;
 
 constexpr double kMaxSeed = 2147483647.0;
 
@@ -111,8 +111,9 @@ const KeyBlock& lidar_keys() {
               .eg("0.01"),
           [&] {
             K k = K::numbers("mount", 3, "m, m, deg").about("the laser on the base [x, y, yaw]").eg("[0.15, 0, 0]");
-            k.default_text = "[" + sim::number_text(l.T_base_laser.x) + ", " + sim::number_text(l.T_base_laser.y) +
-                             ", " + sim::number_text(rad_to_deg(l.T_base_laser.theta)) + "]";
+            k.default_text = "[" + config::number_text(l.T_base_laser.x) + ", " +
+                             config::number_text(l.T_base_laser.y) + ", " +
+                             config::number_text(rad_to_deg(l.T_base_laser.theta)) + "]";
             return k;
           }(),
       }};

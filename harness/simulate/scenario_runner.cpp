@@ -7,14 +7,17 @@
 #include <mutex>
 #include <optional>
 
+#include "harness/eval/kidnaps_file.h"
 #include "harness/figures/figures.h"
 #include "harness/formats/carmen_log.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
 #include "harness/run/localizer_settings.h"
 #include "harness/run/parallel.h"
+#include "harness/run/run_files.h"
 #include "harness/run/run_loop.h"
 #include "harness/run/stopwatch.h"
+#include "harness/simulate/simulation_run.h"
 
 namespace hallway::harness {
 

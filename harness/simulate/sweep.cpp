@@ -8,17 +8,18 @@
 #include <set>
 #include <sstream>
 
-#include "harness/app/option_values.h"
+#include "config/config_error.h"
+#include "config/option_values.h"
+#include "config/yaml_reader.h"
 #include "harness/eval/metrics.h"
 #include "harness/formats/json.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/run/parallel.h"
 #include "harness/run/run_loop.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/simulation_run.h"
 #include "harness/simulate/sweep_figure.h"
 #include "localizer/variants.h"
-#include "sim/config_error.h"
-#include "sim/yaml_reader.h"
 
 namespace hallway::harness {
 namespace {
@@ -76,11 +77,11 @@ std::vector<std::pair<std::size_t, std::size_t>> tasks_of(const std::vector<std:
 
 // Sets root[k1][k2]... = value, creating maps on the way.
 void set_path(YAML::Node root, const std::string& key, const std::string& value) {
-  const auto parts = split_list(key, '.');
+  const auto parts = config::split_list(key, '.');
   YAML::Node node = root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     if (node[parts[i]] && !node[parts[i]].IsMap())
-      throw sim::ConfigError("sweep: --set " + key + ": '" + parts[i] + "' is not a map in the scenario");
+      throw config::ConfigError("sweep: --set " + key + ": '" + parts[i] + "' is not a map in the scenario");
     YAML::Node child = node[parts[i]];
     node.reset(child);  // yaml-cpp's operator= would overwrite the node's content instead
   }
@@ -89,7 +90,7 @@ void set_path(YAML::Node root, const std::string& key, const std::string& value)
 
 // Loads (and so checks) every combination's scenario before any runs.
 std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
-  const YAML::Node base = sim::load_yaml_file(o.scenario);
+  const YAML::Node base = config::load_yaml_file(o.scenario);
   std::ifstream in(o.scenario, std::ios::binary);
   g.scenario_digest = digest(std::string(std::istreambuf_iterator<char>(in), {}));
   g.axes = o.axes;
@@ -233,8 +234,8 @@ void read_shard_tasks(const Json& j, const std::string& file, const Grid& grid, 
     if (t >= grid.tasks.size() || t % std::size_t(n) != std::size_t(k - 1) ||
         task.at("combination").get<std::size_t>() != grid.tasks[t].first ||
         task.at("seed_index").get<std::size_t>() != grid.tasks[t].second || done.count(t))
-      throw UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) + "/" +
-                       std::to_string(n));
+      throw config::UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) +
+                               "/" + std::to_string(n));
     TaskResult r;
     for (const auto& v : grid.variants) {
       const Json& c = task.at("variants").at(v);
@@ -250,26 +251,31 @@ void read_shard_tasks(const Json& j, const std::string& file, const Grid& grid, 
 SweepAxis parse_sweep_axis(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw UsageError("option --set: expected KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + text + "'");
-  SweepAxis axis{text.substr(0, eq), split_list(text.substr(eq + 1))};
-  if (axis.values.empty()) throw UsageError("option --set " + axis.key + ": expected at least one value");
+    throw config::UsageError("option --set: expected KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + text +
+                             "'");
+  SweepAxis axis{text.substr(0, eq), config::split_list(text.substr(eq + 1))};
+  if (axis.values.empty()) throw config::UsageError("option --set " + axis.key + ": expected at least one value");
   return axis;
 }
 
 void parse_shard(const std::string& text, int& shard, int& shards) {
   const auto slash = text.find('/');
-  if (slash == std::string::npos) throw UsageError("option --shard: expected K/N (e.g. 2/4), got '" + text + "'");
-  shards = int(parse_whole_number("--shard", text.substr(slash + 1), 1, 10000));
-  shard = int(parse_whole_number("--shard", text.substr(0, slash), 1, shards));
+  if (slash == std::string::npos)
+    throw config::UsageError("option --shard: expected K/N (e.g. 2/4), got '" + text + "'");
+  shards = int(config::parse_whole_number("--shard", text.substr(slash + 1), 1, 10000));
+  shard = int(config::parse_whole_number("--shard", text.substr(0, slash), 1, shards));
 }
 
 int run_sweep(const SweepOptions& options) {
   if (options.scenario.empty() || options.axes.empty())
-    throw UsageError("sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
+    throw config::UsageError(
+        "sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
   const bool sharded = options.sharded;
-  if (sharded && options.out.empty()) throw UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
+  if (sharded && options.out.empty())
+    throw config::UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
   if (sharded && !options.figure.empty())
-    throw UsageError("sweep: --figure is drawn by the whole sweep; give it to hallway merge instead of --shard");
+    throw config::UsageError(
+        "sweep: --figure is drawn by the whole sweep; give it to hallway merge instead of --shard");
   Grid g;
   const std::vector<Scenario> scenarios = load_grid(options, g);
   std::vector<std::size_t> selected;
@@ -304,7 +310,8 @@ int run_sweep(const SweepOptions& options) {
 }
 
 int run_merge(const std::vector<std::string>& shard_files, const std::string& out, const std::string& figure) {
-  if (shard_files.empty()) throw UsageError("merge: give the SHARD.json files of one sweep (see hallway merge --help)");
+  if (shard_files.empty())
+    throw config::UsageError("merge: give the SHARD.json files of one sweep (see hallway merge --help)");
   std::optional<Grid> grid;
   Json first_grid;
   int shards = 0;
@@ -314,42 +321,43 @@ int run_merge(const std::vector<std::string>& shard_files, const std::string& ou
     Json j;
     try {
       std::ifstream in(file, std::ios::binary);
-      if (!in) throw UsageError(file + ": cannot read this shard file");
+      if (!in) throw config::UsageError(file + ": cannot read this shard file");
       j = Json::parse(in);
       if (!j.is_object() || !j.contains("sweep_shard"))
-        throw UsageError(file +
-                         ": not a sweep shard (no sweep_shard key; write shards with hallway sweep --shard K/N)");
+        throw config::UsageError(
+            file + ": not a sweep shard (no sweep_shard key; write shards with hallway sweep --shard K/N)");
       const int k = j.at("sweep_shard").at("shard").get<int>(), n = j.at("sweep_shard").at("shards").get<int>();
       if (!grid) {
         grid = grid_from_json(j.at("grid"));
         first_grid = j.at("grid");
         shards = n;
       } else if (j.at("grid") != first_grid || n != shards) {
-        throw UsageError(file +
-                         ": mismatched shard: its sweep (scenario, --set values, seeds, variants or shard count)"
-                         " differs from " +
-                         shard_files.front() + "'s");
+        throw config::UsageError(
+            file +
+            ": mismatched shard: its sweep (scenario, --set values, seeds, variants or shard count)"
+            " differs from " +
+            shard_files.front() + "'s");
       }
       if (k < 1 || k > n)
-        throw UsageError(file + ": shard number " + std::to_string(k) + " outside 1.." + std::to_string(n));
+        throw config::UsageError(file + ": shard number " + std::to_string(k) + " outside 1.." + std::to_string(n));
       if (seen.count(k))
-        throw UsageError(file + ": duplicated shard " + std::to_string(k) + "/" + std::to_string(n) + " (also " +
-                         seen[k] + ")");
+        throw config::UsageError(file + ": duplicated shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                 " (also " + seen[k] + ")");
       seen[k] = file;
       read_shard_tasks(j, file, *grid, k, n, done);
     } catch (const Json::exception& e) {
-      throw UsageError(file + ": not a readable sweep shard: " + e.what());
+      throw config::UsageError(file + ": not a readable sweep shard: " + e.what());
     } catch (const std::runtime_error& e) {
-      if (dynamic_cast<const UsageError*>(&e)) throw;
-      throw UsageError(file + ": not a readable sweep shard: " + e.what());
+      if (dynamic_cast<const config::UsageError*>(&e)) throw;
+      throw config::UsageError(file + ": not a readable sweep shard: " + e.what());
     }
   }
   for (int k = 1; k <= shards; ++k)
     if (!seen.count(k))
-      throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(shards) + " is missing");
+      throw config::UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(shards) + " is missing");
   for (std::size_t t = 0; t < grid->tasks.size(); ++t)
     if (!done.count(t))
-      throw UsageError(seen[int(t % std::size_t(shards)) + 1] + ": task " + std::to_string(t) + " is missing");
+      throw config::UsageError(seen[int(t % std::size_t(shards)) + 1] + ": task " + std::to_string(t) + " is missing");
   report(*grid, done, out, figure);
   return 0;
 }

@@ -1,10 +1,10 @@
-#include "sim/yaml_keys.h"
+#include "config/yaml_keys.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace hallway::sim {
+namespace hallway::config {
 
 std::string number_text(double v) {
   char buf[64];
@@ -170,4 +170,4 @@ std::vector<std::string> KeyBlock::names() const {
   return out;
 }
 
-}  // namespace hallway::sim
+}  // namespace hallway::config

@@ -1,4 +1,4 @@
-#include "sim/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 #include <yaml-cpp/depthguard.h>
 
@@ -10,7 +10,7 @@
 
 #include "localizer/pose2.h"
 
-namespace hallway::sim {
+namespace hallway::config {
 namespace {
 
 std::string range_text(double lo, double hi, bool lo_open) {
@@ -304,4 +304,4 @@ void YamlMap::finish() const {
   }
 }
 
-}  // namespace hallway::sim
+}  // namespace hallway::config

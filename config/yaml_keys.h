@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace hallway::sim {
+namespace hallway::config {
 
 enum class KeyType {
   kNumber,   // a real number
@@ -93,4 +93,4 @@ struct KeyBlock {
 // A number as the reference prints it: whole numbers without a point, others with 6 digits.
 std::string number_text(double v);
 
-}  // namespace hallway::sim
+}  // namespace hallway::config

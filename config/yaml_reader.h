@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/config_error.h"
-#include "sim/yaml_keys.h"
+#include "config/config_error.h"
+#include "config/yaml_keys.h"
 
-namespace hallway::sim {
+namespace hallway::config {
 
 // The largest world or scenario file load_yaml_file reads (16 MiB): yaml-cpp keeps the whole tree,
 // at more than 100 bytes per node, so a 50 MB file would take gigabytes.
@@ -91,4 +91,4 @@ class YamlMap {
 // A list [x, y] (or a longer fixed-size list) of numbers, with a message naming key on failure.
 std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const std::string& key, std::size_t count);
 
-}  // namespace hallway::sim
+}  // namespace hallway::config
