@@ -4,17 +4,19 @@ set(HALLWAY_HARNESS_ROOMS
   # formats/: the files hallway reads and writes (CARMEN logs, dataset folders, TUM/CARMEN
   # trajectories and map_server maps, JSON) and the all-or-nothing output folder
   formats/carmen_log.cpp formats/carmen_writer.cpp formats/csv.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
-  # run/: one localizer run over a stream of readings (the run loop, its record, the localizer
-  # block of a scenario, external localizers, --jobs)
+  # run/: one localizer run over a stream of readings (the run loop, its record and its files, the
+  # localizer block of a scenario, external localizers, --jobs)
   run/external_localizer.cpp run/localizer_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_files.cpp run/run_loop.cpp
-  # eval/: scoring (eqs 11-13, the relation metric, APE), bounds, metrics.json/report.md, JUnit
-  eval/junit.cpp eval/kidnaps_file.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
-  eval/replay_report.cpp eval/report.cpp eval/trajectory_error.cpp
-  # simulate/: scenarios (YAML, key table, disturbances), `hallway run` and `hallway sweep`
+  # eval/: scoring (eqs 11-13, the relation metric, APE), bounds and checks, the one report.md writer
+  # and metrics.json's shared blocks, JUnit, kidnaps.csv
+  eval/bounds.cpp eval/junit.cpp eval/kidnaps_file.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
+  eval/report_writer.cpp eval/trajectory_error.cpp
+  # simulate/: scenarios (YAML, key table, disturbances), the simulation as a source, `hallway run`
+  # and its report, `hallway sweep`
   simulate/scenario.cpp simulate/scenario_disturbance_keys.cpp simulate/scenario_disturbances.cpp
-  simulate/scenario_keys.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
-  # replay/: real logs: `hallway replay`, the keyframe map, injected log faults
-  replay/keyframe_map.cpp replay/log_faults.cpp replay/replay.cpp
+  simulate/scenario_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
+  # replay/: real logs: `hallway replay` and its report, the keyframe map, injected log faults
+  replay/keyframe_map.cpp replay/log_faults.cpp replay/replay.cpp replay/replay_report.cpp
   # bench/: `hallway bench ...`
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp

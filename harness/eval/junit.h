@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/eval/metrics.h"
+#include "harness/eval/bounds.h"
 
 namespace hallway::harness {
 

@@ -244,45 +244,4 @@ std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetr
   return out;
 }
 
-std::vector<Check> check_expectations(const Expectations& expect,
-                                      const std::map<std::string, VariantMetrics>& mean_metrics) {
-  std::vector<Check> checks;
-  auto add = [&](const std::string& what, bool ran, double value, double bound) {
-    checks.push_back({what, value, bound, !ran || value <= bound, ran});
-  };
-  for (const auto& b : expect.variants) {
-    const auto it = mean_metrics.find(b.variant);
-    const bool ran = it != mean_metrics.end();
-    if (b.max_rmse_translation_m)
-      add(b.variant + " rmse_translation_m", ran, ran ? it->second.rmse_translation_m : 0.0, *b.max_rmse_translation_m);
-    if (b.max_rmse_rotation_deg)
-      add(b.variant + " rmse_rotation_deg", ran, ran ? it->second.rmse_rotation_deg : 0.0, *b.max_rmse_rotation_deg);
-    const KidnapMetrics none;
-    const KidnapMetrics& k = ran && it->second.kidnap ? *it->second.kidnap : none;
-    if (b.max_kidnap_unrecovered)
-      add(b.variant + " kidnap_unrecovered", ran, k.events > 0.0 ? 1.0 - k.recovered_in_2s / k.events : 0.0,
-          *b.max_kidnap_unrecovered);
-    if (b.max_kidnap_median_recovery_s)
-      add(b.variant + " kidnap_median_recovery_s", ran, k.median_recovery_s().value_or(INFINITY),
-          *b.max_kidnap_median_recovery_s);
-    if (b.max_confident_wrong_s)
-      add(b.variant + " confident_wrong_s", ran, k.longest_confident_wrong_s, *b.max_confident_wrong_s);
-    if (b.max_wrong_fix_s) add(b.variant + " wrong_fix_s", ran, k.longest_wrong_fix_s, *b.max_wrong_fix_s);
-    if (b.max_ended_lost)
-      add(b.variant + " ended_lost", ran, ran ? it->second.tracking.ended_lost : 0.0, *b.max_ended_lost);
-  }
-  for (const auto& r : expect.ratios) {
-    const auto a = mean_metrics.find(r.variant), b = mean_metrics.find(r.over);
-    const bool ran = a != mean_metrics.end() && b != mean_metrics.end();
-    auto ratio = [](double x, double y) { return y > 0.0 ? x / y : (x > 0.0 ? INFINITY : 0.0); };
-    if (r.max_translation)
-      add(r.variant + "/" + r.over + " rmse_translation ratio", ran,
-          ran ? ratio(a->second.rmse_translation_m, b->second.rmse_translation_m) : 0.0, *r.max_translation);
-    if (r.max_rotation)
-      add(r.variant + "/" + r.over + " rmse_rotation ratio", ran,
-          ran ? ratio(a->second.rmse_rotation_deg, b->second.rmse_rotation_deg) : 0.0, *r.max_rotation);
-  }
-  return checks;
-}
-
 }  // namespace hallway::harness

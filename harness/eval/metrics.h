@@ -1,6 +1,6 @@
 // Scoring of a simulated run (paper section IV.A) with the equations of trajectory_error.h: eqs
 // 11-12 per variant, eq 13 against the baseline, time per pose (mean and median ms) and average
-// matching rate (Table 5), tracking health; and the scenario's expect bounds.
+// matching rate (Table 5), tracking health. Their bounds: bounds.h.
 #pragma once
 
 #include <map>
@@ -10,7 +10,6 @@
 
 #include "harness/eval/trajectory_error.h"
 #include "harness/run/run_record.h"
-#include "harness/simulate/scenario.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
@@ -92,16 +91,5 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track);
 // Means over seeds of every figure (the design's `variants` block with several seeds).
 std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetrics>& seeds,
                                                       const std::vector<std::string>& order);
-
-struct Check {
-  std::string what;  // e.g. "csm rmse_translation_m"
-  double value = 0.0;
-  double bound = 0.0;
-  bool passed = false;
-  bool ran = true;  // false when the variant was not run (then the check is skipped)
-};
-
-std::vector<Check> check_expectations(const Expectations& expect,
-                                      const std::map<std::string, VariantMetrics>& mean_metrics);
 
 }  // namespace hallway::harness

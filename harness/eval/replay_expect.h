@@ -13,7 +13,7 @@
 #include <string>
 
 #include "config/yaml_keys.h"
-#include "harness/eval/replay_metrics.h"
+#include "harness/eval/bounds.h"
 
 namespace hallway::harness {
 

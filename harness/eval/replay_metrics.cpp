@@ -135,21 +135,4 @@ std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::st
   return std::nullopt;
 }
 
-std::vector<Check> check_replay(const ReplayExpectations& expect,
-                                const std::map<std::string, ReplayVariantMetrics>& metrics) {
-  std::vector<Check> checks;
-  for (const ReplayBound& b : expect.bounds) {
-    Check c;
-    c.what = b.variant + " " + b.metric + (b.at_most ? " <=" : " >=");
-    c.bound = b.bound;
-    const auto it = metrics.find(b.variant);
-    const std::optional<double> value = it == metrics.end() ? std::nullopt : replay_metric(it->second, b.metric);
-    c.ran = value.has_value();
-    c.value = value.value_or(0.0);
-    c.passed = !c.ran || (b.at_most ? c.value <= b.bound : c.value >= b.bound);
-    checks.push_back(c);
-  }
-  return checks;
-}
-
 }  // namespace hallway::harness

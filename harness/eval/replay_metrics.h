@@ -2,7 +2,7 @@
 // (APE against their corrected poses, in the keyframes' map frame, no alignment: the replay starts
 // at the first keyframe's corrected pose), eq 13 against `csm` on the same keyframes, the relation
 // metric of Kümmerle et al. 2009 over the benchmark relations, time per pose and matching rate
-// over every replayed scan (Table 5); and the bounds of a `--expect` file.
+// over every replayed scan (Table 5). Their bounds: bounds.h.
 #pragma once
 
 #include <cstddef>
@@ -58,24 +58,5 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
 // eq 13 figure without a baseline.
 const std::vector<std::string>& replay_metric_names();
 std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name);
-
-// One bound of a `--expect` file: variant's figure at most (or at least) bound.
-struct ReplayBound {
-  std::string variant;
-  std::string metric;  // one of replay_metric_names()
-  bool at_most = true;
-  double bound = 0.0;
-};
-
-struct ReplayExpectations {
-  std::string file;
-  std::string margin_note;  // how the bounds were set
-  std::string dataset;      // when set, the replayed dataset must have this name
-  std::vector<ReplayBound> bounds;
-};
-
-// A bound on a variant that did not run is reported as skipped (ran = false).
-std::vector<Check> check_replay(const ReplayExpectations& expect,
-                                const std::map<std::string, ReplayVariantMetrics>& metrics);
 
 }  // namespace hallway::harness

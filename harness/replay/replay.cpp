@@ -221,8 +221,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   r.score = score_replay(run, keyframes_in(split.held_out, index), relations);
   r.margin_note = options.expect.margin_note;
   r.checks = check_replay(options.expect, r.score.variants);
-  for (const auto& c : r.checks) r.passed = r.passed && c.passed;
-  r.passed = r.passed && r.external_failures.empty();
+  r.passed = r.passed && outcome_passed(r.checks, r.external_failures);
   write_tracks(dir.path(), d, replayed, run, replay_start);
   write_reference(dir.path(), d, split);
   write_scored_relations(dir.path(), replayed.log, scored_relations(run, relations));

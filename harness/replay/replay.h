@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "harness/eval/replay_metrics.h"
-#include "harness/eval/replay_report.h"
 #include "harness/formats/carmen_log.h"
 #include "harness/replay/keyframe_map.h"
 #include "harness/replay/log_faults.h"
+#include "harness/replay/replay_report.h"
 #include "harness/run/run_loop.h"
 #include "harness/run/run_record.h"
 #include "localizer/likelihood_field.h"

@@ -10,41 +10,13 @@
 #include <vector>
 
 #include "config/yaml_reader.h"
+#include "harness/eval/bounds.h"
 #include "localizer/variants.h"
 #include "sim/mapping_drive.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
 
 namespace hallway::harness {
-
-struct VariantBound {
-  std::string variant;
-  std::optional<double> max_rmse_translation_m;
-  std::optional<double> max_rmse_rotation_deg;
-  // Kidnap runs (metrics.h KidnapMetrics): the fraction of events not recovered within 2 s, the
-  // median recovery time, and the longest confident wrong stretch.
-  std::optional<double> max_kidnap_unrecovered;
-  std::optional<double> max_kidnap_median_recovery_s;
-  std::optional<double> max_confident_wrong_s;
-  std::optional<double> max_wrong_fix_s;
-  // The fraction of seeds whose run ends with the variant lost (issue 12, item 6).
-  std::optional<double> max_ended_lost;
-};
-
-// variant's RMSE over baseline's must not exceed the given ratios.
-struct RatioBound {
-  std::string variant;
-  std::string over;
-  std::optional<double> max_translation;
-  std::optional<double> max_rotation;
-};
-
-struct Expectations {
-  std::vector<VariantBound> variants;
-  std::vector<RatioBound> ratios;
-  std::string margin_note;  // how the bounds were set (from measurement, with what margin)
-  bool empty() const { return variants.empty() && ratios.empty(); }
-};
 
 struct Scenario {
   std::string name;  // file name without .yaml

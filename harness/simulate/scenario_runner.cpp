@@ -195,8 +195,7 @@ void run_seed_tasks(int jobs, std::size_t seeds, std::size_t variants, const std
 void conclude(const Scenario& scenario, const RunOptions& options, StagedDir& dir, ScenarioResult& result) {
   result.mean = mean_over_seeds(result.seeds, result.variants);
   result.checks = check_expectations(scenario.expect, result.mean);
-  for (const auto& c : result.checks) result.passed = result.passed && c.passed;
-  result.passed = result.passed && result.external_failures.empty();
+  result.passed = result.passed && outcome_passed(result.checks, result.external_failures);
   if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
   Json metrics = metrics_json(result, scenario.expect);
   // The resolved `localizer:` block, every key (localizer_settings.h), so a figure can be re-run.

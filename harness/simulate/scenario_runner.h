@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "harness/eval/report.h"
 #include "harness/run/external_localizer.h"
 #include "harness/simulate/scenario.h"
+#include "harness/simulate/scenario_report.h"
 
 namespace hallway::harness {
 

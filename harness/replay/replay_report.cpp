@@ -1,9 +1,9 @@
-#include "harness/eval/replay_report.h"
+#include "harness/replay/replay_report.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "harness/eval/report.h"
+#include "harness/eval/report_writer.h"
 
 namespace hallway::harness {
 namespace {
@@ -94,15 +94,11 @@ Json replay_metrics_json(const ReplayResult& r) {
   for (const auto& name : r.variants) variants[name] = replay_variant_json(r.score.variants.at(name));
   j["variants"] = variants;
   j["wall_s"] = r.wall_s;
-  j["expect"] = expect_json(r.margin_note, r.checks);
-  add_external_failures_json(j, r.external_failures);
-  j["passed"] = r.passed;
+  add_outcome_json(j, r.margin_note, r.checks, r.external_failures, r.passed);
   return j;
 }
 
 namespace {
-
-std::string optional_percent(const std::optional<double>& v) { return v ? format_number("%.2f %%", *v) : "-"; }
 
 // One line on the injected faults (log_faults.h), so a faulted report is not read as a clean one.
 std::string faults_markdown(const LogFaults& f) {
@@ -119,11 +115,10 @@ std::string faults_markdown(const LogFaults& f) {
   return md + " The map is the clean log's.\n\n";
 }
 
-std::string header_markdown(const ReplayResult& r) {
-  std::string md = "# " + r.dataset + " (hallway replay)\n\n";
-  md += "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
-        std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
-        " (the first keyframe, at its corrected pose)";
+std::string intro_markdown(const ReplayResult& r) {
+  std::string md = "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
+                   std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
+                   " (the first keyframe, at its corrected pose)";
   md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
   if (r.backward_stamps || r.repeated_stamps)
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
@@ -138,33 +133,6 @@ std::string header_markdown(const ReplayResult& r) {
                                   : " reach scans before the first keyframe";
   md += r.score.relations_excluded ? " (" + std::to_string(r.score.relations_excluded) + outside + ").\n\n" : ".\n\n";
   if (r.faults.any()) md += faults_markdown(r.faults);
-  return md;
-}
-
-std::string accuracy_markdown(const ReplayResult& r) {
-  std::string md = "## Accuracy at the held-out keyframes (eqs 11-13; the paper's Table 4)\n\n";
-  md +=
-      "| variant | APE translation RMSE [m] (eq 11) | APE rotation RMSE [deg] (eq 12) | eq 13 translation vs csm | "
-      "eq 13 rotation vs csm | judged long straight |\n|---|---:|---:|---:|---:|---:|\n";
-  for (const auto& name : r.variants) {
-    const ReplayVariantMetrics& m = r.score.variants.at(name);
-    md += "| " + name + " | " + format_number("%.4f", m.ape.rmse_translation_m) + " | " +
-          format_number("%.3f", m.ape.rmse_rotation_deg) + " | " + optional_percent(m.eq13_translation_percent) +
-          " | " + optional_percent(m.eq13_rotation_percent) + " | " +
-          format_number("%.1f %%", 100.0 * m.long_straight_rate) + " |\n";
-  }
-  if (const PaperFigures* p = paper_figures(r.dataset))
-    md += std::string("| paper, ") + p->name + ", csm_linefit vs csm | | | " +
-          format_number("%.2f %%", 100.0 - p->translation_decrease_percent) + " (" +
-          format_number("-%.2f %%", p->translation_decrease_percent) + ") | " +
-          format_number("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" +
-          format_number("-%.2f %%", p->rotation_decrease_percent) + ") | |\n";
-  md +=
-      "\nEq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
-      "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
-      "corrected keyframes.\n\n";
-  if (const auto it = r.score.variants.find("csm_linefit"); it != r.score.variants.end())
-    md += paper_claim_markdown(it->second.eq13_translation_percent, it->second.eq13_rotation_percent);
   return md;
 }
 
@@ -183,39 +151,52 @@ std::string relations_markdown(const ReplayResult& r) {
   return md + "\n";
 }
 
-std::string cost_markdown(const ReplayResult& r) {
-  std::string md = "## Cost (the paper's Table 5)\n\n";
-  md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
-  for (const auto& name : r.variants) {
-    const ReplayVariantMetrics& m = r.score.variants.at(name);
-    md += "| " + name + " | " + format_number("%.3f ms", m.mean_ms_per_scan) + " | " +
-          format_number("%.3f ms", m.median_ms_per_scan) + " | " + format_number("%.2f %%", 100.0 * m.matching_rate) +
-          " |\n";
-  }
-  if (const PaperFigures* p = paper_figures(r.dataset)) {
-    md += std::string("| paper, ") + p->name + ", ICP-based | " + format_number("%.3f ms", p->icp_ms) + " | | " +
-          format_number("%.2f %%", p->icp_matching_percent) + " |\n";
-    md += std::string("| paper, ") + p->name + ", CSM-based | " + format_number("%.3f ms", p->csm_ms) + " | | " +
-          format_number("%.2f %%", p->csm_matching_percent) + " |\n";
-  }
-  md +=
-      "\nTime per pose: wall time of the variant's update on one core (the paper's \"average output time of "
-      "single pose\" is a mean). Matching rate: the share of scan endpoints within one cell of an occupied cell "
-      "at the estimate, averaged over the replayed scans.\n\n";
-  return md;
+void add_paper_rows(const ReplayResult& r, ReportContent& c) {
+  const PaperFigures* p = paper_figures(r.dataset);
+  if (!p) return;
+  c.accuracy_extra_rows = std::string("| paper, ") + p->name + ", csm_linefit vs csm | | | " +
+                          format_number("%.2f %%", 100.0 - p->translation_decrease_percent) + " (" +
+                          format_number("-%.2f %%", p->translation_decrease_percent) + ") | " +
+                          format_number("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" +
+                          format_number("-%.2f %%", p->rotation_decrease_percent) + ") | |\n";
+  c.cost_extra_rows = std::string("| paper, ") + p->name + ", ICP-based | " + format_number("%.3f ms", p->icp_ms) +
+                      " | | " + format_number("%.2f %%", p->icp_matching_percent) + " |\n";
+  c.cost_extra_rows += std::string("| paper, ") + p->name + ", CSM-based | " + format_number("%.3f ms", p->csm_ms) +
+                       " | | " + format_number("%.2f %%", p->csm_matching_percent) + " |\n";
 }
 
 }  // namespace
 
 std::string replay_report_markdown(const ReplayResult& r) {
-  std::string md = header_markdown(r) + accuracy_markdown(r) + relations_markdown(r) + cost_markdown(r);
-  md += expect_markdown(r.margin_note, r.checks, r.passed);
-  md += external_failures_markdown(r.external_failures);
-  if (!r.figures.empty()) {
-    md += "## Figures\n\n";
-    for (const auto& f : r.figures) md += "![" + f + "](" + f + ")\n\n";
+  ReportContent c;
+  c.title = r.dataset + " (hallway replay)";
+  c.intro = intro_markdown(r);
+  c.accuracy_heading = "Accuracy at the held-out keyframes (eqs 11-13; the paper's Table 4)";
+  c.translation_column = "APE translation RMSE [m] (eq 11)";
+  c.rotation_column = "APE rotation RMSE [deg] (eq 12)";
+  c.eq13_format = "%.2f %%";
+  for (const auto& name : r.variants) {
+    const ReplayVariantMetrics& m = r.score.variants.at(name);
+    c.accuracy.push_back({name, m.ape.rmse_translation_m, m.ape.rmse_rotation_deg, m.eq13_translation_percent,
+                          m.eq13_rotation_percent, m.long_straight_rate});
+    c.cost.push_back({name, m.mean_ms_per_scan, m.median_ms_per_scan, m.matching_rate});
   }
-  return md;
+  add_paper_rows(r, c);
+  c.accuracy_note =
+      "Eq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
+      "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
+      "corrected keyframes.";
+  c.source_sections = relations_markdown(r);
+  c.cost_note =
+      "Time per pose: wall time of the variant's update on one core (the paper's \"average output time of "
+      "single pose\" is a mean). Matching rate: the share of scan endpoints within one cell of an occupied cell "
+      "at the estimate, averaged over the replayed scans.";
+  c.margin_note = r.margin_note;
+  c.checks = r.checks;
+  c.passed = r.passed;
+  c.external_failures = r.external_failures;
+  c.figures = r.figures;
+  return report_markdown(c);
 }
 
 }  // namespace hallway::harness

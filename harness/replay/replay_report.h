@@ -1,5 +1,6 @@
 // metrics.json and report.md of a log replay (design: "Outputs of hallway replay"): the per-variant
-// figures of replay_metrics.h beside the paper's Tables 4 and 5 where the paper reports the dataset.
+// figures of eval/replay_metrics.h beside the paper's Tables 4 and 5 where the paper reports the
+// dataset, in eval/report_writer.h's sections.
 #pragma once
 
 #include <cstddef>
@@ -7,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/eval/metrics.h"
+#include "harness/eval/bounds.h"
 #include "harness/eval/replay_metrics.h"
 #include "harness/formats/json.h"
 #include "harness/replay/log_faults.h"
