@@ -1,6 +1,8 @@
 add_library(hallway_localizer
   correlative_scan_matcher.cpp
+  score_tables.cpp
   global_localization.cpp
+  global_search.cpp
   environment_measure.cpp
   geometry.cpp
   icp_matcher.cpp

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <tuple>
 
+#include "localizer/csm_search.h"
 #include "localizer/pose_refinement.h"
 
 namespace hallway::localizer {
@@ -19,39 +21,6 @@ double csm_window_poses(const CsmConfig& config, double linear_window_m, double 
   const double cells = 2.0 * std::floor(linear_window_m / resolution_m) + 1.0;
   const double headings = 2.0 * std::floor(angular_window_rad / step) + 1.0;
   return cells * cells * headings;
-}
-
-ScoreTable quantize(const std::vector<float>& likelihood) {
-  ScoreTable out(likelihood.size());
-  for (std::size_t i = 0; i < likelihood.size(); ++i)
-    out[i] = std::uint16_t(std::lround(std::clamp(double(likelihood[i]), 0.0, 1.0) * kScoreScale));
-  return out;
-}
-
-ScoreTable max_pool_forward(const ScoreTable& fine, int width, int height, int k) {
-  ScoreTable out(fine.size(), 0);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      std::uint16_t m = 0;
-      for (int b = 0; b < k && y + b < height; ++b)
-        for (int a = 0; a < k && x + a < width; ++a) m = std::max(m, fine[std::size_t(y + b) * width + x + a]);
-      out[std::size_t(y) * width + x] = m;
-    }
-  }
-  return out;
-}
-
-ScoreTable max_pool_step(const ScoreTable& table, int width, int height, int half) {
-  ScoreTable rows(table.size()), out(table.size());
-  auto at = [&](const ScoreTable& t, int x, int y) -> std::uint16_t {
-    return x < width && y < height ? t[std::size_t(y) * width + x] : 0;
-  };
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      rows[std::size_t(y) * width + x] = std::max(at(table, x, y), at(table, x + half, y));
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) out[std::size_t(y) * width + x] = std::max(at(rows, x, y), at(rows, x, y + half));
-  return out;
 }
 
 // One pose of the window, or a block of poses: rotation index k (0 is the predicted heading) and
@@ -76,157 +45,7 @@ bool better(const Candidate& a, const Candidate& b) {
 
 bool by_sum(const Candidate& a, const Candidate& b) { return a.sum > b.sum; }
 
-double elapsed_ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 }  // namespace
-
-// The scan rotated to the headings of the window, as cell indices at zero offset. Rotations are
-// computed when first needed (ensure), so headings that the search prunes as a group cost nothing.
-struct CorrelativeScanMatcher::Search {
-  int w = 0;   // linear half-window in cells
-  int nk = 0;  // angular half-window in steps
-  double step = 0.0;
-  int n = 0;  // endpoints
-  int width = 0, height = 0;
-  int margin = 0;                           // lookups reach this many cells around the rotated scan
-  int group_margin = 0;                     // ... and this many for rotation-group bounds
-  double theta0 = 0.0, ox = 0.0, oy = 0.0;  // predicted heading; predicted position in cells
-  std::vector<double> px, py;               // endpoints in the base frame, in cells
-  // Cell of endpoint p under rotation index r = k + nk, at offset (0, 0): flat arrays [r * n + p],
-  // in buffers the matcher keeps between calls (allocating and zeroing them per call cost more
-  // than the search itself).
-  int* cx = nullptr;
-  int* cy = nullptr;
-  int* lin = nullptr;
-  std::vector<char> ready, inside, group_inside;
-  double* rotation_ms = nullptr;  // MatchOptions::profile: time spent in ensure
-  // Rotation-group bounds: per endpoint, the table it is read from and the two corners of the
-  // window (relative to its cell) that cover every cell it reaches within the group.
-  std::vector<const std::uint16_t*> group_table;
-  std::vector<int> group_lo, group_hi;
-  // Eq 2's prior in the units of a table sum, offsets in cells and rotation steps:
-  // penalty(k, i, j) = qxx i² + 2 qxy i j + qyy j² + qk k²; qmin = λ_min of the x-y part.
-  bool has_prior = false;
-  double qxx = 0.0, qxy = 0.0, qyy = 0.0, qk = 0.0, qmin = 0.0;
-
-  std::int64_t penalty(int k, int i, int j) const {
-    if (!has_prior) return 0;
-    const double v = qxx * i * i + 2.0 * qxy * i * j + qyy * j * j + qk * double(k) * k;
-    return std::llround(std::min(std::max(v, 0.0), 1e15));
-  }
-  // A lower bound of penalty over rotations [k0, k1] and offsets [i0, i1] x [j0, j1]: λ_min times
-  // the squared distance from the prediction (offset 0) to the block's nearest offset, floored.
-  std::int64_t penalty_bound(int k0, int k1, int i0, int i1, int j0, int j1) const {
-    if (!has_prior) return 0;
-    auto d = [](int a, int b) { return double(a > 0 ? a : (b < 0 ? -b : 0)); };
-    const double di = d(i0, i1), dj = d(j0, j1), dk = d(k0, k1);
-    const double v = std::min(qmin * (di * di + dj * dj) + qk * dk * dk, 1e15);
-    return std::max<std::int64_t>(0, std::int64_t(std::floor(v * (1.0 - 1e-9) - 1e-6)));
-  }
-
-  Search(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const LikelihoodField& field) {
-    n = int(points.size());
-    width = field.width;
-    height = field.height;
-    theta0 = predicted.theta;
-    const double inv_res = 1.0 / field.resolution_m;
-    ox = (predicted.x - field.origin_m.x()) * inv_res;
-    oy = (predicted.y - field.origin_m.y()) * inv_res;
-    for (const auto& p : points) {
-      px.push_back(p.x() * inv_res);
-      py.push_back(p.y() * inv_res);
-    }
-  }
-
-  void allocate(std::vector<int>& buffer) {
-    const std::size_t rotations = std::size_t(2 * nk + 1), total = rotations * std::size_t(n);
-    if (buffer.size() < 3 * total) buffer.resize(3 * total);
-    cx = buffer.data();
-    cy = cx + total;
-    lin = cy + total;
-    ready.assign(rotations, 0);
-    inside.assign(rotations, 0);
-    group_inside.assign(rotations, 0);
-  }
-
-  // Computes the cells of rotation k (once).
-  void ensure(int k) {
-    const std::size_t r = std::size_t(k + nk), base = r * std::size_t(n);
-    if (ready[r]) return;
-    ready[r] = 1;
-    const auto t0 = rotation_ms ? Clock::now() : Clock::time_point();
-    const double th = theta0 + k * step, c = std::cos(th), sn = std::sin(th);
-    int* cxr = cx + base;
-    int* cyr = cy + base;
-    int* lr = lin + base;
-    // floor(v) as the truncation of v + kShift: exact for |v| < kShift, and a loop that vectorizes.
-    constexpr double kShift = 1 << 24;
-    constexpr int kShiftInt = 1 << 24;
-    for (int q = 0; q < n; ++q) {
-      const int x = int(ox + kShift + c * px[std::size_t(q)] - sn * py[std::size_t(q)]) - kShiftInt;
-      const int y = int(oy + kShift + sn * px[std::size_t(q)] + c * py[std::size_t(q)]) - kShiftInt;
-      cxr[q] = x;
-      cyr[q] = y;
-      lr[q] = y * width + x;
-    }
-    const auto xs = std::minmax_element(cxr, cxr + n);
-    const auto ys = std::minmax_element(cyr, cyr + n);
-    auto fits = [&](int m) {
-      return *xs.first - m >= 0 && *ys.first - m >= 0 && *xs.second + m < width && *ys.second + m < height;
-    };
-    inside[r] = fits(margin);
-    group_inside[r] = fits(group_margin);
-    if (rotation_ms) *rotation_ms += elapsed_ms(t0);
-  }
-
-  // Sum of the table over the endpoints of rotation k shifted by (i, j); out-of-grid counts 0.
-  std::int64_t sum(const ScoreTable& table, int k, int i, int j) const {
-    const std::size_t r = std::size_t(k + nk), base = r * std::size_t(n);
-    const std::uint16_t* t = table.data();
-    if (inside[r]) {
-      const std::ptrdiff_t off = std::ptrdiff_t(j) * width + i;
-      const int* l = lin + base;
-      std::uint32_t a = 0, b = 0;  // n <= 65536 endpoints keeps each half below 2^32
-      int p = 0;
-      for (; p + 2 <= n; p += 2) {
-        a += t[l[p] + off];
-        b += t[l[p + 1] + off];
-      }
-      if (p < n) a += t[l[p] + off];
-      return std::int64_t(a) + b;
-    }
-    std::int64_t s = 0;
-    for (int p = 0; p < n; ++p) {
-      const int x = cx[base + p] + i, y = cy[base + p] + j;
-      if (x >= 0 && y >= 0 && x < width && y < height) s += t[std::size_t(y) * width + x];
-    }
-    return s;
-  }
-
-  // Upper bound of the top-level bound of every rotation of a group (centre kc) for the block at
-  // (i, j): each endpoint reads the max over a window that holds every cell it reaches.
-  std::int64_t group_sum(int kc, int i, int j) const {
-    const std::size_t r = std::size_t(kc + nk), base = r * std::size_t(n);
-    std::int64_t s = 0;
-    for (int p = 0; p < n; ++p) {
-      const int x = cx[base + p] + i, y = cy[base + p] + j;
-      const int lo = group_lo[std::size_t(p)], hi = group_hi[std::size_t(p)];
-      const std::uint16_t* t = group_table[std::size_t(p)];
-      if (group_inside[r]) {
-        const std::ptrdiff_t y_lo = std::ptrdiff_t(y + lo) * width, y_hi = std::ptrdiff_t(y + hi) * width;
-        s += std::max(std::max(t[y_lo + x + lo], t[y_lo + x + hi]), std::max(t[y_hi + x + lo], t[y_hi + x + hi]));
-        continue;
-      }
-      std::uint16_t m = 0;
-      for (const int dy : {lo, hi})
-        for (const int dx : {lo, hi})
-          if (x + dx >= 0 && y + dy >= 0 && x + dx < width && y + dy < height)
-            m = std::max(m, t[std::size_t(y + dy) * width + x + dx]);
-      s += m;
-    }
-    return s;
-  }
-};
 
 CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config)
     : field_(field), config_(config) {
@@ -277,6 +96,58 @@ PriorInformation prior_information(const Eigen::Matrix3d& covariance) {
   return info;
 }
 
+// The window of Algorithm 1 in cells (w) and rotation steps (nk), and the angular step: the
+// farthest endpoint moves about one cell per step unless the configuration fixes the step.
+void set_window(CorrelativeScanMatcher::Search& s, const std::vector<Eigen::Vector2d>& points, const CsmConfig& config,
+                const MatchOptions& options, double res) {
+  const double linear_window_m = options.linear_window_m > 0.0 ? options.linear_window_m : config.linear_window_m;
+  const double angular_window_rad =
+      options.angular_window_rad > 0.0 ? options.angular_window_rad : config.angular_window_rad;
+  s.w = std::max(0, int(std::ceil(linear_window_m / res - 1e-9)));
+  double r_max = 0.0;
+  for (const auto& p : points) r_max = std::max(r_max, p.norm());
+  s.step = config.angular_step_rad > 0.0
+               ? config.angular_step_rad
+               : std::clamp(res / std::max(r_max, 1e-6), config.min_angular_step_rad, config.max_angular_step_rad);
+  s.nk = std::max(0, int(std::ceil(angular_window_rad / s.step - 1e-9)));
+}
+
+// Eq 2's prior as the search's penalty coefficients, in table-sum units:
+// kScoreScale · n · w / (2β) · ‖Δ‖²_Σ⁻¹, Δ = (i·res, j·res, k·step). None without a usable prior.
+std::optional<PriorInformation> set_prior(CorrelativeScanMatcher::Search& s, const CsmConfig& config,
+                                          const MatchOptions& options, double res) {
+  if (options.prior_covariance == nullptr || !(config.prior_weight > 0.0) || !options.prior_covariance->allFinite())
+    return std::nullopt;
+  const PriorInformation info = prior_information(*options.prior_covariance);
+  const double c = kScoreScale * s.n * config.prior_weight / (2.0 * config.score_to_log_likelihood);
+  s.has_prior = true;
+  s.qxx = c * res * res * info.xy(0, 0);
+  s.qxy = c * res * res * info.xy(0, 1);
+  s.qyy = c * res * res * info.xy(1, 1);
+  s.qmin = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
+  s.qk = c * s.step * s.step * info.theta;
+  return info;
+}
+
+// The continuous refinement of the best lattice pose (pose_refinement.h), with eq 2's prior when given.
+void refine_lattice_pose(const LikelihoodField& field, const CsmConfig& config,
+                         const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                         const std::optional<PriorInformation>& prior, double step_rad, CsmResult& result) {
+  RefinementProblem problem;
+  problem.lattice_pose = result.lattice_pose;
+  problem.predicted = predicted;
+  if (prior) {
+    const double w = config.prior_weight / config.score_to_log_likelihood;
+    problem.prior_information.topLeftCorner<2, 2>() = w * prior->xy;
+    problem.prior_information(2, 2) = w * prior->theta;
+  }
+  problem.half_cell_m = 0.5 * field.resolution_m;
+  problem.half_step_rad = 0.5 * step_rad;
+  const RefinementResult refined = refine_pose(field, points, problem);
+  result.pose = refined.pose;
+  result.refined = refined.improved;
+}
+
 }  // namespace
 
 CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
@@ -288,32 +159,9 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options))
     return result;
 
-  // Window and angular step (the farthest endpoint moves about one cell per step).
   Search s(points, predicted, field_);
-  const double linear_window_m = options.linear_window_m > 0.0 ? options.linear_window_m : config_.linear_window_m;
-  const double angular_window_rad =
-      options.angular_window_rad > 0.0 ? options.angular_window_rad : config_.angular_window_rad;
-  s.w = std::max(0, int(std::ceil(linear_window_m / res - 1e-9)));
-  double r_max = 0.0;
-  for (const auto& p : points) r_max = std::max(r_max, p.norm());
-  s.step = config_.angular_step_rad > 0.0
-               ? config_.angular_step_rad
-               : std::clamp(res / std::max(r_max, 1e-6), config_.min_angular_step_rad, config_.max_angular_step_rad);
-  s.nk = std::max(0, int(std::ceil(angular_window_rad / s.step - 1e-9)));
-  const bool use_prior =
-      options.prior_covariance != nullptr && config_.prior_weight > 0.0 && options.prior_covariance->allFinite();
-  PriorInformation info;
-  if (use_prior) {
-    // penalty in table-sum units: kScoreScale · n · w / (2β) · ‖Δ‖²_Σ⁻¹, Δ = (i·res, j·res, k·step).
-    info = prior_information(*options.prior_covariance);
-    const double c = kScoreScale * s.n * config_.prior_weight / (2.0 * config_.score_to_log_likelihood);
-    s.has_prior = true;
-    s.qxx = c * res * res * info.xy(0, 0);
-    s.qxy = c * res * res * info.xy(0, 1);
-    s.qyy = c * res * res * info.xy(1, 1);
-    s.qmin = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
-    s.qk = c * s.step * s.step * info.theta;
-  }
+  set_window(s, points, config_, options, res);
+  const std::optional<PriorInformation> prior = set_prior(s, config_, options, res);
   s.margin = s.w + (1 << top_level_);
   s.allocate(buffer_);
   CsmTimings& timings = result.timings;
@@ -330,7 +178,30 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
     prepare_groups(s);
   if (options.profile) timings.setup_ms = lap() - timings.rotation_ms;
   const double rotation_before_search_ms = timings.rotation_ms;
+  const Candidate best = search(s, exhaustive, result);
+  if (options.profile) timings.search_ms = lap() - (timings.rotation_ms - rotation_before_search_ms);
 
+  result.ok = true;
+  result.points = s.n;
+  result.angular_step_rad = s.step;
+  const double to_score = 1.0 / (kScoreScale * s.n);
+  result.score = double(s.sum(tables_[0], best.k, best.i, best.j)) * to_score;
+  result.objective = double(best.sum) * to_score;
+  result.prior_penalty = double(s.penalty(best.k, best.i, best.j)) * to_score;
+  result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,
+                         wrap_angle(predicted.theta + best.k * s.step)};
+  result.pose = result.lattice_pose;
+  if (config_.refine)
+    refine_lattice_pose(field_, config_, points, predicted, options.prior_in_refinement ? prior : std::nullopt, s.step,
+                        result);
+  if (options.profile) timings.refinement_ms = lap();
+  s.rotation_ms = nullptr;
+  result.covariance = covariance(points, predicted, s, best);
+  if (options.profile) timings.covariance_ms = lap();
+  return result;
+}
+
+CorrelativeScanMatcher::Candidate CorrelativeScanMatcher::search(Search& s, bool exhaustive, CsmResult& result) const {
   Candidate best;
   auto consider = [&](int k, int i, int j) {
     const Candidate cand{s.sum(tables_[0], k, i, j) - s.penalty(k, i, j), k, i, j};
@@ -344,38 +215,7 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   } else {
     branch_and_bound(s, consider, best, result);
   }
-  if (options.profile) timings.search_ms = lap() - (timings.rotation_ms - rotation_before_search_ms);
-
-  result.ok = true;
-  result.points = s.n;
-  result.angular_step_rad = s.step;
-  const double to_score = 1.0 / (kScoreScale * s.n);
-  result.score = double(s.sum(tables_[0], best.k, best.i, best.j)) * to_score;
-  result.objective = double(best.sum) * to_score;
-  result.prior_penalty = double(s.penalty(best.k, best.i, best.j)) * to_score;
-  result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,
-                         wrap_angle(predicted.theta + best.k * s.step)};
-  result.pose = result.lattice_pose;
-  if (config_.refine) {
-    RefinementProblem problem;
-    problem.lattice_pose = result.lattice_pose;
-    problem.predicted = predicted;
-    if (use_prior && options.prior_in_refinement) {
-      const double w = config_.prior_weight / config_.score_to_log_likelihood;
-      problem.prior_information.topLeftCorner<2, 2>() = w * info.xy;
-      problem.prior_information(2, 2) = w * info.theta;
-    }
-    problem.half_cell_m = 0.5 * res;
-    problem.half_step_rad = 0.5 * s.step;
-    const RefinementResult refined = refine_pose(field_, points, problem);
-    result.pose = refined.pose;
-    result.refined = refined.improved;
-  }
-  if (options.profile) timings.refinement_ms = lap();
-  s.rotation_ms = nullptr;
-  result.covariance = covariance(points, predicted, s, best);
-  if (options.profile) timings.covariance_ms = lap();
-  return result;
+  return best;
 }
 
 // Rotation groups: rotations [k0, k0 + G) share one bound, read at the group's centre rotation.

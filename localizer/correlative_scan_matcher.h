@@ -156,6 +156,8 @@ class CorrelativeScanMatcher {
  private:
   CsmResult run(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const MatchOptions& options,
                 bool exhaustive) const;
+  // The best candidate of the window: every pose (exhaustive) or branch and bound (Algorithm 1).
+  Candidate search(Search& s, bool exhaustive, CsmResult& result) const;
   template <typename Consider>
   void branch_and_bound(Search& s, Consider& consider, const Candidate& best, CsmResult& result) const;
   void prepare_groups(Search& s) const;

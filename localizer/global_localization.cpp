@@ -9,6 +9,8 @@
 #include <tuple>
 #include <unordered_set>
 
+#include "localizer/global_search.h"
+
 namespace hallway::localizer {
 
 namespace {
@@ -38,6 +40,19 @@ OccupancyGrid pool_grid(const OccupancyGrid& map, int factor) {
   return g;
 }
 
+// Whether pose is a place apart from every one of others (their refined poses, or their lattice
+// poses): farther than distinct_m or turned more than distinct_rad.
+bool distinct_from(const Pose2& pose, const std::vector<Hypothesis>& others, bool refined,
+                   const GlobalSearchConfig& config) {
+  for (const Hypothesis& hyp : others) {
+    const Pose2& o = refined ? hyp.refined_pose : hyp.pose;
+    if (std::hypot(pose.x - o.x, pose.y - o.y) <= config.distinct_m &&
+        std::abs(wrap_angle(pose.theta - o.theta)) <= config.distinct_rad)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* global_verdict_name(GlobalVerdict verdict) {
@@ -62,33 +77,6 @@ std::vector<Eigen::Vector2d> query_cloud(const std::vector<const LaserScan*>& sc
   }
   return cloud;
 }
-
-// The search grid: the field quantized (padded by pad cells on every side, so that every read of
-// a point within reach of a position on the grid stays inside), its max-pool levels, and the
-// free-space pyramid of the positions (unpadded).
-struct GlobalLocalizer::Tables {
-  int width = 0, height = 0;  // the search grid
-  int pad = 0, pw = 0, ph = 0;
-  int reach = 0;  // cells: the farthest point offset plus one
-  double res = 0.1;
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  std::vector<ScoreTable> levels;  // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
-  std::vector<ScoreTable> free;    // unpadded; free[l](i, j) = 1 when some cell of the block from (i, j) is free
-  int rotations = 0;               // headings of the lattice, k · step for k in [0, rotations)
-  double step = 0.0;
-
-  const ScoreTable& level(int l) {
-    while (int(levels.size()) <= l) {
-      const int half = 1 << (levels.size() - 1);
-      levels.push_back(max_pool_step(levels.back(), pw, ph, half));
-    }
-    return levels[std::size_t(l)];
-  }
-  bool free_block(int l, int i, int j) const { return free[std::size_t(l)][std::size_t(j) * width + i] != 0; }
-  Pose2 pose(int k, int i, int j) const {
-    return {origin.x() + (i + 0.5) * res, origin.y() + (j + 0.5) * res, wrap_angle(k * step)};
-  }
-};
 
 GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodFieldConfig& fine_field,
                                  const CsmConfig& fine_csm, const GlobalSearchConfig& config)
@@ -196,25 +184,27 @@ GlobalResult GlobalLocalizer::locate_exhaustive(const std::vector<Eigen::Vector2
 
 namespace {
 
-struct Leaf {
-  std::int64_t sum = 0;
-  int k = 0, i = 0, j = 0;
-};
-
-// A block of positions at a level, for one heading or (group) a group of headings.
-struct Node {
-  std::int64_t bound = 0;
-  int k = 0, i = 0, j = 0;
-  int level = 0;
-  bool group = false;
-};
-
-struct ByBound {
-  bool operator()(const Node& a, const Node& b) const {
-    if (a.bound != b.bound) return a.bound < b.bound;
-    return std::tie(b.level, b.k, b.j, b.i) < std::tie(a.level, a.k, a.j, a.i);
+// The hypotheses of a search: the collected poses above the final threshold, best first (ties:
+// smaller k, j, i), grouped greedily into distinct places; at most max_hypotheses.
+std::vector<Hypothesis> hypotheses_of(const GlobalLocalizer::Tables& t, const LeafSearch& found,
+                                      const GlobalSearchConfig& config, double to_score) {
+  std::vector<Leaf> kept;
+  for (const Leaf& l : found.leaves)
+    if (l.sum >= found.threshold) kept.push_back(l);
+  std::sort(kept.begin(), kept.end(), [](const Leaf& a, const Leaf& b) {
+    if (a.sum != b.sum) return a.sum > b.sum;
+    return std::tie(a.k, a.j, a.i) < std::tie(b.k, b.j, b.i);
+  });
+  std::vector<Hypothesis> hypotheses;
+  for (const Leaf& l : kept) {
+    const Pose2 pose = t.pose(l.k, l.i, l.j);
+    if (!distinct_from(pose, hypotheses, false, config)) continue;
+    const double score = double(l.sum) * to_score;
+    hypotheses.push_back({pose, score, pose, score});
+    if (int(hypotheses.size()) >= config.max_hypotheses) break;
   }
-};
+  return hypotheses;
+}
 
 }  // namespace
 
@@ -224,180 +214,19 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   GlobalResult result;
   const std::vector<Eigen::Vector2d> points = search_points(cloud);
   const int n = int(points.size());
-  const int n_rot = t.rotations;
-  const double step = t.step;
   result.points = n;
-  result.rotations = n_rot;
-  if (n == 0) {
-    return result;
-  }
-  // Offsets of every point under every heading, as flat indices into the padded tables relative to
-  // the position's cell.
-  std::vector<std::ptrdiff_t> lin(std::size_t(n_rot) * std::size_t(n));
-  std::vector<int> ox(lin.size()), oy(lin.size());
-  const double inv = 1.0 / t.res;
-  for (int k = 0; k < n_rot; ++k) {
-    const double c = std::cos(k * step), s = std::sin(k * step);
-    for (int p = 0; p < n; ++p) {
-      const Eigen::Vector2d& q = points[std::size_t(p)];
-      const std::size_t idx = std::size_t(k) * n + p;
-      ox[idx] = int(std::floor(0.5 + (c * q.x() - s * q.y()) * inv));
-      oy[idx] = int(std::floor(0.5 + (s * q.x() + c * q.y()) * inv));
-      lin[idx] = std::ptrdiff_t(oy[idx]) * t.pw + ox[idx];
-    }
-  }
-  auto read = [&](const ScoreTable& table, int k, int i, int j) {
-    const std::uint16_t* base = table.data() + (std::ptrdiff_t(j) + t.pad) * t.pw + (i + t.pad);
-    const std::ptrdiff_t* l = lin.data() + std::size_t(k) * n;
-    std::int64_t s = 0;
-    for (int p = 0; p < n; ++p) s += base[l[p]];
-    return s;
-  };
-  const double scale = kScoreScale * n;
-  const auto floor_sum = std::int64_t(std::ceil((config_.min_score - config_.candidate_margin) * scale));
-  const auto margin_sum = std::int64_t(std::floor(config_.candidate_margin * scale));
-  std::int64_t best = std::numeric_limits<std::int64_t>::min();
-  std::int64_t threshold = floor_sum;
-  std::vector<Leaf> leaves;
-  auto consider = [&](int k, int i, int j) {
-    const std::int64_t s = read(t.levels[0], k, i, j);
-    ++result.leaves;
-    if (s < threshold) return;
-    leaves.push_back({s, k, i, j});
-    if (s > best) {
-      best = s;
-      threshold = std::max(floor_sum, best - margin_sum);
-    }
-  };
-
-  if (exhaustive) {
-    for (int k = 0; k < n_rot; ++k)
-      for (int j = 0; j < t.height; ++j)
-        for (int i = 0; i < t.width; ++i)
-          if (t.free_block(0, i, j)) consider(k, i, j);
-  } else {
-    const int top = config_.top_level, K = 1 << top, G = config_.rotation_group, h = std::max(1, G / 2);
-    // Rotation-group reads: per point, the table and the window corners (tracking matcher's rule).
-    const auto un = static_cast<std::size_t>(n);
-    std::vector<const std::uint16_t*> g_table(un);
-    std::vector<int> g_lo(un), g_hi(un);
-    for (int p = 0; p < n; ++p) {
-      const double rho = points[std::size_t(p)].norm() * inv;
-      const int d = int(std::ceil(rho * h * step - 1e-9)) + 1, size = K + 2 * d;
-      int m = 0;
-      while ((2 << m) < size) ++m;
-      g_table[std::size_t(p)] = t.level(m).data();
-      g_lo[std::size_t(p)] = -d;
-      g_hi[std::size_t(p)] = K + d - (1 << m);
-    }
-    auto group_read = [&](int kc, int i, int j) {
-      std::int64_t s = 0;
-      for (int p = 0; p < n; ++p) {
-        const std::size_t idx = std::size_t(kc) * n + p;
-        const std::ptrdiff_t x = i + t.pad + ox[idx], y = j + t.pad + oy[idx];
-        const std::uint16_t* tb = g_table[std::size_t(p)];
-        const std::ptrdiff_t ylo = (y + g_lo[std::size_t(p)]) * t.pw, yhi = (y + g_hi[std::size_t(p)]) * t.pw;
-        const std::ptrdiff_t xlo = x + g_lo[std::size_t(p)], xhi = x + g_hi[std::size_t(p)];
-        s += std::max(std::max(tb[ylo + xlo], tb[ylo + xhi]), std::max(tb[yhi + xlo], tb[yhi + xhi]));
-      }
-      return s;
-    };
-    std::priority_queue<Node, std::vector<Node>, ByBound> queue;
-    for (int k0 = 0; k0 < n_rot; k0 += G) {
-      const int kc = std::min(k0 + h, n_rot - 1);
-      for (int j0 = 0; j0 < t.height; j0 += K)
-        for (int i0 = 0; i0 < t.width; i0 += K) {
-          if (!t.free_block(top, i0, j0)) continue;
-          const std::int64_t b = group_read(kc, i0, j0);
-          ++result.nodes;
-          if (b >= threshold) queue.push({b, k0, i0, j0, top, true});
-        }
-    }
-    while (!queue.empty()) {
-      const Node node = queue.top();
-      queue.pop();
-      if (node.bound < threshold) break;
-      if (node.group) {
-        for (int k = node.k; k < std::min(node.k + G, n_rot); ++k) {
-          const std::int64_t b = read(t.levels[std::size_t(top)], k, node.i, node.j);
-          ++result.nodes;
-          if (b >= threshold) queue.push({b, k, node.i, node.j, top, false});
-        }
-        continue;
-      }
-      const int half = 1 << (node.level - 1);
-      for (int dj = 0; dj <= half; dj += half) {
-        for (int di = 0; di <= half; di += half) {
-          const int i = node.i + di, j = node.j + dj;
-          if (i >= t.width || j >= t.height || !t.free_block(node.level - 1, i, j)) continue;
-          if (node.level == 1) {
-            consider(node.k, i, j);
-            continue;
-          }
-          const std::int64_t b = read(t.levels[std::size_t(node.level - 1)], node.k, i, j);
-          ++result.nodes;
-          if (b >= threshold) queue.push({b, node.k, i, j, node.level - 1, false});
-        }
-      }
-    }
-  }
-
-  // Hypotheses: the collected poses above the final threshold, best first (ties: smaller k, j, i),
-  // grouped greedily into distinct places.
-  std::vector<Leaf> kept;
-  for (const Leaf& l : leaves)
-    if (l.sum >= threshold) kept.push_back(l);
-  std::sort(kept.begin(), kept.end(), [](const Leaf& a, const Leaf& b) {
-    if (a.sum != b.sum) return a.sum > b.sum;
-    return std::tie(a.k, a.j, a.i) < std::tie(b.k, b.j, b.i);
-  });
-  const double to_score = 1.0 / scale;
-  auto distinct_from = [&](const Pose2& pose, const std::vector<Hypothesis>& others, bool refined) {
-    for (const Hypothesis& hyp : others) {
-      const Pose2& o = refined ? hyp.refined_pose : hyp.pose;
-      if (std::hypot(pose.x - o.x, pose.y - o.y) <= config_.distinct_m &&
-          std::abs(wrap_angle(pose.theta - o.theta)) <= config_.distinct_rad)
-        return false;
-    }
-    return true;
-  };
-  std::vector<Hypothesis> hypotheses;
-  for (const Leaf& l : kept) {
-    const Pose2 pose = t.pose(l.k, l.i, l.j);
-    if (!distinct_from(pose, hypotheses, false)) continue;
-    const double score = double(l.sum) * to_score;
-    hypotheses.push_back({pose, score, pose, score});
-    if (int(hypotheses.size()) >= config_.max_hypotheses) break;
-  }
+  result.rotations = t.rotations;
+  if (n == 0) return result;
+  const LeafSearch found = search_leaves(t, points, config_, exhaustive, result);
+  const double scale = kScoreScale * n, to_score = 1.0 / scale;
+  std::vector<Hypothesis> hypotheses = hypotheses_of(t, found, config_, to_score);
   result.unlisted_bound =
-      int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score : double(threshold) * to_score;
-  if (hypotheses.empty()) {
-    return result;
-  }
+      int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score : double(found.threshold) * to_score;
+  if (hypotheses.empty()) return result;
   result.lattice_pose = result.pose = hypotheses.front().pose;
   result.score = hypotheses.front().score;
-  // The decision at the finest resolution: every candidate refined with the query scan, then
-  // re-ranked by the refined score; candidates that converged onto a better one are merged.
   result.decision_points = n;
-  if (refine_scan != nullptr) {
-    result.decision_points = int(scan_points_in_base(*refine_scan).size());
-    const MatchOptions options = refine_options();
-    const std::lock_guard<std::mutex> lock(fine_mutex_);
-    for (Hypothesis& h : hypotheses) {
-      const CsmResult fine = fine_->match(*refine_scan, h.pose, options);
-      h.refined_pose = fine.ok ? fine.pose : h.pose;
-      h.refined_score = fine.ok ? fine.score : 0.0;
-    }
-    std::stable_sort(hypotheses.begin(), hypotheses.end(),
-                     [](const Hypothesis& a, const Hypothesis& b) { return a.refined_score > b.refined_score; });
-    std::vector<Hypothesis> merged;
-    for (const Hypothesis& h : hypotheses)
-      if (distinct_from(h.refined_pose, merged, true)) merged.push_back(h);
-    hypotheses = std::move(merged);
-    result.lattice_pose = hypotheses.front().pose;
-    result.score = hypotheses.front().score;
-    result.pose = hypotheses.front().refined_pose;
-  }
+  if (refine_scan != nullptr) refine_hypotheses(*refine_scan, hypotheses, result);
   result.refined_score = hypotheses.front().refined_score;
   result.runner_up_score = hypotheses.size() > 1 ? hypotheses[1].refined_score : 0.0;
   // Distinct when the gap reaches found_margin, or (a near-perfect fit, as in simulation, where
@@ -406,9 +235,34 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   const bool rival =
       hypotheses.size() > 1 && !clearly_better(result.refined_score, result.runner_up_score, result.decision_points);
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
-  result.verdict = best < min_sum ? GlobalVerdict::kNone : rival ? GlobalVerdict::kAmbiguous : GlobalVerdict::kFound;
+  result.verdict = found.best < min_sum ? GlobalVerdict::kNone
+                   : rival              ? GlobalVerdict::kAmbiguous
+                                        : GlobalVerdict::kFound;
   result.hypotheses = std::move(hypotheses);
   return result;
+}
+
+// The decision at the finest resolution: every candidate refined with the query scan, then
+// re-ranked by the refined score; candidates that converged onto a better one are merged.
+void GlobalLocalizer::refine_hypotheses(const LaserScan& refine_scan, std::vector<Hypothesis>& hypotheses,
+                                        GlobalResult& result) const {
+  result.decision_points = int(scan_points_in_base(refine_scan).size());
+  const MatchOptions options = refine_options();
+  const std::lock_guard<std::mutex> lock(fine_mutex_);
+  for (Hypothesis& h : hypotheses) {
+    const CsmResult fine = fine_->match(refine_scan, h.pose, options);
+    h.refined_pose = fine.ok ? fine.pose : h.pose;
+    h.refined_score = fine.ok ? fine.score : 0.0;
+  }
+  std::stable_sort(hypotheses.begin(), hypotheses.end(),
+                   [](const Hypothesis& a, const Hypothesis& b) { return a.refined_score > b.refined_score; });
+  std::vector<Hypothesis> merged;
+  for (const Hypothesis& h : hypotheses)
+    if (distinct_from(h.refined_pose, merged, true, config_)) merged.push_back(h);
+  hypotheses = std::move(merged);
+  result.lattice_pose = hypotheses.front().pose;
+  result.score = hypotheses.front().score;
+  result.pose = hypotheses.front().refined_pose;
 }
 
 }  // namespace hallway::localizer

@@ -151,6 +151,8 @@ class GlobalLocalizer {
  private:
   GlobalResult run(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan, bool exhaustive) const;
   MatchOptions refine_options() const;  // the refinement's window, no prior
+  // The decision at the finest resolution: each hypothesis refined with the scan and re-ranked.
+  void refine_hypotheses(const LaserScan& refine_scan, std::vector<Hypothesis>& hypotheses, GlobalResult& result) const;
 
   GlobalSearchConfig config_;
   std::unique_ptr<Tables> tables_;

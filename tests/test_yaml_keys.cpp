@@ -408,7 +408,8 @@ void check_mapping_drive_defaults(const harness::Scenario& sc) {
   SAME(correlation_m);
 }
 
-void check_localizer_defaults(const localizer::LocalizerConfig& got) {
+// The matching half of the localizer block: the field, CSM, the scan's lines, the environment.
+void check_matching_defaults(const localizer::LocalizerConfig& got) {
   const localizer::LocalizerConfig def;
   SAME(field.sigma_m);
   SAME(csm.linear_window_m);
@@ -443,6 +444,11 @@ void check_localizer_defaults(const localizer::LocalizerConfig& got) {
   SAME(environment.d_m);
   SAME(environment.max_range_m);
   SAME(environment.pairing);
+}
+
+// The tracking half: fusion, ICP and the gate.
+void check_tracking_defaults(const localizer::LocalizerConfig& got) {
+  const localizer::LocalizerConfig def;
   SAME(fusion.p);
   SAME(fusion.odometry.translation_sigma_per_sqrt_m);
   SAME(fusion.odometry.rotation_sigma_per_sqrt_m);
@@ -477,6 +483,11 @@ void check_localizer_defaults(const localizer::LocalizerConfig& got) {
   SAME(gate.found_after_scans);
   SAME(gate.found_agreement_m);
   SAME(gate.found_agreement_rad);
+}
+
+// Relocalization: recovery and the whole-map search.
+void check_relocalization_defaults(const localizer::LocalizerConfig& got) {
+  const localizer::LocalizerConfig def;
   SAME(recovery.enabled);
   SAME(recovery.history_scans);
   SAME(recovery.every_scans);
@@ -521,7 +532,9 @@ TEST_CASE("empty blocks take every field from the default-constructed structs", 
     check_mapping_drive_defaults(sc);
     CHECK(sc.map_resolution_m == harness::LocalizerBlock{}.map_resolution_m);
     CHECK(sc.map_resolution_m == harness::Scenario{}.map_resolution_m);
-    check_localizer_defaults(sc.localizer);
+    check_matching_defaults(sc.localizer);
+    check_tracking_defaults(sc.localizer);
+    check_relocalization_defaults(sc.localizer);
     CHECK(!sc.unknown_start);
   }
 }

@@ -177,70 +177,90 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
   return out;
 }
 
+namespace {
+
+// The figures averaged over seeds: v added to the sum m (divided by the seeds in divide_figures).
+void add_figures(const VariantMetrics& v, VariantMetrics& m) {
+  m.rmse_translation_m += v.rmse_translation_m;
+  m.rmse_rotation_deg += v.rmse_rotation_deg;
+  m.mean_ms_per_scan += v.mean_ms_per_scan;
+  m.median_ms_per_scan += v.median_ms_per_scan;
+  m.matching_rate += v.matching_rate;
+  m.long_straight_rate += v.long_straight_rate;
+  m.tracking.rejected_scans += v.tracking.rejected_scans;
+  m.tracking.lost_episodes += v.tracking.lost_episodes;
+  m.tracking.lost_scans += v.tracking.lost_scans;
+  m.tracking.relocalizations += v.tracking.relocalizations;
+  m.tracking.ended_lost += v.tracking.ended_lost;
+}
+
+void divide_figures(double n, VariantMetrics& m) {
+  m.rmse_translation_m /= n;
+  m.rmse_rotation_deg /= n;
+  m.mean_ms_per_scan /= n;
+  m.median_ms_per_scan /= n;
+  m.matching_rate /= n;
+  m.long_straight_rate /= n;
+  m.tracking.rejected_scans /= n;
+  m.tracking.lost_episodes /= n;
+  m.tracking.lost_scans /= n;
+  m.tracking.relocalizations /= n;
+  m.tracking.ended_lost /= n;
+}
+
+// One seed's kidnap figures pooled into k: counts summed, times concatenated, longest the max.
+void pool_kidnap(const KidnapMetrics& v, KidnapMetrics& k) {
+  k.events += v.events;
+  k.detected += v.detected;
+  k.recovered += v.recovered;
+  k.recovered_in_2s += v.recovered_in_2s;
+  k.detection_s.insert(k.detection_s.end(), v.detection_s.begin(), v.detection_s.end());
+  k.recovery_s.insert(k.recovery_s.end(), v.recovery_s.begin(), v.recovery_s.end());
+  k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, v.longest_confident_wrong_s);
+  k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, v.longest_wrong_fix_s);
+}
+
+// The mean over the seeds that ran the variant (none: nullopt); optional figures are means over
+// the seeds that have them.
+std::optional<VariantMetrics> mean_of_variant(const std::vector<SeedMetrics>& seeds, const std::string& name) {
+  VariantMetrics m;
+  std::vector<double> t13, r13, fixes, tracking_t, tracking_r;
+  double n = 0.0;
+  for (const auto& s : seeds) {
+    const auto it = s.variants.find(name);
+    if (it == s.variants.end()) continue;
+    const VariantMetrics& v = it->second;
+    add_figures(v, m);
+    if (v.kidnap) {
+      if (!m.kidnap) m.kidnap = KidnapMetrics{};
+      pool_kidnap(*v.kidnap, *m.kidnap);
+      tracking_t.push_back(v.rmse_tracking_translation_m.value_or(0.0));
+      tracking_r.push_back(v.rmse_tracking_rotation_deg.value_or(0.0));
+    }
+    if (v.tracking.first_fix_s) fixes.push_back(*v.tracking.first_fix_s);
+    if (v.eq13_translation_percent) t13.push_back(*v.eq13_translation_percent);
+    if (v.eq13_rotation_percent) r13.push_back(*v.eq13_rotation_percent);
+    n += 1.0;
+  }
+  if (n == 0.0) return std::nullopt;
+  divide_figures(n, m);
+  if (!fixes.empty()) m.tracking.first_fix_s = mean(fixes);
+  if (!tracking_t.empty()) {
+    m.rmse_tracking_translation_m = mean(tracking_t);
+    m.rmse_tracking_rotation_deg = mean(tracking_r);
+  }
+  if (!t13.empty()) m.eq13_translation_percent = mean(t13);
+  if (!r13.empty()) m.eq13_rotation_percent = mean(r13);
+  return m;
+}
+
+}  // namespace
+
 std::map<std::string, VariantMetrics> mean_over_seeds(const std::vector<SeedMetrics>& seeds,
                                                       const std::vector<std::string>& order) {
   std::map<std::string, VariantMetrics> out;
-  for (const auto& name : order) {
-    VariantMetrics m;
-    std::vector<double> t13, r13, fixes, tracking_t, tracking_r;
-    double n = 0.0;
-    for (const auto& s : seeds) {
-      const auto it = s.variants.find(name);
-      if (it == s.variants.end()) continue;
-      const VariantMetrics& v = it->second;
-      m.rmse_translation_m += v.rmse_translation_m;
-      m.rmse_rotation_deg += v.rmse_rotation_deg;
-      m.mean_ms_per_scan += v.mean_ms_per_scan;
-      m.median_ms_per_scan += v.median_ms_per_scan;
-      m.matching_rate += v.matching_rate;
-      m.long_straight_rate += v.long_straight_rate;
-      m.tracking.rejected_scans += v.tracking.rejected_scans;
-      m.tracking.lost_episodes += v.tracking.lost_episodes;
-      m.tracking.lost_scans += v.tracking.lost_scans;
-      m.tracking.relocalizations += v.tracking.relocalizations;
-      m.tracking.ended_lost += v.tracking.ended_lost;
-      if (v.kidnap) {
-        if (!m.kidnap) m.kidnap = KidnapMetrics{};
-        KidnapMetrics& k = *m.kidnap;  // pooled: counts summed, times concatenated, longest the max
-        k.events += v.kidnap->events;
-        k.detected += v.kidnap->detected;
-        k.recovered += v.kidnap->recovered;
-        k.recovered_in_2s += v.kidnap->recovered_in_2s;
-        k.detection_s.insert(k.detection_s.end(), v.kidnap->detection_s.begin(), v.kidnap->detection_s.end());
-        k.recovery_s.insert(k.recovery_s.end(), v.kidnap->recovery_s.begin(), v.kidnap->recovery_s.end());
-        k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, v.kidnap->longest_confident_wrong_s);
-        k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, v.kidnap->longest_wrong_fix_s);
-        tracking_t.push_back(v.rmse_tracking_translation_m.value_or(0.0));
-        tracking_r.push_back(v.rmse_tracking_rotation_deg.value_or(0.0));
-      }
-      if (v.tracking.first_fix_s) {
-        fixes.push_back(*v.tracking.first_fix_s);
-      }
-      if (v.eq13_translation_percent) t13.push_back(*v.eq13_translation_percent);
-      if (v.eq13_rotation_percent) r13.push_back(*v.eq13_rotation_percent);
-      n += 1.0;
-    }
-    if (n == 0.0) continue;
-    m.rmse_translation_m /= n;
-    m.rmse_rotation_deg /= n;
-    m.mean_ms_per_scan /= n;
-    m.median_ms_per_scan /= n;
-    m.matching_rate /= n;
-    m.long_straight_rate /= n;
-    m.tracking.rejected_scans /= n;
-    m.tracking.lost_episodes /= n;
-    m.tracking.lost_scans /= n;
-    m.tracking.relocalizations /= n;
-    m.tracking.ended_lost /= n;
-    if (!fixes.empty()) m.tracking.first_fix_s = mean(fixes);
-    if (!tracking_t.empty()) {
-      m.rmse_tracking_translation_m = mean(tracking_t);
-      m.rmse_tracking_rotation_deg = mean(tracking_r);
-    }
-    if (!t13.empty()) m.eq13_translation_percent = mean(t13);
-    if (!r13.empty()) m.eq13_rotation_percent = mean(r13);
-    out[name] = m;
-  }
+  for (const auto& name : order)
+    if (std::optional<VariantMetrics> m = mean_of_variant(seeds, name)) out[name] = std::move(*m);
   return out;
 }
 

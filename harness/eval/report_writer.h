@@ -56,7 +56,7 @@ struct ReportContent {
   std::vector<std::string> figures;                      // PNG file names beside report.md
 };
 
-std::string report_markdown(const ReportContent& content);
+std::string report_markdown(const ReportContent& c);
 
 // One sentence on the paper's claim as this source measured it: whether csm_linefit's eq 13 against
 // csm is a decrease (the paper's claim) or an increase, in translation and rotation; empty without
