@@ -1,4 +1,4 @@
-// The key table (yaml_keys.h) of world files: a world of primitives, a map_server world, and the
+// The key table (config/yaml_keys.h) of world files: a world of primitives, a map_server world, and the
 // primitives alone (a scenario's `clutter:`). sim/world_loader.cpp reads its keys through these.
 #pragma once
 
