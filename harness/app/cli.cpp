@@ -1,7 +1,7 @@
 // The `hallway` command line: one CLI11 parser for every subcommand (each with --help and option
-// groups); the option values are checked by option_values.h (and config/option_values.h) with hallway's messages. Exit
-// codes as shared/docs/design.md says: 0 ran and every bound held, 1 a bound failed, 2 bad input (one message, nothing
-// written), 3 an I/O or environment failure.
+// groups); the option values are checked by option_values.h and config/option_values.h with
+// hallway's messages. Exit codes as shared/docs/design.md says: 0 ran and every bound held, 1 a
+// bound failed, 2 bad input (one message, nothing written), 3 an I/O or environment failure.
 #include "harness/app/cli.h"
 
 #include <CLI/CLI.hpp>
