@@ -20,7 +20,18 @@ constexpr double kHeadroom = 0.05;
 constexpr double kAspect = 0.42;
 
 double x_of(const Series& s, size_t i) { return s.x.empty() ? double(i) : s.x[i]; }
+// A series' points: y alone (x = 0, 1, ...), or x and y of one length. draw_plot refuses a series
+// whose lengths differ (mismatched_series); the layout reads only the pairs both have.
 size_t count(const Series& s) { return s.x.empty() ? s.y.size() : std::min(s.x.size(), s.y.size()); }
+
+// The series whose x and y differ in length, named (empty: none); a plot never drops points.
+std::string mismatched_series(const PlotFigure& fig) {
+  for (const Series& s : fig.series)
+    if (!s.x.empty() && s.x.size() != s.y.size())
+      return "plot series '" + s.label + "': " + std::to_string(s.x.size()) + " x values for " +
+             std::to_string(s.y.size()) + " y values";
+  return "";
+}
 
 Extent data_extent(const PlotFigure& fig) {
   Extent e;
@@ -134,6 +145,7 @@ PlotLayout plot_layout(const PlotFigure& fig, const FigureOptions& opt) {
 }
 
 Drawn draw_plot(const PlotFigure& fig, const FigureOptions& opt) {
+  if (std::string bad = mismatched_series(fig); !bad.empty()) return {{}, bad};
   const Style style(opt);
   const PlotLayout l = plot_layout(fig, opt);
   GlCanvas canvas(l.width_px, l.height_px, supersample_for(l.width_px, l.height_px));

@@ -162,7 +162,6 @@ TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
       {{"all nan", kRed, {0, 1}, {nan, nan}}},
       {{"zero", kRed, {0, 1, 2}, {0.0, 0.0, 0.0}}},
       {{"negative", kBlue, {0, 1, 2}, {-1.0, 0.5, -3.0}}},
-      {{"mismatched", kBlue, {0, 1, 2, 3}, {1.0, 2.0}}},
       {{"huge", kBlue, {0, 1, 2}, {1e300, -1e300, std::numeric_limits<double>::infinity()}}},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -268,4 +267,15 @@ TEST_CASE("empty figures, zero-size maps and far-away points still render") {
   const RenderResult r = write_trajectory_png(no_map, small, dir.file("small.png"));
   CHECK(r.ok);
   CHECK(r.width_px == 200);
+}
+
+TEST_CASE("a plot series whose x and y differ in length is refused, naming it; no file is written") {
+  const TempDir dir("render");
+  PlotFigure fig;
+  fig.series.push_back(Series{"csm", kRed, {0.0, 1.0, 2.0}, {0.1, 0.2}});
+  const std::string path = dir.file("bad.png");
+  const RenderResult r = write_plot_png(fig, FigureOptions{}, path);
+  CHECK_FALSE(r.ok);
+  CHECK(r.error.find("plot series 'csm': 3 x values for 2 y values") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(path));
 }

@@ -64,7 +64,11 @@ bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, do
 
 KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
   KidnapMetrics k;
-  const std::size_t n = std::min(track.scans.size(), std::min(run.truth.size(), run.stamps_s.size()));
+  const std::size_t n = track.scans.size();
+  if (run.truth.size() != n || run.stamps_s.size() != n)
+    throw std::invalid_argument("kidnap_metrics: " + track.name + " has " + std::to_string(n) + " scans, the run " +
+                                std::to_string(run.truth.size()) + " true poses and " +
+                                std::to_string(run.stamps_s.size()) + " stamps");
   constexpr double kHold_s = 2.0;
   for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) {
     const double t0 = run.kidnap_times_s[e];

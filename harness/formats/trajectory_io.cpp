@@ -15,8 +15,11 @@
 namespace hallway::harness {
 
 std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses) {
+  if (poses.size() != stamps_s.size())
+    throw std::invalid_argument("tum_text: " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(stamps_s.size()) + " stamps");
   std::string out = "# t x y z qx qy qz qw\n";
-  std::vector<std::size_t> order(std::min(poses.size(), stamps_s.size()));
+  std::vector<std::size_t> order(poses.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stamps_s[a] < stamps_s[b]; });
   char line[256];

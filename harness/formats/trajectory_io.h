@@ -17,7 +17,7 @@ namespace hallway::harness {
 
 // Rows sorted by stamp, stably (equal stamps keep their order), since TUM readers expect stamps
 // in increasing order; a log whose stamps step back (Intel) is replayed in file order, so its
-// poses come in that order.
+// poses come in that order. One stamp per pose (std::invalid_argument otherwise).
 std::string tum_text(const std::vector<double>& stamps_s, const std::vector<localizer::Pose2>& poses);
 // Throws std::runtime_error naming the file and line on a malformed line (not 8 fields, or a field
 // that is not wholly a finite number).

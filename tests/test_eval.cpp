@@ -1,0 +1,155 @@
+// The evaluation module (harness/eval/) as a specification: eqs 11-13 per pose, the one bound
+// comparison for runs and replays, the report writer's sections, and length mismatches refused.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "harness/eval/bounds.h"
+#include "harness/eval/metrics.h"
+#include "harness/eval/report_writer.h"
+#include "harness/eval/trajectory_error.h"
+#include "harness/formats/trajectory_io.h"
+#include "localizer/pose2.h"
+
+using namespace hallway;
+using harness::Check;
+using localizer::deg_to_rad;
+using localizer::Pose2;
+
+TEST_CASE("eqs 11-12: per-pose translation and wrapped rotation errors, and their RMSE", "[eval]") {
+  const std::vector<Pose2> estimate = {{3.0, 4.0, deg_to_rad(179.0)}, {1.0, 1.0, deg_to_rad(10.0)}};
+  const std::vector<Pose2> truth = {{0.0, 0.0, deg_to_rad(-179.0)}, {1.0, 1.0, deg_to_rad(4.0)}};
+  const harness::PoseErrors e = harness::pose_errors(estimate, truth);
+  REQUIRE(e.translation_m.size() == 2);
+  CHECK(e.translation_m[0] == Approx(5.0));
+  CHECK(e.translation_m[1] == Approx(0.0).margin(1e-12));
+  CHECK(e.rotation_deg[0] == Approx(2.0));  // across ±180 deg: 2, not 358
+  CHECK(e.rotation_deg[1] == Approx(6.0));
+  CHECK(harness::rmse(e.translation_m) == Approx(std::sqrt(12.5)));
+  CHECK(harness::rmse({}) == 0.0);
+}
+
+TEST_CASE("eqs 11-12 refuse lists of different lengths instead of truncating", "[eval]") {
+  const std::vector<Pose2> two(2), three(3);
+  CHECK_THROWS_AS(harness::pose_errors(two, three), std::invalid_argument);
+  CHECK_THROWS_AS(harness::pose_errors(three, two), std::invalid_argument);
+  CHECK_THROWS_AS(harness::tum_text({0.0, 0.1}, three), std::invalid_argument);
+}
+
+TEST_CASE("eq 13: a variant's summed errors over the baseline's, none over a zero baseline", "[eval]") {
+  harness::PoseErrors variant, baseline;
+  variant.translation_m = {1.0, 2.0};
+  variant.rotation_deg = {1.0, 1.0};
+  baseline.translation_m = {2.0, 2.0};
+  baseline.rotation_deg = {0.0, 0.0};
+  const harness::Eq13Percent p = harness::eq13_percent(variant, baseline);
+  REQUIRE(p.translation);
+  CHECK(*p.translation == Approx(75.0));
+  CHECK_FALSE(p.rotation);
+}
+
+TEST_CASE("one comparison for every bound: at most, at least, skipped without a value", "[eval]") {
+  CHECK(harness::check_bound("a", 0.05, 0.05).passed);
+  CHECK_FALSE(harness::check_bound("a", 0.051, 0.05).passed);
+  CHECK(harness::check_bound("b", 1277.0, 1277.0, false).passed);
+  CHECK_FALSE(harness::check_bound("b", 1276.0, 1277.0, false).passed);
+  const Check skipped = harness::check_bound("c", std::nullopt, 0.05);
+  CHECK_FALSE(skipped.ran);
+  CHECK(skipped.passed);
+  CHECK(harness::outcome_passed({skipped}, {}));
+  CHECK_FALSE(harness::outcome_passed({skipped}, {{"mine", "crashed"}}));
+  CHECK_FALSE(harness::outcome_passed({skipped, harness::check_bound("a", 1.0, 0.5)}, {}));
+}
+
+TEST_CASE("a scenario's and a replay's bounds are checked alike", "[eval]") {
+  std::map<std::string, harness::VariantMetrics> run;
+  run["csm"].rmse_translation_m = 0.04;
+  run["csm_linefit"].rmse_translation_m = 0.06;
+  harness::Expectations expect;
+  harness::VariantBound csm, icp;
+  csm.variant = "csm";
+  csm.max_rmse_translation_m = 0.05;
+  csm.max_kidnap_unrecovered = 0.0;  // no kidnaps: no events, nothing unrecovered
+  icp.variant = "icp_ransac";        // did not run
+  icp.max_rmse_translation_m = 0.05;
+  expect.variants = {csm, icp};
+  expect.ratios.push_back({"csm_linefit", "csm", 1.4, std::nullopt});
+  const std::vector<Check> checks = harness::check_expectations(expect, run);
+  REQUIRE(checks.size() == 4);
+  CHECK(checks[0].what == "csm rmse_translation_m");
+  CHECK(checks[0].passed);
+  CHECK(checks[1].what == "csm kidnap_unrecovered");
+  CHECK(checks[1].passed);
+  CHECK_FALSE(checks[2].ran);
+  CHECK(checks[3].what == "csm_linefit/csm rmse_translation ratio");
+  CHECK(checks[3].value == Approx(1.5));
+  CHECK_FALSE(checks[3].passed);
+
+  std::map<std::string, harness::ReplayVariantMetrics> replay;
+  replay["csm"].relations.count = 1276;
+  harness::ReplayExpectations rexpect;
+  rexpect.bounds = {{"csm", "relations_count", false, 1277.0}, {"csm", "eq13_translation_percent", true, 90.0}};
+  const std::vector<Check> rchecks = harness::check_replay(rexpect, replay);
+  REQUIRE(rchecks.size() == 2);
+  CHECK(rchecks[0].what == "csm relations_count >=");
+  CHECK_FALSE(rchecks[0].passed);
+  CHECK_FALSE(rchecks[1].ran);  // csm has no eq 13 against itself
+}
+
+TEST_CASE("the report writer lays out the sections a source has, in one order", "[eval]") {
+  harness::ReportContent c;
+  c.title = "t";
+  c.accuracy_heading = "Accuracy";
+  c.translation_column = "T";
+  c.rotation_column = "R";
+  c.accuracy = {{"csm", 0.05, 0.5, std::nullopt, std::nullopt, 0.25}, {"csm_linefit", 0.04, 0.4, 80.0, 120.0, 0.25}};
+  c.cost = {{"csm", 1.0, 0.9, 0.95}};
+  c.accuracy_note = "NOTE-A";
+  c.cost_note = "NOTE-C";
+  std::string md = harness::report_markdown(c);
+  CHECK(md.find("| csm | 0.0500 | 0.500 | - | - | 25.0 % |") != std::string::npos);
+  CHECK(md.find("`csm_linefit` is better than `csm` in translation") != std::string::npos);
+  CHECK(md.find("worse than `csm` in rotation") != std::string::npos);
+  CHECK(md.find("## Expectations") == std::string::npos);  // no checks: no section
+  CHECK(md.find("FAILED") == std::string::npos);
+  CHECK(md.find("## Figures") == std::string::npos);
+
+  c.source_sections = "## Relation metric\n\n";
+  c.checks = {harness::check_bound("csm rmse_translation_m", 0.05, 0.04)};
+  c.passed = false;
+  c.external_failures = {{"mine", "exited at scan 3"}};
+  c.figures = {"trajectory.png"};
+  md = harness::report_markdown(c);
+  const std::vector<std::string> order = {"# t",
+                                          "## Accuracy",
+                                          "NOTE-A",
+                                          "## Relation",
+                                          "## Cost",
+                                          "NOTE-C",
+                                          "## Expectations (FAILED)",
+                                          "## External localizers that FAILED",
+                                          "## Figures"};
+  std::size_t at = 0;
+  for (const std::string& part : order) {
+    const std::size_t found = md.find(part, at);
+    INFO(part);
+    REQUIRE(found != std::string::npos);
+    at = found;
+  }
+  CHECK(md.find("| csm rmse_translation_m | 0.0500 | 0.0400 | FAILED |") != std::string::npos);
+}
+
+TEST_CASE("kidnap scoring refuses a track and a truth of different lengths", "[eval]") {
+  harness::RunRecord run;
+  run.stamps_s = {0.0, 0.1, 0.2};
+  run.truth.resize(3);
+  run.kidnap_times_s = {0.1};
+  harness::VariantTrack track;
+  track.name = "csm";
+  track.scans.resize(2);
+  CHECK_THROWS_AS(harness::kidnap_metrics(run, track), std::invalid_argument);
+  track.scans.resize(3);
+  CHECK(harness::kidnap_metrics(run, track).events == 1.0);
+}
