@@ -1,6 +1,7 @@
 // The ROS map_server format, both ways: the YAML + PGM pair hallway writes (the localizer's map in
-// every results folder) and the pixel rule it reads map worlds with (sim/world_loader.cpp), so a
-// map written and read back is the same grid (tests/test_sim.cpp). Only map_server's `trinary`
+// every results folder) and the reader of map worlds (sim/world_loader.cpp), a map alone and the
+// results folders' map.yaml, one pixel rule for both, so a map written and read back is the same
+// grid (tests/test_localizer.cpp). Only map_server's `trinary`
 // mode exists here: occupancy p = (255 − v) / 255 (v / 255 when negate), occupied above
 // occupied_thresh, free below free_thresh, unknown between; `scale` and `raw` are refused by the
 // key table (sim/world_keys.cpp).
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "config/yaml_reader.h"
 #include "localizer/occupancy_grid.h"
 
 namespace hallway::sim {
@@ -24,5 +26,13 @@ std::uint8_t map_cell_of_pixel(int pixel, bool negate, double occupied_thresh, d
 std::string map_server_pgm(const localizer::OccupancyGrid& grid);
 // Its YAML, naming image_file (beside it), with the thresholds above, negate 0, mode trinary.
 std::string map_server_yaml(const localizer::OccupancyGrid& grid, const std::string& image_file);
+
+// The map of a map_server YAML read through y (its keys: sim/world_keys.h map_server_keys; a map
+// world's YAML holds them beside `name`): the image (PGM or PNG, relative to the YAML's folder)
+// under the trinary rule, within the limits of sim/world_limits.h. Throws config::ConfigError
+// naming the file and key.
+localizer::OccupancyGrid read_map_server(config::YamlMap& y, const std::string& yaml_path);
+// A map_server YAML alone (no other key allowed).
+localizer::OccupancyGrid load_ros_map(const std::string& yaml_path);
 
 }  // namespace hallway::sim

@@ -8,7 +8,7 @@ namespace hallway::sim {
 
 const config::KeyBlock& world_keys();             // walls, boxes, cylinders, polygons (and name)
 const config::KeyBlock& world_map_server_keys();  // a world given as a ROS map_server map (and name)
-const config::KeyBlock& map_server_keys();        // a map_server YAML alone (load_ros_map)
+const config::KeyBlock& map_server_keys();        // a map_server YAML alone (map_server.h load_ros_map)
 const config::KeyBlock& primitive_keys();         // walls, boxes, cylinders, polygons
 
 }  // namespace hallway::sim

@@ -16,7 +16,4 @@ WorldDef load_world(const std::string& path);
 // or a scenario's `clutter:` (in the simulated world, not in the map).
 void read_primitives(config::YamlMap& y, localizer::Geometry& geometry);
 
-// The map_server part alone: image path relative to the YAML's folder; PGM or PNG.
-localizer::OccupancyGrid load_ros_map(const std::string& yaml_path);
-
 }  // namespace hallway::sim

@@ -19,6 +19,7 @@
 #include "harness/simulate/scenario.h"
 #include "harness/simulate/scenario_keys.h"
 #include "localizer/pose2.h"
+#include "sim/map_server.h"
 #include "sim/world_keys.h"
 #include "sim/world_loader.h"
 #include "test_support.h"

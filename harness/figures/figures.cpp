@@ -14,6 +14,7 @@
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
 #include "render/figures.h"
+#include "sim/map_server.h"
 #include "sim/world_loader.h"
 
 namespace hallway::harness {

@@ -13,7 +13,7 @@
 #include "harness/formats/carmen_log.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/variants.h"
-#include "sim/world_loader.h"
+#include "sim/map_server.h"
 
 namespace {
 
