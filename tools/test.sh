@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fresh Debian 12 (as root): installs what is missing, builds and runs every test.
-#   tools/test.sh             all of it (what CI runs): the source lint (tools/lint.sh: clang-format
-#                             and clang-tidy), the two parts below, then every fuzz
-#                             target for 10 s (tools/fuzz.sh all 10, two at a time)
+#   tools/test.sh             all of it (what CI runs): the source lint (tools/lint.sh: clang-format,
+#                             the layout, clang-tidy), the build without figures (configured, and
+#                             its one source of its own compiled), the two parts below, then every
+#                             fuzz target for 10 s (tools/fuzz.sh all 10, two at a time)
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
 #                             unit tests, fuzz regressions, scenario bounds, real-log replays
 #   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
@@ -17,6 +18,20 @@ release() {
   bash tools/setup.sh
   bash tools/build.sh
   (cd build && ctest --output-on-failure -j "$(nproc)")
+}
+
+# HALLWAY_BUILD_RENDER=OFF (no OSMesa): the configure step without render/ and the one source that
+# build has and the others do not (harness/figures/figures_off.cpp), in seconds; a whole build
+# without figures is what README's "Building" gives.
+render_off() {
+  bash tools/setup.sh
+  local dir=build-norender
+  mkdir -p "$dir"
+  cmake -G Ninja -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DHALLWAY_WERROR=ON -DHALLWAY_BUILD_RENDER=OFF \
+    -DHALLWAY_BUILD_TESTS=OFF -DHALLWAY_PCH=OFF > "$dir/render-off.log" 2>&1 || { cat "$dir/render-off.log"; exit 1; }
+  cmake --build "$dir" --target harness/CMakeFiles/hallway_harness.dir/figures/figures_off.cpp.o >> "$dir/render-off.log" 2>&1 ||
+    { cat "$dir/render-off.log"; exit 1; }
+  echo "render off: configured and figures_off.cpp compiled"
 }
 
 sanitize() {
@@ -50,6 +65,8 @@ case "${1:-}" in
   "")
     phase lint
     bash tools/lint.sh
+    phase render-off
+    render_off
     phase release
     release
     phase sanitize
@@ -62,8 +79,9 @@ case "${1:-}" in
     ;;
   --release) release ;;
   --sanitize) sanitize ;;
+  --render-off) render_off ;;
   *)
-    echo "usage: tools/test.sh [--release|--sanitize]" >&2
+    echo "usage: tools/test.sh [--release|--sanitize|--render-off]" >&2
     exit 2
     ;;
 esac
