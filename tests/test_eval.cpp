@@ -112,6 +112,15 @@ TEST_CASE("the report writer lays out the sections a source has, in one order", 
   CHECK(md.find("| csm | 0.0500 | 0.500 | - | - | 25.0 % |") != std::string::npos);
   CHECK(md.find("`csm_linefit` is better than `csm` in translation") != std::string::npos);
   CHECK(md.find("worse than `csm` in rotation") != std::string::npos);
+  {  // a variant listed twice gives two rows but the paper's claim once
+    harness::ReportContent twice = c;
+    twice.accuracy.push_back(twice.accuracy.back());
+    const std::string claim = "`csm_linefit` is better than `csm` in translation";
+    const std::string text = harness::report_markdown(twice);
+    const std::size_t first = text.find(claim);
+    REQUIRE(first != std::string::npos);
+    CHECK(text.find(claim, first + 1) == std::string::npos);
+  }
   CHECK(md.find("## Expectations") == std::string::npos);  // no checks: no section
   CHECK(md.find("FAILED") == std::string::npos);
   CHECK(md.find("## Figures") == std::string::npos);

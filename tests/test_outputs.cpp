@@ -1,6 +1,8 @@
-// Output folders (harness/formats/staged_dir.h): interrupted runs leave nothing, stale staging folders of
-// dead runs are removed, and a folder that hallway did not write is never replaced.
+// Output folders and files (harness/formats/staged_dir.h): interrupted runs leave nothing, stale staging
+// folders of dead runs are removed, a folder that hallway did not write is never replaced, and a single
+// file is written whole or not at all.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -138,6 +140,61 @@ TEST_CASE("a write that fails for lack of space is an IoError naming the file", 
   if (!fs::exists("/dev/full")) return;  // Linux only
   CHECK_THROWS_AS(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), harness::IoError);
   CHECK_THROWS_WITH(harness::write_text_file("/dev/full", std::string(1 << 16, 'x')), Catch::Contains("/dev/full"));
+}
+
+TEST_CASE("a single file is written whole or not at all: a write cut short keeps the old file, no partial",
+          "[outputs]") {
+  test::TempDir out("whole");
+  const fs::path file = out.path() / "sweep.json";
+  test::write_file(file.string(), "old\n");
+  // The child may write at most 4 KiB per file (RLIMIT_FSIZE; SIGXFSZ ignored, so the write fails
+  // with EFBIG as on a full disk); it reports 0 when the IoError names the file.
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const rlimit limit{4096, 4096};
+    ::signal(SIGXFSZ, SIG_IGN);
+    if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(3);
+    try {
+      harness::write_text_file(file, std::string(1 << 16, 'x'));
+    } catch (const harness::IoError& e) {
+      ::_exit(std::string(e.what()).find(file.string()) != std::string::npos ? 0 : 1);
+    }
+    ::_exit(2);
+  }
+  int status = -1;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(test::read_file(file.string()) == "old\n");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out.path())) names.push_back(e.path().filename().string());
+  CHECK(names == std::vector<std::string>{"sweep.json"});
+
+  harness::write_text_file(file, "new\n");
+  CHECK(test::read_file(file.string()) == "new\n");
+  CHECK_THROWS_WITH(harness::write_text_file(out.path(), "x"), Catch::Contains("it is a folder"));
+}
+
+TEST_CASE("a single file's partial copy of a dead process goes with the next write, a live one's stays; links stay",
+          "[outputs]") {
+  test::TempDir out("partial");
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const fs::path dead = out.path() / (".junit.xml.partial-" + std::to_string(child) + "-0");
+  const fs::path live = out.path() / (".junit.xml.partial-" + std::to_string(::getppid()) + "-0");
+  const fs::path other = out.path() / (".other.xml.partial-" + std::to_string(child) + "-0");
+  for (const auto& p : {dead, live, other}) test::write_file(p.string(), "half");
+  harness::write_text_file(out.path() / "junit.xml", "<testsuites/>\n");
+  CHECK_FALSE(fs::exists(dead));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(other));
+
+  const fs::path link = out.path() / "latest.xml";
+  fs::create_symlink("junit.xml", link);
+  harness::write_text_file(link, "<testsuites></testsuites>\n");
+  CHECK(fs::is_symlink(link));
+  CHECK(test::read_file((out.path() / "junit.xml").string()) == "<testsuites></testsuites>\n");
 }
 
 TEST_CASE("the readers of per_scan.csv, TUM and keyframes.csv name the file, line and column of a bad cell",

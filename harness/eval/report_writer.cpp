@@ -1,5 +1,6 @@
 #include "harness/eval/report_writer.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace hallway::harness {
@@ -35,8 +36,11 @@ std::string accuracy_markdown(const ReportContent& c) {
           format_number("%.3f", r.rotation_deg) + " | " + percent(r.eq13_translation_percent) + " | " +
           percent(r.eq13_rotation_percent) + " | " + format_number("%.1f %%", 100.0 * r.long_straight_rate) + " |\n";
   md += c.accuracy_extra_rows + "\n" + c.accuracy_note + "\n\n";
-  for (const AccuracyRow& r : c.accuracy)
-    if (r.variant == "csm_linefit") md += paper_claim_markdown(r.eq13_translation_percent, r.eq13_rotation_percent);
+  // Once, for the first csm_linefit row (a scenario may list a variant twice).
+  const auto linefit = std::find_if(c.accuracy.begin(), c.accuracy.end(),
+                                    [](const AccuracyRow& r) { return r.variant == "csm_linefit"; });
+  if (linefit != c.accuracy.end())
+    md += paper_claim_markdown(linefit->eq13_translation_percent, linefit->eq13_rotation_percent);
   return md;
 }
 

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The staging folders of this process that exist now, for the interrupt cleanup.
+// The staging folders and partial files of this process that exist now, for the interrupt cleanup.
 std::mutex& registry_mutex() {
   static std::mutex m;
   return m;
@@ -33,16 +34,22 @@ std::set<fs::path>& registry() {
 }
 
 const std::string kStagingInfix = ".staging-";
+const std::string kPartialInfix = ".partial-";
 
-// Removes .NAME.staging-PID folders beside the target whose process is gone.
-void remove_stale_staging(const fs::path& parent, const std::string& name) {
-  const std::string prefix = "." + name + kStagingInfix;
+// Removes what a run of another process that is gone left beside the target: .NAME.staging-PID
+// folders (staged results) or .NAME.partial-PID-K files (a file being written), by infix.
+void remove_stale(const fs::path& parent, const std::string& name, const std::string& infix) {
+  const std::string prefix = "." + name + infix;
+  const bool folders = infix == kStagingInfix;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
     const std::string file = entry.path().filename().string();
-    if (file.rfind(prefix, 0) != 0 || !entry.is_directory(ec)) continue;
-    const std::string digits = file.substr(prefix.size());
+    if (file.rfind(prefix, 0) != 0 || (folders ? !entry.is_directory(ec) : !entry.is_regular_file(ec))) continue;
+    const std::string rest = file.substr(prefix.size());
+    const std::string digits = folders ? rest : rest.substr(0, rest.find('-'));
     if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (!folders && (rest.size() == digits.size() + 1 || rest.find_first_not_of("0123456789-") != std::string::npos))
+      continue;
     const long pid = std::strtol(digits.c_str(), nullptr, 10);
     if (pid <= 0 || pid == long(::getpid())) continue;
     if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
@@ -74,7 +81,7 @@ StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
   } catch (const fs::filesystem_error& e) {
     throw IoError("cannot create the output folder " + parent.string() + ": " + e.code().message());
   }
-  remove_stale_staging(parent, target_.filename().string());
+  remove_stale(parent, target_.filename().string(), kStagingInfix);
   staging_ = parent / ("." + target_.filename().string() + kStagingInfix + std::to_string(::getpid()));
   {
     std::lock_guard<std::mutex> lock(registry_mutex());
@@ -133,11 +140,58 @@ void install_interrupt_cleanup() {
   }).detach();
 }
 
-void write_text_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
+namespace {
+
+// Writes text into file, an IoError naming path (the name the caller gave) when it cannot.
+void write_into(const fs::path& file, const std::string& text, const fs::path& path) {
+  std::ofstream out(file, std::ios::binary);
   if (!out) throw IoError("cannot write " + path.string());
   out << text;
   if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
+}
+
+}  // namespace
+
+void write_text_file(const fs::path& path, const std::string& text) {
+  std::error_code ec;
+  // A symbolic link keeps pointing where it did: the file it names is the one replaced.
+  fs::path target = path;
+  if (fs::is_symlink(fs::symlink_status(path, ec))) {
+    const fs::path resolved = fs::weakly_canonical(path, ec);
+    if (!ec) target = resolved;
+  }
+  const fs::file_status status = fs::status(target, ec);
+  if (fs::is_directory(status)) throw IoError("cannot write " + path.string() + ": it is a folder");
+  if (fs::exists(status) && !fs::is_regular_file(status)) {  // /dev/stdout, a FIFO: not replaceable
+    write_into(target, text, path);
+    return;
+  }
+  static std::atomic<unsigned> counter{0};
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  remove_stale(parent, target.filename().string(), kPartialInfix);
+  const fs::path partial = parent / ("." + target.filename().string() + kPartialInfix + std::to_string(::getpid()) +
+                                     "-" + std::to_string(counter++));
+  const auto track = [&partial](bool on) {  // so that an interrupt removes the partial file
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    if (on)
+      registry().insert(partial);
+    else
+      registry().erase(partial);
+  };
+  track(true);
+  try {
+    write_into(partial, text, path);
+    fs::rename(partial, target);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove(partial, ec);
+    track(false);
+    throw IoError("cannot write " + path.string() + ": " + e.code().message());
+  } catch (const IoError&) {
+    fs::remove(partial, ec);
+    track(false);
+    throw;
+  }
+  track(false);
 }
 
 ScratchDir::ScratchDir(const std::string& prefix) {
