@@ -8,6 +8,10 @@ target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 # (ctest -L unit: every Catch test but whole drives, the fuzz regressions, the docs, the tools'
 # scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's bounds),
 # `replay` (the real logs). SLOW: the executable has [slow] tests.
+# Each Catch test case is a CTest test that runs it by name; --warn NoTests makes a name that
+# matches no case fail instead of passing with nothing run (catch_discover_tests splits a name at
+# ';', so a case named "a; b" would otherwise be two tests that run nothing).
+set(no_match_fails --warn NoTests)
 function(hallway_test name)
   cmake_parse_arguments(T "SLOW" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -19,10 +23,10 @@ function(hallway_test name)
     HALLWAY_BINARY="$<TARGET_FILE:hallway>")
   hallway_warnings(${name})
   if(T_SLOW)
-    catch_discover_tests(${name} TEST_SPEC "~[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS scenario)
+    catch_discover_tests(${name} TEST_SPEC "~[slow]" EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS scenario)
   else()
-    catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
+    catch_discover_tests(${name} EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
   endif()
 endfunction()
 

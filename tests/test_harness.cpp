@@ -144,7 +144,7 @@ TEST_CASE("eq 11-13: RMSE with wrapped angles and the error-sum ratio against th
   CHECK(checks[0].value == Approx(0.5));
 }
 
-TEST_CASE("a run writes the design's files; same seed gives byte-identical outputs, another seed differs",
+TEST_CASE("a run writes the design's files, same seed gives byte-identical outputs, another seed differs",
           "[harness][determinism]") {
   test::TempDir dir("determinism");
   const std::string sc = short_scenario(dir, "det");
@@ -341,7 +341,7 @@ TEST_CASE("json numbers print with 9 significant digits and integral ones as int
         "b\"\n}\n");
 }
 
-TEST_CASE("sweep runs every combination; p = 1 makes csm_linefit equal csm", "[harness][sweep][slow]") {
+TEST_CASE("sweep runs every combination, p = 1 makes csm_linefit equal csm", "[harness][sweep][slow]") {
   test::TempDir dir("sweep");
   const std::string sc = short_scenario(dir, "sw");
   const std::string out = dir.file("sweep.json");

@@ -348,7 +348,7 @@ TEST_CASE("the writer's lines are exact, deterministic text", "[carmen]") {
   REQUIRE(log.scans.size() == 1);
 }
 
-TEST_CASE("ROBOTLASER1 laser pose gives the mount; RAWLASER takes the latest ODOM", "[carmen]") {
+TEST_CASE("ROBOTLASER1 laser pose gives the mount, RAWLASER takes the latest ODOM", "[carmen]") {
   const std::string text =
       "RAWLASER1 0 -1.5 3.0 0.5 8.0 0.01 0 3 1.0 2.0 8.0 0 5.0 h 0\n"
       "ODOM 1 2 0.5 0 0 0 5.5 h 0\n"
@@ -820,7 +820,7 @@ TEST_CASE("a nan or inf pose in a keyframes file is exit 2 naming file, line and
   }
 }
 
-TEST_CASE("keyframes out of log order are refused naming the line; a log with no scan is named itself", "[dataset]") {
+TEST_CASE("keyframes out of log order are refused naming the line, a log with no scan is named itself", "[dataset]") {
   TempDir dir("keyframe_order");
   dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.000000") + "\n" +
                            flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n" +

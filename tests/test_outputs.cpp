@@ -175,7 +175,7 @@ TEST_CASE("a single file is written whole or not at all: a write cut short keeps
   CHECK_THROWS_WITH(harness::write_text_file(out.path(), "x"), Catch::Contains("it is a folder"));
 }
 
-TEST_CASE("a single file's partial copy of a dead process goes with the next write, a live one's stays; links stay",
+TEST_CASE("a single file's partial copy of a dead process goes with the next write, a live one's stays, links stay",
           "[outputs]") {
   test::TempDir out("partial");
   const pid_t child = ::fork();

@@ -116,7 +116,7 @@ TEST_CASE("panels share the width and each draws its own lines") {
   CHECK(non_background_pixels(img, ls[2].bands.title, opt.background) > 20);
 }
 
-TEST_CASE("a plot's known maximum reaches the row the layout predicts; labels are drawn") {
+TEST_CASE("a plot's known maximum reaches the row the layout predicts, labels are drawn") {
   const TempDir dir("render");
   PlotFigure fig;
   fig.title = "translation error";
@@ -269,7 +269,7 @@ TEST_CASE("empty figures, zero-size maps and far-away points still render") {
   CHECK(r.width_px == 200);
 }
 
-TEST_CASE("a plot series whose x and y differ in length is refused, naming it; no file is written") {
+TEST_CASE("a plot series whose x and y differ in length is refused, naming it, no file is written") {
   const TempDir dir("render");
   PlotFigure fig;
   fig.series.push_back(Series{"csm", kRed, {0.0, 1.0, 2.0}, {0.1, 0.2}});

@@ -552,7 +552,7 @@ TEST_CASE("settings given with --set convert degrees, apply in order and names o
   CHECK_THAT(config_error({"localizer.csm..x=1"}), Catch::Contains("empty name"));
 }
 
-TEST_CASE("replay and bench keyframes take --set; a bad one is exit 2 naming it; the JSON records every key",
+TEST_CASE("replay and bench keyframes take --set, a bad one is exit 2 naming it, the JSON records every key",
           "[settings][cli]") {
   test::TempDir dir("replay_set");
   const RoomLog room = write_room_dataset(dir, 40);
