@@ -1,8 +1,10 @@
 // --external NAME=COMMAND (README, "External localizers"): the example client tracks as well as the
 // variant it wraps, and a child that crashes, hangs, answers garbage or does not exist fails its
 // own variant only, with a message naming it, exit 1; bad --external options are exit 2.
+#include <signal.h>
+
 #include <catch2/catch.hpp>
-#include <chrono>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -65,7 +67,9 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
   const char* old_tmpdir = std::getenv("TMPDIR");
   const std::string saved = old_tmpdir ? old_tmpdir : "";
   ::setenv("TMPDIR", tmp.c_str(), 1);
-  const auto t0 = std::chrono::steady_clock::now();
+  // The hanging one writes its pid and sleeps far beyond the test's time: the run returns only if
+  // hallway gives up on it, and it is gone afterwards only if hallway killed and reaped it.
+  const std::string pid_file = dir.file("hang.pid");
   const auto [code, err] = test::cli({"run",
                                       short_run(dir),
                                       "--out",
@@ -78,7 +82,7 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
                                       "--external",
                                       "crash=exit 3",
                                       "--external",
-                                      "hang=sleep 30",
+                                      "hang=echo $$ > " + pid_file + "; exec sleep 100000",
                                       "--external",
                                       "garbage=" + garbage,
                                       "--external",
@@ -87,20 +91,23 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
                                       "early=" + early,
                                       "--junit",
                                       dir.file("junit.xml")});
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (old_tmpdir)
     ::setenv("TMPDIR", saved.c_str(), 1);
   else
     ::unsetenv("TMPDIR");
   INFO(err);
   CHECK(code == 1);
-  CHECK(s < 20.0);  // the hanging child was given up on (and killed), not waited for
+  const long hang_pid = std::stol(test::read_file(pid_file));
+  REQUIRE(hang_pid > 1);
+  CHECK(::kill(pid_t(hang_pid), 0) == -1);  // killed and reaped, not left sleeping
+  CHECK(errno == ESRCH);
   const std::string metrics = test::read_file(dir.file("out/short/metrics.json"));
   CHECK(rmse_of(metrics, "csm") > 0.0);  // the built-in variant finished
   CHECK_THAT(metrics, Catch::Contains("\"external_failures\"") && Catch::Contains("\"passed\": false"));
   CHECK_THAT(metrics, Catch::Contains("external localizer crash (exit 3) closed its output before answering "
                                       "(exit status 3) at scan 0"));
-  CHECK_THAT(metrics, Catch::Contains("external localizer hang (sleep 30) gave no answer within the timeout"));
+  CHECK_THAT(metrics,
+             Catch::Contains("external localizer hang (echo") && Catch::Contains("gave no answer within the timeout"));
   CHECK_THAT(metrics, Catch::Contains("answered '1 2 nope' at scan 0; expected one line 'X Y THETA'"));
   CHECK_THAT(metrics, Catch::Contains("exit status 127: command not found?"));
   CHECK_THAT(metrics, Catch::Contains("external localizer early") && Catch::Contains("at scan 1"));
