@@ -28,14 +28,18 @@
 
 namespace hallway::fuzz {
 
-// A folder of its own per process under $TMPDIR (or /tmp), removed at exit.
+// A new folder of its own per process under $TMPDIR (or /tmp; mkdtemp, so nothing that was there
+// is touched), removed at exit.
 class WorkDir {
  public:
   WorkDir() {
     const char* tmp = std::getenv("TMPDIR");
-    path_ = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / ("hallway_fuzz_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
+    std::string pattern = (std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / "hallway_fuzz_XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      std::perror(("hallway fuzz: cannot create " + pattern).c_str());
+      std::abort();
+    }
+    path_ = pattern;
   }
   ~WorkDir() {
     std::error_code ec;
