@@ -37,7 +37,7 @@ if(HALLWAY_BUILD_RENDER)
 endif()
 
 hallway_test(test_logs
-  SOURCES test_logs.cpp test_log_faults.cpp
+  SOURCES test_logs.cpp test_dataset.cpp test_log_faults.cpp
   LIBS hallway::harness)
 
 hallway_test(test_sim SLOW

@@ -1,5 +1,6 @@
 // The evaluation module (harness/eval/) as a specification: eqs 11-13 per pose, the one bound
-// comparison for runs and replays, the report writer's sections, and length mismatches refused.
+// comparison for runs and replays, the report writer's sections, length mismatches refused, and the
+// relation metric (Kümmerle et al. 2009) and APE that score real logs.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 
 #include "harness/eval/bounds.h"
 #include "harness/eval/metrics.h"
+#include "harness/eval/relation_metric.h"
 #include "harness/eval/report_writer.h"
 #include "harness/eval/trajectory_error.h"
 #include "harness/formats/trajectory_io.h"
@@ -16,7 +18,9 @@
 using namespace hallway;
 using harness::Check;
 using localizer::deg_to_rad;
+using localizer::kPi;
 using localizer::Pose2;
+using localizer::wrap_angle;
 
 TEST_CASE("eqs 11-12: per-pose translation and wrapped rotation errors, and their RMSE", "[eval]") {
   const std::vector<Pose2> estimate = {{3.0, 4.0, deg_to_rad(179.0)}, {1.0, 1.0, deg_to_rad(10.0)}};
@@ -161,4 +165,73 @@ TEST_CASE("kidnap scoring refuses a track and a truth of different lengths", "[e
   CHECK_THROWS_AS(harness::kidnap_metrics(run, track), std::invalid_argument);
   track.scans.resize(3);
   CHECK(harness::kidnap_metrics(run, track).events == 1.0);
+}
+
+TEST_CASE("relation metric returns a constant per-step error", "[metric]") {
+  // Truth: a wiggly path. Estimate: every relative step of the truth composed with a fixed
+  // error e. Relations between consecutive scans then each err by exactly e.
+  const Pose2 e{0.03, -0.04, deg_to_rad(0.5)};
+  std::vector<Pose2> truth{{1.0, 2.0, 0.3}}, estimate{{-4.0, 0.5, 2.0}};
+  std::vector<hallway::harness::Relation> relations;
+  for (std::size_t i = 1; i < 200; ++i) {
+    const Pose2 step{0.2 + 0.01 * double(i % 5), 0.02 * std::sin(0.1 * double(i)),
+                     deg_to_rad(5.0 * std::cos(0.05 * double(i)))};
+    truth.push_back(truth.back() * step);
+    estimate.push_back(estimate.back() * step * e);
+    relations.push_back({i - 1, i, hallway::localizer::between(truth[i - 1], truth[i])});
+  }
+  const auto m = hallway::harness::relation_metric(estimate, relations);
+  CHECK(m.count == 199);
+  CHECK(m.translation_mean_m == Approx(0.05).margin(1e-9));
+  CHECK(m.translation_std_m == Approx(0.0).margin(1e-9));
+  CHECK(m.translation_sq_mean_m2 == Approx(0.0025).margin(1e-9));
+  CHECK(m.translation_sq_std_m2 == Approx(0.0).margin(1e-9));
+  CHECK(m.rotation_mean_deg == Approx(0.5).margin(1e-9));
+  CHECK(m.rotation_std_deg == Approx(0.0).margin(1e-9));
+  CHECK(m.rotation_sq_mean_deg2 == Approx(0.25).margin(1e-9));
+  REQUIRE(m.translation_errors_m.size() == 199);
+  CHECK(m.translation_errors_m[100] == Approx(0.05).margin(1e-9));
+
+  // The truth itself scores zero.
+  const auto zero = hallway::harness::relation_metric(truth, relations);
+  CHECK(zero.translation_mean_m == Approx(0.0).margin(1e-12));
+  CHECK(zero.rotation_mean_deg == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("relation metric: population std and wrapped rotation errors", "[metric]") {
+  // Scan 0 at the origin; scans 1 and 2 err from the relations by 1 m / 3 m and by -170 / +179
+  // degrees, wrapped to 170 and 179... the latter measured across ±180.
+  const std::vector<Pose2> poses{{0, 0, 0}, {1, 0, deg_to_rad(10.0)}, {3, 0, deg_to_rad(-179.0)}};
+  const std::vector<hallway::harness::Relation> relations{
+      {0, 1, {0, 0, deg_to_rad(180.0)}},  // 1 m; rotation 10 - 180 = -170 -> 170 deg
+      {0, 2, {0, 0, deg_to_rad(179.0)}},  // 3 m; rotation -179 - 179 = -358 -> 2 deg
+  };
+  const auto m = hallway::harness::relation_metric(poses, relations);
+  CHECK(m.count == 2);
+  CHECK(m.translation_mean_m == Approx(2.0));
+  CHECK(m.translation_std_m == Approx(1.0));  // population: sqrt(((1-2)^2 + (3-2)^2) / 2)
+  CHECK(m.translation_sq_mean_m2 == Approx(5.0));
+  CHECK(m.translation_sq_std_m2 == Approx(4.0));
+  CHECK(m.rotation_errors_deg[0] == Approx(170.0));
+  CHECK(m.rotation_errors_deg[1] == Approx(2.0));
+  CHECK(m.rotation_mean_deg == Approx(86.0));
+  CHECK(m.rotation_std_deg == Approx(84.0));
+  CHECK(m.rotation_sq_mean_deg2 == Approx((170.0 * 170.0 + 4.0) / 2));
+  CHECK_THROWS_AS(hallway::harness::relation_metric(poses, {{0, 3, {}}}), std::invalid_argument);
+  CHECK(hallway::harness::relation_metric(poses, {}).count == 0);
+}
+
+TEST_CASE("APE of a trajectory with a constant offset is that offset", "[metric]") {
+  std::vector<Pose2> truth, estimate;
+  for (int i = 0; i < 100; ++i) {
+    const Pose2 g{0.1 * i, std::sin(0.2 * i), wrap_angle(kPi - 0.01 + 0.0002 * i)};  // near ±180
+    truth.push_back(g);
+    estimate.push_back({g.x + 0.3, g.y - 0.4, wrap_angle(g.theta + deg_to_rad(2.0))});
+  }
+  const auto ape = hallway::harness::absolute_pose_error(estimate, truth);
+  CHECK(ape.count == 100);
+  CHECK(ape.rmse_translation_m == Approx(0.5).margin(1e-12));
+  CHECK(ape.rmse_rotation_deg == Approx(2.0).margin(1e-9));
+  CHECK(hallway::harness::absolute_pose_error(truth, truth).rmse_translation_m == 0.0);
+  CHECK_THROWS_AS(hallway::harness::absolute_pose_error(estimate, {}), std::invalid_argument);
 }

@@ -1,26 +1,21 @@
-// Tests of the real-log input layer: the CARMEN reader and writer, the dataset loader and the
-// trajectory metrics (relation metric of Kümmerle et al. 2009, APE of eqs 11-12).
-#include <algorithm>
+// CARMEN logs (harness/formats/carmen_log.h): the reader takes every field of FLASER, ODOM,
+// ROBOTLASER1 and RAWLASER lines with CARMEN's beam geometry, skips what is not a reading, refuses a
+// malformed line naming file, line and problem (or skips and counts it), and reads back exactly what
+// the writer wrote. The dataset folder is test_dataset.cpp, the injected faults test_log_faults.cpp.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "harness/eval/relation_metric.h"
+#include "carmen_lines.h"
 #include "harness/formats/carmen_log.h"
-#include "harness/formats/dataset.h"
 #include "localizer/pose2.h"
 #include "test_support.h"
 
 namespace {
 
-namespace fs = std::filesystem;
 using hallway::harness::CarmenLog;
 using hallway::harness::CarmenMessage;
 using hallway::harness::CarmenReaderConfig;
@@ -30,50 +25,10 @@ using hallway::localizer::deg_to_rad;
 using hallway::localizer::kPi;
 using hallway::localizer::LaserScan;
 using hallway::localizer::Pose2;
-
-// The message of the LogError that loading the dataset folder throws, or "no exception".
-std::string load_error_of(const std::string& folder) {
-  try {
-    hallway::harness::load_dataset(folder);
-  } catch (const LogError& e) {
-    return std::string(e.what());
-  }
-  return std::string("no exception");
-}
 using hallway::localizer::wrap_angle;
-
+using hallway::test::flaser_line;
 using hallway::test::pose_near;
 using hallway::test::TempDir;
-
-std::string join(const std::vector<std::string>& tokens) {
-  std::string s;
-  for (const std::string& t : tokens) s += (s.empty() ? "" : " ") + t;
-  return s;
-}
-
-std::string fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
-
-// A FLASER line with `n` ranges 0.50, 0.51, ... (the last `no_returns` of them = 50.00), the
-// estimate triple `est` and the odometry `odom`.
-std::string flaser_line(int n, const Pose2& est, const Pose2& odom, const std::string& stamp, int no_returns = 0) {
-  std::vector<std::string> t{"FLASER", std::to_string(n)};
-  for (int i = 0; i < n; ++i) t.push_back(i >= n - no_returns ? "50.00" : fixed(0.5 + 0.01 * i, 2));
-  for (const Pose2& p : {est, odom}) {
-    t.push_back(fixed(p.x, 6));
-    t.push_back(fixed(p.y, 6));
-    t.push_back(fixed(p.theta, 6));
-  }
-  t.push_back(stamp);
-  t.push_back("bag");
-  t.push_back("0");
-  return join(t);
-}
-
-const std::string kSourceDir = HALLWAY_SOURCE_DIR;
 
 }  // namespace
 
@@ -373,263 +328,6 @@ TEST_CASE("ROBOTLASER1 laser pose gives the mount, RAWLASER takes the latest ODO
   CHECK_THAT(log.scans[2].odom, pose_near(Pose2{1, 0, 0}, 0.0, 0.0));
 }
 
-TEST_CASE("relation metric returns a constant per-step error", "[metric]") {
-  // Truth: a wiggly path. Estimate: every relative step of the truth composed with a fixed
-  // error e. Relations between consecutive scans then each err by exactly e.
-  const Pose2 e{0.03, -0.04, deg_to_rad(0.5)};
-  std::vector<Pose2> truth{{1.0, 2.0, 0.3}}, estimate{{-4.0, 0.5, 2.0}};
-  std::vector<hallway::harness::Relation> relations;
-  for (std::size_t i = 1; i < 200; ++i) {
-    const Pose2 step{0.2 + 0.01 * double(i % 5), 0.02 * std::sin(0.1 * double(i)),
-                     deg_to_rad(5.0 * std::cos(0.05 * double(i)))};
-    truth.push_back(truth.back() * step);
-    estimate.push_back(estimate.back() * step * e);
-    relations.push_back({i - 1, i, hallway::localizer::between(truth[i - 1], truth[i])});
-  }
-  const auto m = hallway::harness::relation_metric(estimate, relations);
-  CHECK(m.count == 199);
-  CHECK(m.translation_mean_m == Approx(0.05).margin(1e-9));
-  CHECK(m.translation_std_m == Approx(0.0).margin(1e-9));
-  CHECK(m.translation_sq_mean_m2 == Approx(0.0025).margin(1e-9));
-  CHECK(m.translation_sq_std_m2 == Approx(0.0).margin(1e-9));
-  CHECK(m.rotation_mean_deg == Approx(0.5).margin(1e-9));
-  CHECK(m.rotation_std_deg == Approx(0.0).margin(1e-9));
-  CHECK(m.rotation_sq_mean_deg2 == Approx(0.25).margin(1e-9));
-  REQUIRE(m.translation_errors_m.size() == 199);
-  CHECK(m.translation_errors_m[100] == Approx(0.05).margin(1e-9));
-
-  // The truth itself scores zero.
-  const auto zero = hallway::harness::relation_metric(truth, relations);
-  CHECK(zero.translation_mean_m == Approx(0.0).margin(1e-12));
-  CHECK(zero.rotation_mean_deg == Approx(0.0).margin(1e-9));
-}
-
-TEST_CASE("relation metric: population std and wrapped rotation errors", "[metric]") {
-  // Scan 0 at the origin; scans 1 and 2 err from the relations by 1 m / 3 m and by -170 / +179
-  // degrees, wrapped to 170 and 179... the latter measured across ±180.
-  const std::vector<Pose2> poses{{0, 0, 0}, {1, 0, deg_to_rad(10.0)}, {3, 0, deg_to_rad(-179.0)}};
-  const std::vector<hallway::harness::Relation> relations{
-      {0, 1, {0, 0, deg_to_rad(180.0)}},  // 1 m; rotation 10 - 180 = -170 -> 170 deg
-      {0, 2, {0, 0, deg_to_rad(179.0)}},  // 3 m; rotation -179 - 179 = -358 -> 2 deg
-  };
-  const auto m = hallway::harness::relation_metric(poses, relations);
-  CHECK(m.count == 2);
-  CHECK(m.translation_mean_m == Approx(2.0));
-  CHECK(m.translation_std_m == Approx(1.0));  // population: sqrt(((1-2)^2 + (3-2)^2) / 2)
-  CHECK(m.translation_sq_mean_m2 == Approx(5.0));
-  CHECK(m.translation_sq_std_m2 == Approx(4.0));
-  CHECK(m.rotation_errors_deg[0] == Approx(170.0));
-  CHECK(m.rotation_errors_deg[1] == Approx(2.0));
-  CHECK(m.rotation_mean_deg == Approx(86.0));
-  CHECK(m.rotation_std_deg == Approx(84.0));
-  CHECK(m.rotation_sq_mean_deg2 == Approx((170.0 * 170.0 + 4.0) / 2));
-  CHECK_THROWS_AS(hallway::harness::relation_metric(poses, {{0, 3, {}}}), std::invalid_argument);
-  CHECK(hallway::harness::relation_metric(poses, {}).count == 0);
-}
-
-TEST_CASE("APE of a trajectory with a constant offset is that offset", "[metric]") {
-  std::vector<Pose2> truth, estimate;
-  for (int i = 0; i < 100; ++i) {
-    const Pose2 g{0.1 * i, std::sin(0.2 * i), wrap_angle(kPi - 0.01 + 0.0002 * i)};  // near ±180
-    truth.push_back(g);
-    estimate.push_back({g.x + 0.3, g.y - 0.4, wrap_angle(g.theta + deg_to_rad(2.0))});
-  }
-  const auto ape = hallway::harness::absolute_pose_error(estimate, truth);
-  CHECK(ape.count == 100);
-  CHECK(ape.rmse_translation_m == Approx(0.5).margin(1e-12));
-  CHECK(ape.rmse_rotation_deg == Approx(2.0).margin(1e-9));
-  CHECK(hallway::harness::absolute_pose_error(truth, truth).rmse_translation_m == 0.0);
-  CHECK_THROWS_AS(hallway::harness::absolute_pose_error(estimate, {}), std::invalid_argument);
-}
-
-TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]") {
-  TempDir dir("dataset_ok");
-  const std::string log = flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
-                          "ODOM 0 0 0 0 0 0 976052857.4 bag 0\n" + flaser_line(180, {}, {1, 0, 0}, "976052857.337536") +
-                          "\n" + flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n";
-  dir.write("toy.clf", log);
-  dir.write("toy.relations",
-            "976052857.337530 976052857.337536 1.0 0.0 0 0 0 0.1\n"
-            "976052858.000000 976052857.3375305 -2.0 0.0 0 0 0 0\n");  // 0.5 µs off: tolerance
-  dir.write("toy.keyframes.txt",
-            "# header 1\n# header 2\n"
-            "976052857.337536 1 5 6 0.5 5 6 0.5\n");
-  const auto d = hallway::harness::load_dataset(dir.path().string() + "/");
-  CHECK(d.name == dir.path().filename().string());  // the folder's name, the trailing "/" aside
-  CHECK(d.name.rfind("hallway_test_dataset_ok_", 0) == 0);
-  CHECK(d.log.scans.size() == 3);
-  REQUIRE(d.relations.size() == 2);
-  CHECK(d.relations[0].from_scan == 0);
-  CHECK(d.relations[0].to_scan == 1);
-  CHECK_THAT(d.relations[0].T_from_to, pose_near(Pose2{1.0, 0.0, 0.1}, 0.0, 0.0));
-  CHECK(d.relations[1].from_scan == 2);
-  CHECK(d.relations[1].to_scan == 0);
-  REQUIRE(d.keyframes.size() == 1);
-  CHECK(d.keyframes[0].scan_index == 1);
-  CHECK(d.keyframes[0].line == 3);
-  CHECK_THAT(d.keyframes[0].pose, pose_near(Pose2{5, 6, 0.5}, 0.0, 0.0));
-  const auto m =
-      hallway::harness::relation_metric({d.log.scans[0].odom, d.log.scans[1].odom, d.log.scans[2].odom}, d.relations);
-  CHECK(m.translation_errors_m[0] == Approx(0.0).margin(1e-12));
-  CHECK(m.rotation_errors_deg[0] == Approx(hallway::localizer::rad_to_deg(0.1)));
-
-  const auto message_of = [&]() { return load_error_of(dir.path().string()); };
-  // The close pair (6 µs apart) with a stamp between them: neither within 1 µs -> no match.
-  dir.write("toy.relations", "976052857.337530 976052857.337533 1 0 0 0 0 0\n");
-  CHECK(message_of() == dir.path().string() +
-                            "/toy.relations:1: timestamp2 976052857.337533 matches no "
-                            "scan of the log");
-  dir.write("toy.relations", "1 2 3\n");
-  CHECK(message_of() == dir.path().string() + "/toy.relations:1: expects 8 fields (t1 t2 x y z roll pitch yaw), got 3");
-  dir.write("toy.relations", "976052857.337530 976052857.337536 1.0 0.0 0 0 0 0.1\n");
-  dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 2 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() == dir.path().string() + "/toy.keyframes.txt:3: scan_index 2 but the stamp is that of scan 1");
-  dir.write("toy.keyframes.txt", "# h\n# h\n976052857.337536 x 5 6 0.5 5 6 0.5\n");
-  CHECK(message_of() == dir.path().string() + "/toy.keyframes.txt:3: field 2 is not a non-negative integer: 'x'");
-  dir.write("other.relations", "");
-  CHECK(message_of() == dir.path().string() + ": more than one *.relations file: other.relations toy.relations");
-  fs::remove(dir.path() / "other.relations");
-  fs::remove(dir.path() / "toy.clf");
-  CHECK(message_of() == dir.path().string() + ": no *.clf file");
-  CHECK_THROWS_WITH(hallway::harness::load_dataset(dir.path().string() + "/nope"),
-                    Catch::Contains("nope: no such dataset folder"));
-}
-
-TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
-  const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("aces"));
-  CHECK(d.name == "aces");
-  CHECK(d.log.scans.size() == 7374);
-  CHECK(d.log.odoms.size() == 7375);
-  CHECK(d.log.records.size() == 7374 + 7375);
-  CHECK(d.log.comment_lines == 2);
-  CHECK(d.log.ignored_lines == 0);
-  CHECK(d.log.no_return_m == Approx(50.0).margin(1e-5));
-  CHECK(d.log.no_return_readings == 11139);
-  CHECK(d.relations.size() == 1279);
-  REQUIRE(d.keyframes.size() == 440);
-  CHECK(d.keyframes.front().scan_index == 136);
-  CHECK(d.keyframes.back().scan_index == 7185);
-  const auto& first = d.log.scans.front();
-  CHECK(std::abs(first.ipc_stamp_s - 70.289900) < 1e-6);
-  CHECK(first.scan.ranges_m.size() == 180);
-  CHECK(first.scan.ranges_m[0] == Approx(46.56).margin(1e-5));
-  CHECK_THAT(first.odom, pose_near(Pose2{-0.000602, 0.012727, -1.570796}, 1e-9, 1e-9));
-  CHECK(std::abs(d.log.scans.back().ipc_stamp_s - 1435.809999) < 1e-6);
-  // The first keyframe's raw odometry (README: about (-0.14, -0.90, -2.05)).
-  CHECK_THAT(d.log.scans[136].odom, pose_near(Pose2{-0.14, -0.90, -2.05}, 0.01, 0.01));
-}
-
-TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
-  const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("intel"));
-  CHECK(d.name == "intel");
-  CHECK(d.log.scans.size() == 13631);
-  CHECK(d.log.odoms.size() == 26915);
-  CHECK(d.log.no_return_m == Approx(81.83).margin(1e-5));
-  CHECK(d.log.no_return_readings == 68313);
-  CHECK(d.relations.size() == 2984);
-  REQUIRE(d.keyframes.size() == 910);
-  // README's prose says scans 168 to 13581; the file's scan_index column (checked against the
-  // stamps by the loader) says 169 to 13583.
-  CHECK(d.keyframes.front().scan_index == 169);
-  CHECK(d.keyframes.back().scan_index == 13583);
-  // README's stamp span is the smallest to the largest stamp; the last line is not the latest.
-  double min_stamp = d.log.scans.front().ipc_stamp_s, max_stamp = min_stamp;
-  for (const auto& s : d.log.scans) {
-    min_stamp = std::min(min_stamp, s.ipc_stamp_s);
-    max_stamp = std::max(max_stamp, s.ipc_stamp_s);
-  }
-  CHECK(std::abs(d.log.scans.front().ipc_stamp_s - 976052857.337530) < 1e-6);
-  CHECK(min_stamp == d.log.scans.front().ipc_stamp_s);
-  CHECK(std::abs(max_stamp - 976055548.633890) < 1e-6);
-  CHECK(std::abs(d.log.scans.back().ipc_stamp_s - 976055548.624744) < 1e-6);
-  // README: 631 scans carry a stamp earlier than the scan before them (file order is kept).
-  int inversions = 0;
-  for (std::size_t i = 1; i < d.log.scans.size(); ++i) {
-    inversions += d.log.scans[i].ipc_stamp_s < d.log.scans[i - 1].ipc_stamp_s;
-  }
-  CHECK(inversions == 631);
-  CHECK(d.log.backward_stamps == 631);  // the reader's own count, reported by the replay
-  CHECK(d.log.repeated_stamps == 0);
-  int backwards = 0;
-  for (const auto& r : d.relations) backwards += r.from_stamp_s > r.to_stamp_s;
-  CHECK(backwards == 6);
-}
-
-// ---- Stamps written with fewer decimals (dataset.h) ----
-
-namespace {
-
-// `text` with the first `fields` fields of every data line rewritten with 5 decimals.
-std::string rounded_to_5_decimals(const std::string& text, int fields) {
-  std::istringstream in(text);
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') {
-      out += line + "\n";
-      continue;
-    }
-    std::istringstream tokens(line);
-    std::vector<std::string> t;
-    for (std::string s; tokens >> s;) t.push_back(s);
-    for (int i = 0; i < fields && i < int(t.size()); ++i) t[i] = fixed(std::stod(t[i]), 5);
-    out += join(t) + "\n";
-  }
-  return out;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-}  // namespace
-
-TEST_CASE("a stamp matches the only scan within half a unit of its last written digit", "[dataset]") {
-  TempDir dir("dataset_decimals");
-  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
-                           flaser_line(180, {}, {1, 0, 0}, "976052857.337536") + "\n" +
-                           flaser_line(180, {}, {2, 0, 0}, "976052858.000000") + "\n");
-  dir.write("toy.keyframes.txt", "# h\n# h\n976052858.0 2 5 6 0.5 5 6 0.5\n");  // 1 decimal, exact
-  const auto message_of = [&]() { return load_error_of(dir.path().string()); };
-  // 5 decimals: ±5 µs; .337536 is 4 µs away, .337530 10 µs.
-  dir.write("toy.relations", "976052857.33754 976052858.00000 1 0 0 0 0 0\n");
-  const auto d = hallway::harness::load_dataset(dir.path().string());
-  REQUIRE(d.relations.size() == 1);
-  CHECK(d.relations[0].from_scan == 1);
-  CHECK(d.relations[0].to_scan == 2);
-  // 4 decimals: ±50 µs holds both scans of the close pair: two matches, exit 2 naming the line.
-  dir.write("toy.relations", "976052857.3375 976052858.00000 1 0 0 0 0 0\n");
-  CHECK(message_of() == dir.path().string() +
-                            "/toy.relations:1: timestamp1 976052857.3375 matches 2 scans of the log within "
-                            "5e-05 s; write more decimals");
-  // 6 decimals: the stated 1 µs tolerance; 3 µs from either scan is none.
-  dir.write("toy.relations", "976052857.337533 976052858.00000 1 0 0 0 0 0\n");
-  CHECK_THAT(message_of(), Catch::Contains("timestamp1 976052857.337533 matches no scan of the log"));
-}
-
-TEST_CASE("ACES relations and keyframes rounded to 5 decimals resolve to the same scans", "[dataset][real]") {
-  const std::string aces = hallway::test::dataset_path("aces");
-  TempDir dir("dataset_aces_5_decimals");
-  fs::create_symlink(fs::absolute(aces + "/aces.clf"), dir.path() / "aces.clf");
-  const std::string relations = read_text(aces + "/aces.relations");
-  const std::string keyframes = read_text(aces + "/aces.keyframes.txt");
-  dir.write("aces.relations", rounded_to_5_decimals(relations, 2));
-  dir.write("aces.keyframes.txt", rounded_to_5_decimals(keyframes, 1));
-  REQUIRE(read_text(dir.path().string() + "/aces.relations") != relations);  // the copy did lose digits
-
-  const auto original = hallway::harness::load_dataset(aces);
-  const auto rounded = hallway::harness::load_dataset(dir.path().string());
-  REQUIRE(rounded.relations.size() == original.relations.size());
-  for (std::size_t i = 0; i < original.relations.size(); ++i) {
-    INFO("relation " << i);
-    CHECK(rounded.relations[i].from_scan == original.relations[i].from_scan);
-    CHECK(rounded.relations[i].to_scan == original.relations[i].to_scan);
-  }
-  REQUIRE(rounded.keyframes.size() == original.keyframes.size());
-  for (std::size_t i = 0; i < original.keyframes.size(); ++i)
-    CHECK(rounded.keyframes[i].scan_index == original.keyframes[i].scan_index);
-}
-
 TEST_CASE("nan and inf in a log line are malformed: exit 2 naming file and line, or skipped with --skip-bad-lines",
           "[carmen]") {
   TempDir dir("nonfinite");
@@ -650,41 +348,6 @@ TEST_CASE("nan and inf in a log line are malformed: exit 2 naming file and line,
     CHECK(log.scans.size() == 1);
     CHECK(log.skipped_lines == 1);
   }
-}
-
-TEST_CASE("a nan or inf pose in a keyframes file is exit 2 naming file, line and field", "[dataset]") {
-  TempDir dir("nonfinite_keyframes");
-  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.337530") + "\n" +
-                           flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n");
-  dir.write("toy.relations", "976052857.337530 976052858.000000 1 0 0 0 0 0\n");
-  for (const char* bad : {"nan", "inf"}) {
-    dir.write("toy.keyframes.txt", std::string("# h\n# h\n976052858.0 1 ") + bad + " 6 0.5 5 6 0.5\n");
-    const std::string message = load_error_of(dir.path().string());
-    INFO(message);
-    CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);
-    CHECK(message.find("not finite") != std::string::npos);
-  }
-}
-
-TEST_CASE("keyframes out of log order are refused naming the line, a log with no scan is named itself", "[dataset]") {
-  TempDir dir("keyframe_order");
-  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.000000") + "\n" +
-                           flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n" +
-                           flaser_line(180, {}, {2, 0, 0}, "976052859.000000") + "\n");
-  dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
-  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052859.0 2 2 0 0 2 0 0\n976052858.0 1 1 0 0 1 0 0\n");
-  std::string message = load_error_of(dir.path().string());
-  INFO(message);
-  CHECK(message.find("toy.keyframes.txt:3") != std::string::npos);
-  CHECK(message.find("does not increase") != std::string::npos);
-  // The same keyframe twice is refused the same way.
-  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052857.0 0 0 0 0 0 0 0\n");
-  CHECK(load_error_of(dir.path().string()).find("toy.keyframes.txt:2") != std::string::npos);
-  // A .clf of binary garbage is reported against the log, not against the relations.
-  dir.write("toy.clf", std::string("\x01\x02\xff\xfe garbage \x7f\n", 15));
-  message = load_error_of(dir.path().string());
-  CHECK(message.find("toy.clf") != std::string::npos);
-  CHECK(message.find("toy.relations") == std::string::npos);
 }
 
 TEST_CASE("0- and 1-beam FLASER lines, ROBOTLASER1 without readings and negative readings are malformed lines",
@@ -710,30 +373,6 @@ TEST_CASE("0- and 1-beam FLASER lines, ROBOTLASER1 without readings and negative
   const std::string robotlaser =
       "ROBOTLASER1 0 -1.5708 3.14159 0.0174533 50 0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 976052857.3 h 0\n";
   CHECK(message_of(robotlaser).find("num_readings 0") != std::string::npos);
-}
-
-TEST_CASE("a keyframe beyond ±10000 m and a log without a single return are refused by name", "[dataset]") {
-  TempDir dir("far_keyframe");
-  dir.write("toy.clf", flaser_line(180, {}, {0, 0, 0}, "976052857.000000") + "\n" +
-                           flaser_line(180, {}, {1, 0, 0}, "976052858.000000") + "\n");
-  dir.write("toy.relations", "976052857.000000 976052858.000000 1 0 0 0 0 0\n");
-  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1000000 0 0 1 0 0\n");
-  std::string message = load_error_of(dir.path().string());
-  INFO(message);
-  CHECK(message.find("toy.keyframes.txt:2") != std::string::npos);
-  CHECK(message.find("10000 m") != std::string::npos);
-  // Every reading 0: nothing to match.
-  auto zeros = [](const std::string& odom_x, const std::string& stamp) {
-    std::string line = "FLASER 180";
-    for (int i = 0; i < 180; ++i) line += " 0.00";
-    return line + " 0 0 0 " + odom_x + " 0 0 " + stamp + " bag 0";
-  };
-  const std::string zeros1 = zeros("0", "976052857.000000"), zeros2 = zeros("1", "976052858.000000");
-  dir.write("toy.clf", zeros1 + "\n" + zeros2 + "\n");
-  dir.write("toy.keyframes.txt", "976052857.0 0 0 0 0 0 0 0\n976052858.0 1 1 0 0 1 0 0\n");
-  message = load_error_of(dir.path().string());
-  CHECK(message.find("toy.clf") != std::string::npos);
-  CHECK(message.find("no reading in the file is a return") != std::string::npos);
 }
 
 TEST_CASE("scans stamped backward or repeated are counted, kept in file order (issue 12, item 7)", "[logs]") {
