@@ -56,7 +56,7 @@ hallway_test(test_localizer SLOW
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_fusion SLOW
-  SOURCES test_localizer_fusion.cpp
+  SOURCES test_localizer_fusion.cpp test_simulated_scenes.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_outputs
