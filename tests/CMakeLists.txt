@@ -72,7 +72,7 @@ hallway_test(test_global SLOW
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_replay
-  SOURCES test_replay.cpp
+  SOURCES test_replay.cpp test_replay_options.cpp
   LIBS hallway::harness)
 
 # The key table against the loaders, the committed reference and schemas, and the example files.
