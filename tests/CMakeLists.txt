@@ -77,7 +77,7 @@ hallway_test(test_replay
 
 # The key table against the loaders, the committed reference and schemas, and the example files.
 hallway_test(test_yaml_keys
-  SOURCES test_yaml_keys.cpp test_yaml_docs.cpp
+  SOURCES test_yaml_keys.cpp test_yaml_defaults.cpp test_yaml_docs.cpp
   LIBS hallway::harness)
 
 # docs/yaml-reference.md and docs/*.schema.json are what hallway_docs prints from the key table.
