@@ -45,7 +45,7 @@ hallway_test(test_sim SLOW
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness SLOW
-  SOURCES test_harness.cpp test_external.cpp test_eval.cpp
+  SOURCES test_harness.cpp test_scenario_input.cpp test_external.cpp test_eval.cpp
   LIBS hallway::harness)
 # The example external localizer that test_external.cpp runs end to end.
 target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")

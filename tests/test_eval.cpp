@@ -13,6 +13,7 @@
 #include "harness/eval/report_writer.h"
 #include "harness/eval/trajectory_error.h"
 #include "harness/formats/trajectory_io.h"
+#include "harness/run/run_record.h"
 #include "localizer/pose2.h"
 
 using namespace hallway;
@@ -234,4 +235,35 @@ TEST_CASE("APE of a trajectory with a constant offset is that offset", "[metric]
   CHECK(ape.rmse_rotation_deg == Approx(2.0).margin(1e-9));
   CHECK(hallway::harness::absolute_pose_error(truth, truth).rmse_translation_m == 0.0);
   CHECK_THROWS_AS(hallway::harness::absolute_pose_error(estimate, {}), std::invalid_argument);
+}
+
+TEST_CASE("eq 11-13: RMSE with wrapped angles and the error-sum ratio against the baseline", "[harness][metrics]") {
+  harness::RunRecord run;
+  using localizer::Pose2;
+  for (int i = 0; i < 4; ++i) {
+    run.stamps_s.push_back(i);
+    run.truth.push_back({double(i), 0.0, localizer::kPi - 0.01});
+  }
+  harness::VariantTrack a{"csm", {}, {}}, b{"better", {}, {}};
+  for (int i = 0; i < 4; ++i) {
+    harness::ScanRecord r;
+    r.estimate.pose = {double(i) + 0.3, 0.4, -localizer::kPi + 0.01};  // 0.5 m off, 0.02 rad across ±pi
+    r.ms = i + 1.0;
+    a.scans.push_back(r);
+    r.estimate.pose = {double(i) + 0.15, 0.2, localizer::kPi - 0.01};  // 0.25 m off, no rotation error
+    b.scans.push_back(r);
+  }
+  run.variants = {a, b};
+  const harness::SeedMetrics m = harness::score_run(run);
+  CHECK(m.variants.at("csm").rmse_translation_m == Approx(0.5));
+  CHECK(m.variants.at("csm").rmse_rotation_deg == Approx(localizer::rad_to_deg(0.02)));
+  CHECK(m.variants.at("csm").median_ms_per_scan == Approx(2.5));
+  CHECK(*m.variants.at("better").eq13_translation_percent == Approx(50.0));
+  CHECK(*m.variants.at("better").eq13_rotation_percent == Approx(0.0).margin(1e-9));
+  harness::Expectations e;
+  e.ratios.push_back({"better", "csm", 0.49, std::nullopt});
+  const auto checks = harness::check_expectations(e, harness::mean_over_seeds({m}, {"csm", "better"}));
+  REQUIRE(checks.size() == 1);
+  CHECK_FALSE(checks[0].passed);
+  CHECK(checks[0].value == Approx(0.5));
 }

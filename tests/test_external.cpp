@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "cli_support.h"
+#include "short_scenario.h"
 #include "test_support.h"
 
 namespace hallway {
@@ -17,13 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string short_run(const test::TempDir& dir) {
-  const std::string path = dir.file("short.yaml");
-  test::write_file(path, "world: " + test::source_path("worlds/office_loop.yaml") +
-                             "\nstart: [2.0, 2.0, 0.0]\nroute:\n  speed_mps: 0.5\n  waypoints: [[8.0, 2.0], [8.0, "
-                             "2.5]]\nvariants: [odometry, csm]\nseeds: 2\n");
-  return path;
-}
+// The short scenario (short_scenario.h) with two seeds.
+std::string short_run(const test::TempDir& dir) { return test::short_scenario(dir, "short", "seeds: 2\n"); }
 
 // variants.<name>.rmse_translation_m of a metrics.json (-1 when absent).
 double rmse_of(const std::string& metrics, const std::string& name) {

@@ -1,26 +1,22 @@
-// The glue: scenario loading and its errors, the run loop's outputs, metrics (eqs 11-13),
-// determinism of whole runs, and the command line's exit codes.
+// The glue: the run loop's outputs, determinism of whole runs (same seed, two processes, any number
+// of jobs), sensors.clf as CARMEN readers read it, JSON, sweeps and shards, and the command line's
+// exit codes. A scenario file's errors are test_scenario_input.cpp, eqs 11-13 test_eval.cpp.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <sstream>
 
 #include "cli_support.h"
-#include "config/config_error.h"
 #include "harness/app/cli.h"
 #include "harness/bench/pipeline_bench.h"
-#include "harness/eval/metrics.h"
 #include "harness/formats/carmen_log.h"
 #include "harness/formats/json.h"
 #include "harness/formats/trajectory_io.h"
-#include "harness/simulate/scenario.h"
+#include "short_scenario.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -29,120 +25,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using test::cli;
-
-// A short scenario in the office loop, written into dir; extra lines are appended.
-std::string short_scenario(const test::TempDir& dir, const std::string& name, const std::string& extra = "",
-                           const std::string& route = "  speed_mps: 0.5\n  waypoints: [[8.0, 2.0], [8.0, 2.5]]\n") {
-  const std::string world = test::source_path("worlds/office_loop.yaml");
-  const std::string text =
-      "world: " + world + "\nstart: [2.0, 2.0, 0.0]\nroute:\n" + route + "variants: [odometry, csm]\n" + extra;
-  const std::string path = dir.file(name + ".yaml");
-  test::write_file(path, text);
-  return path;
-}
-
-std::string load_error(const std::string& path) {
-  try {
-    harness::load_scenario(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::short_scenario;
 
 }  // namespace
-
-TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, line and key, and nothing written",
-          "[harness][loader]") {
-  test::TempDir dir("loader");
-  struct Case {
-    std::string name, extra, route, expect_in_message;
-  };
-  const std::string ok_route = "  speed_mps: 0.5\n  waypoints: [[8.0, 2.0]]\n";
-  const std::vector<Case> cases{
-      {"unknown_key", "no_such_key_here: 1\n", ok_route, "no_such_key_here"},
-      {"malformed", "localizer: {csm: [1, 2\n", ok_route, "YAML syntax error"},
-      {"wrong_type", "seeds: many\n", ok_route, "seeds"},
-      {"negative_resolution", "localizer:\n  map_resolution_m: -0.05\n", ok_route, "map_resolution_m"},
-      // A search that would be hours per scan (issue 12, item 9): 2.9e10 poses at 5 mm.
-      {"search_too_wide",
-       "localizer:\n  map_resolution_m: 0.005\n  csm: {linear_window_m: 5, angular_window_deg: 180}\n", ok_route,
-       "poses per scan"},
-      {"lost_search_too_wide", "localizer:\n  map_resolution_m: 0.01\n", ok_route, "gate.lost_linear_window_m"},
-      {"zero_beams", "lidar:\n  fov_deg: 0\n", ok_route, "fov_deg"},
-      {"bad_rate", "lidar:\n  rate_hz: 30\n", ok_route, "rate_hz"},
-      {"speed_above_limit", "", "  speed_mps: 1.5\n  waypoints: [[8.0, 2.0]]\n", "speed_mps"},
-      {"unknown_variant", "expect:\n  ratios:\n    - {variant: magic, over: csm, max_translation: 1}\n", ok_route,
-       "magic"},
-      {"nested_unknown_key", "localizer:\n  csm:\n    linear_windw_m: 0.3\n", ok_route, "linear_windw_m"},
-  };
-  for (const auto& c : cases) {
-    INFO(c.name);
-    const std::string path = short_scenario(dir, c.name, c.extra, c.route);
-    const std::string message = load_error(path);
-    CHECK_THAT(message, Catch::Contains(c.expect_in_message));
-    CHECK_THAT(message, Catch::Contains(path));
-    CHECK(std::regex_search(message, std::regex("\\.yaml:[0-9]+:")));
-    const fs::path out = dir.path() / ("out_" + c.name);
-    const auto [code, err] = cli({"run", path, "--out", out.string(), "--no-figures"});
-    CHECK(code == 2);
-    CHECK_THAT(err, Catch::Contains(c.expect_in_message));
-    CHECK((!fs::exists(out) || fs::is_empty(out)));
-  }
-  SECTION("a missing world file is named") {
-    const std::string path = dir.file("missing_world.yaml");
-    test::write_file(path, "world: nowhere.yaml\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
-    CHECK_THAT(load_error(path), Catch::Contains("nowhere.yaml") && Catch::Contains("cannot open"));
-  }
-  SECTION("a bad world key is named with the world's file and line") {
-    const std::string world = dir.file("bad_world.yaml");
-    test::write_file(world, "walls:\n  - {from: [0, 0], to: [1, 0], thickness: -0.2}\n");
-    const std::string path = dir.file("uses_bad_world.yaml");
-    test::write_file(path, "world: bad_world.yaml\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
-    const std::string message = load_error(path);
-    CHECK_THAT(message, Catch::Contains("bad_world.yaml:2:") && Catch::Contains("thickness"));
-  }
-  SECTION("command-line errors exit 2") {
-    CHECK(cli({"run"}).first == 2);
-    CHECK(cli({"run", dir.file("nope.yaml")}).first == 2);
-    CHECK(cli({"run", short_scenario(dir, "fine"), "--seeds", "zero"}).first == 2);
-    CHECK(cli({"run", short_scenario(dir, "fine"), "--variants", "csm,warp"}).first == 2);
-    CHECK(cli({"frobnicate"}).first == 2);
-    CHECK(cli({"--help"}).first == 0);
-    CHECK(cli({"--version"}).first == 0);
-  }
-}
-
-TEST_CASE("eq 11-13: RMSE with wrapped angles and the error-sum ratio against the baseline", "[harness][metrics]") {
-  harness::RunRecord run;
-  using localizer::Pose2;
-  for (int i = 0; i < 4; ++i) {
-    run.stamps_s.push_back(i);
-    run.truth.push_back({double(i), 0.0, localizer::kPi - 0.01});
-  }
-  harness::VariantTrack a{"csm", {}, {}}, b{"better", {}, {}};
-  for (int i = 0; i < 4; ++i) {
-    harness::ScanRecord r;
-    r.estimate.pose = {double(i) + 0.3, 0.4, -localizer::kPi + 0.01};  // 0.5 m off, 0.02 rad across ±pi
-    r.ms = i + 1.0;
-    a.scans.push_back(r);
-    r.estimate.pose = {double(i) + 0.15, 0.2, localizer::kPi - 0.01};  // 0.25 m off, no rotation error
-    b.scans.push_back(r);
-  }
-  run.variants = {a, b};
-  const harness::SeedMetrics m = harness::score_run(run);
-  CHECK(m.variants.at("csm").rmse_translation_m == Approx(0.5));
-  CHECK(m.variants.at("csm").rmse_rotation_deg == Approx(localizer::rad_to_deg(0.02)));
-  CHECK(m.variants.at("csm").median_ms_per_scan == Approx(2.5));
-  CHECK(*m.variants.at("better").eq13_translation_percent == Approx(50.0));
-  CHECK(*m.variants.at("better").eq13_rotation_percent == Approx(0.0).margin(1e-9));
-  harness::Expectations e;
-  e.ratios.push_back({"better", "csm", 0.49, std::nullopt});
-  const auto checks = harness::check_expectations(e, harness::mean_over_seeds({m}, {"csm", "better"}));
-  REQUIRE(checks.size() == 1);
-  CHECK_FALSE(checks[0].passed);
-  CHECK(checks[0].value == Approx(0.5));
-}
 
 TEST_CASE("a run writes the design's files, same seed gives byte-identical outputs, another seed differs",
           "[harness][determinism]") {
@@ -424,79 +309,6 @@ TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard set
   REQUIRE(cli({"merge", dir.file("only.json"), "--out", dir.file("only_merged.json")}).first == 0);
   CHECK(test::read_file(dir.file("only_merged.json")) == test::read_file(dir.file("whole.json")));
   CHECK(cli(with({"--shard", "1/2"})).first == 2);  // a shard without --out would be lost
-}
-
-TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 12, item 2)", "[harness][loader]") {
-  test::TempDir dir("seed_overflow");
-  const auto sc = harness::load_scenario(short_scenario(dir, "seeds", "seed: 2147483647\nseeds: 3\n"));
-  REQUIRE(sc.seeds.size() == 3);
-  CHECK(sc.seeds[0] == 2147483647ull);
-  CHECK(sc.seeds[2] == 2147483649ull);
-}
-
-TEST_CASE("a world that is a folder, a key that is a list and an oversized file name the file (issue 12, item 5)",
-          "[harness][loader]") {
-  test::TempDir dir("yaml_edges");
-  const std::string folder_world = dir.file("worlds_folder");
-  std::filesystem::create_directories(folder_world);
-  const std::string a = dir.file("a.yaml");
-  test::write_file(a, "world: " + folder_world + "\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
-  CHECK(load_error(a).find("is a folder") != std::string::npos);
-  const std::string b = short_scenario(dir, "b", "[x, y]: 1\n");
-  const std::string eb = load_error(b);
-  INFO(eb);
-  CHECK(eb.find(b + ":") != std::string::npos);
-  CHECK(eb.find("plain name") != std::string::npos);
-  const std::string c = short_scenario(dir, "c", "# " + std::string(17u << 20, 'x') + "\n");
-  const std::string ec = load_error(c);
-  CHECK(ec.find(c) != std::string::npos);
-  CHECK(ec.find("at most") != std::string::npos);
-}
-
-TEST_CASE("a start inside a wall or outside the world, and a waypoint far outside, are exit 2 (issue 12, item 7)",
-          "[harness][loader]") {
-  test::TempDir dir("route_in_world");
-  const std::string world = test::source_path("worlds/office_loop.yaml");
-  auto scenario = [&](const std::string& name, const std::string& start, const std::string& waypoint) {
-    const std::string path = dir.file(name + ".yaml");
-    test::write_file(path, "world: " + world + "\nstart: " + start + "\nroute:\n  waypoints: [" + waypoint + "]\n");
-    return path;
-  };
-  const std::string in_wall = scenario("in_wall", "[10.0, 0.9, 0]", "[12.0, 2.0]");
-  CHECK(load_error(in_wall).find("inside an obstacle") != std::string::npos);
-  CHECK(load_error(in_wall).find("'start'") != std::string::npos);
-  CHECK(load_error(scenario("outside", "[-50.0, 2.0, 0]", "[12.0, 2.0]")).find("outside the world") !=
-        std::string::npos);
-  const std::string far = load_error(scenario("far", "[2.0, 2.0, 0]", "[1e300, 2.0]"));
-  CHECK(far.find("waypoint 1 is outside the world") != std::string::npos);
-  CHECK(load_error(scenario("fine", "[2.0, 2.0, 0]", "[12.0, 2.0]")).empty());
-}
-
-TEST_CASE("a world whose map would pass 10^8 cells is refused naming the world key", "[scenario][robust]") {
-  test::TempDir dir("huge_world");
-  test::write_file(dir.file("w.yaml"), "name: big\nwalls:\n  - {from: [-10000, -10000], to: [10000, 10000]}\n");
-  test::write_file(dir.file("s.yaml"), "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n");
-  const std::string message = load_error(dir.file("s.yaml"));
-  INFO(message);
-  CHECK(message.find("s.yaml:1") != std::string::npos);
-  CHECK(message.find("'world'") != std::string::npos);
-  CHECK(message.find("100,000,000") != std::string::npos);
-  // The same world at 1 m per cell is 20002 x 20002 cells: too many still; a 2 km world at 1 m is not.
-  test::write_file(dir.file("w.yaml"), "name: big\nwalls:\n  - {from: [-1000, -1000], to: [1000, 1000]}\n");
-  test::write_file(dir.file("s.yaml"),
-                   "world: w.yaml\nstart: [0.5, -0.5, 0]\nroute: {waypoints: [[1, -1]]}\n"
-                   "localizer: {map_resolution_m: 1.0}\n");
-  CHECK(load_error(dir.file("s.yaml")).empty());
-}
-
-TEST_CASE("YAML nested a thousand levels deep is refused with a message that says so", "[scenario][robust]") {
-  test::TempDir dir("deep_yaml");
-  test::write_file(dir.file("s.yaml"), "a: " + std::string(1200, '[') + std::string(1200, ']') + "\n");
-  const std::string message = load_error(dir.file("s.yaml"));
-  INFO(message);
-  CHECK(message.find("s.yaml:1") != std::string::npos);
-  CHECK(message.find("nested too deep") != std::string::npos);
-  CHECK(message.find("bad file") == std::string::npos);
 }
 
 TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
