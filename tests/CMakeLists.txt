@@ -41,7 +41,7 @@ hallway_test(test_logs
   LIBS hallway::harness)
 
 hallway_test(test_sim SLOW
-  SOURCES test_sim.cpp
+  SOURCES test_sim.cpp test_sim_input.cpp
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness SLOW
