@@ -5,7 +5,9 @@ Libraries, each including only itself and those listed for it:
     localizer <- mapping, config <- sim <- harness;  render stands alone (plain data in).
 harness/'s rooms, each including only itself and the rooms before it:
     formats, run, eval, figures, simulate, replay, bench, app.
-Prints each offending include as FILE:LINE and exits 1; prints nothing and exits 0 when clean.
+And no tracked .cpp or .h, tests and tools included, is over MAX_LINES lines (functions are held
+to 60 by clang-tidy's readability-function-size, see .clang-tidy).
+Prints each finding as FILE:LINE and exits 1; prints nothing and exits 0 when clean.
 """
 import pathlib
 import re
@@ -21,6 +23,7 @@ LIBRARIES = {
     "harness": {"harness", "sim", "config", "mapping", "localizer", "render"},
 }
 ROOMS = ["formats", "run", "eval", "figures", "simulate", "replay", "bench", "app"]
+MAX_LINES = 400
 INCLUDE = re.compile(r'#include "([a-z_]+)/(?:([a-z_]+)/)?')
 
 
@@ -29,10 +32,12 @@ def findings(root):
                            check=True).stdout.split()
     for name in files:
         parts = pathlib.PurePosixPath(name).parts
+        text = (root / name).read_text(encoding="utf-8").splitlines()
+        if len(text) > MAX_LINES:
+            yield f"{name}:{MAX_LINES + 1}: {len(text)} lines, more than {MAX_LINES}: split it by topic"
         if parts[0] not in LIBRARIES:
             continue  # tools/, tests/, fuzz/ may use any library
         room = parts[1] if parts[0] == "harness" and len(parts) > 2 else None
-        text = (root / name).read_text(encoding="utf-8").splitlines()
         for number, line in enumerate(text, 1):
             m = INCLUDE.match(line)
             if not m:

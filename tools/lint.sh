@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The source lint (CI runs it first): clang-format over every tracked .cpp and .h (no difference
-# allowed), the layout's one-way dependencies (tools/check_layout.py), then the clang-tidy checks
-# of .clang-tidy (a declaration and its definition name their parameters alike; no function over
-# 60 lines) over every source of the project, any finding an error.
+# allowed), the layout's one-way dependencies and the 400-line file limit (tools/check_layout.py),
+# then the clang-tidy checks of .clang-tidy (a declaration and its definition name their parameters
+# alike; no function over 60 lines) over every source of the project, any finding an error.
 #   tools/lint.sh
 # clang-tidy reads the compile commands of a unity build (8 files per translation unit, configured
 # here in $HALLWAY_TIDY_DIR, default build-tidy, never built): each unit parses Eigen, Catch2,
@@ -17,7 +17,7 @@ tidy_dir=${HALLWAY_TIDY_DIR:-build-tidy}
 echo "lint: clang-format"
 git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run -Werror
 
-echo "lint: layout (dependencies point one way)"
+echo "lint: layout (dependencies point one way, no file over 400 lines)"
 python3 tools/check_layout.py
 
 echo "lint: clang-tidy (compile commands in $tidy_dir)"
