@@ -170,9 +170,17 @@ TEST_CASE("a single file is written whole or not at all: a write cut short keeps
   for (const auto& e : fs::directory_iterator(out.path())) names.push_back(e.path().filename().string());
   CHECK(names == std::vector<std::string>{"sweep.json"});
 
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write);  // 0600: kept by the rename
   harness::write_text_file(file, "new\n");
   CHECK(test::read_file(file.string()) == "new\n");
+  CHECK((fs::status(file).permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write));
   CHECK_THROWS_WITH(harness::write_text_file(out.path(), "x"), Catch::Contains("it is a folder"));
+  if (::geteuid() != 0) {  // root may write any file: the refusal is only seen by other users
+    fs::permissions(file, fs::perms::owner_read);
+    CHECK_THROWS_WITH(harness::write_text_file(file, "newer\n"), Catch::Contains(file.string()));
+    CHECK(test::read_file(file.string()) == "new\n");
+    fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write);
+  }
 }
 
 TEST_CASE("a single file's partial copy of a dead process goes with the next write, a live one's stays, links stay",

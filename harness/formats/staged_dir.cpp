@@ -166,6 +166,9 @@ void write_text_file(const fs::path& path, const std::string& text) {
     write_into(target, text, path);
     return;
   }
+  // A file that may not be written is not replaced either (the rename alone would allow it).
+  if (fs::exists(status) && ::access(target.c_str(), W_OK) != 0)
+    throw IoError("cannot write " + path.string() + ": " + std::strerror(errno));
   static std::atomic<unsigned> counter{0};
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   remove_stale(parent, target.filename().string(), kPartialInfix);
@@ -181,6 +184,7 @@ void write_text_file(const fs::path& path, const std::string& text) {
   track(true);
   try {
     write_into(partial, text, path);
+    if (fs::exists(status)) fs::permissions(partial, status.permissions());  // a replaced file keeps its mode
     fs::rename(partial, target);
   } catch (const fs::filesystem_error& e) {
     fs::remove(partial, ec);

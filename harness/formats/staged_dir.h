@@ -57,8 +57,9 @@ void install_interrupt_cleanup();
 // Writes text to a file whole or not at all: into .NAME.partial-PID-K beside it, then renamed over
 // it, so a failed or interrupted write leaves the old file (or none) and no partial one (SIGINT and
 // SIGTERM remove it as they do staging folders; one left by a killed process goes with the next
-// write of that name). A symbolic link stays and its target is replaced; a device or FIFO
-// (/dev/stdout) is written in place. Throws IoError naming the path when it cannot.
+// write of that name). A replaced file keeps its mode, and one we may not write is refused as it
+// was before; a symbolic link stays and its target is replaced; a device or FIFO (/dev/stdout) is
+// written in place. Throws IoError naming the path when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 // A new folder of this process under the system's temp folder (prefix-XXXXXX, mkdtemp), removed
