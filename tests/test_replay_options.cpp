@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <variant>
@@ -53,14 +52,7 @@ std::string config_error(const std::vector<std::string>& sets) {
 // its unknown-key message.
 std::vector<std::string> allowed_keys(const std::string& section) {
   const std::string probe = "localizer." + (section.empty() ? "" : section + ".") + "no_such_key=1";
-  const std::string message = config_error({probe});
-  const std::string marker = "allowed here: ";
-  const std::size_t at = message.find(marker);
-  if (at == std::string::npos) return {};
-  std::vector<std::string> keys;
-  std::stringstream s(message.substr(at + marker.size()));
-  for (std::string k; std::getline(s, k, ',');) keys.push_back(k.substr(k.find_first_not_of(' ')));
-  return keys;
+  return test::allowed_here(config_error({probe}));
 }
 
 }  // namespace

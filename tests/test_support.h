@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "localizer/pose2.h"
 #include "temp_dir.h"
@@ -63,6 +64,17 @@ inline std::string source_path(const std::string& relative) { return std::string
 // A file of the shared CARMEN logs: CMake's HALLWAY_DATASETS_DIR (default ../shared/datasets).
 inline std::string dataset_path(const std::string& relative) {
   return std::string(HALLWAY_DATASETS_DIR) + "/" + relative;
+}
+
+// The names after "allowed here: " in an unknown-key message (config/yaml_reader.h), in order.
+inline std::vector<std::string> allowed_here(const std::string& message) {
+  const std::string marker = "allowed here: ";
+  const std::size_t at = message.find(marker);
+  if (at == std::string::npos) return {};
+  std::vector<std::string> names;
+  std::stringstream s(message.substr(at + marker.size()));
+  for (std::string k; std::getline(s, k, ',');) names.push_back(k.substr(k.find_first_not_of(' ')));
+  return names;
 }
 
 }  // namespace hallway::test

@@ -205,23 +205,12 @@ void check_key(const Loader& l, const Place& p, const KeySpec& k) {
   }
 }
 
-// The names after "allowed here: " in the message.
-std::vector<std::string> allowed_list(const std::string& message) {
-  const std::string marker = "allowed here: ";
-  const std::size_t at = message.find(marker);
-  if (at == std::string::npos) return {};
-  std::vector<std::string> out;
-  std::stringstream s(message.substr(at + marker.size()));
-  for (std::string k; std::getline(s, k, ',');) out.push_back(k.substr(k.find_first_not_of(' ')));
-  return out;
-}
-
 void check_allowed(const Loader& l, const Place& p) {
   const std::string error = try_value(l, p, "no_such_key", "1");
   INFO(l.name << " block " << p.block->id << ": " << error);
   CHECK(error.find("key '" + test::key_path(p.steps, "no_such_key") + "': unknown key; allowed here: ") !=
         std::string::npos);
-  CHECK(allowed_list(error) == p.block->names());
+  CHECK(test::allowed_here(error) == p.block->names());
 }
 
 struct Case {

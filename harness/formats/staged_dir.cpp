@@ -150,6 +150,28 @@ void write_into(const fs::path& file, const std::string& text, const fs::path& p
   if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
 }
 
+// The .NAME.partial-PID-K file a write goes through: listed for the interrupt cleanup while it
+// exists, and removed at the end of the write unless it was renamed into place.
+class PartialFile {
+ public:
+  explicit PartialFile(fs::path path) : path_(std::move(path)) {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    registry().insert(path_);
+  }
+  ~PartialFile() {
+    std::error_code ec;
+    fs::remove(path_, ec);  // nothing there once renamed
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    registry().erase(path_);
+  }
+  PartialFile(const PartialFile&) = delete;
+  PartialFile& operator=(const PartialFile&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
 }  // namespace
 
 void write_text_file(const fs::path& path, const std::string& text) {
@@ -172,30 +194,15 @@ void write_text_file(const fs::path& path, const std::string& text) {
   static std::atomic<unsigned> counter{0};
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   remove_stale(parent, target.filename().string(), kPartialInfix);
-  const fs::path partial = parent / ("." + target.filename().string() + kPartialInfix + std::to_string(::getpid()) +
-                                     "-" + std::to_string(counter++));
-  const auto track = [&partial](bool on) {  // so that an interrupt removes the partial file
-    std::lock_guard<std::mutex> lock(registry_mutex());
-    if (on)
-      registry().insert(partial);
-    else
-      registry().erase(partial);
-  };
-  track(true);
+  const PartialFile partial(parent / ("." + target.filename().string() + kPartialInfix + std::to_string(::getpid()) +
+                                      "-" + std::to_string(counter++)));
+  write_into(partial.path(), text, path);
   try {
-    write_into(partial, text, path);
-    if (fs::exists(status)) fs::permissions(partial, status.permissions());  // a replaced file keeps its mode
-    fs::rename(partial, target);
+    if (fs::exists(status)) fs::permissions(partial.path(), status.permissions());  // a replaced file keeps its mode
+    fs::rename(partial.path(), target);
   } catch (const fs::filesystem_error& e) {
-    fs::remove(partial, ec);
-    track(false);
     throw IoError("cannot write " + path.string() + ": " + e.code().message());
-  } catch (const IoError&) {
-    fs::remove(partial, ec);
-    track(false);
-    throw;
   }
-  track(false);
 }
 
 ScratchDir::ScratchDir(const std::string& prefix) {
