@@ -126,6 +126,7 @@ std::optional<PriorInformation> set_prior(CorrelativeScanMatcher::Search& s, con
   s.qyy = c * res * res * info.xy(1, 1);
   s.qmin = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
   s.qk = c * s.step * s.step * info.theta;
+  if (config.prior_cap_sigma > 0.0) s.cap = c * config.prior_cap_sigma * config.prior_cap_sigma;
   return info;
 }
 
@@ -140,6 +141,7 @@ void refine_lattice_pose(const LikelihoodField& field, const CsmConfig& config,
     const double w = config.prior_weight / config.score_to_log_likelihood;
     problem.prior_information.topLeftCorner<2, 2>() = w * prior->xy;
     problem.prior_information(2, 2) = w * prior->theta;
+    if (config.prior_cap_sigma > 0.0) problem.prior_cap = w * config.prior_cap_sigma * config.prior_cap_sigma;
   }
   problem.half_cell_m = 0.5 * field.resolution_m;
   problem.half_step_rad = 0.5 * step_rad;

@@ -33,6 +33,13 @@
 // the rotations), floored; a pose's exact penalty is rounded. Bound ≤ exact, so pruning stays exact
 // and the exhaustive oracle, which scores the same objective, gives the same answer. prior_weight
 // 0, or no prior covariance, gives eq 4.
+// A prior that yields (prior_cap_sigma > 0): the Gaussian's penalty is capped at the penalty of a
+// pose prior_cap_sigma σ (Mahalanobis) from the prediction, the max-mixture of the Gaussian and a
+// uniform over the window. Within the cap it is eq 2's Gaussian; beyond it every pose costs the
+// same, so a peak the scan prefers by more than the cap wins wherever the odometry put the
+// prediction (odometry that lies), while among peaks of equal score (a bare corridor) the nearest
+// to the prediction still wins. The cap is applied to both the exact penalty and the block bound,
+// so the bound stays an upper bound of the new objective and the search stays exact.
 //
 // Sub-cell poses (pose_refinement.h): the lattice winner is refined continuously on the
 // interpolated field within its cell and rotation step; the result carries both poses.
@@ -77,6 +84,9 @@ struct CsmConfig {
   int covariance_points = 96;             // endpoints (evenly spaced) scored for the covariance
   // Eq 2: weight of the motion prior's log-density against β · score; 0 gives eq 4 (likelihood only).
   double prior_weight = 1.0;
+  // The robust prior: the penalty is capped at that of a pose this many σ from the prediction
+  // (Mahalanobis over x, y, θ); 0: the Gaussian, uncapped.
+  double prior_cap_sigma = 3.0;
   bool refine = true;  // sub-cell refinement of the lattice winner (pose_refinement.h)
 };
 

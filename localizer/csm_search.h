@@ -44,21 +44,25 @@ struct CorrelativeScanMatcher::Search {
   std::vector<int> group_lo, group_hi;
   // Eq 2's prior in the units of a table sum, offsets in cells and rotation steps:
   // penalty(k, i, j) = qxx i² + 2 qxy i j + qyy j² + qk k²; qmin = λ_min of the x-y part.
+  // The robust prior (CsmConfig::prior_cap_sigma): every penalty is capped at `cap`, the penalty
+  // of a pose cap_sigma prior σ (Mahalanobis) from the prediction; 1e15 is no cap.
   bool has_prior = false;
-  double qxx = 0.0, qxy = 0.0, qyy = 0.0, qk = 0.0, qmin = 0.0;
+  double qxx = 0.0, qxy = 0.0, qyy = 0.0, qk = 0.0, qmin = 0.0, cap = 1e15;
 
   std::int64_t penalty(int k, int i, int j) const {
     if (!has_prior) return 0;
     const double v = qxx * i * i + 2.0 * qxy * i * j + qyy * j * j + qk * double(k) * k;
-    return std::llround(std::min(std::max(v, 0.0), 1e15));
+    return std::llround(std::min({std::max(v, 0.0), cap, 1e15}));
   }
   // A lower bound of penalty over rotations [k0, k1] and offsets [i0, i1] x [j0, j1]: λ_min times
-  // the squared distance from the prediction (offset 0) to the block's nearest offset, floored.
+  // the squared distance from the prediction (offset 0) to the block's nearest offset, capped as
+  // penalty is and floored. min(·, cap) is monotone, so the capped bound stays below every capped
+  // penalty of the block and the branch and bound stays exact.
   std::int64_t penalty_bound(int k0, int k1, int i0, int i1, int j0, int j1) const {
     if (!has_prior) return 0;
     auto d = [](int a, int b) { return double(a > 0 ? a : (b < 0 ? -b : 0)); };
     const double di = d(i0, i1), dj = d(j0, j1), dk = d(k0, k1);
-    const double v = std::min(qmin * (di * di + dj * dj) + qk * dk * dk, 1e15);
+    const double v = std::min({qmin * (di * di + dj * dj) + qk * dk * dk, cap, 1e15});
     return std::max<std::int64_t>(0, std::int64_t(std::floor(v * (1.0 - 1e-9) - 1e-6)));
   }
 

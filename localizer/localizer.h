@@ -19,9 +19,11 @@ struct Estimate {
   double env_measure = 0.0;     // ℑ of eq 7 where the variant computes it, else 0
   double env_distance_m = 0.0;  // D of eq 9 where the variant computes it, else 0
   double score = 0.0;           // the matcher's score, where there is one
-  // Tracking health (tracking.h): tracking, rejected (the match failed the gate and the pose is
-  // the prediction) or lost (searching a wide window); dead reckoning is always tracking.
+  // Tracking health (tracking.h): tracking, odometry_suspect (tracking with the odometry
+  // distrusted), rejected (the match failed the gate and the pose is the prediction) or lost
+  // (searching a wide window); dead reckoning is always tracking.
   TrackState state = TrackState::kTracking;
+  bool odometry_suspect = false;  // the variant's odometry check distrusts the odometry (tracking.h)
   bool relocalized = false;  // this scan re-initialised the variant from a whole-map fix (tracking.h)
 };
 

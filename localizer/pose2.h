@@ -49,4 +49,9 @@ inline Pose2 operator*(const Pose2& a, const Pose2& b) {
 // The relative motion from a to b: a⁻¹ ⊕ b.
 inline Pose2 between(const Pose2& a, const Pose2& b) { return a.inverse() * b; }
 
+// a and b within max_m of each other in translation and max_rad in heading (wrapped).
+inline bool within(const Pose2& a, const Pose2& b, double max_m, double max_rad) {
+  return std::hypot(a.x - b.x, a.y - b.y) <= max_m && std::abs(wrap_angle(a.theta - b.theta)) <= max_rad;
+}
+
 }  // namespace hallway::localizer

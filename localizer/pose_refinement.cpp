@@ -33,7 +33,7 @@ double objective(const LikelihoodField& field, const std::vector<Eigen::Vector2d
   double sum = 0.0;
   for (const auto& q : points) sum += interpolated_likelihood(field, x.transform(q), nullptr);
   const Eigen::Vector3d d = delta(x, p.predicted);
-  return sum / double(points.size()) - 0.5 * d.dot(p.prior_information * d);
+  return sum / double(points.size()) - 0.5 * std::min(d.dot(p.prior_information * d), p.prior_cap);
 }
 
 }  // namespace
@@ -66,8 +66,11 @@ RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eig
       H += inv_n * J * J.transpose();
       g += inv_n * J * (1.0 - f);
     }
-    H += prior_gn;
-    g += prior_gn * delta(x, problem.predicted);
+    const Eigen::Vector3d d = delta(x, problem.predicted);
+    if (d.dot(problem.prior_information * d) < problem.prior_cap) {  // beyond the cap the prior is flat
+      H += prior_gn;
+      g += prior_gn * d;
+    }
     H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
     const Eigen::Vector3d step = -H.ldlt().solve(g);
     if (!step.allFinite()) break;

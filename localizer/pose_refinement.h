@@ -27,6 +27,9 @@ struct RefinementProblem {
   Pose2 predicted;     // the prior's mean
   // (w / β) · Σ⁻¹ of the prior, block-diagonal; zero: no prior.
   Eigen::Matrix3d prior_information = Eigen::Matrix3d::Zero();
+  // The robust prior's cap (CsmConfig::prior_cap_sigma) on (x − x_pred)ᵀ Λ (x − x_pred): beyond it
+  // the prior is flat, adds nothing to E's gradient and a constant to the objective.
+  double prior_cap = 1e300;
   double half_cell_m = 0.025;    // translation bound around lattice_pose, per axis
   double half_step_rad = 0.001;  // rotation bound around lattice_pose
   int max_iterations = 8;

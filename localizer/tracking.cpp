@@ -2,7 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include "localizer/global_localization.h"
 
@@ -12,6 +17,8 @@ const char* track_state_name(TrackState state) {
   switch (state) {
     case TrackState::kTracking:
       return "tracking";
+    case TrackState::kOdometrySuspect:
+      return "odometry_suspect";
     case TrackState::kRejected:
       return "rejected";
     case TrackState::kLost:
@@ -56,11 +63,22 @@ GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted
 
 void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance) {
   belief_ = {T_map_base, covariance};
-  predicted_ = belief_;
+  predicted_ = nominal_ = belief_;
   odom_ = odom;
   state_ = TrackState::kTracking;
   consecutive_rejections_ = 0;
   candidate_hits_ = 0;
+  phase_ = Phase::kIdle;
+  suspect_ = false;
+  history_ = 0;
+  agreeing_ = 0;
+  stamp_s_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void Tracker::require(Phase phase, const char* call) const {
+  if (phase_ != phase)
+    throw std::logic_error(std::string("Tracker::") + call +
+                           " called out of order (per scan: predict, match_options, gate, then accept or reject)");
 }
 
 void Tracker::reset_unknown(const Pose2& odom) {
@@ -153,11 +171,39 @@ Pose2 Tracker::increment_to(const Pose2& odom) const {
 
 Pose2 Tracker::prediction_at(const Pose2& odom) const { return belief_.pose * increment_to(odom); }
 
-const GaussianPose& Tracker::predict(const Pose2& odom) {
+// Reach (check 1): farther or more turned than max speed and turn rate allow since the last scan,
+// beyond the floors. Without two finite stamps nothing is out of reach; a stamp that steps back
+// (Intel's do) gives Δt 0, so only the floors apply.
+bool Tracker::out_of_reach(const Pose2& u, double stamp_s) const {
+  if (!std::isfinite(stamp_s) || !std::isfinite(stamp_s_)) return false;
+  const double dt = std::max(0.0, stamp_s - stamp_s_);
+  return std::hypot(u.x, u.y) > check_.max_speed_mps * dt + check_.reach_floor_m ||
+         std::abs(u.theta) > check_.max_turn_rate_rad_s * dt + check_.reach_floor_rad;
+}
+
+const GaussianPose& Tracker::predict(const Pose2& odom, double stamp_s) {
+  require(Phase::kIdle, "predict");
   const Pose2 u = increment_to(odom);
-  predicted_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
+  // Out of reach, the increment is kept (real logs have true increments whose stamps lie) but
+  // suspect: the widening below, proportional to the increment, covers it being wrong by its size.
+  out_of_reach_ = check_.enabled && !lost() && out_of_reach(u, stamp_s);
+  if (out_of_reach_) {
+    suspect_ = true;
+    agreeing_ = 0;
+  }
+  if (std::isfinite(stamp_s)) stamp_s_ = stamp_s;
+  nominal_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
+  predicted_ = nominal_;
+  if (suspect_) {
+    const double st = check_.sigma_per_m * std::hypot(u.x, u.y) + check_.translation_sigma_m;
+    const double sr = check_.rotation_sigma_per_rad * std::abs(u.theta) + check_.rotation_sigma_rad;
+    predicted_.covariance += Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
+  }
   if (finite(odom)) odom_ = odom;
-  if (!lost() && max_translation_sigma(predicted_.covariance) > gate_.lost_translation_sigma_m) {
+  // Lost by σ is judged on the nominal prediction: this scan's widening is a deliberate doubt about
+  // the odometry, not uncertainty the belief has accumulated (what it leaves in the belief counts
+  // from the next scan on).
+  if (!lost() && max_translation_sigma(nominal_.covariance) > gate_.lost_translation_sigma_m) {
     state_ = TrackState::kLost;
   }
   prior_ = predicted_.covariance;
@@ -165,17 +211,69 @@ const GaussianPose& Tracker::predict(const Pose2& odom) {
     const double l = gate_.lost_linear_window_m, a = gate_.lost_angular_window_rad;
     prior_ += Eigen::Vector3d(l * l, l * l, a * a).asDiagonal();
   }
+  phase_ = Phase::kPredicted;
   return predicted_;
 }
 
 MatchOptions Tracker::match_options() const {
+  require(Phase::kPredicted, "match_options");
   MatchOptions o;
   o.prior_covariance = &prior_;
   if (lost()) {
     o.linear_window_m = gate_.lost_linear_window_m;
     o.angular_window_rad = gate_.lost_angular_window_rad;
+  } else if (suspect_) {  // 0 keeps the matcher's own window; the suspect window only widens it
+    o.linear_window_m = check_.linear_window_m;
+    o.angular_window_rad = check_.angular_window_rad;
   }
   return o;
+}
+
+GateVerdict Tracker::gate(const MatchEvidence& match) {
+  require(Phase::kPredicted, "gate");
+  GateVerdict v = gate_match(match, predicted_, lost(), gate_);
+  // While the odometry is suspect, rule 3 (the jump against the prediction) is waived: the
+  // prediction is what is in doubt, and the suspect window bounds how far a match can jump.
+  if (suspect_ && !lost() && std::string(v.reason) == "jump") {
+    v.accepted = true;
+    v.reason = "";
+  }
+  accepted_ = v.accepted;
+  // Check 2, against the nominal prediction: an accepted match that the odometry's own noise model
+  // does not explain disagrees, and so does a rejected scan (it does not fit where the odometry
+  // put it: a blinded lidar too, for which the wider window is harmless); a lost variant is not
+  // checked.
+  verdict_ = Check::kNone;
+  if (check_.enabled && !lost()) {
+    if (out_of_reach_ || !v.accepted) {
+      verdict_ = Check::kDisagree;
+    } else {
+      const GateVerdict nominal = gate_match(match, nominal_, false, gate_);
+      verdict_ = nominal.mahalanobis > check_.mahalanobis ? Check::kDisagree : Check::kAgree;
+    }
+  }
+  phase_ = Phase::kGated;
+  if (std::getenv("HALLWAY_DEBUG_GATE"))
+    std::fprintf(stderr, "gate %.3f acc=%d reason=%s mahal=%.2f nominal_verdict=%d suspect=%d score=%.3f rate=%.3f d=(%.3f,%.3f)\n", stamp_s_, v.accepted, v.reason, v.mahalanobis, int(verdict_), suspect_, match.score, match.matching_rate, match.pose.x-predicted_.pose.x, match.pose.y-predicted_.pose.y);
+  return v;
+}
+
+void Tracker::note_check() {
+  if (verdict_ == Check::kNone) return;
+  const bool disagrees = verdict_ == Check::kDisagree;
+  const unsigned mask = (1u << std::clamp(check_.window_scans, 1, 31)) - 1u;
+  history_ = ((history_ << 1) | (disagrees ? 1u : 0u)) & mask;
+  if (suspect_) {
+    agreeing_ = disagrees ? 0 : agreeing_ + 1;
+    if (agreeing_ >= check_.clear_after) {
+      suspect_ = false;
+      history_ = 0;
+      agreeing_ = 0;
+    }
+  } else if (__builtin_popcount(history_) >= check_.suspect_after) {
+    suspect_ = true;
+    agreeing_ = 0;
+  }
 }
 
 void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
@@ -184,6 +282,10 @@ void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
 }
 
 void Tracker::accept(const GaussianPose& posterior) {
+  require(Phase::kGated, "accept");
+  if (!accepted_) throw std::logic_error("Tracker::accept called after a gate that rejected the match");
+  phase_ = Phase::kIdle;
+  note_check();
   if (unknown_) {  // no local candidate counts without a pose to start from: only relocalize ends it
     belief_ = predicted_;
     return;
@@ -209,6 +311,10 @@ void Tracker::accept(const GaussianPose& posterior) {
 }
 
 void Tracker::reject() {
+  if (phase_ == Phase::kIdle) require(Phase::kGated, "reject");
+  if (phase_ == Phase::kPredicted) verdict_ = Check::kNone;  // rejected without a match
+  phase_ = Phase::kIdle;
+  note_check();
   candidate_hits_ = 0;
   belief_ = predicted_;
   ++consecutive_rejections_;

@@ -28,6 +28,41 @@
 // One good-looking match in a building of repeated corridors is no proof: several that move as
 // the wheels say are much harder to fake. While lost the output is the prediction.
 //
+// Odometry that is checked (OdometryCheckConfig). The odometry is eq 2's prior, and real odometry
+// lies: a sign lost while reversing, an encoder that stalls, a pose that jumps. Each scan checks
+// it twice:
+//   1. reach: an increment farther (or turned more) than the robot can go in the time since the
+//      last scan (max speed × Δt plus a floor) is suspect at once; it is still used (a real log
+//      has true increments whose stamps lie: ACES turns 60 deg in one 0.16 s step), but the
+//      widening below, which grows with the increment, lets the scan move the pose by its size;
+//   2. agreement: an accepted match farther than check.mahalanobis from the nominal prediction
+//      (√(νᵀ (P⁻ + R)⁻¹ ν), P⁻ from the odometry's own noise model) disagrees with the odometry;
+//      a rejected scan disagrees too (it does not fit where the odometry put it).
+// A failed reach check, or suspect_after disagreeing scans among the last window_scans, makes the
+// variant odometry_suspect: the prediction's covariance gains D = diag(σ², σ², σθ²) per scan
+// (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior,
+// the gate's jump rule is waived (the prediction is what is in doubt; the window bounds the jump),
+// and the search window grows to the suspect window. A variant that
+// fuses the prediction (eq 10, csm_info's Kalman update) then trusts the scan where it sees, and
+// the odometry only where the scan is blind. clear_after consecutive agreeing scans (always
+// judged against the nominal model, so the widening cannot clear itself) end the suspicion.
+//
+// The states, one per scan (Tracker::state, per_scan.csv's `state`), and their transitions:
+//
+//        ┌──────── agree clear_after ────────┐
+//        v                                    │
+//   tracking ── disagree / out of reach ──> odometry_suspect
+//      │  ^                                   │
+//      │  └─── accepted ───┐                  │ rejected
+//      v rejected          │                  v
+//   rejected ── lost_after_rejections, or σ(P⁻) > lost_translation_sigma_m ──> lost
+//                                                                               │
+//   tracking <── found_after_scans agreeing candidates, or a whole-map fix ─────┘
+//
+// Per scan the calls are, in this order: predict(), match_options() for the search, gate(), then
+// accept() (only after a gate that accepted) or reject(). Any other order throws std::logic_error:
+// the order is enforced, not a convention.
+//
 // Recovery (issue 10, item 3; Recovery below). A lost variant with a whole-map search
 // (global_localization.h) also asks it, every RecoveryConfig::every_scans scans, where its
 // current scan and the history_scans before it (joined by the odometry) fit; on a *found* verdict
@@ -44,6 +79,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,8 +89,31 @@
 
 namespace hallway::localizer {
 
-enum class TrackState { kTracking, kRejected, kLost };
-const char* track_state_name(TrackState state);  // "tracking", "rejected", "lost"
+enum class TrackState { kTracking, kOdometrySuspect, kRejected, kLost };
+const char* track_state_name(TrackState state);  // "tracking", "odometry_suspect", "rejected", "lost"
+// The scan's match was accepted (tracking, with the odometry trusted or suspect).
+inline bool is_tracking(TrackState state) {
+  return state == TrackState::kTracking || state == TrackState::kOdometrySuspect;
+}
+
+// The odometry check and the suspect state (see above).
+struct OdometryCheckConfig {
+  bool enabled = true;
+  double max_speed_mps = 1.5;                      // reach: faster than this is out of reach ...
+  double max_turn_rate_rad_s = deg_to_rad(360.0);  // ... or turning faster than this ...
+  double reach_floor_m = 0.02;                     // ... beyond these floors per increment
+  double reach_floor_rad = deg_to_rad(5.0);
+  double mahalanobis = 3.0;  // a good match farther than this from the nominal prediction disagrees
+  int window_scans = 5;      // suspect: suspect_after disagreeing among the last window_scans
+  int suspect_after = 3;
+  int clear_after = 10;              // consecutive agreeing scans end the suspicion
+  double sigma_per_m = 1.0;          // D's σ per metre of reported motion (1: off by its own size)
+  double translation_sigma_m = 0.05;  // D's σ floor per scan
+  double rotation_sigma_per_rad = 1.0;
+  double rotation_sigma_rad = deg_to_rad(1.0);
+  double linear_window_m = 0.6;  // ± search window while suspect (at least the tracking window)
+  double angular_window_rad = deg_to_rad(15.0);
+};
 
 struct GateConfig {
   // Angles in radians here are degrees rounded to a few digits (0.785398 for 45 deg); every run so far has used
@@ -112,11 +171,12 @@ struct GateVerdict {
 // Rules 1-3 (lost: 1-2 with found_margin added to the minimums, no rule 3).
 GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted, bool lost, const GateConfig& config);
 
-// The belief and the state machine. Variants call predict(), search with prior()/options(), gate,
-// then accept() or reject().
+// The belief and the state machine. Variants call predict(), search with match_options(),
+// gate(), then accept() or reject(); any other order throws std::logic_error.
 class Tracker {
  public:
-  Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry) : gate_(gate), odometry_(odometry) {}
+  Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry, const OdometryCheckConfig& check = {})
+      : gate_(gate), odometry_(odometry), check_(check) {}
 
   void reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance);
   // Starts without a pose: lost, with no local search worth making (unknown() until relocalize).
@@ -126,12 +186,14 @@ class Tracker {
   bool unknown() const { return unknown_; }
   // The prediction predict(odom) would make, without changing the state.
   Pose2 prediction_at(const Pose2& odom) const;
-  // The prediction at odometry pose odom: last belief ⊕ increment, P⁻ = J P Jᵀ + Q.
-  const GaussianPose& predict(const Pose2& odom);
+  // The prediction at odometry pose odom (the scan's stamp, for the reach check; NaN: unchecked):
+  // last belief ⊕ increment, P⁻ = J P Jᵀ + Q (+ D while the odometry is suspect).
+  const GaussianPose& predict(const Pose2& odom, double stamp_s = std::numeric_limits<double>::quiet_NaN());
   const GaussianPose& predicted() const { return predicted_; }
-  // The matcher's options for this scan: eq 2's prior P⁻ and, while lost, the wide window.
+  // The matcher's options for this scan: eq 2's prior P⁻ and, while lost or suspect, the wider window.
   MatchOptions match_options() const;
-  GateVerdict gate(const MatchEvidence& match) const { return gate_match(match, predicted_, lost(), gate_); }
+  // Rules 1-3 against P⁻, and the odometry check's verdict on this scan (against the nominal P⁻).
+  GateVerdict gate(const MatchEvidence& match);
   // The belief after an accepted match (the variant's own rule makes the posterior). While lost,
   // an accepted match is a candidate, and the belief stays at the prediction until the candidates
   // agree (see above).
@@ -145,15 +207,34 @@ class Tracker {
   void reject();
 
   bool lost() const { return state_ == TrackState::kLost; }
-  TrackState state() const { return state_; }
+  // The state of the last scan: suspect only while tracking (rejected and lost say more).
+  TrackState state() const {
+    return state_ == TrackState::kTracking && suspect_ ? TrackState::kOdometrySuspect : state_;
+  }
+  bool odometry_suspect() const { return suspect_; }
   const GaussianPose& belief() const { return belief_; }
   const GateConfig& gate_config() const { return gate_; }
 
  private:
   Pose2 increment_to(const Pose2& odom) const;  // odometry since the last prediction (identity if corrupt)
+  bool out_of_reach(const Pose2& increment, double stamp_s) const;
+  void note_check();  // the odometry check's verdict on this scan into the suspicion
+  enum class Phase { kIdle, kPredicted, kGated };
+  void require(Phase phase, const char* call) const;
+  enum class Check { kNone, kAgree, kDisagree };
 
   GateConfig gate_;
   OdometryNoiseModel odometry_;
+  OdometryCheckConfig check_;
+  Phase phase_ = Phase::kIdle;
+  bool accepted_ = false;         // the last gate's verdict
+  Check verdict_ = Check::kNone;  // ... and the odometry check's
+  bool out_of_reach_ = false;     // this scan's increment failed the reach check
+  GaussianPose nominal_;    // the prediction with the odometry's own noise model only
+  double stamp_s_ = std::numeric_limits<double>::quiet_NaN();
+  bool suspect_ = false;
+  unsigned history_ = 0;  // the odometry check's last window_scans verdicts, bit 0 the newest
+  int agreeing_ = 0;      // consecutive agreeing scans while suspect
   GaussianPose belief_, predicted_;
   Eigen::Matrix3d prior_ = Eigen::Matrix3d::Zero();  // the search's prior of this scan
   Pose2 odom_;

@@ -52,6 +52,7 @@ Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, doub
   e.env_distance_m = env.env_distance_m;
   e.score = score;
   e.state = tracker.state();
+  e.odometry_suspect = tracker.odometry_suspect();
   return e;
 }
 
@@ -62,7 +63,9 @@ Estimate estimate_of(const Tracker& tracker, const EnvironmentMeasure& env, doub
 class TrackingLocalizer : public Localizer {
  public:
   TrackingLocalizer(const LocalizerConfig& config, const GlobalLocalizer* global)
-      : config_(config), tracker_(config.gate, config.fusion.odometry), recovery_(global, config.recovery) {}
+      : config_(config),
+        tracker_(config.gate, config.fusion.odometry, config.odometry_check),
+        recovery_(global, config.recovery) {}
   void reset(const Pose2& T_map_base, const Pose2& odom) override {
     tracker_.reset(T_map_base, odom, initial_covariance(config_.fusion));
     recovery_.clear();
@@ -77,7 +80,7 @@ class TrackingLocalizer : public Localizer {
     const bool fixed = recovery_.step(scan, odom, tracker_);
     Estimate e;
     if (tracker_.unknown()) {
-      tracker_.predict(odom);
+      tracker_.predict(odom, scan.stamp_s);
       tracker_.reject();
       EnvironmentMeasure not_judged;
       not_judged.long_straight = false;
@@ -108,7 +111,7 @@ class CsmLocalizer final : public TrackingLocalizer {
 
  private:
   Estimate step(const LaserScan& scan, const Pose2& odom) override {
-    tracker_.predict(odom);
+    tracker_.predict(odom, scan.stamp_s);
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);
     if (tracker_.gate(csm.evidence).accepted)
       tracker_.accept_map(csm.result.pose, csm.evidence.covariance);
@@ -133,13 +136,14 @@ class CsmLineFitLocalizer final : public TrackingLocalizer {
 
  private:
   Estimate step(const LaserScan& scan, const Pose2& odom) override {
-    const Pose2 predicted = tracker_.predict(odom).pose;
+    const Pose2 predicted = tracker_.predict(odom, scan.stamp_s).pose;
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion);  // Algorithm 1
     const EnvironmentMeasure env =                                           // Algorithm 3 lines 2-3
         evaluate_scene_weighted(scan, config_.segmentation, config_.linefit, config_.environment);
     if (tracker_.gate(csm.evidence).accepted) {
-      // While lost the prediction is known to be off: a candidate is the match itself, not eq 10's blend.
-      const Pose2 pose = env.long_straight && !tracker_.lost()
+      // While lost the prediction is known to be off: a candidate is the match itself, not eq 10's
+      // blend; while the odometry is suspect, eq 10's (X, Y, θ)_inter is the suspect one: the match.
+      const Pose2 pose = env.long_straight && !tracker_.lost() && !tracker_.odometry_suspect()
                              ? fuse_eq10(csm.result.pose, predicted, config_.fusion.p)  // eq 10
                              : csm.result.pose;
       tracker_.accept_map(pose, csm.evidence.covariance);
@@ -166,7 +170,7 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
  private:
   void on_reset() override { scan_index_ = 0; }
   Estimate step(const LaserScan& scan, const Pose2& odom) override {
-    const Pose2 predicted = tracker_.predict(odom).pose;
+    const Pose2 predicted = tracker_.predict(odom, scan.stamp_s).pose;
     MatchEvidence evidence;
     if (tracker_.lost()) evidence = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
     const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
@@ -178,9 +182,9 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
     const EnvironmentMeasure env = evaluate_scene_ransac(scan, config_.ransac, config_.environment, rng);
     if (tracker_.gate(evidence).accepted) {
       // While lost the gate read the wide CSM match, so that is the candidate (ICP only tracks).
-      const Pose2 pose = tracker_.lost()     ? evidence.pose
-                         : env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p)
-                                             : icp.pose;
+      // While the odometry is suspect, eq 10 would blend with the suspect prediction: the ICP pose.
+      const bool fuse = env.long_straight && !tracker_.odometry_suspect();
+      const Pose2 pose = tracker_.lost() ? evidence.pose : fuse ? fuse_eq10(icp.pose, predicted, config_.fusion.p) : icp.pose;
       tracker_.accept_map(pose, evidence.covariance);
     } else {
       tracker_.reject();
@@ -207,7 +211,7 @@ class CsmInfoLocalizer final : public TrackingLocalizer {
 
  private:
   Estimate step(const LaserScan& scan, const Pose2& odom) override {
-    const GaussianPose predicted = tracker_.predict(odom);
+    const GaussianPose predicted = tracker_.predict(odom, scan.stamp_s);
     // The prior picks the peak (eq 2); inside its cell the measurement is the likelihood's alone,
     // since the Kalman update below brings the prediction in (it must not count twice).
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion, false);

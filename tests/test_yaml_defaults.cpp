@@ -171,6 +171,7 @@ void check_matching_defaults(const localizer::LocalizerConfig& got) {
   SAME(csm.score_to_log_likelihood);
   SAME(csm.covariance_points);
   SAME(csm.prior_weight);
+  SAME(csm.prior_cap_sigma);
   SAME(csm.refine);
   SAME(segmentation.max_missing_beams);
   SAME(segmentation.breakpoint_lambda_rad);
@@ -232,6 +233,21 @@ void check_tracking_defaults(const localizer::LocalizerConfig& got) {
   SAME(gate.found_after_scans);
   SAME(gate.found_agreement_m);
   SAME(gate.found_agreement_rad);
+  SAME(odometry_check.enabled);
+  SAME(odometry_check.max_speed_mps);
+  SAME(odometry_check.max_turn_rate_rad_s);
+  SAME(odometry_check.reach_floor_m);
+  SAME(odometry_check.reach_floor_rad);
+  SAME(odometry_check.mahalanobis);
+  SAME(odometry_check.window_scans);
+  SAME(odometry_check.suspect_after);
+  SAME(odometry_check.clear_after);
+  SAME(odometry_check.sigma_per_m);
+  SAME(odometry_check.translation_sigma_m);
+  SAME(odometry_check.rotation_sigma_per_rad);
+  SAME(odometry_check.rotation_sigma_rad);
+  SAME(odometry_check.linear_window_m);
+  SAME(odometry_check.angular_window_rad);
 }
 
 // Relocalization: recovery and the whole-map search.

@@ -92,6 +92,13 @@ void add_replay(CLI::App& app, CommandTexts& t) {
        "DX,DY,DTHETA_DEG start at start ⊕ offset (robot frame; |DX|,|DY| <= "
        "100 m, |DTHETA| <= 180 deg)",
        f);
+  text(c, "--odometry-reverse", t.odometry_reverse,
+       "T0,T1 translation increments with the wrong sign for T0 <= t < T1 (s from the log's first scan)", f);
+  text(c, "--odometry-freeze", t.odometry_freeze, "T0,T1 no motion reported for T0 <= t < T1 (s)", f);
+  text(c, "--odometry-jump", t.odometry_jump,
+       "T,DX,DY,DTHETA_DEG the odometry pose jumps once at t = T by (DX, DY, DTHETA) in the robot frame "
+       "(|DX|,|DY| <= 100 m, |DTHETA| <= 180 deg)",
+       f);
   text(c, "--fault-seed", t.fault_seed, "N seed of the faults (default 1)", f);
   add_externals(c, t);
   add_jobs(c, t);

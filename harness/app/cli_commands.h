@@ -18,6 +18,7 @@ struct CommandTexts {
   bool no_figures = false, skip_bad_lines = false, unknown_start = false;
   // replay's faults
   std::string every, beam_dropout, range_max, odometry_bias, start_offset, fault_seed;
+  std::string odometry_reverse, odometry_freeze, odometry_jump;
 };
 
 // Runs the command `path` ("run"; "bench", "keyframes"; ...). Throws UsageError and the errors of

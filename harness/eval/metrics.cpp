@@ -27,7 +27,7 @@ std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track) {
 
 TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track) {
   TrackingHealth h;
-  bool was_lost = false;
+  bool was_lost = false, was_suspect = false;
   for (std::size_t i = 0; i < track.scans.size(); ++i) {
     const ScanRecord& s = track.scans[i];
     if (s.estimate.relocalized) {
@@ -40,6 +40,12 @@ TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track) 
     h.lost_scans += lost ? 1.0 : 0.0;
     h.lost_episodes += lost && !was_lost ? 1.0 : 0.0;
     was_lost = lost;
+    const bool suspect = s.estimate.odometry_suspect;
+    h.odometry_suspect_scans += suspect ? 1.0 : 0.0;
+    h.odometry_suspect_episodes += suspect && !was_suspect ? 1.0 : 0.0;
+    if (suspect && !was_suspect && !h.first_odometry_suspect_s && i < run.stamps_s.size())
+      h.first_odometry_suspect_s = run.stamps_s[i] - run.stamps_s.front();
+    was_suspect = suspect;
   }
   h.ended_lost = was_lost ? 1.0 : 0.0;
   if (run.unknown_start && !h.first_fix_s) h.first_fix_s = INFINITY;  // never fixed: fails any bound
@@ -106,7 +112,7 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
   bool from_fix = false;  // the current wrong stretch began with a relocalization
   for (std::size_t i = 0; i < n; ++i) {
     const localizer::Estimate& est = track.scans[i].estimate;
-    const bool wrong = est.state == localizer::TrackState::kTracking && !close_to(est.pose, run.truth[i], 0.5, 5.0);
+    const bool wrong = localizer::is_tracking(est.state) && !close_to(est.pose, run.truth[i], 0.5, 5.0);
     if (!wrong) {
       wrong_since = -1.0;
       continue;
@@ -161,7 +167,7 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
       m.kidnap = kidnap_metrics(run, track);
       std::vector<localizer::Pose2> tracked, truth;
       for (std::size_t i = 0; i < track.scans.size(); ++i) {
-        if (track.scans[i].estimate.state != localizer::TrackState::kTracking) continue;
+        if (!localizer::is_tracking(track.scans[i].estimate.state)) continue;
         tracked.push_back(track.scans[i].estimate.pose);
         truth.push_back(run.truth[i]);
       }
@@ -196,6 +202,8 @@ void add_figures(const VariantMetrics& v, VariantMetrics& m) {
   m.tracking.lost_scans += v.tracking.lost_scans;
   m.tracking.relocalizations += v.tracking.relocalizations;
   m.tracking.ended_lost += v.tracking.ended_lost;
+  m.tracking.odometry_suspect_scans += v.tracking.odometry_suspect_scans;
+  m.tracking.odometry_suspect_episodes += v.tracking.odometry_suspect_episodes;
 }
 
 void divide_figures(double n, VariantMetrics& m) {
@@ -207,6 +215,8 @@ void divide_figures(double n, VariantMetrics& m) {
   m.long_straight_rate /= n;
   m.tracking.rejected_scans /= n;
   m.tracking.lost_episodes /= n;
+  m.tracking.odometry_suspect_scans /= n;
+  m.tracking.odometry_suspect_episodes /= n;
   m.tracking.lost_scans /= n;
   m.tracking.relocalizations /= n;
   m.tracking.ended_lost /= n;

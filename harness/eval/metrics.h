@@ -27,6 +27,11 @@ struct TrackingHealth {
   // A run without a start pose: time from the first scan to the first fix, s (+inf: never, which
   // metrics.json writes as null).
   std::optional<double> first_fix_s;
+  // The odometry check (localizer/tracking.h): scans with the odometry suspect, entries into that
+  // state, and the time of the first entry from the first scan (s; none: never suspect).
+  double odometry_suspect_scans = 0.0;
+  double odometry_suspect_episodes = 0.0;
+  std::optional<double> first_odometry_suspect_s;
 };
 TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track);
 // The first scan (index into the track) from which a run without a start pose is scored: the

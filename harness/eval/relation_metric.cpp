@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "harness/eval/relation_metric.h"
 
 #include <cmath>
@@ -75,6 +76,7 @@ ApeResult absolute_pose_error(const std::vector<Pose2>& estimate, const std::vec
   r.count = estimate.size();
   r.rmse_translation_m = rmse(e.translation_m);  // eq 11
   r.rmse_rotation_deg = rmse(e.rotation_deg);    // eq 12
+  for (const double t : e.translation_m) r.max_translation_m = std::max(r.max_translation_m, t);
   return r;
 }
 

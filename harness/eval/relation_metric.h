@@ -42,6 +42,7 @@ struct ApeResult {
   std::size_t count = 0;
   double rmse_translation_m = 0.0;  // eq 11: sqrt(mean |p.xy − g.xy|²)
   double rmse_rotation_deg = 0.0;   // eq 12: sqrt(mean wrap(p.θ − g.θ)²), wrap to (-180, 180]
+  double max_translation_m = 0.0;   // the largest |p.xy − g.xy|: a track that lost the way once shows here
 };
 
 // Absolute pose error between two pose lists of equal length, pose i against reference i, in

@@ -114,6 +114,11 @@ const std::vector<std::pair<std::string, Getter>>& metric_table() {
       {"tracking_relocalizations",
        [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.relocalizations); }},
       {"tracking_first_fix_s", [](const ReplayVariantMetrics& m) { return m.tracking.first_fix_s; }},
+      {"tracking_odometry_suspect_scans",
+       [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.odometry_suspect_scans); }},
+      {"tracking_odometry_suspect_episodes",
+       [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.odometry_suspect_episodes); }},
+      {"ape_max_translation_m", [](const ReplayVariantMetrics& m) { return std::optional(m.ape.max_translation_m); }},
   };
   return table;
 }

@@ -9,21 +9,34 @@ namespace {
 
 using localizer::Pose2;
 
-// Re-integrates the odometry with every increment scaled by 1 + bias.
-void bias_odometry(std::vector<CarmenScan>& scans, double bias) {
-  const double scale = 1.0 + bias;
-  bool have = false;
-  Pose2 raw_prev, biased_prev;
+bool odometry_faulted(const LogFaults& f) {
+  return f.odometry_bias != 0.0 || f.odometry_reverse.on() || f.odometry_freeze.on() || f.odometry_jump.on;
+}
+
+// Re-integrates the odometry increment by increment, each changed as the file comment says.
+void fault_odometry(std::vector<CarmenScan>& scans, const LogFaults& f) {
+  const double scale = 1.0 + f.odometry_bias;
+  bool have = false, jumped = false;
+  Pose2 raw_prev, faulted_prev;
+  const double t_first = scans.empty() ? 0.0 : scans.front().ipc_stamp_s;
   for (CarmenScan& s : scans) {
     if (!s.has_odom) continue;
     const Pose2 raw = s.odom;
     if (have) {
       const Pose2 d = between(raw_prev, raw);
-      s.odom = biased_prev * Pose2{scale * d.x, scale * d.y, scale * d.theta};
+      Pose2 u{scale * d.x, scale * d.y, scale * d.theta};
+      const double t = s.ipc_stamp_s - t_first;
+      if (f.odometry_reverse.contains(t)) u = {-u.x, -u.y, u.theta};
+      if (f.odometry_freeze.contains(t)) u = Pose2{};
+      if (f.odometry_jump.on && !jumped && t >= f.odometry_jump.t_s) {
+        u = u * f.odometry_jump.step;
+        jumped = true;
+      }
+      s.odom = faulted_prev * u;
     }
     have = true;
     raw_prev = raw;
-    biased_prev = s.odom;
+    faulted_prev = s.odom;
   }
 }
 
@@ -49,7 +62,7 @@ void fault_readings(localizer::LaserScan& scan, std::size_t source_index, const 
 }  // namespace
 
 bool LogFaults::any() const {
-  return every != 1 || beam_dropout != 0.0 || std::isfinite(range_max_m) || odometry_bias != 0.0 ||
+  return every != 1 || beam_dropout != 0.0 || std::isfinite(range_max_m) || odometry_faulted(*this) ||
          start_offset.x != 0.0 || start_offset.y != 0.0 || start_offset.theta != 0.0;
 }
 
@@ -66,7 +79,7 @@ FaultedLog apply_log_faults(const CarmenLog& log, std::size_t start_scan, const 
   out.log.no_return_m = log.no_return_m;
   out.log.no_return_readings = log.no_return_readings;
   std::vector<CarmenScan> scans = log.scans;
-  if (faults.odometry_bias != 0.0) bias_odometry(scans, faults.odometry_bias);
+  if (odometry_faulted(faults)) fault_odometry(scans, faults);
   const std::size_t every = std::max<std::size_t>(1, faults.every);
   for (std::size_t i = 0; i < scans.size(); ++i) {
     if (i >= start_scan && (i - start_scan) % every != 0) continue;
@@ -101,6 +114,24 @@ Json log_faults_json(const LogFaults& f) {
   offset.push_back(f.start_offset.y);
   offset.push_back(localizer::rad_to_deg(f.start_offset.theta));
   j["start_offset"] = offset;  // [dx m, dy m, dθ deg]
+  auto window = [](const LogFaults::Window& w) {
+    if (!w.on()) return Json();
+    Json a = Json::array();
+    a.push_back(w.t0_s);
+    a.push_back(w.t1_s);
+    return a;
+  };
+  j["odometry_reverse"] = window(f.odometry_reverse);  // [t0 s, t1 s] or null
+  j["odometry_freeze"] = window(f.odometry_freeze);
+  Json jump;
+  if (f.odometry_jump.on) {
+    jump = Json::array();
+    jump.push_back(f.odometry_jump.t_s);
+    jump.push_back(f.odometry_jump.step.x);
+    jump.push_back(f.odometry_jump.step.y);
+    jump.push_back(localizer::rad_to_deg(f.odometry_jump.step.theta));
+  }
+  j["odometry_jump"] = jump;  // [t s, dx m, dy m, dθ deg] or null
   return j;
 }
 

@@ -1,11 +1,18 @@
 // Faults injected into a real log before it is replayed (`hallway replay --every N --beam-dropout F
-// --range-max M --odometry-bias F --start-offset DX,DY,DTHETA_DEG --fault-seed N`): what a
-// localizer meets on another robot or a worse day, on readings whose reference is known.
+// --range-max M --odometry-bias F --start-offset DX,DY,DTHETA_DEG --odometry-reverse T0,T1
+// --odometry-freeze T0,T1 --odometry-jump T,DX,DY,DTHETA_DEG --fault-seed N`): what a localizer
+// meets on another robot or a worse day, on readings whose reference is known.
 //
 // One pure function applies them, in this order:
-// 1. odometry bias: the log's odometry re-integrated with every increment (odom_{i-1}⁻¹ ⊕ odom_i,
-//    between consecutive scans that carry odometry) scaled by 1 + F in x, y and θ: a wrong wheel
-//    radius and wheel base;
+// 1. odometry: the log's odometry re-integrated increment by increment (odom_{i-1}⁻¹ ⊕ odom_i,
+//    between consecutive scans that carry odometry), each increment changed by
+//    - the bias: scaled by 1 + F in x, y and θ (a wrong wheel radius and wheel base);
+//    - the lies, at the increment's end scan, t seconds after the log's first scan (the odometry
+//      of real logs lies like this: a sign lost in a driver, a stalled encoder, a reset):
+//      reverse, T0 ≤ t < T1: the translation reported with the wrong sign (x, y negated, θ kept);
+//      freeze, T0 ≤ t < T1: no motion reported at all;
+//      jump, the first increment with t ≥ T: followed by a step of (DX, DY, DTHETA) in the robot
+//      frame, so the odometry pose jumps once and every later increment is true again;
 // 2. every N: of the scans from the start scan on, the start scan and every N-th after it are
 //    kept, each with its own (biased) odometry; the scans before the start are kept unchanged;
 // 3. per kept scan, beam dropout then range-max: a reading becomes the scan's no-return value
@@ -35,6 +42,20 @@ struct LogFaults {
   double range_max_m = std::numeric_limits<double>::infinity();  // --range-max: readings beyond, no-returns; > 0
   double odometry_bias = 0.0;     // --odometry-bias: increments scaled by 1 + this; [-0.5, 0.5]
   localizer::Pose2 start_offset;  // --start-offset: in the robot frame of the start pose (θ in rad)
+  // --odometry-reverse / --odometry-freeze: [t0_s, t1_s) from the log's first scan; off when empty.
+  struct Window {
+    double t0_s = 0.0, t1_s = 0.0;
+    bool on() const { return t1_s > t0_s; }
+    bool contains(double t_s) const { return on() && t_s >= t0_s && t_s < t1_s; }
+  };
+  Window odometry_reverse, odometry_freeze;
+  // --odometry-jump: the odometry pose steps by `step` (robot frame) at t_s; off unless `on`.
+  struct Jump {
+    bool on = false;
+    double t_s = 0.0;
+    localizer::Pose2 step;
+  };
+  Jump odometry_jump;
 
   bool any() const;
 };
@@ -56,8 +77,8 @@ FaultedLog apply_log_faults(const CarmenLog& log, std::size_t start_scan, const 
 constexpr std::size_t kDroppedScan = std::numeric_limits<std::size_t>::max();
 std::vector<std::size_t> faulted_index(const FaultedLog& f, std::size_t source_count);
 
-// metrics.json `faults`: every option with its value (null for range_max_m when off), fault_seed,
-// and "any".
+// metrics.json `faults`: every option with its value (null for range_max_m and the odometry lies
+// when off), fault_seed, and "any".
 Json log_faults_json(const LogFaults& f);
 
 }  // namespace hallway::harness

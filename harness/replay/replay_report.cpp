@@ -42,6 +42,7 @@ Json replay_variant_json(const ReplayVariantMetrics& m) {
   j["ape_rmse_translation_m"] = m.ape.rmse_translation_m;
   j["ape_rmse_rotation_deg"] = m.ape.rmse_rotation_deg;
   j["ape_count"] = m.ape.count;
+  j["ape_max_translation_m"] = m.ape.max_translation_m;
   j["relations"] = relations_json(m.relations);
   add_cost_json(j, m);
   return j;
@@ -111,6 +112,16 @@ std::string faults_markdown(const LogFaults& f) {
   if (o.x != 0.0 || o.y != 0.0 || o.theta != 0.0)
     md += format_number(" start offset (%.3g m, ", o.x) + format_number("%.3g m, ", o.y) +
           format_number("%.3g deg);", localizer::rad_to_deg(o.theta));
+  if (f.odometry_reverse.on())
+    md += format_number(" odometry translation reversed from t = %.6g s", f.odometry_reverse.t0_s) +
+          format_number(" to %.6g s;", f.odometry_reverse.t1_s);
+  if (f.odometry_freeze.on())
+    md += format_number(" odometry frozen from t = %.6g s", f.odometry_freeze.t0_s) +
+          format_number(" to %.6g s;", f.odometry_freeze.t1_s);
+  const LogFaults::Jump& jump = f.odometry_jump;
+  if (jump.on)
+    md += format_number(" odometry jump at t = %.6g s by (", jump.t_s) + format_number("%.3g m, ", jump.step.x) +
+          format_number("%.3g m, ", jump.step.y) + format_number("%.3g deg);", localizer::rad_to_deg(jump.step.theta));
   md.back() = '.';
   return md + " The map is the clean log's.\n\n";
 }

@@ -59,6 +59,9 @@ std::vector<LocalizerKey> csm_rows() {
        pos("", 0.0, 1e4, "covariance: log p = this · (mean score − best)")},
       {"localizer.csm.prior_weight", [](const B& b) -> SettingValue { return b.config.csm.prior_weight; }, "0",
        num("", 0.0, 1e4, "weight of the motion prior (eq 2) in the match score; 0: none")},
+      {"localizer.csm.prior_cap_sigma", [](const B& b) -> SettingValue { return b.config.csm.prior_cap_sigma; }, "4",
+       num("", 0.0, 100.0,
+           "the robust prior: eq 2's penalty capped at that of a pose this many σ from the prediction; 0: uncapped")},
       {"localizer.csm.refine", [](const B& b) -> SettingValue { return b.config.csm.refine; }, "false",
        flag("sub-cell refinement of the lattice winner")},
   };
@@ -98,6 +101,56 @@ std::vector<LocalizerKey> gate_rows() {
       {"localizer.gate.found_agreement_deg",
        [](const B& b) -> SettingValue { return rad_to_deg(b.config.gate.found_agreement_rad); }, "5",
        pos("deg", 0.0, 180.0, "... and within this rotation")},
+  };
+}
+
+// odometry_check (OdometryCheckConfig, tracking.h): getters by member, the plain, degree and whole ones.
+using C = localizer::OdometryCheckConfig;
+template <double C::*F>
+SettingValue check_value(const B& b) {
+  return b.config.odometry_check.*F;
+}
+template <double C::*F>
+SettingValue check_degrees(const B& b) {
+  return rad_to_deg(b.config.odometry_check.*F);
+}
+template <int C::*F>
+SettingValue check_whole(const B& b) {
+  return double(b.config.odometry_check.*F);
+}
+
+std::vector<LocalizerKey> odometry_check_rows() {
+  return {
+      {"localizer.odometry_check.enabled", [](const B& b) -> SettingValue { return b.config.odometry_check.enabled; },
+       "false", flag("check each odometry increment against its reach and the scan; suspect odometry widens the prior")},
+      {"localizer.odometry_check.max_speed_mps", check_value<&C::max_speed_mps>, "1.5",
+       pos("m/s", 0.0, 100.0, "an increment faster than this (beyond reach_floor_m) is out of reach")},
+      {"localizer.odometry_check.max_turn_rate_deg_s", check_degrees<&C::max_turn_rate_rad_s>, "180",
+       pos("deg/s", 0.0, 36000.0, "... or turning faster than this (beyond reach_floor_deg)")},
+      {"localizer.odometry_check.reach_floor_m", check_value<&C::reach_floor_m>, "0.1",
+       num("m", 0.0, 100.0, "the reach allowed on top of max speed × Δt")},
+      {"localizer.odometry_check.reach_floor_deg", check_degrees<&C::reach_floor_rad>, "10",
+       num("deg", 0.0, 360.0, "the turn allowed on top of max turn rate × Δt")},
+      {"localizer.odometry_check.mahalanobis", check_value<&C::mahalanobis>, "4",
+       pos("", 0.0, 1e6, "a good match farther than this from the nominal prediction (√χ², 3 dof) disagrees")},
+      {"localizer.odometry_check.window_scans", check_whole<&C::window_scans>, "8",
+       whole(1, 31, "suspect when suspect_after of the last this many checked scans disagree")},
+      {"localizer.odometry_check.suspect_after", check_whole<&C::suspect_after>, "4",
+       whole(1, 31, "disagreeing scans among the last window_scans that make the odometry suspect")},
+      {"localizer.odometry_check.clear_after", check_whole<&C::clear_after>, "20",
+       whole(1, 1000000, "consecutive agreeing scans that end the suspicion")},
+      {"localizer.odometry_check.sigma_per_m", check_value<&C::sigma_per_m>, "2",
+       num("", 0.0, 100.0, "while suspect, the prediction's σ grows by this per metre of reported motion ...")},
+      {"localizer.odometry_check.translation_sigma_m", check_value<&C::translation_sigma_m>, "0.05",
+       num("m", 0.0, 10.0, "... plus this per scan")},
+      {"localizer.odometry_check.rotation_sigma_per_rad", check_value<&C::rotation_sigma_per_rad>, "2",
+       num("", 0.0, 100.0, "while suspect, the heading σ grows by this per radian of reported turn ...")},
+      {"localizer.odometry_check.rotation_sigma_deg", check_degrees<&C::rotation_sigma_rad>, "2",
+       num("deg", 0.0, 90.0, "... plus this per scan")},
+      {"localizer.odometry_check.linear_window_m", check_value<&C::linear_window_m>, "1",
+       pos("m", 0.0, 10.0, "± search window in x and y while suspect")},
+      {"localizer.odometry_check.angular_window_deg", check_degrees<&C::angular_window_rad>, "20",
+       pos("deg", 0.0, 180.0, "± heading window while suspect")},
   };
 }
 
@@ -287,7 +340,7 @@ std::vector<LocalizerKey> icp_rows() {
 const std::vector<LocalizerKey>& localizer_keys() {
   static const std::vector<LocalizerKey> keys = [] {
     std::vector<LocalizerKey> all;
-    for (auto rows : {top_rows, csm_rows, gate_rows, recovery_rows, segmentation_rows, linefit_rows, environment_rows,
+    for (auto rows : {top_rows, csm_rows, gate_rows, odometry_check_rows, recovery_rows, segmentation_rows, linefit_rows, environment_rows,
                       fusion_rows, ransac_rows, icp_rows})
       for (auto& row : rows()) all.push_back(std::move(row));
     return all;
@@ -312,6 +365,7 @@ constexpr Section kSections[] = {
     {"ransac", "RANSAC line extraction (icp_ransac)"},
     {"icp", "Point-to-line ICP (icp_ransac)"},
     {"gate", "The tracking gate: rejected, lost and found"},
+    {"odometry_check", "The odometry check: out of reach, disagreeing with the scan, suspect"},
     {"recovery", "Recovery by the whole-map search while lost"},
 };
 

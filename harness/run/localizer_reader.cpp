@@ -22,6 +22,7 @@ void read_csm(YamlMap& c, localizer::CsmConfig& csm) {
   csm.coarse_cells = c.integer("coarse_cells", csm.coarse_cells);
   csm.score_to_log_likelihood = c.number("score_to_log_likelihood", csm.score_to_log_likelihood);
   csm.prior_weight = c.number("prior_weight", csm.prior_weight);
+  csm.prior_cap_sigma = c.number("prior_cap_sigma", csm.prior_cap_sigma);
   csm.refine = c.boolean("refine", csm.refine);
 }
 
@@ -38,6 +39,24 @@ void read_gate(YamlMap& c, localizer::GateConfig& g) {
   g.found_after_scans = c.integer("found_after_scans", g.found_after_scans);
   g.found_agreement_m = c.number("found_agreement_m", g.found_agreement_m);
   g.found_agreement_rad = c.degrees("found_agreement_deg", g.found_agreement_rad);
+}
+
+void read_odometry_check(YamlMap& c, localizer::OdometryCheckConfig& o) {
+  o.enabled = c.boolean("enabled", o.enabled);
+  o.max_speed_mps = c.number("max_speed_mps", o.max_speed_mps);
+  o.max_turn_rate_rad_s = c.degrees("max_turn_rate_deg_s", o.max_turn_rate_rad_s);
+  o.reach_floor_m = c.number("reach_floor_m", o.reach_floor_m);
+  o.reach_floor_rad = c.degrees("reach_floor_deg", o.reach_floor_rad);
+  o.mahalanobis = c.number("mahalanobis", o.mahalanobis);
+  o.window_scans = c.integer("window_scans", o.window_scans);
+  o.suspect_after = c.integer("suspect_after", o.suspect_after);
+  o.clear_after = c.integer("clear_after", o.clear_after);
+  o.sigma_per_m = c.number("sigma_per_m", o.sigma_per_m);
+  o.translation_sigma_m = c.number("translation_sigma_m", o.translation_sigma_m);
+  o.rotation_sigma_per_rad = c.number("rotation_sigma_per_rad", o.rotation_sigma_per_rad);
+  o.rotation_sigma_rad = c.degrees("rotation_sigma_deg", o.rotation_sigma_rad);
+  o.linear_window_m = c.number("linear_window_m", o.linear_window_m);
+  o.angular_window_rad = c.degrees("angular_window_deg", o.angular_window_rad);
 }
 
 void read_recovery(YamlMap& c, localizer::RecoveryConfig& r, localizer::GlobalSearchConfig& g) {
@@ -143,6 +162,9 @@ std::string search_work_problem(double map_resolution_m, const localizer::Locali
   if (problem.empty())
     problem = check("gate.lost_linear_window_m, gate.lost_angular_window_deg", config.gate.lost_linear_window_m,
                     config.gate.lost_angular_window_rad);
+  if (problem.empty())
+    problem = check("odometry_check.linear_window_m, odometry_check.angular_window_deg",
+                    config.odometry_check.linear_window_m, config.odometry_check.angular_window_rad);
   return problem;
 }
 
@@ -159,9 +181,13 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "ransac", [&](YamlMap& c) { read_ransac(c, config.ransac); });
   read_section(y, "icp", [&](YamlMap& c) { read_icp(c, config.icp); });
   read_section(y, "gate", [&](YamlMap& c) { read_gate(c, config.gate); });
+  read_section(y, "odometry_check", [&](YamlMap& c) { read_odometry_check(c, config.odometry_check); });
   read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, config.recovery, config.global); });
   if (const std::string problem = search_work_problem(map_resolution_m, config); !problem.empty())
-    y.fail(problem.find("gate.lost_") != std::string::npos ? "gate" : "csm", problem);
+    y.fail(problem.find("gate.lost_") != std::string::npos             ? "gate"
+           : problem.find("odometry_check.") != std::string::npos ? "odometry_check"
+                                                                   : "csm",
+           problem);
   y.finish();
 }
 
