@@ -16,7 +16,7 @@ set(HALLWAY_HARNESS_ROOMS
   simulate/scenario.cpp simulate/scenario_disturbance_keys.cpp simulate/scenario_disturbances.cpp
   simulate/scenario_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
   # replay/: real logs: `hallway replay` and its report, the keyframe map, injected log faults
-  replay/keyframe_map.cpp replay/log_faults.cpp replay/replay.cpp replay/replay_report.cpp
+  replay/keyframe_map.cpp replay/log_faults.cpp replay/odometry_consistency.cpp replay/replay.cpp replay/replay_report.cpp
   # bench/: `hallway bench ...`
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp

@@ -86,7 +86,7 @@ struct CsmConfig {
   double prior_weight = 1.0;
   // The robust prior: the penalty is capped at that of a pose this many σ from the prediction
   // (Mahalanobis over x, y, θ); 0: the Gaussian, uncapped.
-  double prior_cap_sigma = 3.0;
+  double prior_cap_sigma = 4.0;
   bool refine = true;  // sub-cell refinement of the lattice winner (pose_refinement.h)
 };
 

@@ -4,8 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -72,7 +70,7 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
   suspect_ = false;
   history_ = 0;
   agreeing_ = 0;
-  stamp_s_ = std::numeric_limits<double>::quiet_NaN();
+  stamp_s_ = period_s_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 void Tracker::require(Phase phase, const char* call) const {
@@ -172,11 +170,15 @@ Pose2 Tracker::increment_to(const Pose2& odom) const {
 Pose2 Tracker::prediction_at(const Pose2& odom) const { return belief_.pose * increment_to(odom); }
 
 // Reach (check 1): farther or more turned than max speed and turn rate allow since the last scan,
-// beyond the floors. Without two finite stamps nothing is out of reach; a stamp that steps back
-// (Intel's do) gives Δt 0, so only the floors apply.
-bool Tracker::out_of_reach(const Pose2& u, double stamp_s) const {
+// beyond the floors. Stamps lie too (Intel's step back 624 times and often come 0.03 s apart for
+// a 0.09 s period), so Δt is at least the scan period seen so far (a running mean of the positive
+// steps); without a period yet nothing is out of reach.
+bool Tracker::out_of_reach(const Pose2& u, double stamp_s) {
   if (!std::isfinite(stamp_s) || !std::isfinite(stamp_s_)) return false;
-  const double dt = std::max(0.0, stamp_s - stamp_s_);
+  const double step = stamp_s - stamp_s_;
+  if (step > 0.0) period_s_ = std::isfinite(period_s_) ? 0.95 * period_s_ + 0.05 * step : step;
+  if (!std::isfinite(period_s_)) return false;
+  const double dt = std::max(step, period_s_);
   return std::hypot(u.x, u.y) > check_.max_speed_mps * dt + check_.reach_floor_m ||
          std::abs(u.theta) > check_.max_turn_rate_rad_s * dt + check_.reach_floor_rad;
 }
@@ -231,13 +233,8 @@ MatchOptions Tracker::match_options() const {
 
 GateVerdict Tracker::gate(const MatchEvidence& match) {
   require(Phase::kPredicted, "gate");
-  GateVerdict v = gate_match(match, predicted_, lost(), gate_);
-  // While the odometry is suspect, rule 3 (the jump against the prediction) is waived: the
-  // prediction is what is in doubt, and the suspect window bounds how far a match can jump.
-  if (suspect_ && !lost() && std::string(v.reason) == "jump") {
-    v.accepted = true;
-    v.reason = "";
-  }
+  // Rule 3 against P⁻, which while the odometry is suspect carries the widening D.
+  const GateVerdict v = gate_match(match, predicted_, lost(), gate_);
   accepted_ = v.accepted;
   // Check 2, against the nominal prediction: an accepted match that the odometry's own noise model
   // does not explain disagrees, and so does a rejected scan (it does not fit where the odometry
@@ -249,12 +246,12 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
       verdict_ = Check::kDisagree;
     } else {
       const GateVerdict nominal = gate_match(match, nominal_, false, gate_);
-      verdict_ = nominal.mahalanobis > check_.mahalanobis ? Check::kDisagree : Check::kAgree;
+      const bool fits_prediction = suspect_ && match.matching_rate_at_prediction >= 0.0 &&
+                                   match.matching_rate_at_prediction >= match.matching_rate - check_.clear_rate_margin;
+      verdict_ = nominal.mahalanobis > check_.mahalanobis && !fits_prediction ? Check::kDisagree : Check::kAgree;
     }
   }
   phase_ = Phase::kGated;
-  if (std::getenv("HALLWAY_DEBUG_GATE"))
-    std::fprintf(stderr, "gate %.3f acc=%d reason=%s mahal=%.2f nominal_verdict=%d suspect=%d score=%.3f rate=%.3f d=(%.3f,%.3f)\n", stamp_s_, v.accepted, v.reason, v.mahalanobis, int(verdict_), suspect_, match.score, match.matching_rate, match.pose.x-predicted_.pose.x, match.pose.y-predicted_.pose.y);
   return v;
 }
 

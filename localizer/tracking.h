@@ -40,12 +40,15 @@
 //      a rejected scan disagrees too (it does not fit where the odometry put it).
 // A failed reach check, or suspect_after disagreeing scans among the last window_scans, makes the
 // variant odometry_suspect: the prediction's covariance gains D = diag(σ², σ², σθ²) per scan
-// (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior,
-// the gate's jump rule is waived (the prediction is what is in doubt; the window bounds the jump),
-// and the search window grows to the suspect window. A variant that
+// (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior
+// and the gate's jump rule, and the search window grows to the suspect window. (Waiving the jump
+// rule instead let a variant started 1 m off accept wrong local fits and never be lost.) A variant that
 // fuses the prediction (eq 10, csm_info's Kalman update) then trusts the scan where it sees, and
-// the odometry only where the scan is blind. clear_after consecutive agreeing scans (always
-// judged against the nominal model, so the widening cannot clear itself) end the suspicion.
+// the odometry only where the scan is blind. clear_after consecutive agreeing scans (judged against
+// the nominal model, so the widening cannot clear itself) end the suspicion; while suspect, a scan
+// whose matching rate at the prediction is within clear_rate_margin of the match's also agrees
+// (the wider search finds peaks the scan cannot tell from the prediction: on Intel's small rooms,
+// judged by distance alone, the suspicion fed itself).
 //
 // The states, one per scan (Tracker::state, per_scan.csv's `state`), and their transitions:
 //
@@ -106,8 +109,9 @@ struct OdometryCheckConfig {
   double mahalanobis = 3.0;  // a good match farther than this from the nominal prediction disagrees
   int window_scans = 5;      // suspect: suspect_after disagreeing among the last window_scans
   int suspect_after = 3;
-  int clear_after = 10;              // consecutive agreeing scans end the suspicion
-  double sigma_per_m = 1.0;          // D's σ per metre of reported motion (1: off by its own size)
+  int clear_after = 10;               // consecutive agreeing scans end the suspicion
+  double clear_rate_margin = 0.05;    // while suspect: agreeing if the scan fits the prediction this nearly
+  double sigma_per_m = 1.0;           // D's σ per metre of reported motion (1: off by its own size)
   double translation_sigma_m = 0.05;  // D's σ floor per scan
   double rotation_sigma_per_rad = 1.0;
   double rotation_sigma_rad = deg_to_rad(1.0);
@@ -160,6 +164,11 @@ struct MatchEvidence {
   // Rule 2 applies to a search's answer (CSM), whose spread says the peak is not unique. ICP leaves
   // a degenerate direction at its start, so its large variance there is no sign of a wrong answer.
   bool spread_matters = true;
+  // The matching rate of the scan at the predicted pose (negative: not measured). While the
+  // odometry is suspect, a scan that fits there within check.clear_rate_margin of the match
+  // agrees with the odometry whatever the match's distance (the wider search may find another
+  // peak that the scan cannot tell from the prediction).
+  double matching_rate_at_prediction = -1.0;
 };
 
 struct GateVerdict {
@@ -217,7 +226,7 @@ class Tracker {
 
  private:
   Pose2 increment_to(const Pose2& odom) const;  // odometry since the last prediction (identity if corrupt)
-  bool out_of_reach(const Pose2& increment, double stamp_s) const;
+  bool out_of_reach(const Pose2& increment, double stamp_s);  // also learns the scan period
   void note_check();  // the odometry check's verdict on this scan into the suspicion
   enum class Phase { kIdle, kPredicted, kGated };
   void require(Phase phase, const char* call) const;
@@ -230,8 +239,9 @@ class Tracker {
   bool accepted_ = false;         // the last gate's verdict
   Check verdict_ = Check::kNone;  // ... and the odometry check's
   bool out_of_reach_ = false;     // this scan's increment failed the reach check
-  GaussianPose nominal_;    // the prediction with the odometry's own noise model only
+  GaussianPose nominal_;          // the prediction with the odometry's own noise model only
   double stamp_s_ = std::numeric_limits<double>::quiet_NaN();
+  double period_s_ = std::numeric_limits<double>::quiet_NaN();  // running mean of the stamps' steps
   bool suspect_ = false;
   unsigned history_ = 0;  // the odometry check's last window_scans verdicts, bit 0 the newest
   int agreeing_ = 0;      // consecutive agreeing scans while suspect

@@ -41,6 +41,8 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
   const double rate = step.result.ok ? matching_rate(matcher.field(), scan, step.result.pose) : 0.0;
   step.evidence = {step.result.ok, step.result.pose, step.result.score, rate,
                    csm_measurement_covariance(step.result.covariance, fusion)};
+  if (tracker.odometry_suspect())
+    step.evidence.matching_rate_at_prediction = matching_rate(matcher.field(), scan, tracker.predicted().pose);
   return step;
 }
 
@@ -159,8 +161,9 @@ class CsmLineFitLocalizer final : public TrackingLocalizer {
 
 // Table 5's comparison: ICP in place of CSM, RANSAC in place of the weighted fit, same rule. The
 // RANSAC generator is seeded per scan from (ransac.seed, scan index), so a scan's lines do not
-// depend on what came before. Score: the ICP inlier rate. ICP cannot search, so while lost it
-// starts from a wide CSM search (the only CSM it runs) and the gate reads that match.
+// depend on what came before. Score: the ICP inlier rate. ICP cannot search, so while lost or
+// with the odometry suspect it takes a CSM search of the tracker's window (the only CSM it runs)
+// and the gate reads that match.
 class IcpRansacLocalizer final : public TrackingLocalizer {
  public:
   IcpRansacLocalizer(const LikelihoodField& field, const LocalizerConfig& config, const GlobalLocalizer* global)
@@ -172,9 +175,12 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
   Estimate step(const LaserScan& scan, const Pose2& odom) override {
     const Pose2 predicted = tracker_.predict(odom, scan.stamp_s).pose;
     MatchEvidence evidence;
-    if (tracker_.lost()) evidence = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
-    const IcpResult icp = tracker_.lost() ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
-    if (!tracker_.lost()) {
+    // Lost, or with the odometry suspect, ICP's start (the prediction) is in doubt and ICP cannot
+    // search: the CSM search of the tracker's window makes the match instead.
+    const bool search = tracker_.lost() || tracker_.odometry_suspect();
+    if (search) evidence = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
+    const IcpResult icp = search ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
+    if (!search) {
       evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
     }
     std::seed_seq seq{config_.ransac.seed, scan_index_++};
@@ -183,8 +189,9 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
     if (tracker_.gate(evidence).accepted) {
       // While lost the gate read the wide CSM match, so that is the candidate (ICP only tracks).
       // While the odometry is suspect, eq 10 would blend with the suspect prediction: the ICP pose.
-      const bool fuse = env.long_straight && !tracker_.odometry_suspect();
-      const Pose2 pose = tracker_.lost() ? evidence.pose : fuse ? fuse_eq10(icp.pose, predicted, config_.fusion.p) : icp.pose;
+      const Pose2 pose = search              ? evidence.pose
+                         : env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p)
+                                             : icp.pose;
       tracker_.accept_map(pose, evidence.covariance);
     } else {
       tracker_.reject();

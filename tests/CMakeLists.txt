@@ -37,7 +37,7 @@ if(HALLWAY_BUILD_RENDER)
 endif()
 
 hallway_test(test_logs
-  SOURCES test_logs.cpp test_dataset.cpp test_log_faults.cpp
+  SOURCES test_logs.cpp test_dataset.cpp test_log_faults.cpp test_odometry_consistency.cpp
   LIBS hallway::harness)
 
 hallway_test(test_sim SLOW
@@ -64,7 +64,7 @@ hallway_test(test_outputs
   LIBS hallway::harness)
 
 hallway_test(test_tracking
-  SOURCES test_tracking.cpp
+  SOURCES test_tracking.cpp test_odometry_check.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_global SLOW
@@ -111,6 +111,8 @@ hallway_replay_test(replay_aces_start_offset aces replay_aces_start_offset.yaml
                     --variants csm,csm_linefit,csm_info --start-offset 1,0,20)
 hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yaml
                     --variants csm,csm_linefit,csm_info --unknown-start)
+hallway_replay_test(replay_aces_odometry_reverse aces replay_aces_odometry_reverse.yaml
+                    --variants csm,csm_linefit,csm_info --odometry-reverse 300,330)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
 # job each (see the replay tests above), the longest first.

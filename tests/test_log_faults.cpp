@@ -168,3 +168,56 @@ TEST_CASE("the start offset composes with the start pose in the robot frame", "[
   CHECK_THAT(f.T_map_start, pose_near(Pose2{1.3, 2.3, kPi / 2 + deg_to_rad(5.0)}, 1e-12, 1e-12));
   CHECK(f.start_scan == 1);
 }
+
+namespace {
+
+// 40 scans 0.1 s apart driving 0.1 m straight and turning 0.01 rad each, stamps from 100 s.
+CarmenLog drive_log() {
+  CarmenLog log;
+  Pose2 odom{1.0, -2.0, 0.3};
+  for (std::size_t i = 0; i < 40; ++i) {
+    hallway::harness::CarmenScan s;
+    s.scan_index = i;
+    s.odom = odom;
+    s.ipc_stamp_s = 100.0 + 0.1 * double(i);
+    log.scans.push_back(s);
+    odom = odom * Pose2{0.1, 0.0, 0.01};
+  }
+  return log;
+}
+
+Pose2 increment(const CarmenLog& log, std::size_t i) {
+  return hallway::localizer::between(log.scans[i - 1].odom, log.scans[i].odom);
+}
+
+}  // namespace
+
+TEST_CASE("odometry reverse, freeze and jump change the increments inside their windows only, deterministically",
+          "[faults]") {
+  const CarmenLog log = drive_log();
+  LogFaults faults;
+  faults.odometry_reverse = {1.0, 2.0};                              // scans 10-19 (t from the first scan)
+  faults.odometry_freeze = {2.5, 3.0};                               // scans 25-29
+  faults.odometry_jump = {true, 3.5, {0.5, 0.0, deg_to_rad(10.0)}};  // at scan 35
+  const auto f = apply_log_faults(log, 0, {}, faults);
+  for (std::size_t i = 1; i < 40; ++i) {
+    INFO("scan " << i);
+    const Pose2 d = increment(f.log, i);
+    if (i >= 10 && i < 20)
+      CHECK_THAT(d, pose_near(Pose2{-0.1, 0.0, 0.01}, 1e-9, 1e-12));  // translation's sign wrong
+    else if (i >= 25 && i < 30)
+      CHECK_THAT(d, pose_near(Pose2{}, 1e-12, 1e-12));  // no motion reported
+    else if (i == 35)
+      CHECK_THAT(d, pose_near(Pose2{0.1, 0.0, 0.01} * Pose2{0.5, 0.0, deg_to_rad(10.0)}, 1e-9, 1e-12));
+    else
+      CHECK_THAT(d, pose_near(increment(log, i), 1e-9, 1e-12));
+  }
+  const auto again = apply_log_faults(log, 0, {}, faults);
+  for (std::size_t i = 0; i < 40; ++i) CHECK_THAT(again.log.scans[i].odom, pose_near(f.log.scans[i].odom, 0.0, 0.0));
+  CHECK(faults.any());
+  const auto json = hallway::harness::log_faults_json(faults);
+  CHECK(json["odometry_reverse"][0] == 1.0);
+  CHECK(json["odometry_freeze"][1] == 3.0);
+  CHECK(json["odometry_jump"][0] == 3.5);
+  CHECK(hallway::harness::log_faults_json(LogFaults{})["odometry_jump"].is_null());
+}

@@ -70,37 +70,49 @@ void check_same(const localizer::CsmResult& fast, const localizer::CsmResult& or
 
 TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (3 worlds, random priors)",
           "[tracking][prior]") {
-  int cases = 0, moved_by_prior = 0;
-  for (const std::string name : {"corridor70", "corridor70_bare", "office_loop"}) {
-    World w(name, {});
-    localizer::CsmConfig config;
-    config.linear_window_m = 0.25;
-    config.angular_window_rad = deg_to_rad(5.0);
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> dxy(-0.2, 0.2), dth(-0.07, 0.07), weight(0.2, 4.0);
-    for (int k = 0; k < 30; ++k) {
-      config.prior_weight = weight(rng);
-      const localizer::CorrelativeScanMatcher matcher(w.field, config);
-      const Pose2 truth = corridor_pose(name, rng);
-      const auto scan = w.scan(truth);
-      const Pose2 predicted{truth.x + dxy(rng), truth.y + dxy(rng), truth.theta + dth(rng)};
-      const Eigen::Matrix3d prior = random_prior(rng);
-      localizer::MatchOptions options;
-      options.prior_covariance = &prior;
-      INFO(name << " case " << k << " weight " << config.prior_weight);
-      const auto fast = matcher.match(scan, predicted, options);
-      const auto oracle = matcher.match_exhaustive(scan, predicted, options);
-      check_same(fast, oracle);
-      CHECK(fast.candidates < oracle.candidates);
-      CHECK(fast.prior_penalty >= 0.0);
-      const auto plain = matcher.match(scan, predicted);
-      moved_by_prior += plain.lattice_pose.x != fast.lattice_pose.x || plain.lattice_pose.y != fast.lattice_pose.y;
-      ++cases;
+  int cases = 0, moved_by_prior = 0, moved_by_cap = 0;
+  // The robust prior's cap (CsmConfig::prior_cap_sigma) at 0 (the Gaussian), 1 (binding often)
+  // and the default: the bound must stay an upper bound of each objective.
+  for (const double cap : {0.0, 1.0, localizer::CsmConfig{}.prior_cap_sigma})
+    for (const std::string name : {"corridor70", "corridor70_bare", "office_loop"}) {
+      World w(name, {});
+      localizer::CsmConfig config;
+      config.linear_window_m = 0.25;
+      config.angular_window_rad = deg_to_rad(5.0);
+      config.prior_cap_sigma = cap;
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> dxy(-0.2, 0.2), dth(-0.07, 0.07), weight(0.2, 4.0);
+      for (int k = 0; k < 30; ++k) {
+        config.prior_weight = weight(rng);
+        const localizer::CorrelativeScanMatcher matcher(w.field, config);
+        const Pose2 truth = corridor_pose(name, rng);
+        const auto scan = w.scan(truth);
+        const Pose2 predicted{truth.x + dxy(rng), truth.y + dxy(rng), truth.theta + dth(rng)};
+        const Eigen::Matrix3d prior = random_prior(rng);
+        localizer::MatchOptions options;
+        options.prior_covariance = &prior;
+        INFO(name << " case " << k << " weight " << config.prior_weight);
+        const auto fast = matcher.match(scan, predicted, options);
+        const auto oracle = matcher.match_exhaustive(scan, predicted, options);
+        check_same(fast, oracle);
+        CHECK(fast.candidates < oracle.candidates);
+        CHECK(fast.prior_penalty >= 0.0);
+        const auto plain = matcher.match(scan, predicted);
+        moved_by_prior += plain.lattice_pose.x != fast.lattice_pose.x || plain.lattice_pose.y != fast.lattice_pose.y;
+        if (cap == 1.0) {
+          localizer::CsmConfig gaussian = config;
+          gaussian.prior_cap_sigma = 0.0;
+          const auto uncapped = localizer::CorrelativeScanMatcher(w.field, gaussian).match(scan, predicted, options);
+          moved_by_cap +=
+              uncapped.lattice_pose.x != fast.lattice_pose.x || uncapped.lattice_pose.y != fast.lattice_pose.y;
+        }
+        ++cases;
+      }
     }
-  }
-  CHECK(cases == 90);
-  // The prior must change some answers, or the test would not exercise it.
-  CHECK(moved_by_prior >= 10);
+  CHECK(cases == 270);
+  // The prior, and its cap, must change some answers, or the test would not exercise them.
+  CHECK(moved_by_prior >= 30);
+  CHECK(moved_by_cap >= 3);
 }
 
 TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyframe queries", "[tracking][prior]") {
@@ -259,7 +271,10 @@ TEST_CASE("a variant started 1 m and 20 deg off near a corner is lost, widens it
     INFO(variant << " recovered at scan " << recovered_at << ", lost scans " << lost);
     CHECK(lost > 0);
     CHECK(recovered_at >= 0);
-    CHECK(recovered_at <= 15);  // 10 rejections, then the first wide search (measured: scan 10)
+    // Rejections first make the odometry suspect (a wider window and prior, tracking.h), and only
+    // lost_after_rejections more make the variant lost and search wide: measured scan 22 (scan
+    // 10 before the odometry check).
+    CHECK(recovered_at <= 25);
   }
 }
 

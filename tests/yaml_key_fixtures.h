@@ -44,7 +44,7 @@ clutter:
   polygons: [{points: [[50, 0.6], [51, 0.6], [50.5, 0.9]]}]
 map: {source: mapping_drive}
 localizer: {map_resolution_m: 0.05, csm: {}, segmentation: {}, linefit: {}, environment: {}, fusion: {},
-            ransac: {}, icp: {}, gate: {}, recovery: {}}
+            ransac: {}, icp: {}, gate: {}, odometry_check: {}, recovery: {}}
 variants: [odometry, csm, csm_linefit]
 expect:
   margin: none

@@ -167,6 +167,7 @@ void print_replay(const ReplayResult& r, const fs::path& dir) {
     std::fprintf(stdout,
                  "%-8s %zu scans stamped before the scan before them, %zu with the same stamp (file order kept)\n",
                  r.dataset.c_str(), r.backward_stamps, r.repeated_stamps);
+  std::fprintf(stdout, "%-8s %s\n", r.dataset.c_str(), odometry_consistency_text(r.odometry).c_str());
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
     std::fprintf(stdout,
@@ -205,15 +206,15 @@ localizer::Pose2 parse_step(const std::string& option, const std::vector<std::st
 
 // "DX,DY,DTHETA_DEG" of --start-offset: metres, metres, degrees.
 localizer::Pose2 parse_offset(const std::string& text) {
-  return parse_step("--start-offset", option_fields("--start-offset", text, 3, "DX,DY,DTHETA_DEG (metres, metres, degrees)"), 0);
+  return parse_step("--start-offset",
+                    option_fields("--start-offset", text, 3, "DX,DY,DTHETA_DEG (metres, metres, degrees)"), 0);
 }
 
 // "T0,T1" of --odometry-reverse and --odometry-freeze: seconds from the log's first scan, T0 < T1.
 LogFaults::Window parse_window(const std::string& option, const std::string& text) {
   const auto f = option_fields(option, text, 2, "T0,T1 (seconds from the log's first scan, 0 <= T0 < T1)");
   LogFaults::Window w{config::parse_number(option, f[0], 0.0, 1e7), config::parse_number(option, f[1], 0.0, 1e7)};
-  if (!(w.t1_s > w.t0_s))
-    throw config::UsageError("option " + option + ": expected T0 < T1, got '" + text + "'");
+  if (!(w.t1_s > w.t0_s)) throw config::UsageError("option " + option + ": expected T0 < T1, got '" + text + "'");
   return w;
 }
 

@@ -59,6 +59,7 @@ Json log_json(const ReplayResult& r) {
   Json skipped = Json::array();
   for (const auto& s : r.skipped_messages) skipped.push_back(s);
   j["skipped_messages"] = skipped;
+  add_odometry_consistency_json(j, r.odometry);
   return j;
 }
 
@@ -135,6 +136,7 @@ std::string intro_markdown(const ReplayResult& r) {
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
           std::to_string(r.repeated_stamps) + " the same (file order is kept)";
   md += ".\n\n";
+  md += "Odometry: " + odometry_consistency_text(r.odometry) + " (times from the log's first scan).\n\n";
   md += "Map: log-odds occupancy at " + format_number("%.3f m", r.map_resolution_m) + " from the scans of the " +
         std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
         std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +

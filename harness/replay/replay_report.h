@@ -12,6 +12,7 @@
 #include "harness/eval/replay_metrics.h"
 #include "harness/formats/json.h"
 #include "harness/replay/log_faults.h"
+#include "harness/replay/odometry_consistency.h"
 #include "harness/run/localizer_settings.h"
 
 namespace hallway::harness {
@@ -35,6 +36,7 @@ struct ReplayResult {
   std::vector<std::string> variants;  // in run order
   LocalizerBlock localizer;           // the resolved settings (defaults, --resolution, --set)
   LogFaults faults;                   // the injected faults (none by default)
+  OdometryConsistency odometry;       // the log's own odometry checked (odometry_consistency.h)
   ReplayScore score;
   std::string margin_note;
   std::vector<Check> checks;

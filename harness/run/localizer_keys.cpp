@@ -59,7 +59,7 @@ std::vector<LocalizerKey> csm_rows() {
        pos("", 0.0, 1e4, "covariance: log p = this · (mean score − best)")},
       {"localizer.csm.prior_weight", [](const B& b) -> SettingValue { return b.config.csm.prior_weight; }, "0",
        num("", 0.0, 1e4, "weight of the motion prior (eq 2) in the match score; 0: none")},
-      {"localizer.csm.prior_cap_sigma", [](const B& b) -> SettingValue { return b.config.csm.prior_cap_sigma; }, "4",
+      {"localizer.csm.prior_cap_sigma", [](const B& b) -> SettingValue { return b.config.csm.prior_cap_sigma; }, "3",
        num("", 0.0, 100.0,
            "the robust prior: eq 2's penalty capped at that of a pose this many σ from the prediction; 0: uncapped")},
       {"localizer.csm.refine", [](const B& b) -> SettingValue { return b.config.csm.refine; }, "false",
@@ -122,8 +122,9 @@ SettingValue check_whole(const B& b) {
 std::vector<LocalizerKey> odometry_check_rows() {
   return {
       {"localizer.odometry_check.enabled", [](const B& b) -> SettingValue { return b.config.odometry_check.enabled; },
-       "false", flag("check each odometry increment against its reach and the scan; suspect odometry widens the prior")},
-      {"localizer.odometry_check.max_speed_mps", check_value<&C::max_speed_mps>, "1.5",
+       "false",
+       flag("check each odometry increment against its reach and the scan; suspect odometry widens the prior")},
+      {"localizer.odometry_check.max_speed_mps", check_value<&C::max_speed_mps>, "1",
        pos("m/s", 0.0, 100.0, "an increment faster than this (beyond reach_floor_m) is out of reach")},
       {"localizer.odometry_check.max_turn_rate_deg_s", check_degrees<&C::max_turn_rate_rad_s>, "180",
        pos("deg/s", 0.0, 36000.0, "... or turning faster than this (beyond reach_floor_deg)")},
@@ -139,9 +140,12 @@ std::vector<LocalizerKey> odometry_check_rows() {
        whole(1, 31, "disagreeing scans among the last window_scans that make the odometry suspect")},
       {"localizer.odometry_check.clear_after", check_whole<&C::clear_after>, "20",
        whole(1, 1000000, "consecutive agreeing scans that end the suspicion")},
+      {"localizer.odometry_check.clear_rate_margin", check_value<&C::clear_rate_margin>, "0.1",
+       num("", 0.0, 1.0,
+           "while suspect, a scan whose matching rate at the prediction is this near the match's agrees")},
       {"localizer.odometry_check.sigma_per_m", check_value<&C::sigma_per_m>, "2",
        num("", 0.0, 100.0, "while suspect, the prediction's σ grows by this per metre of reported motion ...")},
-      {"localizer.odometry_check.translation_sigma_m", check_value<&C::translation_sigma_m>, "0.05",
+      {"localizer.odometry_check.translation_sigma_m", check_value<&C::translation_sigma_m>, "0.1",
        num("m", 0.0, 10.0, "... plus this per scan")},
       {"localizer.odometry_check.rotation_sigma_per_rad", check_value<&C::rotation_sigma_per_rad>, "2",
        num("", 0.0, 100.0, "while suspect, the heading σ grows by this per radian of reported turn ...")},
@@ -340,8 +344,8 @@ std::vector<LocalizerKey> icp_rows() {
 const std::vector<LocalizerKey>& localizer_keys() {
   static const std::vector<LocalizerKey> keys = [] {
     std::vector<LocalizerKey> all;
-    for (auto rows : {top_rows, csm_rows, gate_rows, odometry_check_rows, recovery_rows, segmentation_rows, linefit_rows, environment_rows,
-                      fusion_rows, ransac_rows, icp_rows})
+    for (auto rows : {top_rows, csm_rows, gate_rows, odometry_check_rows, recovery_rows, segmentation_rows,
+                      linefit_rows, environment_rows, fusion_rows, ransac_rows, icp_rows})
       for (auto& row : rows()) all.push_back(std::move(row));
     return all;
   }();

@@ -51,6 +51,7 @@ void read_odometry_check(YamlMap& c, localizer::OdometryCheckConfig& o) {
   o.window_scans = c.integer("window_scans", o.window_scans);
   o.suspect_after = c.integer("suspect_after", o.suspect_after);
   o.clear_after = c.integer("clear_after", o.clear_after);
+  o.clear_rate_margin = c.number("clear_rate_margin", o.clear_rate_margin);
   o.sigma_per_m = c.number("sigma_per_m", o.sigma_per_m);
   o.translation_sigma_m = c.number("translation_sigma_m", o.translation_sigma_m);
   o.rotation_sigma_per_rad = c.number("rotation_sigma_per_rad", o.rotation_sigma_per_rad);
@@ -184,9 +185,9 @@ void read_localizer(YamlMap y, double& map_resolution_m, localizer::LocalizerCon
   read_section(y, "odometry_check", [&](YamlMap& c) { read_odometry_check(c, config.odometry_check); });
   read_section(y, "recovery", [&](YamlMap& c) { read_recovery(c, config.recovery, config.global); });
   if (const std::string problem = search_work_problem(map_resolution_m, config); !problem.empty())
-    y.fail(problem.find("gate.lost_") != std::string::npos             ? "gate"
+    y.fail(problem.find("gate.lost_") != std::string::npos        ? "gate"
            : problem.find("odometry_check.") != std::string::npos ? "odometry_check"
-                                                                   : "csm",
+                                                                  : "csm",
            problem);
   y.finish();
 }
