@@ -6,7 +6,7 @@ set(HALLWAY_HARNESS_ROOMS
   formats/carmen_log.cpp formats/carmen_writer.cpp formats/csv.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
   # run/: one localizer run over a stream of readings (the run loop, its record and its files, the
   # localizer block of a scenario, external localizers, --jobs)
-  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_files.cpp run/run_loop.cpp
+  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_check_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_files.cpp run/run_loop.cpp
   # eval/: scoring (eqs 11-13, the relation metric, APE), bounds and checks, the one report.md writer
   # and metrics.json's shared blocks, JUnit, kidnaps.csv
   eval/bounds.cpp eval/junit.cpp eval/kidnaps_file.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
@@ -21,7 +21,7 @@ set(HALLWAY_HARNESS_ROOMS
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp
   # app/: the command line (CLI11) and its commands
-  app/cli.cpp app/cli_commands.cpp app/option_values.cpp
+  app/cli.cpp app/cli_commands.cpp app/fault_options.cpp app/option_values.cpp
 )
 add_library(hallway_harness ${HALLWAY_HARNESS_ROOMS})
 source_group(TREE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${HALLWAY_HARNESS_ROOMS})

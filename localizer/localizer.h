@@ -24,7 +24,7 @@ struct Estimate {
   // (searching a wide window); dead reckoning is always tracking.
   TrackState state = TrackState::kTracking;
   bool odometry_suspect = false;  // the variant's odometry check distrusts the odometry (tracking.h)
-  bool relocalized = false;  // this scan re-initialised the variant from a whole-map fix (tracking.h)
+  bool relocalized = false;       // this scan re-initialised the variant from a whole-map fix (tracking.h)
 };
 
 class Localizer {

@@ -56,10 +56,10 @@ struct LocalizerConfig {
   EnvironmentConfig environment;  // ς, d, horizon; all variants that judge the scene
   FusionConfig fusion;            // p of eq 10; the information-weighted fusion of csm_info
   IcpConfig icp;
-  GateConfig gate;            // the gate and the lost/found rule of every matching variant (tracking.h)
+  GateConfig gate;                     // the gate and the lost/found rule of every matching variant (tracking.h)
   OdometryCheckConfig odometry_check;  // the odometry check and the suspect state (tracking.h)
-  RecoveryConfig recovery;    // whole-map search while lost (tracking.h, global_localization.h)
-  GlobalSearchConfig global;  // that search's settings
+  RecoveryConfig recovery;             // whole-map search while lost (tracking.h, global_localization.h)
+  GlobalSearchConfig global;           // that search's settings
 };
 
 // Names accepted by make_localizer, in the order reports list them.

@@ -9,6 +9,7 @@
 
 #include "config/config_error.h"
 #include "harness/app/cli.h"
+#include "harness/app/fault_options.h"
 #include "harness/app/option_values.h"
 #include "harness/bench/bench.h"
 #include "harness/bench/keyframe_bench.h"
@@ -183,70 +184,6 @@ void print_replay(const ReplayResult& r, const fs::path& dir) {
                    c.value);
   std::fprintf(stdout, "%-8s %s -> %s\n", r.dataset.c_str(), r.passed ? "passed" : "FAILED", dir.string().c_str());
   std::fflush(stdout);
-}
-
-// The comma-separated fields of an option's value, exactly `count` of them.
-std::vector<std::string> option_fields(const std::string& option, const std::string& text, std::size_t count,
-                                       const std::string& form) {
-  std::vector<std::string> parts;
-  std::stringstream s(text);
-  for (std::string p; std::getline(s, p, ',');) parts.push_back(p);
-  if (!text.empty() && text.back() == ',') parts.push_back("");
-  if (parts.size() != count)
-    throw config::UsageError("option " + option + ": expected " + form + ", got '" + text + "'");
-  return parts;
-}
-
-// "DX,DY,DTHETA_DEG" from fields[first]: metres, metres, degrees.
-localizer::Pose2 parse_step(const std::string& option, const std::vector<std::string>& fields, std::size_t first) {
-  return {config::parse_number(option, fields[first], -100.0, 100.0),
-          config::parse_number(option, fields[first + 1], -100.0, 100.0),
-          localizer::deg_to_rad(config::parse_number(option, fields[first + 2], -180.0, 180.0))};
-}
-
-// "DX,DY,DTHETA_DEG" of --start-offset: metres, metres, degrees.
-localizer::Pose2 parse_offset(const std::string& text) {
-  return parse_step("--start-offset",
-                    option_fields("--start-offset", text, 3, "DX,DY,DTHETA_DEG (metres, metres, degrees)"), 0);
-}
-
-// "T0,T1" of --odometry-reverse and --odometry-freeze: seconds from the log's first scan, T0 < T1.
-LogFaults::Window parse_window(const std::string& option, const std::string& text) {
-  const auto f = option_fields(option, text, 2, "T0,T1 (seconds from the log's first scan, 0 <= T0 < T1)");
-  LogFaults::Window w{config::parse_number(option, f[0], 0.0, 1e7), config::parse_number(option, f[1], 0.0, 1e7)};
-  if (!(w.t1_s > w.t0_s)) throw config::UsageError("option " + option + ": expected T0 < T1, got '" + text + "'");
-  return w;
-}
-
-// "T,DX,DY,DTHETA_DEG" of --odometry-jump.
-LogFaults::Jump parse_jump(const std::string& text) {
-  const auto f = option_fields("--odometry-jump", text, 4,
-                               "T,DX,DY,DTHETA_DEG (seconds from the log's first scan, metres, metres, degrees)");
-  return {true, config::parse_number("--odometry-jump", f[0], 0.0, 1e7), parse_step("--odometry-jump", f, 1)};
-}
-
-// The fault options of hallway replay (log_faults.h), each range-checked.
-LogFaults parse_faults(const CommandTexts& a) {
-  LogFaults f;
-  if (!a.fault_seed.empty())
-    f.fault_seed = std::uint64_t(config::parse_whole_number("--fault-seed", a.fault_seed, 0, 2147483647));
-  if (!a.every.empty()) f.every = std::size_t(config::parse_whole_number("--every", a.every, 1, 1000));
-  if (!a.beam_dropout.empty()) {
-    f.beam_dropout = config::parse_number("--beam-dropout", a.beam_dropout, 0.0, 1.0);
-    if (f.beam_dropout >= 1.0)
-      throw config::UsageError("option --beam-dropout: expected a number in [0, 1), got '" + a.beam_dropout + "'");
-  }
-  if (!a.range_max.empty()) {
-    f.range_max_m = config::parse_number("--range-max", a.range_max, 0.0, 1000.0);
-    if (f.range_max_m <= 0.0)
-      throw config::UsageError("option --range-max: expected a number in (0, 1000], got '" + a.range_max + "'");
-  }
-  if (!a.odometry_bias.empty()) f.odometry_bias = config::parse_number("--odometry-bias", a.odometry_bias, -0.5, 0.5);
-  if (!a.start_offset.empty()) f.start_offset = parse_offset(a.start_offset);
-  if (!a.odometry_reverse.empty()) f.odometry_reverse = parse_window("--odometry-reverse", a.odometry_reverse);
-  if (!a.odometry_freeze.empty()) f.odometry_freeze = parse_window("--odometry-freeze", a.odometry_freeze);
-  if (!a.odometry_jump.empty()) f.odometry_jump = parse_jump(a.odometry_jump);
-  return f;
 }
 
 // The dataset folders of a replay, each named by its folder (the outputs' folder name), no name twice.

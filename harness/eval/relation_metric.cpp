@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "harness/eval/relation_metric.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>

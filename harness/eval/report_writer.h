@@ -85,7 +85,8 @@ void add_cost_json(Json& j, const M& m) {
   t["ended_lost"] = m.tracking.ended_lost;
   t["odometry_suspect_scans"] = m.tracking.odometry_suspect_scans;
   t["odometry_suspect_episodes"] = m.tracking.odometry_suspect_episodes;
-  t["first_odometry_suspect_s"] = m.tracking.first_odometry_suspect_s ? Json(*m.tracking.first_odometry_suspect_s) : Json();
+  t["first_odometry_suspect_s"] =
+      m.tracking.first_odometry_suspect_s ? Json(*m.tracking.first_odometry_suspect_s) : Json();
   if (m.tracking.first_fix_s)
     t["first_fix_s"] = std::isfinite(*m.tracking.first_fix_s) ? Json(*m.tracking.first_fix_s) : Json();
   j["tracking"] = t;

@@ -104,60 +104,6 @@ std::vector<LocalizerKey> gate_rows() {
   };
 }
 
-// odometry_check (OdometryCheckConfig, tracking.h): getters by member, the plain, degree and whole ones.
-using C = localizer::OdometryCheckConfig;
-template <double C::*F>
-SettingValue check_value(const B& b) {
-  return b.config.odometry_check.*F;
-}
-template <double C::*F>
-SettingValue check_degrees(const B& b) {
-  return rad_to_deg(b.config.odometry_check.*F);
-}
-template <int C::*F>
-SettingValue check_whole(const B& b) {
-  return double(b.config.odometry_check.*F);
-}
-
-std::vector<LocalizerKey> odometry_check_rows() {
-  return {
-      {"localizer.odometry_check.enabled", [](const B& b) -> SettingValue { return b.config.odometry_check.enabled; },
-       "false",
-       flag("check each odometry increment against its reach and the scan; suspect odometry widens the prior")},
-      {"localizer.odometry_check.max_speed_mps", check_value<&C::max_speed_mps>, "1",
-       pos("m/s", 0.0, 100.0, "an increment faster than this (beyond reach_floor_m) is out of reach")},
-      {"localizer.odometry_check.max_turn_rate_deg_s", check_degrees<&C::max_turn_rate_rad_s>, "180",
-       pos("deg/s", 0.0, 36000.0, "... or turning faster than this (beyond reach_floor_deg)")},
-      {"localizer.odometry_check.reach_floor_m", check_value<&C::reach_floor_m>, "0.1",
-       num("m", 0.0, 100.0, "the reach allowed on top of max speed × Δt")},
-      {"localizer.odometry_check.reach_floor_deg", check_degrees<&C::reach_floor_rad>, "10",
-       num("deg", 0.0, 360.0, "the turn allowed on top of max turn rate × Δt")},
-      {"localizer.odometry_check.mahalanobis", check_value<&C::mahalanobis>, "4",
-       pos("", 0.0, 1e6, "a good match farther than this from the nominal prediction (√χ², 3 dof) disagrees")},
-      {"localizer.odometry_check.window_scans", check_whole<&C::window_scans>, "8",
-       whole(1, 31, "suspect when suspect_after of the last this many checked scans disagree")},
-      {"localizer.odometry_check.suspect_after", check_whole<&C::suspect_after>, "4",
-       whole(1, 31, "disagreeing scans among the last window_scans that make the odometry suspect")},
-      {"localizer.odometry_check.clear_after", check_whole<&C::clear_after>, "20",
-       whole(1, 1000000, "consecutive agreeing scans that end the suspicion")},
-      {"localizer.odometry_check.clear_rate_margin", check_value<&C::clear_rate_margin>, "0.1",
-       num("", 0.0, 1.0,
-           "while suspect, a scan whose matching rate at the prediction is this near the match's agrees")},
-      {"localizer.odometry_check.sigma_per_m", check_value<&C::sigma_per_m>, "2",
-       num("", 0.0, 100.0, "while suspect, the prediction's σ grows by this per metre of reported motion ...")},
-      {"localizer.odometry_check.translation_sigma_m", check_value<&C::translation_sigma_m>, "0.1",
-       num("m", 0.0, 10.0, "... plus this per scan")},
-      {"localizer.odometry_check.rotation_sigma_per_rad", check_value<&C::rotation_sigma_per_rad>, "2",
-       num("", 0.0, 100.0, "while suspect, the heading σ grows by this per radian of reported turn ...")},
-      {"localizer.odometry_check.rotation_sigma_deg", check_degrees<&C::rotation_sigma_rad>, "2",
-       num("deg", 0.0, 90.0, "... plus this per scan")},
-      {"localizer.odometry_check.linear_window_m", check_value<&C::linear_window_m>, "1",
-       pos("m", 0.0, 10.0, "± search window in x and y while suspect")},
-      {"localizer.odometry_check.angular_window_deg", check_degrees<&C::angular_window_rad>, "20",
-       pos("deg", 0.0, 180.0, "± heading window while suspect")},
-  };
-}
-
 // recovery (RecoveryConfig, tracking.h) and its whole-map search (GlobalSearchConfig)
 std::vector<LocalizerKey> recovery_rows() {
   return {

@@ -43,6 +43,8 @@ struct LocalizerKey {
 
 // Every key of the block, in the order of the YAML reader.
 const std::vector<LocalizerKey>& localizer_keys();
+// The rows of the odometry_check section (localizer_check_keys.cpp).
+std::vector<LocalizerKey> odometry_check_rows();
 
 // The rows as the key table's blocks: `localizer` (its keys and one map per section) and
 // `localizer.csm`, `localizer.gate`, ... Defaults are get(LocalizerBlock{}), the structs' own.
