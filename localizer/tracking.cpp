@@ -173,14 +173,14 @@ Pose2 Tracker::prediction_at(const Pose2& odom) const { return belief_.pose * in
 // beyond the floors. Stamps lie too (Intel's step back 624 times and often come 0.03 s apart for
 // a 0.09 s period), so Δt is at least the scan period seen so far (a running mean of the positive
 // steps); without a period yet nothing is out of reach.
-bool Tracker::out_of_reach(const Pose2& u, double stamp_s) {
+bool Tracker::out_of_reach(const Pose2& increment, double stamp_s) {
   if (!std::isfinite(stamp_s) || !std::isfinite(stamp_s_)) return false;
   const double step = stamp_s - stamp_s_;
   if (step > 0.0) period_s_ = std::isfinite(period_s_) ? 0.95 * period_s_ + 0.05 * step : step;
   if (!std::isfinite(period_s_)) return false;
   const double dt = std::max(step, period_s_);
-  return std::hypot(u.x, u.y) > check_.max_speed_mps * dt + check_.reach_floor_m ||
-         std::abs(u.theta) > check_.max_turn_rate_rad_s * dt + check_.reach_floor_rad;
+  return std::hypot(increment.x, increment.y) > check_.max_speed_mps * dt + check_.reach_floor_m ||
+         std::abs(increment.theta) > check_.max_turn_rate_rad_s * dt + check_.reach_floor_rad;
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom, double stamp_s) {
