@@ -46,9 +46,7 @@ bool distinct_from(const Pose2& pose, const std::vector<Hypothesis>& others, boo
                    const GlobalSearchConfig& config) {
   for (const Hypothesis& hyp : others) {
     const Pose2& o = refined ? hyp.refined_pose : hyp.pose;
-    if (std::hypot(pose.x - o.x, pose.y - o.y) <= config.distinct_m &&
-        std::abs(wrap_angle(pose.theta - o.theta)) <= config.distinct_rad)
-      return false;
+    if (within(pose, o, config.distinct_m, config.distinct_rad)) return false;
   }
   return true;
 }

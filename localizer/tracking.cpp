@@ -98,56 +98,81 @@ bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) 
     scans_.erase(scans_.begin());
     odom_.erase(odom_.begin());
   }
-  auto search = [&] {
-    std::vector<const LaserScan*> scans;
-    for (const LaserScan& s : scans_) scans.push_back(&s);
-    return global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
-  };
+  return tracker.lost() ? search_while_lost(odom, tracker) : challenge(odom, tracker);
+}
+
+GlobalResult Recovery::search() const {
+  std::vector<const LaserScan*> scans;
+  for (const LaserScan& s : scans_) scans.push_back(&s);
+  return global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+}
+
+void Recovery::relocalize(const Pose2& pose, const Pose2& odom, Tracker& tracker) {
   const double st = config_.fix_translation_sigma_m, sr = config_.fix_rotation_sigma_rad;
-  const Eigen::Matrix3d fix_covariance = Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
-  if (!tracker.lost()) {
-    lost_scans_ = 0;
-    // The challenge while tracking: a found fix far from the prediction, confirmed by the next
-    // check through the odometry, means the belief is a confident wrong pose (a kidnapping).
-    if (config_.check_every_scans <= 0 || ++tracking_scans_ % config_.check_every_scans != 0) return false;
-    const GlobalResult g = search();
-    const Pose2 predicted = tracker.prediction_at(odom);
-    const bool distinct = g.verdict == GlobalVerdict::kFound &&
-                          (std::hypot(g.pose.x - predicted.x, g.pose.y - predicted.y) > global_->config().distinct_m ||
-                           std::abs(wrap_angle(g.pose.theta - predicted.theta)) > global_->config().distinct_rad);
-    // ... and that explains this scan clearly better than the tracked pose does (a twin place, or
-    // a coarse lattice that missed the tracked peak, must not move a variant that tracks well).
-    const bool better =
-        distinct && global_->clearly_better(g.refined_score, global_->refined_score_at(scans_.back(), predicted),
-                                            double(g.decision_points));
-    if (!better) {
-      has_challenger_ = false;
-      return false;
-    }
-    const Pose2 expected = challenger_ * between(challenger_odom_, odom);
-    const bool confirmed = has_challenger_ &&
-                           std::hypot(g.pose.x - expected.x, g.pose.y - expected.y) <= config_.confirm_m &&
-                           std::abs(wrap_angle(g.pose.theta - expected.theta)) <= config_.confirm_rad;
-    challenger_ = g.pose;
-    challenger_odom_ = odom;
-    has_challenger_ = !confirmed;
-    if (!confirmed) return false;
-    tracker.relocalize(g.pose, odom, fix_covariance);
-    ++relocalizations_;
-    return true;
+  tracker.relocalize(pose, odom, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal());
+  ++relocalizations_;
+}
+
+// The challenge while tracking: a found fix far from the prediction, confirmed by the next check
+// through the odometry, means the belief is a confident wrong pose (a kidnapping).
+bool Recovery::challenge(const Pose2& odom, Tracker& tracker) {
+  lost_scans_ = 0;
+  if (config_.check_every_scans <= 0 || ++tracking_scans_ % config_.check_every_scans != 0) return false;
+  const GlobalResult g = search();
+  const Pose2 predicted = tracker.prediction_at(odom);
+  const bool distinct = g.verdict == GlobalVerdict::kFound &&
+                        !within(g.pose, predicted, global_->config().distinct_m, global_->config().distinct_rad);
+  // ... and that explains this scan clearly better than the tracked pose does (a twin place, or
+  // a coarse lattice that missed the tracked peak, must not move a variant that tracks well).
+  const bool better =
+      distinct && global_->clearly_better(g.refined_score, global_->refined_score_at(scans_.back(), predicted),
+                                          double(g.decision_points));
+  if (!better) {
+    has_challenger_ = false;
+    return false;
   }
+  const Pose2 expected = challenger_ * between(challenger_odom_, odom);
+  const bool confirmed = has_challenger_ && within(g.pose, expected, config_.confirm_m, config_.confirm_rad);
+  challenger_ = g.pose;
+  challenger_odom_ = odom;
+  has_challenger_ = !confirmed;
+  if (!confirmed) return false;
+  relocalize(g.pose, odom, tracker);
+  return true;
+}
+
+// While lost: one whole-map search every every_scans scans; a found verdict re-initialises.
+bool Recovery::search_while_lost(const Pose2& odom, Tracker& tracker) {
   has_challenger_ = false;
   tracking_scans_ = 0;
   if (lost_scans_++ % std::max(1, config_.every_scans) != 0) return false;
   const GlobalResult g = search();
-  if (g.verdict != GlobalVerdict::kFound) return false;
-  tracker.relocalize(g.pose, odom, fix_covariance);
+  if (g.verdict != GlobalVerdict::kFound) {
+    has_candidate_ = false;
+    return false;
+  }
+  // A variant that was tracking (it has a pose to lose) takes a fix only when the next search
+  // confirms it through the odometry: one confidently wrong verdict (a short scan that fits many
+  // places) must not move it across the building. A variant started without a pose takes the
+  // first fix, as before.
+  if (!tracker.unknown() && config_.confirm_lost_fixes) {
+    const Pose2 expected = candidate_ * between(candidate_odom_, odom);
+    const bool confirmed = has_candidate_ && within(g.pose, expected, config_.confirm_m, config_.confirm_rad);
+    candidate_ = g.pose;
+    candidate_odom_ = odom;
+    has_candidate_ = !confirmed;
+    if (!confirmed) {
+      lost_scans_ = 1;  // the confirming search comes every_scans later
+      return false;
+    }
+  }
+  relocalize(g.pose, odom, tracker);
   lost_scans_ = 0;
-  ++relocalizations_;
   return true;
 }
 
 void Recovery::clear() {
+  has_candidate_ = false;
   scans_.clear();
   odom_.clear();
   lost_scans_ = 0;
@@ -231,6 +256,13 @@ MatchOptions Tracker::match_options() const {
   return o;
 }
 
+bool Tracker::wants_likelihood_match(const MatchEvidence& match) const {
+  require(Phase::kPredicted, "wants_likelihood_match");
+  if (!check_.enabled || lost() || !match.ok) return false;
+  const double m = gate_match(match, nominal_, false, gate_).mahalanobis;
+  return m > check_.screen_mahalanobis && m <= check_.mahalanobis;
+}
+
 GateVerdict Tracker::gate(const MatchEvidence& match) {
   require(Phase::kPredicted, "gate");
   // Rule 3 against P⁻, which while the odometry is suspect carries the widening D.
@@ -245,7 +277,12 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
     if (out_of_reach_ || !v.accepted) {
       verdict_ = Check::kDisagree;
     } else {
-      const GateVerdict nominal = gate_match(match, nominal_, false, gate_);
+      MatchEvidence judged = match;
+      if (match.has_likelihood_match) {
+        judged.pose = match.likelihood_pose;
+        judged.covariance = match.likelihood_covariance;
+      }
+      const GateVerdict nominal = gate_match(judged, nominal_, false, gate_);
       const bool fits_prediction = suspect_ && match.matching_rate_at_prediction >= 0.0 &&
                                    match.matching_rate_at_prediction >= match.matching_rate - check_.clear_rate_margin;
       verdict_ = nominal.mahalanobis > check_.mahalanobis && !fits_prediction ? Check::kDisagree : Check::kAgree;
@@ -290,9 +327,7 @@ void Tracker::accept(const GaussianPose& posterior) {
   if (lost()) {
     const Pose2 expected = candidate_ * between(candidate_odom_, odom_);
     const bool agrees =
-        candidate_hits_ > 0 &&
-        std::hypot(posterior.pose.x - expected.x, posterior.pose.y - expected.y) <= gate_.found_agreement_m &&
-        std::abs(wrap_angle(posterior.pose.theta - expected.theta)) <= gate_.found_agreement_rad;
+        candidate_hits_ > 0 && within(posterior.pose, expected, gate_.found_agreement_m, gate_.found_agreement_rad);
     candidate_hits_ = agrees ? candidate_hits_ + 1 : 1;
     candidate_ = posterior.pose;
     candidate_odom_ = odom_;

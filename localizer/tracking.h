@@ -107,7 +107,10 @@ struct OdometryCheckConfig {
   double reach_floor_m = 0.02;                     // ... beyond these floors per increment
   double reach_floor_rad = deg_to_rad(5.0);
   double mahalanobis = 3.0;  // a good match farther than this from the nominal prediction disagrees
-  int window_scans = 5;      // suspect: suspect_after disagreeing among the last window_scans
+  // A MAP match between this and `mahalanobis` is checked again by a match of the likelihood alone
+  // (the prior holds a MAP match near the prediction: the lie shows only without it); 0: always.
+  double screen_mahalanobis = 1.5;
+  int window_scans = 5;  // suspect: suspect_after disagreeing among the last window_scans
   int suspect_after = 3;
   int clear_after = 10;               // consecutive agreeing scans end the suspicion
   double clear_rate_margin = 0.05;    // while suspect: agreeing if the scan fits the prediction this nearly
@@ -150,7 +153,11 @@ struct RecoveryConfig {
   // within confirm_m / confirm_rad through the odometry, re-initialises the variant there.
   int check_every_scans = 0;
   double confirm_m = 0.3;
-  double confirm_rad = 0.0872665;             // 5 deg
+  double confirm_rad = 0.0872665;  // 5 deg
+  // While lost (after tracking), a found fix counts only when the next search confirms it within
+  // confirm_m / confirm_rad through the odometry. Off by default, chosen on ACES (freeze fault APE
+  // 0.095 m off, 0.191 m on); on Intel it helps (freeze 0.888 m off, 0.038 m on).
+  bool confirm_lost_fixes = false;
   double fix_translation_sigma_m = 0.10;      // belief σ after a fix
   double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
 };
@@ -169,6 +176,12 @@ struct MatchEvidence {
   // agrees with the odometry whatever the match's distance (the wider search may find another
   // peak that the scan cannot tell from the prediction).
   double matching_rate_at_prediction = -1.0;
+  // The match of the likelihood alone (no prior, same window), when the variant made one for the
+  // odometry check (Tracker::wants_likelihood_match): the prior's pull shrinks a MAP match toward
+  // the prediction, so the check judges this one instead.
+  bool has_likelihood_match = false;
+  Pose2 likelihood_pose = Pose2{};
+  Eigen::Matrix3d likelihood_covariance = Eigen::Matrix3d::Zero();
 };
 
 struct GateVerdict {
@@ -203,6 +216,8 @@ class Tracker {
   MatchOptions match_options() const;
   // Rules 1-3 against P⁻, and the odometry check's verdict on this scan (against the nominal P⁻).
   GateVerdict gate(const MatchEvidence& match);
+  // Whether the check wants a match of the likelihood alone beside this MAP match (after predict).
+  bool wants_likelihood_match(const MatchEvidence& match) const;
   // The belief after an accepted match (the variant's own rule makes the posterior). While lost,
   // an accepted match is a candidate, and the belief stays at the prediction until the candidates
   // agree (see above).
@@ -257,6 +272,7 @@ class Tracker {
 };
 
 class GlobalLocalizer;
+struct GlobalResult;
 
 // The recent scans of a variant and its calls to the whole-map search while lost.
 class Recovery {
@@ -271,6 +287,12 @@ class Recovery {
   int relocalizations() const { return relocalizations_; }
 
  private:
+  // The two jobs of step(), one per state of the tracker.
+  bool search_while_lost(const Pose2& odom, Tracker& tracker);
+  bool challenge(const Pose2& odom, Tracker& tracker);
+  GlobalResult search() const;  // the current scan and its history, joined by the odometry
+  void relocalize(const Pose2& pose, const Pose2& odom, Tracker& tracker);
+
   const GlobalLocalizer* global_;
   RecoveryConfig config_;
   std::vector<LaserScan> scans_;  // the last history_scans + 1 scans, oldest first
@@ -278,6 +300,8 @@ class Recovery {
   int lost_scans_ = 0;
   int tracking_scans_ = 0;
   bool has_challenger_ = false;  // a distinct found fix awaiting confirmation by the next check
+  bool has_candidate_ = false;   // while lost: a found fix awaiting confirmation by the next search
+  Pose2 candidate_, candidate_odom_;
   Pose2 challenger_, challenger_odom_;
   int relocalizations_ = 0;
 };

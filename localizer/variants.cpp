@@ -43,6 +43,14 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
                    csm_measurement_covariance(step.result.covariance, fusion)};
   if (tracker.odometry_suspect())
     step.evidence.matching_rate_at_prediction = matching_rate(matcher.field(), scan, tracker.predicted().pose);
+  if (tracker.wants_likelihood_match(step.evidence)) {
+    MatchOptions plain = tracker.match_options();
+    plain.prior_covariance = nullptr;
+    const CsmResult likelihood = matcher.match(scan, tracker.predicted().pose, plain);
+    step.evidence.has_likelihood_match = likelihood.ok;
+    step.evidence.likelihood_pose = likelihood.pose;
+    step.evidence.likelihood_covariance = csm_measurement_covariance(likelihood.covariance, fusion);
+  }
   return step;
 }
 

@@ -4,6 +4,28 @@
 
 namespace hallway::sim {
 
+localizer::Pose2 LyingOdometry::report(const localizer::Pose2& raw, double t_s) {
+  if (!any()) return raw;  // bit for bit the true odometry
+  if (!have_) {
+    have_ = true;
+    raw_prev_ = reported_ = raw;
+    return raw;
+  }
+  localizer::Pose2 u = between(raw_prev_, raw);
+  for (const OdometryLie& lie : lies_) {
+    if (!lie.window.contains(t_s)) continue;
+    u = lie.mode == OdometryLie::Mode::kFreeze ? localizer::Pose2{} : localizer::Pose2{-u.x, -u.y, u.theta};
+  }
+  for (std::size_t j = 0; j < jumps_.size(); ++j) {
+    if (jumped_[j] || t_s < jumps_[j].at_s) continue;
+    u = u * jumps_[j].step;
+    jumped_[j] = true;
+  }
+  raw_prev_ = raw;
+  reported_ = reported_ * u;
+  return reported_;
+}
+
 double traction_at(const Faults& faults, double t_s) {
   double traction = 1.0;
   for (const auto& s : faults.wheel_slip)

@@ -8,6 +8,10 @@
 //   fraction, so the encoders over-count), and a push (the robot is driven against whatever is
 //   there, e.g. a door frame, while its wheels keep turning). `beam_dropout` (the replay fault of
 //   the same name) makes each reading a no-return with a probability, for the whole run.
+// - Odometry that lies (the replay's --odometry-reverse, --odometry-freeze, --odometry-jump): the
+//   reported odometry pose is re-integrated from the true odometry's increments, each changed
+//   inside its window: `reverse` reports the translation with the wrong sign, `freeze` reports
+//   no motion; a jump adds one step (robot frame) to the first increment at or after its time.
 // - Clutter: boxes and other shapes in the simulated world but not in the localizer's map
 //   (SimConfig::clutter, read by the scenario like world primitives).
 // Faults draw from their own generator (seeded from the run's seed), so switching a fault on
@@ -62,13 +66,42 @@ struct Push {
   double w_rad_s = 0.0;
 };
 
+struct OdometryLie {
+  enum class Mode { kReverse, kFreeze };
+  TimeWindow window;
+  Mode mode = Mode::kReverse;
+};
+
+struct OdometryJump {
+  double at_s = 0.0;
+  localizer::Pose2 step;  // in the robot frame
+};
+
 struct Faults {
+  std::vector<OdometryLie> odometry_lie;
+  std::vector<OdometryJump> odometry_jump;
   std::vector<TimeWindow> lidar_blind;
   std::vector<DustBurst> dust;
   std::vector<WheelSlip> wheel_slip;
   std::vector<Push> push;
   double beam_dropout = 0.0;  // probability, [0, 1)
   bool any_scan_fault() const { return !lidar_blind.empty() || !dust.empty() || beam_dropout > 0.0; }
+};
+
+// The odometry as reported under the lies of Faults: fed every odometry pose in time order.
+class LyingOdometry {
+ public:
+  explicit LyingOdometry(const Faults& faults)
+      : lies_(faults.odometry_lie), jumps_(faults.odometry_jump), jumped_(faults.odometry_jump.size(), false) {}
+  bool any() const { return !lies_.empty() || !jumps_.empty(); }
+  localizer::Pose2 report(const localizer::Pose2& raw, double t_s);
+
+ private:
+  std::vector<OdometryLie> lies_;
+  std::vector<OdometryJump> jumps_;
+  std::vector<bool> jumped_;
+  bool have_ = false;
+  localizer::Pose2 raw_prev_, reported_;
 };
 
 // The fraction of the wheels' motion the body makes at t (1 without slip).

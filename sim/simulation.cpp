@@ -43,6 +43,7 @@ Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint
   if (!config_.people.empty()) crowd_ = std::make_unique<Crowd>(world_, config_.people);
   robot_ = std::make_unique<Kobuki>(world_, config_.robot, config_.start);
   odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.encoders, config_.gyro, config_.heading, rng_);
+  liar_ = std::make_unique<LyingOdometry>(config_.faults);
   lidar_ = std::make_unique<Lidar>(config_.lidar, rng_);
   odom_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.odometry_rate_hz)));
   scan_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.lidar.rate_hz)));
@@ -78,7 +79,7 @@ void Simulation::step() {
     Reading r;
     r.kind = Reading::Kind::kOdometry;
     r.stamp_s = stamp;
-    r.odom = odometry_->sample();
+    r.odom = liar_->report(odometry_->sample(), stamp);
     r.truth = robot_->pose();
     r.gyro_rate_rad_s = odometry_->last_gyro_rate_rad_s();
     queue_.push_back(r);
@@ -87,7 +88,7 @@ void Simulation::step() {
     Reading r;
     r.kind = Reading::Kind::kScan;
     r.stamp_s = stamp;
-    r.odom = odometry_->pose();
+    r.odom = liar_->report(odometry_->pose(), stamp);
     r.truth = robot_->pose();
     r.scan = lidar_->scan(world_, r.truth, stamp);
     if (config_.faults.any_scan_fault()) apply_scan_faults(config_.faults, stamp, *r.scan, fault_rng_);

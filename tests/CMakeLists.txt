@@ -41,7 +41,7 @@ hallway_test(test_logs
   LIBS hallway::harness)
 
 hallway_test(test_sim SLOW
-  SOURCES test_sim.cpp test_sim_input.cpp
+  SOURCES test_sim.cpp test_sim_input.cpp test_sim_faults.cpp
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness SLOW
@@ -117,7 +117,7 @@ hallway_replay_test(replay_aces_odometry_reverse aces replay_aces_odometry_rever
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
 # job each (see the replay tests above), the longest first.
 foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop office_loop_map corridor70_kidnap
-                 corridor70_people corridor70_faults corridor70_mapped)
+                 corridor70_people corridor70_faults corridor70_mapped corridor70_odometry_lies)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures --jobs 1

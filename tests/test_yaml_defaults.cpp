@@ -239,6 +239,7 @@ void check_tracking_defaults(const localizer::LocalizerConfig& got) {
   SAME(odometry_check.reach_floor_m);
   SAME(odometry_check.reach_floor_rad);
   SAME(odometry_check.mahalanobis);
+  SAME(odometry_check.screen_mahalanobis);
   SAME(odometry_check.window_scans);
   SAME(odometry_check.suspect_after);
   SAME(odometry_check.clear_after);
@@ -255,6 +256,7 @@ void check_tracking_defaults(const localizer::LocalizerConfig& got) {
 void check_relocalization_defaults(const localizer::LocalizerConfig& got) {
   const localizer::LocalizerConfig def;
   SAME(recovery.enabled);
+  SAME(recovery.confirm_lost_fixes);
   SAME(recovery.history_scans);
   SAME(recovery.every_scans);
   SAME(recovery.check_every_scans);

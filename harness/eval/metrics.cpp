@@ -62,8 +62,7 @@ std::optional<double> KidnapMetrics::median_recovery_s() const {
 namespace {
 
 bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, double deg) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= m &&
-         std::abs(localizer::rad_to_deg(localizer::wrap_angle(a.theta - b.theta))) <= deg;
+  return localizer::within(a, b, m, localizer::deg_to_rad(deg));
 }
 
 }  // namespace

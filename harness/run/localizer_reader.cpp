@@ -48,6 +48,7 @@ void read_odometry_check(YamlMap& c, localizer::OdometryCheckConfig& o) {
   o.reach_floor_m = c.number("reach_floor_m", o.reach_floor_m);
   o.reach_floor_rad = c.degrees("reach_floor_deg", o.reach_floor_rad);
   o.mahalanobis = c.number("mahalanobis", o.mahalanobis);
+  o.screen_mahalanobis = c.number("screen_mahalanobis", o.screen_mahalanobis);
   o.window_scans = c.integer("window_scans", o.window_scans);
   o.suspect_after = c.integer("suspect_after", o.suspect_after);
   o.clear_after = c.integer("clear_after", o.clear_after);
@@ -65,6 +66,7 @@ void read_recovery(YamlMap& c, localizer::RecoveryConfig& r, localizer::GlobalSe
   r.history_scans = c.integer("history_scans", r.history_scans);
   r.every_scans = c.integer("every_scans", r.every_scans);
   r.check_every_scans = c.integer("check_every_scans", r.check_every_scans);
+  r.confirm_lost_fixes = c.boolean("confirm_lost_fixes", r.confirm_lost_fixes);
   g.resolution_m = c.number("search_resolution_m", g.resolution_m);
   g.found_margin = c.number("found_margin", g.found_margin);
   g.min_score = c.number("min_score", g.min_score);

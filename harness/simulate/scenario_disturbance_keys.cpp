@@ -84,6 +84,30 @@ const KeyBlock& push_keys() {
   return b;
 }
 
+const KeyBlock& odometry_lie_keys() {
+  static const KeyBlock b = window_block(
+      "faults.odometry_lie", "The odometry lies: translation with the wrong sign, or no motion, during the window",
+      {K::choice("mode", "reverse", {"reverse", "freeze"})
+           .about("reverse: the translation reported with the wrong sign; freeze: no motion reported")
+           .eg("freeze")});
+  return b;
+}
+
+const KeyBlock& odometry_jump_keys() {
+  static const KeyBlock b{
+      "faults.odometry_jump",
+      "The odometry pose jumps once by a step in the robot frame",
+      {
+          K::number("at_s", "s", 0.0).must().in(0.0, kDay).about("when the odometry jumps").eg("60"),
+          K::numbers("step", 3, "m, m, deg")
+              .must()
+              .also("|dx|, |dy| <= 100 m, |dtheta| <= 180 deg")
+              .about("the jump [dx, dy, dtheta] in the robot frame")
+              .eg("[0.5, 0, 10]"),
+      }};
+  return b;
+}
+
 const KeyBlock& fault_keys() {
   static const sim::Faults f;
   static const KeyBlock b{
@@ -94,6 +118,12 @@ const KeyBlock& fault_keys() {
           K::maps("dust", dust_keys()).about("dust bursts").eg("[{at_s: 50, duration_s: 1.5}]"),
           K::maps("wheel_slip", slip_keys()).about("wheel-slip bursts").eg("[{at_s: 100, duration_s: 1}]"),
           K::maps("push", push_keys()).about("pushes").eg("[{at_s: 71, duration_s: 3}]"),
+          K::maps("odometry_lie", odometry_lie_keys())
+              .about("odometry that reverses or freezes (replay's --odometry-reverse, --odometry-freeze)")
+              .eg("[{at_s: 40, duration_s: 10, mode: reverse}]"),
+          K::maps("odometry_jump", odometry_jump_keys())
+              .about("odometry pose jumps (replay's --odometry-jump)")
+              .eg("[{at_s: 60, step: [0.5, 0, 10]}]"),
           K::number("beam_dropout", "", f.beam_dropout)
               .in(0.0, 0.999)
               .about("probability that a reading is dropped, the whole run (replay's --beam-dropout)")

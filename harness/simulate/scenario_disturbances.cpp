@@ -84,6 +84,24 @@ void read_faults(YamlMap y, sim::Faults& f) {
     p.finish();
     f.push.push_back(push);
   }
+  for (auto& o : y.maps("odometry_lie")) {
+    sim::OdometryLie lie;
+    lie.window = read_window(o);
+    lie.mode =
+        o.choice("mode", "reverse") == "freeze" ? sim::OdometryLie::Mode::kFreeze : sim::OdometryLie::Mode::kReverse;
+    o.finish();
+    f.odometry_lie.push_back(lie);
+  }
+  for (auto& j : y.maps("odometry_jump")) {
+    sim::OdometryJump jump;
+    jump.at_s = j.required_number("at_s");
+    const auto step = j.numbers("step", 3);
+    if (std::abs(step[0]) > 100.0 || std::abs(step[1]) > 100.0 || std::abs(step[2]) > 180.0)
+      j.fail("step", "expected |dx|, |dy| <= 100 m and |dtheta| <= 180 deg");
+    jump.step = {step[0], step[1], deg_to_rad(step[2])};
+    j.finish();
+    f.odometry_jump.push_back(jump);
+  }
   // The replay fault of the same name (hallway replay --beam-dropout).
   f.beam_dropout = y.number("beam_dropout", f.beam_dropout);
   y.finish();
