@@ -48,7 +48,7 @@ TEST_CASE("a log whose tv contradicts its poses is inconsistent between the righ
   CHECK(hallway::harness::odometry_consistency_text(c).find("t = 5.00 s and t = 8.00 s (reverse") != std::string::npos);
 }
 
-TEST_CASE("an odometry step beyond the robot's reach is a jump; a consistent log says so", "[logs][odometry]") {
+TEST_CASE("an odometry step beyond the robot's reach is a jump, and a consistent log says so", "[logs][odometry]") {
   const auto c = hallway::harness::check_odometry_consistency(log_with_reverse(true));
   REQUIRE(c.stretches.size() == 2);
   CHECK(c.stretches[1].kind == "jump");

@@ -36,6 +36,8 @@ faults:
   dust: [{at_s: 20, duration_s: 1}]
   wheel_slip: [{at_s: 30, duration_s: 1}]
   push: [{at_s: 40, duration_s: 1}]
+  odometry_lie: [{at_s: 45, duration_s: 1}]
+  odometry_jump: [{at_s: 50, step: [0.1, 0, 1]}]
   beam_dropout: 0.01
 clutter:
   walls: [{from: [4, 0.5], to: [7, 0.5], side: left, openings: [{at: 1.5, width: 0.3}]}]
