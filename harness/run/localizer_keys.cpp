@@ -1,6 +1,7 @@
 // The key table of the `localizer:` block (localizer_settings.h): one row per key, with its
 // getter (the value in YAML units, so metrics.json can record it), an example, and its type, unit,
 // range and doc for the reader and the reference.
+#include "harness/run/localizer_key_rows.h"
 #include "harness/run/localizer_settings.h"
 #include "localizer/pose2.h"
 
@@ -11,16 +12,11 @@ using localizer::rad_to_deg;
 using B = LocalizerBlock;
 using K = config::KeySpec;
 
-// Row builders: the name and the default are filled in by localizer_block().
-K num(const char* unit, double lo, double hi, const char* doc) {
-  return K::number("", unit, 0.0).in(lo, hi).about(doc);
-}
-K pos(const char* unit, double lo, double hi, const char* doc) {
-  return K::number("", unit, 0.0).above(lo, hi).about(doc);
-}
-K whole(double lo, double hi, const char* doc) { return K::integer("", 0.0).in(lo, hi).about(doc); }
-K flag(const char* doc) { return K::flag("", false).about(doc); }
-K pick(std::vector<std::string> names, const char* doc) { return K::choice("", "", std::move(names)).about(doc); }
+using key_rows::flag;
+using key_rows::num;
+using key_rows::pick;
+using key_rows::pos;
+using key_rows::whole;
 
 std::vector<LocalizerKey> top_rows() {
   return {
