@@ -37,7 +37,9 @@
 //      widening below, which grows with the increment, lets the scan move the pose by its size;
 //   2. agreement: an accepted match farther than check.mahalanobis from the nominal prediction
 //      (√(νᵀ (P⁻ + R)⁻¹ ν), P⁻ from the odometry's own noise model) disagrees with the odometry;
-//      a rejected scan disagrees too (it does not fit where the odometry put it).
+//      a rejected scan disagrees too (it does not fit where the odometry put it). A MAP match
+//      between screen_mahalanobis and mahalanobis is judged by a match of the likelihood alone,
+//      since the prior's pull shrinks a MAP match toward the prediction.
 // A failed reach check, or suspect_after disagreeing scans among the last window_scans, makes the
 // variant odometry_suspect: the prediction's covariance gains D = diag(σ², σ², σθ²) per scan
 // (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior
@@ -58,7 +60,7 @@
 //      │  ^                                   │
 //      │  └─── accepted ───┐                  │ rejected
 //      v rejected          │                  v
-//   rejected ── lost_after_rejections, or σ(P⁻) > lost_translation_sigma_m ──> lost
+//   rejected ── lost_after_rejections, or nominal σ(P⁻) > lost_translation_sigma_m ──> lost
 //                                                                               │
 //   tracking <── found_after_scans agreeing candidates, or a whole-map fix ─────┘
 //
