@@ -70,7 +70,7 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
   suspect_ = false;
   history_ = 0;
   agreeing_ = 0;
-  stamp_s_ = period_s_ = std::numeric_limits<double>::quiet_NaN();
+  reach_.reset();
 }
 
 void Tracker::require(Phase phase, const char* call) const {
@@ -194,18 +194,20 @@ Pose2 Tracker::increment_to(const Pose2& odom) const {
 
 Pose2 Tracker::prediction_at(const Pose2& odom) const { return belief_.pose * increment_to(odom); }
 
-// Reach (check 1): farther or more turned than max speed and turn rate allow since the last scan,
-// beyond the floors. Stamps lie too (Intel's step back 624 times and often come 0.03 s apart for
-// a 0.09 s period), so Δt is at least the scan period seen so far (a running mean of the positive
-// steps); without a period yet nothing is out of reach.
-bool Tracker::out_of_reach(const Pose2& increment, double stamp_s) {
+void ReachCheck::reset() { stamp_s_ = period_s_ = std::numeric_limits<double>::quiet_NaN(); }
+
+void ReachCheck::saw(double stamp_s) {
+  if (std::isfinite(stamp_s)) stamp_s_ = stamp_s;
+}
+
+bool ReachCheck::out_of_reach(const Pose2& increment, double stamp_s) {
   if (!std::isfinite(stamp_s) || !std::isfinite(stamp_s_)) return false;
   const double step = stamp_s - stamp_s_;
   if (step > 0.0) period_s_ = std::isfinite(period_s_) ? 0.95 * period_s_ + 0.05 * step : step;
   if (!std::isfinite(period_s_)) return false;
   const double dt = std::max(step, period_s_);
-  return std::hypot(increment.x, increment.y) > check_.max_speed_mps * dt + check_.reach_floor_m ||
-         std::abs(increment.theta) > check_.max_turn_rate_rad_s * dt + check_.reach_floor_rad;
+  return std::hypot(increment.x, increment.y) > config_.max_speed_mps * dt + config_.reach_floor_m ||
+         std::abs(increment.theta) > config_.max_turn_rate_rad_s * dt + config_.reach_floor_rad;
 }
 
 const GaussianPose& Tracker::predict(const Pose2& odom, double stamp_s) {
@@ -213,12 +215,12 @@ const GaussianPose& Tracker::predict(const Pose2& odom, double stamp_s) {
   const Pose2 u = increment_to(odom);
   // Out of reach, the increment is kept (real logs have true increments whose stamps lie) but
   // suspect: the widening below, proportional to the increment, covers it being wrong by its size.
-  out_of_reach_ = check_.enabled && !lost() && out_of_reach(u, stamp_s);
+  out_of_reach_ = check_.enabled && !lost() && reach_.out_of_reach(u, stamp_s);
   if (out_of_reach_) {
     suspect_ = true;
     agreeing_ = 0;
   }
-  if (std::isfinite(stamp_s)) stamp_s_ = stamp_s;
+  reach_.saw(stamp_s);
   nominal_ = propagate(belief_, u, odometry_increment_covariance(u, odometry_));
   predicted_ = nominal_;
   if (suspect_) {

@@ -124,6 +124,26 @@ struct OdometryCheckConfig {
   double angular_window_rad = deg_to_rad(15.0);
 };
 
+// Reach (check 1 above), one home for the tracker and a replay's check of the log itself: an
+// increment farther or more turned than max speed and turn rate allow since the last stamp, beyond
+// the floors. Stamps lie too (Intel's step back 624 times and often come 0.03 s apart for a 0.09 s
+// period), so Δt is at least the period seen so far (a running mean of the positive steps);
+// without two finite stamps and a period, nothing is out of reach.
+class ReachCheck {
+ public:
+  explicit ReachCheck(const OdometryCheckConfig& config) : config_(config) {}
+  void reset();
+  // Whether increment, ending at stamp_s, is out of reach; learns the period from the step.
+  bool out_of_reach(const Pose2& increment, double stamp_s);
+  // The stamp the next increment starts from (NaN keeps the last one).
+  void saw(double stamp_s);
+
+ private:
+  OdometryCheckConfig config_;
+  double stamp_s_ = std::numeric_limits<double>::quiet_NaN();
+  double period_s_ = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct GateConfig {
   // Angles in radians here are degrees rounded to a few digits (0.785398 for 45 deg); every run so far has used
   // exactly these values (metrics.json records them), so they stay: deg_to_rad(45.0) would change
@@ -200,7 +220,7 @@ GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted
 class Tracker {
  public:
   Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry, const OdometryCheckConfig& check = {})
-      : gate_(gate), odometry_(odometry), check_(check) {}
+      : gate_(gate), odometry_(odometry), check_(check), reach_(check) {}
 
   void reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Matrix3d& covariance);
   // Starts without a pose: lost, with no local search worth making (unknown() until relocalize).
@@ -243,8 +263,7 @@ class Tracker {
 
  private:
   Pose2 increment_to(const Pose2& odom) const;  // odometry since the last prediction (identity if corrupt)
-  bool out_of_reach(const Pose2& increment, double stamp_s);  // also learns the scan period
-  void note_check();  // the odometry check's verdict on this scan into the suspicion
+  void note_check();                            // the odometry check's verdict on this scan into the suspicion
   enum class Phase { kIdle, kPredicted, kGated };
   void require(Phase phase, const char* call) const;
   enum class Check { kNone, kAgree, kDisagree };
@@ -257,8 +276,7 @@ class Tracker {
   Check verdict_ = Check::kNone;  // ... and the odometry check's
   bool out_of_reach_ = false;     // this scan's increment failed the reach check
   GaussianPose nominal_;          // the prediction with the odometry's own noise model only
-  double stamp_s_ = std::numeric_limits<double>::quiet_NaN();
-  double period_s_ = std::numeric_limits<double>::quiet_NaN();  // running mean of the stamps' steps
+  ReachCheck reach_;
   bool suspect_ = false;
   unsigned history_ = 0;  // the odometry check's last window_scans verdicts, bit 0 the newest
   int agreeing_ = 0;      // consecutive agreeing scans while suspect

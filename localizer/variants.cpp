@@ -195,8 +195,8 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
     std::mt19937 rng(seq);
     const EnvironmentMeasure env = evaluate_scene_ransac(scan, config_.ransac, config_.environment, rng);
     if (tracker_.gate(evidence).accepted) {
-      // While lost the gate read the wide CSM match, so that is the candidate (ICP only tracks).
-      // While the odometry is suspect, eq 10 would blend with the suspect prediction: the ICP pose.
+      // Lost or suspect, the gate read the CSM match of the tracker's window, so that is the pose:
+      // a lost variant's candidate, and not eq 10's blend with a suspect prediction.
       const Pose2 pose = search              ? evidence.pose
                          : env.long_straight ? fuse_eq10(icp.pose, predicted, config_.fusion.p)
                                              : icp.pose;

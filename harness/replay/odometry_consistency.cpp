@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 namespace hallway::harness {
 namespace {
-
-using localizer::Pose2;
 
 struct Mark {
   double from_s, to_s;
@@ -43,19 +40,13 @@ std::vector<Mark> reverse_marks(const CarmenLog& log, double t0, const OdometryC
 
 std::vector<Mark> jump_marks(const CarmenLog& log, double t0, const OdometryConsistencyConfig& c) {
   std::vector<Mark> marks;
-  double period = std::numeric_limits<double>::quiet_NaN();
+  localizer::ReachCheck reach(c.reach);
   const CarmenScan* prev = nullptr;
   for (const CarmenScan& s : log.scans) {
     if (!s.has_odom) continue;
-    if (prev != nullptr) {
-      const double step = s.ipc_stamp_s - prev->ipc_stamp_s;
-      if (step > 0.0) period = std::isfinite(period) ? 0.95 * period + 0.05 * step : step;
-      const double dt = std::isfinite(period) ? std::max(step, period) : std::max(step, 0.0);
-      const Pose2 u = between(prev->odom, s.odom);
-      if (std::hypot(u.x, u.y) > c.max_speed_mps * dt + c.reach_floor_m ||
-          std::abs(u.theta) > c.max_turn_rate_rad_s * dt + c.reach_floor_rad)
-        marks.push_back({prev->ipc_stamp_s - t0, s.ipc_stamp_s - t0, s.line});
-    }
+    if (prev != nullptr && reach.out_of_reach(between(prev->odom, s.odom), s.ipc_stamp_s))
+      marks.push_back({prev->ipc_stamp_s - t0, s.ipc_stamp_s - t0, s.line});
+    reach.saw(s.ipc_stamp_s);
     prev = &s;
   }
   return marks;

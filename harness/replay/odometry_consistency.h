@@ -4,9 +4,8 @@
 //   reverse: an ODOM line whose tv has the opposite sign of the pose increment along the heading
 //            since the line before (|tv| ≥ min_tv_mps, the increment ≥ min_motion_m); checked only
 //            where the log carries velocities (ACES and Intel carry tv = 0 throughout);
-//   jump:    a step of the scans' odometry pose beyond the robot's reach, max_speed_mps × Δt +
-//            reach_floor_m, Δt at least the running mean of the stamps' steps (stamps lie too), or
-//            a turn beyond max_turn_rate_rad_s × Δt + reach_floor_rad.
+//   jump:    a step of the scans' odometry pose beyond the robot's reach, judged by the
+//            tracker's own reach check (localizer::ReachCheck, with the odometry check's limits).
 // Marks of one kind closer than merge_gap_s are one stretch. Times are seconds from the log's
 // first scan, as the --odometry-* faults count them.
 #pragma once
@@ -18,16 +17,14 @@
 #include "harness/formats/carmen_log.h"
 #include "harness/formats/json.h"
 #include "localizer/pose2.h"
+#include "localizer/tracking.h"
 
 namespace hallway::harness {
 
 struct OdometryConsistencyConfig {
   double min_tv_mps = 0.02;
   double min_motion_m = 0.002;
-  double max_speed_mps = 1.5;
-  double reach_floor_m = 0.02;
-  double max_turn_rate_rad_s = localizer::deg_to_rad(360.0);
-  double reach_floor_rad = localizer::deg_to_rad(5.0);
+  localizer::OdometryCheckConfig reach;  // its max speed, turn rate and floors
   double merge_gap_s = 1.0;
 };
 
