@@ -13,6 +13,7 @@ add_library(hallway_localizer
   pose_fusion.cpp
   pose_refinement.cpp
   ransac_line_fit.cpp
+  recovery.cpp
   scan_segmentation.cpp
   tracking.cpp
   variants.cpp

@@ -7,8 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "localizer/global_localization.h"
-
 namespace hallway::localizer {
 
 const char* track_state_name(TrackState state) {
@@ -70,6 +68,7 @@ void Tracker::reset(const Pose2& T_map_base, const Pose2& odom, const Eigen::Mat
   suspect_ = false;
   history_ = 0;
   agreeing_ = 0;
+  rate_norm_ = std::numeric_limits<double>::quiet_NaN();
   reach_.reset();
 }
 
@@ -88,97 +87,6 @@ void Tracker::reset_unknown(const Pose2& odom) {
 void Tracker::relocalize(const Pose2& pose, const Pose2& odom, const Eigen::Matrix3d& covariance) {
   reset(pose, odom, covariance);
   unknown_ = false;
-}
-
-bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) {
-  if (global_ == nullptr || !config_.enabled) return false;
-  scans_.push_back(scan);
-  odom_.push_back(odom);
-  if (int(scans_.size()) > config_.history_scans + 1) {
-    scans_.erase(scans_.begin());
-    odom_.erase(odom_.begin());
-  }
-  return tracker.lost() ? search_while_lost(odom, tracker) : challenge(odom, tracker);
-}
-
-GlobalResult Recovery::search() const {
-  std::vector<const LaserScan*> scans;
-  for (const LaserScan& s : scans_) scans.push_back(&s);
-  return global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
-}
-
-void Recovery::relocalize(const Pose2& pose, const Pose2& odom, Tracker& tracker) {
-  const double st = config_.fix_translation_sigma_m, sr = config_.fix_rotation_sigma_rad;
-  tracker.relocalize(pose, odom, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal());
-  ++relocalizations_;
-}
-
-// The challenge while tracking: a found fix far from the prediction, confirmed by the next check
-// through the odometry, means the belief is a confident wrong pose (a kidnapping).
-bool Recovery::challenge(const Pose2& odom, Tracker& tracker) {
-  lost_scans_ = 0;
-  if (config_.check_every_scans <= 0 || ++tracking_scans_ % config_.check_every_scans != 0) return false;
-  const GlobalResult g = search();
-  const Pose2 predicted = tracker.prediction_at(odom);
-  const bool distinct = g.verdict == GlobalVerdict::kFound &&
-                        !within(g.pose, predicted, global_->config().distinct_m, global_->config().distinct_rad);
-  // ... and that explains this scan clearly better than the tracked pose does (a twin place, or
-  // a coarse lattice that missed the tracked peak, must not move a variant that tracks well).
-  const bool better =
-      distinct && global_->clearly_better(g.refined_score, global_->refined_score_at(scans_.back(), predicted),
-                                          double(g.decision_points));
-  if (!better) {
-    has_challenger_ = false;
-    return false;
-  }
-  const Pose2 expected = challenger_ * between(challenger_odom_, odom);
-  const bool confirmed = has_challenger_ && within(g.pose, expected, config_.confirm_m, config_.confirm_rad);
-  challenger_ = g.pose;
-  challenger_odom_ = odom;
-  has_challenger_ = !confirmed;
-  if (!confirmed) return false;
-  relocalize(g.pose, odom, tracker);
-  return true;
-}
-
-// While lost: one whole-map search every every_scans scans; a found verdict re-initialises.
-bool Recovery::search_while_lost(const Pose2& odom, Tracker& tracker) {
-  has_challenger_ = false;
-  tracking_scans_ = 0;
-  if (lost_scans_++ % std::max(1, config_.every_scans) != 0) return false;
-  const GlobalResult g = search();
-  if (g.verdict != GlobalVerdict::kFound) {
-    has_candidate_ = false;
-    return false;
-  }
-  // A variant that was tracking (it has a pose to lose) takes a fix only when the next search
-  // confirms it through the odometry: one confidently wrong verdict (a short scan that fits many
-  // places) must not move it across the building. A variant started without a pose takes the
-  // first fix, as before.
-  if (!tracker.unknown() && config_.confirm_lost_fixes) {
-    const Pose2 expected = candidate_ * between(candidate_odom_, odom);
-    const bool confirmed = has_candidate_ && within(g.pose, expected, config_.confirm_m, config_.confirm_rad);
-    candidate_ = g.pose;
-    candidate_odom_ = odom;
-    has_candidate_ = !confirmed;
-    if (!confirmed) {
-      lost_scans_ = 1;  // the confirming search comes every_scans later
-      return false;
-    }
-  }
-  relocalize(g.pose, odom, tracker);
-  lost_scans_ = 0;
-  return true;
-}
-
-void Recovery::clear() {
-  has_candidate_ = false;
-  scans_.clear();
-  odom_.clear();
-  lost_scans_ = 0;
-  tracking_scans_ = 0;
-  has_challenger_ = false;
-  relocalizations_ = 0;
 }
 
 namespace {
@@ -262,7 +170,8 @@ bool Tracker::wants_likelihood_match(const MatchEvidence& match) const {
   require(Phase::kPredicted, "wants_likelihood_match");
   if (!check_.enabled || lost() || !match.ok) return false;
   const double m = gate_match(match, nominal_, false, gate_).mahalanobis;
-  return m > check_.screen_mahalanobis && m <= check_.mahalanobis;
+  return (m > check_.screen_mahalanobis && m <= check_.mahalanobis) ||
+         fit_dropped(match.matching_rate, match.endpoints);
 }
 
 GateVerdict Tracker::gate(const MatchEvidence& match) {
@@ -275,6 +184,7 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
   // put it: a blinded lidar too, for which the wider window is harmless); a lost variant is not
   // checked.
   verdict_ = Check::kNone;
+  elsewhere_ = proof_ = false;
   if (check_.enabled && !lost()) {
     if (out_of_reach_ || !v.accepted) {
       verdict_ = Check::kDisagree;
@@ -287,11 +197,51 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
       const GateVerdict nominal = gate_match(judged, nominal_, false, gate_);
       const bool fits_prediction = suspect_ && match.matching_rate_at_prediction >= 0.0 &&
                                    match.matching_rate_at_prediction >= match.matching_rate - check_.clear_rate_margin;
-      verdict_ = nominal.mahalanobis > check_.mahalanobis && !fits_prediction ? Check::kDisagree : Check::kAgree;
+      const bool far = nominal.mahalanobis > check_.mahalanobis && !fits_prediction;
+      const double here = match.map_matching_rate >= 0.0 ? match.map_matching_rate : match.matching_rate;
+      // Elsewhere in the window the scan fits as it usually does, and clearly better than here.
+      const bool fits_elsewhere =
+          fit_dropped(match.matching_rate, match.endpoints) && match.has_likelihood_match &&
+          fits_as_usual(match.likelihood_matching_rate, match.endpoints) &&
+          match.likelihood_matching_rate >= here + check_.fit_sigmas * fit_sigma(match.endpoints);
+      // While suspect, a scan that fits worse than usual cannot end the suspicion.
+      const bool poor = suspect_ && fit_dropped(match.matching_rate, match.endpoints);
+      verdict_ = far || fits_elsewhere || poor ? Check::kDisagree : Check::kAgree;
+      // A scan that fits as usual where the odometry says it cannot be is proof enough alone.
+      const double judged_rate = match.has_likelihood_match ? match.likelihood_matching_rate : match.matching_rate;
+      proof_ = fits_elsewhere || (far && fits_as_usual(judged_rate, match.endpoints));
+      if (fits_elsewhere) {
+        elsewhere_ = true;
+        elsewhere_pose_ = match.likelihood_pose;
+        elsewhere_covariance_ = match.likelihood_covariance;
+      }
     }
   }
+  match_rate_ = match.matching_rate;
   phase_ = Phase::kGated;
   return v;
+}
+
+double Tracker::fit_sigma(int endpoints) const {
+  const double n = std::max(1.0, double(endpoints)), p = std::clamp(rate_norm_, 0.0, 1.0);
+  return std::max(std::sqrt(p * (1.0 - p) / n), 1.0 / n);
+}
+
+bool Tracker::fits_as_usual(double matching_rate, int endpoints) const {
+  return check_.fit_sigmas > 0.0 && std::isfinite(rate_norm_) && matching_rate >= rate_norm_ - fit_sigma(endpoints);
+}
+
+bool Tracker::fit_dropped(double matching_rate, int endpoints) const {
+  if (check_.fit_sigmas <= 0.0 || !std::isfinite(rate_norm_)) return false;
+  return matching_rate < rate_norm_ - check_.fit_sigmas * fit_sigma(endpoints);
+}
+
+// The norm follows the agreeing matches, and a fifth as fast the rest: where the scan fits worse
+// for good (clutter, glass, people), the norm comes down and the suspicion can end.
+void Tracker::note_fit() {
+  if (verdict_ == Check::kNone) return;
+  const double gain = verdict_ == Check::kAgree ? check_.fit_norm_gain : 0.2 * check_.fit_norm_gain;
+  rate_norm_ = std::isfinite(rate_norm_) ? rate_norm_ + gain * (match_rate_ - rate_norm_) : match_rate_;
 }
 
 void Tracker::note_check() {
@@ -306,13 +256,17 @@ void Tracker::note_check() {
       history_ = 0;
       agreeing_ = 0;
     }
-  } else if (__builtin_popcount(history_) >= check_.suspect_after) {
+  } else if (proof_ || __builtin_popcount(history_) >= check_.suspect_after) {
     suspect_ = true;
     agreeing_ = 0;
   }
 }
 
 void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
+  if (elsewhere_) {  // the scan said where it fits: there, not where the lied-to prior held the match
+    accept({elsewhere_pose_, elsewhere_covariance_});
+    return;
+  }
   const Eigen::Matrix3d P = (predicted_.covariance.inverse() + R.inverse()).inverse();
   accept({pose, 0.5 * (P + P.transpose())});
 }
@@ -322,6 +276,7 @@ void Tracker::accept(const GaussianPose& posterior) {
   if (!accepted_) throw std::logic_error("Tracker::accept called after a gate that rejected the match");
   phase_ = Phase::kIdle;
   note_check();
+  note_fit();
   if (unknown_) {  // no local candidate counts without a pose to start from: only relocalize ends it
     belief_ = predicted_;
     return;

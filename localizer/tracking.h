@@ -39,8 +39,18 @@
 //      (√(νᵀ (P⁻ + R)⁻¹ ν), P⁻ from the odometry's own noise model) disagrees with the odometry;
 //      a rejected scan disagrees too (it does not fit where the odometry put it). A MAP match
 //      between screen_mahalanobis and mahalanobis is judged by a match of the likelihood alone,
-//      since the prior's pull shrinks a MAP match toward the prediction.
-// A failed reach check, or suspect_after disagreeing scans among the last window_scans, makes the
+//      since the prior's pull shrinks a MAP match toward the prediction;
+//   3. fit: a lie the prior holds the match to shows in the fit, not in the distance (a MAP
+//      match stays near the prediction and fits worse). The matching rate of the agreeing matches
+//      is followed by a running norm p; a match more than fit_sigmas binomial σ = √(p(1−p)/n)
+//      below it (n the scan's endpoints) is checked by a match of the likelihood alone in the same
+//      window. When that one fits as usual (within one σ of p) and fit_sigmas σ better, the scan
+//      says where it is: the odometry is suspect at once and accept_map() takes that match. A
+//      scan that fits poorly everywhere (people, glass, a badly mapped stretch) proves nothing,
+//      and a bare corridor's equal peaks never fit clearly better. Likewise a match that fits as
+//      usual farther than check 2 allows is proof alone. The σ scales with the fit: on a log
+//      whose scans fit at 0.98 a drop of 0.05 is a lie, on one that fits at 0.6 it is noise.
+// A failed reach check, a proof (check 3), or suspect_after disagreeing scans among the last window_scans, makes the
 // variant odometry_suspect: the prediction's covariance gains D = diag(σ², σ², σθ²) per scan
 // (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior
 // and the gate's jump rule, and the search window grows to the suspect window. (Waiving the jump
@@ -114,8 +124,15 @@ struct OdometryCheckConfig {
   double screen_mahalanobis = 1.5;
   int window_scans = 5;  // suspect: suspect_after disagreeing among the last window_scans
   int suspect_after = 3;
-  int clear_after = 10;               // consecutive agreeing scans end the suspicion
-  double clear_rate_margin = 0.05;    // while suspect: agreeing if the scan fits the prediction this nearly
+  int clear_after = 10;             // consecutive agreeing scans end the suspicion
+  double clear_rate_margin = 0.05;  // while suspect: agreeing if the scan fits the prediction this nearly
+  // Check 3 (fit): a match fitting fit_sigmas binomial σ below the norm is checked by a match of
+  // the likelihood alone, which, fitting within one σ of the norm and fit_sigmas σ better, is
+  // proof that the odometry is wrong. 0: off. Chosen on ACES (3 moved icp_ransac along its bare
+  // corridor, 2.4 m APE), reported on Intel; fit_norm_gain 0.3 likewise (0.1 let a stretch whose
+  // fit falls slowly look like a lie under --range-max 8, 0.18 m).
+  double fit_sigmas = 4.0;
+  double fit_norm_gain = 0.3;         // weight of an agreeing match's rate in the running norm (others: a fifth)
   double sigma_per_m = 1.0;           // D's σ per metre of reported motion (1: off by its own size)
   double translation_sigma_m = 0.05;  // D's σ floor per scan
   double rotation_sigma_per_rad = 1.0;
@@ -204,6 +221,11 @@ struct MatchEvidence {
   bool has_likelihood_match = false;
   Pose2 likelihood_pose = Pose2{};
   Eigen::Matrix3d likelihood_covariance = Eigen::Matrix3d::Zero();
+  double likelihood_matching_rate = 0.0;
+  // The matching rate of the MAP match of the likelihood match's objective, when the match above
+  // is of another (ICP); negative: the match's own.
+  double map_matching_rate = -1.0;
+  int endpoints = 0;  // the scan's endpoints the matching rates count (the fit check's n)
 };
 
 struct GateVerdict {
@@ -249,6 +271,9 @@ class Tracker {
   // along a bare corridor R is about the window's spread: the next prior would then be too weak to
   // hold the pose between equal peaks.
   void accept_map(const Pose2& pose, const Eigen::Matrix3d& R);
+  // After gate(): the MAP match fits worse than usual and the match of the likelihood alone fits as
+  // usual, clearly better (the odometry check's fit test). accept_map() then takes that match.
+  bool fits_elsewhere() const { return elsewhere_; }
   // A refused match: the belief stays at the prediction.
   void reject();
 
@@ -264,6 +289,10 @@ class Tracker {
  private:
   Pose2 increment_to(const Pose2& odom) const;  // odometry since the last prediction (identity if corrupt)
   void note_check();                            // the odometry check's verdict on this scan into the suspicion
+  double fit_sigma(int endpoints) const;        // the binomial σ of a rate at the norm
+  bool fit_dropped(double matching_rate, int endpoints) const;    // fit_sigmas σ below the norm
+  bool fits_as_usual(double matching_rate, int endpoints) const;  // at most one σ below the norm
+  void note_fit();                                                // an accepted match's rate into the norm
   enum class Phase { kIdle, kPredicted, kGated };
   void require(Phase phase, const char* call) const;
   enum class Check { kNone, kAgree, kDisagree };
@@ -274,8 +303,14 @@ class Tracker {
   Phase phase_ = Phase::kIdle;
   bool accepted_ = false;         // the last gate's verdict
   Check verdict_ = Check::kNone;  // ... and the odometry check's
-  bool out_of_reach_ = false;     // this scan's increment failed the reach check
-  GaussianPose nominal_;          // the prediction with the odometry's own noise model only
+  bool elsewhere_ = false;        // ... which found the scan fitting elsewhere (the likelihood match)
+  bool proof_ = false;            // ... or fitting as usual far from the prediction: suspect at once
+  Pose2 elsewhere_pose_;
+  Eigen::Matrix3d elsewhere_covariance_ = Eigen::Matrix3d::Identity();
+  bool out_of_reach_ = false;                                    // this scan's increment failed the reach check
+  double match_rate_ = 0.0;                                      // the last gated match's matching rate
+  double rate_norm_ = std::numeric_limits<double>::quiet_NaN();  // check 3's norm of the matching rate
+  GaussianPose nominal_;  // the prediction with the odometry's own noise model only
   ReachCheck reach_;
   bool suspect_ = false;
   unsigned history_ = 0;  // the odometry check's last window_scans verdicts, bit 0 the newest

@@ -31,6 +31,19 @@ struct CsmStep {
   MatchEvidence evidence;
 };
 
+// The odometry check's match of the likelihood alone, in the tracker's window, when it wants one.
+void add_likelihood_match(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
+                          const FusionConfig& fusion, MatchEvidence& evidence) {
+  if (!tracker.wants_likelihood_match(evidence)) return;
+  MatchOptions plain = tracker.match_options();
+  plain.prior_covariance = nullptr;
+  const CsmResult likelihood = matcher.match(scan, tracker.predicted().pose, plain);
+  evidence.has_likelihood_match = likelihood.ok;
+  evidence.likelihood_pose = likelihood.pose;
+  evidence.likelihood_covariance = csm_measurement_covariance(likelihood.covariance, fusion);
+  evidence.likelihood_matching_rate = likelihood.ok ? matching_rate(matcher.field(), scan, likelihood.pose) : 0.0;
+}
+
 CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
                  const FusionConfig& fusion, bool prior_in_refinement = true) {
   CsmStep step;
@@ -41,16 +54,10 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
   const double rate = step.result.ok ? matching_rate(matcher.field(), scan, step.result.pose) : 0.0;
   step.evidence = {step.result.ok, step.result.pose, step.result.score, rate,
                    csm_measurement_covariance(step.result.covariance, fusion)};
+  step.evidence.endpoints = int(scan_points_in_base(scan).size());
   if (tracker.odometry_suspect())
     step.evidence.matching_rate_at_prediction = matching_rate(matcher.field(), scan, tracker.predicted().pose);
-  if (tracker.wants_likelihood_match(step.evidence)) {
-    MatchOptions plain = tracker.match_options();
-    plain.prior_covariance = nullptr;
-    const CsmResult likelihood = matcher.match(scan, tracker.predicted().pose, plain);
-    step.evidence.has_likelihood_match = likelihood.ok;
-    step.evidence.likelihood_pose = likelihood.pose;
-    step.evidence.likelihood_covariance = csm_measurement_covariance(likelihood.covariance, fusion);
-  }
+  add_likelihood_match(matcher, tracker, scan, fusion, step.evidence);
   return step;
 }
 
@@ -190,6 +197,17 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
     const IcpResult icp = search ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
     if (!search) {
       evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
+      evidence.endpoints = int(scan_points_in_base(scan).size());
+      // The fit check compares matches of one objective: CSM's MAP match and CSM's match of the
+      // likelihood alone (ICP's pose minimises another cost, and fits a little worse by the rate).
+      if (tracker_.wants_likelihood_match(evidence)) {
+        const MatchEvidence csm = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
+        evidence.has_likelihood_match = csm.has_likelihood_match;
+        evidence.likelihood_pose = csm.likelihood_pose;
+        evidence.likelihood_covariance = csm.likelihood_covariance;
+        evidence.likelihood_matching_rate = csm.likelihood_matching_rate;
+        evidence.map_matching_rate = csm.matching_rate;
+      }
     }
     std::seed_seq seq{config_.ransac.seed, scan_index_++};
     std::mt19937 rng(seq);
@@ -232,8 +250,14 @@ class CsmInfoLocalizer final : public TrackingLocalizer {
     const CsmStep csm = csm_step(matcher_, tracker_, scan, config_.fusion, false);
     if (tracker_.gate(csm.evidence).accepted) {
       // While lost the prediction is no prior worth fusing with: a candidate is the match itself.
-      tracker_.accept(tracker_.lost() ? GaussianPose{csm.result.pose, csm.evidence.covariance}
-                                      : fuse_information(predicted, csm.result.pose, csm.evidence.covariance).fused);
+      // While the odometry is suspect, the match (its peak picked under the widened prior) is the
+      // pose, as for csm: along a corridor R is wide, and a Kalman update would keep the lie.
+      if (tracker_.lost())
+        tracker_.accept({csm.result.pose, csm.evidence.covariance});
+      else if (tracker_.odometry_suspect() || tracker_.fits_elsewhere())
+        tracker_.accept_map(csm.result.pose, csm.evidence.covariance);
+      else
+        tracker_.accept(fuse_information(predicted, csm.result.pose, csm.evidence.covariance).fused);
     } else {
       tracker_.reject();
     }

@@ -1,5 +1,6 @@
 // The tracker's order of calls and the odometry check (localizer/tracking.h): an out-of-order
-// call is refused, and odometry that reverses makes a variant suspect without losing it.
+// call is refused, an increment out of reach and a scan that fits as usual only away from the
+// prediction make the odometry suspect, and a scan that fits poorly everywhere does not.
 #include <catch2/catch.hpp>
 #include <stdexcept>
 
@@ -53,4 +54,83 @@ TEST_CASE("an increment out of the robot's reach makes the odometry suspect at o
   CHECK(t.state() == localizer::TrackState::kOdometrySuspect);
   // The widening: the prediction's σ covers the increment's own size.
   CHECK(localizer::max_translation_sigma(t.predicted().covariance) > 0.5);
+}
+
+namespace {
+// Tracks 10 scans at 0.1 m each with matches that fit at `rate` (180 endpoints): the fit norm.
+localizer::MatchEvidence settle(localizer::Tracker& t, double rate, double& x) {
+  t.reset({}, {}, Eigen::Matrix3d::Identity() * 1e-4);
+  localizer::MatchEvidence m{true, {}, 0.9, rate, Eigen::Matrix3d::Identity() * 1e-4};
+  m.endpoints = 180;
+  for (int k = 0; k < 10; ++k) {
+    x += 0.1;
+    m.pose = {x, 0.0, 0.0};
+    t.predict({x, 0.0, 0.0});
+    REQUIRE(t.gate(m).accepted);
+    t.accept_map(m.pose, m.covariance);
+  }
+  REQUIRE_FALSE(t.odometry_suspect());
+  return m;
+}
+}  // namespace
+
+TEST_CASE("a scan that fits as usual only away from the prediction makes the odometry suspect at once",
+          "[tracking][odometry_check]") {
+  localizer::Tracker t({}, {});
+  double x = 0.0;
+  localizer::MatchEvidence m = settle(t, 0.98, x);
+  // The odometry says +0.1 m; the prior held the MAP match there, where the scan fits at 0.90.
+  x += 0.1;
+  t.predict({x, 0.0, 0.0});
+  m.pose = {x, 0.0, 0.0};
+  m.matching_rate = 0.90;
+  REQUIRE(t.wants_likelihood_match(m));  // a drop of 0.08, over 4 binomial σ (0.0104 at 0.98, n 180)
+  m.has_likelihood_match = true;
+  m.likelihood_pose = {x - 0.2, 0.0, 0.0};  // the robot went back: there the scan fits as usual
+  m.likelihood_covariance = Eigen::Matrix3d::Identity() * 1e-4;
+  m.likelihood_matching_rate = 0.98;
+  REQUIRE(t.gate(m).accepted);
+  CHECK(t.fits_elsewhere());
+  t.accept_map(m.pose, m.covariance);
+  CHECK(t.odometry_suspect());
+  CHECK(t.belief().pose.x == Approx(x - 0.2));  // the scan's answer, not the held MAP match
+}
+
+TEST_CASE("a scan that fits poorly everywhere leaves the odometry trusted", "[tracking][odometry_check]") {
+  localizer::Tracker t({}, {});
+  double x = 0.0;
+  localizer::MatchEvidence m = settle(t, 0.98, x);
+  x += 0.1;
+  t.predict({x, 0.0, 0.0});
+  m.pose = {x, 0.0, 0.0};
+  m.matching_rate = 0.80;  // people in the way, glass: the place, not the odometry
+  REQUIRE(t.wants_likelihood_match(m));
+  m.has_likelihood_match = true;
+  m.likelihood_pose = {x - 0.2, 0.0, 0.0};
+  m.likelihood_covariance = Eigen::Matrix3d::Identity() * 1e-4;
+  SECTION("elsewhere no better by 4 σ") { m.likelihood_matching_rate = 0.82; }
+  SECTION("elsewhere better, but not as usual") { m.likelihood_matching_rate = 0.95; }
+  REQUIRE(t.gate(m).accepted);
+  CHECK_FALSE(t.fits_elsewhere());
+  t.accept_map(m.pose, m.covariance);
+  CHECK_FALSE(t.odometry_suspect());
+  CHECK(t.belief().pose.x == Approx(x).margin(1e-3));
+}
+
+TEST_CASE("a good fit far from the prediction is proof alone, a poor far fit counts once",
+          "[tracking][odometry_check]") {
+  localizer::Tracker t({}, {});
+  double x = 0.0;
+  localizer::MatchEvidence m = settle(t, 0.98, x);
+  x += 0.1;
+  t.predict({x, 0.0, 0.0});
+  // 3.5 (Mahalanobis, σ 0.1 m) from the prediction: beyond the check's 3, within the gate's 5.
+  m.pose = {x - 0.35, 0.0, 0.0};
+  m.covariance = Eigen::Matrix3d::Identity() * 0.01;
+  const bool good = GENERATE(true, false);
+  m.matching_rate = good ? 0.98 : 0.5;
+  m.has_likelihood_match = false;
+  REQUIRE(t.gate(m).accepted);
+  t.accept_map(m.pose, m.covariance);
+  CHECK(t.odometry_suspect() == good);
 }

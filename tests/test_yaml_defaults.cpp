@@ -244,6 +244,8 @@ void check_tracking_defaults(const localizer::LocalizerConfig& got) {
   SAME(odometry_check.suspect_after);
   SAME(odometry_check.clear_after);
   SAME(odometry_check.clear_rate_margin);
+  SAME(odometry_check.fit_sigmas);
+  SAME(odometry_check.fit_norm_gain);
   SAME(odometry_check.sigma_per_m);
   SAME(odometry_check.translation_sigma_m);
   SAME(odometry_check.rotation_sigma_per_rad);

@@ -57,6 +57,12 @@ std::vector<LocalizerKey> odometry_check_rows() {
       {"localizer.odometry_check.clear_rate_margin", check_value<&C::clear_rate_margin>, "0.1",
        key_rows::num("", 0.0, 1.0,
                      "while suspect, a scan whose matching rate at the prediction is this near the match's agrees")},
+      {"localizer.odometry_check.fit_sigmas", check_value<&C::fit_sigmas>, "3",
+       key_rows::num("", 0.0, 100.0,
+                     "a match fitting this many binomial σ below the norm is checked by a match of the likelihood "
+                     "alone, which fitting as usual and this much better says the odometry is wrong (0: off)")},
+      {"localizer.odometry_check.fit_norm_gain", check_value<&C::fit_norm_gain>, "0.5",
+       key_rows::num("", 0.0, 1.0, "weight of an agreeing match's matching rate in the running norm")},
       {"localizer.odometry_check.sigma_per_m", check_value<&C::sigma_per_m>, "2",
        key_rows::num("", 0.0, 100.0,
                      "while suspect, the prediction's σ grows by this per metre of reported motion ...")},

@@ -53,6 +53,8 @@ void read_odometry_check(YamlMap& c, localizer::OdometryCheckConfig& o) {
   o.suspect_after = c.integer("suspect_after", o.suspect_after);
   o.clear_after = c.integer("clear_after", o.clear_after);
   o.clear_rate_margin = c.number("clear_rate_margin", o.clear_rate_margin);
+  o.fit_sigmas = c.number("fit_sigmas", o.fit_sigmas);
+  o.fit_norm_gain = c.number("fit_norm_gain", o.fit_norm_gain);
   o.sigma_per_m = c.number("sigma_per_m", o.sigma_per_m);
   o.translation_sigma_m = c.number("translation_sigma_m", o.translation_sigma_m);
   o.rotation_sigma_per_rad = c.number("rotation_sigma_per_rad", o.rotation_sigma_per_rad);
