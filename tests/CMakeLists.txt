@@ -113,6 +113,8 @@ hallway_replay_test(replay_aces_unknown_start aces replay_aces_unknown_start.yam
                     --variants csm,csm_linefit,csm_info --unknown-start)
 hallway_replay_test(replay_aces_odometry_reverse aces replay_aces_odometry_reverse.yaml
                     --variants csm,csm_linefit,csm_info --odometry-reverse 300,330)
+hallway_replay_test(replay_intel_odometry_reverse intel replay_intel_odometry_reverse.yaml
+                    --variants csm,csm_linefit,csm_info --odometry-reverse 600,630)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
 # job each (see the replay tests above), the longest first.
