@@ -245,6 +245,15 @@ TEST_CASE("sweep runs every combination, p = 1 makes csm_linefit equal csm", "[h
   CHECK(equal_at_one == 2);
   CHECK(cli({"sweep", sc, "--set", "localizer.fusion.q=1"}).first == 2);
   CHECK(cli({"sweep", sc}).first == 2);
+  // Keys that name nothing, and one key twice, are usage errors (once a crash, once a silent run).
+  for (const char* bad : {".=1,2", "..=1", "localizer..p=1", "localizer.=1", ".seed=1", "se ed=1"}) {
+    const auto [bad_code, bad_message] = cli({"sweep", sc, "--set", bad});
+    CHECK(bad_code == 2);
+    CHECK(bad_message.find("dotted key") != std::string::npos);
+  }
+  const auto [twice, twice_message] = cli({"sweep", sc, "--set", "seed=1,2", "--set", "seed=3"});
+  CHECK(twice == 2);
+  CHECK(twice_message.find("given twice") != std::string::npos);
 }
 
 TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard sets are exit 2 naming the file",

@@ -254,6 +254,14 @@ SweepAxis parse_sweep_axis(const std::string& text) {
     throw config::UsageError("option --set: expected KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + text +
                              "'");
   SweepAxis axis{text.substr(0, eq), config::split_list(text.substr(eq + 1))};
+  // A dotted path of names: '.', '..', 'a..b' or a trailing dot name no key (and split to nothing).
+  const std::string& k = axis.key;
+  const bool named =
+      k.front() != '.' && k.back() != '.' && k.find("..") == std::string::npos &&
+      k.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.") == std::string::npos;
+  if (!named)
+    throw config::UsageError("option --set: '" + axis.key +
+                             "' is not a dotted key of names (letters, digits, '_'; e.g. localizer.fusion.p)");
   if (axis.values.empty()) throw config::UsageError("option --set " + axis.key + ": expected at least one value");
   return axis;
 }
@@ -270,6 +278,10 @@ int run_sweep(const SweepOptions& options) {
   if (options.scenario.empty() || options.axes.empty())
     throw config::UsageError(
         "sweep: give a SCENARIO.yaml and at least one --set KEY=V1,V2,... (see hallway sweep --help)");
+  for (std::size_t i = 0; i < options.axes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.axes[i].key == options.axes[j].key)
+        throw config::UsageError("sweep: --set " + options.axes[i].key + " is given twice (one --set per key)");
   const bool sharded = options.sharded;
   if (sharded && options.out.empty())
     throw config::UsageError("sweep: --shard needs --out FILE.json (the part merge reads)");
