@@ -354,3 +354,11 @@ TEST_CASE("one job or three write the same files, times aside: runs, unknown sta
   CHECK(cli({"run", known, "--jobs", "0"}).first == 2);
   CHECK(cli({"sweep", known, "--set", "seed=1", "--jobs", "x"}).first == 2);
 }
+
+TEST_CASE("bench csm on a scenario that yields no scan is exit 2 naming it, not a crash", "[harness][bench]") {
+  test::TempDir dir("bench0");
+  const std::string sc = short_scenario(dir, "noscan", "max_duration_s: 1e-9\n");
+  const auto [code, message] = cli({"bench", "csm", "--scenario", sc});
+  CHECK(code == 2);
+  CHECK(message.find("noscan: the scenario yields no scan") != std::string::npos);
+}

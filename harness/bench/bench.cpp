@@ -145,6 +145,9 @@ int run_bench(const CsmBenchOptions& bench) {
   const double precompute_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::fprintf(stderr, "bench: simulating %s for scans\n", sc.name.c_str());
   std::vector<Sample> samples = collect(sc, bench.scans);
+  if (samples.empty())
+    throw config::ConfigError(sc.name +
+                              ": the scenario yields no scan to time (bench csm needs a route the robot drives)");
   std::vector<Sample> narrow = samples;
   for (auto& s : narrow) s.scan = to_180_beams(s.scan);
 
