@@ -190,9 +190,9 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
       verdict_ = Check::kDisagree;
     } else {
       MatchEvidence judged = match;
-      if (match.has_likelihood_match) {
-        judged.pose = match.likelihood_pose;
-        judged.covariance = match.likelihood_covariance;
+      if (match.likelihood.ok) {
+        judged.pose = match.likelihood.pose;
+        judged.covariance = match.likelihood.covariance;
       }
       const GateVerdict nominal = gate_match(judged, nominal_, false, gate_);
       const bool fits_prediction = suspect_ && match.matching_rate_at_prediction >= 0.0 &&
@@ -201,19 +201,18 @@ GateVerdict Tracker::gate(const MatchEvidence& match) {
       const double here = match.map_matching_rate >= 0.0 ? match.map_matching_rate : match.matching_rate;
       // Elsewhere in the window the scan fits as it usually does, and clearly better than here.
       const bool fits_elsewhere =
-          fit_dropped(match.matching_rate, match.endpoints) && match.has_likelihood_match &&
-          fits_as_usual(match.likelihood_matching_rate, match.endpoints) &&
-          match.likelihood_matching_rate >= here + check_.fit_sigmas * fit_sigma(match.endpoints);
+          fit_dropped(match.matching_rate, match.endpoints) && match.likelihood.ok &&
+          fits_as_usual(match.likelihood.matching_rate, match.endpoints) &&
+          match.likelihood.matching_rate >= here + check_.fit_sigmas * fit_sigma(match.endpoints);
       // While suspect, a scan that fits worse than usual cannot end the suspicion.
       const bool poor = suspect_ && fit_dropped(match.matching_rate, match.endpoints);
       verdict_ = far || fits_elsewhere || poor ? Check::kDisagree : Check::kAgree;
       // A scan that fits as usual where the odometry says it cannot be is proof enough alone.
-      const double judged_rate = match.has_likelihood_match ? match.likelihood_matching_rate : match.matching_rate;
+      const double judged_rate = match.likelihood.ok ? match.likelihood.matching_rate : match.matching_rate;
       proof_ = fits_elsewhere || (far && fits_as_usual(judged_rate, match.endpoints));
       if (fits_elsewhere) {
         elsewhere_ = true;
-        elsewhere_pose_ = match.likelihood_pose;
-        elsewhere_covariance_ = match.likelihood_covariance;
+        elsewhere_match_ = {match.likelihood.pose, match.likelihood.covariance};
       }
     }
   }
@@ -264,7 +263,7 @@ void Tracker::note_check() {
 
 void Tracker::accept_map(const Pose2& pose, const Eigen::Matrix3d& R) {
   if (elsewhere_) {  // the scan said where it fits: there, not where the lied-to prior held the match
-    accept({elsewhere_pose_, elsewhere_covariance_});
+    accept(elsewhere_match_);
     return;
   }
   const Eigen::Matrix3d P = (predicted_.covariance.inverse() + R.inverse()).inverse();

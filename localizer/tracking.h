@@ -218,10 +218,13 @@ struct MatchEvidence {
   // The match of the likelihood alone (no prior, same window), when the variant made one for the
   // odometry check (Tracker::wants_likelihood_match): the prior's pull shrinks a MAP match toward
   // the prediction, so the check judges this one instead.
-  bool has_likelihood_match = false;
-  Pose2 likelihood_pose = Pose2{};
-  Eigen::Matrix3d likelihood_covariance = Eigen::Matrix3d::Zero();
-  double likelihood_matching_rate = 0.0;
+  struct LikelihoodMatch {
+    bool ok = false;  // made, and the matcher produced a pose
+    Pose2 pose = Pose2{};
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double matching_rate = 0.0;
+  };
+  LikelihoodMatch likelihood = {};
   // The matching rate of the MAP match of the likelihood match's objective, when the match above
   // is of another (ICP); negative: the match's own.
   double map_matching_rate = -1.0;
@@ -305,10 +308,9 @@ class Tracker {
   Check verdict_ = Check::kNone;  // ... and the odometry check's
   bool elsewhere_ = false;        // ... which found the scan fitting elsewhere (the likelihood match)
   bool proof_ = false;            // ... or fitting as usual far from the prediction: suspect at once
-  Pose2 elsewhere_pose_;
-  Eigen::Matrix3d elsewhere_covariance_ = Eigen::Matrix3d::Identity();
-  bool out_of_reach_ = false;                                    // this scan's increment failed the reach check
-  double match_rate_ = 0.0;                                      // the last gated match's matching rate
+  GaussianPose elsewhere_match_;  // ... there
+  bool out_of_reach_ = false;     // this scan's increment failed the reach check
+  double match_rate_ = 0.0;       // the last gated match's matching rate
   double rate_norm_ = std::numeric_limits<double>::quiet_NaN();  // check 3's norm of the matching rate
   GaussianPose nominal_;  // the prediction with the odometry's own noise model only
   ReachCheck reach_;

@@ -31,17 +31,17 @@ struct CsmStep {
   MatchEvidence evidence;
 };
 
-// The odometry check's match of the likelihood alone, in the tracker's window, when it wants one.
+// The odometry check's match of the likelihood alone, in the tracker's window, when it wants one
+// (points: the scan's endpoints in the base frame, for the matching rate).
 void add_likelihood_match(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
-                          const FusionConfig& fusion, MatchEvidence& evidence) {
+                          const std::vector<Eigen::Vector2d>& points, const FusionConfig& fusion,
+                          MatchEvidence& evidence) {
   if (!tracker.wants_likelihood_match(evidence)) return;
   MatchOptions plain = tracker.match_options();
   plain.prior_covariance = nullptr;
   const CsmResult likelihood = matcher.match(scan, tracker.predicted().pose, plain);
-  evidence.has_likelihood_match = likelihood.ok;
-  evidence.likelihood_pose = likelihood.pose;
-  evidence.likelihood_covariance = csm_measurement_covariance(likelihood.covariance, fusion);
-  evidence.likelihood_matching_rate = likelihood.ok ? matching_rate(matcher.field(), scan, likelihood.pose) : 0.0;
+  evidence.likelihood = {likelihood.ok, likelihood.pose, csm_measurement_covariance(likelihood.covariance, fusion),
+                         likelihood.ok ? matching_rate(matcher.field(), points, likelihood.pose) : 0.0};
 }
 
 CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, const LaserScan& scan,
@@ -51,13 +51,14 @@ CsmStep csm_step(const CorrelativeScanMatcher& matcher, const Tracker& tracker, 
   options.prior_in_refinement = prior_in_refinement;
   step.result = matcher.match(scan, tracker.predicted().pose, options);
   // The gate's matching rate, computed here for CSM as for ICP (the matcher returns only what it found).
-  const double rate = step.result.ok ? matching_rate(matcher.field(), scan, step.result.pose) : 0.0;
+  const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
+  const double rate = step.result.ok ? matching_rate(matcher.field(), points, step.result.pose) : 0.0;
   step.evidence = {step.result.ok, step.result.pose, step.result.score, rate,
                    csm_measurement_covariance(step.result.covariance, fusion)};
-  step.evidence.endpoints = int(scan_points_in_base(scan).size());
+  step.evidence.endpoints = int(points.size());
   if (tracker.odometry_suspect())
-    step.evidence.matching_rate_at_prediction = matching_rate(matcher.field(), scan, tracker.predicted().pose);
-  add_likelihood_match(matcher, tracker, scan, fusion, step.evidence);
+    step.evidence.matching_rate_at_prediction = matching_rate(matcher.field(), points, tracker.predicted().pose);
+  add_likelihood_match(matcher, tracker, scan, points, fusion, step.evidence);
   return step;
 }
 
@@ -196,16 +197,14 @@ class IcpRansacLocalizer final : public TrackingLocalizer {
     if (search) evidence = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
     const IcpResult icp = search ? IcpResult{} : icp_.match(scan, predicted, &tracker_.predicted().covariance);
     if (!search) {
-      evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, scan, icp.pose), icp.covariance, false};
-      evidence.endpoints = int(scan_points_in_base(scan).size());
+      const std::vector<Eigen::Vector2d> points = scan_points_in_base(scan);
+      evidence = {icp.ok, icp.pose, icp.inlier_rate, matching_rate(field_, points, icp.pose), icp.covariance, false};
+      evidence.endpoints = int(points.size());
       // The fit check compares matches of one objective: CSM's MAP match and CSM's match of the
       // likelihood alone (ICP's pose minimises another cost, and fits a little worse by the rate).
       if (tracker_.wants_likelihood_match(evidence)) {
         const MatchEvidence csm = csm_step(wide_csm_, tracker_, scan, config_.fusion).evidence;
-        evidence.has_likelihood_match = csm.has_likelihood_match;
-        evidence.likelihood_pose = csm.likelihood_pose;
-        evidence.likelihood_covariance = csm.likelihood_covariance;
-        evidence.likelihood_matching_rate = csm.likelihood_matching_rate;
+        evidence.likelihood = csm.likelihood;
         evidence.map_matching_rate = csm.matching_rate;
       }
     }

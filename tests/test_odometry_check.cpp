@@ -72,23 +72,28 @@ localizer::MatchEvidence settle(localizer::Tracker& t, double rate, double& x) {
   REQUIRE_FALSE(t.odometry_suspect());
   return m;
 }
+
+// The next scan: the odometry says +0.1 m and the prior held the MAP match there, where the scan
+// fits at `rate`; the match of the likelihood alone is 0.2 m back and fits at `elsewhere_rate`.
+localizer::MatchEvidence held_at_prediction(localizer::Tracker& t, localizer::MatchEvidence m, double& x, double rate,
+                                            double elsewhere_rate) {
+  x += 0.1;
+  t.predict({x, 0.0, 0.0});
+  m.pose = {x, 0.0, 0.0};
+  m.matching_rate = rate;
+  REQUIRE(t.wants_likelihood_match(m));
+  m.likelihood = {true, {x - 0.2, 0.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-4, elsewhere_rate};
+  return m;
+}
 }  // namespace
 
 TEST_CASE("a scan that fits as usual only away from the prediction makes the odometry suspect at once",
           "[tracking][odometry_check]") {
   localizer::Tracker t({}, {});
   double x = 0.0;
-  localizer::MatchEvidence m = settle(t, 0.98, x);
-  // The odometry says +0.1 m; the prior held the MAP match there, where the scan fits at 0.90.
-  x += 0.1;
-  t.predict({x, 0.0, 0.0});
-  m.pose = {x, 0.0, 0.0};
-  m.matching_rate = 0.90;
-  REQUIRE(t.wants_likelihood_match(m));  // a drop of 0.08, over 4 binomial σ (0.0104 at 0.98, n 180)
-  m.has_likelihood_match = true;
-  m.likelihood_pose = {x - 0.2, 0.0, 0.0};  // the robot went back: there the scan fits as usual
-  m.likelihood_covariance = Eigen::Matrix3d::Identity() * 1e-4;
-  m.likelihood_matching_rate = 0.98;
+  // A drop from 0.98 to 0.90 is over 4 binomial σ (0.0104 at 0.98, n 180); the robot went back,
+  // and there the scan fits as usual.
+  const localizer::MatchEvidence m = held_at_prediction(t, settle(t, 0.98, x), x, 0.90, 0.98);
   REQUIRE(t.gate(m).accepted);
   CHECK(t.fits_elsewhere());
   t.accept_map(m.pose, m.covariance);
@@ -99,17 +104,10 @@ TEST_CASE("a scan that fits as usual only away from the prediction makes the odo
 TEST_CASE("a scan that fits poorly everywhere leaves the odometry trusted", "[tracking][odometry_check]") {
   localizer::Tracker t({}, {});
   double x = 0.0;
-  localizer::MatchEvidence m = settle(t, 0.98, x);
-  x += 0.1;
-  t.predict({x, 0.0, 0.0});
-  m.pose = {x, 0.0, 0.0};
-  m.matching_rate = 0.80;  // people in the way, glass: the place, not the odometry
-  REQUIRE(t.wants_likelihood_match(m));
-  m.has_likelihood_match = true;
-  m.likelihood_pose = {x - 0.2, 0.0, 0.0};
-  m.likelihood_covariance = Eigen::Matrix3d::Identity() * 1e-4;
-  SECTION("elsewhere no better by 4 σ") { m.likelihood_matching_rate = 0.82; }
-  SECTION("elsewhere better, but not as usual") { m.likelihood_matching_rate = 0.95; }
+  // 0.80: people in the way, glass: the place, not the odometry.
+  const double elsewhere = GENERATE(0.82,   // no better by 4 σ
+                                    0.95);  // better, but not as usual
+  const localizer::MatchEvidence m = held_at_prediction(t, settle(t, 0.98, x), x, 0.80, elsewhere);
   REQUIRE(t.gate(m).accepted);
   CHECK_FALSE(t.fits_elsewhere());
   t.accept_map(m.pose, m.covariance);
@@ -129,7 +127,6 @@ TEST_CASE("a good fit far from the prediction is proof alone, a poor far fit cou
   m.covariance = Eigen::Matrix3d::Identity() * 0.01;
   const bool good = GENERATE(true, false);
   m.matching_rate = good ? 0.98 : 0.5;
-  m.has_likelihood_match = false;
   REQUIRE(t.gate(m).accepted);
   t.accept_map(m.pose, m.covariance);
   CHECK(t.odometry_suspect() == good);
