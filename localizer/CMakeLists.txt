@@ -1,6 +1,6 @@
 add_library(hallway_localizer
   correlative_scan_matcher.cpp
-  score_tables.cpp
+  branch_and_bound.cpp
   global_localization.cpp
   global_search.cpp
   environment_measure.cpp

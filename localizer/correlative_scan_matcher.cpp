@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -32,7 +31,6 @@ struct CorrelativeScanMatcher::Candidate {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Candidate = CorrelativeScanMatcher::Candidate;
 
 // Among equal scores: closest to the prediction, then the smaller indices. A total order, so the
@@ -47,12 +45,26 @@ bool by_sum(const Candidate& a, const Candidate& b) { return a.sum > b.sum; }
 
 }  // namespace
 
+namespace {
+
+// How many cells a point within the field moves per heading step, at most: with the automatic
+// step (one cell at the farthest endpoint) one cell, unless the step is clamped at its minimum.
+double cells_per_step(const LikelihoodField& field, const CsmConfig& config) {
+  const double diagonal_cells = std::hypot(double(field.width), double(field.height));
+  if (config.angular_step_rad > 0.0) return diagonal_cells * config.angular_step_rad;
+  return std::max(1.0, diagonal_cells * config.min_angular_step_rad);
+}
+
+}  // namespace
+
 CorrelativeScanMatcher::CorrelativeScanMatcher(const LikelihoodField& field, const CsmConfig& config)
     : field_(field), config_(config) {
-  // tables_[l] bounds blocks of 2^l x 2^l offsets; the top block is at least coarse_cells wide.
-  tables_.push_back(quantize(field_.likelihood));
   while ((1 << top_level_) < config_.coarse_cells) ++top_level_;
-  level_table(top_level_);
+  // Every level a rotation-group read of an endpoint inside the field can ask for (farther ones
+  // read the pyramid's saturated level).
+  const int deepest = RotationGroupBound::deepest_level(cells_per_step(field_, config_), 1 << top_level_,
+                                                        std::max(1, config_.rotation_group));
+  pyramid_ = ScorePyramid(quantize(field_.likelihood), field_.width, field_.height, std::max(top_level_, deepest));
 }
 
 CsmResult CorrelativeScanMatcher::match(const LaserScan& scan, const Pose2& T_map_base_predicted,
@@ -96,20 +108,20 @@ PriorInformation prior_information(const Eigen::Matrix3d& covariance) {
   return info;
 }
 
-// The window of Algorithm 1 in cells (w) and rotation steps (nk), and the angular step: the
+// The window of Algorithm 1 in cells and rotation steps, and the angular step: the
 // farthest endpoint moves about one cell per step unless the configuration fixes the step.
 void set_window(CorrelativeScanMatcher::Search& s, const std::vector<Eigen::Vector2d>& points, const CsmConfig& config,
                 const MatchOptions& options, double res) {
   const double linear_window_m = options.linear_window_m > 0.0 ? options.linear_window_m : config.linear_window_m;
   const double angular_window_rad =
       options.angular_window_rad > 0.0 ? options.angular_window_rad : config.angular_window_rad;
-  s.w = std::max(0, int(std::ceil(linear_window_m / res - 1e-9)));
+  s.half_window_cells = std::max(0, int(std::ceil(linear_window_m / res - 1e-9)));
   double r_max = 0.0;
   for (const auto& p : points) r_max = std::max(r_max, p.norm());
-  s.step = config.angular_step_rad > 0.0
-               ? config.angular_step_rad
-               : std::clamp(res / std::max(r_max, 1e-6), config.min_angular_step_rad, config.max_angular_step_rad);
-  s.nk = std::max(0, int(std::ceil(angular_window_rad / s.step - 1e-9)));
+  s.step_rad = config.angular_step_rad > 0.0
+                   ? config.angular_step_rad
+                   : std::clamp(res / std::max(r_max, 1e-6), config.min_angular_step_rad, config.max_angular_step_rad);
+  s.half_window_steps = std::max(0, int(std::ceil(angular_window_rad / s.step_rad - 1e-9)));
 }
 
 // Eq 2's prior as the search's penalty coefficients, in table-sum units:
@@ -119,14 +131,15 @@ std::optional<PriorInformation> set_prior(CorrelativeScanMatcher::Search& s, con
   if (options.prior_covariance == nullptr || !(config.prior_weight > 0.0) || !options.prior_covariance->allFinite())
     return std::nullopt;
   const PriorInformation info = prior_information(*options.prior_covariance);
-  const double c = kScoreScale * s.n * config.prior_weight / (2.0 * config.score_to_log_likelihood);
-  s.has_prior = true;
-  s.qxx = c * res * res * info.xy(0, 0);
-  s.qxy = c * res * res * info.xy(0, 1);
-  s.qyy = c * res * res * info.xy(1, 1);
-  s.qmin = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
-  s.qk = c * s.step * s.step * info.theta;
-  if (config.prior_cap_sigma > 0.0) s.cap = c * config.prior_cap_sigma * config.prior_cap_sigma;
+  const double c = kScoreScale * s.endpoints * config.prior_weight / (2.0 * config.score_to_log_likelihood);
+  PriorPenalty& q = s.prior;
+  q.active = true;
+  q.xx = c * res * res * info.xy(0, 0);
+  q.xy = c * res * res * info.xy(0, 1);
+  q.yy = c * res * res * info.xy(1, 1);
+  q.min_xy = c * res * res * std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(info.xy).eigenvalues()(0));
+  q.heading = c * s.step_rad * s.step_rad * info.theta;
+  if (config.prior_cap_sigma > 0.0) q.cap = c * config.prior_cap_sigma * config.prior_cap_sigma;
   return info;
 }
 
@@ -150,106 +163,89 @@ void refine_lattice_pose(const LikelihoodField& field, const CsmConfig& config,
   result.refined = refined.improved;
 }
 
+// Step 1 of a match: the window, eq 2's prior, the rotation-group bounds (or, for the oracle,
+// every rotation of the window).
+std::optional<PriorInformation> prepare(CorrelativeScanMatcher::Search& s, const std::vector<Eigen::Vector2d>& points,
+                                        const CsmConfig& config, const MatchOptions& options, double res,
+                                        const ScorePyramid& pyramid, int top_level, bool exhaustive) {
+  set_window(s, points, config, options, res);
+  std::optional<PriorInformation> prior = set_prior(s, config, options, res);
+  s.margin_cells = s.half_window_cells + (1 << top_level);
+  if (!exhaustive) {
+    s.groups.emplace(pyramid, s.ranges_cells(), 1 << top_level, std::max(1, config.rotation_group), s.step_rad);
+    s.group_margin_cells = s.half_window_cells + (1 << top_level) + s.groups->reach_cells();
+  }
+  s.allocate();
+  if (exhaustive)
+    for (int k = -s.half_window_steps; k <= s.half_window_steps; ++k) s.ensure(k);
+  return prior;
+}
+
 }  // namespace
 
 CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
                                       const MatchOptions& options, bool exhaustive) const {
-  const auto t0 = Clock::now();
   CsmResult result;
   result.pose = predicted;
-  const double res = field_.resolution_m;
   if (points.empty() || field_.width == 0 || points.size() > 65536 || !prediction_usable(predicted, options))
     return result;
-
-  Search s(points, predicted, field_);
-  set_window(s, points, config_, options, res);
-  const std::optional<PriorInformation> prior = set_prior(s, config_, options, res);
-  s.margin = s.w + (1 << top_level_);
-  s.allocate(buffer_);
+  const double res = field_.resolution_m;
   CsmTimings& timings = result.timings;
-  if (options.profile) s.rotation_ms = &timings.rotation_ms;
-  auto lap = [&, t = t0]() mutable {
-    const auto now = Clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - t).count();
-    t = now;
-    return ms;
-  };
-  if (exhaustive)
-    for (int k = -s.nk; k <= s.nk; ++k) s.ensure(k);
-  else
-    prepare_groups(s);
-  if (options.profile) timings.setup_ms = lap() - timings.rotation_ms;
-  const double rotation_before_search_ms = timings.rotation_ms;
-  const Candidate best = search(s, exhaustive, result);
-  if (options.profile) timings.search_ms = lap() - (timings.rotation_ms - rotation_before_search_ms);
+  auto profiled = [&](double& into) { return options.profile ? &into : nullptr; };
 
-  result.ok = true;
-  result.points = s.n;
-  result.angular_step_rad = s.step;
-  const double to_score = 1.0 / (kScoreScale * s.n);
-  result.score = double(s.sum(tables_[0], best.k, best.i, best.j)) * to_score;
-  result.objective = double(best.sum) * to_score;
-  result.prior_penalty = double(s.penalty(best.k, best.i, best.j)) * to_score;
-  result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,
-                         wrap_angle(predicted.theta + best.k * s.step)};
-  result.pose = result.lattice_pose;
-  if (config_.refine)
-    refine_lattice_pose(field_, config_, points, predicted, options.prior_in_refinement ? prior : std::nullopt, s.step,
-                        result);
-  if (options.profile) timings.refinement_ms = lap();
+  // 1. The window, eq 2's prior, and the rotation-group bounds.
+  Search s(points, predicted, field_);
+  std::optional<PriorInformation> prior;
+  {
+    const ScopedTimer timer(profiled(timings.setup_ms), &timings.rotation_ms);
+    s.rotation_ms = profiled(timings.rotation_ms);
+    prior = prepare(s, points, config_, options, res, pyramid_, top_level_, exhaustive);
+  }
+  // 2. The best lattice pose (Algorithm 1).
+  Candidate best;
+  {
+    const ScopedTimer timer(profiled(timings.search_ms), &timings.rotation_ms);
+    best = search(s, exhaustive, result);
+  }
   s.rotation_ms = nullptr;
+  const double to_score = 1.0 / (kScoreScale * s.endpoints);
+  result.ok = true;
+  result.points = s.endpoints;
+  result.angular_step_rad = s.step_rad;
+  result.score = double(s.sum(pyramid_.level(0), best.k, best.i, best.j)) * to_score;
+  result.objective = double(best.sum) * to_score;
+  result.prior_penalty = double(s.prior.at(best.k, best.i, best.j)) * to_score;
+  result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,
+                         wrap_angle(predicted.theta + best.k * s.step_rad)};
+  result.pose = result.lattice_pose;
+  // 3. The sub-cell refinement.
+  if (config_.refine) {
+    const ScopedTimer timer(profiled(timings.refinement_ms));
+    refine_lattice_pose(field_, config_, points, predicted, options.prior_in_refinement ? prior : std::nullopt,
+                        s.step_rad, result);
+  }
+  // 4. The covariance.
+  const ScopedTimer timer(profiled(timings.covariance_ms));
   result.covariance = covariance(points, predicted, s, best);
-  if (options.profile) timings.covariance_ms = lap();
   return result;
 }
 
 CorrelativeScanMatcher::Candidate CorrelativeScanMatcher::search(Search& s, bool exhaustive, CsmResult& result) const {
   Candidate best;
   auto consider = [&](int k, int i, int j) {
-    const Candidate cand{s.sum(tables_[0], k, i, j) - s.penalty(k, i, j), k, i, j};
+    const Candidate cand{s.sum(pyramid_.level(0), k, i, j) - s.prior.at(k, i, j), k, i, j};
     ++result.candidates;
     if (better(cand, best)) best = cand;
   };
   if (exhaustive) {
-    for (int k = -s.nk; k <= s.nk; ++k)
-      for (int j = -s.w; j <= s.w; ++j)
-        for (int i = -s.w; i <= s.w; ++i) consider(k, i, j);
+    const int w = s.half_window_cells;
+    for (int k = -s.half_window_steps; k <= s.half_window_steps; ++k)
+      for (int j = -w; j <= w; ++j)
+        for (int i = -w; i <= w; ++i) consider(k, i, j);
   } else {
     branch_and_bound(s, consider, best, result);
   }
   return best;
-}
-
-// Rotation groups: rotations [k0, k0 + G) share one bound, read at the group's centre rotation.
-// An endpoint at range ρ moves at most ρ·h·step (h = G/2 steps from the centre), so at most
-// D = ceil(ρ·h·step / res) + 1 cells (one more for the rounding of the cells); the block's K
-// offsets grow to a window of K + 2D cells, which two reads per axis of the 2^m table cover
-// (2^m >= (K + 2D) / 2). Near endpoints keep tight windows; only far ones read coarse tables.
-void CorrelativeScanMatcher::prepare_groups(Search& s) const {
-  const int K = 1 << top_level_, h = std::max(1, config_.rotation_group / 2);
-  int d_max = 0;
-  s.group_table.resize(std::size_t(s.n));
-  s.group_lo.resize(std::size_t(s.n));
-  s.group_hi.resize(std::size_t(s.n));
-  for (int p = 0; p < s.n; ++p) {
-    const double rho = std::hypot(s.px[std::size_t(p)], s.py[std::size_t(p)]);  // in cells
-    const int d = int(std::ceil(rho * h * s.step - 1e-9)) + 1, size = K + 2 * d;
-    int m = 0;
-    while ((2 << m) < size) ++m;
-    s.group_table[std::size_t(p)] = level_table(m).data();
-    s.group_lo[std::size_t(p)] = -d;
-    s.group_hi[std::size_t(p)] = K + d - (1 << m);
-    d_max = std::max(d_max, d + 1);
-  }
-  s.group_margin = s.w + K + d_max;
-}
-
-const ScoreTable& CorrelativeScanMatcher::level_table(int level) const {
-  while (int(tables_.size()) <= level) {
-    const int half = 1 << (tables_.size() - 1);
-    tables_.push_back(max_pool_step(tables_.back(), field_.width, field_.height, half));
-  }
-  return tables_[std::size_t(level)];
 }
 
 template <typename Consider>
@@ -258,23 +254,23 @@ void CorrelativeScanMatcher::branch_and_bound(Search& s, Consider& consider, con
   // Lowest resolution (Algorithm 1 lines 4-9): one bound per block of offsets and rotation group.
   const int top = top_level_;
   const int K = 1 << top, G = std::max(1, config_.rotation_group);
+  const int w = s.half_window_cells, nk = s.half_window_steps;
   // Warm start: the poses next to the prediction are usually near the best, and a good exact score
   // from the outset lets the bounds below prune from the first block on.
-  for (int k = -std::min(1, s.nk); k <= std::min(1, s.nk); ++k) {
+  for (int k = -std::min(1, nk); k <= std::min(1, nk); ++k) {
     s.ensure(k);
-    for (int j = -std::min(1, s.w); j <= std::min(1, s.w); ++j)
-      for (int i = -std::min(1, s.w); i <= std::min(1, s.w); ++i) consider(k, i, j);
+    for (int j = -std::min(1, w); j <= std::min(1, w); ++j)
+      for (int i = -std::min(1, w); i <= std::min(1, w); ++i) consider(k, i, j);
   }
   std::vector<Candidate> groups;
-  for (int k0 = -s.nk; k0 <= s.nk; k0 += G) {
-    const int kc = std::min(k0 + G / 2, s.nk);
+  for (int k0 = -nk; k0 <= nk; k0 += G) {
+    const int kc = RotationGroupBound::group_centre(k0, G, nk);
     s.ensure(kc);
-    for (int j0 = -s.w; j0 <= s.w; j0 += K)
-      for (int i0 = -s.w; i0 <= s.w; i0 += K)
-        groups.push_back(
-            {s.group_sum(kc, i0, j0) - s.penalty_bound(k0, std::min(k0 + G - 1, s.nk), i0, std::min(i0 + K - 1, s.w),
-                                                       j0, std::min(j0 + K - 1, s.w)),
-             k0, i0, j0});
+    for (int j0 = -w; j0 <= w; j0 += K)
+      for (int i0 = -w; i0 <= w; i0 += K)
+        groups.push_back({s.group_sum(kc, i0, j0) - s.prior.bound(k0, std::min(k0 + G - 1, nk), i0,
+                                                                  std::min(i0 + K - 1, w), j0, std::min(j0 + K - 1, w)),
+                          k0, i0, j0});
   }
   result.bounds += std::int64_t(groups.size());
   std::sort(groups.begin(), groups.end(), by_sum);
@@ -285,10 +281,10 @@ void CorrelativeScanMatcher::branch_and_bound(Search& s, Consider& consider, con
   for (const Candidate& g : groups) {
     if (g.sum < best.sum) break;
     rotations.clear();
-    for (int k = g.k; k < g.k + G && k <= s.nk; ++k) {
+    for (int k = g.k; k < g.k + G && k <= nk; ++k) {
       s.ensure(k);
-      rotations.push_back({s.sum(tables_[std::size_t(top)], k, g.i, g.j) -
-                               s.penalty_bound(k, k, g.i, std::min(g.i + K - 1, s.w), g.j, std::min(g.j + K - 1, s.w)),
+      rotations.push_back({s.sum(pyramid_.level(top), k, g.i, g.j) -
+                               s.prior.bound(k, k, g.i, std::min(g.i + K - 1, w), g.j, std::min(g.j + K - 1, w)),
                            k, g.i, g.j});
     }
     result.bounds += std::int64_t(rotations.size());
@@ -309,13 +305,14 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
   for (int dj = 0; dj <= half; dj += half) {
     for (int di = 0; di <= half; di += half) {
       const int i = block.i + di, j = block.j + dj;
-      if (i > s.w || j > s.w) continue;
+      if (i > s.half_window_cells || j > s.half_window_cells) continue;
       if (level == 1) {
         consider(block.k, i, j);
       } else {
+        const int w = s.half_window_cells;
         children[n++] = {
-            s.sum(tables_[std::size_t(level - 1)], block.k, i, j) -
-                s.penalty_bound(block.k, block.k, i, std::min(i + half - 1, s.w), j, std::min(j + half - 1, s.w)),
+            s.sum(pyramid_.level(level - 1), block.k, i, j) -
+                s.prior.bound(block.k, block.k, i, std::min(i + half - 1, w), j, std::min(j + half - 1, w)),
             block.k, i, j};
       }
     }
@@ -342,22 +339,23 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
   std::vector<Eigen::Vector2d> sample;
   for (std::size_t q = 0; q < points.size(); q += stride) sample.push_back(points[q]);
   Search s(sample, predicted, field_);
-  s.w = full.w;
-  s.nk = full.nk;
-  s.step = full.step;
-  s.margin = full.margin;
-  s.allocate(covariance_buffer_);
-  for (int k = -s.nk; k <= s.nk; ++k) s.ensure(k);
+  s.half_window_cells = full.half_window_cells;
+  s.half_window_steps = full.half_window_steps;
+  s.step_rad = full.step_rad;
+  s.margin_cells = full.margin_cells;
+  s.allocate();
+  for (int k = -s.half_window_steps; k <= s.half_window_steps; ++k) s.ensure(k);
   const double res = field_.resolution_m;
-  const double to_score = 1.0 / (kScoreScale * s.n), beta = config_.score_to_log_likelihood;
-  const std::int64_t ref = s.sum(tables_[0], best.k, best.i, best.j);
+  const double to_score = 1.0 / (kScoreScale * s.endpoints), beta = config_.score_to_log_likelihood;
+  const std::int64_t ref = s.sum(pyramid_.level(0), best.k, best.i, best.j);
   auto weight = [&](std::int64_t sum) { return std::exp(beta * double(sum - ref) * to_score); };
   Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
   Eigen::Matrix2d second_xy = Eigen::Matrix2d::Zero();
   double weight_xy = 0.0;
-  for (int jj = -s.w; jj <= s.w; ++jj) {
-    for (int ii = -s.w; ii <= s.w; ++ii) {
-      const double w = weight(s.sum(tables_[0], best.k, ii, jj));
+  const int half = s.half_window_cells;
+  for (int jj = -half; jj <= half; ++jj) {
+    for (int ii = -half; ii <= half; ++ii) {
+      const double w = weight(s.sum(pyramid_.level(0), best.k, ii, jj));
       const Eigen::Vector2d d((ii - best.i) * res, (jj - best.j) * res);
       mean_xy += w * d;
       second_xy += w * d * d.transpose();
@@ -365,9 +363,9 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
     }
   }
   double mean_t = 0.0, second_t = 0.0, weight_t = 0.0;
-  for (int kk = -s.nk; kk <= s.nk; ++kk) {
-    const double w = weight(s.sum(tables_[0], kk, best.i, best.j));
-    const double d = (kk - best.k) * s.step;
+  for (int kk = -s.half_window_steps; kk <= s.half_window_steps; ++kk) {
+    const double w = weight(s.sum(pyramid_.level(0), kk, best.i, best.j));
+    const double d = (kk - best.k) * s.step_rad;
     mean_t += w * d;
     second_t += w * d * d;
     weight_t += w;
@@ -377,7 +375,7 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   cov.topLeftCorner<2, 2>() =
       second_xy / weight_xy - mean_xy * mean_xy.transpose() + Eigen::Matrix2d::Identity() * (res * res / 12.0);
-  cov(2, 2) = second_t / weight_t - mean_t * mean_t + s.step * s.step / 12.0;
+  cov(2, 2) = second_t / weight_t - mean_t * mean_t + s.step_rad * s.step_rad / 12.0;
   return cov;
 }
 

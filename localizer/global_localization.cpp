@@ -76,60 +76,91 @@ std::vector<Eigen::Vector2d> query_cloud(const std::vector<const LaserScan*>& sc
   return cloud;
 }
 
-GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodFieldConfig& fine_field,
-                                 const CsmConfig& fine_csm, const GlobalSearchConfig& config)
-    : config_(config), tables_(std::make_unique<Tables>()) {
-  const auto t0 = Clock::now();
+namespace {
+
+void check_settings(const OccupancyGrid& map, const GlobalSearchConfig& config) {
   if (map.empty()) throw std::invalid_argument("global localization: the map is empty");
-  if (!(config_.resolution_m > 0.0) || !(config_.step_range_m > 0.0) || !(config_.max_range_m > 0.0) ||
-      config_.top_level < 1 || config_.top_level > 12 || config_.max_points < 1 || config_.rotation_group < 1)
+  if (!(config.resolution_m > 0.0) || !(config.step_range_m > 0.0) || !(config.max_range_m > 0.0) ||
+      config.top_level < 1 || config.top_level > 12 || config.max_points < 1 || config.rotation_group < 1)
     throw std::invalid_argument("global localization: a search setting is out of range");
-  Tables& t = *tables_;
-  const int factor = std::max(1, int(std::lround(config_.resolution_m / map.resolution_m)));
-  const OccupancyGrid grid = pool_grid(map, factor);
+}
+
+// The level a rotation-group read of the farthest point searched (max_range_m) asks for.
+int deepest_level(const GlobalLocalizer::Tables& t, const GlobalSearchConfig& config) {
+  return std::max(config.top_level + 1,
+                  RotationGroupBound::deepest_level(t.reach * t.step, 1 << config.top_level, config.rotation_group));
+}
+
+// The search lattice over the pooled grid: positions, headings, and the padding that keeps every
+// read of a point within max_range_m (rotation-group windows included) inside the tables.
+// Refused, naming the sizes, when its tables would exceed max_table_bytes.
+GlobalLocalizer::Tables search_lattice(const OccupancyGrid& grid, const GlobalSearchConfig& config) {
+  GlobalLocalizer::Tables t;
   t.width = grid.width;
   t.height = grid.height;
   t.res = grid.resolution_m;
   t.origin = grid.origin_m;
-  const int K = 1 << config_.top_level;
-  t.reach = int(std::ceil(config_.max_range_m / t.res)) + 1;
-  t.rotations = int(std::ceil(2.0 * kPi * config_.step_range_m / t.res));
+  t.reach = int(std::ceil(config.max_range_m / t.res)) + 1;
+  t.rotations = int(std::ceil(2.0 * kPi * config.step_range_m / t.res));
   t.step = 2.0 * kPi / t.rotations;
-  const int d_max = int(std::ceil(t.reach * (config_.rotation_group / 2 + 1) * t.step)) + 2;
-  t.pad = t.reach + d_max + K + 2;
+  const int d_max = int(std::ceil(t.reach * (config.rotation_group / 2 + 1) * t.step)) + 2;
+  t.pad = t.reach + d_max + (1 << config.top_level) + 2;
   const std::int64_t pw = std::int64_t(t.width) + 2 * t.pad, ph = std::int64_t(t.height) + 2 * t.pad;
-  const std::int64_t bytes =
-      (pw * ph * (config_.top_level + 2) + std::int64_t(t.width) * t.height * (config_.top_level + 1)) * 2;
-  if (bytes > config_.max_table_bytes)
+  const std::int64_t levels = deepest_level(t, config) + 1;
+  const std::int64_t bytes = (pw * ph * levels + std::int64_t(t.width) * t.height * (config.top_level + 1)) * 2;
+  if (bytes > config.max_table_bytes)
     throw std::invalid_argument("global localization: the map's search tables (" + std::to_string(t.width) + " x " +
                                 std::to_string(t.height) + " cells of " + std::to_string(t.res) + " m, padded by " +
                                 std::to_string(t.pad) + ") would take " + std::to_string(bytes >> 20) +
-                                " MiB, above the limit of " + std::to_string(config_.max_table_bytes >> 20) + " MiB");
-  t.pw = int(pw);
-  t.ph = int(ph);
-  LikelihoodField coarse = make_likelihood_field(grid, {config_.sigma_m});
+                                " MiB, above the limit of " + std::to_string(config.max_table_bytes >> 20) + " MiB");
+  t.padded_width = int(pw);
+  t.padded_height = int(ph);
+  return t;
+}
+
+// The search's likelihood field, quantized and padded, and its max-pool pyramid.
+void build_score_pyramid(GlobalLocalizer::Tables& t, const OccupancyGrid& grid, const GlobalSearchConfig& config) {
+  const LikelihoodField coarse = make_likelihood_field(grid, {config.sigma_m});
   const ScoreTable q = quantize(coarse.likelihood);
-  ScoreTable padded(std::size_t(pw * ph), 0);
+  ScoreTable padded(std::size_t(t.padded_width) * std::size_t(t.padded_height), 0);
   for (int y = 0; y < t.height; ++y)
     std::copy_n(q.begin() + std::ptrdiff_t(y) * t.width, t.width,
-                padded.begin() + (std::ptrdiff_t(y) + t.pad) * pw + t.pad);
-  t.levels.push_back(std::move(padded));
-  t.level(config_.top_level + 1);
-  // Free pyramid: any free cell in the block (all cells count when free_space_only is off).
-  // The same max-pool step as the score tables, on 0/1 cells.
-  ScoreTable f0(grid.cells.size());
-  for (std::size_t c = 0; c < f0.size(); ++c) f0[c] = !config_.free_space_only || grid.cells[c] == kFree ? 1 : 0;
-  t.free.push_back(std::move(f0));
-  for (int l = 1; l <= config_.top_level; ++l)
-    t.free.push_back(max_pool_step(t.free.back(), t.width, t.height, 1 << (l - 1)));
-  fine_field_ = make_likelihood_field(map, fine_field);
-  // The refinement's heading step is at least refine_min_step_rad: one cell at a 50 m reading is
-  // 0.057 deg, 350 steps over ±10 deg per hypothesis, while the sub-cell refinement places the
-  // heading inside a step anyway (ACES, history 10: 39 ms at 93.2 % success against 47 ms at 92.7 %).
+                padded.begin() + (std::ptrdiff_t(y) + t.pad) * t.padded_width + t.pad);
+  t.scores = ScorePyramid(std::move(padded), t.padded_width, t.padded_height, deepest_level(t, config), false);
+}
+
+// The free pyramid: a block holds a position to search when any of its cells is free (every cell
+// counts when free_space_only is off).
+void build_free_pyramid(GlobalLocalizer::Tables& t, const OccupancyGrid& grid, const GlobalSearchConfig& config) {
+  ScoreTable free(grid.cells.size());
+  for (std::size_t c = 0; c < free.size(); ++c) free[c] = !config.free_space_only || grid.cells[c] == kFree ? 1 : 0;
+  t.free = ScorePyramid(std::move(free), t.width, t.height, config.top_level, false);
+}
+
+// The refinement's heading step is at least refine_min_step_rad: one cell at a 50 m reading is
+// 0.057 deg, 350 steps over ±10 deg per hypothesis, while the sub-cell refinement places the
+// heading inside a step anyway.
+CsmConfig refinement_config(const CsmConfig& fine_csm, const GlobalSearchConfig& config) {
   CsmConfig refine_csm = fine_csm;
-  refine_csm.min_angular_step_rad = std::max(refine_csm.min_angular_step_rad, config_.refine_min_step_rad);
+  refine_csm.min_angular_step_rad = std::max(refine_csm.min_angular_step_rad, config.refine_min_step_rad);
   refine_csm.max_angular_step_rad = std::max(refine_csm.max_angular_step_rad, refine_csm.min_angular_step_rad);
-  fine_ = std::make_unique<CorrelativeScanMatcher>(fine_field_, refine_csm);
+  return refine_csm;
+}
+
+}  // namespace
+
+GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodFieldConfig& fine_field,
+                                 const CsmConfig& fine_csm, const GlobalSearchConfig& config)
+    : config_(config) {
+  const auto t0 = Clock::now();
+  check_settings(map, config_);
+  const int factor = std::max(1, int(std::lround(config_.resolution_m / map.resolution_m)));
+  const OccupancyGrid grid = pool_grid(map, factor);
+  tables_ = std::make_unique<Tables>(search_lattice(grid, config_));
+  build_score_pyramid(*tables_, grid, config_);
+  build_free_pyramid(*tables_, grid, config_);
+  fine_field_ = make_likelihood_field(map, fine_field);
+  fine_ = std::make_unique<CorrelativeScanMatcher>(fine_field_, refinement_config(fine_csm, config_));
   precompute_ms_ = ms_since(t0);
 }
 
@@ -167,7 +198,6 @@ MatchOptions GlobalLocalizer::refine_options() const {
 }
 
 double GlobalLocalizer::refined_score_at(const LaserScan& scan, const Pose2& pose) const {
-  const std::lock_guard<std::mutex> lock(fine_mutex_);
   const CsmResult fine = fine_->match(scan, pose, refine_options());
   return fine.ok ? fine.score : 0.0;
 }
@@ -208,7 +238,7 @@ std::vector<Hypothesis> hypotheses_of(const GlobalLocalizer::Tables& t, const Le
 
 GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, const LaserScan* refine_scan,
                                   bool exhaustive) const {
-  Tables& t = *tables_;
+  const Tables& t = *tables_;
   GlobalResult result;
   const std::vector<Eigen::Vector2d> points = search_points(cloud);
   const int n = int(points.size());
@@ -246,7 +276,6 @@ void GlobalLocalizer::refine_hypotheses(const LaserScan& refine_scan, std::vecto
                                         GlobalResult& result) const {
   result.decision_points = int(scan_points_in_base(refine_scan).size());
   const MatchOptions options = refine_options();
-  const std::lock_guard<std::mutex> lock(fine_mutex_);
   for (Hypothesis& h : hypotheses) {
     const CsmResult fine = fine_->match(refine_scan, h.pose, options);
     h.refined_pose = fine.ok ? fine.pose : h.pose;

@@ -1,56 +1,25 @@
 // Global localization: where in the whole map, at any heading, does a scan (or a short sequence of
-// scans joined by their odometry) fit best, and is that answer unique? (Issue 10, item 1; the
-// paper's title promise, which Algorithm 1 alone cannot keep: it searches a window around a
-// prediction.)
+// scans joined by their odometry) fit best, and is that answer unique? The paper's title promise,
+// which Algorithm 1 alone cannot keep: it searches a window around a prediction.
 //
-// Search. The branch and bound of Hess et al. 2016 (the paper's ref [27]) over the whole map:
-// - Lattice. Positions are the cell centres of a search grid of GlobalSearchConfig::resolution_m
-//   (the map max-pooled to it: a search cell is occupied if any map cell in it is, free if any is
-//   free and none occupied), headings the multiples of a step 2π / n_rotations with the step about
-//   resolution / step_range_m (an endpoint at step_range_m moves one search cell per step).
-// - Score. The mean, over the query cloud's points, of a likelihood field smeared by sigma_m on
-//   the search grid, quantized to 16 bits as in the tracking matcher (integer sums: bounds exact).
-// - Positions are restricted to cells the map knows to be free (free_space_only): a robot stands
-//   in free space, and poses in unknown space outside the building would otherwise compete.
-// - Bounds. tables_[l] is the max of the field over blocks of 2^l x 2^l cells, padded by the
-//   points' reach, so a block of positions at level l reads one value per point: an upper bound of
-//   every pose in the block. Rotation groups (rotation_group consecutive headings) share one bound
-//   at the top level, read from a coarser table over a window that covers every cell a point
-//   reaches within the group (as in the tracking matcher). Nodes are expanded best-first from one
-//   priority queue over all headings.
-// - Exact for what it searches: every lattice pose whose score is at least the final threshold
-//   (below) is scored, so the best pose and the hypotheses equal those of locate_exhaustive (the
-//   test oracle, which scores every free lattice pose).
+// Search: the branch and bound of Hess et al. 2016 (the paper's ref [27]) over the whole map, on a
+// coarser lattice (the map max-pooled to resolution_m) and a likelihood field smeared by sigma_m,
+// over positions the map knows to be free (a robot stands in free space; poses outside the
+// building would otherwise compete). It shares the bounds of the tracking matcher
+// (branch_and_bound.h) and is exact for what it searches: every lattice pose scoring at least the
+// final threshold is scored, as in locate_exhaustive, the test oracle.
 //
-// Verdict. Every lattice pose within candidate_margin of the best score (and at least min_score −
-// candidate_margin) is collected; they are grouped greedily, best first, into hypotheses that lie
-// more than distinct_m or distinct_rad apart (at most max_hypotheses). With a scan to refine, each
-// hypothesis is refined (below) and they are re-ranked by the refined score, the full-resolution
-// likelihood, and merged where two converged onto one place: the search lattice is coarse and its
-// smeared field forgiving (in office_loop a noiseless scan scores 0.99 at its place and 0.97 in
-// another corridor), so the decision is taken where the map is sharpest. The best is *found* when
-// its search score is at least min_score and every other hypothesis is clearly worse: its
-// (refined) score found_margin below, or, where the best fits almost perfectly (simulation: 0.998
-// against 0.989 in office_loop), a misfit 1 − score at least found_misfit_ratio times the best's
-// with the gap worth found_misfit_beams endpoints. A twin place (0.998 against 0.997) stays
-// ambiguous; real scans (ACES: 0.90 against 0.87) are judged by the margin; *ambiguous* when one is (the hypotheses are
-// returned, best first); *none* when nothing reaches min_score. Without a scan to refine the search scores decide.
-// Every distinct place not listed scores below unlisted_bound on the search lattice.
-//
-// Refinement. The found (or best) lattice pose is refined as in tracking: the tracking matcher
-// (CorrelativeScanMatcher on the full-resolution field, with its sub-cell refinement) searches a
-// window around it (±refine_window_m, ±refine_window_rad) with the query scan alone and no prior.
-// The window is wider than the lattice needs because a history cloud is rigid only as far as the
-// odometry is right: on ACES a history of 10 scans that turns puts the lattice heading 5-10 deg
-// off while the position is right. Refining on the cloud instead inherits that bend (measured on
-// ACES, history 10: 61 % success against 90 % with the scan alone), and tracking through the
-// history from the fix did not beat the scan alone (90 %), so the scan alone it is.
+// Verdict: the poses within candidate_margin of the best become hypotheses more than distinct_m or
+// distinct_rad apart. With a scan, each is refined by the tracking matcher on the full-resolution
+// field, with the scan alone (a history cloud is rigid only as far as its odometry is right) and
+// no prior, and they are re-ranked there, where the map is sharpest. *found* when the best clearly
+// beats every rival (found_margin, or found_misfit_ratio where the best fits almost perfectly),
+// *ambiguous* when one rival is close, *none* below min_score.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "localizer/correlative_scan_matcher.h"
@@ -119,7 +88,7 @@ struct GlobalResult {
 std::vector<Eigen::Vector2d> query_cloud(const std::vector<const LaserScan*>& scans, const std::vector<Pose2>& odom,
                                          std::size_t query);
 
-// Not thread-safe (scratch buffers), like the tracking matcher: one per thread.
+// Const after construction, like the tracking matcher: one may serve several threads.
 class GlobalLocalizer {
  public:
   // Precomputes the search grid, its tables and the refinement's matcher; throws
@@ -158,10 +127,6 @@ class GlobalLocalizer {
   std::unique_ptr<Tables> tables_;
   LikelihoodField fine_field_;
   std::unique_ptr<CorrelativeScanMatcher> fine_;
-  // fine_ keeps scratch buffers (not thread-safe), and one GlobalLocalizer serves every variant of
-  // a run, which may run on several threads (harness --jobs): its uses take turns. The searches'
-  // results do not depend on the buffers' history, so the order of turns changes nothing.
-  mutable std::mutex fine_mutex_;
   double precompute_ms_ = 0.0;
 };
 

@@ -25,13 +25,13 @@ struct RotatedCloud {
         const std::size_t idx = std::size_t(k) * n + p;
         ox[idx] = int(std::floor(0.5 + (c * q.x() - s * q.y()) * inv));
         oy[idx] = int(std::floor(0.5 + (s * q.x() + c * q.y()) * inv));
-        lin[idx] = std::ptrdiff_t(oy[idx]) * t.pw + ox[idx];
+        lin[idx] = std::ptrdiff_t(oy[idx]) * t.padded_width + ox[idx];
       }
     }
   }
   // The sum of table over the points of heading k at position (i, j).
   std::int64_t read(const GlobalLocalizer::Tables& t, const ScoreTable& table, int k, int i, int j) const {
-    const std::uint16_t* base = table.data() + (std::ptrdiff_t(j) + t.pad) * t.pw + (i + t.pad);
+    const std::uint16_t* base = table.data() + (std::ptrdiff_t(j) + t.pad) * t.padded_width + (i + t.pad);
     const std::ptrdiff_t* l = lin.data() + std::size_t(k) * n;
     std::int64_t s = 0;
     for (int p = 0; p < n; ++p) s += base[l[p]];
@@ -42,42 +42,23 @@ struct RotatedCloud {
   std::vector<int> ox, oy;
 };
 
-// Rotation-group reads: per point, the table and the window corners (the tracking matcher's rule,
-// CorrelativeScanMatcher::prepare_groups) that bound every heading of a group of G.
-struct GroupReads {
-  GroupReads(GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points, int top, int G) {
-    const int K = 1 << top, h = std::max(1, G / 2);
-    const std::size_t n = points.size();
-    const double inv = 1.0 / t.res;
-    table.resize(n);
-    lo.resize(n);
-    hi.resize(n);
-    for (std::size_t p = 0; p < n; ++p) {
-      const double rho = points[p].norm() * inv;
-      const int d = int(std::ceil(rho * h * t.step - 1e-9)) + 1, size = K + 2 * d;
-      int m = 0;
-      while ((2 << m) < size) ++m;
-      table[p] = t.level(m).data();
-      lo[p] = -d;
-      hi[p] = K + d - (1 << m);
-    }
+// The points' ranges in cells, for the rotation-group bound.
+std::vector<double> ranges_cells(const GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> r;
+  for (const Eigen::Vector2d& p : points) r.push_back(p.norm() / t.res);
+  return r;
+}
+
+// An upper bound of the sum of every heading of the group around kc, block at (i, j).
+std::int64_t group_bound(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const RotationGroupBound& groups,
+                         int kc, int i, int j) {
+  std::int64_t s = 0;
+  for (int p = 0; p < cloud.n; ++p) {
+    const std::size_t idx = std::size_t(kc) * cloud.n + p;
+    s += groups.read(std::size_t(p), i + t.pad + cloud.ox[idx], j + t.pad + cloud.oy[idx], t.padded_width);
   }
-  // An upper bound of the sum of every heading of the group around kc, block at (i, j).
-  std::int64_t read(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud, int kc, int i, int j) const {
-    std::int64_t s = 0;
-    for (int p = 0; p < cloud.n; ++p) {
-      const std::size_t idx = std::size_t(kc) * cloud.n + p, up = std::size_t(p);
-      const std::ptrdiff_t x = i + t.pad + cloud.ox[idx], y = j + t.pad + cloud.oy[idx];
-      const std::uint16_t* tb = table[up];
-      const std::ptrdiff_t ylo = (y + lo[up]) * t.pw, yhi = (y + hi[up]) * t.pw;
-      const std::ptrdiff_t xlo = x + lo[up], xhi = x + hi[up];
-      s += std::max(std::max(tb[ylo + xlo], tb[ylo + xhi]), std::max(tb[yhi + xlo], tb[yhi + xhi]));
-    }
-    return s;
-  }
-  std::vector<const std::uint16_t*> table;
-  std::vector<int> lo, hi;
-};
+  return s;
+}
 
 // Collects the leaves at or above a threshold that follows the best sum down to the candidate margin.
 struct Collector {
@@ -118,16 +99,16 @@ struct ByBound {
 using NodeQueue = std::priority_queue<Node, std::vector<Node>, ByBound>;
 
 // The top level: one bound per group of headings and top-level block of free positions.
-void push_top_level(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const GroupReads& groups,
+void push_top_level(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const RotationGroupBound& groups,
                     const GlobalSearchConfig& config, const Collector& collect, NodeQueue& queue,
                     GlobalResult& result) {
-  const int top = config.top_level, K = 1 << top, G = config.rotation_group, h = std::max(1, G / 2);
+  const int top = config.top_level, K = 1 << top, G = config.rotation_group;
   for (int k0 = 0; k0 < t.rotations; k0 += G) {
-    const int kc = std::min(k0 + h, t.rotations - 1);
+    const int kc = RotationGroupBound::group_centre(k0, G, t.rotations - 1);
     for (int j0 = 0; j0 < t.height; j0 += K)
       for (int i0 = 0; i0 < t.width; i0 += K) {
         if (!t.free_block(top, i0, j0)) continue;
-        const std::int64_t b = groups.read(t, cloud, kc, i0, j0);
+        const std::int64_t b = group_bound(t, cloud, groups, kc, i0, j0);
         ++result.nodes;
         if (b >= collect.found.threshold) queue.push({b, k0, i0, j0, top, true});
       }
@@ -136,7 +117,7 @@ void push_top_level(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const
 
 // Best first: a group splits into its headings, a block into its four sub-blocks, a level-1 block
 // into its leaves; a node whose bound fell below the threshold ends the search.
-void branch_and_bound(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const GlobalSearchConfig& config,
+void branch_and_bound(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const GlobalSearchConfig& config,
                       Collector& collect, NodeQueue& queue, GlobalResult& result) {
   const int top = config.top_level, G = config.rotation_group;
   auto push = [&](const ScoreTable& table, int k, int i, int j, int level) {
@@ -150,7 +131,7 @@ void branch_and_bound(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, con
     if (node.bound < collect.found.threshold) break;
     if (node.group) {
       for (int k = node.k; k < std::min(node.k + G, t.rotations); ++k)
-        push(t.levels[std::size_t(top)], k, node.i, node.j, top);
+        push(t.scores.level(top), k, node.i, node.j, top);
       continue;
     }
     const int half = 1 << (node.level - 1);
@@ -160,9 +141,9 @@ void branch_and_bound(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, con
         if (i >= t.width || j >= t.height || !t.free_block(node.level - 1, i, j)) continue;
         if (node.level == 1) {
           ++result.leaves;
-          collect.consider(cloud.read(t, t.levels[0], node.k, i, j), node.k, i, j);
+          collect.consider(cloud.read(t, t.scores.level(0), node.k, i, j), node.k, i, j);
         } else {
-          push(t.levels[std::size_t(node.level - 1)], node.k, i, j, node.level - 1);
+          push(t.scores.level(node.level - 1), node.k, i, j, node.level - 1);
         }
       }
     }
@@ -171,7 +152,7 @@ void branch_and_bound(GlobalLocalizer::Tables& t, const RotatedCloud& cloud, con
 
 }  // namespace
 
-LeafSearch search_leaves(GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points,
+LeafSearch search_leaves(const GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points,
                          const GlobalSearchConfig& config, bool exhaustive, GlobalResult& result) {
   const RotatedCloud cloud(t, points);
   Collector collect(config, cloud.n);
@@ -181,11 +162,12 @@ LeafSearch search_leaves(GlobalLocalizer::Tables& t, const std::vector<Eigen::Ve
         for (int i = 0; i < t.width; ++i)
           if (t.free_block(0, i, j)) {
             ++result.leaves;
-            collect.consider(cloud.read(t, t.levels[0], k, i, j), k, i, j);
+            collect.consider(cloud.read(t, t.scores.level(0), k, i, j), k, i, j);
           }
     return collect.found;
   }
-  const GroupReads groups(t, points, config.top_level, config.rotation_group);
+  const RotationGroupBound groups(t.scores, ranges_cells(t, points), 1 << config.top_level, config.rotation_group,
+                                  t.step);
   NodeQueue queue;
   push_top_level(t, cloud, groups, config, collect, queue, result);
   branch_and_bound(t, cloud, config, collect, queue, result);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "localizer/branch_and_bound.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/global_localization.h"
 #include "localizer/pose2.h"
@@ -20,23 +21,16 @@ namespace hallway::localizer {
 // free-space pyramid of the positions (unpadded).
 struct GlobalLocalizer::Tables {
   int width = 0, height = 0;  // the search grid
-  int pad = 0, pw = 0, ph = 0;
+  int pad = 0, padded_width = 0, padded_height = 0;
   int reach = 0;  // cells: the farthest point offset plus one
   double res = 0.1;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  std::vector<ScoreTable> levels;  // padded; levels[l](x, y) = max over [x, x+2^l) x [y, y+2^l)
-  std::vector<ScoreTable> free;    // unpadded; free[l](i, j) = 1 when some cell of the block from (i, j) is free
-  int rotations = 0;               // headings of the lattice, k · step for k in [0, rotations)
+  ScorePyramid scores;  // padded; level l(x, y) = max over [x, x+2^l) x [y, y+2^l)
+  ScorePyramid free;    // unpadded; level l(i, j) = 1 when some cell of the block from (i, j) is free
+  int rotations = 0;    // headings of the lattice, k · step for k in [0, rotations)
   double step = 0.0;
 
-  const ScoreTable& level(int l) {
-    while (int(levels.size()) <= l) {
-      const int half = 1 << (levels.size() - 1);
-      levels.push_back(max_pool_step(levels.back(), pw, ph, half));
-    }
-    return levels[std::size_t(l)];
-  }
-  bool free_block(int l, int i, int j) const { return free[std::size_t(l)][std::size_t(j) * width + i] != 0; }
+  bool free_block(int l, int i, int j) const { return free.level(l)[std::size_t(j) * width + i] != 0; }
   Pose2 pose(int k, int i, int j) const {
     return {origin.x() + (i + 0.5) * res, origin.y() + (j + 0.5) * res, wrap_angle(k * step)};
   }
@@ -58,7 +52,7 @@ struct LeafSearch {
 
 // Every heading and free position of the grid (exhaustive), or the branch and bound that finds the
 // same leaves above the threshold; counts nodes and leaves into result.
-LeafSearch search_leaves(GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points,
+LeafSearch search_leaves(const GlobalLocalizer::Tables& t, const std::vector<Eigen::Vector2d>& points,
                          const GlobalSearchConfig& config, bool exhaustive, GlobalResult& result);
 
 }  // namespace hallway::localizer
