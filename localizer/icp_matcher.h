@@ -2,23 +2,15 @@
 // comparison (Table 5; the point-to-line metric of Censi, "An ICP variant using a point-to-line
 // metric", ICRA 2008, here against the grid map rather than a reference scan).
 //
-// Map side, precomputed once (NearestOccupiedLookup): the surface cells of the map (occupied
-// cells with a free 4-neighbour), for every grid cell the index of the nearest surface cell
-// (OpenCV's distance transform with DIST_LABEL_PIXEL labels, 5x5 mask), and for every surface
-// cell a normal towards free space, the least-variance direction (PCA) of the surface cell centres
-// within normal_radius_m. Where that neighbourhood is not flat (a corner: λ_min/λ_max above
-// max_flatness) the cell gets no normal and its correspondences are point-to-point; PCA normals
-// of corner cells are diagonal and, in a corridor, drag the pose along the axis. The map comes from the likelihood
-// field, whose zero-distance cells are the occupied ones, so ICP needs no other input than the other matchers.
-//
 // Scan side, per iteration: every endpoint at the current pose T_map_base finds the nearest
-// surface cell c with normal n; pairs farther apart than max_correspondence_m are outliers. The
-// point-to-line residual e = n · (q − c) is linearised in (x, y, θ) and one Gauss-Newton step
-// solves the 3x3 normal equations. Directions the scan does not constrain (a bare corridor's axis)
-// would make the step explode on noise, so the system is solved in the eigenbasis of the
-// (rotation scaled by the RMS point range) Hessian and directions with eigenvalue below
-// degenerate_ratio times the largest are left unchanged. Stops when the step is below both
-// tolerances (converged) or after max_iterations.
+// surface cell c with normal n (the map side, NearestOccupiedLookup below, is precomputed once);
+// pairs farther apart than max_correspondence_m are outliers. The point-to-line residual
+// e = n · (q − c) is linearised in (x, y, θ) and one Gauss-Newton step solves the 3x3 normal
+// equations. Directions the scan does not constrain (a bare corridor's axis) would make the step
+// explode on noise, so the system is solved in the eigenbasis of the (rotation scaled by the RMS
+// point range) Hessian and directions with eigenvalue below degenerate_ratio times the largest are
+// left unchanged. Stops when the step is below both tolerances (converged) or after
+// max_iterations.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +39,15 @@ struct IcpConfig {
   double prior_point_sigma_m = 0.05;
 };
 
+// The map side, precomputed once: the surface cells of the map (occupied cells with a free
+// 4-neighbour), for every grid cell the index of the nearest surface cell (OpenCV's distance
+// transform with DIST_LABEL_PIXEL labels, 5x5 mask), and for every surface cell a normal towards
+// free space, the least-variance direction (PCA) of the surface cell centres within
+// normal_radius_m. Where that neighbourhood is not flat (a corner: λ_min/λ_max above max_flatness)
+// the cell gets no normal and its correspondences are point-to-point; PCA normals of corner cells
+// are diagonal and, in a corridor, drag the pose along the axis. The map comes from the likelihood
+// field, whose zero-distance cells are the occupied ones, so ICP needs no other input than the
+// other matchers.
 struct NearestOccupiedLookup {
   int width = 0;
   int height = 0;

@@ -29,10 +29,9 @@ namespace hallway::localizer {
 // The defaults are those of a wheeled robot's odometry at its worst plausible, not of the simulator:
 // they are also eq 2's prior (tracking.h), and a prior more confident than the odometry makes the
 // matcher refuse true corrections. Checked against the raw odometry of the ACES and Intel logs
-// (between consecutive corrected keyframes, about 1 m and 11-18 scans apart): the error normalized
-// by this model's σ has a median of 0.6-0.95 (translation) and 0.15-0.45 (rotation), where the
-// previous defaults (0.02 m/√m, 0.02 rad/√rad, floors 1 mm, 0.2 mrad) gave medians of 3.3-4.7
-// and 1.5-3.9: that model described a gyro-aided Kobuki in simulation, not a robot in a building.
+// (between consecutive corrected keyframes), whose errors the previous, far smaller defaults
+// understated: that model described a gyro-aided Kobuki in simulation, not a robot in a building
+// (docs/measured-notes.md).
 struct OdometryNoiseModel {
   double translation_sigma_per_sqrt_m = 0.10;  // along and across, m per √(m travelled)
   double rotation_sigma_per_sqrt_m = 0.05;     // rad per √(m travelled)
@@ -41,8 +40,8 @@ struct OdometryNoiseModel {
   double rotation_floor_rad = 0.002;           // per increment, rad
 };
 
-// p = 0.3: the best of {0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1} on corridor70 seed 1, confirmed on seeds
-// 1-5 (translation RMSE 0.0104 m against 0.0119 m at p = 0.5 and 0.0161 m for csm). In simulation
+// p = 0.3: the paper calls p "an empirical threshold, considered to be variable"; 0.3 was the best
+// of a sweep over p on corridor70, confirmed on more seeds (docs/measured-notes.md). In simulation
 // eq 10 works mostly on CSM's lattice: its poses are whole cells (5 cm) from the prediction, so
 // odometry drift is corrected in 5 cm jumps, and p < 1 shrinks the jumps.
 struct FusionConfig {

@@ -1,6 +1,6 @@
-// Sub-cell poses (issue 9, item 2). The correlative search answers on a lattice: translations in
-// whole cells from the prediction, rotations in whole steps. The lattice winner is refined
-// continuously, as Cartographer refines its correlative answer with Ceres: Gauss-Newton on
+// Sub-cell poses. The correlative search answers on a lattice: translations in whole cells from the
+// prediction, rotations in whole steps. The lattice winner is refined continuously, as Cartographer
+// refines its correlative answer with Ceres: Gauss-Newton on
 //   E(x) = ½ (1/n) Σ_i (1 − f(T(x) p_i))² + ½ c (w / β) (x − x_pred)ᵀ Λ (x − x_pred),
 // f the likelihood field interpolated bilinearly between cell centres, Λ the block-diagonal
 // information of the motion prior (eq 2, as in the search; w = prior_weight, β =

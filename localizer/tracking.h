@@ -1,40 +1,52 @@
-// Tracking health shared by the matching variants (issue 9, items 1, 3, 4): the belief with its
-// covariance, eq 2's motion prior for the matcher, the gate that refuses an unreliable match, and
-// the lost/found states with a widened search.
+// Tracking health shared by the matching variants: the belief with its covariance, eq 2's motion
+// prior for the matcher, the gate that refuses an unreliable match, the lost/found states with a
+// widened search, the check of the odometry the prior is built on, and recovery by the whole-map
+// search (global_localization.h).
 //
-// Belief. Every matching variant keeps a Gaussian belief (pose, P). Per scan, P is propagated
-// through the odometry increment with the odometry noise model (pose_fusion.h):
-// P⁻ = J P Jᵀ + Q(u). P⁻ is the covariance of the prediction, and is the motion prior
-// p(x_t | x_{t-1}, u) of eq 2 handed to the matcher (its mean is the prediction).
+// Eq 2, p(x_t | x_{t-1}, z_t, u) ∝ p(z_t | x_t, m) p(x_t | x_{t-1}, u), is read with a Gaussian
+// motion prior: every matching variant keeps a belief (pose, P), and per scan P is propagated
+// through the odometry increment with the odometry noise model (pose_fusion.h): P⁻ = J P Jᵀ + Q(u).
+// The prediction with covariance P⁻ is the p(x_t | x_{t-1}, u) handed to the matcher. The paper
+// has no gate, no lost state, no check of the odometry and no recovery: those are this project's,
+// each described where it is declared below (GateConfig, OdometryCheckConfig, RecoveryConfig).
+// Figures measured while choosing their defaults: docs/measured-notes.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "localizer/correlative_scan_matcher.h"
+#include "localizer/pose2.h"
+#include "localizer/pose_fusion.h"
+
+namespace hallway::localizer {
+
+// The states, one per scan (Tracker::state, per_scan.csv's `state`), and their transitions:
 //
-// Gate (TrackingConfig::gate). A match is accepted only when all of these hold:
-//   1. score ≥ min_score and matching rate ≥ min_matching_rate: enough of the scan lies on the map;
-//   2. the match's largest translation σ ≤ max_translation_sigma_m: the score surface has a peak;
-//   3. the jump is plausible: √(νᵀ (P⁻ + R)⁻¹ ν) ≤ max_mahalanobis, ν = match ⊖ prediction,
-//      R the match's covariance.
-// A rejected match leaves the belief at the prediction (P keeps growing), and the scan is marked
-// rejected. Rule 3 is what catches a jump to a wrong corridor peak; rules 1-2 catch scans that do
-// not fit the map at all (a blinded lidar, a place that is not in the map).
-//
-// Lost and found. After lost_after_rejections consecutive rejections, or when the predicted
-// translation σ exceeds lost_translation_sigma_m, the variant is lost: it searches a wider window
-// (lost_linear_window_m, lost_angular_window_deg) around the prediction, and the prior is widened
-// by the window (P⁻ + diag(window², window², angular window²)): a lost tracker's prediction is known
-// to be off, so the prior may only break ties, not hold the pose. The Mahalanobis rule is waived.
-// A match that passes rules 1-2 with margin (score and matching rate found_margin above the
-// minimums) is a candidate; the tracker is found, and tracking again, when found_after_scans
-// consecutive candidates agree with each other through the odometry (each within
-// found_agreement_m and found_agreement_rad of the previous candidate ⊕ the odometry increment).
-// One good-looking match in a building of repeated corridors is no proof: several that move as
-// the wheels say are much harder to fake. While lost the output is the prediction.
-//
-// Odometry that is checked (OdometryCheckConfig). The odometry is eq 2's prior, and real odometry
-// lies: a sign lost while reversing, an encoder that stalls, a pose that jumps. Each scan checks
-// it twice:
+//        ┌──────── agree clear_after ────────┐
+//        v                                    │
+//   tracking ── disagree / out of reach ──> odometry_suspect
+//      │  ^                                   │
+//      │  └─── accepted ───┐                  │ rejected
+//      v rejected          │                  v
+//   rejected ── lost_after_rejections, or nominal σ(P⁻) > lost_translation_sigma_m ──> lost
+//                                                                               │
+//   tracking <── found_after_scans agreeing candidates, or a whole-map fix ─────┘
+enum class TrackState { kTracking, kOdometrySuspect, kRejected, kLost };
+const char* track_state_name(TrackState state);  // "tracking", "odometry_suspect", "rejected", "lost"
+// The scan's match was accepted (tracking, with the odometry trusted or suspect).
+inline bool is_tracking(TrackState state) {
+  return state == TrackState::kTracking || state == TrackState::kOdometrySuspect;
+}
+
+// Odometry that is checked. The odometry is eq 2's prior, and real odometry lies: a sign lost
+// while reversing, an encoder that stalls, a pose that jumps. Each scan checks it:
 //   1. reach: an increment farther (or turned more) than the robot can go in the time since the
 //      last scan (max speed × Δt plus a floor) is suspect at once; it is still used (a real log
-//      has true increments whose stamps lie: ACES turns 60 deg in one 0.16 s step), but the
-//      widening below, which grows with the increment, lets the scan move the pose by its size;
+//      has true increments whose stamps lie), but the widening below, which grows with the
+//      increment, lets the scan move the pose by its size;
 //   2. agreement: an accepted match farther than check.mahalanobis from the nominal prediction
 //      (√(νᵀ (P⁻ + R)⁻¹ ν), P⁻ from the odometry's own noise model) disagrees with the odometry;
 //      a rejected scan disagrees too (it does not fit where the odometry put it). A MAP match
@@ -50,68 +62,18 @@
 //      and a bare corridor's equal peaks never fit clearly better. Likewise a match that fits as
 //      usual farther than check 2 allows is proof alone. The σ scales with the fit: on a log
 //      whose scans fit at 0.98 a drop of 0.05 is a lie, on one that fits at 0.6 it is noise.
-// A failed reach check, a proof (check 3), or suspect_after disagreeing scans among the last window_scans, makes the
-// variant odometry_suspect: the prediction's covariance gains D = diag(σ², σ², σθ²) per scan
-// (σ = sigma_per_m · |increment| + translation_sigma_m, σθ likewise), which widens eq 2's prior
-// and the gate's jump rule, and the search window grows to the suspect window. (Waiving the jump
-// rule instead let a variant started 1 m off accept wrong local fits and never be lost.) A variant that
-// fuses the prediction (eq 10, csm_info's Kalman update) then trusts the scan where it sees, and
-// the odometry only where the scan is blind. clear_after consecutive agreeing scans (judged against
-// the nominal model, so the widening cannot clear itself) end the suspicion; while suspect, a scan
-// whose matching rate at the prediction is within clear_rate_margin of the match's also agrees
-// (the wider search finds peaks the scan cannot tell from the prediction: on Intel's small rooms,
-// judged by distance alone, the suspicion fed itself).
-//
-// The states, one per scan (Tracker::state, per_scan.csv's `state`), and their transitions:
-//
-//        ┌──────── agree clear_after ────────┐
-//        v                                    │
-//   tracking ── disagree / out of reach ──> odometry_suspect
-//      │  ^                                   │
-//      │  └─── accepted ───┐                  │ rejected
-//      v rejected          │                  v
-//   rejected ── lost_after_rejections, or nominal σ(P⁻) > lost_translation_sigma_m ──> lost
-//                                                                               │
-//   tracking <── found_after_scans agreeing candidates, or a whole-map fix ─────┘
-//
-// Per scan the calls are, in this order: predict(), match_options() for the search, gate(), then
-// accept() (only after a gate that accepted) or reject(). Any other order throws std::logic_error:
-// the order is enforced, not a convention.
-//
-// Recovery (issue 10, item 3; Recovery below). A lost variant with a whole-map search
-// (global_localization.h) also asks it, every RecoveryConfig::every_scans scans, where its
-// current scan and the history_scans before it (joined by the odometry) fit; on a *found* verdict
-// it re-initialises there (Tracker::relocalize), with the fix's covariance, and tracks on. An
-// *ambiguous* verdict changes nothing: the variant stays lost and asks again with a longer
-// history. A variant started without a pose (reset_unknown) is lost from the first scan and has
-// no prediction worth a local search: only a found verdict ends that state.
-// A kidnapped robot is often not lost at all: carried from one straight corridor into another, its
-// scans fit the predicted corridor well and the gate accepts them (a confident wrong pose, measured
-// in office_loop_kidnap at up to 72 s). With check_every_scans the whole-map search also challenges
-// a tracking variant; a found fix far from the prediction that the next check confirms through the
-// odometry re-initialises it (two agreeing found fixes: one wrong verdict, about 1 % on the real
-// logs, does not move a variant that tracks correctly).
-#pragma once
-
-#include <Eigen/Core>
-#include <limits>
-#include <string>
-#include <vector>
-
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/pose2.h"
-#include "localizer/pose_fusion.h"
-
-namespace hallway::localizer {
-
-enum class TrackState { kTracking, kOdometrySuspect, kRejected, kLost };
-const char* track_state_name(TrackState state);  // "tracking", "odometry_suspect", "rejected", "lost"
-// The scan's match was accepted (tracking, with the odometry trusted or suspect).
-inline bool is_tracking(TrackState state) {
-  return state == TrackState::kTracking || state == TrackState::kOdometrySuspect;
-}
-
-// The odometry check and the suspect state (see above).
+// A failed reach check, a proof (check 3), or suspect_after disagreeing scans among the last
+// window_scans, makes the variant odometry_suspect: the prediction's covariance gains
+// D = diag(σ², σ², σθ²) per scan (σ = sigma_per_m · |increment| + translation_sigma_m, σθ
+// likewise), which widens eq 2's prior and the gate's jump rule, and the search window grows to
+// the suspect window. (The jump rule is widened, not waived: waived, a variant started off its
+// pose accepted wrong local fits and was never lost.) A variant that fuses the prediction (eq 10,
+// csm_info's Kalman update) then trusts the scan where it sees, and the odometry only where the
+// scan is blind. clear_after consecutive agreeing scans (judged against the nominal model, so the
+// widening cannot clear itself) end the suspicion; while suspect, a scan whose matching rate at
+// the prediction is within clear_rate_margin of the match's also agrees (the wider search finds
+// peaks the scan cannot tell from the prediction, so judged by distance alone the suspicion can
+// feed itself).
 struct OdometryCheckConfig {
   bool enabled = true;
   double max_speed_mps = 1.5;                      // reach: faster than this is out of reach ...
@@ -128,9 +90,9 @@ struct OdometryCheckConfig {
   double clear_rate_margin = 0.05;  // while suspect: agreeing if the scan fits the prediction this nearly
   // Check 3 (fit): a match fitting fit_sigmas binomial σ below the norm is checked by a match of
   // the likelihood alone, which, fitting within one σ of the norm and fit_sigmas σ better, is
-  // proof that the odometry is wrong. 0: off. Chosen on ACES (3 moved icp_ransac along its bare
-  // corridor, 2.4 m APE), reported on Intel; fit_norm_gain 0.3 likewise (0.1 let a stretch whose
-  // fit falls slowly look like a lie under --range-max 8, 0.18 m).
+  // proof that the odometry is wrong. 0: off. This and fit_norm_gain were chosen on ACES and
+  // reported on Intel: a smaller fit_sigmas moved icp_ransac along ACES's bare corridor, a smaller
+  // gain let a stretch whose fit falls slowly look like a lie.
   double fit_sigmas = 4.0;
   double fit_norm_gain = 0.3;         // weight of an agreeing match's rate in the running norm (others: a fifth)
   double sigma_per_m = 1.0;           // D's σ per metre of reported motion (1: off by its own size)
@@ -143,8 +105,8 @@ struct OdometryCheckConfig {
 
 // Reach (check 1 above), one home for the tracker and a replay's check of the log itself: an
 // increment farther or more turned than max speed and turn rate allow since the last stamp, beyond
-// the floors. Stamps lie too (Intel's step back 624 times and often come 0.03 s apart for a 0.09 s
-// period), so Δt is at least the period seen so far (a running mean of the positive steps);
+// the floors. Stamps lie too (a real log's stamps step back and often come far closer together than
+// its period), so Δt is at least the period seen so far (a running mean of the positive steps);
 // without two finite stamps and a period, nothing is out of reach.
 class ReachCheck {
  public:
@@ -161,6 +123,26 @@ class ReachCheck {
   double period_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
+// Gate. A match is accepted only when all of these hold:
+//   1. score ≥ min_score and matching rate ≥ min_matching_rate: enough of the scan lies on the map;
+//   2. the match's largest translation σ ≤ max_translation_sigma_m: the score surface has a peak;
+//   3. the jump is plausible: √(νᵀ (P⁻ + R)⁻¹ ν) ≤ max_mahalanobis, ν = match ⊖ prediction,
+//      R the match's covariance.
+// A rejected match leaves the belief at the prediction (P keeps growing), and the scan is marked
+// rejected. Rule 3 is what catches a jump to a wrong corridor peak; rules 1-2 catch scans that do
+// not fit the map at all (a blinded lidar, a place that is not in the map).
+//
+// Lost and found. After lost_after_rejections consecutive rejections, or when the predicted
+// translation σ exceeds lost_translation_sigma_m, the variant is lost: it searches a wider window
+// (lost_linear_window_m, lost_angular_window_rad) around the prediction, and the prior is widened
+// by the window (P⁻ + diag(window², window², angular window²)): a lost tracker's prediction is known
+// to be off, so the prior may only break ties, not hold the pose. The Mahalanobis rule is waived.
+// A match that passes rules 1-2 with margin (score and matching rate found_margin above the
+// minimums) is a candidate; the tracker is found, and tracking again, when found_after_scans
+// consecutive candidates agree with each other through the odometry (each within
+// found_agreement_m and found_agreement_rad of the previous candidate ⊕ the odometry increment).
+// One good-looking match in a building of repeated corridors is no proof: several that move as
+// the wheels say are much harder to fake. While lost the output is the prediction.
 struct GateConfig {
   // Angles in radians here are degrees rounded to a few digits (0.785398 for 45 deg); every run so far has used
   // exactly these values (metrics.json records them), so they stay: deg_to_rad(45.0) would change
@@ -179,6 +161,18 @@ struct GateConfig {
   double found_agreement_rad = 0.0349066;     // ... and this rotation (2 deg)
 };
 
+// Recovery (Recovery below). A lost variant with a whole-map search (global_localization.h) also
+// asks it, every every_scans scans, where its current scan and the history_scans before it (joined
+// by the odometry) fit; on a *found* verdict it re-initialises there (Tracker::relocalize), with the
+// fix's covariance, and tracks on. An *ambiguous* verdict changes nothing: the variant stays lost
+// and asks again with a longer history. A variant started without a pose (reset_unknown) is lost
+// from the first scan and has no prediction worth a local search: only a found verdict ends that
+// state. A kidnapped robot is often not lost at all: carried from one straight corridor into
+// another, its scans fit the predicted corridor well and the gate accepts them (a confident wrong
+// pose). With check_every_scans the whole-map search also challenges a tracking variant; a found
+// fix far from the prediction that the next check confirms through the odometry re-initialises it
+// (two agreeing found fixes: one wrong verdict, which the search gives now and then, does not move
+// a variant that tracks correctly).
 struct RecoveryConfig {
   // Angles in radians here are degrees rounded to a few digits (0.0872665 for 5 deg); every run so far has used
   // exactly these values (metrics.json records them), so they stay: deg_to_rad(5.0) would change
@@ -194,8 +188,8 @@ struct RecoveryConfig {
   double confirm_m = 0.3;
   double confirm_rad = 0.0872665;  // 5 deg
   // While lost (after tracking), a found fix counts only when the next search confirms it within
-  // confirm_m / confirm_rad through the odometry. Off by default, chosen on ACES (freeze fault APE
-  // 0.095 m off, 0.191 m on); on Intel it helps (freeze 0.888 m off, 0.038 m on).
+  // confirm_m / confirm_rad through the odometry. Off by default: chosen on ACES, where it made the
+  // APE under a frozen odometry worse, though on Intel it helps.
   bool confirm_lost_fixes = false;
   double fix_translation_sigma_m = 0.10;      // belief σ after a fix
   double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
@@ -237,11 +231,12 @@ struct GateVerdict {
   const char* reason = "";  // why rejected: "no match", "score", "matching rate", "spread", "jump"
 };
 
-// Rules 1-3 (lost: 1-2 with found_margin added to the minimums, no rule 3).
+// Rules 1-3 of the gate (lost: 1-2 with found_margin added to the minimums, no rule 3).
 GateVerdict gate_match(const MatchEvidence& match, const GaussianPose& predicted, bool lost, const GateConfig& config);
 
 // The belief and the state machine. Variants call predict(), search with match_options(),
-// gate(), then accept() or reject(); any other order throws std::logic_error.
+// gate(), then accept() (only after a gate that accepted) or reject(); any other order throws
+// std::logic_error: the order is enforced, not a convention.
 class Tracker {
  public:
   Tracker(const GateConfig& gate, const OdometryNoiseModel& odometry, const OdometryCheckConfig& check = {})

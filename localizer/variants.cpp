@@ -287,8 +287,8 @@ std::unique_ptr<Localizer> make_localizer(const std::string& name, const Localiz
   if (name == "csm") return std::make_unique<CsmLocalizer>(field, config, global);
   if (name == "csm_linefit") return std::make_unique<CsmLineFitLocalizer>(field, config, global);
   // Table 5's comparison keeps its own recovery only (a wide CSM search around the prediction):
-  // the paper's ICP + RANSAC has no global search, and with one it measured worse on ACES (APE
-  // 0.28 m against 0.215 m: relocalized early, ICP slid along the same corridor again).
+  // the paper's ICP + RANSAC has no global search, and with one it did worse on ACES: relocalized
+  // early, ICP slid along the same corridor again (docs/measured-notes.md).
   if (name == "icp_ransac") return std::make_unique<IcpRansacLocalizer>(field, config, nullptr);
   if (name == "csm_info") return std::make_unique<CsmInfoLocalizer>(field, config, global);
   throw std::invalid_argument("unknown localizer variant '" + name + "'");

@@ -14,19 +14,7 @@
 // Every matching variant keeps a Tracker (tracking.h): the prediction's covariance is eq 2's prior of
 // the CSM search, each match passes the gate or the scan is rejected (the prediction is kept), and
 // a variant that keeps rejecting is lost and widens its search until a match passes with margin.
-// How each variant makes its posterior from an accepted match:
-//   csm          the match, with the match's covariance R
-//   csm_linefit  Algorithm 3 (the match, or eq 10 in a long straight scene), with R
-//   icp_ransac   the ICP pose (from the prediction with eq 2's prior), with ICP's σ² H⁻¹ covariance;
-//                the gate reads ICP's inlier rate as score. While lost, a wide CSM search makes the
-//                candidates (ICP cannot search) and tracking resumes from the found CSM pose
-// While lost, every variant's candidate is the raw match: eq 10 or a Kalman blend with a prediction
-// known to be off would drag the candidate along with the odometry. The CSM-based variants (csm,
-// csm_linefit, csm_info) also ask the whole-map search while lost (tracking.h, Recovery), and so
-// can start without a pose; icp_ransac, the paper's comparison, does not (variants.cpp says why).
-//   csm_info     the Kalman update of the prediction by the match; the prior picks the match's cell,
-//                but the sub-cell refinement inside it is the likelihood's alone, so that the Kalman
-//                update does not count the prior twice
+// How each variant makes its posterior from an accepted match: make_localizer below.
 #pragma once
 
 #include <memory>
@@ -66,6 +54,20 @@ struct LocalizerConfig {
 const std::vector<std::string>& variant_names();
 bool is_variant_name(const std::string& name);
 
+// How each variant makes its posterior from an accepted match:
+//   csm          the match, with the match's covariance R
+//   csm_linefit  Algorithm 3 (the match, or eq 10 in a long straight scene), with R
+//   icp_ransac   the ICP pose (from the prediction with eq 2's prior), with ICP's σ² H⁻¹ covariance;
+//                the gate reads ICP's inlier rate as score. While lost, a wide CSM search makes the
+//                candidates (ICP cannot search) and tracking resumes from the found CSM pose
+//   csm_info     the Kalman update of the prediction by the match; the prior picks the match's cell,
+//                but the sub-cell refinement inside it is the likelihood's alone, so that the Kalman
+//                update does not count the prior twice
+// While lost, every variant's candidate is the raw match: eq 10 or a Kalman blend with a prediction
+// known to be off would drag the candidate along with the odometry. The CSM-based variants (csm,
+// csm_linefit, csm_info) also ask the whole-map search while lost (tracking.h, Recovery), and so
+// can start without a pose; icp_ransac, the paper's comparison, does not (variants.cpp says why).
+//
 // The field (and global, the whole-map search of recovery, or null for none) must outlive the
 // returned localizer; global is shared by the variants of one run (one thread). Throws
 // std::invalid_argument on an unknown name.

@@ -45,7 +45,7 @@ struct LogOddsConfig {
   bool update_once_per_scan = true;  // false: every beam updates every cell it crosses (legacy)
 };
 
-// The insertion before issue 9 (hit +0.85, miss -0.4, every beam clearing up to its end cell, a
+// The earlier insertion rules (hit +0.85, miss -0.4, every beam clearing up to its end cell, a
 // cell updated once per beam), kept to measure what the rules above change. One difference stays:
 // no-returns stop at the sensor's range (before, at max_ray_m even past it; no real log's no-return
 // value is below 30 m, so on the shared logs the legacy map is the old one).

@@ -10,8 +10,8 @@ namespace hallway::render {
 
 std::string write_png(const cv::Mat& bgr, const std::string& path) {
   std::vector<uchar> bytes;
-  // Run-length strategy: figures are flat colour, and it encodes a third faster than the default
-  // for about 5 % more bytes.
+  // Run-length strategy: figures are flat colour, so it encodes faster than the default for
+  // slightly more bytes (docs/measured-notes.md).
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
                                    cv::IMWRITE_PNG_STRATEGY_RLE};
   if (!cv::imencode(".png", bgr, bytes, params)) return "could not encode PNG for '" + path + "'";

@@ -18,7 +18,7 @@ expect:
     The ratio bounds were the paper's effect (csm_linefit at most 0.8 / 0.85 of csm, measured
     0.65 / 0.69 on 2026-12-14). With eq 2's prior and sub-cell refinement csm itself went from
     0.0161 m to 0.0092 m, and eq 10 improves on it much less: measured 0.900 / 0.976.
-    The bound is that measurement plus 10 % (README, Results in simulation).
+    The bound is that measurement plus 10 % (docs/scenarios.md, "Bounds").
   csm: {max_rmse_translation_m: 0.0119, max_rmse_rotation_deg: 0.0176}
   csm_linefit: {max_rmse_translation_m: 0.0107, max_rmse_rotation_deg: 0.0172}
   icp_ransac: {max_rmse_translation_m: 0.0133, max_rmse_rotation_deg: 0.0276}

@@ -1,9 +1,9 @@
-# A world that fights back (issue 12, item 6): the flagship corridor driven there and back through
-# one of each fault: the lidar blinded for 2 s (every beam a no-return), a burst of dust (30 % of
-# the beams spurious returns within 1.5 m), a wheel-slip burst (1 s at 50 %: the encoders count
-# twice the motion), the robot pushed against a door frame for 3 s with its wheels turning, 5 %
-# of the readings dropped for the whole run (the replay fault beam_dropout), and clutter in the
-# corridor that the map does not have.
+# A world that fights back: the flagship corridor driven there and back through one of each fault:
+# the lidar blinded for 2 s (every beam a no-return), a burst of dust (30 % of the beams spurious
+# returns within 1.5 m), a wheel-slip burst (1 s at 50 %: the encoders count twice the motion), the
+# robot pushed against a door frame for 3 s with its wheels turning, 5 % of the readings dropped for
+# the whole run (the replay fault beam_dropout), and clutter in the corridor that the map does not
+# have.
 description: >
   corridor70 there and back with a blind lidar, dust, wheel slip, a push against a door frame,
   dropped beams and unmapped clutter.

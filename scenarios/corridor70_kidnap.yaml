@@ -1,7 +1,7 @@
-# The kidnapped robot along the flagship corridor (issue 10, item 5): carried along the corridor's
-# axis, keeping its heading, so that the scan right after the kidnap looks much like the one the
-# prediction expects. Only the doors, doorways and extinguishers tell the places apart; the
-# honest outcome is a short confident error or an ambiguous search until one comes into view.
+# The kidnapped robot along the flagship corridor: carried along the corridor's axis, keeping its
+# heading, so that the scan right after the kidnap looks much like the one the prediction expects.
+# Only the doors, doorways and extinguishers tell the places apart; the honest outcome is a short
+# confident error or an ambiguous search until one comes into view.
 description: >
   The flagship corridor driven there and back with three kidnaps along its axis (heading kept),
   where one place looks much like another until a door or an extinguisher comes into view.

@@ -1,8 +1,8 @@
-# A world that fights back (issue 12, item 6): the localizer's map is not the world's geometry but
-# a log-odds map of a separate simulated mapping drive whose poses carry a SLAM trajectory's error
-# (3 cm and 0.3 deg, correlated over 10 m: walls slightly bent, cells missing and extra), as a map
-# made by SLAM would be. The run itself drives the flagship's corridor once, west to east (the
-# mapping drive went there and back).
+# A world that fights back: the localizer's map is not the world's geometry but a log-odds map of a
+# separate simulated mapping drive whose poses carry a SLAM trajectory's error (3 cm and 0.3 deg,
+# correlated over 10 m: walls slightly bent, cells missing and extra), as a map made by SLAM would
+# be. The run itself drives the flagship's corridor once, west to east (the mapping drive went there
+# and back).
 description: >
   corridor70 west to east against a map made by a mapping drive with SLAM-like pose error.
 world: ../worlds/corridor70.yaml
@@ -21,9 +21,8 @@ map:
   translation_sigma_m: 0.03
   rotation_sigma_deg: 0.3
   correlation_m: 10.0
-# icp_ransac is left out: it loses track against this map for 1,230 of its 3,350 scans per seed
-# (0.310 m / 0.306 deg, 17 ms per scan, most of the run's time), measured on 2026-12-15 with
-# `--variants odometry,csm,csm_linefit,icp_ransac,csm_info`; add it back with --variants.
+# icp_ransac is left out: it loses track against this map for much of the run and takes most of
+# the run's time (docs/measured-notes.md); add it back with --variants.
 variants: [odometry, csm, csm_linefit, csm_info]
 expect:
   margin: >

@@ -1,8 +1,8 @@
-# The odometry lies in the flagship corridor (issue 22, item 3): the robot drives there and back
-# while its odometry reports the translation with the wrong sign for 10 s (as a driver that lost a
-# sign while reversing), reports no motion for 5 s (a stalled encoder) and jumps once by 0.5 m and
-# 10 deg (a reset). The scan is what the localizers have against it: where it fits worse than
-# usual at the prediction and as usual elsewhere, the odometry is suspect (localizer/tracking.h).
+# The odometry lies in the flagship corridor: the robot drives there and back while its odometry
+# reports the translation with the wrong sign for 10 s (as a driver that lost a sign while
+# reversing), reports no motion for 5 s (a stalled encoder) and jumps once by 0.5 m and 10 deg (a
+# reset). The scan is what the localizers have against it: where it fits worse than usual at the
+# prediction and as usual elsewhere, the odometry is suspect (localizer/tracking.h).
 description: >
   corridor70 there and back with the odometry reversed for 10 s, frozen for 5 s and one jump of
   0.5 m and 10 deg.

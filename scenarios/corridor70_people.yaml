@@ -1,7 +1,7 @@
-# A world that fights back (issue 12, item 6): the flagship corridor driven there and back while
-# people walk it both ways and cross it from two rooms. They are dynamic bodies the lidar sees and
-# the map does not; the robot waits while one stands in its way, and a person waits a moment
-# for the robot before walking on.
+# A world that fights back: the flagship corridor driven there and back while people walk it both
+# ways and cross it from two rooms. They are dynamic bodies the lidar sees and the map does not; the
+# robot waits while one stands in its way, and a person waits a moment for the robot before walking
+# on.
 description: >
   corridor70 there and back with five pedestrians: two walking its length in either lane, a
   slow one, and two crossing it between the rooms and the far wall.

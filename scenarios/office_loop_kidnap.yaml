@@ -1,7 +1,7 @@
-# The kidnapped robot in the office loop (issue 10, item 5): two laps counter-clockwise, and four
-# times the robot is carried, at rest and unseen by its odometry, into another corridor, where it
-# drives on along the route. Each CSM-based variant must notice (lost), find itself with the
-# whole-map search and track again.
+# The kidnapped robot in the office loop: two laps counter-clockwise, and four times the robot is
+# carried, at rest and unseen by its odometry, into another corridor, where it drives on along the
+# route. Each CSM-based variant must notice (lost), find itself with the whole-map search and track
+# again.
 description: >
   Two laps of the office loop with four kidnaps into other corridors (each at rest, unseen by
   the odometry); the CSM-based variants must detect each one and relocalize over the whole map.

@@ -1,5 +1,5 @@
-// A world that fights back (issue 12, item 6): what a real corridor does to a robot that the
-// map does not show, simulated so that a localizer can be tested under it.
+// A world that fights back: what a real corridor does to a robot that the map does not show,
+// simulated so that a localizer can be tested under it.
 // - People: dynamic Box2D bodies (circles of a person's size and mass) walking back and forth
 //   along a path. The lidar sees them and the map does not; the robot waits for a person in its
 //   way (a stop zone ahead of it), and a person waits a moment for the robot before walking on.

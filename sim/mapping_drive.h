@@ -1,4 +1,4 @@
-// A localizer's map as a SLAM system would have made it (issue 12, item 6, corridor70_mapped): a
+// A localizer's map as a SLAM system would have made it (scenarios/corridor70_mapped.yaml): a
 // separate simulated mapping drive through the world, its scans inserted by log-odds
 // (mapping::build_from_scans, the real-log maps' rules) at poses with the error a SLAM
 // trajectory has. Walls come out slightly bent and doubled where the heading error drifts, cells

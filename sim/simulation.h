@@ -23,7 +23,7 @@
 
 namespace hallway::sim {
 
-// The kidnapped robot (issue 10, item 5): at at_s the body is moved to pose, at rest, with no
+// The kidnapped robot: at at_s the body is moved to pose, at rest, with no
 // wheel motion (odometry and gyro do not see it); the route resumes at waypoint resume_waypoint
 // (0-based; the current one when absent).
 struct Kidnap {

@@ -1,5 +1,6 @@
-// The limits every world is checked against when it is loaded (issue 12): coordinates within
-// ±10000 m, no feature shorter than Box2D keeps, a map image of at most 10^8 cells.
+// The limits every world is checked against when it is loaded: coordinates within ±10000 m, no
+// feature shorter than Box2D keeps, a map image of at most 10^8 cells. A world outside them is an
+// error naming its file and key, not a Box2D assertion or an allocation of gigabytes.
 #pragma once
 
 #include <box2d/b2_settings.h>
@@ -12,12 +13,11 @@ namespace hallway::sim {
 inline constexpr double kMaxExtent = 10000.0;  // metres; keeps a typo from allocating a huge map
 // The smallest edge Box2D keeps: polygon vertices closer than about 2 · b2_linearSlop (5 mm) are
 // welded, and a polygon left with fewer than three vertices fails Box2D's assertions. Every wall,
-// box, polygon edge and map cell is checked against this before it reaches Box2D (issue 12, item 1).
+// box, polygon edge and map cell is checked against this before it reaches Box2D.
 inline constexpr double kMinFeature = 4.0 * b2_linearSlop;  // 0.02 m
 inline const std::string kMinFeatureText = "0.02 m (Box2D welds shorter edges)";
 // A map_server image may hold at most this many cells (10000 x 10000): its header is read first,
-// so a header that claims 100000 x 100000 is refused by name before OpenCV allocates (issue 12,
-// items 3 and 5).
+// so a header that claims 100000 x 100000 is refused by name before OpenCV allocates.
 inline constexpr std::uint64_t kMaxMapCells = 100000000;
 
 }  // namespace hallway::sim

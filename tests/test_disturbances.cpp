@@ -1,4 +1,4 @@
-// A world that fights back (issue 12, item 6): people, faults, clutter and the mapping drive's
+// A world that fights back (sim/disturbances.h): people, faults, clutter and the mapping drive's
 // map, each checked against what it must do to the readings, and the scenario keys that set them.
 #include <catch2/catch.hpp>
 #include <cmath>

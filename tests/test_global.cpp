@@ -1,4 +1,4 @@
-// Whole-map search and its verdict (localizer/global_localization.h; issue 10, item 1).
+// Whole-map search and its verdict (localizer/global_localization.h).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

@@ -320,7 +320,7 @@ TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard set
   CHECK(cli(with({"--shard", "1/2"})).first == 2);  // a shard without --out would be lost
 }
 
-TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps (issue 11)",
+TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps",
           "[harness][determinism][jobs][slow]") {
   test::TempDir dir("jobs");
   const std::string every = "variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]\nseeds: 3\n";

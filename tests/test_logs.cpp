@@ -375,7 +375,7 @@ TEST_CASE("0- and 1-beam FLASER lines, ROBOTLASER1 without readings and negative
   CHECK(message_of(robotlaser).find("num_readings 0") != std::string::npos);
 }
 
-TEST_CASE("scans stamped backward or repeated are counted, kept in file order (issue 12, item 7)", "[logs]") {
+TEST_CASE("scans stamped backward or repeated are counted, kept in file order", "[logs]") {
   std::string text;
   for (const char* stamp : {"1.0", "2.0", "1.5", "1.5", "3.0"})
     text += std::string("FLASER 3 1.0 1.1 1.2 0 0 0 0 0 0 ") + stamp + " host " + stamp + "\n";

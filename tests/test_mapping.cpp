@@ -1,6 +1,6 @@
 // Maps built from scans at known poses (mapping::build_from_scans, the real logs' keyframe maps):
 // the insertion rules of LogOddsConfig, and a simulated corridor whose walls, seen by rays that run
-// along them, stay in the map (issue 9, item 8).
+// along them, stay in the map.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -225,7 +225,7 @@ TEST_CASE("a 70 m corridor mapped from a drive along it and half back keeps at l
     CHECK(kept >= 0.95);
     worst_legacy = std::min(worst_legacy, kept_legacy);
   }
-  CHECK(worst_legacy < 0.95);  // the rules before issue 9 (legacy_log_odds) carve them
+  CHECK(worst_legacy < 0.95);  // the earlier rules (legacy_log_odds) carve them
 }
 
 TEST_CASE(

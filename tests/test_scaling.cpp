@@ -1,5 +1,5 @@
-// Cost and correctness that must not change with the size of the world (issue 11, item 5): the
-// exact distance transform under the likelihood field, and maps far longer than corridor70.
+// Cost and correctness that must not change with the size of the world: the exact distance
+// transform under the likelihood field, and maps far longer than corridor70.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>

@@ -46,7 +46,7 @@ TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, li
       {"malformed", "localizer: {csm: [1, 2\n", ok_route, "YAML syntax error"},
       {"wrong_type", "seeds: many\n", ok_route, "seeds"},
       {"negative_resolution", "localizer:\n  map_resolution_m: -0.05\n", ok_route, "map_resolution_m"},
-      // A search that would be hours per scan (issue 12, item 9): 2.9e10 poses at 5 mm.
+      // A search that would be hours per scan: 2.9e10 poses at 5 mm.
       {"search_too_wide",
        "localizer:\n  map_resolution_m: 0.005\n  csm: {linear_window_m: 5, angular_window_deg: 180}\n", ok_route,
        "poses per scan"},
@@ -95,7 +95,7 @@ TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, li
   }
 }
 
-TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 12, item 2)", "[harness][loader]") {
+TEST_CASE("the largest allowed seed with several seeds does not overflow", "[harness][loader]") {
   test::TempDir dir("seed_overflow");
   const auto sc = harness::load_scenario(short_scenario(dir, "seeds", "seed: 2147483647\nseeds: 3\n"));
   REQUIRE(sc.seeds.size() == 3);
@@ -103,8 +103,7 @@ TEST_CASE("the largest allowed seed with several seeds does not overflow (issue 
   CHECK(sc.seeds[2] == 2147483649ull);
 }
 
-TEST_CASE("a world that is a folder, a key that is a list and an oversized file name the file (issue 12, item 5)",
-          "[harness][loader]") {
+TEST_CASE("a world that is a folder, a key that is a list and an oversized file name the file", "[harness][loader]") {
   test::TempDir dir("yaml_edges");
   const std::string folder_world = dir.file("worlds_folder");
   std::filesystem::create_directories(folder_world);
@@ -122,8 +121,7 @@ TEST_CASE("a world that is a folder, a key that is a list and an oversized file 
   CHECK(ec.find("at most") != std::string::npos);
 }
 
-TEST_CASE("a start inside a wall or outside the world, and a waypoint far outside, are exit 2 (issue 12, item 7)",
-          "[harness][loader]") {
+TEST_CASE("a start inside a wall or outside the world, and a waypoint far outside, are exit 2", "[harness][loader]") {
   test::TempDir dir("route_in_world");
   const std::string world = test::source_path("worlds/office_loop.yaml");
   auto scenario = [&](const std::string& name, const std::string& start, const std::string& waypoint) {

@@ -11,8 +11,7 @@
 
 using namespace hallway;
 
-TEST_CASE("geometry Box2D would assert on is rejected by the world loader, naming file and key (issue 12, item 1)",
-          "[sim][world]") {
+TEST_CASE("geometry Box2D would assert on is rejected by the world loader, naming file and key", "[sim][world]") {
   test::TempDir dir("tiny_geometry");
   auto error_of = [&](const std::string& text) {
     const std::string path = dir.file("w.yaml");

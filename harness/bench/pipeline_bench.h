@@ -1,7 +1,7 @@
-// `hallway bench run SCENARIO.yaml` (issue 11, item 4): the whole pipeline's throughput, measured
-// in one call: simulated scans per second and the real-time factor with `odometry` only and with
-// every variant of the scenario, and the speed-up of --jobs N over --jobs 1 with a check that the
-// two runs wrote the same files (wall-clock figures aside). Figures are not drawn.
+// `hallway bench run SCENARIO.yaml`: the whole pipeline's throughput, measured in one call:
+// simulated scans per second and the real-time factor with `odometry` only and with every variant
+// of the scenario, and the speed-up of --jobs N over --jobs 1 with a check that the two runs wrote
+// the same files (wall-clock figures aside). Figures are not drawn.
 #pragma once
 
 #include <string>

@@ -1,10 +1,10 @@
-// `hallway bench relocalize DATASET_DIR [--history K[,K...]]`: global localization (issue 10,
-// item 2) on the keyframe protocol's map and queries (../shared/docs/keyframe-protocol.md), with
-// no prediction. Map: the even keyframes, as for `bench keyframes`. Queries: the odd keyframes;
-// each is matched over the whole map at every heading (localizer::GlobalLocalizer). With history
-// K the query is the keyframe's scan and the K scans before it in the log, joined by their
-// odometry into one rigid cloud (localizer::query_cloud); the refined pose is that of the
-// keyframe's scan.
+// `hallway bench relocalize DATASET_DIR [--history K[,K...]]`: global localization
+// (localizer/global_localization.h) on the keyframe protocol's map and queries
+// (../shared/docs/keyframe-protocol.md), with no prediction. Map: the even keyframes, as for
+// `bench keyframes`. Queries: the odd keyframes; each is matched over the whole map at every
+// heading (localizer::GlobalLocalizer). With history K the query is the keyframe's scan and the K
+// scans before it in the log, joined by their odometry into one rigid cloud
+// (localizer::query_cloud); the refined pose is that of the keyframe's scan.
 //
 // Scored against the corrected pose C(k): found / ambiguous (the verdict), success = found and
 // within 0.10 m and 1 deg, wrong = found and farther than 0.5 m or 5 deg. Time: the locate call

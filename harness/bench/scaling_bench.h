@@ -1,7 +1,7 @@
-// `hallway bench scaling` (issue 11, item 5): what a scan costs as the world grows. Straight
-// corridors like corridor70 (2 m wide, doors every ~7 m) from 70 m to 7 km, a 60 m drive in each:
-// time per tracked scan, matching rate and RMSE of csm, map size and precompute, and simulation
-// throughput; then time per scan against the beam count (180, 541, 1081) on the 70 m corridor.
+// `hallway bench scaling`: what a scan costs as the world grows. Straight corridors like corridor70
+// (2 m wide, doors every ~7 m) from 70 m to 7 km, a 60 m drive in each: time per tracked scan,
+// matching rate and RMSE of csm, map size and precompute, and simulation throughput; then time per
+// scan against the beam count (180, 541, 1081) on the 70 m corridor.
 #pragma once
 
 #include <string>

@@ -42,7 +42,7 @@ struct VariantBound {
   std::optional<double> max_kidnap_median_recovery_s;
   std::optional<double> max_confident_wrong_s;
   std::optional<double> max_wrong_fix_s;
-  // The fraction of seeds whose run ends with the variant lost (issue 12, item 6).
+  // The fraction of seeds whose run ends with the variant lost (metrics.h TrackingHealth::ended_lost).
   std::optional<double> max_ended_lost;
 };
 

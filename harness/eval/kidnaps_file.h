@@ -10,7 +10,7 @@
 
 namespace hallway::harness {
 
-// kidnaps.csv of a run with kidnaps (issue 10, item 6): one row per kidnap, `event,at_s,x,y,theta_deg`
+// kidnaps.csv of a run with kidnaps: one row per kidnap, `event,at_s,x,y,theta_deg`
 // (the pose after it) and per variant `<v>.detected_at_s,<v>.recovered_at_s` (empty: never;
 // metrics.h KidnapMetrics). Read back by the kidnap figure.
 struct KidnapEvent {

@@ -21,7 +21,7 @@ struct TrackingHealth {
   double rejected_scans = 0.0;
   double lost_episodes = 0.0;
   double lost_scans = 0.0;
-  double relocalizations = 0.0;  // whole-map fixes (issue 10, item 3)
+  double relocalizations = 0.0;  // whole-map fixes (tracking.h, Recovery)
   // 1 when the run's last scan is lost (over seeds: the fraction of seeds that end lost).
   double ended_lost = 0.0;
   // A run without a start pose: time from the first scan to the first fix, s (+inf: never, which
@@ -38,7 +38,7 @@ TrackingHealth tracking_health(const RunRecord& run, const VariantTrack& track);
 // variant's first fix (0 when the run had a start pose, or the variant never fixed).
 std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track);
 
-// The kidnapped robot (issue 10, item 5), per variant over the kidnap events of a run (pooled
+// The kidnapped robot (sim/simulation.h, Kidnap), per variant over the kidnap events of a run (pooled
 // over seeds by mean_over_seeds). An event lasts until the next one (or the end of the run).
 //   detected: the variant reports lost, or relocalizes, within the event; detection time = that
 //     scan − kidnap.

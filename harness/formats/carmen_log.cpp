@@ -52,7 +52,7 @@ class LineFields {
       fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not a number: '" + std::string(t) + "'");
     }
     // nan and inf parse as numbers, but no reading, pose or stamp of a log is either: a nan stamp
-    // would break the sorted stamp index, a nan range or pose every match (issue 12, items 2, 4, 7).
+    // would break the sorted stamp index, a nan range or pose every match.
     if (!std::isfinite(value)) {
       fail(std::string(type()) + " token " + std::to_string(i + 1) + " is not finite: '" + std::string(t) + "'");
     }
@@ -86,7 +86,7 @@ class LineFields {
   Pose2 pose(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
 
   // Readings: finite (number()) and not negative; a reading beyond the sensor's range stays as
-  // written and is a no-return by LaserScan::range_max_m (issue 12, item 7).
+  // written and is a no-return by LaserScan::range_max_m.
   std::vector<float> ranges(std::size_t first, std::size_t n) const {
     std::vector<float> r(n);
     for (std::size_t k = 0; k < n; ++k) {

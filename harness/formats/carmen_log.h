@@ -1,28 +1,14 @@
 // CARMEN log files (.clf): a reader for the laser and odometry messages and a writer for ODOM and
-// ROBOTLASER1 lines.
-//
-// The message layouts follow CARMEN's logger (carmen/src/logger, "carmen_logfile"); tokens are
-// separated by white space, one message per line:
-//
-//   ODOM x y theta tv rv accel ipc_timestamp host logger_timestamp                (10 tokens)
-//   FLASER n r1..rn x y theta odom_x odom_y odom_theta ipc_timestamp host
-//       logger_timestamp                                                     (n + 11 tokens)
-//   ROBOTLASER1 laser_type start_angle field_of_view angular_resolution maximum_range
-//       accuracy remission_mode num_readings r1..rn num_remissions rem1..remk laser_x laser_y
-//       laser_theta robot_x robot_y robot_theta laser_tv laser_rv forward_safety_dist
-//       side_safty_dist turn_axis ipc_timestamp host logger_timestamp    (n + k + 24 tokens)
-//   RAWLASER[1-4] laser_type start_angle field_of_view angular_resolution maximum_range
-//       accuracy remission_mode num_readings r1..rn num_remissions rem1..remk ipc_timestamp
-//       host logger_timestamp                                            (n + k + 13 tokens)
-//
-// Lines starting with '#' and blank lines are skipped; any other message type (PARAM, SYNC,
-// TRUEPOS, NMEA, ...) is skipped and counted in CarmenLog::ignored_lines. A PARAM line's name and
-// value ("PARAM name value ...") are also kept in CarmenLog::params; the replay does not apply
-// them (a FLASER scan's mount stays the identity).
+// ROBOTLASER1 lines. The message layouts follow CARMEN's logger (carmen/src/logger,
+// "carmen_logfile"), one message per line (CarmenMessage below lists them). Lines starting with
+// '#' and blank lines are skipped; any other message type (PARAM, SYNC, TRUEPOS, NMEA, ...) is
+// skipped and counted in CarmenLog::ignored_lines. A PARAM line's name and value ("PARAM name
+// value ...") are also kept in CarmenLog::params; the replay does not apply them (a FLASER scan's
+// mount stays the identity).
 //
 // Interpretation chosen where the format leaves it open:
-// - Records keep file order. Timestamps are never used to reorder (the Intel log has stamps up
-//   to 0.9 s earlier than the line before).
+// - Records keep file order. Timestamps are never used to reorder (a real log has stamps earlier
+//   than the line before).
 // - Odometry at a scan: FLASER's odom triple; ROBOTLASER1's robot pose; for RAWLASER the pose of
 //   the latest ODOM line before it (CarmenScan::has_odom is false when there is none yet).
 // - Estimate triple: FLASER's x y theta; ROBOTLASER1 and RAWLASER have none, so it repeats the
@@ -59,8 +45,7 @@ struct CarmenReaderConfig {
   // (ROBOTLASER1, RAWLASER) uses that, and the other scans (FLASER, or a stated range of 0) use a
   // value detected from the file: the largest reading among those scans, provided it occurs in at
   // least no_return_min_fraction of their readings (a sensor's no-return code repeats; a genuine
-  // far reading does not), else +infinity (no reading is a no-return). ACES gives 50.00 m (0.84 %
-  // of its readings), Intel 81.83 m (2.8 %).
+  // far reading does not), else +infinity (no reading is a no-return).
   // Ranges are stored as float; the threshold is rounded to float too, so that a reading equal
   // to the no-return value in the file compares equal.
   std::optional<double> no_return_m;
@@ -74,6 +59,18 @@ struct CarmenReaderConfig {
   std::size_t max_kept_messages = 10;
 };
 
+// The messages read, tokens separated by white space:
+//
+//   ODOM x y theta tv rv accel ipc_timestamp host logger_timestamp                (10 tokens)
+//   FLASER n r1..rn x y theta odom_x odom_y odom_theta ipc_timestamp host
+//       logger_timestamp                                                     (n + 11 tokens)
+//   ROBOTLASER1 laser_type start_angle field_of_view angular_resolution maximum_range
+//       accuracy remission_mode num_readings r1..rn num_remissions rem1..remk laser_x laser_y
+//       laser_theta robot_x robot_y robot_theta laser_tv laser_rv forward_safety_dist
+//       side_safty_dist turn_axis ipc_timestamp host logger_timestamp    (n + k + 24 tokens)
+//   RAWLASER[1-4] laser_type start_angle field_of_view angular_resolution maximum_range
+//       accuracy remission_mode num_readings r1..rn num_remissions rem1..remk ipc_timestamp
+//       host logger_timestamp                                            (n + k + 13 tokens)
 enum class CarmenMessage { kFlaser, kRobotLaser1, kRawLaser, kOdom };
 
 // One laser message.
@@ -127,8 +124,8 @@ struct CarmenLog {
   std::size_t no_return_readings = 0;
 
   // Scans whose ipc stamp is before (backward) or equal to (repeated) the previous scan's. Real
-  // logs have them (631 of Intel's scans), so they are counted and reported, not refused; the
-  // replay keeps file order, and a reference stamp that then matches two scans is an error.
+  // logs have them, so they are counted and reported, not refused; the replay keeps file order,
+  // and a reference stamp that then matches two scans is an error.
   std::size_t backward_stamps = 0;
   std::size_t repeated_stamps = 0;
 };

@@ -63,7 +63,7 @@ double parse_number(std::string_view t, const std::string& path, std::size_t lin
   if (ec != std::errc() || end != t.data() + t.size()) {
     fail_at(path, line, "field " + std::to_string(field + 1) + " is not a number: '" + std::string(t) + "'");
   }
-  if (!std::isfinite(v)) {  // a nan pose or stamp in keyframes or relations (issue 12, item 7)
+  if (!std::isfinite(v)) {  // a nan pose or stamp in keyframes or relations could not be scored
     fail_at(path, line, "field " + std::to_string(field + 1) + " is not finite: '" + std::string(t) + "'");
   }
   return v;
@@ -172,10 +172,10 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, 
   return out;
 }
 
-// Keyframes must be in log order: strictly increasing scan_index (issue 12, item 7: reversed or
-// shuffled keyframes made a replay of 4 scans). Their stamps are not required to increase: they
-// follow the log's, and Intel's own log steps back in time 624 times (4 of its keyframes sit on
-// such a step).
+// Keyframes must be in log order: strictly increasing scan_index (the replay starts at the first
+// keyframe's scan, so reversed or shuffled keyframes would replay only the log's last few scans).
+// Their stamps are not required to increase: they follow the log's, and a real log's stamps step
+// back in time (a keyframe may sit on such a step).
 void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path) {
   for (std::size_t i = 1; i < keyframes.size(); ++i) {
     const Keyframe& prev = keyframes[i - 1];
@@ -187,7 +187,7 @@ void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampInde
                   "); keyframes must be in log order");
   }
   for (const Keyframe& k : keyframes) {
-    // The map spans the keyframes: one at x = 1e6 would ask for 25 GB (issue 12, item 3).
+    // The map spans the keyframes: one at x = 1e6 would ask for 25 GB.
     if (std::abs(k.pose.x) > 10000.0 || std::abs(k.pose.y) > 10000.0)
       fail_at(path, k.line,
               "pose (" + std::to_string(k.pose.x) + ", " + std::to_string(k.pose.y) +
@@ -289,7 +289,7 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   d.log = read_carmen_log(d.log_path, config.log);
   if (d.log.scans.empty())
     throw LogError(d.log_path + ": no laser scan in the file (expected FLASER, ROBOTLASER1 or RAWLASER lines)");
-  // A log whose every reading is 0 or a no-return has nothing to match (issue 12, item 7).
+  // A log whose every reading is 0 or a no-return has nothing to match: an error, not a run.
   const bool any_return = std::any_of(d.log.scans.begin(), d.log.scans.end(), [](const CarmenScan& s) {
     for (std::size_t i = 0; i < s.scan.ranges_m.size(); ++i)
       if (s.scan.ranges_m[i] > 0.0f && s.scan.valid(i)) return true;

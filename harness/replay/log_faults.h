@@ -2,26 +2,9 @@
 // --range-max M --odometry-bias F --start-offset DX,DY,DTHETA_DEG --odometry-reverse T0,T1
 // --odometry-freeze T0,T1 --odometry-jump T,DX,DY,DTHETA_DEG --fault-seed N`): what a localizer
 // meets on another robot or a worse day, on readings whose reference is known.
-//
-// One pure function applies them, in this order:
-// 1. odometry: the log's odometry re-integrated increment by increment (odom_{i-1}⁻¹ ⊕ odom_i,
-//    between consecutive scans that carry odometry), each increment changed by
-//    - the bias: scaled by 1 + F in x, y and θ (a wrong wheel radius and wheel base);
-//    - the lies, at the increment's end scan, t seconds after the log's first scan (the odometry
-//      of real logs lies like this: a sign lost in a driver, a stalled encoder, a reset):
-//      reverse, T0 ≤ t < T1: the translation reported with the wrong sign (x, y negated, θ kept);
-//      freeze, T0 ≤ t < T1: no motion reported at all;
-//      jump, the first increment with t ≥ T: followed by a step of (DX, DY, DTHETA) in the robot
-//      frame, so the odometry pose jumps once and every later increment is true again;
-// 2. every N: of the scans from the start scan on, the start scan and every N-th after it are
-//    kept, each with its own (biased) odometry; the scans before the start are kept unchanged;
-// 3. per kept scan, beam dropout then range-max: a reading becomes the scan's no-return value
-//    (LaserScan::range_max_m, +inf when the log has none) with probability F, and a reading beyond
-//    M metres becomes one too;
-// 4. start offset: the localizers start at T_map_start ⊕ (dx, dy, dθ), the offset in the robot
-//    frame of the start pose.
-// The dropout of a scan draws from std::mt19937_64 seeded by seed_seq{fault_seed, source scan
-// index}, so a scan loses the same beams whichever other faults are on.
+// One pure function, apply_log_faults, applies them in a fixed order (said there); a scan's
+// dropout is seeded by the fault seed and its index in the log, so a scan loses the same beams
+// whichever other faults are on.
 #pragma once
 
 #include <cstddef>
@@ -69,6 +52,25 @@ struct FaultedLog {
   localizer::Pose2 T_map_start;  // with the start offset
 };
 
+// Applies the faults, in this order:
+// 1. odometry: the log's odometry re-integrated increment by increment (odom_{i-1}⁻¹ ⊕ odom_i,
+//    between consecutive scans that carry odometry), each increment changed by
+//    - the bias: scaled by 1 + F in x, y and θ (a wrong wheel radius and wheel base);
+//    - the lies, at the increment's end scan, t seconds after the log's first scan (the odometry
+//      of real logs lies like this: a sign lost in a driver, a stalled encoder, a reset):
+//      reverse, T0 ≤ t < T1: the translation reported with the wrong sign (x, y negated, θ kept);
+//      freeze, T0 ≤ t < T1: no motion reported at all;
+//      jump, the first increment with t ≥ T: followed by a step of (DX, DY, DTHETA) in the robot
+//      frame, so the odometry pose jumps once and every later increment is true again;
+// 2. every N: of the scans from the start scan on, the start scan and every N-th after it are
+//    kept, each with its own (biased) odometry; the scans before the start are kept unchanged;
+// 3. per kept scan, beam dropout then range-max: a reading becomes the scan's no-return value
+//    (LaserScan::range_max_m, +inf when the log has none) with probability F, and a reading beyond
+//    M metres becomes one too;
+// 4. start offset: the localizers start at T_map_start ⊕ (dx, dy, dθ), the offset in the robot
+//    frame of the start pose.
+// The dropout of a scan draws from std::mt19937_64 seeded by seed_seq{fault_seed, source scan
+// index}, so a scan loses the same beams whichever other faults are on.
 FaultedLog apply_log_faults(const CarmenLog& log, std::size_t start_scan, const localizer::Pose2& T_map_start,
                             const LogFaults& faults);
 

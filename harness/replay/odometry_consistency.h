@@ -1,4 +1,4 @@
-// The log says what it is (issue 22, item 4): before a replay scores any localizer, the log's own
+// The log says what it is: before a replay scores any localizer, the log's own
 // odometry is checked for self-consistency, so that a reader sees "this log's odometry lies
 // between t = … and t = …" before the localizers' figures.
 //   reverse: an ODOM line whose tv has the opposite sign of the pose increment along the heading

@@ -1,7 +1,7 @@
-// Work spread over threads where it is independent (issue 11, item 2): seeds and variants of a run,
-// combinations of a sweep, variants of a replay. Every result goes to a slot chosen by the caller
-// (its index), never to "whichever finished first", so the outputs do not depend on the number of
-// threads; each localizer still runs on one thread at a time.
+// Work spread over threads where it is independent: seeds and variants of a run, combinations of a
+// sweep, variants of a replay. Every result goes to a slot chosen by the caller (its index), never
+// to "whichever finished first", so the outputs do not depend on the number of threads; each
+// localizer still runs on one thread at a time.
 #pragma once
 
 #include <condition_variable>

@@ -1,7 +1,8 @@
 # Bounds that CI asserts on `hallway replay ../shared/datasets/aces --unknown-start` with the
-# CSM-based variants (issue 10, item 4): the first whole-map fix within 10 s of log time, then the
-# APE, relation and matching-rate bounds of the known start (tests/expect/replay_aces.yaml, copied
-# unchanged; the figures are scored from each variant's first fix on).
+# CSM-based variants (the ones with a whole-map search): the first whole-map fix within 10 s of log
+# time, then the APE, relation and matching-rate bounds of the known start
+# (tests/expect/replay_aces.yaml, copied unchanged; the figures are scored from each variant's first
+# fix on).
 #
 # Measured 2026-12-15: csm, csm_linefit, csm_info fix on the first scan (first_fix_s 0), then
 #   csm APE 0.0563 m 0.863 deg, csm_linefit 0.0570 m 1.112 deg, csm_info 0.0631 m 0.873 deg.
