@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -111,8 +112,12 @@ const KeySpec& YamlMap::ranged(const std::string& key) const {
 const KeyBlock* YamlMap::child(const std::string& key) const { return keys_ ? spec(key).block : nullptr; }
 
 double YamlMap::number(const std::string& key, double fallback) {
-  const KeySpec& k = ranged(key);
-  return number(key, fallback, k.lo, k.hi, k.lo_open);
+  if (!has(key)) {
+    ranged(key);
+    mark(key);
+    return fallback;
+  }
+  return required_number(key);
 }
 
 double YamlMap::number(const std::string& key) {
@@ -121,14 +126,22 @@ double YamlMap::number(const std::string& key) {
   return number(key, *k.default_number);
 }
 
+// The key's row gives the range and, when it lists them, the only values allowed within it.
 double YamlMap::required_number(const std::string& key) {
   const KeySpec& k = ranged(key);
-  return required_number(key, k.lo, k.hi, k.lo_open);
+  const double v = required_number(key, k.lo, k.hi, k.lo_open);
+  if (!k.only.empty() && std::find(k.only.begin(), k.only.end(), v) == k.only.end())
+    fail_at(node(key), key, "expected " + k.allowed_text() + ", got " + node(key).Scalar());
+  return v;
 }
 
 double YamlMap::degrees(const std::string& key, double fallback_rad) {
-  const KeySpec& k = ranged(key);
-  return degrees(key, fallback_rad, k.lo, k.hi, k.lo_open);
+  if (!has(key)) {  // the fallback itself, not its round trip through degrees (1 ulp off for some)
+    ranged(key);
+    mark(key);
+    return fallback_rad;
+  }
+  return localizer::deg_to_rad(required_number(key));
 }
 
 double YamlMap::degrees(const std::string& key) { return localizer::deg_to_rad(number(key)); }

@@ -67,6 +67,9 @@ TEST_CASE("every key of the key table is accepted by --set and reads back what w
     const harness::SettingValue after = k.get(set);
     CHECK(same_value(after, parsed_example(before, k.example)));
     CHECK_FALSE(same_value(after, before));  // the example does change the setting
+    // ... and no other: each key is bound to a member of its own.
+    for (const harness::LocalizerKey& other : harness::localizer_keys())
+      if (other.key != k.key) CHECK(other.same(set, defaults));
     // The written form reads back too (what metrics.json records can be given to --set).
     const harness::LocalizerBlock again =
         harness::apply_localizer_settings({k.key + "=" + harness::setting_text(after)}, defaults);

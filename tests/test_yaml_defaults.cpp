@@ -1,4 +1,4 @@
-// One home per default (issue 14, item 2): a scenario whose blocks are given empty loads as the
+// One home per default: a scenario whose blocks are given empty loads as the
 // default-constructed structs, field by field (sim, disturbances, mapping drive, the localizer's
 // matching, tracking and relocalization), and the key table's defaults are the structs' own, in
 // the YAML's units.
@@ -25,7 +25,7 @@ const std::string kFixturePath = std::string(HALLWAY_SOURCE_DIR) + "/scenarios/k
 
 }  // namespace
 
-// One home per default (issue 14, item 2): a block given empty takes every field from its struct's
+// One home per default: a block given empty takes every field from its struct's
 // default-constructed member, never from a value retyped in the loader or the key table.
 namespace {
 
@@ -157,136 +157,15 @@ void check_mapping_drive_defaults(const harness::Scenario& sc) {
   SAME(correlation_m);
 }
 
-// The matching half of the localizer block: the field, CSM, the scan's lines, the environment.
-void check_matching_defaults(const localizer::LocalizerConfig& got) {
-  const localizer::LocalizerConfig def;
-  SAME(field.sigma_m);
-  SAME(csm.linear_window_m);
-  SAME(csm.angular_window_rad);
-  SAME(csm.angular_step_rad);
-  SAME(csm.min_angular_step_rad);
-  SAME(csm.max_angular_step_rad);
-  SAME(csm.coarse_cells);
-  SAME(csm.rotation_group);
-  SAME(csm.score_to_log_likelihood);
-  SAME(csm.covariance_points);
-  SAME(csm.prior_weight);
-  SAME(csm.prior_cap_sigma);
-  SAME(csm.refine);
-  SAME(segmentation.max_missing_beams);
-  SAME(segmentation.breakpoint_lambda_rad);
-  SAME(segmentation.breakpoint_sigma_m);
-  SAME(segmentation.split_distance_m);
-  SAME(segmentation.min_points);
-  SAME(segmentation.min_length_m);
-  SAME(linefit.range_sigma_m);
-  SAME(linefit.bearing_sigma_rad);
-  SAME(linefit.max_iterations);
-  SAME(linefit.tolerance_rad);
-  SAME(ransac.max_trials);
-  SAME(ransac.inlier_distance_m);
-  SAME(ransac.min_inliers);
-  SAME(ransac.max_point_gap_m);
-  SAME(ransac.min_length_m);
-  SAME(ransac.max_lines);
-  SAME(ransac.seed);
-  SAME(environment.varsigma);
-  SAME(environment.d_m);
-  SAME(environment.max_range_m);
-  SAME(environment.pairing);
-}
-
-// The tracking half: fusion, ICP and the gate.
-void check_tracking_defaults(const localizer::LocalizerConfig& got) {
-  const localizer::LocalizerConfig def;
-  SAME(fusion.p);
-  SAME(fusion.odometry.translation_sigma_per_sqrt_m);
-  SAME(fusion.odometry.rotation_sigma_per_sqrt_m);
-  SAME(fusion.odometry.rotation_sigma_per_sqrt_rad);
-  SAME(fusion.odometry.translation_floor_m);
-  SAME(fusion.odometry.rotation_floor_rad);
-  SAME(fusion.csm_covariance_scale);
-  SAME(fusion.csm_translation_floor_m);
-  SAME(fusion.csm_rotation_floor_rad);
-  SAME(fusion.initial_translation_sigma_m);
-  SAME(fusion.initial_rotation_sigma_rad);
-  SAME(icp.max_iterations);
-  SAME(icp.max_correspondence_m);
-  SAME(icp.translation_tolerance_m);
-  SAME(icp.rotation_tolerance_rad);
-  SAME(icp.degenerate_ratio);
-  SAME(icp.normal_radius_m);
-  SAME(icp.max_flatness);
-  SAME(icp.min_inliers);
-  SAME(icp.measurement_sigma_m);
-  SAME(icp.measurement_sigma_rad);
-  SAME(icp.prior_point_sigma_m);
-  SAME(gate.min_score);
-  SAME(gate.min_matching_rate);
-  SAME(gate.max_translation_sigma_m);
-  SAME(gate.max_mahalanobis);
-  SAME(gate.lost_after_rejections);
-  SAME(gate.lost_translation_sigma_m);
-  SAME(gate.lost_linear_window_m);
-  SAME(gate.lost_angular_window_rad);
-  SAME(gate.found_margin);
-  SAME(gate.found_after_scans);
-  SAME(gate.found_agreement_m);
-  SAME(gate.found_agreement_rad);
-  SAME(odometry_check.enabled);
-  SAME(odometry_check.max_speed_mps);
-  SAME(odometry_check.max_turn_rate_rad_s);
-  SAME(odometry_check.reach_floor_m);
-  SAME(odometry_check.reach_floor_rad);
-  SAME(odometry_check.mahalanobis);
-  SAME(odometry_check.screen_mahalanobis);
-  SAME(odometry_check.window_scans);
-  SAME(odometry_check.suspect_after);
-  SAME(odometry_check.clear_after);
-  SAME(odometry_check.clear_rate_margin);
-  SAME(odometry_check.fit_sigmas);
-  SAME(odometry_check.fit_norm_gain);
-  SAME(odometry_check.sigma_per_m);
-  SAME(odometry_check.translation_sigma_m);
-  SAME(odometry_check.rotation_sigma_per_rad);
-  SAME(odometry_check.rotation_sigma_rad);
-  SAME(odometry_check.linear_window_m);
-  SAME(odometry_check.angular_window_rad);
-}
-
-// Relocalization: recovery and the whole-map search.
-void check_relocalization_defaults(const localizer::LocalizerConfig& got) {
-  const localizer::LocalizerConfig def;
-  SAME(recovery.enabled);
-  SAME(recovery.confirm_lost_fixes);
-  SAME(recovery.history_scans);
-  SAME(recovery.every_scans);
-  SAME(recovery.check_every_scans);
-  SAME(recovery.confirm_m);
-  SAME(recovery.confirm_rad);
-  SAME(recovery.fix_translation_sigma_m);
-  SAME(recovery.fix_rotation_sigma_rad);
-  SAME(global.resolution_m);
-  SAME(global.sigma_m);
-  SAME(global.step_range_m);
-  SAME(global.max_range_m);
-  SAME(global.voxel_m);
-  SAME(global.max_points);
-  SAME(global.rotation_group);
-  SAME(global.top_level);
-  SAME(global.candidate_margin);
-  SAME(global.found_margin);
-  SAME(global.found_misfit_ratio);
-  SAME(global.found_misfit_beams);
-  SAME(global.min_score);
-  SAME(global.distinct_m);
-  SAME(global.distinct_rad);
-  SAME(global.max_hypotheses);
-  SAME(global.free_space_only);
-  SAME(global.refine_window_m);
-  SAME(global.refine_window_rad);
-  SAME(global.refine_min_step_rad);
-  SAME(global.max_table_bytes);
+// The localizer block: every bound key's member, compared exactly (the reader sets nothing else).
+void check_localizer_defaults(const harness::Scenario& sc) {
+  harness::LocalizerBlock got;
+  got.map_resolution_m = sc.map_resolution_m;
+  got.config = sc.localizer;
+  for (const harness::LocalizerKey& k : harness::localizer_keys()) {
+    INFO(k.key);
+    CHECK(k.same(got, harness::LocalizerBlock{}));
+  }
 }
 
 #undef SAME
@@ -302,9 +181,7 @@ TEST_CASE("empty blocks take every field from the default-constructed structs", 
     check_mapping_drive_defaults(sc);
     CHECK(sc.map_resolution_m == harness::LocalizerBlock{}.map_resolution_m);
     CHECK(sc.map_resolution_m == harness::Scenario{}.map_resolution_m);
-    check_matching_defaults(sc.localizer);
-    check_tracking_defaults(sc.localizer);
-    check_relocalization_defaults(sc.localizer);
+    check_localizer_defaults(sc);
     CHECK(!sc.unknown_start);
   }
 }

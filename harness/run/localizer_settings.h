@@ -14,6 +14,7 @@
 // --set and reads back what was set, and that every key the reader accepts has a row.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,11 +35,14 @@ struct LocalizerBlock {
 // A key's value in the units of the YAML: degrees for *_deg keys, a name for a choice.
 using SettingValue = std::variant<bool, double, std::string>;
 
+// One key of the block, bound to the member it sets (localizer_key_rows.h).
 struct LocalizerKey {
-  std::string key;                               // full dotted name, e.g. "localizer.csm.linear_window_m"
-  SettingValue (*get)(const LocalizerBlock& b);  // the value as YAML would give it
-  std::string example;                           // a legal value unlike the default (for the round-trip test)
+  std::string key;       // full dotted name, e.g. "localizer.csm.linear_window_m"
+  std::string example;   // a legal value unlike the default (for the round-trip test)
   config::KeySpec spec;  // type, unit, range and doc; its name and default come from key and get
+  std::function<SettingValue(const LocalizerBlock&)> get;                  // the value as YAML would give it
+  std::function<void(config::YamlMap&, LocalizerBlock&)> read;             // from its section's map, if given
+  std::function<bool(const LocalizerBlock&, const LocalizerBlock&)> same;  // the member equal in both
 };
 
 // Every key of the block, in the order of the YAML reader.
@@ -66,7 +70,7 @@ std::string setting_text(const SettingValue& v);  // "0.3", "true", "adjacent"
 void read_localizer(config::YamlMap y, double& map_resolution_m, localizer::LocalizerConfig& config);
 
 // Empty when the tracking and lost search windows stay within localizer::kMaxCsmWindowPoses poses
-// at the map's resolution (issue 12, item 9: a wide window on a fine map is hours per scan);
+// at the map's resolution (a wide window on a fine map is hours per scan);
 // otherwise the message, naming the keys. read_localizer and the replay's --resolution check it.
 std::string search_work_problem(double map_resolution_m, const localizer::LocalizerConfig& config);
 

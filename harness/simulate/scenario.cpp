@@ -41,16 +41,9 @@ void read_gyro(YamlMap y, sim::GyroDef& g) {
 }
 
 void read_lidar(YamlMap y, sim::LidarDef& l) {
-  if (y.has("resolution_deg")) {
-    const double res = y.required_number("resolution_deg");
-    if (res != 0.25 && res != 0.5)
-      y.fail("resolution_deg", "the LMS111 scans at 0.25 or 0.5 deg, got " + std::to_string(res));
-  }
   l.resolution_rad = y.degrees("resolution_deg", l.resolution_rad);
   l.fov_rad = y.degrees("fov_deg", l.fov_rad);
-  const double rate = y.number("rate_hz", l.rate_hz);
-  if (rate != 25.0 && rate != 50.0) y.fail("rate_hz", "the LMS111 scans at 25 or 50 Hz, got " + std::to_string(rate));
-  l.rate_hz = rate;
+  l.rate_hz = y.number("rate_hz", l.rate_hz);
   l.range_min_m = y.number("range_min_m", l.range_min_m);
   l.range_max_m = y.number("range_max_m", l.range_max_m);
   if (l.range_min_m >= l.range_max_m) y.fail("range_min_m", "must be below range_max_m");
@@ -157,8 +150,7 @@ Scenario load_scenario(const std::string& path) { return scenario_from_yaml(conf
 
 // The start and the waypoints must lie in the world (its geometry's bounding box), and the start
 // must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
-// out on the first step, and a waypoint at 1e300 makes a run that drives off for ever (issue 12,
-// item 7).
+// out on the first step, and a waypoint at 1e300 makes a run that drives off for ever.
 static void check_route_in_world(YamlMap& y, const Scenario& sc) {
   const WorldExtent extent(sc.world);
   check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent);
@@ -169,7 +161,7 @@ static void check_route_in_world(YamlMap& y, const Scenario& sc) {
 
 // The localizer's map of the world (rasterized at map_resolution_m, with rasterize's 1 m margin)
 // must stay within kMaxMapCells: a wall from (-10000, -10000) to (10000, 10000) at 0.05 m would
-// ask for 160 GB (issue 12, item 3). A map_server world keeps its own grid when the resolutions
+// ask for 160 GB. A map_server world keeps its own grid when the resolutions
 // agree, and its image was bounded when it was read.
 constexpr double kMaxMapCells = 1e8;
 
