@@ -5,9 +5,10 @@ add_library(hallway_test_main STATIC test_main.cpp)
 target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 
 # One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
-# (ctest -L unit: every Catch test but whole drives, the fuzz regressions, the docs, the tools'
-# scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's bounds),
-# `replay` (the real logs). SLOW: the executable has [slow] tests.
+# (ctest -L unit: every Catch test but whole drives and real logs, the fuzz regressions, the docs,
+# the tools' scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's
+# bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds). SLOW: the
+# executable has [slow] tests.
 # Each Catch test case is a CTest test that runs it by name; --warn NoTests makes a name that
 # matches no case fail instead of passing with nothing run (catch_discover_tests splits a name at
 # ';', so a case named "a; b" would otherwise be two tests that run nothing).
@@ -22,11 +23,11 @@ function(hallway_test name)
     HALLWAY_DATASETS_DIR="${HALLWAY_DATASETS_DIR}"
     HALLWAY_BINARY="$<TARGET_FILE:hallway>")
   hallway_warnings(${name})
+  set(where WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_SPEC "~[slow]~[real]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS unit)
+  catch_discover_tests(${name} TEST_SPEC "[real]~[slow]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS replay)
   if(T_SLOW)
-    catch_discover_tests(${name} TEST_SPEC "~[slow]" EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS scenario)
-  else()
-    catch_discover_tests(${name} EXTRA_ARGS ${no_match_fails} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS scenario)
   endif()
 endfunction()
 
@@ -53,10 +54,10 @@ add_dependencies(test_harness external_csm)
 
 hallway_test(test_localizer SLOW
   SOURCES test_localizer.cpp test_pose2.cpp
-  LIBS hallway::localizer hallway::sim hallway::harness)
+  LIBS hallway::localizer)
 
 hallway_test(test_fusion SLOW
-  SOURCES test_localizer_fusion.cpp test_simulated_scenes.cpp
+  SOURCES test_localizer_fusion.cpp test_simulated_scenes.cpp test_localizer_sim.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_outputs

@@ -1,22 +1,21 @@
-// The map, the likelihood field and correlative scan matching (Algorithm 1).
+// The map, the likelihood field and correlative scan matching (Algorithm 1), on the localizer alone:
+// the worlds, maps and LMS111 scans are tests/localizer/scan_builder.h's, drawn in code with no
+// simulator. Map making and map files (the mapping and sim libraries) are tested in
+// test_localizer_sim.cpp, and the builder against the simulator there.
 #include <Eigen/Eigenvalues>
-#include <array>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <random>
+#include <string>
 
-#include "harness/simulate/scenario.h"
+#include "localizer/branch_and_bound.h"
 #include "localizer/correlative_scan_matcher.h"
+#include "localizer/geometry.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
-#include "mapping/log_odds_map.h"
-#include "mapping/rasterize.h"
-#include "sim/lidar.h"
-#include "sim/map_server.h"
-#include "sim/simulation.h"
-#include "sim/world_loader.h"
 #include "test_support.h"
-#include "test_world.h"
+#include "tests/localizer/scan_builder.h"
 
 using namespace hallway;
 using localizer::deg_to_rad;
@@ -24,7 +23,7 @@ using localizer::Pose2;
 
 namespace {
 
-using test::Bench;
+using test::scans::Bench;
 
 // Free poses along the corridor centre lines of each world.
 Pose2 random_pose(const std::string& world, std::mt19937_64& rng) {
@@ -44,9 +43,12 @@ Pose2 random_pose(const std::string& world, std::mt19937_64& rng) {
 }  // namespace
 
 TEST_CASE("the multi-resolution search returns the oracle's pose and score (100+ random cases)", "[localizer][csm]") {
-  int cases = 0;
   for (const std::string name : {"corridor70", "corridor70_bare", "office_loop"}) {
-    Bench b("worlds/" + name + ".yaml");
+    Bench b(name);
+    // Predictions off the truth and answers at it. The bare corridor's axis is unobservable (the
+    // covariance test), so there only the cross-axis error counts.
+    int off_truth = 0, recovered = 0;
+    const double along = name == "corridor70_bare" ? 0.0 : 1.0;
     localizer::CsmConfig config;
     config.linear_window_m = 0.25;
     config.angular_window_rad = deg_to_rad(5.0);
@@ -66,15 +68,26 @@ TEST_CASE("the multi-resolution search returns the oracle's pose and score (100+
       CHECK(fast.pose.theta == oracle.pose.theta);
       CHECK(fast.score == oracle.score);
       CHECK(fast.candidates < oracle.candidates);
-      ++cases;
+      // The equality is worth something where the window holds a peak that the scan puts at the
+      // truth (the scan and the map agree) away from the prediction, so that the search must find it.
+      auto at_truth = [&](const Pose2& p) {
+        return std::hypot(along * (p.x - truth.x), p.y - truth.y) <= 0.05 &&
+               std::abs(localizer::wrap_angle(p.theta - truth.theta)) <= deg_to_rad(0.5);
+      };
+      if (!at_truth(predicted)) {
+        ++off_truth;
+        recovered += at_truth(oracle.pose);
+      }
     }
+    INFO(name << ": " << recovered << " of the " << off_truth << " predictions off the truth were brought to it");
+    CHECK(off_truth >= 30);  // the perturbations mostly exceed the tolerance
+    CHECK(recovered >= 0.9 * off_truth);
   }
-  CHECK(cases >= 100);
 }
 
 TEST_CASE("csm recovers the true pose from perturbed starts in office_loop, in both directions of each offset",
           "[localizer][csm]") {
-  Bench b("worlds/office_loop.yaml");
+  Bench b("office_loop");
   localizer::CsmConfig config;
   config.linear_window_m = 0.35;
   config.angular_window_rad = deg_to_rad(10.0);
@@ -99,7 +112,7 @@ TEST_CASE("csm covariance: long along a bare corridor, round in a corner", "[loc
   localizer::CsmConfig config;
   config.linear_window_m = 0.3;
   SECTION("corridor70_bare, mid-corridor: along-axis variance >= 10x the cross-axis one") {
-    Bench b("worlds/corridor70_bare.yaml");
+    Bench b("corridor70_bare");
     const localizer::CorrelativeScanMatcher matcher(b.field, config);
     const Pose2 truth{35.0, 0.1, deg_to_rad(2.0)};
     const auto r = matcher.match(b.scan(truth), {35.05, 0.12, deg_to_rad(2.5)});
@@ -109,7 +122,7 @@ TEST_CASE("csm covariance: long along a bare corridor, round in a corner", "[loc
   SECTION("office_loop corner: ratio of the principal variances below 3") {
     // At the south-east corner, looking diagonally across the junction into both corridor arms:
     // the west arm's walls fix y, the north arm's walls fix x.
-    Bench b("worlds/office_loop.yaml");
+    Bench b("office_loop");
     const localizer::CorrelativeScanMatcher matcher(b.field, config);
     const Pose2 truth{38.0, 2.0, deg_to_rad(135.0)};
     const auto r = matcher.match(b.scan(truth), {38.03, 1.98, deg_to_rad(135.3)});
@@ -133,33 +146,10 @@ TEST_CASE("the coarse tables bound the fine one and the pooled hierarchy equals 
   }
 }
 
-TEST_CASE("rasterization puts a known wall into exactly the cells it covers", "[localizer][map]") {
-  localizer::Geometry g;
-  // A wall from x = 1.0 to 3.0 between y = 0.5 and 0.7. Cell centres lie on multiples of 0.05, so
-  // the faces run through the centres of the outermost cells: 41 x 5 cells overlap the wall.
-  g.polygons.push_back(localizer::make_box({2.0, 0.6}, {2.0, 0.2}, 0.0));
-  const auto grid = mapping::rasterize(g, 0.05, 0.5);
-  int occupied = 0, wrong = 0;
-  for (int iy = 0; iy < grid.height; ++iy) {
-    for (int ix = 0; ix < grid.width; ++ix) {
-      const Eigen::Vector2d c = grid.center_of(ix, iy);
-      const bool overlaps = std::abs(c.x() - 2.0) < 1.0 + 0.025 && std::abs(c.y() - 0.6) < 0.1 + 0.025;
-      const bool occ = grid.at(ix, iy) == localizer::kOccupied;
-      occupied += occ;
-      wrong += occ != overlaps;
-    }
-  }
-  CHECK(occupied == 41 * 5);
-  CHECK(wrong == 0);
-  const Eigen::Vector2i corner = grid.cell_of({1.0, 0.5});
-  CHECK(grid.center_of(corner.x(), corner.y()).x() == Approx(1.0));
-  CHECK(grid.center_of(corner.x(), corner.y()).y() == Approx(0.5));
-}
-
 TEST_CASE("the likelihood peaks on wall faces, not inside thick walls", "[localizer][field]") {
   localizer::Geometry g;
   g.polygons.push_back(localizer::make_box({0.0, 0.5}, {4.0, 1.0}, 0.0));  // face at y = 0, 1 m thick
-  const auto grid = mapping::rasterize(g, 0.05, 0.5);
+  const auto grid = test::scans::rasterize(g, 0.05, 0.5);
   const auto field = localizer::make_likelihood_field(grid, {0.1});
   auto at = [&](double y) {
     const auto c = grid.cell_of({0.0, y});
@@ -169,56 +159,6 @@ TEST_CASE("the likelihood peaks on wall faces, not inside thick walls", "[locali
   CHECK(at(0.1) < 0.7);   // two cells behind the face
   CHECK(at(-0.1) < 0.7);  // two cells in front of it
   CHECK(at(0.1) == Approx(at(-0.1)));
-}
-
-TEST_CASE("the map_server loader honours origin, resolution and negate", "[localizer][map]") {
-  test::TempDir dir("mapserver");
-  // 4 x 3 image, row 0 at the top: one black (occupied) pixel at column 1, row 0 (the top row).
-  std::string pgm = "P5\n4 3\n255\n";
-  const unsigned char px[12] = {254, 0, 254, 254, 254, 254, 205, 254, 254, 254, 254, 254};
-  pgm.append(reinterpret_cast<const char*>(px), 12);
-  test::write_file(dir.file("m.pgm"), pgm);
-  test::write_file(dir.file("m.yaml"),
-                   "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
-                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-  const auto grid = sim::load_ros_map(dir.file("m.yaml"));
-  REQUIRE(grid.width == 4);
-  REQUIRE(grid.height == 3);
-  CHECK(grid.resolution_m == 0.5);
-  CHECK(grid.origin_m.x() == -1.0);
-  CHECK(grid.origin_m.y() == 2.0);
-  CHECK(grid.at(1, 2) == localizer::kOccupied);  // the top row of the image is the highest y
-  CHECK(grid.at(2, 1) == localizer::kUnknown);   // 205 is between the thresholds
-  CHECK(grid.at(0, 0) == localizer::kFree);
-  const Eigen::Vector2d c = grid.center_of(1, 2);
-  CHECK(c.x() == Approx(-0.25));
-  CHECK(c.y() == Approx(3.25));
-  test::write_file(dir.file("n.yaml"), "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 1\n");
-  const auto negated = sim::load_ros_map(dir.file("n.yaml"));
-  CHECK(negated.at(1, 2) == localizer::kFree);
-  CHECK(negated.at(0, 0) == localizer::kOccupied);
-}
-
-TEST_CASE("a map written in map_server format reads back as the same grid, and scale or raw mode is refused",
-          "[localizer][map]") {
-  test::TempDir dir("mapserver_roundtrip");
-  localizer::OccupancyGrid grid = localizer::make_grid({-1.3, 0.4}, {0.9, 1.6}, 0.05, 0.0);
-  std::mt19937 rng(7);
-  for (auto& c : grid.cells) c = std::array{localizer::kFree, localizer::kOccupied, localizer::kUnknown}[rng() % 3];
-  test::write_file(dir.file("map.pgm"), sim::map_server_pgm(grid));
-  test::write_file(dir.file("map.yaml"), sim::map_server_yaml(grid, "map.pgm"));
-  const auto back = sim::load_ros_map(dir.file("map.yaml"));
-  CHECK(back.width == grid.width);
-  CHECK(back.height == grid.height);
-  CHECK(back.resolution_m == Approx(grid.resolution_m).margin(1e-6));
-  CHECK(back.origin_m.x() == Approx(grid.origin_m.x()).margin(1e-6));
-  CHECK(back.origin_m.y() == Approx(grid.origin_m.y()).margin(1e-6));
-  CHECK(back.cells == grid.cells);
-  for (const char* mode : {"scale", "raw"}) {
-    test::write_file(dir.file("mode.yaml"), sim::map_server_yaml(grid, "map.pgm") + "mode: " + mode + "\n");
-    CHECK_THROWS_WITH(sim::load_ros_map(dir.file("mode.yaml")),
-                      Catch::Contains("mode") && Catch::Contains("trinary") && Catch::Contains(mode));
-  }
 }
 
 TEST_CASE("the likelihood field is the Gaussian smear of the distance to the nearest occupied cell",
@@ -231,28 +171,9 @@ TEST_CASE("the likelihood field is the Gaussian smear of the distance to the nea
   CHECK(field.likelihood_at(13, 14) == Approx(std::exp(-0.25 * 0.25 / (2 * 0.01))).margin(1e-4));
 }
 
-TEST_CASE("log-odds mapping from scans at known poses puts the walls of a box room in the right cells",
-          "[localizer][map]") {
-  Bench b("worlds/corridor70_bare.yaml");
-  std::vector<localizer::LaserScan> scans;
-  std::vector<mapping::ScanAtPose> at;
-  for (double x = 20.0; x <= 30.0; x += 1.0) scans.push_back(b.scan({x, 0.0, 0.0}));
-  for (std::size_t k = 0; k < scans.size(); ++k) at.push_back({&scans[k], {20.0 + double(k), 0.0, 0.0}});
-  const auto grid = mapping::build_from_scans(at, 0.05);
-  // The wall faces are y = ±1: the cells just outside are occupied, the corridor centre free.
-  auto value = [&](double x, double y) {
-    const auto c = grid.cell_of({x, y});
-    return grid.at(c.x(), c.y());
-  };
-  CHECK(value(25.0, 1.02) == localizer::kOccupied);
-  CHECK(value(25.0, -1.02) == localizer::kOccupied);
-  CHECK(value(25.0, 0.0) == localizer::kFree);
-  CHECK(value(25.0, 0.9) == localizer::kFree);
-}
-
 TEST_CASE("the search equals the oracle for every rotation group and block size, at the coarse heading step",
           "[localizer][csm][slow]") {
-  Bench b("worlds/corridor70.yaml");
+  Bench b("corridor70");
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> dxy(-0.3, 0.3), dth(-0.2, 0.2);
   for (const int group : {1, 3, 16, 64}) {
@@ -282,7 +203,7 @@ TEST_CASE("the search equals the oracle for every rotation group and block size,
 }
 
 TEST_CASE("a profiled match gives the same answer, and its phases add up to at most its time", "[localizer][csm]") {
-  Bench b("worlds/office_loop.yaml");
+  Bench b("office_loop");
   const localizer::CorrelativeScanMatcher matcher(b.field, localizer::CsmConfig{});
   const Pose2 truth{10.0, 2.1, 0.3};
   const auto scan = b.scan(truth);

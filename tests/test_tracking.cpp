@@ -1,5 +1,5 @@
 // Eq 2's motion prior in the correlative search, sub-cell refinement, the gate and lost/found
-// (localizer/tracking.h, localizer/pose_refinement.h; issue 9 items 1-4).
+// (localizer/tracking.h, localizer/pose_refinement.h).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -63,6 +63,7 @@ void check_same(const localizer::CsmResult& fast, const localizer::CsmResult& or
   CHECK(fast.objective == oracle.objective);
   CHECK(fast.score == oracle.score);
   CHECK(fast.pose.x == oracle.pose.x);
+  CHECK(fast.pose.y == oracle.pose.y);
   CHECK(fast.pose.theta == oracle.pose.theta);
 }
 
@@ -70,7 +71,7 @@ void check_same(const localizer::CsmResult& fast, const localizer::CsmResult& or
 
 TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (3 worlds, random priors)",
           "[tracking][prior]") {
-  int cases = 0, moved_by_prior = 0, moved_by_cap = 0;
+  int moved_by_prior = 0, moved_by_cap = 0;
   // The robust prior's cap (CsmConfig::prior_cap_sigma) at 0 (the Gaussian), 1 (binding often)
   // and the default: the bound must stay an upper bound of each objective.
   for (const double cap : {0.0, 1.0, localizer::CsmConfig{}.prior_cap_sigma})
@@ -106,16 +107,15 @@ TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (
           moved_by_cap +=
               uncapped.lattice_pose.x != fast.lattice_pose.x || uncapped.lattice_pose.y != fast.lattice_pose.y;
         }
-        ++cases;
       }
     }
-  CHECK(cases == 270);
   // The prior, and its cap, must change some answers, or the test would not exercise them.
   CHECK(moved_by_prior >= 30);
   CHECK(moved_by_cap >= 3);
 }
 
-TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyframe queries", "[tracking][prior]") {
+TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyframe queries",
+          "[tracking][prior][real]") {
   const harness::Dataset d = harness::load_dataset(test::dataset_path("aces"), {});
   const harness::KeyframeSplit split = harness::split_keyframes(d.keyframes);
   const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
@@ -188,8 +188,8 @@ TEST_CASE("refinement puts 95 % of sub-cell truths near corners within 1 cm and 
     const localizer::CorrelativeScanMatcher matcher(w.field, config);
     std::mt19937_64 rng(21);
     std::uniform_real_distribution<double> sub(-0.5, 0.5);
-    int cases = 0, lattice_off = 0, within = 0;
-    std::uniform_real_distribution<double> along(0.0, 3.0), across(-0.4, 0.4), heading(-3.14159, 3.14159);
+    int lattice_off = 0, within = 0;
+    std::uniform_real_distribution<double> along(0.0, 3.0), across(-0.4, 0.4), heading(-localizer::kPi, localizer::kPi);
     const Pose2 corners[] = {{2.0, 2.0, 0.0}, {38.0, 2.0, 0.0}, {38.0, 28.0, 0.0}, {2.0, 28.0, 0.0}};
     for (int k = 0; k < 40; ++k) {
       const Pose2& c = corners[k % 4];
@@ -208,9 +208,7 @@ TEST_CASE("refinement puts 95 % of sub-cell truths near corners within 1 cm and 
       lattice_off += !test::pose_near(truth, 0.01, deg_to_rad(0.1)).match(r.lattice_pose);
       within += test::pose_near(truth, 0.01, deg_to_rad(0.1)).match(r.pose);
       CHECK_THAT(r.pose, test::pose_near(truth, 0.02, deg_to_rad(0.2)));
-      ++cases;
     }
-    CHECK(cases == 40);
     // Measured 38 of 40 within 1 cm / 0.1 deg (the other two 1.1 and 1.5 cm, along a corridor
     // axis): the bilinear field's own bias near the cell scale.
     CHECK(within >= 38);
