@@ -146,6 +146,10 @@ add_test(NAME junit_xml
                  ${HALLWAY_DATASETS_DIR})
 set_tests_properties(junit_xml PROPERTIES TIMEOUT 600 COST 20 LABELS scenario)
 
+# The commit-message rule of tools/check_commits.py (tools/lint.sh REV_RANGE) on a scratch repository.
+add_test(NAME commit_messages COMMAND bash ${PROJECT_SOURCE_DIR}/tests/commit_messages.sh)
+set_tests_properties(commit_messages PROPERTIES LABELS unit)
+
 # `cmake --install`, then another project's find_package(hallway) and hallway::localizer.
 add_test(NAME install_find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,7 @@
 # allowed), the layout's one-way dependencies and the 400-line file limit (tools/check_layout.py),
 # then the clang-tidy checks of .clang-tidy (a declaration and its definition name their parameters
 # alike; no function over 60 lines) over every source of the project, any finding an error.
-#   tools/lint.sh
+#   tools/lint.sh [REV_RANGE]   with a range (e.g. origin/main..HEAD), also its commit messages
 # clang-tidy reads the compile commands of a unity build (8 files per translation unit, configured
 # here in $HALLWAY_TIDY_DIR, default build-tidy, never built): each unit parses Eigen, Catch2,
 # yaml-cpp and nlohmann-json once for its 8 files, which took 2.0 CPU-minutes where one file per
@@ -19,6 +19,11 @@ git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run -Werror
 
 echo "lint: layout (dependencies point one way, no file over 400 lines)"
 python3 tools/check_layout.py
+
+if [ $# -gt 0 ]; then
+  echo "lint: commit messages of $1 (subject at most 72 characters, a body)"
+  python3 tools/check_commits.py "$1"
+fi
 
 echo "lint: clang-tidy (compile commands in $tidy_dir)"
 mkdir -p "$tidy_dir"
