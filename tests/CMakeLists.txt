@@ -104,6 +104,12 @@ function(hallway_replay_test name dataset expect)
 endfunction()
 hallway_replay_test(replay_aces aces replay_aces.yaml)
 hallway_replay_test(replay_intel intel replay_intel.yaml)
+# README's results table is printed from these two replays' metrics.json, so it cannot go stale.
+set_tests_properties(replay_aces replay_intel PROPERTIES FIXTURES_SETUP replay_figures)
+add_test(NAME readme_results_up_to_date
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/results_table.py ${CMAKE_BINARY_DIR}/replay_results
+                 --check ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme_results_up_to_date PROPERTIES FIXTURES_REQUIRED replay_figures LABELS replay)
 hallway_replay_test(replay_aces_dropout aces replay_aces_dropout.yaml
                     --variants csm_linefit,csm_info --beam-dropout 0.5)
 hallway_replay_test(replay_intel_every4 intel replay_intel_every4.yaml

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A 4-shard sweep under GNU parallel on this machine, merged, against the same sweep unsharded:
-# the JSON, the table and the figure must be byte-identical (README, "Sweeps on many machines").
+# the JSON, the table and the figure must be byte-identical (docs/scenarios.md, "Sweeps on many machines").
 #   tests/sweep_shards.sh path/to/hallway
 set -euo pipefail
 hallway=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")

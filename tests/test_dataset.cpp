@@ -1,6 +1,6 @@
 // A real-log dataset folder (harness/formats/dataset.h): the loader matches relation and keyframe
 // stamps to scans within half a unit of their last written digit, reads ACES and Intel with the
-// README's counts, and refuses what is wrong (nan poses, keyframes out of order, a keyframe beyond
+// the counts of docs/replay.md, and refuses what is wrong (nan poses, keyframes out of order, a keyframe beyond
 // ±10000 m, a log without a return) naming file, line and field.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -116,7 +116,7 @@ TEST_CASE("dataset loader matches stamps and reports what is wrong", "[dataset]"
                     Catch::Contains("nope: no such dataset folder"));
 }
 
-TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
+TEST_CASE("the ACES dataset loads with the counts of docs/replay.md", "[dataset][real]") {
   const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("aces"));
   CHECK(d.name == "aces");
   CHECK(d.log.scans.size() == 7374);
@@ -136,11 +136,11 @@ TEST_CASE("the ACES dataset loads with README's counts", "[dataset][real]") {
   CHECK(first.scan.ranges_m[0] == Approx(46.56).margin(1e-5));
   CHECK_THAT(first.odom, pose_near(Pose2{-0.000602, 0.012727, -1.570796}, 1e-9, 1e-9));
   CHECK(std::abs(d.log.scans.back().ipc_stamp_s - 1435.809999) < 1e-6);
-  // The first keyframe's raw odometry (README: about (-0.14, -0.90, -2.05)).
+  // The first keyframe's raw odometry (docs/replay.md: about (-0.14, -0.90, -2.05)).
   CHECK_THAT(d.log.scans[136].odom, pose_near(Pose2{-0.14, -0.90, -2.05}, 0.01, 0.01));
 }
 
-TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
+TEST_CASE("the Intel dataset loads with the counts of docs/replay.md", "[dataset][real]") {
   const auto d = hallway::harness::load_dataset(hallway::test::dataset_path("intel"));
   CHECK(d.name == "intel");
   CHECK(d.log.scans.size() == 13631);
@@ -149,11 +149,11 @@ TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
   CHECK(d.log.no_return_readings == 68313);
   CHECK(d.relations.size() == 2984);
   REQUIRE(d.keyframes.size() == 910);
-  // README's prose says scans 168 to 13581; the file's scan_index column (checked against the
-  // stamps by the loader) says 169 to 13583.
+  // docs/replay.md: keyframes at scans 169 to 13583, by the file's scan_index column (checked
+  // against the stamps by the loader).
   CHECK(d.keyframes.front().scan_index == 169);
   CHECK(d.keyframes.back().scan_index == 13583);
-  // README's stamp span is the smallest to the largest stamp; the last line is not the latest.
+  // docs/replay.md's stamp span is the smallest to the largest stamp; the last line is not the latest.
   double min_stamp = d.log.scans.front().ipc_stamp_s, max_stamp = min_stamp;
   for (const auto& s : d.log.scans) {
     min_stamp = std::min(min_stamp, s.ipc_stamp_s);
@@ -163,7 +163,7 @@ TEST_CASE("the Intel dataset loads with README's counts", "[dataset][real]") {
   CHECK(min_stamp == d.log.scans.front().ipc_stamp_s);
   CHECK(std::abs(max_stamp - 976055548.633890) < 1e-6);
   CHECK(std::abs(d.log.scans.back().ipc_stamp_s - 976055548.624744) < 1e-6);
-  // README: 631 scans carry a stamp earlier than the scan before them (file order is kept).
+  // docs/replay.md: 631 scans carry a stamp earlier than the scan before them (file order is kept).
   int inversions = 0;
   for (std::size_t i = 1; i < d.log.scans.size(); ++i) {
     inversions += d.log.scans[i].ipc_stamp_s < d.log.scans[i - 1].ipc_stamp_s;

@@ -1,4 +1,4 @@
-// --external NAME=COMMAND (README, "External localizers"): the example client tracks as well as the
+// --external NAME=COMMAND (docs/external-protocol.md): the example client tracks as well as the
 // variant it wraps, and a child that crashes, hangs, answers garbage or does not exist fails its
 // own variant only, with a message naming it, exit 1; bad --external options are exit 2.
 #include <signal.h>

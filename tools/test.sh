@@ -22,7 +22,7 @@ release() {
 
 # HALLWAY_BUILD_RENDER=OFF (no OSMesa): the configure step without render/ and the one source that
 # build has and the others do not (harness/figures/figures_off.cpp), in seconds; a whole build
-# without figures is what README's "Building" gives.
+# without figures is what docs/CONTRIBUTING.md's "Building" gives.
 render_off() {
   bash tools/setup.sh
   local dir=build-norender
@@ -71,7 +71,7 @@ case "${1:-}" in
     release
     phase sanitize
     sanitize
-    # 10 s per target keeps the whole of CI within its 21-minute limit on 2 cores; a longer
+    # 10 s per target keeps the whole of CI near 28 minutes on 2 cores; a longer
     # campaign is `tools/fuzz.sh all 600`.
     phase fuzz
     HALLWAY_FUZZ_NO_BUILD=1 bash tools/fuzz.sh all 10

@@ -48,11 +48,11 @@ void add_sets(CLI::App* app, CommandTexts& t, const std::string& help) {
   app->add_option("--set", t.sets, help)->group("Localizer")->type_name("KEY=VALUE")->allow_extra_args(false);
 }
 
-// --external, --external-timeout-s and --junit: a localizer project's CI (README, "External localizers").
+// --external, --external-timeout-s and --junit: a localizer project's CI (docs/external-protocol.md).
 void add_externals(CLI::App* app, CommandTexts& t) {
   app->add_option("--external", t.externals,
                   "NAME=COMMAND one more variant: COMMAND (run by /bin/sh -c, once per run) speaks the line "
-                  "protocol of README on its stdin/stdout; repeatable")
+                  "protocol of docs/external-protocol.md on its stdin/stdout; repeatable")
       ->group("External localizers")
       ->type_name("NAME=COMMAND")
       ->allow_extra_args(false);

@@ -1,4 +1,4 @@
-// Scoring of a log replay (README "Protocol for real logs"): eqs 11-12 at the held-out keyframes
+// Scoring of a log replay (docs/replay.md "Protocol for real logs"): eqs 11-12 at the held-out keyframes
 // (APE against their corrected poses, in the keyframes' map frame, no alignment: the replay starts
 // at the first keyframe's corrected pose), eq 13 against `csm` on the same keyframes, the relation
 // metric of Kümmerle et al. 2009 over the benchmark relations, time per pose and matching rate
@@ -51,7 +51,7 @@ std::vector<Relation> scored_relations(const RunRecord& run, const std::vector<R
 ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held_out,
                          const std::vector<Relation>& relations, const std::string& baseline = "csm");
 
-// The figures a `--expect` bound can name (README): ape_rmse_translation_m, ape_rmse_rotation_deg,
+// The figures a `--expect` bound can name (docs/replay.md): ape_rmse_translation_m, ape_rmse_rotation_deg,
 // relations_count, relations_translation_mean_m, relations_translation_std_m,
 // relations_rotation_mean_deg, relations_rotation_std_deg, matching_rate,
 // eq13_translation_percent, eq13_rotation_percent. Absent (nullopt) for an unknown name or an

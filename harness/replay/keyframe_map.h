@@ -1,4 +1,4 @@
-// The real-log protocol's use of the corrected keyframes (README "Protocol for real logs" and
+// The real-log protocol's use of the corrected keyframes (docs/replay.md "Protocol for real logs" and
 // ../shared/docs/keyframe-protocol.md): the even-numbered keyframes (the 0th, 2nd, 4th ... line of
 // the keyframes file) build the map, log-odds occupancy from their scans at their corrected poses
 // (in keyframe order, with the surface-keeping insertion of mapping::LogOddsConfig); the

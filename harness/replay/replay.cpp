@@ -119,7 +119,7 @@ void write_tracks(const fs::path& dir, const Dataset& d, const FaultedLog& repla
 
 // relations_scored.relations: the relations the replay scored, in the input's format, each stamp
 // the one its scan has in the log and in <variant>.clf, so that the benchmark's metricEvaluator
-// scores the same relations (README).
+// scores the same relations (docs/replay.md).
 void write_scored_relations(const fs::path& dir, const CarmenLog& replayed, const std::vector<Relation>& scored) {
   std::vector<Relation> out = scored;
   for (Relation& r : out) {

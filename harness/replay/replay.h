@@ -1,5 +1,5 @@
 // `hallway replay DATASET_DIR`: a recorded CARMEN log as the source of the design's loop, scored on
-// the corrected keyframes and the benchmark relations (README "Protocol for real logs").
+// the corrected keyframes and the benchmark relations (docs/replay.md "Protocol for real logs").
 //
 // 1. Map: log-odds occupancy from the scans of the even-numbered keyframes at their corrected
 //    poses (keyframe_map.h), the likelihood field of the localizer config on it.

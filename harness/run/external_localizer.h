@@ -1,5 +1,5 @@
 // Any localizer as the unit under test (`--external NAME=COMMAND`): COMMAND runs as a child process
-// per run (`/bin/sh -c COMMAND`) and speaks a line protocol over its stdin and stdout (README,
+// per run (`/bin/sh -c COMMAND`) and speaks a line protocol over its stdin and stdout (docs/external-protocol.md,
 // "External localizers"):
 //
 //   hallway -> child                                  child -> hallway

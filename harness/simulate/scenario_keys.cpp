@@ -262,7 +262,7 @@ const KeyBlock& variant_bound_keys() {
 const KeyBlock& external_bound_keys() {
   static const KeyBlock b = [] {
     KeyBlock e{"expect.externals",
-               "Bounds on an --external NAME=COMMAND localizer (README, External localizers); skipped (JUnit: "
+               "Bounds on an --external NAME=COMMAND localizer (docs/external-protocol.md); skipped (JUnit: "
                "skipped) in a run without that NAME",
                {K::text("variant", "")
                     .must()

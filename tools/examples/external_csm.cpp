@@ -1,5 +1,5 @@
 // An external localizer for `hallway run|replay --external NAME=COMMAND`: one of hallway's own
-// variants (csm by default) behind the line protocol of README ("External localizers"), as a
+// variants (csm by default) behind the line protocol of docs/external-protocol.md, as a
 // starting point for wrapping your own. It reads the map once, the start pose, then per scan an
 // ODOM and a ROBOTLASER1 line, and answers each scan with "x y theta" (T_map_base).
 //   external_csm [VARIANT]      VARIANT: one of hallway's variants, e.g. csm, csm_linefit
