@@ -5,7 +5,7 @@
 //    its row, and a loader that asks for a key without a row is a programming error (logic_error),
 //    so a loader cannot accept a key the table does not know;
 //  - docs/yaml-reference.md and the JSON Schemas, printed from the table by tools/gen_docs.cpp;
-//  - tests/test_yaml_keys.cpp, which loads every row at its default and its range edges, just
+//  - tests/config/test_yaml_keys.cpp, which loads every row at its default and its range edges, just
 //    outside them, and compares each block's "allowed here:" list with the block's rows.
 // Values are in the units of the YAML (degrees for *_deg keys); defaults are read from the C++
 // structs' own default members (rad_to_deg of a radian field), never retyped, and the loaders fall

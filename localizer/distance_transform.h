@@ -7,7 +7,7 @@
 // algorithm of Meijster, Roerdink and Hesselink (2002): column distances, then along each row the
 // lower envelope of parabolas sampled at whole cells, all in 64-bit integers (squared distances,
 // separators by floor division), so it is exact on any grid that fits in memory and linear in its
-// cells. Where OpenCV's is exact the two give the same floats (tests/test_scaling.cpp).
+// cells. Where OpenCV's is exact the two give the same floats (tests/harness/test_scaling.cpp).
 #pragma once
 
 #include <cstdint>

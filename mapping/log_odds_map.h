@@ -20,7 +20,7 @@ namespace hallway::mapping {
 //   the row of the wall's cells for its last 0.025 u m (half a 0.05 m cell at slope 1/u), and the
 //   ends of 0.5 deg beams lie 0.0087 u^2 m apart there, so one scan crosses about 2.9/u of the row.
 //   Scans every 0.25 m from 5 to 20 m ahead of a cell that was last hit (at the clamp, 5) give it
-//   about 4 * 2.9 * ln 4 = 16 misses (counted in tests/test_mapping.cpp's drive, for cells 5 to
+//   about 4 * 2.9 * ln 4 = 16 misses (counted in tests/mapping/test_mapping.cpp's drive, for cells 5 to
 //   10 m ahead of its last pose: 12 to 25 misses, 1 to 4 hits): at -0.2 a cell keeps about 2 of
 //   its 5, at -0.4 it is cleared.
 // - One update per cell per scan (Cartographer's update markers): the scan's hit cells are found

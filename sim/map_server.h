@@ -1,7 +1,7 @@
 // The ROS map_server format, both ways: the YAML + PGM pair hallway writes (the localizer's map in
 // every results folder) and the reader of map worlds (sim/world_loader.cpp), a map alone and the
 // results folders' map.yaml, one pixel rule for both, so a map written and read back is the same
-// grid (tests/test_localizer.cpp). Only map_server's `trinary`
+// grid (tests/localizer/test_localizer.cpp). Only map_server's `trinary`
 // mode exists here: occupancy p = (255 − v) / 255 (v / 255 when negate), occupied above
 // occupied_thresh, free below free_thresh, unknown between; `scale` and `raw` are refused by the
 // key table (sim/world_keys.cpp).

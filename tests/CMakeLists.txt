@@ -4,7 +4,8 @@ include(Catch)
 add_library(hallway_test_main STATIC test_main.cpp)
 target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 
-# One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
+# The tests mirror the source folders (tests/localizer/ tests the localizer, ...); the helpers they
+# share sit here. One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
 # (ctest -L unit: every Catch test but whole drives and real logs, the fuzz regressions, the docs,
 # the tools' scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's
 # bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds). SLOW: the
@@ -33,52 +34,53 @@ endfunction()
 
 if(HALLWAY_BUILD_RENDER)
   hallway_test(test_render
-    SOURCES test_render.cpp test_render_trajectory.cpp
+    SOURCES render/test_render.cpp render/test_render_trajectory.cpp
     LIBS hallway::render opencv_core opencv_imgcodecs)
 endif()
 
 hallway_test(test_logs
-  SOURCES test_logs.cpp test_dataset.cpp test_log_faults.cpp test_odometry_consistency.cpp
+  SOURCES harness/test_logs.cpp harness/test_dataset.cpp harness/test_log_faults.cpp
+          harness/test_odometry_consistency.cpp
   LIBS hallway::harness)
 
 hallway_test(test_sim SLOW
-  SOURCES test_sim.cpp test_sim_input.cpp test_sim_faults.cpp
+  SOURCES sim/test_sim.cpp sim/test_sim_input.cpp sim/test_sim_faults.cpp
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness SLOW
-  SOURCES test_harness.cpp test_scenario_input.cpp test_external.cpp test_eval.cpp
+  SOURCES harness/test_harness.cpp harness/test_scenario_input.cpp harness/test_external.cpp harness/test_eval.cpp
   LIBS hallway::harness)
 # The example external localizer that test_external.cpp runs end to end.
 target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")
 add_dependencies(test_harness external_csm)
 
 hallway_test(test_localizer SLOW
-  SOURCES test_localizer.cpp test_pose2.cpp
+  SOURCES localizer/test_localizer.cpp localizer/test_pose2.cpp
   LIBS hallway::localizer)
 
 hallway_test(test_fusion SLOW
-  SOURCES test_localizer_fusion.cpp test_simulated_scenes.cpp test_localizer_sim.cpp
+  SOURCES localizer/test_localizer_fusion.cpp localizer/test_simulated_scenes.cpp sim/test_localizer_sim.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_outputs
-  SOURCES test_outputs.cpp
+  SOURCES harness/test_outputs.cpp
   LIBS hallway::harness)
 
 hallway_test(test_tracking
-  SOURCES test_tracking.cpp test_odometry_check.cpp
+  SOURCES localizer/test_tracking.cpp localizer/test_odometry_check.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_global SLOW
-  SOURCES test_global.cpp
+  SOURCES localizer/test_global.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_replay
-  SOURCES test_replay.cpp test_replay_options.cpp
+  SOURCES harness/test_replay.cpp harness/test_replay_options.cpp
   LIBS hallway::harness)
 
 # The key table against the loaders, the committed reference and schemas, and the example files.
 hallway_test(test_yaml_keys
-  SOURCES test_yaml_keys.cpp test_yaml_defaults.cpp test_yaml_docs.cpp
+  SOURCES config/test_yaml_keys.cpp config/test_yaml_defaults.cpp config/test_yaml_docs.cpp
   LIBS hallway::harness)
 
 # docs/yaml-reference.md and docs/*.schema.json are what hallway_docs prints from the key table.
@@ -86,7 +88,7 @@ add_test(NAME docs_up_to_date COMMAND hallway_docs --check ${PROJECT_SOURCE_DIR}
 set_tests_properties(docs_up_to_date PROPERTIES LABELS unit)
 
 hallway_test(test_mapping SLOW
-  SOURCES test_mapping.cpp
+  SOURCES mapping/test_mapping.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 # Real-log replays: all of ACES and Intel, every variant, and one faulted replay of each (the two
@@ -135,11 +137,11 @@ foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop offic
 endforeach()
 
 hallway_test(test_disturbances
-  SOURCES test_disturbances.cpp
+  SOURCES sim/test_disturbances.cpp
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_scaling SLOW
-  SOURCES test_scaling.cpp
+  SOURCES harness/test_scaling.cpp
   LIBS hallway::localizer hallway::sim hallway::harness opencv_core opencv_imgproc)
 
 # A sweep in 4 shards under GNU parallel, merged, equals the unsharded sweep byte for byte.

@@ -1,6 +1,6 @@
 // A YAML document as JSON, the way YAML's core schema types a plain scalar: true/false as
 // booleans, numbers as numbers (whole ones as integers), anything else as text. Shared by
-// hallway_docs (examples and defaults in the schemas) and the schema test (tests/test_yaml_keys.cpp).
+// hallway_docs (examples and defaults in the schemas) and the schema test (tests/config/test_yaml_keys.cpp).
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -9,7 +9,7 @@
 // - A beam is an exact intersection of the ray with the shapes' edges (entered from outside, as
 //   Box2D counts a polygon) and circles; the beam layout, range limits, noise and the order of the
 //   noise draws are sim::LidarDef's defaults and sim::Lidar::scan's, so a Bench's scans are the
-//   simulator's to float precision (tests/test_localizer_sim.cpp checks both against the simulator).
+//   simulator's to float precision (tests/sim/test_localizer_sim.cpp checks both against the simulator).
 #pragma once
 
 #include <algorithm>
