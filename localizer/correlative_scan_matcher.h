@@ -27,18 +27,15 @@
 namespace hallway::localizer {
 
 struct CsmConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.10472 for 6 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(6.0) would change
-  // the outputs. New angles are written deg_to_rad(...).
-  double linear_window_m = 0.30;        // ± in x and in y around the prediction
-  double angular_window_rad = 0.10472;  // ± around the predicted heading (6 deg)
+  double linear_window_m = 0.30;                // ± in x and in y around the prediction
+  double angular_window_rad = deg_to_rad(6.0);  // ± around the predicted heading
   // The heading lattice. Automatic: one cell at the farthest endpoint, but no finer than
   // min_angular_step_rad: the headings between lattice steps are the continuous refinement's
   // (pose_refinement.h, within ± half a step), so the discrete search does not grow with the
   // longest reading (docs/measured-notes.md has the figures behind 0.15 deg).
-  double angular_step_rad = 0.0;                // 0: resolution / farthest endpoint range, clamped
-  double min_angular_step_rad = 0.00261799388;  // clamp of the automatic step (0.15 deg)
-  double max_angular_step_rad = 0.01745;        // (1 deg)
+  double angular_step_rad = 0.0;                   // 0: resolution / farthest endpoint range, clamped
+  double min_angular_step_rad = deg_to_rad(0.15);  // clamp of the automatic step
+  double max_angular_step_rad = deg_to_rad(1.0);
   int coarse_cells = 8;  // block edge of the lowest-resolution table, in cells (rounded up to 2^n)
   // Rotations sharing one lowest-resolution bound (1: none). Exactness does not depend on it, only
   // speed (docs/measured-notes.md).

@@ -31,29 +31,26 @@
 namespace hallway::localizer {
 
 struct GlobalSearchConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.261799388 for 15 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(15.0) would change
-  // the outputs. New angles are written deg_to_rad(...).
-  double resolution_m = 0.15;               // search lattice (the map is max-pooled to a multiple of its cell)
-  double sigma_m = 0.15;                    // smear of the search's likelihood field
-  double step_range_m = 8.0;                // heading step = resolution / this, rounded to divide 2π
-  double max_range_m = 30.0;                // endpoints farther from the query's origin are left out
-  double voxel_m = 0.20;                    // the query cloud keeps one point per voxel ...
-  int max_points = 120;                     // ... and at most this many (evenly spaced)
-  int rotation_group = 8;                   // headings sharing one top-level bound
-  int top_level = 6;                        // top blocks of 2^top_level search cells
-  double candidate_margin = 0.05;           // search-score margin within which places become hypotheses
-  double found_margin = 0.015;              // (refined) score margin of the best over every distinct rival
-  double found_misfit_ratio = 3.0;          // ... or: the rival's misfit (1 − score) this many times the best's
-  double found_misfit_beams = 3.0;          // ... and the gap worth this many endpoints
-  double min_score = 0.35;                  // a best below this is no fix at all
-  double distinct_m = 1.0;                  // hypotheses farther apart than this ...
-  double distinct_rad = 0.261799388;        // ... or than this (15 deg) are distinct
-  int max_hypotheses = 5;                   // hypotheses returned at most (the best included)
-  bool free_space_only = true;              // positions on free cells of the map only
-  double refine_window_m = 0.30;            // refinement window around the lattice winner, ± in x and y
-  double refine_window_rad = 0.174533;      // ± 10 deg; 0: two heading steps of the search
-  double refine_min_step_rad = 0.00349066;  // the refinement's heading step is at least this (0.2 deg)
+  double resolution_m = 0.15;                    // search lattice (the map is max-pooled to a multiple of its cell)
+  double sigma_m = 0.15;                         // smear of the search's likelihood field
+  double step_range_m = 8.0;                     // heading step = resolution / this, rounded to divide 2π
+  double max_range_m = 30.0;                     // endpoints farther from the query's origin are left out
+  double voxel_m = 0.20;                         // the query cloud keeps one point per voxel ...
+  int max_points = 120;                          // ... and at most this many (evenly spaced)
+  int rotation_group = 8;                        // headings sharing one top-level bound
+  int top_level = 6;                             // top blocks of 2^top_level search cells
+  double candidate_margin = 0.05;                // search-score margin within which places become hypotheses
+  double found_margin = 0.015;                   // (refined) score margin of the best over every distinct rival
+  double found_misfit_ratio = 3.0;               // ... or: the rival's misfit (1 − score) this many times the best's
+  double found_misfit_beams = 3.0;               // ... and the gap worth this many endpoints
+  double min_score = 0.35;                       // a best below this is no fix at all
+  double distinct_m = 1.0;                       // hypotheses farther apart than this ...
+  double distinct_rad = deg_to_rad(15.0);        // ... or than this are distinct
+  int max_hypotheses = 5;                        // hypotheses returned at most (the best included)
+  bool free_space_only = true;                   // positions on free cells of the map only
+  double refine_window_m = 0.30;                 // refinement window around the lattice winner, ± in x and y
+  double refine_window_rad = deg_to_rad(10.0);   // ±; 0: two heading steps of the search
+  double refine_min_step_rad = deg_to_rad(0.2);  // the refinement's heading step is at least this
   std::int64_t max_table_bytes = std::int64_t(1) << 30;  // precomputed tables larger than this are refused
 };
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "localizer/laser_scan.h"
+#include "localizer/pose2.h"
 
 namespace hallway::localizer {
 
@@ -37,15 +38,12 @@ std::vector<ScanPoint> scan_points_in_laser(const LaserScan& scan,
                                             double max_range_m = std::numeric_limits<double>::infinity());
 
 struct SegmentationConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.0872665 for 5 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(5.0) would change
-  // the outputs. New angles are written deg_to_rad(...).
-  int max_missing_beams = 0;                 // more missing beams in a row break a cluster
-  double breakpoint_lambda_rad = 0.0872665;  // λ of the adaptive breakpoint, 5 deg
-  double breakpoint_sigma_m = 0.012;         // σ_ρ of the adaptive breakpoint (LMS111), m
-  double split_distance_m = 0.04;            // split/merge tolerance of a point from the line, m
-  int min_points = 5;                        // shorter runs are dropped
-  double min_length_m = 0.10;                // distance between a run's end points, m
+  int max_missing_beams = 0;                       // more missing beams in a row break a cluster
+  double breakpoint_lambda_rad = deg_to_rad(5.0);  // λ of the adaptive breakpoint
+  double breakpoint_sigma_m = 0.012;               // σ_ρ of the adaptive breakpoint (LMS111), m
+  double split_distance_m = 0.04;                  // split/merge tolerance of a point from the line, m
+  int min_points = 5;                              // shorter runs are dropped
+  double min_length_m = 0.10;                      // distance between a run's end points, m
 };
 
 // A run of points [first, last] (inclusive indices into the ScanPoint vector).

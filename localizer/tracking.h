@@ -144,21 +144,18 @@ class ReachCheck {
 // One good-looking match in a building of repeated corridors is no proof: several that move as
 // the wheels say are much harder to fake. While lost the output is the prediction.
 struct GateConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.785398 for 45 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(45.0) would change
-  // the outputs. New angles are written deg_to_rad(...).
-  double min_score = 0.25;                    // mean likelihood of the endpoints at the match, [0, 1]
-  double min_matching_rate = 0.30;            // endpoints within one cell of an occupied cell, [0, 1]
-  double max_translation_sigma_m = 0.5;       // largest σ of the match's translation covariance
-  double max_mahalanobis = 5.0;               // jump against P⁻ + R (√ of χ², 3 dof: 5 ≈ p 1e-5)
-  int lost_after_rejections = 10;             // consecutive rejected scans
-  double lost_translation_sigma_m = 0.5;      // predicted σ (largest, translation) beyond which it is lost
-  double lost_linear_window_m = 2.0;          // ± search window while lost
-  double lost_angular_window_rad = 0.785398;  // ± 45 deg
-  double found_margin = 0.10;                 // found: score and matching rate this much above the minimums
-  int found_after_scans = 3;                  // consecutive candidates that agree through the odometry
-  double found_agreement_m = 0.10;            // ... within this translation
-  double found_agreement_rad = 0.0349066;     // ... and this rotation (2 deg)
+  double min_score = 0.25;                            // mean likelihood of the endpoints at the match, [0, 1]
+  double min_matching_rate = 0.30;                    // endpoints within one cell of an occupied cell, [0, 1]
+  double max_translation_sigma_m = 0.5;               // largest σ of the match's translation covariance
+  double max_mahalanobis = 5.0;                       // jump against P⁻ + R (√ of χ², 3 dof: 5 ≈ p 1e-5)
+  int lost_after_rejections = 10;                     // consecutive rejected scans
+  double lost_translation_sigma_m = 0.5;              // predicted σ (largest, translation) beyond which it is lost
+  double lost_linear_window_m = 2.0;                  // ± search window while lost
+  double lost_angular_window_rad = deg_to_rad(45.0);  // ±
+  double found_margin = 0.10;                         // found: score and matching rate this much above the minimums
+  int found_after_scans = 3;                          // consecutive candidates that agree through the odometry
+  double found_agreement_m = 0.10;                    // ... within this translation
+  double found_agreement_rad = deg_to_rad(2.0);       // ... and this rotation
 };
 
 // Recovery (Recovery below). A lost variant with a whole-map search (global_localization.h) also
@@ -174,9 +171,6 @@ struct GateConfig {
 // (two agreeing found fixes: one wrong verdict, which the search gives now and then, does not move
 // a variant that tracks correctly).
 struct RecoveryConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.0872665 for 5 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(5.0) would change
-  // the outputs. New angles are written deg_to_rad(...).
   bool enabled = true;     // a lost variant asks the whole-map search (when it has one)
   int history_scans = 10;  // scans before the current one joined into the query
   int every_scans = 5;     // while lost, one search every this many scans
@@ -186,13 +180,13 @@ struct RecoveryConfig {
   // within confirm_m / confirm_rad through the odometry, re-initialises the variant there.
   int check_every_scans = 0;
   double confirm_m = 0.3;
-  double confirm_rad = 0.0872665;  // 5 deg
+  double confirm_rad = deg_to_rad(5.0);
   // While lost (after tracking), a found fix counts only when the next search confirms it within
   // confirm_m / confirm_rad through the odometry. Off by default: chosen on ACES, where it made the
   // APE under a frozen odometry worse, though on Intel it helps.
   bool confirm_lost_fixes = false;
-  double fix_translation_sigma_m = 0.10;      // belief σ after a fix
-  double fix_rotation_sigma_rad = 0.0349066;  // (2 deg)
+  double fix_translation_sigma_m = 0.10;  // belief σ after a fix
+  double fix_rotation_sigma_rad = deg_to_rad(2.0);
 };
 
 struct MatchEvidence {

@@ -23,18 +23,16 @@
 #include <cmath>
 #include <vector>
 
+#include "localizer/pose2.h"
 #include "localizer/scan_segmentation.h"
 
 namespace hallway::localizer {
 
 struct LineFitConfig {
-  // Angles in radians here are degrees rounded to a few digits (0.000174533 for 0.01 deg); every run so far has used
-  // exactly these values (metrics.json records them), so they stay: deg_to_rad(0.01) would change
-  // the outputs. New angles are written deg_to_rad(...).
-  double range_sigma_m = 0.012;            // σ of ε_ρ (eq 6); LMS111 statistical error, m
-  double bearing_sigma_rad = 0.000174533;  // σ of ε_β (eq 6); 0.01 deg
-  int max_iterations = 10;                 // re-weighting rounds
-  double tolerance_rad = 1e-7;             // stop when α changes less
+  double range_sigma_m = 0.012;                 // σ of ε_ρ (eq 6); LMS111 statistical error, m
+  double bearing_sigma_rad = deg_to_rad(0.01);  // σ of ε_β (eq 6)
+  int max_iterations = 10;                      // re-weighting rounds
+  double tolerance_rad = 1e-7;                  // stop when α changes less
 };
 
 // A fitted line segment, in the frame of its points.

@@ -19,7 +19,7 @@ struct KobukiDef {
   double max_speed_mps = 0.7;  // per wheel and for the body
   // 180 deg/s rounded to 15 digits (7 ulps below kPi): every scenario without a `robot:` block has
   // driven with this value, so it stays.
-  double max_turn_rate_rad_s = 3.14159265358979;
+  double max_turn_rate_rad_s = localizer::kPi;
   double max_accel_mps2 = 1.0;         // body acceleration limit
   double max_turn_accel_rad_s2 = 6.0;  // angular acceleration limit
 };

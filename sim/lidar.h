@@ -26,13 +26,13 @@ struct LidarDef {
   // 0.5 deg (541 beams; or 0.25 deg, 1081) rounded to 14 digits, 950 ulps off deg_to_rad(0.5): every
   // scenario without a `lidar:` block has scanned with this value, so it stays (the exact value
   // changes the localizers' bearings in the last digits, and so every run's poses).
-  double resolution_rad = 0.00872664625997;
+  double resolution_rad = localizer::deg_to_rad(0.5);
   double rate_hz = 25.0;  // 25 or 50
   double range_min_m = 0.5;
   double range_max_m = 20.0;
   double range_sigma_m = 0.012;  // ε_ρ
   // ε_β, 0.01 deg rounded to 6 digits: the exact deg_to_rad(0.01) would change every run's noise.
-  double bearing_sigma_rad = 0.000174533;
+  double bearing_sigma_rad = localizer::deg_to_rad(0.01);
   double systematic_m = 0.0;  // per-beam fixed bias bound
   localizer::Pose2 T_base_laser{0.10, 0.0, 0.0};
 

@@ -28,12 +28,10 @@ struct MappingDrive {
   localizer::Pose2 start;                  // T_world_base at the drive's start
   std::vector<Eigen::Vector2d> waypoints;  // the drive's route
   double speed_mps = 0.5;
-  std::uint64_t seed = 1000;          // the drive's own seed, apart from the run's seeds
-  double scan_spacing_m = 0.2;        // a scan is inserted every this far travelled
-  double translation_sigma_m = 0.03;  // σ of the x and y error
-  // σ of the heading error, 0.3 deg: 0.00524 rad as a `map:` block has always read it back from
-  // its degrees (1 ulp below 0.00524; deg_to_rad(0.3) would change the map of every mapping drive).
-  double rotation_sigma_rad = 0.005239999999999999;
+  std::uint64_t seed = 1000;                               // the drive's own seed, apart from the run's seeds
+  double scan_spacing_m = 0.2;                             // a scan is inserted every this far travelled
+  double translation_sigma_m = 0.03;                       // σ of the x and y error
+  double rotation_sigma_rad = localizer::deg_to_rad(0.3);  // σ of the heading error
   double correlation_m = 10.0;
 };
 

@@ -51,8 +51,8 @@ struct KeyframeBenchConfig {
   double success_translation_m = 0.10;  // success: error below this ...
   // 1 deg rounded to 9 digits, kept as every bench so far has counted with it (deg_to_rad(1.0) is
   // 5e-10 rad smaller).
-  double success_rotation_rad = 0.017453293;  // ... and below 1 deg
-  int repeat = 3;                             // timed loops
+  double success_rotation_rad = localizer::deg_to_rad(1.0);  // ... and below this
+  int repeat = 3;                                            // timed loops
   std::vector<std::string> matchers = {"csm", "icp"};
   int oracle_queries = 20;  // csm: queries (evenly spaced) also matched by the exhaustive oracle; 0: none
 };

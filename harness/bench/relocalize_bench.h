@@ -19,6 +19,7 @@
 #include "harness/formats/json.h"
 #include "harness/run/localizer_settings.h"
 #include "localizer/global_localization.h"
+#include "localizer/pose2.h"
 
 namespace hallway::harness {
 
@@ -28,9 +29,9 @@ struct RelocalizeBenchConfig {
   std::vector<int> histories = {0, 10};
   double success_translation_m = 0.10;
   // 1 and 5 deg rounded to 9 digits, kept as every bench so far has counted with them.
-  double success_rotation_rad = 0.017453293;  // 1 deg
+  double success_rotation_rad = localizer::deg_to_rad(1.0);
   double wrong_translation_m = 0.5;
-  double wrong_rotation_rad = 0.087266463;  // 5 deg
+  double wrong_rotation_rad = localizer::deg_to_rad(5.0);
 };
 
 struct RelocalizeRun {

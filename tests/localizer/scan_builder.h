@@ -226,11 +226,11 @@ inline double cast_ray(const Geometry& g, const Vec2& p, double angle_rad, doubl
 struct Lms111 {
   int beams = 541;                                                   // 270 deg in 0.5 deg steps
   double angle_min_rad = -0.5 * localizer::deg_to_rad(270.0);        // -fov / 2
-  double angle_increment_rad = 0.00872664625997;                     // LidarDef::resolution_rad
+  double angle_increment_rad = localizer::deg_to_rad(0.5);           // LidarDef::resolution_rad
   double range_min_m = 0.5;                                          // readings below are no-returns too
   double range_max_m = 20.0;                                         // no-returns read this
   double range_sigma_m = 0.012;                                      // ε_ρ (eq 6); 0: exact ranges
-  double bearing_sigma_rad = 0.000174533;                            // ε_β (eq 6); 0: exact bearings
+  double bearing_sigma_rad = localizer::deg_to_rad(0.01);            // ε_β (eq 6); 0: exact bearings
   localizer::Pose2 T_base_laser = localizer::Pose2{0.10, 0.0, 0.0};  // 10 cm ahead of the base
 };
 

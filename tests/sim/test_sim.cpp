@@ -307,7 +307,7 @@ TEST_CASE("the flagship's first 1000 lidar readings hash to the committed golden
     std::uint64_t hash;
   };
   std::vector<std::uint64_t> hashes;
-  for (const Golden& g : {Golden{1, 0x0627a030647597b0ull}, Golden{2, 0x5250a4e7e58edbedull}}) {
+  for (const Golden& g : {Golden{1, 0xd18b81b7217e1b36ull}, Golden{2, 0x10a9f2973b96cf5dull}}) {
     const std::uint64_t hash = flagship_readings_hash(g.seed, kScans);
     hashes.push_back(hash);
     char hex[32];
