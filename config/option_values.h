@@ -5,16 +5,12 @@
 // readers that know hallway's variants and cores).
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace hallway::config {
+#include "config/config_error.h"
 
-// A bad command line: one message, exit status 2 (a bad file is a ConfigError, config_error.h).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace hallway::config {
 
 // A whole number in [lo, hi] ("option --every: expected a whole number in [1, 1000], got '0'").
 long long parse_whole_number(const std::string& option, const std::string& text, long long lo, long long hi);

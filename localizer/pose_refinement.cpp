@@ -36,6 +36,40 @@ double objective(const LikelihoodField& field, const std::vector<Eigen::Vector2d
   return sum / double(points.size()) - 0.5 * std::min(d.dot(p.prior_information * d), p.prior_cap);
 }
 
+// One Gauss-Newton step of the residuals 1 − f at x (and the prior's, inside the cap).
+Eigen::Vector3d gauss_newton_step(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
+                                  const Pose2& x, const Eigen::Matrix3d& prior_gn, const RefinementProblem& problem) {
+  const double inv_n = 1.0 / double(points_base.size());
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  const double c = std::cos(x.theta), s = std::sin(x.theta);
+  for (const auto& q : points_base) {
+    Eigen::Vector2d grad;
+    const double f = interpolated_likelihood(field, x.transform(q), &grad);
+    // r = 1 − f; ∂r/∂(x, y, θ) = −∇f · ∂q/∂(x, y, θ).
+    const Eigen::Vector3d J(-grad.x(), -grad.y(),
+                            -(grad.x() * (-s * q.x() - c * q.y()) + grad.y() * (c * q.x() - s * q.y())));
+    H += inv_n * J * J.transpose();
+    g += inv_n * J * (1.0 - f);
+  }
+  const Eigen::Vector3d d = delta(x, problem.predicted);
+  if (d.dot(problem.prior_information * d) < problem.prior_cap) {  // beyond the cap the prior is flat
+    H += prior_gn;
+    g += prior_gn * d;
+  }
+  H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
+  return -H.ldlt().solve(g);
+}
+
+// x moved by step, held within the lattice pose's cell and heading step.
+Pose2 within_cell(const Pose2& x, const Eigen::Vector3d& step, const RefinementProblem& p) {
+  const Pose2& l = p.lattice_pose;
+  return {
+      std::clamp(x.x + step.x(), l.x - p.half_cell_m, l.x + p.half_cell_m),
+      std::clamp(x.y + step.y(), l.y - p.half_cell_m, l.y + p.half_cell_m),
+      wrap_angle(l.theta + std::clamp(wrap_angle(x.theta + step.z() - l.theta), -p.half_step_rad, p.half_step_rad))};
+}
+
 }  // namespace
 
 RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,
@@ -54,33 +88,9 @@ RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eig
   const Eigen::Matrix3d prior_gn = (miss * inv_n) * problem.prior_information;
   Pose2 x = problem.lattice_pose;
   for (int it = 0; it < problem.max_iterations; ++it) {
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    const double c = std::cos(x.theta), s = std::sin(x.theta);
-    for (const auto& q : points_base) {
-      Eigen::Vector2d grad;
-      const double f = interpolated_likelihood(field, x.transform(q), &grad);
-      // r = 1 − f; ∂r/∂(x, y, θ) = −∇f · ∂q/∂(x, y, θ).
-      const Eigen::Vector3d J(-grad.x(), -grad.y(),
-                              -(grad.x() * (-s * q.x() - c * q.y()) + grad.y() * (c * q.x() - s * q.y())));
-      H += inv_n * J * J.transpose();
-      g += inv_n * J * (1.0 - f);
-    }
-    const Eigen::Vector3d d = delta(x, problem.predicted);
-    if (d.dot(problem.prior_information * d) < problem.prior_cap) {  // beyond the cap the prior is flat
-      H += prior_gn;
-      g += prior_gn * d;
-    }
-    H.diagonal() += Eigen::Vector3d::Constant(1e-9);  // a flat field leaves H singular
-    const Eigen::Vector3d step = -H.ldlt().solve(g);
+    const Eigen::Vector3d step = gauss_newton_step(field, points_base, x, prior_gn, problem);
     if (!step.allFinite()) break;
-    const Pose2 next{
-        std::clamp(x.x + step.x(), problem.lattice_pose.x - problem.half_cell_m,
-                   problem.lattice_pose.x + problem.half_cell_m),
-        std::clamp(x.y + step.y(), problem.lattice_pose.y - problem.half_cell_m,
-                   problem.lattice_pose.y + problem.half_cell_m),
-        wrap_angle(problem.lattice_pose.theta + std::clamp(wrap_angle(x.theta + step.z() - problem.lattice_pose.theta),
-                                                           -problem.half_step_rad, problem.half_step_rad))};
+    const Pose2 next = within_cell(x, step, problem);
     const bool small = std::abs(next.x - x.x) < 1e-5 && std::abs(next.y - x.y) < 1e-5 &&
                        std::abs(wrap_angle(next.theta - x.theta)) < 1e-6;
     x = next;

@@ -65,51 +65,49 @@ bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, do
   return localizer::within(a, b, m, localizer::deg_to_rad(deg));
 }
 
-}  // namespace
+constexpr double kHoldS = 2.0;  // a recovery holds the pose this long
 
-KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
-  KidnapMetrics k;
-  const std::size_t n = track.scans.size();
-  if (run.truth.size() != n || run.stamps_s.size() != n)
-    throw std::invalid_argument("kidnap_metrics: " + track.name + " has " + std::to_string(n) + " scans, the run " +
-                                std::to_string(run.truth.size()) + " true poses and " +
-                                std::to_string(run.stamps_s.size()) + " stamps");
-  constexpr double kHold_s = 2.0;
-  for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) {
-    const double t0 = run.kidnap_times_s[e];
-    const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
-    k.events += 1.0;
-    k.event_detected_at_s.push_back(NAN);
-    k.event_recovered_at_s.push_back(NAN);
-    bool detected = false;
-    double close_since = -1.0;  // start of the current close stretch; < 0: none
-    for (std::size_t i = 0; i < n; ++i) {
-      const double t = run.stamps_s[i];
-      if (t < t0 || t >= t1) continue;
-      const localizer::Estimate& est = track.scans[i].estimate;
-      if (!detected && (est.state == localizer::TrackState::kLost || est.relocalized)) {
-        detected = true;
-        k.detected += 1.0;
-        k.detection_s.push_back(t - t0);
-        k.event_detected_at_s.back() = t;
-      }
-      if (!close_to(est.pose, run.truth[i], 0.10, 1.0)) {
-        close_since = -1.0;
-        continue;
-      }
-      if (close_since < 0.0) close_since = t;
-      if (t - close_since >= kHold_s) {
-        k.recovered += 1.0;
-        k.recovery_s.push_back(close_since - t0);
-        k.recovered_in_2s += close_since - t0 <= kHold_s ? 1.0 : 0.0;
-        k.event_recovered_at_s.back() = close_since;
-        break;
-      }
+// Kidnap e (from its time to the next's): when the variant noticed (lost, or relocalized) and when
+// it was back within 0.1 m and 1 deg for kHoldS.
+void score_kidnap(const RunRecord& run, const VariantTrack& track, std::size_t e, KidnapMetrics& k) {
+  const double t0 = run.kidnap_times_s[e];
+  const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+  k.events += 1.0;
+  k.event_detected_at_s.push_back(NAN);
+  k.event_recovered_at_s.push_back(NAN);
+  bool detected = false;
+  double close_since = -1.0;  // start of the current close stretch; < 0: none
+  for (std::size_t i = 0; i < track.scans.size(); ++i) {
+    const double t = run.stamps_s[i];
+    if (t < t0 || t >= t1) continue;
+    const localizer::Estimate& est = track.scans[i].estimate;
+    if (!detected && (est.state == localizer::TrackState::kLost || est.relocalized)) {
+      detected = true;
+      k.detected += 1.0;
+      k.detection_s.push_back(t - t0);
+      k.event_detected_at_s.back() = t;
+    }
+    if (!close_to(est.pose, run.truth[i], 0.10, 1.0)) {
+      close_since = -1.0;
+      continue;
+    }
+    if (close_since < 0.0) close_since = t;
+    if (t - close_since >= kHoldS) {
+      k.recovered += 1.0;
+      k.recovery_s.push_back(close_since - t0);
+      k.recovered_in_2s += close_since - t0 <= kHoldS ? 1.0 : 0.0;
+      k.event_recovered_at_s.back() = close_since;
+      return;
     }
   }
+}
+
+// The longest stretches of a confident wrong pose (tracking, but 0.5 m or 5 deg off), over the run
+// and among those a relocalization began.
+void score_confident_wrong(const RunRecord& run, const VariantTrack& track, KidnapMetrics& k) {
   double wrong_since = -1.0;
   bool from_fix = false;  // the current wrong stretch began with a relocalization
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < track.scans.size(); ++i) {
     const localizer::Estimate& est = track.scans[i].estimate;
     const bool wrong = localizer::is_tracking(est.state) && !close_to(est.pose, run.truth[i], 0.5, 5.0);
     if (!wrong) {
@@ -123,6 +121,19 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
     k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, run.stamps_s[i] - wrong_since);
     if (from_fix) k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, run.stamps_s[i] - wrong_since);
   }
+}
+
+}  // namespace
+
+KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
+  KidnapMetrics k;
+  const std::size_t n = track.scans.size();
+  if (run.truth.size() != n || run.stamps_s.size() != n)
+    throw std::invalid_argument("kidnap_metrics: " + track.name + " has " + std::to_string(n) + " scans, the run " +
+                                std::to_string(run.truth.size()) + " true poses and " +
+                                std::to_string(run.stamps_s.size()) + " stamps");
+  for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) score_kidnap(run, track, e, k);
+  score_confident_wrong(run, track, k);
   return k;
 }
 

@@ -26,18 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "harness/formats/errors.h"
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
 
-// Any problem with an input file: unreadable, or a malformed line. The message names the file
-// path and, for a line, its 1-based number: "aces.clf:17: FLASER expects 191 tokens for 180
-// beams, got 190".
-class LogError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Any problem with an input file, unreadable or a malformed line, is a LogError (errors.h).
 
 struct CarmenReaderConfig {
   // Readings at or above this value are no-returns (it becomes LaserScan::range_max_m). If set, it

@@ -16,15 +16,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace hallway::harness {
+#include "harness/formats/errors.h"
 
-// An I/O or environment failure: a file or folder that cannot be written (disk full, a path
-// through a file, no permission), or no GL for the figures. `hallway` exits 3 on it, keeping 2 for
-// bad input.
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace hallway::harness {
 
 inline constexpr const char* kResultsMarker = ".hallway-results";
 
