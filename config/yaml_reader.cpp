@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "localizer/pose2.h"
 
@@ -27,11 +29,32 @@ std::string show(const YAML::Node& n) {
   return "nothing";
 }
 
+// A key given twice in one map: yaml-cpp keeps both and a lookup finds the first, so the second
+// would be dropped without a word.
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& path) {
+  if (n.IsSequence())
+    for (const YAML::Node& item : n) refuse_duplicate_keys(item, path);
+  if (!n.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (it->first.IsScalar()) {
+      const int line = it->first.Mark().line + 1;
+      const auto [at, fresh] = first_line.emplace(it->first.Scalar(), line);
+      if (!fresh)
+        throw ConfigError(path + ":" + std::to_string(line) + ": key '" + it->first.Scalar() +
+                          "' is given twice in this map (first at line " + std::to_string(at->second) + ")");
+    }
+    refuse_duplicate_keys(it->second, path);
+  }
+}
+
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder; expected a YAML file");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw ConfigError(path + ": is not a regular file (a pipe or a device); expected a YAML file");
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxYamlFileBytes)
     throw ConfigError(path + ": " + std::to_string(size) + " bytes; a world or scenario file may have at most " +
@@ -39,8 +62,13 @@ YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open file");
   try {
-    YAML::Node root = YAML::Load(in);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(in);
+    if (documents.size() > 1)
+      throw ConfigError(path + ":" + std::to_string(std::max(documents[1].Mark().line + 1, 1)) +
+                        ": a second YAML document ('---'); a world or scenario file holds one");
+    const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
     if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
+    refuse_duplicate_keys(root, path);
     return root;
   } catch (const YAML::DeepRecursion& e) {  // its own message is yaml-cpp's "bad file"
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
@@ -274,6 +302,17 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) 
   const YAML::Node n = node(key);
   if (!n) fail(key, "missing; expected a list of " + std::to_string(count) + " numbers");
   return read_numbers(*this, n, key, count);
+}
+
+localizer::Pose2 YamlMap::pose(const std::string& key, double max_abs_m) {
+  const auto v = numbers(key, 3);
+  if (!(std::abs(v[0]) <= max_abs_m && std::abs(v[1]) <= max_abs_m && std::abs(v[2]) <= 360.0)) {
+    std::ostringstream s;
+    s << "expected [x, y, yaw_deg] with |x|, |y| <= " << max_abs_m << " m and |yaw_deg| <= 360, got [" << v[0] << ", "
+      << v[1] << ", " << v[2] << "]";
+    fail_at(node(key), key, s.str());
+  }
+  return {v[0], v[1], localizer::deg_to_rad(v[2])};
 }
 
 Eigen::Vector2d YamlMap::vec2(const std::string& key) {

@@ -16,6 +16,7 @@
 
 #include "config/config_error.h"
 #include "config/yaml_keys.h"
+#include "localizer/pose2.h"
 
 namespace hallway::config {
 
@@ -60,7 +61,10 @@ class YamlMap {
   std::string string(const std::string& key, const std::string& fallback);
   std::string required_string(const std::string& key);
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
-  Eigen::Vector2d vec2(const std::string& key);                            // required [x, y]
+  Eigen::Vector2d vec2(const std::string& key);  // required [x, y]
+  // A required [x, y, yaw_deg], yaw returned in radians: every pose has a range, |x|, |y| <=
+  // max_abs_m and |yaw| <= 360 deg, before anything (Box2D, a cell index) sees it.
+  localizer::Pose2 pose(const std::string& key, double max_abs_m);
   std::vector<double> numbers(const std::string& key, std::size_t count);  // required list
   YamlMap map(const std::string& key);                                     // required sub-map
   std::optional<YamlMap> optional_map(const std::string& key);             // sub-map when present

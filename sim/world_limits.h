@@ -10,7 +10,8 @@
 
 namespace hallway::sim {
 
-inline constexpr double kMaxExtent = 10000.0;  // metres; keeps a typo from allocating a huge map
+inline constexpr double kMaxExtent = 10000.0;   // metres; keeps a typo from allocating a huge map
+inline constexpr double kMaxMountOffset = 2.0;  // metres: a lidar mounted on the robot, not beside it
 // The smallest edge Box2D keeps: polygon vertices closer than about 2 · b2_linearSlop (5 mm) are
 // welded, and a polygon left with fewer than three vertices fails Box2D's assertions. Every wall,
 // box, polygon edge and map cell is checked against this before it reaches Box2D.

@@ -9,11 +9,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "config/config_error.h"
 #include "harness/app/cli_commands.h"
 #include "harness/app/option_values.h"
-#include "harness/formats/carmen_log.h"
-#include "harness/formats/staged_dir.h"
+#include "harness/formats/errors.h"
 #include "localizer/variants.h"
 
 #ifndef HALLWAY_VERSION
@@ -30,11 +28,18 @@ const char* kFooter =
 // ---- The parser: every subcommand, its options in groups, and its help text. ----
 
 // An option whose value is kept as text; help starts with the value's name ("N threads ..."),
-// which becomes the option's metavariable in --help.
+// which becomes the option's metavariable in --help. An empty value (`--expect "$UNSET"`) is bad
+// input, not "not given": a CI gate must not pass because a variable was unset.
 CLI::Option* text(CLI::App* app, const std::string& name, std::string& into, const std::string& help,
                   const std::string& group) {
   const std::size_t space = help.find(' ');
-  return app->add_option(name, into, help.substr(space + 1))->group(group)->type_name(help.substr(0, space));
+  const CLI::Validator not_empty(
+      [](const std::string& v) { return v.empty() ? std::string("an empty value; give one or leave it out") : ""; },
+      "");
+  return app->add_option(name, into, help.substr(space + 1))
+      ->group(group)
+      ->type_name(help.substr(0, space))
+      ->check(not_empty);
 }
 
 void add_jobs(CLI::App* app, CommandTexts& t) {

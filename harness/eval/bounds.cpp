@@ -15,6 +15,14 @@ Check check_bound(std::string what, std::optional<double> value, double bound, b
   return c;
 }
 
+void fail_unmeasured(std::vector<Check>& checks) {
+  for (Check& c : checks)
+    if (c.ran) {
+      c.measured = false;
+      c.passed = false;
+    }
+}
+
 bool outcome_passed(const std::vector<Check>& checks, const std::map<std::string, std::string>& external_failures) {
   for (const Check& c : checks)
     if (!c.passed) return false;
@@ -92,7 +100,12 @@ std::vector<Check> check_replay(const ReplayExpectations& expect,
   for (const ReplayBound& b : expect.bounds) {
     const auto it = metrics.find(b.variant);
     const std::optional<double> value = it == metrics.end() ? std::nullopt : replay_metric(it->second, b.metric);
-    checks.push_back(check_bound(b.variant + " " + b.metric + (b.at_most ? " <=" : " >="), value, b.bound, b.at_most));
+    Check c = check_bound(b.variant + " " + b.metric + (b.at_most ? " <=" : " >="), value, b.bound, b.at_most);
+    if (c.ran && it->second.keyframes_scored == 0) {  // no held-out keyframe scored: nothing measured
+      c.measured = false;
+      c.passed = false;
+    }
+    checks.push_back(c);
   }
   return checks;
 }

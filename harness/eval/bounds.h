@@ -22,7 +22,13 @@ struct Check {
   double bound = 0.0;
   bool passed = false;
   bool ran = true;  // false when the variant was not run (then the check is skipped)
+  // false when the variant ran but its figures cover no sample (no scan scored, no held-out
+  // keyframe): the check fails as "not measured", since a bound must not hold on nothing.
+  bool measured = true;
 };
+
+// Marks every check that ran as not measured, and so failed.
+void fail_unmeasured(std::vector<Check>& checks);
 
 // The one comparison: value at most (or at least) bound. No value (the variant did not run, or
 // the figure does not exist for it): skipped, ran = false, value 0, passed.

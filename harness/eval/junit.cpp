@@ -47,7 +47,8 @@ std::string case_name(const Check& c) {
 
 std::string test_case(const std::string& suite, const Check& c) {
   std::string out = "    <testcase classname=\"" + escaped(suite) + "\" name=\"" + escaped(case_name(c)) + "\">";
-  const std::string measured = "measured " + number(c.value) + ", limit " + number(c.bound);
+  const std::string measured = c.measured ? "measured " + number(c.value) + ", limit " + number(c.bound)
+                                          : "not measured (no sample), limit " + number(c.bound);
   if (!c.ran)
     out += "<skipped message=\"the variant did not run\"/>";
   else if (!c.passed)

@@ -59,8 +59,11 @@ std::string expect_markdown(const ReportContent& c) {
   if (!c.margin_note.empty()) md += c.margin_note + "\n\n";
   md += "| check | value | bound | result |\n|---|---:|---:|---|\n";
   for (const Check& k : c.checks)
-    md += "| " + k.what + " | " + (k.ran ? format_number("%.4f", k.value) : "not run") + " | " +
-          format_number("%.4f", k.bound) + " | " +
+    md += "| " + k.what + " | " +
+          (!k.ran        ? "not run"
+           : !k.measured ? "not measured"
+                         : format_number("%.4f", k.value)) +
+          " | " + format_number("%.4f", k.bound) + " | " +
           (!k.ran     ? "skipped"
            : k.passed ? "ok"
                       : "FAILED") +
@@ -107,9 +110,10 @@ void add_outcome_json(Json& j, const std::string& margin_note, const std::vector
   for (const Check& c : checks) {
     Json one = Json::object();
     one["what"] = c.what;
-    one["value"] = c.ran ? Json(c.value) : Json();
+    one["value"] = c.ran && c.measured ? Json(c.value) : Json();
     one["bound"] = c.bound;
     one["ran"] = c.ran;
+    if (!c.measured) one["measured"] = false;
     one["passed"] = c.passed;
     list.push_back(one);
   }

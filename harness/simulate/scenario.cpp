@@ -10,6 +10,7 @@
 #include "harness/simulate/scenario_keys.h"
 #include "localizer/geometry.h"
 #include "localizer/pose2.h"
+#include "sim/world_limits.h"
 #include "sim/world_loader.h"
 
 namespace hallway::harness {
@@ -50,10 +51,7 @@ void read_lidar(YamlMap y, sim::LidarDef& l) {
   l.range_sigma_m = y.number("range_sigma_m", l.range_sigma_m);
   l.bearing_sigma_rad = y.degrees("bearing_sigma_deg", l.bearing_sigma_rad);
   l.systematic_m = y.number("systematic_m", l.systematic_m);
-  if (y.present("mount")) {
-    const auto m = y.numbers("mount", 3);
-    l.T_base_laser = {m[0], m[1], deg_to_rad(m[2])};
-  }
+  if (y.present("mount")) l.T_base_laser = y.pose("mount", sim::kMaxMountOffset);
   y.finish();
 }
 
@@ -191,8 +189,7 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
     kidnap.at_s = k.required_number("at_s");
     if (kidnap.at_s <= last) k.fail("at_s", "kidnap times must increase");
     last = kidnap.at_s;
-    const auto p = k.numbers("pose", 3);
-    kidnap.pose = {p[0], p[1], deg_to_rad(p[2])};
+    kidnap.pose = k.pose("pose", sim::kMaxExtent);
     check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
     if (k.present("resume_waypoint")) {
       const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
@@ -226,8 +223,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   const std::string heading = y.choice("odometry_heading");
   sc.sim.heading = heading == "gyro" ? sim::HeadingSource::kGyro : sim::HeadingSource::kWheels;
   if (auto m = y.optional_map("lidar")) read_lidar(*m, sc.sim.lidar);
-  const auto start = y.numbers("start", 3);
-  sc.sim.start = {start[0], start[1], deg_to_rad(start[2])};
+  sc.sim.start = y.pose("start", sim::kMaxExtent);
   read_route(y.map("route"), sc.sim);
   check_route_in_world(y, sc);
   sc.sim.max_duration_s = y.number("max_duration_s", sc.sim.max_duration_s);

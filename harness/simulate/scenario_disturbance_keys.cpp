@@ -143,7 +143,7 @@ const KeyBlock& mapping_drive_keys() {
               .eg("mapping_drive"),
           K::numbers("start", 3, "m, m, deg")
               .also(kInWorld)
-              .about("the drive's start (default: the scenario's)")
+              .about("the drive's start [x, y, yaw] (default: the scenario's); |yaw| <= 360 deg")
               .eg("[1, 0, 0]"),
           K::points("waypoints", "m")
               .also("inside the world's extent")

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "localizer/pose2.h"
+#include "sim/world_limits.h"
 #include "sim/world_loader.h"
 
 namespace hallway::harness {
@@ -115,8 +116,7 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
   sim::MappingDrive d;
   d.start = sc.sim.start;
   if (y.present("start")) {
-    const auto s = y.numbers("start", 3);
-    d.start = {s[0], s[1], deg_to_rad(s[2])};
+    d.start = y.pose("start", sim::kMaxExtent);
     check_body_position(y, "start", d.start.translation(), sc.world, extent);
   }
   d.waypoints = sc.sim.waypoints;

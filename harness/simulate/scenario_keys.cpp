@@ -110,7 +110,9 @@ const KeyBlock& lidar_keys() {
               .about("bound of a fixed per-beam bias")
               .eg("0.01"),
           [&] {
-            K k = K::numbers("mount", 3, "m, m, deg").about("the laser on the base [x, y, yaw]").eg("[0.15, 0, 0]");
+            K k = K::numbers("mount", 3, "m, m, deg")
+                      .about("the laser on the base [x, y, yaw]; |x|, |y| <= 2 m, |yaw| <= 360 deg")
+                      .eg("[0.15, 0, 0]");
             k.default_text = "[" + config::number_text(l.T_base_laser.x) + ", " +
                              config::number_text(l.T_base_laser.y) + ", " +
                              config::number_text(rad_to_deg(l.T_base_laser.theta)) + "]";
@@ -182,7 +184,7 @@ const KeyBlock& kidnap_keys() {
                               K::numbers("pose", 3, "m, m, deg")
                                   .must()
                                   .also(kInWorld)
-                                  .about("where it is put down [x, y, yaw]")
+                                  .about("where it is put down [x, y, yaw]; |yaw| <= 360 deg")
                                   .eg("[30, 0, 180]"),
                               K::integer("resume_waypoint", 1)
                                   .no_default()
@@ -311,7 +313,7 @@ std::vector<K> simulation_rows() {
       K::numbers("start", 3, "m, m, deg")
           .must()
           .also(kInWorld)
-          .about("the robot's start pose [x, y, yaw]")
+          .about("the robot's start pose [x, y, yaw]; |yaw| <= 360 deg")
           .eg("[1, 0, 0]"),
       K::map("route", route_keys()).must().about("how the robot drives").eg("{waypoints: [[68.5, 0]]}"),
       K::number("max_duration_s", "s", s.max_duration_s)

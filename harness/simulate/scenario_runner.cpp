@@ -195,6 +195,9 @@ void run_seed_tasks(int jobs, std::size_t seeds, std::size_t variants, const std
 void conclude(const Scenario& scenario, const RunOptions& options, StagedDir& dir, ScenarioResult& result) {
   result.mean = mean_over_seeds(result.seeds, result.variants);
   result.checks = check_expectations(scenario.expect, result.mean);
+  std::size_t scans = 0;
+  for (const SeedMetrics& s : result.seeds) scans += s.scans;
+  if (scans == 0) fail_unmeasured(result.checks);  // no scan scored: RMSE 0 is not a result
   result.passed = result.passed && outcome_passed(result.checks, result.external_failures);
   if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
   Json metrics = metrics_json(result, scenario.expect);
@@ -203,6 +206,34 @@ void conclude(const Scenario& scenario, const RunOptions& options, StagedDir& di
   write_text_file(dir.path() / "metrics.json", dump_json(metrics));
   write_text_file(dir.path() / "report.md", report_markdown(result, scenario.expect));
   dir.commit();
+}
+
+// Every result of a run has its slot (seed, variant): each seed's readings, kept until its last
+// variant is tracked (run_seed_tasks), the tracks, and the failures of external variants.
+struct SeedSlots {
+  SeedSlots(std::size_t seeds, std::size_t variants)
+      : recorded(seeds),
+        tracks(seeds, std::vector<VariantTrack>(variants)),
+        failures(seeds, std::vector<std::string>(variants)) {}
+  std::vector<RecordedSimulation> recorded;
+  std::vector<std::vector<VariantTrack>> tracks;
+  std::vector<std::vector<std::string>> failures;
+};
+
+// Seed i is tracked by every variant: it is scored (the first seed's files written) and its
+// readings freed.
+void finish_seed(std::size_t i, SeedSlots& slots, const Scenario& scenario, const fs::path& dir,
+                 const localizer::OccupancyGrid& grid, ScenarioResult& result) {
+  RunRecord run = std::move(slots.recorded[i].run);
+  slots.recorded[i].scans = {};
+  run.variants = std::move(slots.tracks[i]);
+  for (const auto& [name, why] : take_failures(run))
+    for (std::size_t v = 0; v < result.variants.size(); ++v)
+      if (result.variants[v] == name) slots.failures[i][v] = why;
+  if (i == 0) write_first_run(dir, scenario, run, grid);
+  result.seeds[i] = score_run(run);
+  run.variants.clear();  // the summaries stay; the per-scan tracks are written already
+  result.runs[i] = std::move(run);
 }
 
 }  // namespace
@@ -217,7 +248,6 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const auto global = make_recovery_search(grid, scenario.localizer);
   const RunMap map{field, global.get()};
   const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
-  const ExternalLocalizers& externals = external_run.externals;
   const auto t_start = Clock::now();
 
   StagedDir dir(options.out / scenario.name);
@@ -225,42 +255,26 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   SensorLog clf(clf_path, scenario.sim.lidar);
   std::mutex progress_mutex;
   const RunHooks hooks = progress_hooks(options, progress_mutex);
-  // Each seed is simulated once, its readings kept for its variants (run_seed_tasks); the last of
-  // them scores the seed and frees the readings. Every result has its slot (seed, variant).
+  // Each seed is simulated once, its readings kept for its variants; the last of them scores it.
   const std::vector<std::uint64_t> seeds = seeds_for(scenario, options);
-  const std::size_t V = result.variants.size();
-  std::vector<RecordedSimulation> recorded(seeds.size());
-  std::vector<std::vector<VariantTrack>> tracks(seeds.size(), std::vector<VariantTrack>(V));
-  std::vector<std::vector<std::string>> failures(seeds.size(), std::vector<std::string>(V));
+  SeedSlots slots(seeds.size(), result.variants.size());
   result.seeds.resize(seeds.size());
   result.runs.resize(seeds.size());
-  auto finish_seed = [&](std::size_t i) {
-    RunRecord run = std::move(recorded[i].run);
-    recorded[i].scans = {};
-    run.variants = std::move(tracks[i]);
-    for (const auto& [name, why] : take_failures(run))
-      for (std::size_t v = 0; v < V; ++v)
-        if (result.variants[v] == name) failures[i][v] = why;
-    if (i == 0) write_first_run(dir.path(), scenario, run, grid);
-    result.seeds[i] = score_run(run);
-    run.variants.clear();  // the summaries stay; the per-scan tracks are written already
-    result.runs[i] = std::move(run);
-  };
   run_seed_tasks(
-      options.jobs, seeds.size(), V,
+      options.jobs, seeds.size(), result.variants.size(),
       [&](std::size_t i) {
         RunHooks h = hooks;
         if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
-        recorded[i] = record_simulation(scenario, seeds[i], h);
+        slots.recorded[i] = record_simulation(scenario, seeds[i], h);
         if (i == 0) clf.close(clf_path);
       },
       [&](std::size_t i, std::size_t v) {
-        TrackInput input = simulation_input(scenario, recorded[i], map);
-        input.externals = &externals;
-        tracks[i][v] = track_variant(result.variants[v], input);
+        TrackInput input = simulation_input(scenario, slots.recorded[i], map);
+        input.externals = &external_run.externals;
+        slots.tracks[i][v] = track_variant(result.variants[v], input);
       },
-      finish_seed);
-  drop_failed_variants(seeds, failures, result);
+      [&](std::size_t i) { finish_seed(i, slots, scenario, dir.path(), grid, result); });
+  drop_failed_variants(seeds, slots.failures, result);
   result.wall_s = ms_since(t_start) / 1000.0;
   conclude(scenario, options, dir, result);
   return result;

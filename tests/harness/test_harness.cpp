@@ -362,3 +362,20 @@ TEST_CASE("bench csm on a scenario that yields no scan is exit 2 naming it, not 
   CHECK(code == 2);
   CHECK(message.find("noscan: the scenario yields no scan") != std::string::npos);
 }
+
+TEST_CASE("a run that scores no scan fails its bounds as not measured, in JSON, report and JUnit",
+          "[harness][expect]") {
+  test::TempDir dir("nothing");
+  const std::string sc =
+      short_scenario(dir, "empty", "max_duration_s: 1e-9\nexpect:\n  csm: {max_rmse_translation_m: 0.5}\n");
+  const auto [code, err] = cli({"run", sc, "--out", dir.file("out"), "--no-figures", "--junit", dir.file("junit.xml")});
+  INFO(err);
+  CHECK(code == 1);  // RMSE 0 over nothing is not a pass
+  const nlohmann::json m = nlohmann::json::parse(test::read_file(dir.file("out/empty/metrics.json")));
+  CHECK(m["passed"] == false);
+  const nlohmann::json& check = m["expect"]["checks"][0];
+  CHECK(check["measured"] == false);
+  CHECK(check["value"].is_null());
+  CHECK_THAT(test::read_file(dir.file("out/empty/report.md")), Catch::Contains("not measured"));
+  CHECK_THAT(test::read_file(dir.file("junit.xml")), Catch::Contains("not measured"));
+}

@@ -2,6 +2,8 @@
 // file, line and key and nothing written; a world that is a folder, a key that is a list, a start
 // inside a wall or outside the world, a map past 10^8 cells, YAML nested a thousand deep and the
 // largest seeds are each refused or handled by name.
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <regex>
@@ -164,4 +166,71 @@ TEST_CASE("YAML nested a thousand levels deep is refused with a message that say
   CHECK(message.find("s.yaml:1") != std::string::npos);
   CHECK(message.find("nested too deep") != std::string::npos);
   CHECK(message.find("bad file") == std::string::npos);
+}
+
+TEST_CASE("a key given twice, a second YAML document and a pipe as a file are exit 2 naming the line",
+          "[scenario][robust]") {
+  test::TempDir dir("yaml_twice");
+  const std::string twice = short_scenario(dir, "twice", "seed: 1\nseed: 7\n");
+  const std::string e1 = load_error(twice);
+  INFO(e1);
+  CHECK(e1.find("twice.yaml:8: key 'seed' is given twice") != std::string::npos);
+  CHECK(e1.find("first at line 7") != std::string::npos);
+  // In a nested map too (two csm: bounds).
+  const std::string nested = short_scenario(
+      dir, "nested", "expect:\n  csm: {max_rmse_translation_m: 1}\n  csm: {max_rmse_translation_m: 2}\n");
+  CHECK(load_error(nested).find("key 'csm' is given twice") != std::string::npos);
+  const std::string second = short_scenario(dir, "second", "---\nseed: 3\n");
+  const std::string e2 = load_error(second);
+  INFO(e2);
+  CHECK(e2.find("second.yaml:") != std::string::npos);
+  CHECK(e2.find("a second YAML document") != std::string::npos);
+  // A FIFO would block the reader for ever: refused before it is opened.
+  const std::string fifo = dir.file("fifo.yaml");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const auto [code, err] = cli({"run", fifo, "--out", dir.file("out")});
+  CHECK(code == 2);
+  CHECK(err.find("not a regular file") != std::string::npos);
+}
+
+TEST_CASE("an empty option value is exit 2, not the option left out", "[harness][cli]") {
+  test::TempDir dir("empty_values");
+  const std::string s = short_scenario(dir, "s");
+  const std::vector<std::vector<std::string>> commands = {{"run", s, "--out", ""},
+                                                          {"run", s, "--variants", ""},
+                                                          {"run", s, "--junit", ""},
+                                                          {"replay", dir.file("no_dataset"), "--expect", ""},
+                                                          {"sweep", s, "--set", "seed=1,2", "--out", ""}};
+  for (const auto& args : commands) {
+    INFO(args[0] << " " << args[args.size() - 2]);
+    const auto [code, err] = cli(args);
+    CHECK(code == 2);
+    CHECK(err.find(args[args.size() - 2] + ": an empty value") != std::string::npos);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("results")));
+}
+
+TEST_CASE("a start, kidnap or drive yaw past 360 deg and a mount off the robot are exit 2, not an abort",
+          "[scenario][robust]") {
+  test::TempDir dir("pose_ranges");
+  const std::string route = "  waypoints: [[8.0, 2.0]]\n";
+  const std::string world = test::source_path("worlds/office_loop.yaml");
+  auto scenario = [&](const std::string& name, const std::string& body) {
+    test::write_file(dir.file(name + ".yaml"), "world: " + world + "\nvariants: [odometry]\n" + body);
+    return dir.file(name + ".yaml");
+  };
+  const std::string yaw = scenario("yaw", "start: [2.0, 2.0, 1e300]\nroute:\n" + route);
+  const std::string kidnap =
+      scenario("kidnap", "start: [2.0, 2.0, 0]\nroute:\n" + route + "kidnap: [{at_s: 1, pose: [3, 2, -400]}]\n");
+  const std::string drive = scenario(
+      "drive", "start: [2.0, 2.0, 0]\nroute:\n" + route + "map: {source: mapping_drive, start: [2, 2, 1e300]}\n");
+  const std::string mount =
+      scenario("mount", "start: [2.0, 2.0, 0]\nroute:\n" + route + "lidar: {mount: [1e300, 0, 0]}\n");
+  for (const std::string& f : {yaw, kidnap, drive, mount}) {
+    const std::string message = load_error(f);
+    INFO(f << ": " << message);
+    CHECK(message.find(f + ":") != std::string::npos);
+    CHECK(message.find("|yaw_deg| <= 360") != std::string::npos);
+  }
+  CHECK(load_error(mount).find("<= 2 m") != std::string::npos);
 }
