@@ -323,14 +323,16 @@ TEST_CASE("sweep shards merge into exactly the unsharded sweep and bad shard set
 TEST_CASE("one job or three write the same files, times aside: runs, unknown starts and sweeps",
           "[harness][determinism][jobs][slow]") {
   test::TempDir dir("jobs");
-  const std::string every = "variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]\nseeds: 3\n";
+  // Every variant (--variants: the short scenario lists its own two, and a key given twice is refused).
+  const std::string every = "seeds: 3\n";
   const std::string known = short_scenario(dir, "known", every);
   // Every variant asks the one shared whole-map search for its first fix, at the same time.
   const std::string unknown = short_scenario(dir, "unknown", every + "localizer_start: unknown\n");
   for (const std::string& sc : {known, unknown}) {
     const std::string name = fs::path(sc).stem().string();
     for (const char* jobs : {"1", "3"}) {
-      const auto [code, err] = cli({"run", sc, "--out", dir.file(std::string("jobs") + jobs), "--jobs", jobs});
+      const auto [code, err] = cli({"run", sc, "--out", dir.file(std::string("jobs") + jobs), "--jobs", jobs,
+                                    "--variants", "odometry,csm,csm_linefit,icp_ransac,csm_info"});
       INFO(err);
       REQUIRE(code == 0);
     }
