@@ -68,6 +68,8 @@ std::vector<LocalizerKey> csm_rows() {
            &CsmConfig::rotation_group),
       bind("csm.score_to_log_likelihood", "25", pos("", 0.0, 1e4, "covariance: log p = this · (mean score − best)"),
            &C::csm, &CsmConfig::score_to_log_likelihood),
+      bind("csm.covariance_points", "48", whole(1, 65536, "endpoints (evenly spaced) scored for the covariance"),
+           &C::csm, &CsmConfig::covariance_points),
       bind("csm.prior_weight", "0", num("", 0.0, 1e4, "weight of the motion prior (eq 2) in the match score; 0: none"),
            &C::csm, &CsmConfig::prior_weight),
       bind(
