@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "config/yaml_reader.h"
 #include "localizer/pose2.h"
@@ -76,6 +77,35 @@ WallDef read_wall(config::YamlMap& y) {
   return w;
 }
 
+// Convex and simple: every turn is to the left and the turns add up to one full turn (a star's
+// left turns add up to two or more). Wide: at least kMinFeature in every direction (for a convex
+// polygon, the least over its edges of the farthest vertex from the edge's line), so that Box2D's
+// hull of the welded vertices keeps an area; an edge of 2 cm and a height of 1e-7 m aborted it.
+void check_convex_and_wide(config::YamlMap& y, const std::vector<Eigen::Vector2d>& v) {
+  const std::size_t n = v.size();
+  double turning = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d e1 = v[(i + 1) % n] - v[i], e2 = v[(i + 2) % n] - v[(i + 1) % n];
+    const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+    if (cross < -1e-12) y.fail("points", "the polygon must be convex (split it into several)");
+    turning += std::atan2(cross, e1.dot(e2));
+  }
+  if (std::abs(turning - 2.0 * localizer::kPi) > 1e-6)
+    y.fail("points", "the polygon's edges cross each other (it winds " +
+                         std::to_string(turning / (2.0 * localizer::kPi)) +
+                         " times); list its corners in order around it");
+  double width = INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = v[i], edge = (v[(i + 1) % n] - a).normalized();
+    double far = 0.0;
+    for (const Eigen::Vector2d& p : v) far = std::max(far, std::abs(edge.x() * (p - a).y() - edge.y() * (p - a).x()));
+    width = std::min(width, far);
+  }
+  if (width < kMinFeature)
+    y.fail("points", "the polygon is " + std::to_string(width) + " m wide; every obstacle must be at least " +
+                         kMinFeatureText + " wide in every direction");
+}
+
 localizer::ConvexPolygon read_polygon(config::YamlMap& y) {
   const YAML::Node pts = y.node("points");
   if (!pts || !pts.IsSequence() || pts.size() < 3 || pts.size() > std::size_t(b2_maxPolygonVertices))
@@ -101,11 +131,7 @@ localizer::ConvexPolygon read_polygon(config::YamlMap& y) {
       y.fail("points", "every edge must be at least " + kMinFeatureText);
   }
   if (area < 0) std::reverse(poly.vertices.begin(), poly.vertices.end());
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Eigen::Vector2d e1 = v[(i + 1) % v.size()] - v[i], e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
-    if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12)
-      y.fail("points", "the polygon must be convex (split it into several)");
-  }
+  check_convex_and_wide(y, poly.vertices);
   y.finish();
   return poly;
 }

@@ -1,5 +1,6 @@
 #include "harness/simulate/scenario.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -238,6 +239,8 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
     for (const auto& v : variants) {
       const std::string name = v.IsScalar() ? v.Scalar() : "";
       check_variant(y, "variants", name);
+      if (std::find(sc.variants.begin(), sc.variants.end(), name) != sc.variants.end())
+        y.fail_at(v, "variants", "'" + name + "' is listed twice (its columns would be duplicated)");
       sc.variants.push_back(name);
     }
   }

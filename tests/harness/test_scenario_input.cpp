@@ -180,6 +180,11 @@ TEST_CASE("a key given twice, a second YAML document and a pipe as a file are ex
   const std::string nested = short_scenario(
       dir, "nested", "expect:\n  csm: {max_rmse_translation_m: 1}\n  csm: {max_rmse_translation_m: 2}\n");
   CHECK(load_error(nested).find("key 'csm' is given twice") != std::string::npos);
+  // A variant listed twice ran twice, with duplicated columns.
+  test::write_file(dir.file("dup.yaml"),
+                   "world: " + test::source_path("worlds/office_loop.yaml") +
+                       "\nstart: [2, 2, 0]\nroute:\n  waypoints: [[8, 2]]\nvariants: [csm, csm]\n");
+  CHECK(load_error(dir.file("dup.yaml")).find("'csm' is listed twice") != std::string::npos);
   const std::string second = short_scenario(dir, "second", "---\nseed: 3\n");
   const std::string e2 = load_error(second);
   INFO(e2);

@@ -32,6 +32,12 @@ TEST_CASE("geometry Box2D would assert on is rejected by the world loader, namin
       {"walls:\n  - {from: [0, 0], to: [5, 0], thickness: 0.000001}\n", "thickness"},
       {walls + "boxes:\n  - {center: [1, 1], size: [0.000000001, 1]}\n", "size"},
       {walls + "polygons:\n  - {points: [[0, 0], [1, 0], [1, 0.001]]}\n", "points"},
+      // Edges of at least 2 cm but 1e-7 m high (Box2D's b2PolygonShape::Set aborted), and a star
+      // whose every turn is to the left (it passed as convex).
+      {walls + "polygons:\n  - {points: [[5, 2], [6, 2], [5.5, 2.0000001]]}\n", "wide in every direction"},
+      {walls +
+           "polygons:\n  - {points: [[1, 0], [-0.809, 0.588], [0.309, -0.951], [0.309, 0.951], [-0.809, -0.588]]}\n",
+       "cross each other"},
       {"walls:\n  - {from: [0, 0], to: [5, 0], openings: [{at: 2.4995, width: 4.999}]}\n", "openings"},
       {"image: m.pgm\nresolution: 0.001\norigin: [0, 0, 0]\n", "resolution"},
       {"image: m.pgm\nresolution: 0.05\norigin: [1e300, 0, 0]\n", "origin"},
