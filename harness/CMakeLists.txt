@@ -21,7 +21,7 @@ set(HALLWAY_HARNESS_ROOMS
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp
   # app/: the command line (CLI11) and its commands
-  app/cli.cpp app/cli_commands.cpp app/fault_options.cpp app/option_values.cpp
+  app/cli.cpp app/cli_commands.cpp app/fault_options.cpp app/option_values.cpp app/path_checks.cpp
 )
 add_library(hallway_harness ${HALLWAY_HARNESS_ROOMS})
 source_group(TREE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${HALLWAY_HARNESS_ROOMS})

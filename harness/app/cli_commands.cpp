@@ -11,6 +11,7 @@
 #include "harness/app/cli.h"
 #include "harness/app/fault_options.h"
 #include "harness/app/option_values.h"
+#include "harness/app/path_checks.h"
 #include "harness/bench/bench.h"
 #include "harness/bench/keyframe_bench.h"
 #include "harness/bench/pipeline_bench.h"
@@ -44,27 +45,6 @@ bool wants_figures(const CommandTexts& a) {
   if (figures_built()) return true;
   std::cerr << "hallway: built without figures (HALLWAY_BUILD_RENDER=OFF): no PNG is written\n";
   return false;
-}
-
-std::vector<std::string> scenario_files(const std::vector<std::string>& paths) {
-  std::vector<std::string> files;
-  for (const auto& p : paths) {
-    if (fs::is_directory(p)) {
-      std::vector<std::string> in_dir;
-      for (const auto& e : fs::directory_iterator(p))
-        if (e.is_regular_file() && e.path().extension() == ".yaml") in_dir.push_back(e.path().string());
-      std::sort(in_dir.begin(), in_dir.end());
-      if (in_dir.empty()) throw config::UsageError(p + ": no *.yaml scenario in this folder");
-      files.insert(files.end(), in_dir.begin(), in_dir.end());
-    } else if (fs::exists(p)) {
-      files.push_back(p);
-    } else {
-      throw config::UsageError(p + ": no such scenario file or folder");
-    }
-  }
-  if (files.empty())
-    throw config::UsageError("run: give at least one SCENARIO.yaml or folder (see hallway run --help)");
-  return files;
 }
 
 // --external NAME=COMMAND ... and --external-timeout-s S.
@@ -151,7 +131,9 @@ int cmd_figures(const CommandTexts& a) {
   if (!a.out.empty())
     throw config::UsageError("figures: --out goes with --world (a results folder is redrawn in place)");
   const fs::path dir = a.positional[0];
-  if (!fs::is_directory(dir)) throw config::UsageError(dir.string() + ": not a results folder");
+  if (!is_hallway_results_folder(dir))
+    throw config::UsageError(dir.string() + ": not a hallway results folder (no " + kResultsMarker +
+                             "); figures redraws only the folders hallway wrote");
   for (const auto& f : draw_results_figures(dir, width)) std::cout << (dir / f).string() << "\n";
   return kExitOk;
 }
@@ -348,6 +330,7 @@ int cmd_merge(const CommandTexts& a) {
 
 int run_command(const std::vector<std::string>& path, const CommandTexts& texts) {
   const std::string cmd = path.empty() ? "" : path[0], sub = path.size() > 1 ? path[1] : "";
+  check_output_paths(cmd == "bench" ? "bench " + (sub.empty() ? std::string("csm") : sub) : cmd, texts);
   if (cmd == "run") return cmd_run(texts);
   if (cmd == "replay") return cmd_replay(texts);
   if (cmd == "figures") return cmd_figures(texts);

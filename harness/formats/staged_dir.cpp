@@ -62,18 +62,16 @@ void remove_stale(const fs::path& parent, const std::string& name, const std::st
 bool is_hallway_results_folder(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) return false;
-  if (fs::exists(path / kResultsMarker, ec)) return true;
-  std::ifstream in(path / "metrics.json", std::ios::binary);
-  if (!in) return false;
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.find("\"variants\"") != std::string::npos && text.find("\"passed\"") != std::string::npos;
+  // Only the marker hallway writes: a user's folder with a metrics.json that happens to contain
+  // "variants" and "passed" is not ours to replace.
+  return fs::is_regular_file(path / kResultsMarker, ec);
 }
 
 StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
     throw config::ConfigError(target_.string() + ": exists and is not a hallway results folder (no " + kResultsMarker +
-                              " and no metrics.json of ours); refusing to replace it. Move it, or choose "
+                              "); refusing to replace it. Move it, or choose "
                               "another --out");
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
   try {

@@ -16,6 +16,7 @@
 #include "cli_support.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
+#include "short_scenario.h"
 #include "test_support.h"
 
 using namespace hallway;
@@ -115,8 +116,22 @@ TEST_CASE("a folder hallway did not write is not replaced: exit 2 naming it, not
   std::tie(code, err) = test::cli(args);
   CHECK(code == 2);
   CHECK(test::read_file(mine.string()) == "a file\n");
-  // Our own results folder is replaced.
+  // A folder whose metrics.json looks like ours but that has no marker is the user's.
   fs::remove(mine);
+  fs::create_directories(mine);
+  test::write_file((mine / "metrics.json").string(), "my \"variants\" and whether they \"passed\"\n");
+  test::write_file((mine / "data.csv").string(), "1,2\n");
+  std::tie(code, err) = test::cli(args);
+  CHECK(code == 2);
+  CHECK(test::read_file((mine / "data.csv").string()) == "1,2\n");
+  // ... and figures does not draw into it (a user's trajectory.png stays).
+  test::write_file((mine / "trajectory.png").string(), "my figure\n");
+  std::tie(code, err) = test::cli({"figures", mine.string()});
+  CHECK(code == 2);
+  CHECK(err.find("not a hallway results folder") != std::string::npos);
+  CHECK(test::read_file((mine / "trajectory.png").string()) == "my figure\n");
+  // Our own results folder is replaced.
+  fs::remove_all(mine);
   CHECK(test::cli(args).first == 0);
   CHECK(test::cli(args).first == 0);
   CHECK(fs::exists(mine / "metrics.json"));
@@ -243,4 +258,41 @@ TEST_CASE("the readers of per_scan.csv, TUM and keyframes.csv name the file, lin
                    "keyframe,scan_index,stamp_s,x,y,theta,use\n0,10,1.0,1,2,0.5,map\n1,20,2.0,1,2,nan,score\n");
   CHECK_THROWS_WITH(harness::read_keyframes_csv(dir.file("keyframes.csv")),
                     Catch::Contains("keyframes.csv:3: column 6 (theta): expected a number, got 'nan'"));
+}
+
+TEST_CASE("an output that names an input, or lies in a results folder being replaced, is exit 2", "[outputs]") {
+  test::TempDir dir("clash");
+  const std::string s = test::short_scenario(dir, "s");
+  const std::string before = test::read_file(s);
+  const std::string out = dir.file("out");
+  const std::vector<std::vector<std::string>> clashes = {
+      {"run", s, "--out", out, "--junit", s},                        // the scenario itself
+      {"run", s, "--out", out, "--junit", out + "/s/metrics.json"},  // inside its results folder
+      {"sweep", s, "--set", "seed=1,2", "--out", s},                 // the sweep's own input
+      {"sweep", s, "--set", "seed=1,2", "--out", dir.file("t.json"), "--figure", s},
+      {"bench", "run", s, "--out", dir.file("x/../s.yaml")},  // the same file, by another name
+  };
+  for (const auto& args : clashes) {
+    INFO(args[0] << " ... " << args[args.size() - 2] << " " << args.back());
+    const auto [code, err] = test::cli(args);
+    CHECK(code == 2);
+    CHECK(err.find("choose another path") != std::string::npos);
+    CHECK(test::read_file(s) == before);
+  }
+  // A scenario kept inside its own earlier results folder would be deleted by the run.
+  const fs::path results = fs::path(out) / "kept";
+  fs::create_directories(results);
+  test::write_file((results / ".hallway-results").string(), "written by hallway\n");
+  const std::string inside = (results / "kept.yaml").string();
+  test::write_file(inside, before);
+  auto [code, err] = test::cli({"run", inside, "--out", out});
+  CHECK(code == 2);
+  CHECK(err.find("lies inside") != std::string::npos);
+  CHECK(fs::exists(inside));
+  // A scenario named "...yaml" has the stem "..": no folder of its own.
+  const std::string dots = dir.file("...yaml");
+  test::write_file(dots, before);
+  std::tie(code, err) = test::cli({"run", dots, "--out", dir.file("a/b")});
+  CHECK(code == 2);
+  CHECK(err.find("names no folder of its own") != std::string::npos);
 }
