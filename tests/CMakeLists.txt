@@ -8,14 +8,14 @@ target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 # share sit here. One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
 # (ctest -L unit: every Catch test but whole drives and real logs, the fuzz regressions, the docs,
 # the tools' scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's
-# bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds). SLOW: the
-# executable has [slow] tests.
+# bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds). SLOW / REAL: the
+# executable has [slow] / [real] tests.
 # Each Catch test case is a CTest test that runs it by name; --warn NoTests makes a name that
 # matches no case fail instead of passing with nothing run (catch_discover_tests splits a name at
 # ';', so a case named "a; b" would otherwise be two tests that run nothing).
 set(no_match_fails --warn NoTests)
 function(hallway_test name)
-  cmake_parse_arguments(T "SLOW" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SLOW;REAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hallway_test_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,8 +25,15 @@ function(hallway_test name)
     HALLWAY_BINARY="$<TARGET_FILE:hallway>")
   hallway_warnings(${name})
   set(where WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  catch_discover_tests(${name} TEST_SPEC "~[slow]~[real]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS unit)
-  catch_discover_tests(${name} TEST_SPEC "[real]~[slow]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS replay)
+  # An executable not marked REAL keeps any [real] test under `unit`, so none is lost.
+  if(T_REAL)
+    catch_discover_tests(${name} TEST_SPEC "~[slow]~[real]" EXTRA_ARGS ${no_match_fails} ${where}
+                         PROPERTIES LABELS unit)
+    catch_discover_tests(${name} TEST_SPEC "[real]~[slow]" EXTRA_ARGS ${no_match_fails} ${where}
+                         PROPERTIES LABELS replay)
+  else()
+    catch_discover_tests(${name} TEST_SPEC "~[slow]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS unit)
+  endif()
   if(T_SLOW)
     catch_discover_tests(${name} TEST_SPEC "[slow]" EXTRA_ARGS ${no_match_fails} ${where} PROPERTIES LABELS scenario)
   endif()
@@ -38,7 +45,7 @@ if(HALLWAY_BUILD_RENDER)
     LIBS hallway::render opencv_core opencv_imgcodecs)
 endif()
 
-hallway_test(test_logs
+hallway_test(test_logs REAL
   SOURCES harness/test_logs.cpp harness/test_dataset.cpp harness/test_log_faults.cpp
           harness/test_odometry_consistency.cpp
   LIBS hallway::harness)
@@ -66,7 +73,7 @@ hallway_test(test_outputs
   SOURCES harness/test_outputs.cpp
   LIBS hallway::harness)
 
-hallway_test(test_tracking
+hallway_test(test_tracking REAL
   SOURCES localizer/test_tracking.cpp localizer/test_odometry_check.cpp
   LIBS hallway::localizer hallway::sim hallway::harness)
 

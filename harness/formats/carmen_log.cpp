@@ -83,7 +83,17 @@ class LineFields {
     }
   }
 
-  Pose2 pose(std::size_t i) const { return {number(i), number(i + 1), number(i + 2)}; }
+  // A pose (x, y, theta) within ±kMaxLogPositionM and ±kMaxLogHeadingRad: finite but 1e300
+  // odometry would overflow every cell index downstream.
+  Pose2 pose(std::size_t i) const {
+    const Pose2 p{number(i), number(i + 1), number(i + 2)};
+    if (std::abs(p.x) > kMaxLogPositionM || std::abs(p.y) > kMaxLogPositionM)
+      fail(std::string(type()) + " tokens " + std::to_string(i + 1) + "-" + std::to_string(i + 2) +
+           ": a position beyond ±1e6 m");
+    if (std::abs(p.theta) > kMaxLogHeadingRad)
+      fail(std::string(type()) + " token " + std::to_string(i + 3) + ": a heading beyond ±1e4 rad");
+    return p;
+  }
 
   // Readings: finite (number()) and not negative; a reading beyond the sensor's range stays as
   // written and is a no-return by LaserScan::range_max_m.

@@ -34,6 +34,10 @@ namespace hallway::harness {
 
 // Any problem with an input file, unreadable or a malformed line, is a LogError (errors.h).
 
+// The largest position and heading a log's pose may hold (odometry, laser poses).
+inline constexpr double kMaxLogPositionM = 1e6;
+inline constexpr double kMaxLogHeadingRad = 1e4;
+
 struct CarmenReaderConfig {
   // Readings at or above this value are no-returns (it becomes LaserScan::range_max_m). If set, it
   // applies to every scan. If unset (the default), a scan whose line states a maximum_range > 0

@@ -248,10 +248,11 @@ localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, 
   std::istringstream in(answer);
   localizer::Estimate e;
   std::string extra;
-  if (!(in >> e.pose.x >> e.pose.y >> e.pose.theta) || (in >> extra) || !std::isfinite(e.pose.x) ||
-      !std::isfinite(e.pose.y) || !std::isfinite(e.pose.theta))
+  if (!(in >> e.pose.x >> e.pose.y >> e.pose.theta) || (in >> extra) ||
+      !(std::abs(e.pose.x) <= kMaxLogPositionM && std::abs(e.pose.y) <= kMaxLogPositionM) ||
+      !(std::abs(e.pose.theta) <= kMaxLogHeadingRad))
     fail("answered '" + answer.substr(0, 200) + "' at scan " + std::to_string(scans_) +
-         "; expected one line 'X Y THETA' (three finite numbers: m, m, rad)");
+         "; expected one line 'X Y THETA' (m within ±1e6, m within ±1e6, rad within ±1e4)");
   e.pose.theta = localizer::wrap_angle(e.pose.theta);
   last_odom_ = odom;
   last_stamp_s_ = scan.stamp_s;

@@ -52,6 +52,8 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
           "[external]") {
   test::TempDir dir("external_bad");
   const std::string garbage = "while read l; do case $l in ROBOTLASER1*) echo 1 2 nope;; esac; done";
+  // Finite but absurd: 1e308 overflowed the cell indices the scoring forms.
+  const std::string far = "while read l; do case $l in ROBOTLASER1*) echo 1e308 -1e308 1e308;; esac; done";
   // Reads the four header lines and scan 0's ODOM and ROBOTLASER1, answers scan 0, then exits: scan 1
   // fails whether hallway's write meets the closed socket or its read meets the end of the output.
   // (Answering before scan 0 was read raced hallway's first write: "at scan 0" or "at scan 1".)
@@ -82,6 +84,8 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
                                       "--external",
                                       "garbage=" + garbage,
                                       "--external",
+                                      "far=" + far,
+                                      "--external",
                                       "missing=/no/such/program",
                                       "--external",
                                       "early=" + early,
@@ -105,9 +109,10 @@ TEST_CASE("an external localizer that crashes hangs answers garbage or is missin
   CHECK_THAT(metrics,
              Catch::Contains("external localizer hang (echo") && Catch::Contains("gave no answer within the timeout"));
   CHECK_THAT(metrics, Catch::Contains("answered '1 2 nope' at scan 0; expected one line 'X Y THETA'"));
+  CHECK_THAT(metrics, Catch::Contains("answered '1e308 -1e308 1e308' at scan 0"));
   CHECK_THAT(metrics, Catch::Contains("exit status 127: command not found?"));
   CHECK_THAT(metrics, Catch::Contains("external localizer early") && Catch::Contains("at scan 1"));
-  for (const char* name : {"crash", "hang", "garbage", "missing", "early"}) {
+  for (const char* name : {"crash", "hang", "garbage", "far", "missing", "early"}) {
     INFO(name);
     CHECK(rmse_of(metrics, name) < 0.0);  // left out of the scores
     CHECK_THAT(test::read_file(dir.file("junit.xml")), Catch::Contains(std::string(name) + " external localizer ran"));

@@ -175,6 +175,9 @@ TEST_CASE("a malformed line throws LogError naming file, line and problem", "[ca
   CHECK(message_of("FLASER -3 1 2 3") == "x.clf:1: FLASER beam count is negative: -3");
   CHECK(message_of("ODOM 1 2 3\n") == "x.clf:1: ODOM expects 10 tokens, got 4");
   CHECK(message_of("\n\nODOM 1 2 nan? 0 0 0 1 bag 0") == "x.clf:3: ODOM token 4 is not a number: 'nan?'");
+  // Finite but far: 1e300 odometry overflowed the cell indices downstream.
+  CHECK(message_of("ODOM 1e300 2 0 0 0 0 1 bag 0") == "x.clf:1: ODOM tokens 2-3: a position beyond ±1e6 m");
+  CHECK(message_of("ODOM 1 2 1e300 0 0 0 1 bag 0") == "x.clf:1: ODOM token 4: a heading beyond ±1e4 rad");
   CHECK(message_of("RAWLASER1 0 -1.5 3.0 0.5 8.0 x 0 1 1.0 0 5.0 h 0") ==
         "x.clf:1: RAWLASER1 token 7 is not a number: 'x'");
   CHECK(message_of("RAWLASER1 0 -1.5 3.0 0.5 8.0 0 0 1 1.0 2 5.0 h 0") ==
