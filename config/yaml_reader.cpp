@@ -1,11 +1,13 @@
 #include "config/yaml_reader.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +50,33 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& path) {
   }
 }
 
+// Counts nothing: the parser's events are not needed, only where a second document starts.
+struct SecondDocument : YAML::EventHandler {
+  int documents = 0, second_line = 0;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second_line = std::max(mark.line + 1, 1);
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The line where a second YAML document starts, 0 when there is none. Two documents are parsed
+// at most: YAML::LoadAll never returned on an input a fuzzer found (yaml-cpp 0.7 kept yielding
+// documents), so the documents are not all loaded.
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  SecondDocument events;
+  if (!parser.HandleNextDocument(events)) return 0;
+  return parser.HandleNextDocument(events) ? std::max(events.second_line, 1) : 0;
+}
+
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path) {
@@ -62,11 +91,11 @@ YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open file");
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(in);
-    if (documents.size() > 1)
-      throw ConfigError(path + ":" + std::to_string(std::max(documents[1].Mark().line + 1, 1)) +
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (const int line = second_document_line(text); line > 0)
+      throw ConfigError(path + ":" + std::to_string(line) +
                         ": a second YAML document ('---'); a world or scenario file holds one");
-    const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+    const YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
     refuse_duplicate_keys(root, path);
     return root;
