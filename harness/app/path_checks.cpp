@@ -80,8 +80,9 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
   } else if (cmd == "replay") {
     for (const std::string& d : a.positional) {
       input("the dataset", d);
-      p.results.push_back(
-          {"the results folder of " + d, resolved((out_root / fs::path(d).lexically_normal().filename()).string())});
+      const fs::path n = fs::path(d).lexically_normal();  // "aces/" names its folder too
+      const fs::path name = n.filename().empty() ? n.parent_path().filename() : n.filename();
+      p.results.push_back({"the results folder of " + d, resolved((out_root / name).string())});
     }
   } else if (cmd != "figures") {
     for (const std::string& f : a.positional) input("the input", f);

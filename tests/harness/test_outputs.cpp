@@ -289,6 +289,9 @@ TEST_CASE("an output that names an input, or lies in a results folder being repl
   CHECK(code == 2);
   CHECK(err.find("lies inside") != std::string::npos);
   CHECK(fs::exists(inside));
+  // A dataset given as "DIR/" has its results in <out>/DIR, not <out>: a --junit in <out> is fine.
+  std::tie(code, err) = test::cli({"replay", dir.file("nodata") + "/", "--out", out, "--junit", out + "/j.xml"});
+  CHECK(err.find("choose another path") == std::string::npos);
   // A scenario named "...yaml" has the stem "..": no folder of its own.
   const std::string dots = dir.file("...yaml");
   test::write_file(dots, before);
