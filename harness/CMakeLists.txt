@@ -14,12 +14,15 @@ set(HALLWAY_HARNESS_ROOMS
   # simulate/: scenarios (YAML, key table, disturbances), the simulation as a source, `hallway run`
   # and its report, `hallway sweep`
   simulate/scenario.cpp simulate/scenario_disturbance_keys.cpp simulate/scenario_disturbances.cpp
-  simulate/scenario_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
+  simulate/scenario_keys.cpp simulate/scenario_robot_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
   # replay/: real logs: `hallway replay` and its report, the keyframe map, injected log faults
   replay/keyframe_map.cpp replay/log_faults.cpp replay/odometry_consistency.cpp replay/replay.cpp replay/replay_report.cpp
+  # twin/: a simulation calibrated from a real log (`hallway twin`): the fits, its files, its
+  # simulated logs as dataset folders
+  twin/twin_dataset.cpp twin/twin_fit.cpp twin/twin_odometry_fit.cpp twin/twin_sensor_fit.cpp twin/twin_writer.cpp
   # bench/: `hallway bench ...`
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
-  bench/scaling_bench.cpp
+  bench/scaling_bench.cpp bench/twin_bench.cpp
   # app/: the command line (CLI11) and its commands
   app/cli.cpp app/cli_commands.cpp app/fault_options.cpp app/option_values.cpp app/path_checks.cpp
 )

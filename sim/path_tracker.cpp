@@ -10,7 +10,51 @@ PathTracker::PathTracker(std::vector<Eigen::Vector2d> waypoints, const TrackerDe
 
 PathTracker::PathTracker(std::vector<VelocityCommand> commands) : commands_(std::move(commands)) {}
 
+PathTracker::PathTracker(std::vector<TimedPose> trajectory, const TrackerDef& def)
+    : trajectory_(std::move(trajectory)), def_(def) {}
+
+namespace {
+
+// The index k of the segment [k, k + 1] that holds t (clamped to the first and the last).
+std::size_t segment_at(const std::vector<TimedPose>& trajectory, double t_s) {
+  const auto it = std::upper_bound(trajectory.begin(), trajectory.end(), t_s,
+                                   [](double t, const TimedPose& p) { return t < p.t_s; });
+  const std::size_t after = std::size_t(it - trajectory.begin());
+  return std::min(after == 0 ? 0 : after - 1, trajectory.size() - 2);
+}
+
+}  // namespace
+
+localizer::Pose2 PathTracker::reference(double t_s) const {
+  if (trajectory_.empty()) return {};
+  if (trajectory_.size() == 1 || t_s >= trajectory_.back().t_s) return trajectory_.back().pose;
+  const std::size_t k = segment_at(trajectory_, t_s);
+  const TimedPose& a = trajectory_[k];
+  const TimedPose& b = trajectory_[k + 1];
+  const double f = std::clamp((t_s - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0);
+  return {a.pose.x + f * (b.pose.x - a.pose.x), a.pose.y + f * (b.pose.y - a.pose.y),
+          localizer::wrap_angle(a.pose.theta + f * localizer::wrap_angle(b.pose.theta - a.pose.theta))};
+}
+
+Command PathTracker::follow(const localizer::Pose2& pose, double t_s) {
+  if (trajectory_.size() < 2 || t_s >= trajectory_.back().t_s) return {0.0, 0.0, true};
+  const std::size_t k = segment_at(trajectory_, t_s);
+  next_ = k + 1;
+  const TimedPose& a = trajectory_[k];
+  const TimedPose& b = trajectory_[k + 1];
+  const double dt = b.t_s - a.t_s;
+  // Reference velocities of the segment: the chord along the mid heading (negative: reversing).
+  const double mid = a.pose.theta + 0.5 * localizer::wrap_angle(b.pose.theta - a.pose.theta);
+  const double v_r = ((b.pose.x - a.pose.x) * std::cos(mid) + (b.pose.y - a.pose.y) * std::sin(mid)) / dt;
+  const double w_r = localizer::wrap_angle(b.pose.theta - a.pose.theta) / dt;
+  const localizer::Pose2 e = pose.inverse() * reference(t_s);
+  const double v = v_r * std::cos(e.theta) + def_.trajectory_k_x * e.x;
+  const double w = w_r + v_r * (def_.trajectory_k_y * e.y + def_.trajectory_k_theta * std::sin(e.theta));
+  return {v, w, false};
+}
+
 Command PathTracker::update(const localizer::Pose2& pose, double t_s) {
+  if (!trajectory_.empty()) return follow(pose, t_s);
   if (!commands_.empty() || waypoints_.empty()) {
     double t0 = 0.0;
     for (const auto& c : commands_) {

@@ -26,6 +26,7 @@ void add_static_geometry(b2World& world, const localizer::Geometry& geometry) {
 namespace {
 
 PathTracker make_tracker(const SimConfig& c) {
+  if (!c.trajectory.empty()) return PathTracker(c.trajectory, c.tracker);
   return c.waypoints.empty() ? PathTracker(c.commands) : PathTracker(c.waypoints, c.tracker);
 }
 

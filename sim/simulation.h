@@ -45,6 +45,7 @@ struct SimConfig {
   localizer::Pose2 start;          // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints
+  std::vector<TimedPose> trajectory;      // used when given (waypoints and commands are then empty)
   std::vector<Kidnap> kidnaps;            // in time order
   // The world that fights back (sim/disturbances.h): none of it is in the localizer's map.
   std::vector<Pedestrian> people;

@@ -27,15 +27,26 @@ void WheelOdometry::step(const WheelSpeeds& wheels, double true_yaw_rate_rad_s, 
   gyro_yaw_ += gyro_rate_ * dt_s;
 }
 
+void WheelOdometry::perturb(double& ds, double& dtheta) {
+  const EncoderDef& e = encoders_;
+  const double s = std::abs(ds), a = std::abs(dtheta);
+  ds *= 1.0 + e.slip;
+  if (!e.increment_noise()) return;  // no draw: runs without these terms keep their noise
+  std::normal_distribution<double> n01(0.0, 1.0);
+  ds += std::sqrt(e.trans_var_per_m * s + e.trans_var_per_rad * a) * n01(rng_);
+  dtheta += std::sqrt(e.rot_var_per_rad * a + e.rot_var_per_m * s) * n01(rng_);
+}
+
 const localizer::Pose2& WheelOdometry::sample() {
   const double metres_per_tick = 2.0 * localizer::kPi * robot_.wheel_radius_m / encoders_.ticks_per_revolution;
   const double dl = double(ticks_[0] - sampled_ticks_[0]) * metres_per_tick;
   const double dr = double(ticks_[1] - sampled_ticks_[1]) * metres_per_tick;
   sampled_ticks_[0] = ticks_[0];
   sampled_ticks_[1] = ticks_[1];
-  const double ds = 0.5 * (dl + dr);
-  const double dtheta = heading_ == HeadingSource::kGyro ? gyro_yaw_ : (dr - dl) / robot_.wheel_separation_m;
+  double ds = 0.5 * (dl + dr);
+  double dtheta = heading_ == HeadingSource::kGyro ? gyro_yaw_ : (dr - dl) / robot_.wheel_separation_m;
   gyro_yaw_ = 0.0;
+  perturb(ds, dtheta);
   const double mid = pose_.theta + 0.5 * dtheta;
   pose_.x += ds * std::cos(mid);
   pose_.y += ds * std::sin(mid);

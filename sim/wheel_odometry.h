@@ -6,6 +6,16 @@
 // what the wheel reports. Odometry integrates the integer tick increments at the odometry rate,
 // translation from the wheels, heading from the gyro (as the Kobuki driver does by default) or
 // from the wheels.
+//
+// On top of that, what a fitted model of a real base states (EncoderDef's increment terms, 0 by
+// default): each odometry increment (Δs, Δθ) is reported as Δs · (1 + slip) + N(0, α3|Δs| + α4|Δθ|)
+// and Δθ + N(0, α1|Δθ| + α2|Δs|). These are the four parameters of the odometry motion model of
+// Thrun, Burgard and Fox, Probabilistic Robotics (2005), ch. 5.4 (rotation per rotation, rotation
+// per metre, translation per metre, translation per rotation), read as variances that grow in
+// proportion to the motion rather than to its square: the error of a run is then a random walk
+// whose spread does not depend on the odometry rate (with squared increments it would shrink as
+// the rate grows). `slip` is the systematic part: the odometry reports 1 + slip times the distance
+// (positive: the wheels turn more than the body moves).
 #pragma once
 
 #include <cstdint>
@@ -20,6 +30,15 @@ struct EncoderDef {
   double ticks_per_revolution = 2578.33;
   double scale_sigma = 0.002;        // per-wheel scale error, drawn once per run
   double slip_sigma_sqrt_m = 0.005;  // random-walk slip, metres per sqrt(metre travelled)
+  double rot_var_per_rad = 0.0;      // α1, rad² per rad turned
+  double rot_var_per_m = 0.0;        // α2, rad² per m driven
+  double trans_var_per_m = 0.0;      // α3, m² per m driven
+  double trans_var_per_rad = 0.0;    // α4, m² per rad turned
+  double slip = 0.0;                 // systematic distance error, a fraction of the distance
+
+  bool increment_noise() const {
+    return rot_var_per_rad > 0.0 || rot_var_per_m > 0.0 || trans_var_per_m > 0.0 || trans_var_per_rad > 0.0;
+  }
 };
 
 struct GyroDef {
@@ -46,6 +65,9 @@ class WheelOdometry {
   double last_gyro_rate_rad_s() const { return gyro_rate_; }
 
  private:
+  // The fitted increment terms (the file comment) applied to one odometry increment.
+  void perturb(double& ds, double& dtheta);
+
   KobukiDef robot_;
   EncoderDef encoders_;
   GyroDef gyro_;

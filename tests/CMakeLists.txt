@@ -85,6 +85,10 @@ hallway_test(test_replay
   SOURCES harness/test_replay.cpp harness/test_replay_options.cpp
   LIBS hallway::harness)
 
+hallway_test(test_twin SLOW
+  SOURCES harness/test_twin.cpp
+  LIBS hallway::harness)
+
 # The key table against the loaders, the committed reference and schemas, and the example files.
 hallway_test(test_yaml_keys
   SOURCES config/test_yaml_keys.cpp config/test_yaml_defaults.cpp config/test_yaml_docs.cpp

@@ -4,7 +4,7 @@
 Libraries, each including only itself and those listed for it:
     localizer <- mapping, config <- sim <- harness;  render stands alone (plain data in).
 harness/'s rooms, each including only itself and the rooms before it:
-    formats, run, eval, figures, simulate, replay, bench, app.
+    formats, run, eval, figures, simulate, replay, twin, bench, app.
 And no tracked .cpp or .h, tests and tools included, is over MAX_LINES lines (functions are held
 to 60 by clang-tidy's readability-function-size, see .clang-tidy).
 Prints each finding as FILE:LINE and exits 1; prints nothing and exits 0 when clean.
@@ -22,7 +22,7 @@ LIBRARIES = {
     "render": {"render"},
     "harness": {"harness", "sim", "config", "mapping", "localizer", "render"},
 }
-ROOMS = ["formats", "run", "eval", "figures", "simulate", "replay", "bench", "app"]
+ROOMS = ["formats", "run", "eval", "figures", "simulate", "replay", "twin", "bench", "app"]
 MAX_LINES = 400
 INCLUDE = re.compile(r'#include "([a-z_]+)/(?:([a-z_]+)/)?')
 

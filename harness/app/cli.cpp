@@ -121,6 +121,19 @@ void add_bench_csm(CLI::App* c, CommandTexts& t) {
   text(c, "--out", t.out, "FILE.json the figures as JSON", "Output");
 }
 
+void add_bench_twin(CLI::App& bench, CommandTexts& t) {
+  CLI::App* tw = bench.add_subcommand("twin",
+                                      "How well a log's twin (hallway twin) predicts the log: the log and its "
+                                      "simulated twin replayed alike, per variant and fault; Kendall's tau of "
+                                      "the two rankings and the share of cells within a factor 2.");
+  tw->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  text(tw, "--seeds", t.seeds, "N twin seeds, [1, 100] (default 5)", "Input");
+  text(tw, "--variants", t.variants, "a,b,... variants (default csm, csm_linefit, icp_ransac, csm_info)", "Localizer");
+  text(tw, "--conditions", t.conditions, "a,b,... conditions (default: all; see docs/benchmarks.md)", "Input");
+  add_jobs(tw, t);
+  text(tw, "--out", t.out, "FILE.json the figures as JSON", "Output");
+}
+
 void add_benches(CLI::App& app, CommandTexts& t) {
   CLI::App* bench = app.add_subcommand("bench",
                                        "Performance figures measured in one run, so ratios compare like "
@@ -173,6 +186,7 @@ void add_benches(CLI::App& app, CommandTexts& t) {
   run->add_option("SCENARIO", t.positional, "the scenario")->type_name("");
   text(run, "--jobs", t.jobs, "N threads of the parallel run, [1, 256] (default: the cores, at least 2)", "Speed");
   text(run, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  add_bench_twin(*bench, t);
 }
 
 void add_commands(CLI::App& app, CommandTexts& t) {
@@ -189,6 +203,13 @@ void add_commands(CLI::App& app, CommandTexts& t) {
   add_jobs(run, t);
 
   add_replay(app, t);
+
+  CLI::App* twin = app.add_subcommand("twin",
+                                      "Writes the twin of a real log: a scenario calibrated from it (world, "
+                                      "route, scanner, base and noise fitted from the even keyframes) and "
+                                      "twin.json with every fitted value and its spread.");
+  twin->add_option("DATASET_DIR", t.positional, "the dataset folder")->type_name("");
+  text(twin, "--out", t.out, "DIR the twin's folder (required)", "Output");
 
   CLI::App* fig = app.add_subcommand("figures",
                                      "Redraws the PNGs of a results folder from its files, or draws "

@@ -17,6 +17,7 @@
 #include "harness/bench/pipeline_bench.h"
 #include "harness/bench/relocalize_bench.h"
 #include "harness/bench/scaling_bench.h"
+#include "harness/bench/twin_bench.h"
 #include "harness/eval/junit.h"
 #include "harness/eval/replay_expect.h"
 #include "harness/eval/report_writer.h"
@@ -32,6 +33,7 @@
 #include "harness/simulate/scenario.h"
 #include "harness/simulate/scenario_runner.h"
 #include "harness/simulate/sweep.h"
+#include "harness/twin/twin_writer.h"
 #include "localizer/variants.h"
 
 namespace hallway::harness {
@@ -305,6 +307,21 @@ int cmd_bench_csm(const CommandTexts& a) {
   return run_bench(o);
 }
 
+int cmd_twin(const CommandTexts& a) {
+  if (a.out.empty()) throw config::UsageError("twin: give --out DIR (the twin's folder)");
+  return run_twin_command(one_dataset(a, "twin"), a.out);
+}
+
+int cmd_bench_twin(const CommandTexts& a) {
+  TwinBenchConfig config;
+  if (!a.seeds.empty()) config.seeds = int(config::parse_whole_number("--seeds", a.seeds, 1, 100));
+  if (!a.variants.empty()) config.variants = parse_variants(a.variants);
+  if (!a.conditions.empty()) config.conditions = config::parse_names("--conditions", a.conditions, twin_conditions());
+  config.jobs = parse_jobs(a.jobs);
+  const TwinBenchResult r = run_twin_bench(one_dataset(a, "bench twin"), config);
+  return finish_bench(a, twin_bench_table(r), twin_bench_json(r));
+}
+
 int cmd_sweep(const CommandTexts& a) {
   SweepOptions o;
   if (a.positional.size() > 1)
@@ -340,6 +357,8 @@ int run_command(const std::vector<std::string>& path, const CommandTexts& texts)
   if (cmd == "bench" && sub == "relocalize") return cmd_bench_relocalize(texts);
   if (cmd == "bench" && sub == "scaling") return cmd_bench_scaling(texts);
   if (cmd == "bench" && sub == "run") return cmd_bench_run(texts);
+  if (cmd == "bench" && sub == "twin") return cmd_bench_twin(texts);
+  if (cmd == "twin") return cmd_twin(texts);
   if (cmd == "bench") return cmd_bench_csm(texts);
   throw config::UsageError("no command given; see hallway --help");
 }

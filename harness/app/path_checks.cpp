@@ -84,6 +84,9 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
       const fs::path name = n.filename().empty() ? n.parent_path().filename() : n.filename();
       p.results.push_back({"the results folder of " + d, resolved((out_root / name).string())});
     }
+  } else if (cmd == "twin") {
+    for (const std::string& d : a.positional) input("the dataset", d);
+    if (!a.out.empty()) p.results.push_back({"the twin folder (--out)", resolved(a.out)});
   } else if (cmd != "figures") {
     for (const std::string& f : a.positional) input("the input", f);
     output("--out", a.out);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "config/yaml_reader.h"
+#include "harness/formats/trajectory_io.h"
 #include "harness/run/external_localizer.h"
 #include "harness/run/localizer_settings.h"
 #include "harness/simulate/scenario_disturbances.h"
@@ -22,16 +23,27 @@ using config::YamlMap;
 using localizer::deg_to_rad;
 
 void read_robot(YamlMap y, sim::KobukiDef& r) {
+  const bool kobuki = y.choice("model") == "turtlebot2";
   r.max_speed_mps = y.number("max_speed_mps", r.max_speed_mps);
+  if (kobuki && r.max_speed_mps > 0.7)
+    y.fail("max_speed_mps", "above a TurtleBot2's 0.7 m/s; expected a number in (0, 0.7], or model: generic");
   r.max_turn_rate_rad_s = y.degrees("max_turn_rate_deg_s", r.max_turn_rate_rad_s);
+  if (kobuki && r.max_turn_rate_rad_s > localizer::kPi)
+    y.fail("max_turn_rate_deg_s", "above a TurtleBot2's 180 deg/s; expected a number in (0, 180], or model: generic");
   r.max_accel_mps2 = y.number("max_accel_mps2", r.max_accel_mps2);
   r.max_turn_accel_rad_s2 = y.degrees("max_turn_accel_deg_s2", r.max_turn_accel_rad_s2);
+  r.body_radius_m = y.number("body_radius_m", r.body_radius_m);
   y.finish();
 }
 
 void read_encoders(YamlMap y, sim::EncoderDef& e) {
   e.scale_sigma = y.number("scale_sigma", e.scale_sigma);
   e.slip_sigma_sqrt_m = y.number("slip_sigma_sqrt_m", e.slip_sigma_sqrt_m);
+  e.rot_var_per_rad = y.number("rot_var_per_rad", e.rot_var_per_rad);
+  e.rot_var_per_m = y.number("rot_var_per_m", e.rot_var_per_m);
+  e.trans_var_per_m = y.number("trans_var_per_m", e.trans_var_per_m);
+  e.trans_var_per_rad = y.number("trans_var_per_rad", e.trans_var_per_rad);
+  e.slip = y.number("slip", e.slip);
   y.finish();
 }
 
@@ -42,9 +54,37 @@ void read_gyro(YamlMap y, sim::GyroDef& g) {
   y.finish();
 }
 
+// An LMS111's fixed values, checked when the model is lms111 (the key table allows any scanner's).
+void check_lms111(YamlMap& y, const sim::LidarDef& l) {
+  const double res_deg = localizer::rad_to_deg(l.resolution_rad);
+  if (std::abs(res_deg - 0.25) > 1e-9 && std::abs(res_deg - 0.5) > 1e-9)
+    y.fail("resolution_deg", "an LMS111 scans at 0.25 or 0.5 deg; expected 0.25 or 0.5, or model: generic");
+  if (localizer::rad_to_deg(l.fov_rad) > 270.0 + 1e-9)
+    y.fail("fov_deg", "wider than an LMS111's 270 deg; expected a number in [1, 270], or model: generic");
+  if (l.rate_hz != 25.0 && l.rate_hz != 50.0)
+    y.fail("rate_hz", "an LMS111 scans at 25 or 50 Hz; expected 25 or 50, or model: generic");
+  if (l.range_max_m > 20.0)
+    y.fail("range_max_m", "beyond an LMS111's 20 m; expected a number in (0, 20], or model: generic");
+}
+
+void read_beam_model(YamlMap& y, sim::BeamModel& m) {
+  m.range_sigma_per_m = y.number("range_sigma_per_m", m.range_sigma_per_m);
+  m.short_rate = y.number("short_rate", m.short_rate);
+  m.short_lambda_per_m = y.number("short_lambda_per_m", m.short_lambda_per_m);
+  m.random_rate = y.number("random_rate", m.random_rate);
+  if (m.short_rate + m.random_rate > 1.0) y.fail("random_rate", "short_rate + random_rate must be at most 1");
+  m.dropout = y.number("dropout", m.dropout);
+  m.dropout_per_range = y.number("dropout_per_range", m.dropout_per_range);
+  m.dropout_per_incidence = y.number("dropout_per_incidence", m.dropout_per_incidence);
+}
+
 void read_lidar(YamlMap y, sim::LidarDef& l) {
+  const bool lms111 = y.choice("model") == "lms111";
   l.resolution_rad = y.degrees("resolution_deg", l.resolution_rad);
   l.fov_rad = y.degrees("fov_deg", l.fov_rad);
+  if (l.fov_rad / l.resolution_rad > 100000.0)
+    y.fail("resolution_deg", "gives more than 100,000 beams over fov_deg; expected a coarser resolution");
+  if (y.present("first_angle_deg")) l.first_angle_rad = deg_to_rad(y.required_number("first_angle_deg"));
   l.rate_hz = y.number("rate_hz", l.rate_hz);
   l.range_min_m = y.number("range_min_m", l.range_min_m);
   l.range_max_m = y.number("range_max_m", l.range_max_m);
@@ -52,12 +92,48 @@ void read_lidar(YamlMap y, sim::LidarDef& l) {
   l.range_sigma_m = y.number("range_sigma_m", l.range_sigma_m);
   l.bearing_sigma_rad = y.degrees("bearing_sigma_deg", l.bearing_sigma_rad);
   l.systematic_m = y.number("systematic_m", l.systematic_m);
+  read_beam_model(y, l.beam_model);
   if (y.present("mount")) l.T_base_laser = y.pose("mount", sim::kMaxMountOffset);
+  if (lms111) check_lms111(y, l);
   y.finish();
 }
 
-void read_route(YamlMap y, sim::SimConfig& s) {
+// route.trajectory: a TUM file of timed poses, the first at the run's start (t − t₀), strictly
+// increasing in time, at most kMaxTrajectoryPoses, each inside the world.
+constexpr std::size_t kMaxTrajectoryPoses = 1000000;
+constexpr std::uintmax_t kMaxTrajectoryBytes = 128u << 20;
+
+std::vector<sim::TimedPose> read_trajectory(YamlMap& y, const std::string& scenario_path, const WorldExtent& extent) {
+  const std::string name = y.string("trajectory", "");
+  if (name.empty()) y.fail("trajectory", "expected the name of a TUM file");
+  const fs::path file = (fs::path(scenario_path).parent_path() / name).lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) y.fail("trajectory", file.string() + " is not a regular file");
+  if (fs::file_size(file, ec) > kMaxTrajectoryBytes) y.fail("trajectory", file.string() + " is over 128 MiB");
+  std::vector<double> t;
+  std::vector<localizer::Pose2> poses;
+  try {
+    read_tum(file, t, poses);
+  } catch (const std::exception& e) {
+    y.fail("trajectory", e.what());
+  }
+  if (poses.size() < 2 || poses.size() > kMaxTrajectoryPoses)
+    y.fail("trajectory", file.string() + " holds " + std::to_string(poses.size()) + " poses; expected 2 to 1,000,000");
+  std::vector<sim::TimedPose> trajectory;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (i > 0 && !(t[i] > t[i - 1]))
+      y.fail("trajectory", file.string() + ": pose " + std::to_string(i + 1) + " is not later than the one before");
+    if (!extent.contains(poses[i].translation()))
+      y.fail("trajectory",
+             file.string() + ": pose " + std::to_string(i + 1) + " is outside the world's extent " + extent.text);
+    trajectory.push_back({t[i] - t[0], poses[i]});
+  }
+  return trajectory;
+}
+
+void read_route(YamlMap y, sim::SimConfig& s, const std::string& scenario_path, const WorldExtent& extent) {
   const double limit = s.robot.max_speed_mps;
+  if (y.present("trajectory")) s.trajectory = read_trajectory(y, scenario_path, extent);
   s.tracker.cruise_speed_mps = y.number("speed_mps", s.tracker.cruise_speed_mps, 0.0, 1e9, true);
   if (s.tracker.cruise_speed_mps > limit)
     y.fail("speed_mps", "above the robot's top speed; expected a number in (0, " + std::to_string(limit) + "]");
@@ -83,8 +159,8 @@ void read_route(YamlMap y, sim::SimConfig& s) {
     c.finish();
     s.commands.push_back(cmd);
   }
-  if (s.waypoints.empty() == s.commands.empty())
-    y.fail("waypoints", "a route gives either waypoints or commands (exactly one of them)");
+  if (int(!s.waypoints.empty()) + int(!s.commands.empty()) + int(!s.trajectory.empty()) != 1)
+    y.fail("waypoints", "a route gives waypoints, commands or a trajectory (exactly one of them)");
   y.finish();
 }
 
@@ -225,7 +301,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.sim.heading = heading == "gyro" ? sim::HeadingSource::kGyro : sim::HeadingSource::kWheels;
   if (auto m = y.optional_map("lidar")) read_lidar(*m, sc.sim.lidar);
   sc.sim.start = y.pose("start", sim::kMaxExtent);
-  read_route(y.map("route"), sc.sim);
+  read_route(y.map("route"), sc.sim, path, WorldExtent(sc.world));
   check_route_in_world(y, sc);
   sc.sim.max_duration_s = y.number("max_duration_s", sc.sim.max_duration_s);
   sc.unknown_start = y.choice("localizer_start") == "unknown";

@@ -19,109 +19,6 @@ const sim::SimConfig& sim_defaults() {
   return s;
 }
 
-const KeyBlock& robot_keys() {
-  const sim::KobukiDef& r = sim_defaults().robot;
-  static const KeyBlock b{
-      "robot",
-      "The TurtleBot2 (Kobuki) base's limits",
-      {
-          K::number("max_speed_mps", "m/s", r.max_speed_mps).above(0.0, 0.7).about("top speed").eg("0.5"),
-          K::number("max_turn_rate_deg_s", "deg/s", rad_to_deg(r.max_turn_rate_rad_s))
-              .above(0.0, 180.0)
-              .about("top turn rate")
-              .eg("90"),
-          K::number("max_accel_mps2", "m/s²", r.max_accel_mps2).above(0.0, 10.0).about("acceleration limit").eg("0.5"),
-          K::number("max_turn_accel_deg_s2", "deg/s²", rad_to_deg(r.max_turn_accel_rad_s2))
-              .above(0.0, 3600.0)
-              .about("angular acceleration limit")
-              .eg("180"),
-      }};
-  return b;
-}
-
-const KeyBlock& encoder_keys() {
-  const sim::EncoderDef& e = sim_defaults().encoders;
-  static const KeyBlock b{"encoders",
-                          "Wheel encoder errors",
-                          {
-                              K::number("scale_sigma", "", e.scale_sigma)
-                                  .in(0.0, 0.2)
-                                  .about("σ of each wheel's scale error, drawn once per run")
-                                  .eg("0.005"),
-                              K::number("slip_sigma_sqrt_m", "m/√m", e.slip_sigma_sqrt_m)
-                                  .in(0.0, 0.5)
-                                  .about("random-walk slip per square root of the distance travelled")
-                                  .eg("0.01"),
-                          }};
-  return b;
-}
-
-const KeyBlock& gyro_keys() {
-  const sim::GyroDef& g = sim_defaults().gyro;
-  static const KeyBlock b{
-      "gyro",
-      "The base's yaw-rate gyro",
-      {
-          K::number("noise_sigma_deg_s", "deg/s", rad_to_deg(g.noise_sigma_rad_s))
-              .in(0.0, 10.0)
-              .about("white noise of each rate sample")
-              .eg("0.2"),
-          K::number("bias_deg_s", "deg/s", rad_to_deg(g.bias_rad_s)).in(-10.0, 10.0).about("constant bias").eg("0.05"),
-          K::number("bias_sigma_deg_s", "deg/s", rad_to_deg(g.bias_sigma_rad_s))
-              .in(0.0, 10.0)
-              .about("σ of the run-to-run bias, drawn once per run")
-              .eg("0.02"),
-      }};
-  return b;
-}
-
-const KeyBlock& lidar_keys() {
-  const sim::LidarDef& l = sim_defaults().lidar;
-  static const KeyBlock b{
-      "lidar",
-      "The SICK LMS111",
-      {
-          K::number("resolution_deg", "deg", rad_to_deg(l.resolution_rad))
-              .in(0.25, 0.5)
-              .one_of({0.25, 0.5})
-              .about("angle between beams")
-              .eg("0.25"),
-          K::number("fov_deg", "deg", rad_to_deg(l.fov_rad))
-              .in(1.0, 270.0)
-              .about("field of view, centred ahead")
-              .eg("180"),
-          K::number("rate_hz", "Hz", l.rate_hz).in(25.0, 50.0).one_of({25.0, 50.0}).about("scans per second").eg("50"),
-          K::number("range_min_m", "m", l.range_min_m)
-              .in(0.0, 20.0)
-              .also("below range_max_m")
-              .about("closer returns are no-returns")
-              .eg("0.1"),
-          K::number("range_max_m", "m", l.range_max_m).above(0.0, 20.0).about("farthest return").eg("10"),
-          K::number("range_sigma_m", "m", l.range_sigma_m)
-              .in(0.0, 1.0)
-              .about("σ of the range error ε_ρ (eq 6)")
-              .eg("0.02"),
-          K::number("bearing_sigma_deg", "deg", rad_to_deg(l.bearing_sigma_rad))
-              .in(0.0, 5.0)
-              .about("σ of the bearing error ε_β (eq 6)")
-              .eg("0.05"),
-          K::number("systematic_m", "m", l.systematic_m)
-              .in(0.0, 0.1)
-              .about("bound of a fixed per-beam bias")
-              .eg("0.01"),
-          [&] {
-            K k = K::numbers("mount", 3, "m, m, deg")
-                      .about("the laser on the base [x, y, yaw]; |x|, |y| <= 2 m, |yaw| <= 360 deg")
-                      .eg("[0.15, 0, 0]");
-            k.default_text = "[" + config::number_text(l.T_base_laser.x) + ", " +
-                             config::number_text(l.T_base_laser.y) + ", " +
-                             config::number_text(rad_to_deg(l.T_base_laser.theta)) + "]";
-            return k;
-          }(),
-      }};
-  return b;
-}
-
 const KeyBlock& command_keys() {
   static const sim::VelocityCommand c;
   static const KeyBlock b{"route.commands",
@@ -129,12 +26,12 @@ const KeyBlock& command_keys() {
                           {
                               K::number("duration_s", "s", 0.0).must().above(0.0, 1e5).about("how long").eg("4"),
                               K::number("v_mps", "m/s", c.v_mps)
-                                  .in(-0.7, 0.7)
+                                  .in(-5.0, 5.0)
                                   .within("within ± robot.max_speed_mps")
                                   .about("forward speed")
                                   .eg("0.3"),
                               K::number("w_deg_s", "deg/s", rad_to_deg(c.w_rad_s))
-                                  .in(-180.0, 180.0)
+                                  .in(-720.0, 720.0)
                                   .within("within ± robot.max_turn_rate_deg_s")
                                   .about("turn rate, counter-clockwise")
                                   .eg("-20"),
@@ -146,15 +43,15 @@ const KeyBlock& route_keys() {
   const sim::TrackerDef& t = sim_defaults().tracker;
   static const KeyBlock b{
       "route",
-      "How the robot drives: waypoints or timed velocity commands (exactly one of them)",
+      "How the robot drives: waypoints, timed velocity commands or a trajectory (exactly one of them)",
       {
           K::number("speed_mps", "m/s", t.cruise_speed_mps)
-              .above(0.0, 0.7)
+              .above(0.0, 5.0)
               .within("at most robot.max_speed_mps")
               .about("cruise speed between waypoints")
               .eg("0.3"),
           K::number("turn_rate_deg_s", "deg/s", rad_to_deg(t.turn_rate_rad_s))
-              .above(0.0, 180.0)
+              .above(0.0, 720.0)
               .within("at most robot.max_turn_rate_deg_s")
               .about("turn rate when turning in place at a waypoint")
               .eg("45"),
@@ -167,6 +64,11 @@ const KeyBlock& route_keys() {
               .about("the points to drive through")
               .eg("[[68.5, 0], [1.5, 0]]"),
           K::maps("commands", command_keys()).about("timed velocity commands").eg("[{duration_s: 4, v_mps: 0.3}]"),
+          K::text("trajectory", "")
+              .no_default()
+              .also("relative to the scenario's folder")
+              .about("a TUM file of timed poses to follow (a real log's, for its twin); t from 0, increasing")
+              .eg("trajectory.tum"),
       }};
   return b;
 }

@@ -15,6 +15,12 @@ const config::KeyBlock& scenario_keys();
 inline constexpr double kDay = 86400.0;  // s; no run, fault or person is timed later than a day
 inline constexpr const char* kInWorld = "inside the world's extent and not inside an obstacle";
 
+// The robot's blocks (scenario_robot_keys.cpp): robot, encoders, gyro, lidar.
+const config::KeyBlock& robot_keys();
+const config::KeyBlock& encoder_keys();
+const config::KeyBlock& gyro_keys();
+const config::KeyBlock& lidar_keys();
+
 // people, faults, clutter and map (scenario_disturbance_keys.cpp), rows of scenario_keys().
 std::vector<config::KeySpec> disturbance_rows();
 

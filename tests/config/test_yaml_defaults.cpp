@@ -71,6 +71,11 @@ void check_sim_defaults(const sim::SimConfig& got) {
   SAME(encoders.ticks_per_revolution);
   SAME(encoders.scale_sigma);
   SAME(encoders.slip_sigma_sqrt_m);
+  SAME(encoders.rot_var_per_rad);
+  SAME(encoders.rot_var_per_m);
+  SAME(encoders.trans_var_per_m);
+  SAME(encoders.trans_var_per_rad);
+  SAME(encoders.slip);
   SAME(gyro.noise_sigma_rad_s);
   SAME(gyro.bias_rad_s);
   SAME(gyro.bias_sigma_rad_s);
@@ -83,6 +88,14 @@ void check_sim_defaults(const sim::SimConfig& got) {
   SAME(lidar.range_sigma_m);
   SAME(lidar.bearing_sigma_rad);
   SAME(lidar.systematic_m);
+  CHECK(got.lidar.first_angle_rad == def.lidar.first_angle_rad);
+  SAME(lidar.beam_model.range_sigma_per_m);
+  SAME(lidar.beam_model.short_rate);
+  SAME(lidar.beam_model.short_lambda_per_m);
+  SAME(lidar.beam_model.random_rate);
+  SAME(lidar.beam_model.dropout);
+  SAME(lidar.beam_model.dropout_per_range);
+  SAME(lidar.beam_model.dropout_per_incidence);
   SAME(lidar.T_base_laser.x);
   SAME(lidar.T_base_laser.y);
   SAME(lidar.T_base_laser.theta);
