@@ -132,6 +132,7 @@ void add_bench_twin(CLI::App& bench, CommandTexts& t) {
   text(tw, "--conditions", t.conditions, "a,b,... conditions (default: all; see docs/benchmarks.md)", "Input");
   add_jobs(tw, t);
   text(tw, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  text(tw, "--figure", t.figure, "FILE.png the twin's APE against the log's per cell, log-log", "Output");
 }
 
 void add_benches(CLI::App& app, CommandTexts& t) {
@@ -216,6 +217,7 @@ void add_commands(CLI::App& app, CommandTexts& t) {
                                      "world.png of a world file (--world).");
   fig->add_option("RESULTS_DIR", t.positional, "a results folder of run or replay")->type_name("");
   text(fig, "--world", t.world, "WORLD.yaml draw this world's map instead", "Input");
+  text(fig, "--twin", t.twin, "FILE.json draw twin.png of a bench twin JSON instead", "Input");
   text(fig, "--out", t.out, "DIR where world.png goes (default: .)", "Output");
   text(fig, "--width", t.width, "PX image width, [200, 8000] (default 1600)", "Output");
 

@@ -124,6 +124,12 @@ int figure_width(const CommandTexts& a) {
 
 int cmd_figures(const CommandTexts& a) {
   const int width = figure_width(a);
+  if (!a.twin.empty()) {
+    if (!a.positional.empty() || !a.world.empty())
+      throw config::UsageError("figures: give --twin FILE.json alone (with --out DIR)");
+    std::cout << draw_twin_figure_from_json(a.twin, a.out.empty() ? fs::path(".") : fs::path(a.out)) << "\n";
+    return kExitOk;
+  }
   if (!a.world.empty()) {
     if (!a.positional.empty()) throw config::UsageError("figures: give a RESULTS_DIR or --world WORLD.yaml, not both");
     std::cout << draw_world_figure(a.world, a.out.empty() ? fs::path(".") : fs::path(a.out), width) << "\n";
@@ -318,6 +324,7 @@ int cmd_bench_twin(const CommandTexts& a) {
   if (!a.variants.empty()) config.variants = parse_variants(a.variants);
   if (!a.conditions.empty()) config.conditions = config::parse_names("--conditions", a.conditions, twin_conditions());
   config.jobs = parse_jobs(a.jobs);
+  config.figure = a.figure;
   const TwinBenchResult r = run_twin_bench(one_dataset(a, "bench twin"), config);
   return finish_bench(a, twin_bench_table(r), twin_bench_json(r));
 }

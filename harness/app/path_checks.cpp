@@ -93,6 +93,7 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
   }
   input("--expect", a.expect);
   input("--world", cmd == "figures" ? "" : a.world);
+  input("--twin", a.twin);
   input("--scenario", a.scenario);
   output("--junit", a.junit);
   output("--figure", a.figure);

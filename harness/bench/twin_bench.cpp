@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 
 #include "config/config_error.h"
+#include "harness/figures/figures.h"
 #include "harness/replay/replay.h"
 #include "harness/run/stopwatch.h"
 #include "harness/simulate/scenario.h"
@@ -120,6 +123,36 @@ void summarize(TwinBenchResult& r) {
   r.within_factor_2 = r.cells.empty() ? 0.0 : double(within) / double(r.cells.size());
 }
 
+// Real against simulated APE per cell, log-log: each variant's cells as dots (points between NaNs
+// have no neighbour to join, so the plot draws them as dots), the diagonal and the factor-2 lines.
+void draw_twin_figure(const TwinBenchResult& r, std::vector<std::string> variants, const fs::path& png) {
+  if (variants.empty())
+    for (const TwinCell& c : r.cells)
+      if (std::find(variants.begin(), variants.end(), c.variant) == variants.end()) variants.push_back(c.variant);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  LinePlot plot{r.dataset + ": the twin's APE against the log's, per variant and condition (log-log)",
+                "log10 of the log's APE [m]",
+                "log10 of the twin's mean APE [m]",
+                {}};
+  double lo = 1e9, hi = -1e9;
+  for (const std::string& v : variants) {
+    LinePlot::Series s{v, {}, {}};
+    for (const TwinCell& c : r.cells)
+      if (c.variant == v && c.real_m > 0.0 && c.sim_mean_m > 0.0) {
+        s.x.insert(s.x.end(), {std::log10(c.real_m), nan});
+        s.y.insert(s.y.end(), {std::log10(c.sim_mean_m), nan});
+        lo = std::min({lo, s.x[s.x.size() - 2], s.y[s.y.size() - 2]});
+        hi = std::max({hi, s.x[s.x.size() - 2], s.y[s.y.size() - 2]});
+      }
+    plot.series.push_back(s);
+  }
+  if (lo > hi) lo = -2.0, hi = 0.0;
+  const double f2 = std::log10(2.0);
+  plot.series.push_back({"twin = log", {lo, hi}, {lo, hi}});
+  plot.series.push_back({"factor 2", {lo, hi, nan, lo, hi}, {lo + f2, hi + f2, nan, lo - f2, hi - f2}});
+  write_line_plots_png({plot}, png.string());
+}
+
 }  // namespace
 
 const std::vector<std::string>& twin_conditions() {
@@ -194,6 +227,7 @@ TwinBenchResult run_twin_bench(const std::string& dataset_folder, const TwinBenc
     r.seed_wall_s.push_back(ms_since(t_seed) / 1000.0);
   }
   summarize(r);
+  if (!config.figure.empty()) draw_twin_figure(r, config.variants, config.figure);
   r.wall_s = ms_since(t_start) / 1000.0;
   return r;
 }
@@ -236,6 +270,27 @@ Json twin_bench_json(const TwinBenchResult& r) {
   j["seed_wall_s"] = r.seed_wall_s;
   j["wall_s"] = r.wall_s;
   return j;
+}
+
+std::string draw_twin_figure_from_json(const fs::path& json, const fs::path& dir) {
+  TwinBenchResult r;
+  try {
+    std::error_code ec;
+    if (!fs::is_regular_file(json, ec) || fs::file_size(json, ec) > (64u << 20))
+      throw config::ConfigError(json.string() + ": not a regular file of at most 64 MiB");
+    std::ifstream in(json, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Json j = Json::parse(text);
+    r.dataset = j.at("dataset").get<std::string>();
+    for (const Json& c : j.at("cells"))
+      r.cells.push_back({c.at("variant").get<std::string>(), c.at("condition").get<std::string>(),
+                         c.at("real_ape_m").get<double>(), {}, c.at("sim_mean_m").get<double>(), 0.0, 0.0});
+  } catch (const Json::exception& e) {
+    throw config::ConfigError(json.string() + ": not the JSON of hallway bench twin (" + e.what() + ")");
+  }
+  const fs::path png = dir / "twin.png";
+  draw_twin_figure(r, {}, png);
+  return png.string();
 }
 
 }  // namespace hallway::harness

@@ -59,4 +59,8 @@ TwinBenchResult run_twin_bench(const std::string& dataset_folder, const TwinBenc
 std::string twin_bench_table(const TwinBenchResult& r);
 Json twin_bench_json(const TwinBenchResult& r);
 
+// `hallway figures --twin FILE.json [--out DIR]`: the figure of a bench's JSON, DIR/twin.png.
+// Throws config::ConfigError naming the file when it is not a bench twin JSON.
+std::string draw_twin_figure_from_json(const std::filesystem::path& json, const std::filesystem::path& dir);
+
 }  // namespace hallway::harness

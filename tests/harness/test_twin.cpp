@@ -11,6 +11,7 @@
 
 #include "cli_support.h"
 #include "harness/bench/twin_bench.h"
+#include "harness/figures/figures.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/json.h"
 #include "harness/formats/trajectory_io.h"
@@ -220,8 +221,10 @@ TEST_CASE("twin: hallway twin writes a scenario that runs, and bench twin every 
   config.seeds = 2;
   config.variants = {"csm", "icp_ransac"};
   config.conditions = {"clean", "every_4"};
+  if (harness::figures_built()) config.figure = dir.file("twin.png");
   const harness::TwinBenchResult r = harness::run_twin_bench(room.folder, config);
   REQUIRE(r.cells.size() == 4);
+  if (harness::figures_built()) CHECK(fs::file_size(dir.file("twin.png")) > 1000);
   const harness::Json j = harness::twin_bench_json(r);
   for (const char* k :
        {"dataset", "twin", "seeds", "cells", "kendall_tau", "within_factor_2", "sim_wall_s", "seed_wall_s", "wall_s"})
@@ -232,6 +235,17 @@ TEST_CASE("twin: hallway twin writes a scenario that runs, and bench twin every 
     CHECK(c["sim_ape_m"].size() == 2);
     CHECK(std::isfinite(c["sim_mean_m"].get<double>()));
   }
+  // The figure redrawn from the JSON; a JSON of something else is refused by name.
+  test::write_file(dir.file("bench.json"), harness::dump_json(j));
+  test::write_file(dir.file("other.json"), "{\"variants\": []}");
+  if (harness::figures_built()) {
+    fs::create_directories(dir.file("fig"));
+    CHECK(test::cli({"figures", "--twin", dir.file("bench.json"), "--out", dir.file("fig")}).first == 0);
+    CHECK(fs::exists(dir.file("fig/twin.png")));
+  }
+  const auto [bad, why] = test::cli({"figures", "--twin", dir.file("other.json"), "--out", dir.file("fig")});
+  CHECK(bad == 2);
+  CHECK_THAT(why, Catch::Contains("other.json") && Catch::Contains("bench twin"));
   CHECK(harness::kendall_tau_b({1, 2, 3, 4}, {10, 20, 30, 40}) == Approx(1.0));
   CHECK(harness::kendall_tau_b({1, 2, 3, 4}, {40, 30, 20, 10}) == Approx(-1.0));
   CHECK(harness::kendall_tau_b({1, 2, 3}, {1, 3, 2}) == Approx(1.0 / 3.0));
