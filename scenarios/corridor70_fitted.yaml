@@ -6,7 +6,7 @@ description: >
   Sensor and odometry noise fitted from the ACES log (see the comment below).
 world: ../worlds/corridor70.yaml
 seed: 1
-seeds: 5
+seeds: 2
 start: [1.0, 0.0, 0.0]
 route:
   speed_mps: 0.5
@@ -29,3 +29,11 @@ lidar:
   dropout_per_range: 0.049
 encoders: {scale_sigma: 0, slip_sigma_sqrt_m: 0, rot_var_per_rad: 0.0048, trans_var_per_m: 0.00145, trans_var_per_rad: 0.0031, slip: 0.0018}
 gyro: {noise_sigma_deg_s: 0, bias_deg_s: 0, bias_sigma_deg_s: 0}
+expect:
+  margin: >
+    Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-21 plus 30 %
+    (csm 0.0487 m / 0.117 deg, csm_linefit 0.0485 m / 0.165 deg, icp_ransac 0.0640 m / 0.189 deg, csm_info 0.0482 m / 0.110 deg).
+  csm: {max_rmse_translation_m: 0.0633, max_rmse_rotation_deg: 0.152}
+  csm_linefit: {max_rmse_translation_m: 0.0631, max_rmse_rotation_deg: 0.214}
+  icp_ransac: {max_rmse_translation_m: 0.0832, max_rmse_rotation_deg: 0.245}
+  csm_info: {max_rmse_translation_m: 0.0627, max_rmse_rotation_deg: 0.142}

@@ -2,7 +2,7 @@
 description: One lap of the office loop with sensor and odometry noise fitted from the ACES log (see below).
 world: ../worlds/office_loop.yaml
 seed: 1
-seeds: 5
+seeds: 2
 start: [2.0, 2.0, 0.0]
 route:
   speed_mps: 0.5
@@ -25,3 +25,11 @@ lidar:
   dropout_per_range: 0.049
 encoders: {scale_sigma: 0, slip_sigma_sqrt_m: 0, rot_var_per_rad: 0.0048, trans_var_per_m: 0.00145, trans_var_per_rad: 0.0031, slip: 0.0018}
 gyro: {noise_sigma_deg_s: 0, bias_deg_s: 0, bias_sigma_deg_s: 0}
+expect:
+  margin: >
+    Per-variant bounds are the mean over seeds 1-2 measured on 2026-12-21 plus 30 %
+    (csm 0.0673 m / 0.122 deg, csm_linefit 0.0649 m / 0.161 deg, icp_ransac 0.0851 m / 0.236 deg, csm_info 0.0659 m / 0.097 deg).
+  csm: {max_rmse_translation_m: 0.0875, max_rmse_rotation_deg: 0.159}
+  csm_linefit: {max_rmse_translation_m: 0.0844, max_rmse_rotation_deg: 0.209}
+  icp_ransac: {max_rmse_translation_m: 0.1106, max_rmse_rotation_deg: 0.307}
+  csm_info: {max_rmse_translation_m: 0.0857, max_rmse_rotation_deg: 0.126}

@@ -139,7 +139,8 @@ hallway_replay_test(replay_intel_odometry_reverse intel replay_intel_odometry_re
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
 # job each (see the replay tests above), the longest first.
 foreach(scenario office_loop_kidnap corridor70 corridor70_bare office_loop office_loop_map corridor70_kidnap
-                 corridor70_people corridor70_faults corridor70_mapped corridor70_odometry_lies)
+                 corridor70_people corridor70_faults corridor70_mapped corridor70_odometry_lies
+                 corridor70_fitted office_loop_fitted)
   add_test(NAME scenario_${scenario}
            COMMAND hallway run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
                    --out ${CMAKE_BINARY_DIR}/scenario_results --no-figures --jobs 1

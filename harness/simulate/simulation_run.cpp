@@ -32,9 +32,15 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
     if (hooks.on_progress && Clock::now() - last_progress > std::chrono::seconds(5)) {
       last_progress = Clock::now();
       char line[200];
-      std::snprintf(line, sizeof line, "%s seed %llu: t = %.1f s simulated, %zu scans, %zu/%zu waypoints",
-                    scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s, run.stamps_s.size(),
-                    simulation.waypoints_reached(), scenario.sim.waypoints.size());
+      const auto& trajectory = scenario.sim.trajectory;
+      if (trajectory.empty())
+        std::snprintf(line, sizeof line, "%s seed %llu: t = %.1f s simulated, %zu scans, %zu/%zu waypoints",
+                      scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s,
+                      run.stamps_s.size(), simulation.waypoints_reached(), scenario.sim.waypoints.size());
+      else
+        std::snprintf(line, sizeof line, "%s seed %llu: t = %.1f of the trajectory's %.1f s simulated, %zu scans",
+                      scenario.name.c_str(), static_cast<unsigned long long>(seed), reading.stamp_s,
+                      trajectory.back().t_s, run.stamps_s.size());
       hooks.on_progress(line);
     }
   }

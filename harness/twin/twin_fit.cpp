@@ -77,6 +77,8 @@ TwinFit fit_twin(const Dataset& dataset, const TwinConfig& config) {
   TwinFit fit;
   fit.dataset = dataset.name;
   fit.trajectory = twin_trajectory(dataset, fit.t0_stamp_s);
+  if (fit.trajectory.size() < 2)
+    throw LogError(dataset.folder + ": the even keyframes' scans span less than 0.2 s; a twin needs a route in time");
   KeyframeMapConfig map;
   map.resolution_m = config.map_resolution_m;
   fit.world = keyframe_map(dataset.log, split.map, map);
