@@ -283,8 +283,13 @@ std::string draw_twin_figure_from_json(const fs::path& json, const fs::path& dir
     const Json j = Json::parse(text);
     r.dataset = j.at("dataset").get<std::string>();
     for (const Json& c : j.at("cells"))
-      r.cells.push_back({c.at("variant").get<std::string>(), c.at("condition").get<std::string>(),
-                         c.at("real_ape_m").get<double>(), {}, c.at("sim_mean_m").get<double>(), 0.0, 0.0});
+      r.cells.push_back({c.at("variant").get<std::string>(),
+                         c.at("condition").get<std::string>(),
+                         c.at("real_ape_m").get<double>(),
+                         {},
+                         c.at("sim_mean_m").get<double>(),
+                         0.0,
+                         0.0});
   } catch (const Json::exception& e) {
     throw config::ConfigError(json.string() + ": not the JSON of hallway bench twin (" + e.what() + ")");
   }
