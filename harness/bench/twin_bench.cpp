@@ -12,6 +12,7 @@
 
 #include "config/config_error.h"
 #include "harness/figures/figures.h"
+#include "harness/formats/staged_dir.h"
 #include "harness/replay/replay.h"
 #include "harness/run/stopwatch.h"
 #include "harness/simulate/scenario.h"
@@ -67,22 +68,9 @@ LogFaults shifted(LogFaults f, double shift) {
   return f;
 }
 
-// Scratch space for the simulated logs and the replays' folders, removed at the end.
-class Scratch {
- public:
-  Scratch() : path_(fs::temp_directory_path() / ("hallway-twin-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+// Scratch space for the simulated logs and the replays' folders: a StagedDir never committed, so
+// it goes at the end, on an error, and on SIGINT or SIGTERM like any staging folder.
+fs::path scratch_target() { return fs::temp_directory_path() / ("hallway-twin-" + std::to_string(::getpid())); }
 
 // APE (translation RMSE) per variant of one replay.
 std::map<std::string, double> replay_ape(const fs::path& folder, const TwinBenchConfig& config, const LogFaults& faults,
@@ -191,7 +179,7 @@ TwinBenchResult run_twin_bench(const std::string& dataset_folder, const TwinBenc
   r.dataset = real.name;
   r.fit = fit_twin(real);
   std::fputs(twin_summary(r.fit).c_str(), stderr);
-  Scratch scratch;
+  StagedDir scratch(scratch_target());
   fs::create_directories(scratch.path() / "twin");
   write_twin_files(scratch.path() / "twin", r.fit, config.seeds);
   const Scenario twin = load_scenario((scratch.path() / "twin" / kTwinScenarioFile).string());
