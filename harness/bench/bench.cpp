@@ -8,14 +8,13 @@
 #include "harness/eval/metrics.h"
 #include "harness/formats/json.h"
 #include "harness/formats/staged_dir.h"
+#include "harness/run/stopwatch.h"
 #include "harness/simulate/scenario.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "sim/simulation.h"
 
 namespace hallway::harness {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Sample {
   localizer::LaserScan scan;

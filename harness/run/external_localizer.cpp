@@ -16,13 +16,13 @@
 
 #include "config/option_values.h"
 #include "harness/formats/carmen_log.h"
+#include "harness/run/stopwatch.h"
 #include "localizer/variants.h"
 
 namespace hallway::harness {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr std::size_t kMaxAnswerBytes = 4096;  // one pose line; more without a newline is malformed
 
 int remaining_ms(Clock::time_point deadline) {
