@@ -21,9 +21,7 @@
 #include "harness/formats/dataset.h"
 #include "localizer/occupancy_grid.h"
 #include "localizer/pose2.h"
-#include "sim/lidar.h"
 #include "sim/path_tracker.h"
-#include "sim/wheel_odometry.h"
 
 namespace hallway::harness {
 
@@ -90,9 +88,5 @@ TwinFit fit_twin(const Dataset& dataset, const TwinConfig& config = {});
 std::vector<sim::TimedPose> twin_trajectory(const Dataset& dataset, double& t0_stamp_s);
 OdometryFit fit_odometry(const Dataset& dataset, int bootstrap_resamples);
 SensorFit fit_sensor(const Dataset& dataset, const localizer::OccupancyGrid& world, const TwinConfig& config);
-
-// The fitted values as a simulator's LidarDef and EncoderDef (every other noise term off).
-sim::LidarDef twin_lidar(const SensorFit& fit);
-sim::EncoderDef twin_encoders(const OdometryFit& fit);
 
 }  // namespace hallway::harness

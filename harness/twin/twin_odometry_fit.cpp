@@ -82,16 +82,4 @@ OdometryFit fit_odometry(const Dataset& dataset, int bootstrap_resamples) {
   return fit;
 }
 
-sim::EncoderDef twin_encoders(const OdometryFit& fit) {
-  sim::EncoderDef e;
-  e.scale_sigma = 0.0;
-  e.slip_sigma_sqrt_m = 0.0;
-  e.rot_var_per_rad = fit.rot_var_per_rad.value;
-  e.rot_var_per_m = fit.rot_var_per_m.value;
-  e.trans_var_per_m = fit.trans_var_per_m.value;
-  e.trans_var_per_rad = fit.trans_var_per_rad.value;
-  e.slip = fit.slip.value;
-  return e;
-}
-
 }  // namespace hallway::harness

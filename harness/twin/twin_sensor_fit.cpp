@@ -235,27 +235,4 @@ SensorFit fit_sensor(const Dataset& dataset, const localizer::OccupancyGrid& wor
   return fit;
 }
 
-sim::LidarDef twin_lidar(const SensorFit& fit) {
-  sim::LidarDef l;
-  l.resolution_rad = fit.resolution_rad;
-  l.fov_rad = (fit.beams - 1) * fit.resolution_rad;
-  l.first_angle_rad = fit.first_angle_rad;
-  l.rate_hz = fit.rate_hz;
-  l.range_min_m = fit.range_min_m;
-  l.range_max_m = fit.range_max_m;
-  l.range_sigma_m = fit.range_sigma_m.value;
-  l.bearing_sigma_rad = 0.0;
-  l.systematic_m = 0.0;
-  l.T_base_laser = fit.T_base_laser;
-  sim::BeamModel& m = l.beam_model;
-  m.range_sigma_per_m = fit.range_sigma_per_m.value;
-  m.short_rate = fit.short_rate.value;
-  m.short_lambda_per_m = fit.short_lambda_per_m.value;
-  m.random_rate = fit.random_rate.value;
-  m.dropout = fit.dropout.value;
-  m.dropout_per_range = fit.dropout_per_range.value;
-  m.dropout_per_incidence = fit.dropout_per_incidence.value;
-  return l;
-}
-
 }  // namespace hallway::harness
