@@ -2,6 +2,8 @@
 # key table it reads through, and ConfigError, the one exception for bad input. Below sim/ and
 # harness/, so both read YAML without one including the other.
 add_library(hallway_config
+  input_file.cpp
+  yaml_file.cpp
   option_values.cpp
   yaml_keys.cpp
   yaml_reader.cpp

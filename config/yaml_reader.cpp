@@ -1,8 +1,5 @@
 #include "config/yaml_reader.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -31,86 +28,7 @@ std::string show(const YAML::Node& n) {
   return "nothing";
 }
 
-// A key given twice in one map: yaml-cpp keeps both and a lookup finds the first, so the second
-// would be dropped without a word.
-void refuse_duplicate_keys(const YAML::Node& n, const std::string& path) {
-  if (n.IsSequence())
-    for (const YAML::Node& item : n) refuse_duplicate_keys(item, path);
-  if (!n.IsMap()) return;
-  std::map<std::string, int> first_line;
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    if (it->first.IsScalar()) {
-      const int line = it->first.Mark().line + 1;
-      const auto [at, fresh] = first_line.emplace(it->first.Scalar(), line);
-      if (!fresh)
-        throw ConfigError(path + ":" + std::to_string(line) + ": key '" + it->first.Scalar() +
-                          "' is given twice in this map (first at line " + std::to_string(at->second) + ")");
-    }
-    refuse_duplicate_keys(it->second, path);
-  }
-}
-
-// Counts nothing: the parser's events are not needed, only where a second document starts.
-struct SecondDocument : YAML::EventHandler {
-  int documents = 0, second_line = 0;
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents == 2) second_line = std::max(mark.line + 1, 1);
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
-// The line where a second YAML document starts, 0 when there is none. Two documents are parsed
-// at most: YAML::LoadAll never returned on an input a fuzzer found (yaml-cpp 0.7 kept yielding
-// documents), so the documents are not all loaded.
-int second_document_line(const std::string& text) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  SecondDocument events;
-  if (!parser.HandleNextDocument(events)) return 0;
-  return parser.HandleNextDocument(events) ? std::max(events.second_line, 1) : 0;
-}
-
 }  // namespace
-
-YAML::Node load_yaml_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder; expected a YAML file");
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw ConfigError(path + ": is not a regular file (a pipe or a device); expected a YAML file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxYamlFileBytes)
-    throw ConfigError(path + ": " + std::to_string(size) + " bytes; a world or scenario file may have at most " +
-                      std::to_string(kMaxYamlFileBytes) + " (yaml-cpp holds the whole tree in memory)");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  try {
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (const int line = second_document_line(text); line > 0)
-      throw ConfigError(path + ":" + std::to_string(line) +
-                        ": a second YAML document ('---'); a world or scenario file holds one");
-    const YAML::Node root = YAML::Load(text);
-    if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
-    refuse_duplicate_keys(root, path);
-    return root;
-  } catch (const YAML::DeepRecursion& e) {  // its own message is yaml-cpp's "bad file"
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
-                      ": lists or maps nested too deep (yaml-cpp stops at 2000 parser levels, about 1000 nested "
-                      "lists); a world or scenario needs fewer than 10");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  } catch (const ConfigError&) {
-    throw;
-  } catch (const std::exception& e) {  // e.g. the stream failing mid-read
-    throw ConfigError(path + ": cannot read as YAML: " + e.what());
-  }
-}
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string where, const KeyBlock* keys)
     : node_(std::move(node)), file_(std::move(file)), where_(std::move(where)), keys_(keys) {

@@ -23,9 +23,13 @@ namespace hallway::config {
 // The largest world or scenario file load_yaml_file reads (16 MiB): yaml-cpp keeps the whole tree,
 // at more than 100 bytes per node, so a 50 MB file would take gigabytes.
 inline constexpr std::uintmax_t kMaxYamlFileBytes = std::uintmax_t(16) << 20;
+// And at most this many nodes (scalars, lists, maps), counted before yaml-cpp builds its tree.
+inline constexpr std::size_t kMaxYamlNodes = 500000;
 
 // Parses a file; a syntax error or a missing file is a ConfigError naming the file (and line).
 YAML::Node load_yaml_file(const std::string& path);
+// The same for text already in memory, with path the name its messages give (the fuzz targets).
+YAML::Node load_yaml_text(const std::string& text, const std::string& path);
 
 class YamlMap {
  public:

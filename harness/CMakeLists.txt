@@ -14,7 +14,7 @@ set(HALLWAY_HARNESS_ROOMS
   # simulate/: scenarios (YAML, key table, disturbances), the simulation as a source, `hallway run`
   # and its report, `hallway sweep`
   simulate/scenario.cpp simulate/scenario_disturbance_keys.cpp simulate/scenario_disturbances.cpp
-  simulate/scenario_keys.cpp simulate/scenario_robot_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp
+  simulate/scenario_keys.cpp simulate/scenario_robot_keys.cpp simulate/scenario_report.cpp simulate/scenario_runner.cpp simulate/simulation_run.cpp simulate/sweep.cpp simulate/sweep_figure.cpp simulate/sweep_grid.cpp
   # replay/: real logs: `hallway replay` and its report, the keyframe map, injected log faults
   replay/keyframe_map.cpp replay/log_faults.cpp replay/odometry_consistency.cpp replay/replay.cpp replay/replay_report.cpp
   # twin/: a simulation calibrated from a real log (`hallway twin`): the fits, its files, its
@@ -43,5 +43,5 @@ hallway_warnings(hallway_harness)
 hallway_pch(hallway_harness <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <filesystem>)
 
 add_executable(hallway app/main.cpp)
-target_link_libraries(hallway PRIVATE hallway::harness)
+target_link_libraries(hallway PRIVATE hallway::harness opencv_core)  # opencv_core: its log level
 hallway_warnings(hallway)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "localizer/geometry.h"
 
@@ -159,11 +161,22 @@ void insert_per_beam(const ScanRays& scan, const LogOddsConfig& config, const Oc
 }  // namespace
 
 OccupancyGrid build_from_scans(const std::vector<ScanAtPose>& scans, double resolution_m, const LogOddsConfig& config,
-                               double margin_m) {
+                               double margin_m, std::uint64_t max_cells) {
   std::vector<ScanRays> rays;
   for (const ScanAtPose& at : scans) rays.push_back(rays_of(at, config));
   const Bounds box = extent_of(rays);
   if (box.empty) return {};
+  const Eigen::Vector2d span = box.max - box.min + Eigen::Vector2d::Constant(2.0 * margin_m + 2.0 * resolution_m);
+  const double cells = std::ceil(span.x() / resolution_m) * std::ceil(span.y() / resolution_m);
+  if (!(cells <= double(max_cells))) {
+    char what[300];
+    std::snprintf(what, sizeof what,
+                  "the scans span %.1f x %.1f m, from (%.1f, %.1f) to (%.1f, %.1f): a map of %.3g cells at %g m; at "
+                  "most %.3g",
+                  box.max.x() - box.min.x(), box.max.y() - box.min.y(), box.min.x(), box.min.y(), box.max.x(),
+                  box.max.y(), cells, resolution_m, double(max_cells));
+    throw std::length_error(what);
+  }
   OccupancyGrid grid = make_grid(box.min, box.max, resolution_m, margin_m);
   LogOddsGrid log_odds(grid, config);
   for (const ScanRays& scan : rays) {

@@ -2,6 +2,7 @@
 // and the simulated mapping drive's (sim/mapping_drive). The localizer is only ever given the grid.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "localizer/laser_scan.h"
@@ -58,7 +59,10 @@ struct ScanAtPose {
 
 // Log-odds occupancy from scans at known poses (the real-log maps), inserted scan by scan in order
 // with the rules of LogOddsConfig; rays are traced cell by cell (Bresenham) from the laser's cell.
+// A map of more than max_cells cells is refused before it is allocated: std::length_error saying
+// its size and extent (a pose far from the others would otherwise ask for gigabytes).
 localizer::OccupancyGrid build_from_scans(const std::vector<ScanAtPose>& scans, double resolution_m,
-                                          const LogOddsConfig& config = {}, double margin_m = 1.0);
+                                          const LogOddsConfig& config = {}, double margin_m = 1.0,
+                                          std::uint64_t max_cells = std::uint64_t(1) << 40);
 
 }  // namespace hallway::mapping

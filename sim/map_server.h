@@ -2,7 +2,7 @@
 // every results folder) and the reader of map worlds (sim/world_loader.cpp), a map alone and the
 // results folders' map.yaml, one pixel rule for both, so a map written and read back is the same
 // grid (tests/localizer/test_localizer.cpp). Only map_server's `trinary`
-// mode exists here: occupancy p = (255 − v) / 255 (v / 255 when negate), occupied above
+// mode exists here: occupancy p = 1 − v / maxval (v / maxval when negate; maxval 255 for PNG), occupied above
 // occupied_thresh, free below free_thresh, unknown between; `scale` and `raw` are refused by the
 // key table (sim/world_keys.cpp).
 #pragma once
@@ -19,8 +19,9 @@ namespace hallway::sim {
 inline constexpr double kMapOccupiedThresh = 0.65;
 inline constexpr double kMapFreeThresh = 0.196;
 
-// The cell of one image pixel (0..255) under map_server's trinary rule.
-std::uint8_t map_cell_of_pixel(int pixel, bool negate, double occupied_thresh, double free_thresh);
+// The cell of one image value (0 black to 1 white: the pixel over the image's maxval) under
+// map_server's trinary rule.
+std::uint8_t map_cell_of_value(double value, bool negate, double occupied_thresh, double free_thresh);
 
 // The P5 PGM of a grid (row 0 at the top): occupied 0, free 254, unknown 205.
 std::string map_server_pgm(const localizer::OccupancyGrid& grid);

@@ -57,6 +57,8 @@ class PathTracker {
   Command update(const localizer::Pose2& pose, double t_s);
   std::size_t reached() const { return next_; }  // waypoints reached so far
   std::size_t waypoint_count() const { return waypoints_.size(); }
+  // The waypoint driven to now (null without waypoints or once all are reached).
+  const Eigen::Vector2d* target() const { return next_ < waypoints_.size() ? &waypoints_[next_] : nullptr; }
   // Drive to waypoint index next from now on (a kidnapped robot resumes its route there).
   void resume_at(std::size_t next) { next_ = std::min(next, waypoints_.size()); }
 

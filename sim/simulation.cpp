@@ -23,6 +23,20 @@ void add_static_geometry(b2World& world, const localizer::Geometry& geometry) {
   }
 }
 
+const char* run_end_name(RunEnd end) {
+  switch (end) {
+    case RunEnd::kRouteDone:
+      return "route_done";
+    case RunEnd::kTimeUp:
+      return "max_duration";
+    case RunEnd::kNoProgress:
+      return "no_progress";
+    case RunEnd::kRunning:
+      break;
+  }
+  return "running";
+}
+
 namespace {
 
 PathTracker make_tracker(const SimConfig& c) {
@@ -57,9 +71,17 @@ void Simulation::step() {
     const Kidnap& k = config_.kidnaps[next_kidnap_++];
     robot_->teleport(k.pose);
     if (k.resume_waypoint) tracker_.resume_at(*k.resume_waypoint);
+    watched_waypoint_ = SIZE_MAX;  // a kidnapped robot starts its approach afresh
   }
   const Command cmd = tracker_.update(robot_->pose(), t);
-  if (cmd.done || t >= config_.max_duration_s) finished_ = true;
+  if (cmd.done) {
+    end_ = RunEnd::kRouteDone;
+  } else if (t >= config_.max_duration_s) {
+    end_ = RunEnd::kTimeUp;
+  } else {
+    watch_progress(t);
+  }
+  finished_ = end_ != RunEnd::kRunning;
   double v = cmd.done ? 0.0 : cmd.v_mps, w = cmd.done ? 0.0 : cmd.w_rad_s;
   if (crowd_) {
     crowd_->steer(t, dt, robot_->pose(), config_.robot.body_radius_m);
@@ -94,6 +116,19 @@ void Simulation::step() {
     r.scan = lidar_->scan(world_, r.truth, stamp);
     if (config_.faults.any_scan_fault()) apply_scan_faults(config_.faults, stamp, *r.scan, fault_rng_);
     queue_.push_back(std::move(r));
+  }
+}
+
+void Simulation::watch_progress(double t) {
+  const Eigen::Vector2d* target = tracker_.target();
+  if (target == nullptr) return;
+  const double distance = (*target - robot_->pose().translation()).norm();
+  if (tracker_.reached() != watched_waypoint_ || distance < closest_m_ - kProgressStepM) {
+    watched_waypoint_ = tracker_.reached();
+    closest_m_ = distance;
+    progress_t_s_ = t;
+  } else if (t - progress_t_s_ >= config_.no_progress_s) {
+    end_ = RunEnd::kNoProgress;
   }
 }
 

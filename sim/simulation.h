@@ -42,7 +42,10 @@ struct SimConfig {
   double physics_rate_hz = 100.0;  // Box2D steps per second
   double odometry_rate_hz = 50.0;  // odometry and gyro samples per second
   double max_duration_s = 1800.0;  // the run stops here even if the route is not finished
-  localizer::Pose2 start;          // T_world_base at t = 0
+  // A waypoint route ends when the robot has come no closer (by kProgressStepM) to the waypoint it
+  // drives to, nor reached one, for this long: blocked, stuck or circling.
+  double no_progress_s = 60.0;
+  localizer::Pose2 start;  // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
   std::vector<VelocityCommand> commands;  // used when there are no waypoints
   std::vector<TimedPose> trajectory;      // used when given (waypoints and commands are then empty)
@@ -53,6 +56,13 @@ struct SimConfig {
   localizer::Geometry clutter;          // static shapes added to the world only
   double people_stop_distance_m = 0.6;  // the robot waits while a person is this close ahead
 };
+
+// Why a run ended: its route was done, max_duration_s was reached, or the robot made no progress.
+enum class RunEnd { kRunning, kRouteDone, kTimeUp, kNoProgress };
+const char* run_end_name(RunEnd end);  // "route_done", "max_duration", "no_progress" ("running")
+
+// Coming this much closer to the current waypoint counts as progress (SimConfig::no_progress_s).
+inline constexpr double kProgressStepM = 0.05;
 
 struct Reading {
   enum class Kind { kOdometry, kScan } kind = Kind::kOdometry;
@@ -73,7 +83,9 @@ class Simulation {
   // The next reading in time order; false when the route is finished or time is up.
   bool next(Reading& out);
 
-  bool route_finished() const { return finished_; }
+  bool route_finished() const { return end_ == RunEnd::kRouteDone; }
+  RunEnd end() const { return end_; }
+  std::size_t kidnaps_done() const { return next_kidnap_; }
   std::size_t waypoints_reached() const { return tracker_.reached(); }
   double time_s() const { return double(step_) / config_.physics_rate_hz; }
   localizer::Pose2 truth() const { return robot_->pose(); }
@@ -81,6 +93,8 @@ class Simulation {
 
  private:
   void step();
+  // Ends a waypoint route that has made no progress for config_.no_progress_s (at time t).
+  void watch_progress(double t);
 
   SimConfig config_;
   std::mt19937_64 rng_;
@@ -96,7 +110,12 @@ class Simulation {
   int odom_every_ = 2;
   int scan_every_ = 4;
   bool finished_ = false;
+  RunEnd end_ = RunEnd::kRunning;
   std::size_t next_kidnap_ = 0;
+  // watch_progress: the waypoint watched, the closest the robot came to it, and when.
+  std::size_t watched_waypoint_ = SIZE_MAX;
+  double closest_m_ = 0.0;
+  double progress_t_s_ = 0.0;
   std::deque<Reading> queue_;
 };
 

@@ -50,8 +50,11 @@ void add_wall(const WallDef& wall, Geometry& geometry) {
   piece(s, length, 0.0, t);
 }
 
-Geometry geometry_from_grid(const localizer::OccupancyGrid& grid) {
-  Geometry g;
+namespace {
+
+// Calls run(iy, ix_begin, ix_end) for every row's run of occupied cells.
+template <typename Run>
+void for_each_occupied_run(const localizer::OccupancyGrid& grid, Run run) {
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width;) {
       if (grid.at(ix, iy) != localizer::kOccupied) {
@@ -60,13 +63,28 @@ Geometry geometry_from_grid(const localizer::OccupancyGrid& grid) {
       }
       int end = ix;
       while (end < grid.width && grid.at(end, iy) == localizer::kOccupied) ++end;
-      const Eigen::Vector2d lo = grid.origin_m + grid.resolution_m * Eigen::Vector2d(ix, iy);
-      const Eigen::Vector2d hi = grid.origin_m + grid.resolution_m * Eigen::Vector2d(end, iy + 1);
-      g.polygons.push_back(make_box(0.5 * (lo + hi), hi - lo, 0.0));
+      run(iy, ix, end);
       ix = end;
     }
   }
+}
+
+}  // namespace
+
+Geometry geometry_from_grid(const localizer::OccupancyGrid& grid) {
+  Geometry g;
+  for_each_occupied_run(grid, [&](int iy, int ix, int end) {
+    const Eigen::Vector2d lo = grid.origin_m + grid.resolution_m * Eigen::Vector2d(ix, iy);
+    const Eigen::Vector2d hi = grid.origin_m + grid.resolution_m * Eigen::Vector2d(end, iy + 1);
+    g.polygons.push_back(make_box(0.5 * (lo + hi), hi - lo, 0.0));
+  });
   return g;
+}
+
+std::size_t grid_box_count(const localizer::OccupancyGrid& grid) {
+  std::size_t n = 0;
+  for_each_occupied_run(grid, [&](int, int, int) { ++n; });
+  return n;
 }
 
 localizer::OccupancyGrid world_map(const WorldDef& world, double resolution_m) {

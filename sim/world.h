@@ -44,6 +44,9 @@ void add_wall(const WallDef& wall, localizer::Geometry& geometry);
 
 // Occupied cells become boxes, merged along rows so a wall is a few long fixtures.
 localizer::Geometry geometry_from_grid(const localizer::OccupancyGrid& grid);
+// The boxes geometry_from_grid makes of grid (its rows' runs of occupied cells), counted without
+// making them.
+std::size_t grid_box_count(const localizer::OccupancyGrid& grid);
 
 // The localizer's map of a world: the map_server grid itself, or the rasterized geometry.
 localizer::OccupancyGrid world_map(const WorldDef& world, double resolution_m);

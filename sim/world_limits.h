@@ -5,6 +5,7 @@
 
 #include <box2d/b2_settings.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -20,5 +21,9 @@ inline const std::string kMinFeatureText = "0.02 m (Box2D welds shorter edges)";
 // A map_server image may hold at most this many cells (10000 x 10000): its header is read first,
 // so a header that claims 100000 x 100000 is refused by name before OpenCV allocates.
 inline constexpr std::uint64_t kMaxMapCells = 100000000;
+// A map's occupied cells become Box2D boxes, one per run of occupied cells along a row (about
+// 0.5 kB each in Box2D): a fragmented map (a checkerboard) would make one per cell, 4.4 GB for
+// 4000 x 4000. At most this many.
+inline constexpr std::size_t kMaxMapBoxes = 500000;
 
 }  // namespace hallway::sim

@@ -146,8 +146,12 @@ WorldDef load_world(const std::string& path) {
   world.name = y.string("name", fs::path(path).stem().string());
   if (y.has("image")) {
     world.grid = read_map_server(y, path);
-    world.geometry = geometry_from_grid(*world.grid);
     if (world.grid->occupied_count() == 0) y.fail("image", "the map has no occupied cell");
+    if (const std::size_t boxes = grid_box_count(*world.grid); boxes > kMaxMapBoxes)
+      y.fail("image", "the map's occupied cells make " + std::to_string(boxes) +
+                          " Box2D boxes (one per run of occupied cells along a row); a map may make at most " +
+                          std::to_string(kMaxMapBoxes) + " (is it fragmented, e.g. noise or a dither?)");
+    world.geometry = geometry_from_grid(*world.grid);
     y.finish();
     return world;
   }

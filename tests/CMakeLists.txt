@@ -56,6 +56,7 @@ hallway_test(test_sim SLOW
 
 hallway_test(test_harness SLOW
   SOURCES harness/test_harness.cpp harness/test_scenario_input.cpp harness/test_external.cpp harness/test_eval.cpp
+          harness/test_route.cpp harness/test_input_limits.cpp
   LIBS hallway::harness)
 # The example external localizer that test_external.cpp runs end to end.
 target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")

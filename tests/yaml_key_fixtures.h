@@ -25,12 +25,12 @@ encoders: {scale_sigma: 0.002}
 gyro: {bias_deg_s: 0}
 odometry_heading: gyro
 lidar: {fov_deg: 270, mount: [0.1, 0, 0]}
-start: [1.0, 0.0, 0.0]
+start: [2.0, 0.0, 0.0]
 route: {speed_mps: 0.5, waypoints: [[68.5, 0.0], [1.5, 0.0]]}
 max_duration_s: 600
 localizer_start: known
 kidnap: [{at_s: 30, pose: [40, 0, 0], resume_waypoint: 1}]
-people: [{from: [20, 0.5], to: [30, 0.5]}]
+people: [{from: [20, -0.5], to: [30, -0.5]}]
 faults:
   lidar_blind: [{at_s: 10, duration_s: 1}]
   dust: [{at_s: 20, duration_s: 1}]

@@ -107,8 +107,8 @@ int cmd_run(const CommandTexts& a) {
     }
     for (const auto& c : r.checks)
       if (!c.passed)
-        std::fprintf(stdout, "%-14s bound FAILED: %s = %s > %.4f\n", sc.name.c_str(), c.what.c_str(),
-                     c.measured ? format_number("%.4f", c.value).c_str() : "not measured", c.bound);
+        std::fprintf(stdout, "%-14s bound FAILED: %s (value %s)\n", sc.name.c_str(), check_name(c).c_str(),
+                     c.measured ? format_number("%.4f", c.value).c_str() : "not measured");
     std::fprintf(stdout, "%-14s %s -> %s\n", sc.name.c_str(), r.passed ? "passed" : "FAILED",
                  (options.out / sc.name).string().c_str());
     std::fflush(stdout);
@@ -171,7 +171,7 @@ void print_replay(const ReplayResult& r, const fs::path& dir) {
   }
   for (const auto& c : r.checks)
     if (!c.passed)
-      std::fprintf(stdout, "%-8s bound FAILED: %s %.4f (value %s)\n", r.dataset.c_str(), c.what.c_str(), c.bound,
+      std::fprintf(stdout, "%-8s bound FAILED: %s (value %s)\n", r.dataset.c_str(), check_name(c).c_str(),
                    c.measured ? format_number("%.4f", c.value).c_str() : "not measured");
   std::fprintf(stdout, "%-8s %s -> %s\n", r.dataset.c_str(), r.passed ? "passed" : "FAILED", dir.string().c_str());
   std::fflush(stdout);

@@ -8,6 +8,7 @@
 #include "harness/eval/metrics.h"
 #include "harness/formats/json.h"
 #include "harness/formats/staged_dir.h"
+#include "harness/run/localizer_settings.h"
 #include "harness/run/stopwatch.h"
 #include "harness/simulate/scenario.h"
 #include "localizer/correlative_scan_matcher.h"
@@ -130,6 +131,27 @@ Json bench_beam_set(const std::vector<Sample>& set, const CsmBenchOptions& bench
   return j;
 }
 
+// The windows the options set obey the scenarios' limit on a search, and the exhaustive oracle
+// (every pose of the window, every beam, each of --oracle-scans scans) stays within kMaxOracleWork
+// beam evaluations, about 13 times the default bench's: a window of ±5 m and ±180 deg would
+// otherwise run for hours.
+void check_bench_work(const Scenario& sc, const CsmBenchOptions& bench) {
+  if (const std::string problem = search_work_problem(sc.map_resolution_m, sc.localizer); !problem.empty())
+    throw config::UsageError("bench csm: --linear-window-m, --angular-window-deg: " + problem);
+  constexpr double kMaxOracleWork = 5e10;
+  const double work = localizer::csm_window_poses(sc.localizer.csm, sc.localizer.csm.linear_window_m,
+                                                  sc.localizer.csm.angular_window_rad, sc.map_resolution_m) *
+                      double(sc.sim.lidar.beams()) * double(bench.oracle_scans);
+  if (work > kMaxOracleWork) {
+    char what[300];
+    std::snprintf(what, sizeof what,
+                  "bench csm: the exhaustive oracle would evaluate %.3g beam poses (window poses x %d beams x "
+                  "--oracle-scans %d); at most %.0e: give fewer --oracle-scans or a smaller window",
+                  work, sc.sim.lidar.beams(), bench.oracle_scans, kMaxOracleWork);
+    throw config::UsageError(what);
+  }
+}
+
 }  // namespace
 
 int run_bench(const CsmBenchOptions& bench) {
@@ -137,6 +159,7 @@ int run_bench(const CsmBenchOptions& bench) {
   if (bench.linear_window_m >= 0.0) sc.localizer.csm.linear_window_m = bench.linear_window_m;
   if (bench.angular_window_deg >= 0.0)
     sc.localizer.csm.angular_window_rad = localizer::deg_to_rad(bench.angular_window_deg);
+  check_bench_work(sc, bench);
   const auto grid = scenario_map(sc);
   const auto t0 = Clock::now();
   const auto field = localizer::make_likelihood_field(grid, sc.localizer.field);

@@ -159,7 +159,8 @@ KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConf
   const auto t0 = Clock::now();
   KeyframeMapConfig map_config;
   map_config.resolution_m = config.localizer.map_resolution_m;
-  const localizer::OccupancyGrid grid = keyframe_map(d.log, split_keyframes(d.keyframes).map, map_config);
+  const localizer::OccupancyGrid grid =
+      keyframe_map(d.log, split_keyframes(d.keyframes).map, map_config, d.keyframes_path);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, config.localizer.config.field);
   const double map_ms = ms_since(t0);
   for (const std::string& name : config.matchers) {

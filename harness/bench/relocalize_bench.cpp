@@ -16,7 +16,8 @@ RelocalizeBenchResult run_relocalize_bench(const Dataset& d, const RelocalizeBen
   const auto t0 = Clock::now();
   KeyframeMapConfig map_config;
   map_config.resolution_m = config.localizer.map_resolution_m;
-  const localizer::OccupancyGrid grid = keyframe_map(d.log, split_keyframes(d.keyframes).map, map_config);
+  const localizer::OccupancyGrid grid =
+      keyframe_map(d.log, split_keyframes(d.keyframes).map, map_config, d.keyframes_path);
   const localizer::GlobalLocalizer global(grid, config.localizer.config.field, config.localizer.config.csm,
                                           config.search);
   r.precompute_ms = ms_since(t0);

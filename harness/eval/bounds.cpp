@@ -1,6 +1,7 @@
 #include "harness/eval/bounds.h"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace hallway::harness {
@@ -13,6 +14,14 @@ Check check_bound(std::string what, std::optional<double> value, double bound, b
   c.value = value.value_or(0.0);
   c.passed = !c.ran || (at_most ? c.value <= bound : c.value >= bound);
   return c;
+}
+
+std::string check_name(const Check& c) {
+  const bool has_op = c.what.size() > 2 && (c.what.compare(c.what.size() - 2, 2, "<=") == 0 ||
+                                            c.what.compare(c.what.size() - 2, 2, ">=") == 0);
+  char bound[32];
+  std::snprintf(bound, sizeof bound, "%.6g", c.bound);
+  return c.what + (has_op ? " " : " <= ") + bound;
 }
 
 void fail_unmeasured(std::vector<Check>& checks) {
@@ -52,6 +61,7 @@ void check_variant(const VariantBound& b, const std::map<std::string, VariantMet
   };
   add(b.max_rmse_translation_m, "rmse_translation_m", [](const VariantMetrics& m) { return m.rmse_translation_m; });
   add(b.max_rmse_rotation_deg, "rmse_rotation_deg", [](const VariantMetrics& m) { return m.rmse_rotation_deg; });
+  const std::size_t before_kidnap = checks.size();
   add(b.max_kidnap_unrecovered, "kidnap_unrecovered", [](const VariantMetrics& m) {
     const KidnapMetrics& k = kidnap_of(m);
     return k.events > 0.0 ? 1.0 - k.recovered_in_2s / k.events : 0.0;
@@ -61,6 +71,10 @@ void check_variant(const VariantBound& b, const std::map<std::string, VariantMet
   add(b.max_confident_wrong_s, "confident_wrong_s",
       [](const VariantMetrics& m) { return kidnap_of(m).longest_confident_wrong_s; });
   add(b.max_wrong_fix_s, "wrong_fix_s", [](const VariantMetrics& m) { return kidnap_of(m).longest_wrong_fix_s; });
+  // A kidnap bound over no kidnap (none scheduled, or the run ended before them) holds on nothing.
+  const auto it = metrics.find(b.variant);
+  if (it != metrics.end() && kidnap_of(it->second).events == 0.0)
+    for (std::size_t i = before_kidnap; i < checks.size(); ++i) checks[i].measured = checks[i].passed = false;
   add(b.max_ended_lost, "ended_lost", [](const VariantMetrics& m) { return m.tracking.ended_lost; });
 }
 

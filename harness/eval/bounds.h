@@ -27,6 +27,10 @@ struct Check {
   bool measured = true;
 };
 
+// "csm rmse_translation_m <= 0.05": a check's what with its comparison (replay checks and the
+// route check carry theirs; the others are maxima) and its bound.
+std::string check_name(const Check& c);
+
 // Marks every check that ran as not measured, and so failed.
 void fail_unmeasured(std::vector<Check>& checks);
 
@@ -63,7 +67,8 @@ struct RatioBound {
 struct Expectations {
   std::vector<VariantBound> variants;
   std::vector<RatioBound> ratios;
-  std::string margin_note;  // how the bounds were set (from measurement, with what margin)
+  std::string margin_note;     // how the bounds were set (from measurement, with what margin)
+  bool route_complete = true;  // every seed's route must be done (a check of its own, not a bound)
   bool empty() const { return variants.empty() && ratios.empty(); }
 };
 

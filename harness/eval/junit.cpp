@@ -38,22 +38,15 @@ std::string number(double v) {
   return buf;
 }
 
-// "csm rmse_translation_m <= 0.05": replay checks carry their comparison, run checks are maxima.
-std::string case_name(const Check& c) {
-  const bool has_op = c.what.size() > 2 && (c.what.compare(c.what.size() - 2, 2, "<=") == 0 ||
-                                            c.what.compare(c.what.size() - 2, 2, ">=") == 0);
-  return c.what + (has_op ? " " : " <= ") + number(c.bound);
-}
-
 std::string test_case(const std::string& suite, const Check& c) {
-  std::string out = "    <testcase classname=\"" + escaped(suite) + "\" name=\"" + escaped(case_name(c)) + "\">";
+  std::string out = "    <testcase classname=\"" + escaped(suite) + "\" name=\"" + escaped(check_name(c)) + "\">";
   const std::string measured = c.measured ? "measured " + number(c.value) + ", limit " + number(c.bound)
                                           : "not measured (no sample), limit " + number(c.bound);
   if (!c.ran)
     out += "<skipped message=\"the variant did not run\"/>";
   else if (!c.passed)
     out += "<failure type=\"bound\" message=\"" + escaped(measured) + "\">" +
-           escaped(case_name(c) + " failed: " + measured) + "</failure>";
+           escaped(check_name(c) + " failed: " + measured) + "</failure>";
   else
     out += "<system-out>" + escaped(measured) + "</system-out>";
   return out + "</testcase>\n";

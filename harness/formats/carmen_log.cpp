@@ -10,6 +10,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "config/input_file.h"
+
 namespace hallway::harness {
 namespace {
 
@@ -152,6 +154,15 @@ std::size_t parse_laser_block(const LineFields& f, std::size_t tail, CarmenScan&
   for (std::size_t i : {1, 3, 6, 7}) f.number(i);  // laser_type fov accuracy remission_mode
   s.scan.angle_min_rad = f.number(2);
   s.scan.angle_increment_rad = f.number(4);
+  // The beams' bearings come from these two: a resolution of 0 would put every beam on one
+  // bearing (a scan of nonsense that still matches somewhere).
+  if (!(std::abs(s.scan.angle_min_rad) <= 2.0 * localizer::kPi))
+    f.fail(std::string(f.type()) + " start_angle " + std::to_string(s.scan.angle_min_rad) +
+           " rad; expected a bearing within ±2π");
+  if (!(s.scan.angle_increment_rad != 0.0 &&
+        std::abs(s.scan.angle_increment_rad) * double(n - 1) <= 2.0 * localizer::kPi * (1.0 + 1e-6)))
+    f.fail(std::string(f.type()) + " angular_resolution " + std::to_string(s.scan.angle_increment_rad) + " rad for " +
+           std::to_string(n) + " readings; expected a nonzero step whose readings span at most 2π");
   const double max_range = f.number(5);
   s.scan.range_max_m = (std::isfinite(max_range) && max_range > 0.0) ? max_range : kUnstated;
   s.scan.ranges_m = f.ranges(9, n);
@@ -308,6 +319,10 @@ void assign_no_return(CarmenLog& log, const CarmenReaderConfig& config) {
 }
 
 std::string read_whole_file(const std::string& path) {
+  // A log is parsed from memory (about 5 bytes resident per byte of log): bounded before reading.
+  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a log");
+      !problem.empty())
+    throw LogError(problem);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw LogError(path + ": cannot open file");
   std::string text;

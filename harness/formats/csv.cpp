@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "config/input_file.h"
+
 namespace hallway::harness {
 namespace {
 
@@ -34,6 +36,9 @@ std::optional<double> whole_number(const std::string& text) {
 }
 
 CsvTable read_csv(const std::filesystem::path& path) {
+  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a CSV file");
+      !problem.empty())
+    throw std::runtime_error(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open file");
   CsvTable t;

@@ -11,6 +11,8 @@
 #include <system_error>
 #include <utility>
 
+#include "config/input_file.h"
+
 namespace hallway::harness {
 namespace {
 
@@ -37,6 +39,9 @@ std::vector<std::string_view> split(std::string_view line) {
 // Calls `parse(fields, line_no)` for every line that is neither blank nor a '#' comment.
 template <typename Parse>
 void for_each_data_line(const std::string& path, Parse parse) {
+  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a dataset file");
+      !problem.empty())
+    throw LogError(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LogError(path + ": cannot open file");
   std::string text;

@@ -33,6 +33,11 @@ std::set<fs::path>& registry() {
   return paths;
 }
 
+std::set<int>& child_groups() {  // guarded by registry_mutex()
+  static std::set<int> groups;
+  return groups;
+}
+
 const std::string kStagingInfix = ".staging-";
 const std::string kPartialInfix = ".partial-";
 
@@ -104,20 +109,31 @@ StagedDir::~StagedDir() {
   fs::remove_all(staging_, ec);
 }
 
+// The earlier results are moved aside in one rename and removed after the new ones are in place,
+// so a concurrent run (or a reader) sees the old folder or the new one, never one half deleted.
+// What changed at the target during the run is not bad input but a lost race: IoError (exit 3).
 void StagedDir::commit() {
   std::lock_guard<std::mutex> lock(registry_mutex());
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
-    throw config::ConfigError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
-                              "refusing to replace it (the results stay out of place)");
-  try {
-    fs::remove_all(target_);
-    fs::rename(staging_, target_);
-  } catch (const fs::filesystem_error& e) {
-    throw IoError("cannot put the results in place at " + target_.string() + ": " + e.code().message());
+  const fs::path old = staging_.string() + ".replaced";
+  registry().insert(old);
+  std::string why;
+  for (int attempt = 0; attempt < 3 && !committed_; ++attempt) {
+    if (fs::exists(fs::symlink_status(target_, ec)) && !is_hallway_results_folder(target_))
+      throw IoError(target_.string() + ": appeared during the run and is not a hallway results folder; " +
+                    "refusing to replace it (this run's results are not kept)");
+    fs::rename(target_, old, ec);  // gone already (another run moved it): nothing to move
+    std::error_code put;
+    fs::rename(staging_, target_, put);
+    fs::remove_all(old, ec);
+    committed_ = !put;
+    why = put.message();
   }
+  registry().erase(old);
+  if (!committed_)
+    throw IoError("cannot put the results in place at " + target_.string() + ": " + why +
+                  " (another run writing the same folder?)");
   registry().erase(staging_);
-  committed_ = true;
 }
 
 void install_interrupt_cleanup() {
@@ -131,11 +147,22 @@ void install_interrupt_cleanup() {
     if (sigwait(&set, &sig) != 0) return;
     {
       std::lock_guard<std::mutex> lock(registry_mutex());
+      for (const int pgid : child_groups()) ::kill(-pgid, SIGKILL);
       std::error_code ec;
       for (const auto& p : registry()) fs::remove_all(p, ec);
     }
     std::_Exit(128 + sig);
   }).detach();
+}
+
+void add_child_group(int pgid) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  child_groups().insert(pgid);
+}
+
+void remove_child_group(int pgid) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  child_groups().erase(pgid);
 }
 
 namespace {

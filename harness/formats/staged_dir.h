@@ -48,6 +48,13 @@ bool is_hallway_results_folder(const std::filesystem::path& path);
 // Starts the watcher thread of SIGINT and SIGTERM (see above). Call once, before other threads.
 void install_interrupt_cleanup();
 
+// The process groups of this run's children (external localizers, in groups of their own, so a
+// terminal's Ctrl-C does not reach them): killed with SIGKILL, descendants and all, when the
+// watcher above sees SIGINT or SIGTERM. A child's owner adds its group when it starts and removes
+// it once the group has been killed.
+void add_child_group(int pgid);
+void remove_child_group(int pgid);
+
 // Writes text to a file whole or not at all: into .NAME.partial-PID-K beside it, then renamed over
 // it, so a failed or interrupted write leaves the old file (or none) and no partial one (SIGINT and
 // SIGTERM remove it as they do staging folders; one left by a killed process goes with the next

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/input_file.h"
 #include "harness/formats/csv.h"
 #include "harness/formats/staged_dir.h"
 #include "sim/map_server.h"
@@ -33,6 +34,9 @@ std::string tum_text(const std::vector<double>& stamps_s, const std::vector<loca
 }
 
 void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses) {
+  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a TUM file");
+      !problem.empty())
+    throw std::runtime_error(problem);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open file");
   std::string line;

@@ -9,6 +9,7 @@
 // (LaserScan::range_max_m, set by the reader).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "harness/formats/carmen_log.h"
@@ -24,8 +25,9 @@ struct KeyframeMapConfig {
   double margin_m = 1.0;            // free border around the scanned extent
 };
 
-// Log-odds occupancy from the scans of `keyframes` (log.scans[k.scan_index]) at k.pose.
+// Log-odds occupancy from the scans of `keyframes` (log.scans[k.scan_index]) at k.pose. A map of
+// more than sim::kMaxMapCells cells is refused (LogError naming keyframes_file) before allocation.
 localizer::OccupancyGrid keyframe_map(const CarmenLog& log, const std::vector<Keyframe>& keyframes,
-                                      const KeyframeMapConfig& config = {});
+                                      const KeyframeMapConfig& config, const std::string& keyframes_file);
 
 }  // namespace hallway::harness

@@ -197,7 +197,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   const Dataset d = load_for_replay(folder, options);
   const ReplayStart start = start_of(d);
   const KeyframeSplit split = split_keyframes(d.keyframes);
-  const localizer::OccupancyGrid grid = keyframe_map(d.log, split.map, options.map);
+  const localizer::OccupancyGrid grid = keyframe_map(d.log, split.map, options.map, d.keyframes_path);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, options.localizer.field);
   std::vector<std::string> variants = options.variants.empty() ? localizer::variant_names() : options.variants;
   for (const auto& e : options.externals) variants.push_back(e.name);

@@ -16,6 +16,7 @@
 
 #include "config/option_values.h"
 #include "harness/formats/carmen_log.h"
+#include "harness/formats/staged_dir.h"
 #include "harness/run/stopwatch.h"
 #include "localizer/variants.h"
 
@@ -65,18 +66,24 @@ class ExternalLocalizer::Process {
       _exit(127);
     }
     setpgid(pid_, pid_);  // also here, so the group exists before any kill below
+    add_child_group(pid_);
     close(sv[1]);
     fd_ = sv[0];
     fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
   }
 
+  // The whole group goes, also after a clean `end`: a child's own children (a script's background
+  // job, a grandchild) would otherwise outlive the run. The group's id is not reused while any of
+  // its members lives, so the kill reaches only this child's descendants.
   ~Process() {
     if (fd_ >= 0) close(fd_);
-    if (pid_ > 0 && !reaped_) {
-      kill(-pid_, SIGKILL);
+    if (pid_ <= 0) return;
+    kill(-pid_, SIGKILL);
+    if (!reaped_) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
+    remove_child_group(pid_);
   }
 
   // "" when sent, else why not.

@@ -39,7 +39,8 @@ struct RunRecord {
   double source_wall_time_s = 0.0;  // spent producing readings (simulation)
   std::size_t waypoints_reached = 0;
   std::size_t waypoint_count = 0;
-  bool route_finished = false;
+  bool route_finished = false;         // the route was done (not ended by time or lack of progress)
+  std::string ended_by;                // sim::run_end_name of the simulation's end; empty for a replay
   bool unknown_start = false;          // the variants began without a pose (reset_unknown)
   std::vector<double> kidnap_times_s;  // when the robot was kidnapped (simulation)
 };

@@ -143,6 +143,7 @@ void read_route(YamlMap y, sim::SimConfig& s, const std::string& scenario_path, 
     y.fail("turn_rate_deg_s", "above the robot's top turn rate (" +
                                   std::to_string(localizer::rad_to_deg(s.robot.max_turn_rate_rad_s)) + " deg/s)");
   s.tracker.reach_tolerance_m = y.number("reach_tolerance_m", s.tracker.reach_tolerance_m);
+  s.no_progress_s = y.number("no_progress_s", s.no_progress_s);
   if (const YAML::Node w = y.node("waypoints")) {
     if (!w.IsSequence() || w.size() == 0) y.fail("waypoints", "expected a list of [x, y] points");
     for (const auto& p : w) {
@@ -182,6 +183,7 @@ VariantBound read_variant_bound(YamlMap& v, const std::string& name);
 Expectations read_expect(YamlMap y) {
   Expectations e;
   e.margin_note = y.string("margin", "");
+  e.route_complete = y.boolean("route_complete", e.route_complete);
   for (auto& r : y.maps("ratios")) {
     RatioBound b;
     b.variant = r.required_string("variant");
@@ -265,6 +267,9 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
     sim::Kidnap kidnap;
     kidnap.at_s = k.required_number("at_s");
     if (kidnap.at_s <= last) k.fail("at_s", "kidnap times must increase");
+    if (kidnap.at_s >= sc.sim.max_duration_s)
+      k.fail("at_s", "after the run's end (max_duration_s " + config::number_text(sc.sim.max_duration_s) +
+                         "); expected a time before it");
     last = kidnap.at_s;
     kidnap.pose = k.pose("pose", sim::kMaxExtent);
     check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent);

@@ -21,14 +21,25 @@ bool WorldExtent::contains(const Eigen::Vector2d& p) const {
   return b.empty || ((p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all());
 }
 
+namespace {
+
+// The index (1-based) of the first shape of g that overlaps the box p ± half, 0 when none does.
+std::size_t overlapping_shape(const localizer::Geometry& g, const Eigen::Vector2d& p, double half_m) {
+  const Eigen::Vector2d half(half_m, half_m);
+  for (std::size_t i = 0; i < g.polygons.size(); ++i)
+    if (localizer::overlaps_box(g.polygons[i], p - half, p + half)) return i + 1;
+  for (std::size_t i = 0; i < g.circles.size(); ++i)
+    if (localizer::overlaps_box(g.circles[i], p - half, p + half)) return g.polygons.size() + i + 1;
+  return 0;
+}
+
+}  // namespace
+
 void check_body_position(YamlMap& y, const std::string& key, const Eigen::Vector2d& p, const sim::WorldDef& world,
-                         const WorldExtent& extent) {
+                         const WorldExtent& extent, double half_m, const localizer::Geometry* clutter) {
   if (!extent.contains(p)) y.fail(key, "outside the world's extent " + extent.text);
-  const Eigen::Vector2d half(0.05, 0.05);  // the body's centre region (the robot's radius is 0.178 m)
-  for (const auto& poly : world.geometry.polygons)
-    if (localizer::overlaps_box(poly, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
-  for (const auto& circle : world.geometry.circles)
-    if (localizer::overlaps_box(circle, p - half, p + half)) y.fail(key, "inside an obstacle of the world");
+  if (overlapping_shape(world.geometry, p, half_m) != 0) y.fail(key, "inside an obstacle of the world");
+  if (clutter && overlapping_shape(*clutter, p, half_m) != 0) y.fail(key, "inside the scenario's clutter");
 }
 
 namespace {
@@ -43,13 +54,17 @@ sim::TimeWindow read_window(YamlMap& y) {
 void read_people(YamlMap& y, Scenario& sc, const WorldExtent& extent) {
   for (auto& p : y.maps("people")) {
     sim::Pedestrian person;
+    person.radius_m = p.number("radius_m", person.radius_m);
+    // A person starts and turns clear of every obstacle and of the robot (Box2D would throw
+    // whatever overlaps out of the way: the robot's odometry would then lie by the push).
     person.from = p.vec2("from");
-    check_body_position(p, "from", person.from, sc.world, extent);
+    check_body_position(p, "from", person.from, sc.world, extent, person.radius_m, &sc.sim.clutter);
+    if ((person.from - sc.sim.start.translation()).norm() < person.radius_m + sc.sim.robot.body_radius_m)
+      p.fail("from", "on the robot at its start");
     person.to = p.vec2("to");
-    if (!extent.contains(person.to)) p.fail("to", "outside the world's extent " + extent.text);
+    check_body_position(p, "to", person.to, sc.world, extent, person.radius_m, &sc.sim.clutter);
     if ((person.to - person.from).norm() < 0.1) p.fail("to", "a walk must be at least 0.1 m long");
     person.speed_mps = p.number("speed_mps", person.speed_mps);
-    person.radius_m = p.number("radius_m", person.radius_m);
     person.start_s = p.number("start_s", person.start_s);
     person.pause_s = p.number("pause_s", person.pause_s);
     p.finish();
@@ -145,12 +160,19 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
 
 void read_disturbances(YamlMap& y, Scenario& sc) {
   const WorldExtent extent(sc.world);
-  read_people(y, sc, extent);
-  if (auto m = y.optional_map("faults")) read_faults(*m, sc.sim.faults);
   if (auto m = y.optional_map("clutter")) {
     sim::read_primitives(*m, sc.sim.clutter);
     m->finish();
+    // Clutter is static: on the robot's start or a kidnap pose, Box2D would push the robot out.
+    const double robot = sc.sim.robot.body_radius_m;
+    if (const std::size_t i = overlapping_shape(sc.sim.clutter, sc.sim.start.translation(), robot))
+      y.fail("clutter", "shape " + std::to_string(i) + " lies on the robot at its start");
+    for (std::size_t k = 0; k < sc.sim.kidnaps.size(); ++k)
+      if (const std::size_t i = overlapping_shape(sc.sim.clutter, sc.sim.kidnaps[k].pose.translation(), robot))
+        y.fail("clutter", "shape " + std::to_string(i) + " lies on the robot at kidnap " + std::to_string(k + 1));
   }
+  read_people(y, sc, extent);
+  if (auto m = y.optional_map("faults")) read_faults(*m, sc.sim.faults);
   if (auto m = y.optional_map("map")) read_mapping_drive(*m, sc, extent);
 }
 

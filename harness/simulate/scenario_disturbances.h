@@ -28,9 +28,11 @@ struct WorldExtent {
 };
 
 // A position a body is put at (the robot's start, a kidnap, a person's path): inside the extent
-// and not inside an obstacle; otherwise a ConfigError naming key.
+// and not inside an obstacle of the world (or of clutter, when given) within half_m of p (a box
+// around the body's centre); otherwise a ConfigError naming key.
 void check_body_position(config::YamlMap& y, const std::string& key, const Eigen::Vector2d& p,
-                         const sim::WorldDef& world, const WorldExtent& extent);
+                         const sim::WorldDef& world, const WorldExtent& extent, double half_m = 0.05,
+                         const localizer::Geometry* clutter = nullptr);
 
 // Reads people, faults, clutter and map (each optional) into the scenario; call after the
 // world, the robot and the route are read.

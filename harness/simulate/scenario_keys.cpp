@@ -63,6 +63,11 @@ const KeyBlock& route_keys() {
               .also("inside the world's extent")
               .about("the points to drive through")
               .eg("[[68.5, 0], [1.5, 0]]"),
+          K::number("no_progress_s", "s", sim_defaults().no_progress_s)
+              .above(0.0, kDay)
+              .about(
+                  "a waypoint route ends (not completed) when the robot comes no closer to its waypoint for this long")
+              .eg("120"),
           K::maps("commands", command_keys()).about("timed velocity commands").eg("[{duration_s: 4, v_mps: 0.3}]"),
           K::text("trajectory", "")
               .no_default()
@@ -187,6 +192,9 @@ const KeyBlock& expect_keys() {
                    K::text("margin", "")
                        .about("how the bounds were set (from measurement, with what margin)")
                        .eg("measured on 2026-12-15, plus 30 %"),
+                   K::flag("route_complete", true)
+                       .about("the route must be done (false: a run that ends by time or lack of progress may pass)")
+                       .eg("false"),
                    K::maps("ratios", ratio_keys())
                        .about("ratio bounds")
                        .eg("[{variant: csm_linefit, over: csm, max_translation: 1.1}]"),

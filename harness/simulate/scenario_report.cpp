@@ -1,5 +1,8 @@
 #include "harness/simulate/scenario_report.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "harness/eval/report_writer.h"
 
 namespace hallway::harness {
@@ -34,11 +37,46 @@ Json simulation_json(const RunRecord& run) {
   Json sim = Json::object();
   sim["simulated_s"] = run.sim_time_s;
   sim["route_finished"] = run.route_finished;
+  sim["ended_by"] = run.ended_by;
   sim["waypoints_reached"] = run.waypoints_reached;
   sim["waypoints"] = run.waypoint_count;
   sim["source_wall_s"] = run.source_wall_time_s;
   sim["wall_s"] = run.wall_time_s;
   return sim;
+}
+
+// The route over the seeds: completed when every seed's was; the fewest waypoints reached; how
+// the first seed that did not complete it ended (route_done when all did).
+Json route_json(const std::vector<RunRecord>& runs) {
+  Json route = Json::object();
+  bool completed = !runs.empty();
+  std::size_t reached = runs.empty() ? 0 : runs.front().waypoints_reached;
+  std::string ended_by = runs.empty() ? "" : runs.front().ended_by;
+  for (const RunRecord& run : runs) {
+    reached = std::min(reached, run.waypoints_reached);
+    if (!run.route_finished && completed) ended_by = run.ended_by;
+    completed = completed && run.route_finished;
+  }
+  route["completed"] = completed;
+  route["waypoints_reached"] = reached;
+  route["waypoints"] = runs.empty() ? 0 : runs.front().waypoint_count;
+  route["ended_by"] = ended_by;
+  return route;
+}
+
+// One line per seed whose route was not done, for the report's introduction.
+std::string unfinished_routes(const ScenarioResult& r) {
+  std::string out;
+  for (const RunRecord& run : r.runs) {
+    if (run.route_finished) continue;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "**Route not completed** (seed %llu): ended by %s at %.1f s, %zu of %zu waypoints.\n\n",
+                  static_cast<unsigned long long>(run.seed), run.ended_by.c_str(), run.sim_time_s,
+                  run.waypoints_reached, run.waypoint_count);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace
@@ -66,6 +104,7 @@ Json metrics_json(const ScenarioResult& r, const Expectations& expect) {
     per_seed[std::to_string(r.seeds[i].seed)] = s;
   }
   j["per_seed"] = per_seed;
+  j["route"] = route_json(r.runs);
   add_outcome_json(j, expect.margin_note, r.checks, r.external_failures, r.passed);
   return j;
 }
@@ -78,6 +117,7 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
   for (const auto& s : r.seeds) c.intro += " " + std::to_string(s.seed);
   c.intro += "; scans per run: " + std::to_string(r.seeds.empty() ? 0 : r.seeds.front().scans);
   c.intro += r.seeds.size() > 1 ? ". Figures below are means over the seeds.\n\n" : ".\n\n";
+  c.intro += unfinished_routes(r);
   c.accuracy_heading = "Accuracy (eqs 11-13; the paper's Table 4)";
   c.translation_column = "RMSE translation [m] (eq 11)";
   c.rotation_column = "RMSE rotation [deg] (eq 12)";

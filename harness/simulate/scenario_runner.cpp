@@ -198,6 +198,12 @@ void conclude(const Scenario& scenario, const RunOptions& options, StagedDir& di
   std::size_t scans = 0;
   for (const SeedMetrics& s : result.seeds) scans += s.scans;
   if (scans == 0) fail_unmeasured(result.checks);  // no scan scored: RMSE 0 is not a result
+  if (scenario.expect.route_complete) {            // a run whose robot did not get there has not shown the route
+    double completed = 0.0;
+    for (const RunRecord& run : result.runs) completed += run.route_finished;
+    result.checks.push_back(
+        check_bound("route seeds_completed >=", completed, double(result.runs.size()), /*at_most=*/false));
+  }
   result.passed = result.passed && outcome_passed(result.checks, result.external_failures);
   if (options.figures) result.figures = draw_results_figures(dir.path(), 1600, scenario.name);
   Json metrics = metrics_json(result, scenario.expect);

@@ -13,7 +13,6 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
   RunRecord& run = rec.run;
   run.seed = seed;
   run.unknown_start = scenario.unknown_start;
-  for (const sim::Kidnap& k : scenario.sim.kidnaps) run.kidnap_times_s.push_back(k.at_s);
   sim::Simulation simulation(scenario.world, scenario.sim, seed);
   auto last_progress = Clock::now();
   sim::Reading reading;
@@ -45,7 +44,11 @@ RecordedSimulation record_simulation(const Scenario& scenario, std::uint64_t see
     }
   }
   run.sim_time_s = simulation.time_s();
-  run.route_finished = simulation.route_finished() && simulation.time_s() < scenario.sim.max_duration_s;
+  run.route_finished = simulation.route_finished();
+  run.ended_by = sim::run_end_name(simulation.end());
+  // Only the kidnaps that happened are events: a run that ended first did not meet the others.
+  for (std::size_t k = 0; k < simulation.kidnaps_done(); ++k)
+    run.kidnap_times_s.push_back(scenario.sim.kidnaps[k].at_s);
   run.waypoints_reached = simulation.waypoints_reached();
   run.waypoint_count = scenario.sim.waypoints.size();
   run.source_wall_time_s = source_ms / 1000.0;

@@ -1,14 +1,18 @@
 #include "harness/simulate/sweep.h"
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <set>
 #include <sstream>
 
 #include "config/config_error.h"
+#include "config/input_file.h"
 #include "config/option_values.h"
 #include "config/yaml_reader.h"
 #include "harness/eval/metrics.h"
@@ -19,61 +23,11 @@
 #include "harness/simulate/scenario.h"
 #include "harness/simulate/simulation_run.h"
 #include "harness/simulate/sweep_figure.h"
+#include "harness/simulate/sweep_grid.h"
 #include "localizer/variants.h"
 
 namespace hallway::harness {
 namespace {
-
-// The sweep's grid: every combination of the axes' values (the first axis varying slowest), each
-// with its seeds. Tasks are (combination, seed index) pairs in that order.
-struct Grid {
-  std::string scenario_name;
-  std::string scenario_digest;  // FNV-1a of the scenario file's text: shards of another file do not merge
-  std::vector<SweepAxis> axes;
-  std::vector<std::string> variants;
-  int seeds_option = 0;  // --seeds (0: the scenario's)
-  std::vector<std::vector<std::string>> combinations;
-  std::vector<std::uint64_t> first_seed;  // per combination
-  std::vector<std::size_t> seed_count;    // per combination
-  std::vector<std::pair<std::size_t, std::size_t>> tasks;
-};
-
-// What a task measured: per variant, the figures the sweep tabulates.
-struct Cell {
-  double rmse_translation_m = 0.0, rmse_rotation_deg = 0.0, long_straight_rate = 0.0;
-};
-using TaskResult = std::map<std::string, Cell>;
-
-std::string digest(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : text) h = (h ^ std::uint8_t(c)) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-// Every combination of the axes' values, the first axis varying slowest.
-std::vector<std::vector<std::string>> combinations_of(const std::vector<SweepAxis>& axes) {
-  std::vector<std::vector<std::string>> combinations{{}};
-  for (const auto& axis : axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : combinations)
-      for (const auto& v : axis.values) {
-        next.push_back(c);
-        next.back().push_back(v);
-      }
-    combinations = next;
-  }
-  return combinations;
-}
-
-// The (combination, seed index) tasks, combinations in order, seeds within.
-std::vector<std::pair<std::size_t, std::size_t>> tasks_of(const std::vector<std::size_t>& seed_count) {
-  std::vector<std::pair<std::size_t, std::size_t>> tasks;
-  for (std::size_t c = 0; c < seed_count.size(); ++c)
-    for (std::size_t k = 0; k < seed_count[c]; ++k) tasks.emplace_back(c, k);
-  return tasks;
-}
 
 // Sets root[k1][k2]... = value, creating maps on the way.
 void set_path(YAML::Node root, const std::string& key, const std::string& value) {
@@ -90,7 +44,7 @@ void set_path(YAML::Node root, const std::string& key, const std::string& value)
 
 // Loads (and so checks) every combination's scenario before any runs.
 std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
-  const YAML::Node base = config::load_yaml_file(o.scenario);
+  config::load_yaml_file(o.scenario);  // checked once before the digest reads it
   std::ifstream in(o.scenario, std::ios::binary);
   g.scenario_digest = digest(std::string(std::istreambuf_iterator<char>(in), {}));
   g.axes = o.axes;
@@ -98,7 +52,8 @@ std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
   g.combinations = combinations_of(o.axes);
   std::vector<Scenario> scenarios;
   for (const auto& c : g.combinations) {
-    YAML::Node root = YAML::Clone(base);
+    // Loaded afresh, not YAML::Clone'd: a clone drops the marks, so messages would say line 1.
+    YAML::Node root = config::load_yaml_file(o.scenario);
     for (std::size_t i = 0; i < o.axes.size(); ++i) set_path(root, o.axes[i].key, c[i]);
     scenarios.push_back(scenario_from_yaml(root, o.scenario));
     g.first_seed.push_back(scenarios.back().seeds.front());
@@ -106,6 +61,10 @@ std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
   }
   g.scenario_name = scenarios.front().name;
   g.variants = o.variants.empty() ? scenarios.front().variants : o.variants;
+  if (const std::size_t tasks = std::accumulate(g.seed_count.begin(), g.seed_count.end(), std::size_t(0));
+      tasks > kMaxSweepTasks)
+    throw config::UsageError("sweep: " + std::to_string(g.combinations.size()) + " combinations x their seeds make " +
+                             std::to_string(tasks) + " runs; at most " + std::to_string(kMaxSweepTasks));
   g.tasks = tasks_of(g.seed_count);
   return scenarios;
 }
@@ -201,51 +160,6 @@ void report(const Grid& g, const std::map<std::size_t, TaskResult>& done, const 
   if (!figure.empty()) draw_sweep_figure(g.scenario_name, g.axes, g.variants, g.combinations, means, figure);
 }
 
-// What a shard must agree on with the others to merge: the grid, not the results.
-Json grid_json(const Grid& g) {
-  Json axes = Json::array();
-  for (const auto& a : g.axes) axes.push_back(Json{{"key", a.key}, {"values", a.values}});
-  return Json{{"scenario", g.scenario_name}, {"scenario_digest", g.scenario_digest}, {"axes", axes},
-              {"variants", g.variants},      {"seeds_option", g.seeds_option},       {"first_seed", g.first_seed},
-              {"seed_count", g.seed_count}};
-}
-
-Grid grid_from_json(const Json& j) {
-  Grid g;
-  g.scenario_name = j.at("scenario").get<std::string>();
-  g.scenario_digest = j.at("scenario_digest").get<std::string>();
-  for (const auto& a : j.at("axes")) g.axes.push_back({a.at("key"), a.at("values")});
-  g.variants = j.at("variants").get<std::vector<std::string>>();
-  g.seeds_option = j.at("seeds_option").get<int>();
-  g.first_seed = j.at("first_seed").get<std::vector<std::uint64_t>>();
-  g.seed_count = j.at("seed_count").get<std::vector<std::size_t>>();
-  g.combinations = combinations_of(g.axes);
-  if (g.combinations.size() != g.seed_count.size() || g.first_seed.size() != g.seed_count.size())
-    throw std::runtime_error("seed_count and first_seed need one entry per combination");
-  g.tasks = tasks_of(g.seed_count);
-  return g;
-}
-
-// The tasks of shard k/n (file) into done, each checked to belong to that shard of the grid.
-void read_shard_tasks(const Json& j, const std::string& file, const Grid& grid, int k, int n,
-                      std::map<std::size_t, TaskResult>& done) {
-  for (const auto& task : j.at("tasks")) {
-    const std::size_t t = task.at("task").get<std::size_t>();
-    if (t >= grid.tasks.size() || t % std::size_t(n) != std::size_t(k - 1) ||
-        task.at("combination").get<std::size_t>() != grid.tasks[t].first ||
-        task.at("seed_index").get<std::size_t>() != grid.tasks[t].second || done.count(t))
-      throw config::UsageError(file + ": task " + std::to_string(t) + " does not belong to shard " + std::to_string(k) +
-                               "/" + std::to_string(n));
-    TaskResult r;
-    for (const auto& v : grid.variants) {
-      const Json& c = task.at("variants").at(v);
-      r[v] = {c.at("rmse_translation_m").get<double>(), c.at("rmse_rotation_deg").get<double>(),
-              c.at("long_straight_rate").get<double>()};
-    }
-    done[t] = r;
-  }
-}
-
 }  // namespace
 
 SweepAxis parse_sweep_axis(const std::string& text) {
@@ -332,13 +246,17 @@ int run_merge(const std::vector<std::string>& shard_files, const std::string& ou
   for (const auto& file : shard_files) {
     Json j;
     try {
+      if (const std::string problem = config::input_file_problem(file, config::kMaxInputFileBytes, "a shard file");
+          !problem.empty())
+        throw config::UsageError(problem);
       std::ifstream in(file, std::ios::binary);
       if (!in) throw config::UsageError(file + ": cannot read this shard file");
       j = Json::parse(in);
       if (!j.is_object() || !j.contains("sweep_shard"))
         throw config::UsageError(
             file + ": not a sweep shard (no sweep_shard key; write shards with hallway sweep --shard K/N)");
-      const int k = j.at("sweep_shard").at("shard").get<int>(), n = j.at("sweep_shard").at("shards").get<int>();
+      const int n = int(whole_in(j.at("sweep_shard").at("shards"), "sweep_shard.shards", 1, 10000));
+      const int k = int(whole_in(j.at("sweep_shard").at("shard"), "sweep_shard.shard", 1, std::uint64_t(n)));
       if (!grid) {
         grid = grid_from_json(j.at("grid"));
         first_grid = j.at("grid");

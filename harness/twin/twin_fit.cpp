@@ -81,7 +81,7 @@ TwinFit fit_twin(const Dataset& dataset, const TwinConfig& config) {
     throw LogError(dataset.folder + ": the even keyframes' scans span less than 0.2 s; a twin needs a route in time");
   KeyframeMapConfig map;
   map.resolution_m = config.map_resolution_m;
-  fit.world = keyframe_map(dataset.log, split.map, map);
+  fit.world = keyframe_map(dataset.log, split.map, map, dataset.keyframes_path);
   fit.cleared_cells = clear_route(fit.world, fit.trajectory, config.body_radius_m);
   // The base: the route's 99th-percentile speed and turn rate with half as much again, so the tracker
   // can catch up (the odometry between keyframes, at scan stamps that jitter, has rare spikes that no

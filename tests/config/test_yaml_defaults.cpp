@@ -108,6 +108,7 @@ void check_sim_defaults(const sim::SimConfig& got) {
   SAME(physics_rate_hz);
   SAME(odometry_rate_hz);
   SAME(max_duration_s);
+  SAME(no_progress_s);
   SAME(people_stop_distance_m);
   CHECK(got.kidnaps.empty());
   CHECK(got.commands.empty());

@@ -76,7 +76,7 @@ TEST_CASE("a scenario's and a replay's bounds are checked alike", "[eval]") {
   harness::VariantBound csm, icp;
   csm.variant = "csm";
   csm.max_rmse_translation_m = 0.05;
-  csm.max_kidnap_unrecovered = 0.0;  // no kidnaps: no events, nothing unrecovered
+  csm.max_kidnap_unrecovered = 0.0;  // no kidnaps: the bound has nothing to hold on
   icp.variant = "icp_ransac";        // did not run
   icp.max_rmse_translation_m = 0.05;
   expect.variants = {csm, icp};
@@ -86,7 +86,8 @@ TEST_CASE("a scenario's and a replay's bounds are checked alike", "[eval]") {
   CHECK(checks[0].what == "csm rmse_translation_m");
   CHECK(checks[0].passed);
   CHECK(checks[1].what == "csm kidnap_unrecovered");
-  CHECK(checks[1].passed);
+  CHECK_FALSE(checks[1].measured);  // not measured, so failed: a bound must not hold on nothing
+  CHECK_FALSE(checks[1].passed);
   CHECK_FALSE(checks[2].ran);
   CHECK(checks[3].what == "csm_linefit/csm rmse_translation ratio");
   CHECK(checks[3].value == Approx(1.5));

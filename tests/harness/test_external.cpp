@@ -2,9 +2,12 @@
 // variant it wraps, and a child that crashes, hangs, answers garbage or does not exist fails its
 // own variant only, with a message naming it, exit 1; bad --external options are exit 2.
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -140,6 +143,74 @@ TEST_CASE("bad external options are exit 2 naming the option and write nothing",
   CHECK_THAT(err, Catch::Contains("given twice"));
   CHECK(test::cli({"run", sc, "--out", dir.file("out"), "--external-timeout-s", "0"}).first == 2);
   CHECK_FALSE(fs::exists(dir.file("out")));
+}
+
+}  // namespace hallway
+
+namespace hallway {
+namespace {
+
+// Whether pid is a process that still runs (a zombie waiting for its reaper does not).
+bool running(pid_t pid) {
+  if (::kill(pid, 0) != 0) return false;
+  const std::string stat = test::read_file("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+}
+
+// The pid the child wrote to file, waiting up to 30 s for it; 0 when none came.
+pid_t pid_in(const std::string& file) {
+  for (int i = 0; i < 1500; ++i) {
+    std::error_code ec;
+    if (fs::file_size(file, ec) > 0 && !ec) {
+      const std::string text = test::read_file(file);
+      if (text.find('\n') != std::string::npos) return pid_t(std::stol(text));
+    }
+    ::usleep(20000);
+  }
+  return 0;
+}
+
+bool gone_within_2s(pid_t pid) {
+  for (int i = 0; i < 100 && running(pid); ++i) ::usleep(20000);
+  return !running(pid);
+}
+
+}  // namespace
+
+TEST_CASE("an external's descendants die with it: after end, and when hallway is interrupted", "[external]") {
+  test::TempDir dir("external_group");
+  // A client whose shell leaves a background job (a grandchild of hallway) and then answers.
+  const std::string pid_file = dir.file("grandchild.pid");
+  const std::string client = "sleep 300 & echo $! > " + pid_file + "; exec " + HALLWAY_EXTERNAL_CSM;
+  const auto [code, err] = test::cli({"run", test::short_scenario(dir, "group"), "--out", dir.file("out"),
+                                      "--no-figures", "--variants", "odometry", "--external", "ext=" + client});
+  INFO(err);
+  CHECK(code == 0);
+  const pid_t after_end = pid_in(pid_file);
+  REQUIRE(after_end > 0);
+  CHECK(gone_within_2s(after_end));
+
+  // A client that never answers, under a long timeout: SIGINT to hallway ends its whole group.
+  fs::remove(pid_file);
+  const std::string silent = "sleep 300 & echo $! > " + pid_file + "; sleep 300";
+  const pid_t run = ::fork();
+  if (run == 0) {
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) ::_exit(126);
+    const std::string binary = HALLWAY_BINARY, scenario = test::short_scenario(dir, "group2");
+    const std::string out = dir.file("out2"), external = "ext=" + silent;
+    ::execl(binary.c_str(), binary.c_str(), "run", scenario.c_str(), "--out", out.c_str(), "--no-figures", "--variants",
+            "odometry", "--external", external.c_str(), "--external-timeout-s", "300", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  REQUIRE(run > 0);
+  const pid_t grandchild = pid_in(pid_file);
+  REQUIRE(grandchild > 0);
+  ::kill(run, SIGINT);
+  int status = 0;
+  REQUIRE(::waitpid(run, &status, 0) == run);
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 130));
+  CHECK(gone_within_2s(grandchild));
 }
 
 }  // namespace hallway

@@ -192,7 +192,7 @@ TEST_CASE("a missing file is a LogError naming the path", "[carmen]") {
     hallway::harness::read_carmen_log(path);
     FAIL("no exception");
   } catch (const LogError& e) {
-    CHECK(std::string(e.what()) == path + ": cannot open file");
+    CHECK(std::string(e.what()) == path + ": does not exist");
   }
 }
 

@@ -48,7 +48,7 @@ TEST_CASE("map from keyframes: a box room log gives walls in the wall cells and 
   REQUIRE(split.map.size() == (room.keyframes + 1) / 2);
   REQUIRE(split.held_out.size() == room.keyframes / 2);
   CHECK(split.held_out_numbers.front() == 1);
-  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
+  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map, {}, d.keyframes_path);
   CHECK(grid.resolution_m == 0.05);
   // Every occupied cell lies on a wall (its centre within one cell of a wall line).
   std::size_t occupied = 0, off_wall = 0;
@@ -91,7 +91,7 @@ TEST_CASE("replay starts at the first keyframe in its frame and csm follows the 
   const RoomLog room = write_room_dataset(dir, 120, beams);
   const harness::Dataset d = harness::load_dataset(room.folder);
   const harness::KeyframeSplit split = harness::split_keyframes(d.keyframes);
-  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
+  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map, {}, d.keyframes_path);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, {});
   const harness::ReplayStart start{d.keyframes.front().scan_index, d.keyframes.front().pose};
   const harness::RunRecord run = harness::replay_log(d.log, start, {"odometry", "csm"}, {}, {field});

@@ -76,7 +76,7 @@ TEST_CASE("bad scenario input is rejected with exit 2, a message naming file, li
   SECTION("a missing world file is named") {
     const std::string path = dir.file("missing_world.yaml");
     test::write_file(path, "world: nowhere.yaml\nstart: [0, 0, 0]\nroute:\n  waypoints: [[1, 0]]\n");
-    CHECK_THAT(load_error(path), Catch::Contains("nowhere.yaml") && Catch::Contains("cannot open"));
+    CHECK_THAT(load_error(path), Catch::Contains("nowhere.yaml") && Catch::Contains("does not exist"));
   }
   SECTION("a bad world key is named with the world's file and line") {
     const std::string world = dir.file("bad_world.yaml");

@@ -118,7 +118,7 @@ TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyf
           "[tracking][prior][real]") {
   const harness::Dataset d = harness::load_dataset(test::dataset_path("aces"), {});
   const harness::KeyframeSplit split = harness::split_keyframes(d.keyframes);
-  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map);
+  const localizer::OccupancyGrid grid = harness::keyframe_map(d.log, split.map, {}, d.keyframes_path);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, {});
   localizer::CsmConfig config;
   config.linear_window_m = 0.3;
