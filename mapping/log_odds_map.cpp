@@ -171,7 +171,7 @@ OccupancyGrid build_from_scans(const std::vector<ScanAtPose>& scans, double reso
   if (!(cells <= double(max_cells))) {
     char what[300];
     std::snprintf(what, sizeof what,
-                  "the scans span %.1f x %.1f m, from (%.1f, %.1f) to (%.1f, %.1f): a map of %.3g cells at %g m; at "
+                  "scans span %.1f x %.1f m, from (%.1f, %.1f) to (%.1f, %.1f): a map of %.3g cells at %g m; at "
                   "most %.3g",
                   box.max.x() - box.min.x(), box.max.y() - box.min.y(), box.min.x(), box.min.y(), box.max.x(),
                   box.max.y(), cells, resolution_m, double(max_cells));

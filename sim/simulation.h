@@ -73,8 +73,16 @@ struct Reading {
   std::optional<localizer::LaserScan> scan;
 };
 
-// Adds the world's shapes as static fixtures of one static body.
-void add_static_geometry(b2World& world, const localizer::Geometry& geometry);
+// Adds the world's shapes as static fixtures of one static body, each point minus origin (the
+// Box2D frame's origin in world coordinates).
+void add_static_geometry(b2World& world, const localizer::Geometry& geometry,
+                         const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
+
+// Where the Box2D frame of a world sits: the centre of its extent, rounded to a multiple of
+// 512 m. Box2D holds positions in float32 (a 0.5 mm step at 5 km: a world shifted to +5000 m had
+// 2x the odometry error and 25x csm's), so a world far from the origin is simulated about its
+// centre; every world within ±256 m of the origin keeps origin 0 and its readings bit for bit.
+Eigen::Vector2d box2d_origin(const localizer::Geometry& geometry);
 
 class Simulation {
  public:
@@ -88,15 +96,18 @@ class Simulation {
   std::size_t kidnaps_done() const { return next_kidnap_; }
   std::size_t waypoints_reached() const { return tracker_.reached(); }
   double time_s() const { return double(step_) / config_.physics_rate_hz; }
-  localizer::Pose2 truth() const { return robot_->pose(); }
+  localizer::Pose2 truth() const { return to_world(robot_->pose()); }
   const WheelOdometry& odometry() const { return *odometry_; }
 
  private:
   void step();
+  localizer::Pose2 to_world(const localizer::Pose2& box2d) const;
+  localizer::Pose2 to_box2d(const localizer::Pose2& world) const;
   // Ends a waypoint route that has made no progress for config_.no_progress_s (at time t).
   void watch_progress(double t);
 
   SimConfig config_;
+  Eigen::Vector2d origin_;  // box2d_origin of the world: Box2D's frame is the world's minus this
   std::mt19937_64 rng_;
   b2World world_;
   std::unique_ptr<Kobuki> robot_;

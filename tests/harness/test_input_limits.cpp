@@ -180,3 +180,36 @@ TEST_CASE("bench csm refuses windows beyond the scenarios' search limit and an o
   CHECK(code2 == 2);
   CHECK_THAT(err2, Catch::Contains("--oracle-scans"));
 }
+
+TEST_CASE("a world far from the origin is simulated as precisely as the same world at the origin",
+          "[harness][limits]") {
+  test::TempDir dir("far_world");
+  // Box2D keeps positions in float32: at +5000 m (0.5 mm steps) this corridor gave 2x the
+  // odometry error and 25x csm's before the simulation ran about the world's centre.
+  auto rmse = [&](int x0) {
+    const std::string w = dir.file("w" + std::to_string(x0) + ".yaml");
+    auto at = [&](double x) { return std::to_string(x0 + x); };
+    test::write_file(w, "walls:\n  - {from: [" + at(0) + ", -1], to: [" + at(30) + ", -1]}\n  - {from: [" + at(0) +
+                            ", 1], to: [" + at(30) + ", 1]}\n  - {from: [" + at(0) + ", -1], to: [" + at(0) +
+                            ", 1]}\nboxes: [{center: [" + at(12) + ", 0.8], size: [0.3, 0.3]}]\n");
+    const std::string sc = dir.file("s" + std::to_string(x0) + ".yaml");
+    test::write_file(sc, "world: " + w + "\nstart: [" + at(1) + ", 0, 0]\nroute: {waypoints: [[" + at(28) +
+                             ", 0]]}\nvariants: [odometry, csm]\n");
+    const auto [code, err] = cli({"run", sc, "--out", dir.file("out"), "--no-figures"});
+    INFO(err);
+    REQUIRE(code == 0);
+    const auto m = nlohmann::json::parse(test::read_file(dir.file("out/s" + std::to_string(x0) + "/metrics.json")));
+    return std::make_pair(m["variants"]["odometry"]["rmse_translation_m"].get<double>(),
+                          m["variants"]["csm"]["rmse_translation_m"].get<double>());
+  };
+  const auto [odometry0, csm0] = rmse(0);
+  // 5120 m is a multiple of the frame's 512 m step: Box2D sees exactly the world at the origin.
+  const auto [odometry_5120, csm_5120] = rmse(5120);
+  CHECK(odometry_5120 == odometry0);
+  CHECK(csm_5120 == csm0);
+  // At 5000 m Box2D's frame sits 120 m off the world: other roundings, a run as good (a run's
+  // csm figure moves by some 25 % with any change of the trajectory's rounding).
+  const auto [odometry_far, csm_far] = rmse(5000);
+  CHECK(odometry_far == Approx(odometry0).epsilon(0.05));
+  CHECK(csm_far < 2.0 * csm0);
+}
