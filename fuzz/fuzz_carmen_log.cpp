@@ -1,4 +1,4 @@
-// Fuzz target: a CARMEN log (`.clf`), read as `hallway replay` reads it (harness::read_carmen_log):
+// Fuzz target: a CARMEN log (`.clf`), read as `hallway replay` reads it (harness::parse_carmen_log, from memory):
 // strictly (the first malformed line is an error) and, when that rejects it, leniently (malformed
 // lines skipped), so both paths of the reader run on every input.
 #include <filesystem>
@@ -11,16 +11,16 @@ namespace fs = std::filesystem;
 using namespace hallway;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const fs::path log = fuzz::work_dir().path() / "fuzz.clf";
-  fuzz::write_bytes(log, std::string_view(reinterpret_cast<const char*>(data), size));
+  static const std::string log = (fuzz::work_dir().path() / "fuzz.clf").string();
+  const std::string text(reinterpret_cast<const char*>(data), size);
   bool strict_ok = true;
   fuzz::run_one([&] {
     strict_ok = false;
-    harness::read_carmen_log(log.string());
+    harness::parse_carmen_log(text, log);
     strict_ok = true;
   });
   if (strict_ok) return 0;
   harness::CarmenReaderConfig lenient;
   lenient.skip_bad_lines = true;
-  return fuzz::run_one([&] { harness::read_carmen_log(log.string(), lenient); });
+  return fuzz::run_one([&] { harness::parse_carmen_log(text, log, lenient); });
 }

@@ -1,13 +1,14 @@
-// The dataset folder the relations and keyframes targets load (harness::load_dataset): a small
-// log of its own, written once, and valid relations and keyframes for it; a target overwrites one
-// of the two reference files with its input. The log has 6 FLASER scans of 12 beams, 0.2 s apart
-// from t = 100.1 s, driving 0.1 m per scan along x.
+// The dataset the relations and keyframes targets resolve (harness::resolve_dataset, load_dataset's
+// checks after its files are read): a small log of its own and valid relations and keyframes for
+// it; a target replaces one of the two reference texts with its input. The log has 6 FLASER scans of 12 beams, 0.2 s
+// apart from t = 100.1 s, driving 0.1 m per scan along x.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
 #include "fuzz/fuzz_support.h"
+#include "harness/formats/dataset.h"
 
 namespace hallway::fuzz {
 
@@ -24,17 +25,25 @@ inline std::string mini_log() {
   return out;
 }
 
-// Writes the folder once; returns it.
-inline const std::filesystem::path& dataset_dir() {
-  static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = work_dir().path() / "mini";
-    std::filesystem::create_directories(d);
-    write_bytes(d / "mini.clf", mini_log());
-    write_bytes(d / "mini.relations", "100.100000 100.300000 0.1 0 0 0 0 0\n100.300000 100.900000 0.3 0 0 0 0 0\n");
-    write_bytes(d / "mini.keyframes.txt", "100.100000 0 0 0 0 0 0 0\n100.500000 2 0.2 0 0 0.2 0 0\n");
+inline constexpr const char* kMiniRelations =
+    "100.100000 100.300000 0.1 0 0 0 0 0\n100.300000 100.900000 0.3 0 0 0 0 0\n";
+inline constexpr const char* kMiniKeyframes = "100.100000 0 0 0 0 0 0 0\n100.500000 2 0.2 0 0 0.2 0 0\n";
+
+// The mini dataset as load_dataset holds it before its reference files: names in the work folder
+// (nothing is written there), the log parsed once; a copy per input.
+inline harness::Dataset mini_dataset() {
+  static const harness::Dataset base = [] {
+    harness::Dataset d;
+    const std::filesystem::path dir = work_dir().path() / "mini";
+    d.name = "mini";
+    d.folder = dir.string();
+    d.log_path = (dir / "mini.clf").string();
+    d.relations_path = (dir / "mini.relations").string();
+    d.keyframes_path = (dir / "mini.keyframes.txt").string();
+    d.log = harness::parse_carmen_log(mini_log(), d.log_path);
     return d;
   }();
-  return dir;
+  return base;
 }
 
 }  // namespace hallway::fuzz

@@ -1,14 +1,17 @@
-// Fuzz target: a `.relations` file, loaded with a small log (fuzz/fuzz_dataset.h) as `hallway replay`
-// loads a dataset folder (harness::load_dataset): parsing, stamp matching and the checks on it.
-#include <string_view>
+// Fuzz target: a `.relations` file, resolved against a small log (fuzz/fuzz_dataset.h) as `hallway
+// replay` resolves a dataset folder's (harness::resolve_dataset): parsing, stamp matching and the
+// checks on it, from memory.
+#include <string>
 
 #include "fuzz/fuzz_dataset.h"
-#include "harness/formats/dataset.h"
 
 using namespace hallway;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::filesystem::path& dir = fuzz::dataset_dir();
-  fuzz::write_bytes(dir / "mini.relations", std::string_view(reinterpret_cast<const char*>(data), size));
-  return fuzz::run_one([&] { harness::load_dataset(dir.string()); });
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  return fuzz::run_one([&] {
+    harness::Dataset d = fuzz::mini_dataset();
+    harness::resolve_dataset(d, harness::parse_relations(text, d.relations_path),
+                             harness::parse_keyframes(fuzz::kMiniKeyframes, d.keyframes_path));
+  });
 }

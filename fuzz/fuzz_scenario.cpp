@@ -1,5 +1,7 @@
-// Fuzz target: a scenario YAML, loaded as `hallway run` loads it (harness::load_scenario), with
-// the repository's worlds beside it so `world: ../worlds/NAME.yaml` resolves as in scenarios/.
+// Fuzz target: a scenario YAML, loaded as `hallway run` loads it (harness::scenario_from_yaml over
+// config::load_yaml_text, the checks of load_scenario without the file), named as a file in the
+// work folder beside the repository's worlds, so `world: ../worlds/NAME.yaml` resolves as in
+// scenarios/.
 #include <filesystem>
 #include <string>
 
@@ -10,12 +12,12 @@ namespace fs = std::filesystem;
 using namespace hallway;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const fs::path scenario = [] {
+  static const std::string scenario = [] {
     const fs::path dir = fuzz::work_dir().path() / "scenarios";
     fs::create_directories(dir);
     fs::create_directory_symlink(fuzz::source_dir() / "worlds", fuzz::work_dir().path() / "worlds");
-    return dir / "fuzz.yaml";
+    return (dir / "fuzz.yaml").string();
   }();
-  fuzz::write_bytes(scenario, std::string_view(reinterpret_cast<const char*>(data), size));
-  return fuzz::run_one([&] { harness::load_scenario(scenario.string()); });
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  return fuzz::run_one([&] { harness::scenario_from_yaml(config::load_yaml_text(text, scenario), scenario); });
 }

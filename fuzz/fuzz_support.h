@@ -1,8 +1,10 @@
 // What every fuzz target shares: a private work folder for the files a parser reads, and the
 // rule that separates a finding from a rejection.
 //
-// The targets feed the loaders exactly what `hallway` feeds them, a file on disk, so the path
-// handling, size limits and error messages are fuzzed too. A loader may reject its input only
+// The targets feed the loaders' in-memory entry points what `hallway` reads from a file (the
+// text, named by a path in the work folder), so no file is written per input and a campaign runs
+// at the parsers' speed; files a loader opens itself (a world's image, the repository's worlds)
+// stay on disk. A loader may reject its input only
 // with hallway's own error types (config::ConfigError for YAML, harness::LogError for logs and
 // dataset files), each naming the file: those are the exit-2 paths of the CLI. Any other
 // exception (std::out_of_range, yaml-cpp's, OpenCV's) escapes the target and libFuzzer reports
@@ -78,10 +80,14 @@ inline void check_names_a_file(const char* message) {
 
 // What the simulator does with a world file: load it and build its Box2D fixtures, so geometry
 // Box2D would assert on must have been refused by the loader.
-inline void load_and_build_world(const std::string& path) {
-  const sim::WorldDef def = sim::load_world(path);
+inline void build_world(const sim::WorldDef& def) {
   b2World world(b2Vec2(0.0f, 0.0f));
-  sim::add_static_geometry(world, def.geometry);
+  sim::add_static_geometry(world, def.geometry, sim::box2d_origin(def.geometry));
+}
+
+// The world text at path (not written), loaded as load_world loads a file, and built.
+inline void load_and_build_world(std::string_view text, const std::string& path) {
+  build_world(sim::world_from_yaml(config::load_yaml_text(std::string(text), path), path));
 }
 
 // Runs one input through `load`; hallway's own rejections are the expected outcome of bad input.

@@ -157,7 +157,11 @@ localizer::OccupancyGrid read_map_server(config::YamlMap& y, const std::string& 
 }
 
 localizer::OccupancyGrid load_ros_map(const std::string& yaml_path) {
-  config::YamlMap y(config::load_yaml_file(yaml_path), yaml_path, "", &map_server_keys());
+  return ros_map_from_yaml(config::load_yaml_file(yaml_path), yaml_path);
+}
+
+localizer::OccupancyGrid ros_map_from_yaml(const YAML::Node& root, const std::string& yaml_path) {
+  config::YamlMap y(root, yaml_path, "", &map_server_keys());
   auto grid = read_map_server(y, yaml_path);
   y.finish();
   return grid;

@@ -35,5 +35,7 @@ std::string map_server_yaml(const localizer::OccupancyGrid& grid, const std::str
 localizer::OccupancyGrid read_map_server(config::YamlMap& y, const std::string& yaml_path);
 // A map_server YAML alone (no other key allowed).
 localizer::OccupancyGrid load_ros_map(const std::string& yaml_path);
+// The same for a parsed document (config::load_yaml_text), its image relative to yaml_path.
+localizer::OccupancyGrid ros_map_from_yaml(const YAML::Node& root, const std::string& yaml_path);
 
 }  // namespace hallway::sim

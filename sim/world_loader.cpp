@@ -138,8 +138,9 @@ localizer::ConvexPolygon read_polygon(config::YamlMap& y) {
 
 }  // namespace
 
-WorldDef load_world(const std::string& path) {
-  const YAML::Node root = config::load_yaml_file(path);
+WorldDef load_world(const std::string& path) { return world_from_yaml(config::load_yaml_file(path), path); }
+
+WorldDef world_from_yaml(const YAML::Node& root, const std::string& path) {
   config::YamlMap y(root, path, "", root["image"] ? &world_map_server_keys() : &world_keys());
   WorldDef world;
   world.file = path;

@@ -9,6 +9,9 @@
 #   tools/build.sh --sanitize  build-sanitize/ with clang-14: AddressSanitizer and
 #                              UndefinedBehaviorSanitizer (every report fatal), libFuzzer's coverage
 #                              instrumentation, and the fuzz targets of fuzz/ (HALLWAY_FUZZ=ON)
+#   tools/build.sh --fuzz-campaign  build-fuzz/ with clang-14 -O2: the fuzz targets only, with
+#                              UBSan but without ASan (several times faster per input), for the long
+#                              campaigns of tools/fuzz.sh --campaign
 set -euo pipefail
 cd "$(dirname "$0")/.."
 unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
@@ -29,8 +32,17 @@ case "${1:-}" in
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -fuse-ld=lld"
     cmake --build build-sanitize -j "$(nproc)"
     ;;
+  --fuzz-campaign)
+    flags="-fsanitize=undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
+    cmake -G Ninja -S . -B build-fuzz "${unity[@]}" -DCMAKE_BUILD_TYPE=Release -DHALLWAY_WERROR=ON -DHALLWAY_FUZZ=ON \
+      -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$flags" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=undefined -fuse-ld=lld"
+    targets=()
+    for t in scenario world map_server carmen_log relations keyframes; do targets+=("fuzz_$t"); done
+    cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
+    ;;
   *)
-    echo "usage: tools/build.sh [--sanitize]" >&2
+    echo "usage: tools/build.sh [--sanitize | --fuzz-campaign]" >&2
     exit 2
     ;;
 esac

@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Fuzzes hallway's parsers with libFuzzer (fuzz/), under AddressSanitizer and UBSan.
 #   tools/fuzz.sh [TARGET|all] [SECONDS] [RUNS]
+#   tools/fuzz.sh --campaign [TARGET|all] [SECONDS] [RUNS]
+# --campaign: the long run, in build-fuzz/ (tools/build.sh --fuzz-campaign: UBSan, no ASan, -O2);
+# RUNS defaults to 10,000,000 executions and SECONDS to 0 (no limit); each target's executions,
+# coverage and seconds go to build-fuzz/fuzz/campaign.txt.
 # TARGET: scenario world map_server carmen_log relations keyframes, or all (default). Each target
 # runs for SECONDS (default 30) or RUNS executions, whichever ends first (RUNS 0, the default, is
 # no limit); `all` runs nproc targets at a time. Builds build-sanitize/ first (tools/build.sh
@@ -13,16 +17,30 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(scenario world map_server carmen_log relations keyframes)
+campaign=0
+if [ "${1:-}" = --campaign ]; then
+  campaign=1
+  shift
+fi
 which="${1:-all}"
-seconds="${2:-30}"
-runs="${3:-0}"
+if [ "$campaign" = 1 ]; then
+  seconds="${2:-0}"
+  runs="${3:-10000000}"
+else
+  seconds="${2:-30}"
+  runs="${3:-0}"
+fi
 if [ "$which" != all ] && [[ ! " ${targets[*]} " == *" $which "* ]]; then
   echo "fuzz.sh: unknown target '$which' (allowed: ${targets[*]} all)" >&2
   exit 2
 fi
-[ "${HALLWAY_FUZZ_NO_BUILD:-0}" = 1 ] || bash tools/build.sh --sanitize
+tree=build-sanitize
+[ "$campaign" = 1 ] && tree=build-fuzz
+if [ "${HALLWAY_FUZZ_NO_BUILD:-0}" != 1 ]; then
+  if [ "$campaign" = 1 ]; then bash tools/build.sh --fuzz-campaign; else bash tools/build.sh --sanitize; fi
+fi
 root="$PWD"
-out="$root/build-sanitize/fuzz"
+out="$root/$tree/fuzz"
 datasets="${HALLWAY_DATASETS_DIR:-$root/../shared/datasets}"
 
 dict_of() {
@@ -62,12 +80,19 @@ fuzz_one() {
   echo "fuzz: $t for ${seconds} s"
   # TMPDIR: each target's work folder (fuzz/fuzz_support.h) lives under build-sanitize/fuzz/tmp.
   mkdir -p "$out/tmp"
+  local t0=$SECONDS
   if TMPDIR="$out/tmp" ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0" UBSAN_OPTIONS="print_stacktrace=1" \
-    "$root/build-sanitize/fuzz/fuzz_$t" "$out/corpus/$t" "$root/fuzz/seeds/$t" "$root/fuzz/regressions/$t" "${extra[@]}" \
+    "$out/fuzz_$t" "$out/corpus/$t" "$root/fuzz/seeds/$t" "$root/fuzz/regressions/$t" "${extra[@]}" \
     -dict="$(dict_of "$t")" -max_total_time="$seconds" -runs="$([ "$runs" = 0 ] && echo -1 || echo "$runs")" \
     -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/$t/" > "$out/$t.log" 2>&1; then
     grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov: " "$out/$t.log" | tail -3 | sed "s/^/fuzz: $t: /"
+    if [ "$campaign" = 1 ]; then
+      local execs cov
+      execs=$(grep -oE "stat::number_of_executed_units: [0-9]+" "$out/$t.log" | grep -oE "[0-9]+$" || echo 0)
+      cov=$(grep -oE "cov: [0-9]+ ft: [0-9]+" "$out/$t.log" | tail -1)
+      echo "$t executions $execs $cov seconds $((SECONDS - t0)) findings 0" >> "$out/campaign.txt"
+    fi
   else
     echo "fuzz: $t FAILED; the finding is in $out/artifacts/$t/, the report in $out/$t.log:" >&2
     grep -A30 -E "ERROR: |==ERROR|runtime error|deadly signal|a rejection" "$out/$t.log" | head -60 >&2
@@ -77,7 +102,7 @@ fuzz_one() {
 
 if [ "$which" = all ]; then
   export -f fuzz_one dict_of dataset_seeds
-  export root out datasets seconds runs
+  export root out datasets seconds runs campaign
   printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'fuzz_one {}'
 else
   fuzz_one "$which"

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -36,23 +37,31 @@ std::vector<std::string_view> split(std::string_view line) {
   return out;
 }
 
-// Calls `parse(fields, line_no)` for every line that is neither blank nor a '#' comment.
-template <typename Parse>
-void for_each_data_line(const std::string& path, Parse parse) {
+// A dataset file's text, bounded and checked as every input is (config/input_file.h).
+std::string dataset_file_text(const std::string& path) {
   if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a dataset file");
       !problem.empty())
     throw LogError(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LogError(path + ": cannot open file");
-  std::string text;
-  std::size_t line_no = 0;
-  while (std::getline(in, text)) {
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw LogError(path + ": read error");
+  return text;
+}
+
+// Calls `parse(fields, line_no)` for every line of text that is neither blank nor a '#' comment.
+template <typename Parse>
+void for_each_data_line(std::string_view text, Parse parse) {
+  std::size_t line_no = 0, begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
     ++line_no;
-    const std::vector<std::string_view> fields = split(text);
+    const std::vector<std::string_view> fields = split(text.substr(begin, end - begin));
+    begin = end + 1;
     if (fields.empty() || fields[0][0] == '#') continue;
     parse(fields, line_no);
   }
-  if (in.bad()) throw LogError(path + ": read error");
 }
 
 void expect_fields(const std::vector<std::string_view>& f, std::size_t n, const char* layout, const std::string& path,
@@ -233,8 +242,12 @@ std::string folder_name(const fs::path& folder) {
 }  // namespace
 
 std::vector<RelationLine> read_relations(const std::string& path) {
+  return parse_relations(dataset_file_text(path), path);
+}
+
+std::vector<RelationLine> parse_relations(std::string_view text, const std::string& path) {
   std::vector<RelationLine> out;
-  for_each_data_line(path, [&](const std::vector<std::string_view>& f, std::size_t line) {
+  for_each_data_line(text, [&](const std::vector<std::string_view>& f, std::size_t line) {
     expect_fields(f, 8, "t1 t2 x y z roll pitch yaw", path, line);
     double v[8];
     for (std::size_t i = 0; i < 8; ++i) v[i] = parse_number(f[i], path, line, i);
@@ -261,9 +274,11 @@ std::string relations_text(const std::vector<Relation>& relations) {
   return out;
 }
 
-std::vector<Keyframe> read_keyframes(const std::string& path) {
+std::vector<Keyframe> read_keyframes(const std::string& path) { return parse_keyframes(dataset_file_text(path), path); }
+
+std::vector<Keyframe> parse_keyframes(std::string_view text, const std::string& path) {
   std::vector<Keyframe> out;
-  for_each_data_line(path, [&](const std::vector<std::string_view>& f, std::size_t line) {
+  for_each_data_line(text, [&](const std::vector<std::string_view>& f, std::size_t line) {
     expect_fields(f, 8, "ipc_timestamp scan_index x y theta odom_x odom_y odom_theta", path, line);
     double v[8] = {};
     for (std::size_t i = 0; i < 8; ++i) {
@@ -292,6 +307,12 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   d.relations_path = find_one(dir, ".relations");
   d.keyframes_path = find_one(dir, ".keyframes.txt");
   d.log = read_carmen_log(d.log_path, config.log);
+  resolve_dataset(d, read_relations(d.relations_path), read_keyframes(d.keyframes_path), config);
+  return d;
+}
+
+void resolve_dataset(Dataset& d, const std::vector<RelationLine>& relations, std::vector<Keyframe> keyframes,
+                     const DatasetConfig& config) {
   if (d.log.scans.empty())
     throw LogError(d.log_path + ": no laser scan in the file (expected FLASER, ROBOTLASER1 or RAWLASER lines)");
   // A log whose every reading is 0 or a no-return has nothing to match: an error, not a run.
@@ -302,10 +323,9 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   });
   if (!any_return) throw LogError(d.log_path + ": no reading in the file is a return (every one is 0 or a no-return)");
   const ScanStampIndex stamps(d.log, config.stamp_tolerance_s);
-  d.relations = resolve_relations(read_relations(d.relations_path), stamps, d.relations_path);
-  d.keyframes = read_keyframes(d.keyframes_path);
+  d.relations = resolve_relations(relations, stamps, d.relations_path);
+  d.keyframes = std::move(keyframes);
   check_keyframes(d.keyframes, stamps, d.keyframes_path);
-  return d;
 }
 
 KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes) {

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/formats/carmen_log.h"
@@ -64,10 +65,13 @@ KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes);
 // Both readers skip blank lines and lines starting with '#', and throw LogError naming
 // "path:line" for a line with the wrong number of fields or a field that is not a number.
 std::vector<RelationLine> read_relations(const std::string& path);
+// The same over text in memory, path naming it in messages (the fuzz targets).
+std::vector<RelationLine> parse_relations(std::string_view text, const std::string& path);
 // Relations in the `.relations` format, no header: "t1 t2 x y z roll pitch yaw" with the stamps
 // from_stamp_s and to_stamp_s, z, roll and pitch 0, every field with 6 decimals.
 std::string relations_text(const std::vector<Relation>& relations);
 std::vector<Keyframe> read_keyframes(const std::string& path);
+std::vector<Keyframe> parse_keyframes(std::string_view text, const std::string& path);
 
 struct DatasetConfig {
   CarmenReaderConfig log;
@@ -91,5 +95,9 @@ struct Dataset {
 // exactly one file of each kind, and naming file:line for a malformed line, a stamp that matches
 // no scan, or a keyframe whose scan_index disagrees with the scan its stamp matches.
 Dataset load_dataset(const std::string& folder, const DatasetConfig& config = {});
+// load_dataset's checks once the files are read: d holds its paths and log; the relations are
+// matched to the log's scans and the keyframes checked against them (LogError naming file:line).
+void resolve_dataset(Dataset& d, const std::vector<RelationLine>& relations, std::vector<Keyframe> keyframes,
+                     const DatasetConfig& config = {});
 
 }  // namespace hallway::harness
