@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "config/input_file.h"
@@ -17,10 +18,14 @@ namespace hallway::config {
 namespace {
 
 // A key given twice in one map: yaml-cpp keeps both and a lookup finds the first, so the second
-// would be dropped without a word.
-void refuse_duplicate_keys(const YAML::Node& n, const std::string& path) {
+// would be dropped without a word. Each list or map is walked once: an alias is the node it names
+// (the same mark), and ten levels of ten aliases each ("billion laughs") would otherwise be walked
+// 10^10 times.
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& path, std::set<int>& walked) {
+  if (!n.IsSequence() && !n.IsMap()) return;
+  if (n.Mark().pos >= 0 && !walked.insert(n.Mark().pos).second) return;
   if (n.IsSequence())
-    for (const YAML::Node& item : n) refuse_duplicate_keys(item, path);
+    for (const YAML::Node& item : n) refuse_duplicate_keys(item, path, walked);
   if (!n.IsMap()) return;
   std::map<std::string, int> first_line;
   for (auto it = n.begin(); it != n.end(); ++it) {
@@ -31,7 +36,7 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& path) {
         throw ConfigError(path + ":" + std::to_string(line) + ": key '" + it->first.Scalar() +
                           "' is given twice in this map (first at line " + std::to_string(at->second) + ")");
     }
-    refuse_duplicate_keys(it->second, path);
+    refuse_duplicate_keys(it->second, path, walked);
   }
 }
 
@@ -106,7 +111,8 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& path) {
     check_documents(text, path);
     const YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw ConfigError(path + ":1: expected a map of keys at the top level");
-    refuse_duplicate_keys(root, path);
+    std::set<int> walked;
+    refuse_duplicate_keys(root, path, walked);
     return root;
   } catch (const YAML::DeepRecursion& e) {  // its own message is yaml-cpp's "bad file"
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +

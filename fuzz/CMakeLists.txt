@@ -11,7 +11,8 @@ foreach(name IN LISTS HALLWAY_FUZZ_TARGETS)
   add_test(NAME fuzz_regression_${name}
            COMMAND fuzz_${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-  set_tests_properties(fuzz_regression_${name} PROPERTIES LABELS unit)
+  # TIMEOUT: a regression that hangs again (e.g. the alias walk) fails in minutes, not at CI's limit.
+  set_tests_properties(fuzz_regression_${name} PROPERTIES LABELS unit TIMEOUT 300)
 
   if(HALLWAY_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp)

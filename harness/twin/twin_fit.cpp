@@ -7,6 +7,8 @@
 
 #include "harness/formats/errors.h"
 #include "harness/replay/keyframe_map.h"
+#include "sim/world.h"
+#include "sim/world_limits.h"
 
 namespace hallway::harness {
 namespace {
@@ -83,6 +85,12 @@ TwinFit fit_twin(const Dataset& dataset, const TwinConfig& config) {
   map.resolution_m = config.map_resolution_m;
   fit.world = keyframe_map(dataset.log, split.map, map, dataset.keyframes_path);
   fit.cleared_cells = clear_route(fit.world, fit.trajectory, config.body_radius_m);
+  // The twin's world becomes Box2D boxes (the fit's casts, then the scenario's world): bounded as a
+  // map world is (sim/world_limits.h), before any is made.
+  if (const std::size_t boxes = sim::grid_box_count(fit.world); boxes > sim::kMaxMapBoxes)
+    throw LogError(dataset.keyframes_path + ": the even keyframes' map makes " + std::to_string(boxes) +
+                   " Box2D boxes; a twin's world may make at most " + std::to_string(sim::kMaxMapBoxes) +
+                   " (a noisy log? try a coarser map)");
   // The base: the route's 99th-percentile speed and turn rate with half as much again, so the tracker
   // can catch up (the odometry between keyframes, at scan stamps that jitter, has rare spikes that no
   // base makes; the acceleration limits of twin_scenario_yaml smooth them).

@@ -213,3 +213,12 @@ TEST_CASE("a world far from the origin is simulated as precisely as the same wor
   CHECK(odometry_far == Approx(odometry0).epsilon(0.05));
   CHECK(csm_far < 2.0 * csm0);
 }
+
+TEST_CASE("a sweep's message names the scenario's own line, as a run's does", "[harness][limits]") {
+  test::TempDir dir("sweep_lines");
+  // Line 8 holds the bad value; the sweep sets another key (YAML::Clone dropped the marks: line 1).
+  const std::string sc = test::short_scenario(dir, "lines", "seed: 1\nmax_duration_s: -5\n");
+  const auto [code, err] = cli({"sweep", sc, "--set", "seed=1,2", "--out", dir.file("s.json")});
+  CHECK(code == 2);
+  CHECK_THAT(err, Catch::Contains("lines.yaml:8:") && Catch::Contains("max_duration_s"));
+}

@@ -299,3 +299,29 @@ TEST_CASE("an output that names an input, or lies in a results folder being repl
   CHECK(code == 2);
   CHECK(err.find("names no folder of its own") != std::string::npos);
 }
+
+TEST_CASE("a results folder that changes during the run is a lost race, exit 3, never half replaced", "[outputs]") {
+  test::TempDir out("race");
+  const fs::path target = out.path() / "sc";
+  {  // Another run's results appear during this one: replaced whole, the old ones moved aside first.
+    harness::StagedDir staged(target);
+    harness::write_text_file(staged.path() / "a.txt", "new\n");
+    fs::create_directories(target);  // what another process's commit leaves: a marked folder
+    test::write_file((target / ".hallway-results").string(), "written by hallway\n");
+    test::write_file((target / "b.txt").string(), "other\n");
+    staged.commit();
+    CHECK(fs::exists(target / "a.txt"));
+    CHECK_FALSE(fs::exists(target / "b.txt"));
+  }
+  {  // A folder that is not ours appears during the run: an IoError (exit 3), the folder untouched.
+    harness::StagedDir staged(target);
+    fs::remove_all(target);
+    fs::create_directories(target);
+    test::write_file((target / "mine.txt").string(), "user\n");
+    CHECK_THROWS_AS(staged.commit(), harness::IoError);
+    CHECK(test::read_file((target / "mine.txt").string()) == "user\n");
+  }
+  std::size_t leftovers = 0;
+  for (const auto& e : fs::directory_iterator(out.path())) leftovers += e.path().filename() != "sc";
+  CHECK(leftovers == 0);  // no staging or moved-aside folder stays behind
+}
