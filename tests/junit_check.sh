@@ -38,8 +38,14 @@ set -e
 [ "$run_code" = 1 ] || { echo "junit_check: run exit $run_code, expected 1"; exit 1; }
 [ "$replay_code" = 1 ] || { echo "junit_check: replay exit $replay_code, expected 1"; exit 1; }
 python3 - "$work/run.xml" "$work/replay.xml" "$work/two.xml" <<'PY'
+import re
 import sys
 import xml.etree.ElementTree as ET
+
+# The Jenkins xunit schema's time: a decimal of at most 3 places, no exponent (%.6g wrote 12.3457).
+for path in sys.argv[1:4]:
+    for s in ET.parse(path).getroot().iter("testsuite"):
+        assert re.fullmatch(r"[0-9]+(\.[0-9]{1,3})?", s.get("time")), (path, s.get("time"))
 
 def cases(path, suite_name):
     root = ET.parse(path).getroot()

@@ -1,5 +1,6 @@
 #include "harness/eval/junit.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace hallway::harness {
@@ -30,6 +31,14 @@ std::string escaped(const std::string& text) {
     }
   }
   return out;
+}
+
+// A time attribute as the Jenkins xunit schema takes it: seconds with at most 3 decimals (%.6g
+// wrote 1.23457e+06 or 12.3457, which it rejects).
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", std::isfinite(s) && s > 0.0 ? s : 0.0);
+  return buf;
 }
 
 std::string number(double v) {
@@ -74,7 +83,7 @@ std::string junit_xml(const std::vector<JunitSuite>& suites) {
     }
     body += "  <testsuite name=\"" + escaped(s.name) + "\" tests=\"" + std::to_string(t) + "\" failures=\"" +
             std::to_string(f) + "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\" time=\"" +
-            number(s.time_s) + "\">\n" + cases + "  </testsuite>\n";
+            seconds(s.time_s) + "\">\n" + cases + "  </testsuite>\n";
     tests += t;
     failures += f;
   }

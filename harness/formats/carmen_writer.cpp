@@ -44,7 +44,8 @@ OdomVelocity odometry_velocity(const localizer::Pose2& from, double from_s, cons
 void write_carmen_odom_line(std::string& out, const localizer::Pose2& pose, double stamp_s, double tv_mps,
                             double rv_radps) {
   out += "ODOM";
-  append_fields(out, {pose.x, pose.y, pose.theta, tv_mps, rv_radps, 0.0}, 6);
+  append_fields(out, {pose.x, pose.y, pose.theta}, 9);  // 9 decimals: metricEvaluator agrees to the last digit
+  append_fields(out, {tv_mps, rv_radps, 0.0}, 6);
   append_stamp_tail(out, stamp_s);
 }
 
@@ -60,7 +61,7 @@ void write_carmen_robotlaser1_line(std::string& out, const localizer::LaserScan&
   for (float r : scan.ranges_m) append_fields(out, {std::isfinite(r) ? double(r) : max_range}, 3);
   out += " 0";
   const localizer::Pose2 laser = pose * scan.T_base_laser;  // CARMEN's laser pose: the laser's centre
-  append_fields(out, {laser.x, laser.y, laser.theta, pose.x, pose.y, pose.theta}, 6);
+  append_fields(out, {laser.x, laser.y, laser.theta, pose.x, pose.y, pose.theta}, 9);
   append_fields(out, {0.0, 0.0, 0.0, 0.0, 0.0}, 6);
   append_stamp_tail(out, scan.stamp_s);
 }

@@ -216,6 +216,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   r.external_failures = failures;
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;
+  r.unknown_start = options.unknown_start;
   r.odometry = check_odometry_consistency(d.log);
   const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
   const std::vector<Relation> relations = relations_in(d.relations, index);

@@ -87,6 +87,7 @@ Json replay_metrics_json(const ReplayResult& r) {
   j["source"] = "carmen_log";
   j["log"] = log_json(r);
   j["first_scan"] = r.first_scan;
+  j["localizer_start"] = r.unknown_start ? "unknown" : "known";  // a scenario's key of the same name
   j["scans"] = r.replayed_scans;
   j["seeds"] = Json::array();
   j["reference"] = reference_json(r);
@@ -130,7 +131,9 @@ std::string faults_markdown(const LogFaults& f) {
 std::string intro_markdown(const ReplayResult& r) {
   std::string md = "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
                    std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
-                   " (the first keyframe, at its corrected pose)";
+                   (r.unknown_start ? " (the first keyframe), the variants started without a pose (--unknown-start: "
+                                      "each localizes globally and is scored from its first fix)"
+                                    : " (the first keyframe, at its corrected pose)");
   md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
   if (r.backward_stamps || r.repeated_stamps)
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +

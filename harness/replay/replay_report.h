@@ -22,6 +22,7 @@ struct ReplayResult {
   std::string log_path;
   std::size_t log_scans = 0;
   std::size_t first_scan = 0;  // the first keyframe's scan, where the replay starts
+  bool unknown_start = false;  // --unknown-start: the variants began without a pose
   std::size_t replayed_scans = 0;
   std::size_t skipped_lines = 0;    // malformed log lines skipped (--skip-bad-lines)
   std::size_t backward_stamps = 0;  // scans stamped before the previous one (CarmenLog)

@@ -291,10 +291,15 @@ TEST_CASE("the writer's lines are exact, deterministic text", "[carmen]") {
   hallway::harness::write_carmen_odom_line(text, {-0.0, 0.25, 1.0}, 70.1);
   hallway::harness::write_carmen_robotlaser1_line(text, scan, {1.0, -2.0, 0.5});
   CHECK(text ==
-        "ODOM 0.000000 0.250000 1.000000 0.000000 0.000000 0.000000 70.100000 hallway 70.100000\n"
+        "ODOM 0.000000000 0.250000000 1.000000000 0.000000 0.000000 0.000000 70.100000 hallway 70.100000\n"
         "ROBOTLASER1 0 -0.500000000 0.500000000 0.250000000 20.000 0 0 3 1.000 2.500 20.000 0 "
-        "1.000000 -2.000000 0.500000 1.000000 -2.000000 0.500000 0.000000 0.000000 0.000000 "
+        "1.000000000 -2.000000000 0.500000000 1.000000000 -2.000000000 0.500000000 0.000000 0.000000 0.000000 "
         "0.000000 0.000000 70.289900 hallway 70.289900\n");
+  // Poses with 9 decimals: a θ of 6 decimals moved metricEvaluator's rotation figures in the last
+  // digit from metrics.json's.
+  std::string fine;
+  hallway::harness::write_carmen_odom_line(fine, {0.123456789, 0.0, 1.000000123}, 1.0);
+  CHECK_THAT(fine, Catch::StartsWith("ODOM 0.123456789 0.000000000 1.000000123 "));
   // A PARAM line as CARMEN's logger writes one, its value read back by name.
   std::string param;
   hallway::harness::write_carmen_param_line(param, "robot_frontlaser_offset", 0.1);

@@ -142,7 +142,7 @@ TEST_CASE("hallway replay writes the design's outputs, figures included", "[repl
        {"\"ape_rmse_translation_m\"", "\"ape_rmse_rotation_deg\"", "\"relations\": {", "\"translation_mean_m\"",
         "\"translation_std_m\"", "\"translation_sq_mean_m2\"", "\"rotation_mean_deg\"", "\"rotation_std_deg\"",
         "\"rotation_sq_mean_deg2\"", "\"median_ms_per_scan\"", "\"mean_ms_per_scan\"", "\"matching_rate\"",
-        "\"skipped_lines\": 0", "\"passed\": true"}) {
+        "\"skipped_lines\": 0", "\"passed\": true", "\"localizer_start\": \"known\""}) {
     CHECK_THAT(metrics, Catch::Contains(key));
   }
   // The estimate log reads back: one ROBOTLASER1 per replayed scan, the estimate as its pose.
@@ -163,6 +163,20 @@ TEST_CASE("hallway replay writes the design's outputs, figures included", "[repl
     INFO(f);
     CHECK(test::read_file((r / f).string()) == test::read_file((again / "room" / f).string()));
   }
+}
+
+TEST_CASE("a replay with an unknown start says so in metrics.json and report.md", "[replay][cli]") {
+  test::TempDir dir("replay_unknown");
+  const RoomLog room = write_room_dataset(dir, 60);
+  const fs::path out = dir.path() / "out";
+  const auto [code, err] =
+      cli({"replay", room.folder, "--out", out.string(), "--variants", "csm", "--no-figures", "--unknown-start"});
+  INFO(err);
+  REQUIRE(code == 0);
+  CHECK_THAT(test::read_file((out / "room/metrics.json").string()),
+             Catch::Contains("\"localizer_start\": \"unknown\""));
+  const std::string report = test::read_file((out / "room/report.md").string());
+  CHECK_THAT(report, Catch::Contains("started without a pose") && !Catch::Contains("at its corrected pose)"));
 }
 
 TEST_CASE("TUM rows are sorted by stamp, stably, each with its own pose", "[replay][tum]") {
