@@ -94,7 +94,9 @@ std::size_t parse_index(std::string_view t, const std::string& path, std::size_t
 }
 
 // Decimals of a number as written: digits after the point, less the exponent ("1.25e1" has 1,
-// "1234" 0). Half a unit of the last digit is how far the written stamp may be from the scan's.
+// "1234" 0), within [-30, 30] (a double has 17 significant digits; "0e-1667666600" would ask for
+// a tolerance of 1e-1667666600 s and a message of 1.6 GB). Half a unit of the last digit is how far
+// the written stamp may be from the scan's.
 int decimals_written(std::string_view t) {
   const std::size_t e = t.find_first_of("eE");
   const std::string_view mantissa = t.substr(0, e);
@@ -103,9 +105,9 @@ int decimals_written(std::string_view t) {
   if (e != std::string_view::npos) {
     int exponent = 0;
     std::from_chars(t.data() + e + 1 + (t.size() > e + 1 && t[e + 1] == '+' ? 1 : 0), t.data() + t.size(), exponent);
-    decimals -= exponent;
+    decimals -= std::clamp(exponent, -1000, 1000);
   }
-  return decimals;
+  return std::clamp(decimals, -30, 30);
 }
 
 // The scans of a log sorted by stamp, for matching reference stamps to scan indices.
@@ -160,10 +162,11 @@ std::size_t match_stamp(const ScanStampIndex& stamps, double stamp_s, int decima
   if (!m.scan) {
     char buffer[200];
     if (m.near == 0) {
-      std::snprintf(buffer, sizeof buffer, "%s %.*f matches no scan of the log", which, std::max(decimals, 0), stamp_s);
+      std::snprintf(buffer, sizeof buffer, "%s %.*f matches no scan of the log", which, std::clamp(decimals, 0, 17),
+                    stamp_s);
     } else {
       std::snprintf(buffer, sizeof buffer, "%s %.*f matches %d scans of the log within %.2g s; write more decimals",
-                    which, std::max(decimals, 0), stamp_s, m.near, m.tolerance_s);
+                    which, std::clamp(decimals, 0, 17), stamp_s, m.near, m.tolerance_s);
     }
     fail_at(path, line, buffer);
   }
