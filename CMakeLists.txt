@@ -59,7 +59,9 @@ add_subdirectory(harness)
 add_subdirectory(tools)
 
 # `cmake --install`: the hallway command and the unit under test, the localizer library with its
-# headers (include/hallway/localizer/*.h) and an exported target, so another project writes
+# headers (include/hallway/localizer/*.h, included as <hallway/localizer/NAME.h>; they include one
+# another by file name, so a project's own localizer/ folder cannot stand in for them) and an
+# exported target, so another project writes
 #   find_package(hallway 0.1 REQUIRED)
 #   target_link_libraries(mine PRIVATE hallway::localizer)
 include(GNUInstallDirs)
@@ -67,7 +69,7 @@ include(CMakePackageConfigHelpers)
 set(HALLWAY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hallway)
 install(TARGETS hallway_localizer EXPORT hallwayTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hallway)
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY localizer/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hallway/localizer FILES_MATCHING PATTERN "*.h")
 install(TARGETS hallway RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT hallwayTargets NAMESPACE hallway:: DESTINATION ${HALLWAY_INSTALL_CMAKEDIR})

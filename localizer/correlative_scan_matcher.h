@@ -19,10 +19,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "localizer/branch_and_bound.h"
-#include "localizer/laser_scan.h"
-#include "localizer/likelihood_field.h"
-#include "localizer/pose2.h"
+#include "branch_and_bound.h"
+#include "laser_scan.h"
+#include "likelihood_field.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

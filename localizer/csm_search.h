@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
-#include "localizer/branch_and_bound.h"
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/likelihood_field.h"
-#include "localizer/pose2.h"
+#include "branch_and_bound.h"
+#include "correlative_scan_matcher.h"
+#include "likelihood_field.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

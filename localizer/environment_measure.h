@@ -19,10 +19,10 @@
 #include <random>
 #include <vector>
 
-#include "localizer/laser_scan.h"
-#include "localizer/ransac_line_fit.h"
-#include "localizer/scan_segmentation.h"
-#include "localizer/weighted_line_fit.h"
+#include "laser_scan.h"
+#include "ransac_line_fit.h"
+#include "scan_segmentation.h"
+#include "weighted_line_fit.h"
 
 namespace hallway::localizer {
 

@@ -22,11 +22,11 @@
 #include <memory>
 #include <vector>
 
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/laser_scan.h"
-#include "localizer/likelihood_field.h"
-#include "localizer/occupancy_grid.h"
-#include "localizer/pose2.h"
+#include "correlative_scan_matcher.h"
+#include "laser_scan.h"
+#include "likelihood_field.h"
+#include "occupancy_grid.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "localizer/branch_and_bound.h"
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/global_localization.h"
-#include "localizer/pose2.h"
+#include "branch_and_bound.h"
+#include "correlative_scan_matcher.h"
+#include "global_localization.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

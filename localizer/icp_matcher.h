@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "localizer/laser_scan.h"
-#include "localizer/likelihood_field.h"
-#include "localizer/pose2.h"
+#include "laser_scan.h"
+#include "likelihood_field.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

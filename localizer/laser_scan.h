@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "localizer/pose2.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

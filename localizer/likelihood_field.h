@@ -7,9 +7,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "localizer/laser_scan.h"
-#include "localizer/occupancy_grid.h"
-#include "localizer/pose2.h"
+#include "laser_scan.h"
+#include "occupancy_grid.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

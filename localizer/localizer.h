@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "localizer/laser_scan.h"
-#include "localizer/pose2.h"
-#include "localizer/tracking.h"
+#include "laser_scan.h"
+#include "pose2.h"
+#include "tracking.h"
 
 namespace hallway::localizer {
 

@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "localizer/pose2.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

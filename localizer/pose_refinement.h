@@ -17,8 +17,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "localizer/likelihood_field.h"
-#include "localizer/pose2.h"
+#include "likelihood_field.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

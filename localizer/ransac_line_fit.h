@@ -19,8 +19,8 @@
 #include <random>
 #include <vector>
 
-#include "localizer/scan_segmentation.h"
-#include "localizer/weighted_line_fit.h"
+#include "scan_segmentation.h"
+#include "weighted_line_fit.h"
 
 namespace hallway::localizer {
 

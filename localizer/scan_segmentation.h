@@ -20,8 +20,8 @@
 #include <limits>
 #include <vector>
 
-#include "localizer/laser_scan.h"
-#include "localizer/pose2.h"
+#include "laser_scan.h"
+#include "pose2.h"
 
 namespace hallway::localizer {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/pose2.h"
-#include "localizer/pose_fusion.h"
+#include "correlative_scan_matcher.h"
+#include "pose2.h"
+#include "pose_fusion.h"
 
 namespace hallway::localizer {
 

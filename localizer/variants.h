@@ -21,17 +21,17 @@
 #include <string>
 #include <vector>
 
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/environment_measure.h"
-#include "localizer/global_localization.h"
-#include "localizer/icp_matcher.h"
-#include "localizer/likelihood_field.h"
-#include "localizer/localizer.h"
-#include "localizer/pose_fusion.h"
-#include "localizer/ransac_line_fit.h"
-#include "localizer/scan_segmentation.h"
-#include "localizer/tracking.h"
-#include "localizer/weighted_line_fit.h"
+#include "correlative_scan_matcher.h"
+#include "environment_measure.h"
+#include "global_localization.h"
+#include "icp_matcher.h"
+#include "likelihood_field.h"
+#include "localizer.h"
+#include "pose_fusion.h"
+#include "ransac_line_fit.h"
+#include "scan_segmentation.h"
+#include "tracking.h"
+#include "weighted_line_fit.h"
 
 namespace hallway::localizer {
 

@@ -23,8 +23,8 @@
 #include <cmath>
 #include <vector>
 
-#include "localizer/pose2.h"
-#include "localizer/scan_segmentation.h"
+#include "pose2.h"
+#include "scan_segmentation.h"
 
 namespace hallway::localizer {
 

@@ -5,3 +5,6 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(hallway 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE hallway::localizer)
+# The consumer's own localizer/ folder (a header named like one of hallway's) is on its include
+# path: hallway's installed headers must not pick it up.
+target_include_directories(consumer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,9 +1,9 @@
 // Matches a corner seen from 0.2 m off against the map of that corner with the installed matcher.
+#include <hallway/localizer/correlative_scan_matcher.h>
+#include <hallway/localizer/occupancy_grid.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include "localizer/correlative_scan_matcher.h"
-#include "localizer/occupancy_grid.h"
 
 int main() {
   namespace loc = hallway::localizer;
