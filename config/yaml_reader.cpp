@@ -248,7 +248,18 @@ std::vector<double> read_numbers(const YamlMap& ctx, const YAML::Node& n, const 
 std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) {
   const YAML::Node n = node(key);
   if (!n) fail(key, "missing; expected a list of " + std::to_string(count) + " numbers");
-  return read_numbers(*this, n, key, count);
+  std::vector<double> v = read_numbers(*this, n, key, count);
+  if (keys_ && keys_->find(key)) check_each_in_range(n, key, v);
+  return v;
+}
+
+// Each number of a list within its row's range (the schemas carry the same range per item).
+void YamlMap::check_each_in_range(const YAML::Node& n, const std::string& key, const std::vector<double>& v) const {
+  const KeySpec& k = spec(key);
+  if (!k.has_range) return;
+  for (const double x : v)
+    if (x > k.hi || (k.lo_open ? !(x > k.lo) : !(x >= k.lo)))
+      fail_at(n, key, "each number must be in " + k.allowed_text() + ", got " + number_text(x));
 }
 
 localizer::Pose2 YamlMap::pose(const std::string& key, double max_abs_m) {

@@ -61,6 +61,7 @@ class YamlMap {
   std::string choice(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key);
   const KeySpec& spec(const std::string& key) const;  // the key's row; logic_error without one
+  void check_each_in_range(const YAML::Node& n, const std::string& key, const std::vector<double>& v) const;
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string required_string(const std::string& key);

@@ -6,6 +6,7 @@
 
 #include "sim/map_server.h"
 #include "sim/world.h"
+#include "sim/world_limits.h"
 
 namespace hallway::sim {
 namespace {
@@ -15,7 +16,6 @@ using K = config::KeySpec;
 // A wall of a ±10000 m world is at most this long (its diagonal), m.
 constexpr double kMaxWallLength = 28285.0;
 const char* const kMinFeatureNote = "at least 0.02 m (Box2D welds shorter edges)";
-const char* const kExtentNote = "coordinates within ±10000 m";
 
 const config::KeyBlock& opening_keys() {
   static const OpeningDef d;
@@ -30,8 +30,8 @@ const config::KeyBlock& opening_keys() {
               .about("distance of the opening's centre from the wall's `from` end")
               .eg("1.5"),
           K::number("width", "m", d.width_m)
-              .above(0.0, kMaxWallLength)
-              .within(std::string("at most the wall's length, and ") + kMinFeatureNote)
+              .in(kMinFeature, kMaxWallLength)
+              .within("at most the wall's length")
               .about("width of the opening along the wall")
               .eg("1.2"),
           K::number("recess", "m", d.recess_m)
@@ -40,8 +40,7 @@ const config::KeyBlock& opening_keys() {
               .about("> 0: a closed door set back this far behind the wall face; 0: an open gap")
               .eg("0.15"),
           K::number("leaf_thickness", "m", d.leaf_thickness_m)
-              .above(0.0, 1.0)
-              .also(kMinFeatureNote)
+              .in(kMinFeature, 1.0)
               .about("thickness of the door leaf of a recessed door")
               .eg("0.04"),
       }};
@@ -54,15 +53,19 @@ const config::KeyBlock& wall_keys() {
       "walls",
       "A straight wall (a world's, or a scenario's clutter): its face runs from `from` to `to`, its body on `side`",
       {
-          K::numbers("from", 2, "m").must().also(kExtentNote).about("start of the wall face [x, y]").eg("[0, 1.1]"),
+          K::numbers("from", 2, "m")
+              .must()
+              .in(-kMaxExtent, kMaxExtent)
+              .about("start of the wall face [x, y]")
+              .eg("[0, 1.1]"),
           K::numbers("to", 2, "m")
               .must()
-              .also(std::string(kExtentNote) + "; the wall " + kMinFeatureNote + " long")
+              .in(-kMaxExtent, kMaxExtent)
+              .also(std::string("the wall ") + kMinFeatureNote + " long")
               .about("end of the wall face [x, y]")
               .eg("[70, 1.1]"),
           K::number("thickness", "m", w.thickness_m)
-              .above(0.0, 5.0)
-              .also(kMinFeatureNote)
+              .in(kMinFeature, 5.0)
               .about("thickness of the wall's body behind its face")
               .eg("0.1"),
           K::choice("side", "center", {"left", "right", "center"})
@@ -78,8 +81,8 @@ const config::KeyBlock& box_keys() {
       "boxes",
       "A rectangular obstacle (a world's, or a scenario's clutter)",
       {
-          K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[12.5, -0.65]"),
-          K::numbers("size", 2, "m").must().also(kMinFeatureNote).about("[length, width]").eg("[0.5, 0.5]"),
+          K::numbers("center", 2, "m").must().in(-kMaxExtent, kMaxExtent).about("centre [x, y]").eg("[12.5, -0.65]"),
+          K::numbers("size", 2, "m").must().in(kMinFeature, 2.0 * kMaxExtent).about("[length, width]").eg("[0.5, 0.5]"),
           K::number("yaw_deg", "deg", 0.0).in(-360.0, 360.0).about("rotation counter-clockwise").eg("8"),
       }};
   return b;
@@ -90,7 +93,7 @@ const config::KeyBlock& cylinder_keys() {
       "cylinders",
       "A round obstacle, a pillar or a bin (a world's, or a scenario's clutter)",
       {
-          K::numbers("center", 2, "m").must().also(kExtentNote).about("centre [x, y]").eg("[27.5, 0.8]"),
+          K::numbers("center", 2, "m").must().in(-kMaxExtent, kMaxExtent).about("centre [x, y]").eg("[27.5, 0.8]"),
           K::number("radius", "m", 0.0).must().above(0.0, 100.0).about("radius").eg("0.15"),
       }};
   return b;
@@ -103,8 +106,8 @@ const config::KeyBlock& polygon_keys() {
       {
           K::points("points", "m")
               .must()
-              .also("3 to " + std::to_string(b2_maxPolygonVertices) + " points, convex, every edge " + kMinFeatureNote +
-                    "; " + kExtentNote)
+              .in(-kMaxExtent, kMaxExtent)
+              .also("3 to " + std::to_string(b2_maxPolygonVertices) + " points, convex, every edge " + kMinFeatureNote)
               .about("the corners [[x, y], ...], in either turning direction")
               .eg("[[0, 0], [1, 0], [0.5, 1]]"),
       }};
@@ -134,8 +137,8 @@ std::vector<config::KeySpec> map_server_rows() {
       K::text("image", "").must().about("the PGM or PNG image, relative to the YAML's folder").eg("office_map.pgm"),
       K::number("resolution", "m", 0.0)
           .must()
-          .in(0.001, 10.0)
-          .also(std::string("a cell ") + kMinFeatureNote + "; the image within ±10000 m and 10^8 cells")
+          .in(kMinFeature, 10.0)
+          .also("the image within ±10000 m and 10^8 cells")
           .about("size of one pixel (cell)")
           .eg("0.05"),
       K::numbers("origin", 3, "m, m, rad")

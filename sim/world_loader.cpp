@@ -41,7 +41,7 @@ WallDef read_wall(config::YamlMap& y) {
   for (auto& o : y.maps("openings")) {
     OpeningDef d;
     d.at_m = o.required_number("at", 0.0, length);
-    d.width_m = o.number("width", d.width_m, 0.0, length, true);
+    d.width_m = o.number("width", d.width_m, kMinFeature, length);  // narrowed to the wall's length
     d.recess_m = o.number("recess", d.recess_m);
     d.leaf_thickness_m = o.number("leaf_thickness", d.leaf_thickness_m);
     if (d.at_m - 0.5 * d.width_m < -1e-9 || d.at_m + 0.5 * d.width_m > length + 1e-9)

@@ -39,8 +39,14 @@ Json number_schema(const KeySpec& k) {
   return j;
 }
 
-Json numbers_schema(std::size_t count) {
-  return {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", count}, {"maxItems", count}};
+// A list of count numbers, each within the row's range when it has one.
+Json numbers_schema(std::size_t count, const KeySpec* range = nullptr) {
+  Json item{{"type", "number"}};
+  if (range && range->has_range) {
+    item[range->lo_open ? "exclusiveMinimum" : "minimum"] = yaml_text_to_json(config::number_text(range->lo));
+    item["maximum"] = yaml_text_to_json(config::number_text(range->hi));
+  }
+  return {{"type", "array"}, {"items", item}, {"minItems", count}, {"maxItems", count}};
 }
 
 Json names_schema(const std::vector<std::string>& names) { return {{"type", "string"}, {"enum", names}}; }
@@ -57,9 +63,9 @@ Json value_schema(const KeySpec& k) {
     case KeyType::kChoice:
       return names_schema(k.names);
     case KeyType::kNumbers:
-      return numbers_schema(k.count);
+      return numbers_schema(k.count, &k);
     case KeyType::kPoints:
-      return {{"type", "array"}, {"minItems", 1}, {"items", numbers_schema(2)}};
+      return {{"type", "array"}, {"minItems", 1}, {"items", numbers_schema(2, &k)}};
     case KeyType::kNames:
       return {{"type", "array"}, {"minItems", 1}, {"items", names_schema(k.names)}};
     case KeyType::kMap:

@@ -9,10 +9,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/config_error.h"
 #include "harness/eval/replay_expect.h"
 #include "harness/simulate/scenario_keys.h"
 #include "json_schema_lite.h"
 #include "sim/world_keys.h"
+#include "sim/world_loader.h"
 #include "tools/yaml_json.h"
 #include "yaml_key_fixtures.h"
 
@@ -64,9 +66,10 @@ void check_key_schema(const KeySpec& k, const Json& s, const std::string& where)
   const std::string d = k.default_text_or_empty();
   CHECK(s.contains("default") == !d.empty());
   if (!d.empty()) CHECK(s["default"] == tools::yaml_text_to_json(d));
-  if (k.has_range) {
-    CHECK(s.value(k.lo_open ? "exclusiveMinimum" : "minimum", Json()) == number_json(k.lo));
-    CHECK(s.value("maximum", Json()) == number_json(k.hi));
+  if (k.has_range) {  // a list's range holds for each of its numbers
+    const Json& r = k.type == KeyType::kNumbers ? s["items"] : k.type == KeyType::kPoints ? s["items"]["items"] : s;
+    CHECK(r.value(k.lo_open ? "exclusiveMinimum" : "minimum", Json()) == number_json(k.lo));
+    CHECK(r.value("maximum", Json()) == number_json(k.hi));
   }
   if (k.type == KeyType::kChoice) CHECK(s.value("enum", Json()) == Json(k.names));
   if (k.type == KeyType::kNames) CHECK(s["items"].value("enum", Json()) == Json(k.names));
@@ -159,4 +162,27 @@ TEST_CASE("the JSON Schemas refuse an unknown key a value out of range and a wor
   REQUIRE(problems_of(world, w).empty());
   w["walls"] = Json::array();
   CHECK_THAT(problems_of(world, w).at(0), Catch::Contains("unknown key walls"));
+}
+
+TEST_CASE("a world value the loader refuses by its range the world schema refuses too", "[keys][docs]") {
+  const Json schema = read_json(kSource / "docs/hallway-world.schema.json");
+  const fs::path dir = fs::temp_directory_path() / "hallway_schema_ranges";
+  fs::create_directories(dir);
+  const std::string wall = "walls: [{from: [0, 0], to: [5, 0]}]\n";
+  for (const std::string& text : {
+           std::string("walls: [{from: [0, 0], to: [5, 0], thickness: 0.000001}]\n"),
+           std::string("walls: [{from: [0, 0], to: [5, 0], openings: [{at: 2, width: 0.001}]}]\n"),
+           wall + "boxes: [{center: [1, 1], size: [-1, 1]}]\n",
+           wall + "boxes: [{center: [1, 1], size: [0.000000001, 1]}]\n",
+           wall + "boxes: [{center: [20000, 1], size: [1, 1]}]\n",
+           std::string("walls: [{from: [0, 0], to: [20000, 0]}]\n"),
+           wall + "polygons: [{points: [[0, 0], [1, 0], [0.5, 20000]]}]\n",
+       }) {
+    INFO(text);
+    const fs::path file = dir / "w.yaml";
+    std::ofstream(file) << text;
+    CHECK_THROWS_AS(sim::load_world(file.string()), config::ConfigError);
+    CHECK_FALSE(problems_of(schema, yaml_file_json(file)).empty());
+  }
+  fs::remove_all(dir);
 }
