@@ -10,6 +10,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "config/input_file.h"
 #include "config/yaml_reader.h"
@@ -40,9 +42,10 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& path, std::se
   }
 }
 
-// A YAML document's nodes, counted from the parser's events before any tree is built: yaml-cpp
-// holds some hundreds of bytes per node, so a 16 MB list of small numbers would take gigabytes
-// (3.9 GB measured) before any key could be checked. The count stops the parse at the limit.
+// A YAML document's nodes, counted from the parser's events before any tree is built (an alias as
+// the nodes it stands for): yaml-cpp holds some hundreds of bytes per node, so a 16 MB list of
+// small numbers would take gigabytes (3.9 GB measured) before any key could be checked. The count
+// stops the parse at the limit.
 struct TooManyNodes {
   int line = 0;
 };
@@ -50,24 +53,52 @@ struct TooManyNodes {
 struct DocumentEvents : YAML::EventHandler {
   int documents = 0, second_line = 0;
   std::size_t nodes = 0;
-  void node(const YAML::Mark& mark) {
-    if (documents == 1 && ++nodes > kMaxYamlNodes) throw TooManyNodes{mark.line + 1};
+  // An alias stands for its anchor's whole subtree (the loaders read it as a copy), so it counts
+  // that many nodes: one anchored wall referenced 60 times took 5 GB, counted as 61 nodes.
+  std::map<YAML::anchor_t, std::size_t> anchor_nodes;
+  std::vector<std::pair<YAML::anchor_t, std::size_t>> open;  // containers: anchor, nodes before
+
+  void add(const YAML::Mark& mark, std::size_t count) {
+    if (documents != 1) return;
+    nodes += count;
+    if (nodes > kMaxYamlNodes) throw TooManyNodes{mark.line + 1};
+  }
+  void node(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) anchor_nodes[anchor] = 1;
+  }
+  void start(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    add(mark, 1);
+    open.emplace_back(anchor, nodes - 1);
+  }
+  void end() {
+    if (open.empty()) return;
+    const auto [anchor, before] = open.back();
+    open.pop_back();
+    if (anchor != YAML::NullAnchor) anchor_nodes[anchor] = nodes - before;
   }
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents == 2) second_line = std::max(mark.line + 1, 1);
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(mark);
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = anchor_nodes.find(anchor);
+    add(mark, it == anchor_nodes.end() ? 1 : it->second);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(mark);
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override {
+    node(mark, anchor);
   }
-  void OnMapEnd() override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    start(mark, anchor);
+  }
+  void OnSequenceEnd() override { end(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    start(mark, anchor);
+  }
+  void OnMapEnd() override { end(); }
 };
 
 // Refuses a second YAML document and a document of more than kMaxYamlNodes nodes, naming the
@@ -90,16 +121,9 @@ void check_documents(const std::string& text, const std::string& path) {
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path) {
-  if (const std::string problem = input_file_problem(path, kMaxYamlFileBytes, "a YAML file"); !problem.empty())
-    throw ConfigError(problem);
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::string text;
-  try {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  } catch (const std::exception& e) {  // e.g. the stream failing mid-read
-    throw ConfigError(path + ": cannot read: " + e.what());
-  }
+  std::string problem;
+  const std::string text = read_input_file(path, kMaxYamlFileBytes, "a YAML file", problem);
+  if (!problem.empty()) throw ConfigError(problem);
   return load_yaml_text(text, path);
 }
 

@@ -69,6 +69,8 @@ std::optional<std::uint64_t> pgm_header_number(std::istream& in) {
     value = value * 10 + std::uint64_t(c - '0');
     c = in.get();
   }
+  // Whitespace ends a number ("255abc" or "0xff" is no maxval: OpenCV read such a header its own way).
+  if (!std::isspace(c)) return std::nullopt;
   return value;
 }
 

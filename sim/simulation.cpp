@@ -87,7 +87,9 @@ void Simulation::step() {
   }
   const Command cmd = tracker_.update(truth(), t);
   if (cmd.done) {
-    end_ = RunEnd::kRouteDone;
+    const bool off = !config_.trajectory.empty() &&
+                     (truth().translation() - config_.trajectory.back().pose.translation()).norm() > kOffRouteM;
+    end_ = off ? RunEnd::kNoProgress : RunEnd::kRouteDone;
   } else if (t >= config_.max_duration_s) {
     end_ = RunEnd::kTimeUp;
   } else {
@@ -140,6 +142,11 @@ localizer::Pose2 Simulation::to_box2d(const localizer::Pose2& world) const {
 }
 
 void Simulation::watch_progress(double t) {
+  if (!config_.trajectory.empty()) {  // off the trajectory for no_progress_s: blocked or thrown off
+    if ((truth().translation() - tracker_.reference(t).translation()).norm() <= kOffRouteM) progress_t_s_ = t;
+    if (t - progress_t_s_ >= config_.no_progress_s) end_ = RunEnd::kNoProgress;
+    return;
+  }
   const Eigen::Vector2d* target = tracker_.target();
   if (target == nullptr) return;
   const double distance = (*target - truth().translation()).norm();

@@ -43,7 +43,9 @@ struct SimConfig {
   double odometry_rate_hz = 50.0;  // odometry and gyro samples per second
   double max_duration_s = 1800.0;  // the run stops here even if the route is not finished
   // A waypoint route ends when the robot has come no closer (by kProgressStepM) to the waypoint it
-  // drives to, nor reached one, for this long: blocked, stuck or circling.
+  // drives to, nor reached one, for this long: blocked, stuck or circling. A trajectory route ends
+  // when the robot has been more than kOffRouteM off the trajectory for this long, and is not done
+  // when it ends more than kOffRouteM from the trajectory's last pose.
   double no_progress_s = 60.0;
   localizer::Pose2 start;  // T_world_base at t = 0
   std::vector<Eigen::Vector2d> waypoints;
@@ -63,6 +65,7 @@ const char* run_end_name(RunEnd end);  // "route_done", "max_duration", "no_prog
 
 // Coming this much closer to the current waypoint counts as progress (SimConfig::no_progress_s).
 inline constexpr double kProgressStepM = 0.05;
+inline constexpr double kOffRouteM = 1.0;
 
 struct Reading {
   enum class Kind { kOdometry, kScan } kind = Kind::kOdometry;
@@ -94,7 +97,7 @@ class Simulation {
   bool route_finished() const { return end_ == RunEnd::kRouteDone; }
   RunEnd end() const { return end_; }
   std::size_t kidnaps_done() const { return next_kidnap_; }
-  std::size_t waypoints_reached() const { return tracker_.reached(); }
+  std::size_t waypoints_reached() const { return config_.waypoints.empty() ? 0 : tracker_.reached(); }
   double time_s() const { return double(step_) / config_.physics_rate_hz; }
   localizer::Pose2 truth() const { return to_world(robot_->pose()); }
   const WheelOdometry& odometry() const { return *odometry_; }

@@ -133,12 +133,12 @@ Json bench_beam_set(const std::vector<Sample>& set, const CsmBenchOptions& bench
 
 // The windows the options set obey the scenarios' limit on a search, and the exhaustive oracle
 // (every pose of the window, every beam, each of --oracle-scans scans) stays within kMaxOracleWork
-// beam evaluations, about 13 times the default bench's: a window of ±5 m and ±180 deg would
+// beam evaluations, about 3 times the default bench's (4e10 ran past 2 minutes): a window of ±5 m and ±180 deg would
 // otherwise run for hours.
 void check_bench_work(const Scenario& sc, const CsmBenchOptions& bench) {
   if (const std::string problem = search_work_problem(sc.map_resolution_m, sc.localizer); !problem.empty())
     throw config::UsageError("bench csm: --linear-window-m, --angular-window-deg: " + problem);
-  constexpr double kMaxOracleWork = 5e10;
+  constexpr double kMaxOracleWork = 1e10;
   const double work = localizer::csm_window_poses(sc.localizer.csm, sc.localizer.csm.linear_window_m,
                                                   sc.localizer.csm.angular_window_rad, sc.map_resolution_m) *
                       double(sc.sim.lidar.beams()) * double(bench.oracle_scans);

@@ -159,10 +159,11 @@ std::size_t parse_laser_block(const LineFields& f, std::size_t tail, CarmenScan&
   if (!(std::abs(s.scan.angle_min_rad) <= 2.0 * localizer::kPi))
     f.fail(std::string(f.type()) + " start_angle " + std::to_string(s.scan.angle_min_rad) +
            " rad; expected a bearing within ±2π");
-  if (!(s.scan.angle_increment_rad != 0.0 &&
+  if (!(std::abs(s.scan.angle_increment_rad) >= kMinAngularStepRad &&
         std::abs(s.scan.angle_increment_rad) * double(n - 1) <= 2.0 * localizer::kPi * (1.0 + 1e-6)))
     f.fail(std::string(f.type()) + " angular_resolution " + std::to_string(s.scan.angle_increment_rad) + " rad for " +
-           std::to_string(n) + " readings; expected a nonzero step whose readings span at most 2π");
+           std::to_string(n) +
+           " readings; expected a step of at least 1e-4 rad (0.006 deg) whose readings span at most 2π");
   const double max_range = f.number(5);
   s.scan.range_max_m = (std::isfinite(max_range) && max_range > 0.0) ? max_range : kUnstated;
   s.scan.ranges_m = f.ranges(9, n);
@@ -181,6 +182,9 @@ CarmenScan parse_robotlaser1(const LineFields& f) {
   for (std::size_t i = t + 6; i < t + 11; ++i) f.number(i);
   s.estimate = s.odom;
   s.scan.T_base_laser = localizer::between(s.odom, laser);
+  if (s.scan.T_base_laser.translation().norm() > kMaxLaserOffsetM)
+    f.fail("ROBOTLASER1 laser pose " + std::to_string(s.scan.T_base_laser.translation().norm()) +
+           " m from the robot pose; a laser is mounted on its robot (at most 10 m)");
   s.ipc_stamp_s = f.number(t + 11);
   s.logger_stamp_s = f.number(t + 13);
   return s;
@@ -256,7 +260,8 @@ class LogParser {
       add_scan(parse_rawlaser(f, last_odom_), line_no);
     } else {
       ++log_.ignored_lines;
-      ++log_.ignored_types[std::string(type)];
+      // At most 64 characters of a name kept: a 250 MB "word" (a file of NULs) was copied whole.
+      ++log_.ignored_types[std::string(type.substr(0, 64))];
       if (type == "PARAM" && f.size() >= 3) log_.params[std::string(f.token(1))] = std::string(f.token(2));
     }
   }
@@ -320,16 +325,9 @@ void assign_no_return(CarmenLog& log, const CarmenReaderConfig& config) {
 
 std::string read_whole_file(const std::string& path) {
   // A log is parsed from memory (about 5 bytes resident per byte of log): bounded before reading.
-  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a log");
-      !problem.empty())
-    throw LogError(problem);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw LogError(path + ": cannot open file");
-  std::string text;
-  char buffer[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
-  if (std::ferror(file.get())) throw LogError(path + ": read error");
+  std::string problem;
+  std::string text = config::read_input_file(path, config::kMaxInputFileBytes, "a log", problem);
+  if (!problem.empty()) throw LogError(problem);
   return text;
 }
 

@@ -37,6 +37,10 @@ namespace hallway::harness {
 // The largest position and heading a log's pose may hold (odometry, laser poses).
 inline constexpr double kMaxLogPositionM = 1e6;
 inline constexpr double kMaxLogHeadingRad = 1e4;
+// A laser line's angular step is at least this (the finest real scanners step 0.0625 deg), and its
+// laser pose within kMaxLaserOffsetM of its robot pose.
+inline constexpr double kMinAngularStepRad = 1e-4;
+inline constexpr double kMaxLaserOffsetM = 10.0;
 
 struct CarmenReaderConfig {
   // Readings at or above this value are no-returns (it becomes LaserScan::range_max_m). If set, it

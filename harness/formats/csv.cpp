@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "config/input_file.h"
@@ -36,11 +37,9 @@ std::optional<double> whole_number(const std::string& text) {
 }
 
 CsvTable read_csv(const std::filesystem::path& path) {
-  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a CSV file");
-      !problem.empty())
-    throw std::runtime_error(problem);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::string problem;
+  std::istringstream in(config::read_input_file(path, config::kMaxInputFileBytes, "a CSV file", problem));
+  if (!problem.empty()) throw std::runtime_error(problem);
   CsvTable t;
   t.path = path;
   std::string line;

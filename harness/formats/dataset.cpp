@@ -39,13 +39,9 @@ std::vector<std::string_view> split(std::string_view line) {
 
 // A dataset file's text, bounded and checked as every input is (config/input_file.h).
 std::string dataset_file_text(const std::string& path) {
-  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a dataset file");
-      !problem.empty())
-    throw LogError(problem);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogError(path + ": cannot open file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw LogError(path + ": read error");
+  std::string problem;
+  std::string text = config::read_input_file(path, config::kMaxInputFileBytes, "a dataset file", problem);
+  if (!problem.empty()) throw LogError(problem);
   return text;
 }
 

@@ -1,6 +1,9 @@
 #include "harness/formats/staged_dir.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -11,6 +14,7 @@
 #include <iterator>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -32,6 +36,8 @@ std::set<fs::path>& registry() {
   static std::set<fs::path> paths;
   return paths;
 }
+
+std::atomic<bool> g_interrupted{false};  // set by the watcher when SIGINT or SIGTERM came
 
 std::set<int>& child_groups() {  // guarded by registry_mutex()
   static std::set<int> groups;
@@ -136,7 +142,56 @@ void StagedDir::commit() {
   registry().erase(staging_);
 }
 
+namespace {
+
+// Kills (SIGKILL) and reaps this process's children, a few rounds: with hallway a subreaper
+// (install_interrupt_cleanup), a descendant that left its process group (setsid) is reparented to
+// hallway when its parent dies, and is a child by the next round.
+void kill_children() {
+  for (int round = 0; round < 4; ++round) {
+    bool any = false;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("/proc", ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream stat(e.path() / "stat");
+      std::string line;
+      if (!std::getline(stat, line)) continue;
+      const std::size_t paren = line.rfind(')');
+      if (paren == std::string::npos) continue;
+      std::istringstream rest(line.substr(paren + 1));
+      char state = 0;
+      long ppid = 0;
+      rest >> state >> ppid;
+      if (ppid != long(::getpid())) continue;
+      any = true;
+      ::kill(pid_t(std::stol(name)), SIGKILL);
+    }
+    if (!any) return;
+    while (::waitpid(-1, nullptr, WNOHANG) > 0) {
+    }
+    ::usleep(20000);
+    while (::waitpid(-1, nullptr, WNOHANG) > 0) {
+    }
+  }
+}
+
+}  // namespace
+
+bool interrupted() { return g_interrupted; }
+
+void end_children() {
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    for (const int pgid : child_groups()) ::kill(-pgid, SIGKILL);
+  }
+  kill_children();
+}
+
 void install_interrupt_cleanup() {
+  // Orphaned descendants (an external localizer's setsid'd job) become hallway's children rather
+  // than init's, so they can be found and stopped (end_children).
+  ::prctl(PR_SET_CHILD_SUBREAPER, 1);
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
@@ -145,12 +200,14 @@ void install_interrupt_cleanup() {
   std::thread([set] {
     int sig = 0;
     if (sigwait(&set, &sig) != 0) return;
+    g_interrupted = true;
     {
       std::lock_guard<std::mutex> lock(registry_mutex());
       for (const int pgid : child_groups()) ::kill(-pgid, SIGKILL);
       std::error_code ec;
       for (const auto& p : registry()) fs::remove_all(p, ec);
     }
+    kill_children();
     std::_Exit(128 + sig);
   }).detach();
 }
@@ -173,6 +230,28 @@ void write_into(const fs::path& file, const std::string& text, const fs::path& p
   if (!out) throw IoError("cannot write " + path.string());
   out << text;
   if (!out.flush()) throw IoError("cannot write " + path.string() + " (disk full?)");
+}
+
+// Writes into a file that is not replaced (a pipe, a device, /dev/stdout). Opened without blocking,
+// so a FIFO nobody reads is an IoError at once instead of a run that hangs for ever.
+void write_into_special(const fs::path& file, const std::string& text, const fs::path& path) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw IoError("cannot write " + path.string() + ": " +
+                  (errno == ENXIO ? std::string("a pipe that nobody reads") : std::strerror(errno)));
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // now a reader exists: write it all
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + at, text.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw IoError("cannot write " + path.string() + ": " + why);
+    }
+    at += std::size_t(n);
+  }
+  ::close(fd);
 }
 
 // The .NAME.partial-PID-K file a write goes through: listed for the interrupt cleanup while it
@@ -210,7 +289,7 @@ void write_text_file(const fs::path& path, const std::string& text) {
   const fs::file_status status = fs::status(target, ec);
   if (fs::is_directory(status)) throw IoError("cannot write " + path.string() + ": it is a folder");
   if (fs::exists(status) && !fs::is_regular_file(status)) {  // /dev/stdout, a FIFO: not replaceable
-    write_into(target, text, path);
+    write_into_special(target, text, path);
     return;
   }
   // A file that may not be written is not replaced either (the rename alone would allow it).

@@ -54,6 +54,12 @@ void install_interrupt_cleanup();
 // it once the group has been killed.
 void add_child_group(int pgid);
 void remove_child_group(int pgid);
+// Kills every child group and every remaining child of hallway (SIGKILL), reparented orphans
+// included, and reaps them: what a run does when it ends, so no descendant outlives it.
+void end_children();
+// True once the watcher has seen SIGINT or SIGTERM: it is cleaning up and will exit 128 + signal,
+// so the main thread must not end the process first with another status.
+bool interrupted();
 
 // Writes text to a file whole or not at all: into .NAME.partial-PID-K beside it, then renamed over
 // it, so a failed or interrupted write leaves the old file (or none) and no partial one (SIGINT and

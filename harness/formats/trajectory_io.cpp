@@ -34,11 +34,9 @@ std::string tum_text(const std::vector<double>& stamps_s, const std::vector<loca
 }
 
 void read_tum(const std::filesystem::path& path, std::vector<double>& stamps_s, std::vector<localizer::Pose2>& poses) {
-  if (const std::string problem = config::input_file_problem(path, config::kMaxInputFileBytes, "a TUM file");
-      !problem.empty())
-    throw std::runtime_error(problem);
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::string problem;
+  std::istringstream in(config::read_input_file(path, config::kMaxInputFileBytes, "a TUM file", problem));
+  if (!problem.empty()) throw std::runtime_error(problem);
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {

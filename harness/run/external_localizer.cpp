@@ -60,6 +60,11 @@ class ExternalLocalizer::Process {
     }
     if (pid_ == 0) {  // the child: async-signal-safe calls only until exec
       setpgid(0, 0);
+      // hallway blocks SIGINT and SIGTERM for its watcher thread (staged_dir.h); a child would
+      // inherit the mask through exec, and its own children could then not be stopped by either.
+      sigset_t none;
+      sigemptyset(&none);
+      sigprocmask(SIG_SETMASK, &none, nullptr);
       dup2(sv[1], 0);
       dup2(sv[1], 1);
       execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));

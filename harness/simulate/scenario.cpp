@@ -230,7 +230,9 @@ Scenario load_scenario(const std::string& path) { return scenario_from_yaml(conf
 // out on the first step, and a waypoint at 1e300 makes a run that drives off for ever.
 static void check_route_in_world(YamlMap& y, const Scenario& sc) {
   const WorldExtent extent(sc.world);
-  check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent);
+  // The robot's whole body clear of the world (Box2D would shove it out at t = 0, and the
+  // odometry would lie by the push).
+  check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent, sc.sim.robot.body_radius_m);
   for (std::size_t i = 0; i < sc.sim.waypoints.size(); ++i)
     if (!extent.contains(sc.sim.waypoints[i]))
       y.fail("route", "waypoint " + std::to_string(i + 1) + " is outside the world's extent " + extent.text);
@@ -272,7 +274,7 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
                          "); expected a time before it");
     last = kidnap.at_s;
     kidnap.pose = k.pose("pose", sim::kMaxExtent);
-    check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent);
+    check_body_position(k, "pose", kidnap.pose.translation(), sc.world, extent, sc.sim.robot.body_radius_m);
     if (k.present("resume_waypoint")) {
       const int w = k.integer("resume_waypoint", 1, 1, int(std::max<std::size_t>(1, sc.sim.waypoints.size())));
       kidnap.resume_waypoint = std::size_t(w - 1);

@@ -63,6 +63,13 @@ void read_people(YamlMap& y, Scenario& sc, const WorldExtent& extent) {
       p.fail("from", "on the robot at its start");
     person.to = p.vec2("to");
     check_body_position(p, "to", person.to, sc.world, extent, person.radius_m, &sc.sim.clutter);
+    if ((person.to - sc.sim.start.translation()).norm() < person.radius_m + sc.sim.robot.body_radius_m)
+      p.fail("to", "on the robot at its start");
+    // Where the person stands (at either end) is no place to put the kidnapped robot.
+    for (std::size_t k = 0; k < sc.sim.kidnaps.size(); ++k)
+      for (const Eigen::Vector2d& at : {person.from, person.to})
+        if ((at - sc.sim.kidnaps[k].pose.translation()).norm() < person.radius_m + sc.sim.robot.body_radius_m)
+          p.fail(at == person.from ? "from" : "to", "where kidnap " + std::to_string(k + 1) + " puts the robot");
     if ((person.to - person.from).norm() < 0.1) p.fail("to", "a walk must be at least 0.1 m long");
     person.speed_mps = p.number("speed_mps", person.speed_mps);
     person.start_s = p.number("start_s", person.start_s);
@@ -132,7 +139,7 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
   d.start = sc.sim.start;
   if (y.present("start")) {
     d.start = y.pose("start", sim::kMaxExtent);
-    check_body_position(y, "start", d.start.translation(), sc.world, extent);
+    check_body_position(y, "start", d.start.translation(), sc.world, extent, sc.sim.robot.body_radius_m);
   }
   d.waypoints = sc.sim.waypoints;
   if (const YAML::Node w = y.node("waypoints")) {

@@ -39,17 +39,27 @@ void set_path(YAML::Node root, const std::string& key, const std::string& value)
     YAML::Node child = node[parts[i]];
     node.reset(child);  // yaml-cpp's operator= would overwrite the node's content instead
   }
-  node[parts.back()] = YAML::Load(value);
+  try {
+    node[parts.back()] = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw config::UsageError("option --set " + key + ": '" + value + "' is not a YAML value (" + e.msg + ")");
+  }
 }
 
 // Loads (and so checks) every combination's scenario before any runs.
 std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
-  config::load_yaml_file(o.scenario);  // checked once before the digest reads it
+  const Scenario base = scenario_from_yaml(config::load_yaml_file(o.scenario), o.scenario);  // checked first
   std::ifstream in(o.scenario, std::ios::binary);
   g.scenario_digest = digest(std::string(std::istreambuf_iterator<char>(in), {}));
   g.axes = o.axes;
   g.seeds_option = o.seeds;
   g.combinations = combinations_of(o.axes);
+  // Refused before 10,000 scenarios are loaded (27 s) when the base scenario's seeds already make
+  // too many runs; a --set of `seeds` is checked again below.
+  const double base_runs = double(g.combinations.size()) * double(o.seeds > 0 ? o.seeds : int(base.seeds.size()));
+  if (base_runs > double(kMaxSweepTasks))
+    throw config::UsageError("sweep: " + std::to_string(g.combinations.size()) + " combinations x their seeds make " +
+                             config::number_text(base_runs) + " runs; at most " + std::to_string(kMaxSweepTasks));
   std::vector<Scenario> scenarios;
   for (const auto& c : g.combinations) {
     // Loaded afresh, not YAML::Clone'd: a clone drops the marks, so messages would say line 1.
@@ -162,12 +172,34 @@ void report(const Grid& g, const std::map<std::size_t, TaskResult>& done, const 
 
 }  // namespace
 
+namespace {
+
+// The values of --set KEY=V1,V2,...: split at the commas outside brackets, so a list value sweeps
+// as one (start=[2,2,0],[3,2,0]); an empty value (0.3,,0.4) is an error, not dropped.
+std::vector<std::string> sweep_values(const std::string& key, const std::string& text) {
+  std::vector<std::string> out(1);
+  int depth = 0;
+  for (const char c : text) {
+    depth += (c == '[' || c == '{') - (c == ']' || c == '}');
+    if (c == ',' && depth == 0)
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  for (const std::string& v : out)
+    if (v.find_first_not_of(" \t") == std::string::npos)
+      throw config::UsageError("option --set " + key + ": an empty value in '" + text + "'");
+  return out;
+}
+
+}  // namespace
+
 SweepAxis parse_sweep_axis(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw config::UsageError("option --set: expected KEY=V1,V2,... (e.g. localizer.fusion.p=0.1,0.3), got '" + text +
                              "'");
-  SweepAxis axis{text.substr(0, eq), config::split_list(text.substr(eq + 1))};
+  SweepAxis axis{text.substr(0, eq), sweep_values(text.substr(0, eq), text.substr(eq + 1))};
   // A dotted path of names: '.', '..', 'a..b' or a trailing dot name no key (and split to nothing).
   const std::string& k = axis.key;
   const bool named =

@@ -75,7 +75,9 @@ Grid grid_from_json(const Json& j) {
   for (const auto& a : j.at("axes")) g.axes.push_back({a.at("key"), a.at("values")});
   g.variants = j.at("variants").get<std::vector<std::string>>();
   g.seeds_option = int(whole_in(j.at("seeds_option"), "grid.seeds_option", 0, 1000));
-  for (const Json& s : j.at("first_seed")) g.first_seed.push_back(whole_in(s, "grid.first_seed", 0, UINT64_MAX));
+  if (g.variants.empty()) throw std::runtime_error("grid.variants is empty; a sweep runs at least one variant");
+  // A scenario's seed is at most 2^31 - 1, and a combination's seeds run on from it (up to 1000).
+  for (const Json& s : j.at("first_seed")) g.first_seed.push_back(whole_in(s, "grid.first_seed", 0, 2147483647));
   std::size_t tasks = 0;
   for (const Json& s : j.at("seed_count")) {
     g.seed_count.push_back(std::size_t(whole_in(s, "grid.seed_count", 1, 1000)));

@@ -191,26 +191,34 @@ TEST_CASE("an external's descendants die with it: after end, and when hallway is
   REQUIRE(after_end > 0);
   CHECK(gone_within_2s(after_end));
 
-  // A client that never answers, under a long timeout: SIGINT to hallway ends its whole group.
-  fs::remove(pid_file);
-  const std::string silent = "sleep 300 & echo $! > " + pid_file + "; sleep 300";
-  const pid_t run = ::fork();
-  if (run == 0) {
-    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) ::_exit(126);
-    const std::string binary = HALLWAY_BINARY, scenario = test::short_scenario(dir, "group2");
-    const std::string out = dir.file("out2"), external = "ext=" + silent;
-    ::execl(binary.c_str(), binary.c_str(), "run", scenario.c_str(), "--out", out.c_str(), "--no-figures", "--variants",
-            "odometry", "--external", external.c_str(), "--external-timeout-s", "300", static_cast<char*>(nullptr));
-    ::_exit(127);
+  // The hallway binary (its main: a subreaper that ends its children) with a client whose job
+  // left the process group (setsid): gone after the run, and after SIGINT to hallway while the
+  // client never answers under a long timeout.
+  for (const bool interrupt : {false, true}) {
+    INFO("interrupt " << interrupt);
+    fs::remove(pid_file);
+    const std::string job = "setsid sleep 300 & echo $! > " + pid_file + "; ";
+    const std::string external =
+        "ext=" + job + (interrupt ? std::string("sleep 300") : std::string("exec ") + HALLWAY_EXTERNAL_CSM);
+    const pid_t run = ::fork();
+    if (run == 0) {
+      if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) ::_exit(126);
+      const std::string binary = HALLWAY_BINARY, scenario = test::short_scenario(dir, "group2");
+      const std::string out = dir.file("out2");
+      ::execl(binary.c_str(), binary.c_str(), "run", scenario.c_str(), "--out", out.c_str(), "--no-figures",
+              "--variants", "odometry", "--external", external.c_str(), "--external-timeout-s", "300",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    REQUIRE(run > 0);
+    const pid_t grandchild = pid_in(pid_file);
+    REQUIRE(grandchild > 0);
+    if (interrupt) ::kill(run, SIGINT);
+    int status = 0;
+    REQUIRE(::waitpid(run, &status, 0) == run);
+    CHECK((WIFEXITED(status) && WEXITSTATUS(status) == (interrupt ? 130 : 0)));
+    CHECK(gone_within_2s(grandchild));
   }
-  REQUIRE(run > 0);
-  const pid_t grandchild = pid_in(pid_file);
-  REQUIRE(grandchild > 0);
-  ::kill(run, SIGINT);
-  int status = 0;
-  REQUIRE(::waitpid(run, &status, 0) == run);
-  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 130));
-  CHECK(gone_within_2s(grandchild));
 }
 
 }  // namespace hallway

@@ -83,6 +83,18 @@ TEST_CASE("a YAML file of more nodes than the limit is refused naming the line, 
   const auto [code, err] = cli({"run", path, "--out", dir.file("out")});
   CHECK(code == 2);
   CHECK_THAT(err, Catch::Contains("many.yaml:") && Catch::Contains("more than 500000 YAML nodes"));
+  // An alias counts as the nodes it stands for: one anchored wall of 20,000 openings, named 30
+  // times, made 3 GB of walls though the file has few nodes.
+  std::string walls = "walls:\n  - &w {from: [0, 0], to: [3000, 0], openings: [";
+  for (int i = 0; i < 20000; ++i) walls += (i ? ", " : "") + std::string("{at: ") + std::to_string(1 + 0.07 * i) + "}";
+  walls += "]}\n";
+  for (int i = 0; i < 30; ++i) walls += "  - *w\n";
+  test::write_file(dir.file("aliased.yaml"), walls);
+  const std::string sc = dir.file("aliased_sc.yaml");
+  test::write_file(sc, "world: aliased.yaml\nstart: [5, 1, 0]\nroute: {waypoints: [[6, 1]]}\n");
+  const auto [alias_code, alias_err] = cli({"run", sc, "--out", dir.file("out")});
+  CHECK(alias_code == 2);
+  CHECK_THAT(alias_err, Catch::Contains("aliased.yaml:") && Catch::Contains("more than 500000 YAML nodes"));
 }
 
 TEST_CASE("a keyframe map that would span kilometres is refused naming the keyframes file", "[harness][limits]") {
@@ -131,6 +143,9 @@ TEST_CASE("clutter on the robot and people in a wall or on the robot are refused
       {"people: [{from: [6, 2], to: [6, 1.1]}]\n", "inside an obstacle of the world"},
       {"clutter:\n  boxes: [{center: [6, 2], size: [0.4, 0.4]}]\npeople: [{from: [6, 2.1], to: [7, 2]}]\n",
        "inside the scenario's clutter"},
+      {"people: [{from: [6, 2], to: [2.1, 2.0]}]\n", "on the robot at its start"},
+      {"people: [{from: [5, 2], to: [6, 2], start_s: 100}]\nkidnap: [{at_s: 3, pose: [5.0, 2.0, 0]}]\n",
+       "where kidnap 1 puts the robot"},
   };
   for (const Case& c : cases) {
     const std::string sc = test::short_scenario(dir, "bodies", c.extra);
@@ -139,6 +154,14 @@ TEST_CASE("clutter on the robot and people in a wall or on the robot are refused
     CHECK(code == 2);
     CHECK_THAT(err, Catch::Contains("bodies.yaml:") && Catch::Contains(c.message));
   }
+  // A start 0.1 m from the south wall: the body (radius 0.178 m) overlaps it.
+  const std::string sc = test::short_scenario(dir, "near_wall");
+  std::string text = test::read_file(sc);
+  text.replace(text.find("start: [2.0, 2.0, 0.0]"), 22, "start: [2.0, 1.1, 0.0]");
+  test::write_file(sc, text);
+  const auto [code, err] = cli({"run", sc, "--out", dir.file("out")});
+  CHECK(code == 2);
+  CHECK_THAT(err, Catch::Contains("'start'") && Catch::Contains("inside an obstacle of the world"));
 }
 
 TEST_CASE("merge refuses a shard number or a figure that is not what a sweep writes", "[harness][limits]") {

@@ -64,6 +64,26 @@ TEST_CASE("a route the robot cannot finish ends for lack of progress and fails t
   CHECK(d["route"]["waypoints_reached"] == 2);
 }
 
+TEST_CASE("a trajectory the robot cannot follow is not a completed route", "[harness][route]") {
+  test::TempDir dir("route_trajectory");
+  // From the south corridor north through the inner block's wall at y = 3, in 16 s.
+  std::string tum;
+  for (int i = 0; i <= 16; ++i)
+    tum += std::to_string(double(i)) + " 4.5 " + std::to_string(2.0 + 0.25 * i) + " 0 0 0 0.7071068 0.7071068\n";
+  test::write_file(dir.file("through_wall.tum"), tum);
+  const std::string sc = test::short_scenario(dir, "wall", "", "  trajectory: through_wall.tum\n");
+  std::string text = test::read_file(sc);
+  text.replace(text.find("start: [2.0, 2.0, 0.0]"), 22, "start: [4.5, 2.0, 90]");
+  test::write_file(sc, text);
+  const auto [code, err] = cli({"run", sc, "--out", dir.file("out"), "--no-figures"});
+  INFO(err);
+  CHECK(code == 1);
+  const nlohmann::json m = metrics_of(dir, "wall");
+  CHECK(m["route"]["completed"] == false);
+  CHECK(m["route"]["ended_by"] == "no_progress");
+  CHECK(m["route"]["waypoints_reached"] == 0);  // a trajectory has no waypoints
+}
+
 TEST_CASE("a kidnap after the run's end is refused, one the run never reached is not an event", "[harness][route]") {
   test::TempDir dir("route_kidnap");
   const std::string after = short_scenario(dir, "after", "max_duration_s: 60\nkidnap: [{at_s: 90, pose: [8, 2, 0]}]\n");
