@@ -82,7 +82,7 @@ inline void check_names_a_file(const char* message) {
 // Box2D would assert on must have been refused by the loader.
 inline void build_world(const sim::WorldDef& def) {
   b2World world(b2Vec2(0.0f, 0.0f));
-  sim::add_static_geometry(world, def.geometry, sim::box2d_origin(def.geometry));
+  sim::add_static_geometry(world, def.geometry);
 }
 
 // The world text at path (not written), loaded as load_world loads a file, and built.

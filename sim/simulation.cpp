@@ -23,11 +23,8 @@ void add_static_geometry(b2World& world, const localizer::Geometry& geometry, co
   }
 }
 
-Eigen::Vector2d box2d_origin(const localizer::Geometry& geometry) {
-  const localizer::Bounds b = localizer::bounds_of(geometry);
-  if (b.empty) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d centre = 0.5 * (b.min + b.max);
-  return {512.0 * std::round(centre.x() / 512.0), 512.0 * std::round(centre.y() / 512.0)};
+Eigen::Vector2d box2d_origin(const Eigen::Vector2d& start) {
+  return {512.0 * std::round(start.x() / 512.0), 512.0 * std::round(start.y() / 512.0)};
 }
 
 const char* run_end_name(RunEnd end) {
@@ -55,7 +52,7 @@ PathTracker make_tracker(const SimConfig& c) {
 
 Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint64_t seed)
     : config_(config),
-      origin_(box2d_origin(world.geometry)),
+      origin_(box2d_origin(config.start.translation())),
       rng_(seed),
       world_(b2Vec2(0.0f, 0.0f)),
       fault_rng_(seed ^ 0x9e3779b97f4a7c15ULL),

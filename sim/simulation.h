@@ -81,11 +81,12 @@ struct Reading {
 void add_static_geometry(b2World& world, const localizer::Geometry& geometry,
                          const Eigen::Vector2d& origin = Eigen::Vector2d::Zero());
 
-// Where the Box2D frame of a world sits: the centre of its extent, rounded to a multiple of
-// 512 m. Box2D holds positions in float32 (a 0.5 mm step at 5 km: a world shifted to +5000 m had
-// 2x the odometry error and 25x csm's), so a world far from the origin is simulated about its
-// centre; every world within ±256 m of the origin keeps origin 0 and its readings bit for bit.
-Eigen::Vector2d box2d_origin(const localizer::Geometry& geometry);
+// Where the Box2D frame of a run sits: the robot's start, rounded to a multiple of 512 m. Box2D
+// holds positions in float32 (a 0.5 mm step at 5 km: a world shifted to +5000 m had 2x the
+// odometry error and 25x csm's), so a run far from the origin is simulated about where the robot
+// is (not the world's centre: one far-off box would move it away); every start within ±256 m of
+// the origin keeps origin 0 and its readings bit for bit.
+Eigen::Vector2d box2d_origin(const Eigen::Vector2d& start);
 
 class Simulation {
  public:

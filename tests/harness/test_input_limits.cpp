@@ -208,7 +208,7 @@ TEST_CASE("a world far from the origin is simulated as precisely as the same wor
           "[harness][limits]") {
   test::TempDir dir("far_world");
   // Box2D keeps positions in float32: at +5000 m (0.5 mm steps) this corridor gave 2x the
-  // odometry error and 25x csm's before the simulation ran about the world's centre.
+  // odometry error and 25x csm's before the simulation ran about the robot's start.
   auto rmse = [&](int x0) {
     const std::string w = dir.file("w" + std::to_string(x0) + ".yaml");
     auto at = [&](double x) { return std::to_string(x0 + x); };
