@@ -22,19 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Eigen::Vector2d checked_point(config::YamlMap& y, const std::string& key) {
-  const Eigen::Vector2d p = y.vec2(key);
-  if (p.cwiseAbs().maxCoeff() > kMaxExtent) y.fail(key, "coordinates must be within ±10000 m");
-  return p;
-}
-
 WallDef read_wall(config::YamlMap& y) {
   WallDef w;
-  w.from = checked_point(y, "from");
-  w.to = checked_point(y, "to");
+  w.from = y.vec2("from");
+  w.to = y.vec2("to");
   if ((w.to - w.from).norm() < kMinFeature) y.fail("to", "a wall must be at least " + kMinFeatureText + " long");
   w.thickness_m = y.number("thickness", w.thickness_m);
-  if (w.thickness_m < kMinFeature) y.fail("thickness", "must be at least " + kMinFeatureText);
   const std::string side = y.choice("side");
   w.side = side == "left" ? WallDef::Side::kLeft : side == "right" ? WallDef::Side::kRight : WallDef::Side::kCenter;
   const double length = (w.to - w.from).norm();
@@ -66,10 +59,9 @@ WallDef read_wall(config::YamlMap& y) {
       y.fail("openings", "the wall left between openings near " + std::to_string(from_m) + " m is " +
                              std::to_string(piece_m) + " m; it must be 0 or at least " + kMinFeatureText);
     if (i < sorted.size()) {
-      if (sorted[i].width_m < kMinFeature || sorted[i].leaf_thickness_m < kMinFeature ||
-          (sorted[i].recess_m > 0.0 && sorted[i].recess_m < kMinFeature))
-        y.fail("openings",
-               "an opening's width, leaf_thickness and recess (when set) must be at least " + kMinFeatureText);
+      // Width and leaf thickness are at least kMinFeature by their rows; a recess is 0 or as much.
+      if (sorted[i].recess_m > 0.0 && sorted[i].recess_m < kMinFeature)
+        y.fail("openings", "an opening's recess (when set) must be at least " + kMinFeatureText);
       from_m = sorted[i].at_m + 0.5 * sorted[i].width_m;
     }
   }
@@ -166,16 +158,15 @@ WorldDef world_from_yaml(const YAML::Node& root, const std::string& path) {
 void read_primitives(config::YamlMap& y, localizer::Geometry& geometry) {
   for (auto& w : y.maps("walls")) add_wall(read_wall(w), geometry);
   for (auto& b : y.maps("boxes")) {
-    const Eigen::Vector2d c = checked_point(b, "center");
+    const Eigen::Vector2d c = b.vec2("center");
     const Eigen::Vector2d size = b.vec2("size");
-    if (!(size.minCoeff() >= kMinFeature)) b.fail("size", "both sides must be at least " + kMinFeatureText);
     const double yaw = localizer::deg_to_rad(b.number("yaw_deg"));
     b.finish();
     geometry.polygons.push_back(localizer::make_box(c, size, yaw));
   }
   for (auto& c : y.maps("cylinders")) {
     localizer::Circle circle;
-    circle.center = checked_point(c, "center");
+    circle.center = c.vec2("center");
     circle.radius_m = c.required_number("radius");
     c.finish();
     geometry.circles.push_back(circle);

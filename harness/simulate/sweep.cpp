@@ -278,12 +278,10 @@ int run_merge(const std::vector<std::string>& shard_files, const std::string& ou
   for (const auto& file : shard_files) {
     Json j;
     try {
-      if (const std::string problem = config::input_file_problem(file, config::kMaxInputFileBytes, "a shard file");
-          !problem.empty())
-        throw config::UsageError(problem);
-      std::ifstream in(file, std::ios::binary);
-      if (!in) throw config::UsageError(file + ": cannot read this shard file");
-      j = Json::parse(in);
+      std::string problem;
+      const std::string text = config::read_input_file(file, config::kMaxInputFileBytes, "a shard file", problem);
+      if (!problem.empty()) throw config::UsageError(problem);
+      j = Json::parse(text);
       if (!j.is_object() || !j.contains("sweep_shard"))
         throw config::UsageError(
             file + ": not a sweep shard (no sweep_shard key; write shards with hallway sweep --shard K/N)");
