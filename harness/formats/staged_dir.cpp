@@ -176,6 +176,23 @@ void kill_children() {
   }
 }
 
+// Removes a folder that the main thread may still be writing into (it runs until _Exit): one
+// remove_all that lists the folder before the main thread adds a file fails with "not empty" and
+// left the folder behind (seen in CI under load). The folder is first renamed away, so the main
+// thread's later writes by path fail instead of landing in it, then removed until it is gone
+// under both names (a create_directories of a subfolder could bring the old name back).
+void remove_while_written(const fs::path& path) {
+  std::error_code ec;
+  const fs::path doomed = path.string() + ".removing";
+  fs::rename(path, doomed, ec);
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    fs::remove_all(doomed, ec);
+    fs::remove_all(path, ec);
+    if (!fs::exists(fs::symlink_status(doomed, ec)) && !fs::exists(fs::symlink_status(path, ec))) return;
+    ::usleep(1000);
+  }
+}
+
 }  // namespace
 
 bool interrupted() { return g_interrupted; }
@@ -204,8 +221,7 @@ void install_interrupt_cleanup() {
     {
       std::lock_guard<std::mutex> lock(registry_mutex());
       for (const int pgid : child_groups()) ::kill(-pgid, SIGKILL);
-      std::error_code ec;
-      for (const auto& p : registry()) fs::remove_all(p, ec);
+      for (const auto& p : registry()) remove_while_written(p);
     }
     kill_children();
     std::_Exit(128 + sig);

@@ -50,7 +50,9 @@ pid_t spawn(const std::vector<std::string>& args) {
 }  // namespace
 
 TEST_CASE("SIGINT and SIGTERM remove the staging folder and exit 130 and 143", "[outputs]") {
-  for (const int sig : {SIGINT, SIGTERM}) {
+  // Each signal three times, the first sent the moment the staging folder appears (while the run
+  // still writes its first files into it: the race a single remove_all lost under CI's load).
+  for (const int sig : {SIGINT, SIGTERM, SIGINT, SIGTERM, SIGINT, SIGTERM}) {
     test::TempDir out("interrupt");
     const pid_t pid = spawn({"run", test::source_path("scenarios/corridor70.yaml"), "--out", out.path().string(),
                              "--no-figures", "--seeds", "1"});
@@ -58,7 +60,7 @@ TEST_CASE("SIGINT and SIGTERM remove the staging folder and exit 130 and 143", "
     // Wait until the run has its staging folder (it simulates for several seconds after that).
     const auto t0 = std::chrono::steady_clock::now();
     while (!any_staging(out.path()) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30))
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     REQUIRE(any_staging(out.path()));
     ::kill(pid, sig);
     int status = 0;
