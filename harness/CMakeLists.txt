@@ -24,8 +24,30 @@ set(HALLWAY_HARNESS_ROOMS
   bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp bench/twin_bench.cpp
   # app/: the command line (CLI11) and its commands
-  app/cli.cpp app/cli_commands.cpp app/fault_options.cpp app/option_values.cpp app/path_checks.cpp
+  app/cli.cpp app/cli_commands.cpp app/replay_options.cpp app/option_values.cpp app/path_checks.cpp
 )
+# formats/ros_bag.cpp: ROS 1 bags, read with Debian's rosbag_storage (librosbag-dev and the message
+# packages of tools/setup.sh). Its own library: ROS's headers are not -Wpedantic/-Wshadow clean, so
+# they are SYSTEM includes of this one file, kept out of the harness's unity batches and its PCH.
+# rosbag_storage.pc requires a pluginlib.pc that Debian does not ship: the libraries are named here.
+set(HALLWAY_ROS_INCLUDES /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
+  /usr/include/ament_index_cpp)
+set(HALLWAY_ROS_LIBRARIES rosbag_storage roscpp_serialization rostime cpp_common class_loader console_bridge boost_filesystem)
+foreach(lib IN LISTS HALLWAY_ROS_LIBRARIES)
+  find_library(HALLWAY_ROS_${lib} ${lib} REQUIRED)
+endforeach()
+find_path(HALLWAY_ROSBAG_INCLUDE rosbag/view.h REQUIRED)
+add_library(hallway_ros INTERFACE)  # ROS 1's bag and message headers and libraries (the bag tests write bags)
+target_include_directories(hallway_ros SYSTEM INTERFACE ${HALLWAY_ROSBAG_INCLUDE} ${HALLWAY_ROS_INCLUDES})
+foreach(lib IN LISTS HALLWAY_ROS_LIBRARIES)
+  target_link_libraries(hallway_ros INTERFACE ${HALLWAY_ROS_${lib}})
+endforeach()
+add_library(hallway_rosbag STATIC formats/ros_bag.cpp)
+set_target_properties(hallway_rosbag PROPERTIES UNITY_BUILD OFF)
+target_include_directories(hallway_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hallway_rosbag PUBLIC hallway::localizer PRIVATE hallway_ros)
+hallway_warnings(hallway_rosbag)
+
 add_library(hallway_harness ${HALLWAY_HARNESS_ROOMS})
 source_group(TREE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${HALLWAY_HARNESS_ROOMS})
 add_library(hallway::harness ALIAS hallway_harness)
@@ -38,7 +60,8 @@ endif()
 target_include_directories(hallway_harness PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_definitions(hallway_harness PRIVATE HALLWAY_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)  # the SIGINT/SIGTERM watcher of staged_dir, --jobs (parallel.h)
-target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads)
+target_link_libraries(hallway_harness PUBLIC hallway::localizer hallway::sim nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 Threads::Threads
+  hallway_rosbag)
 hallway_warnings(hallway_harness)
 hallway_pch(hallway_harness <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <filesystem>)
 

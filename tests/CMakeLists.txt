@@ -50,6 +50,10 @@ hallway_test(test_logs REAL
           harness/test_odometry_consistency.cpp
   LIBS hallway::harness)
 
+hallway_test(test_ros_bag REAL
+  SOURCES harness/test_ros_bag.cpp
+  LIBS hallway::harness hallway_ros)
+
 hallway_test(test_sim SLOW
   SOURCES sim/test_sim.cpp sim/test_sim_input.cpp sim/test_sim_faults.cpp
   LIBS hallway::sim hallway::harness)
@@ -124,6 +128,9 @@ add_test(NAME readme_results_up_to_date
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/results_table.py ${CMAKE_BINARY_DIR}/replay_results
                  --check ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme_results_up_to_date PROPERTIES FIXTURES_REQUIRED replay_figures LABELS replay)
+# The same recording read from its ROS 1 bag (replay --bag): its own bounds (the bag's beam geometry
+# and odometry differ from the .clf's; tests/expect/replay_aces_bag.yaml says how).
+hallway_replay_test(replay_aces_bag aces replay_aces_bag.yaml --bag ${HALLWAY_DATASETS_DIR}/bags/aces.orig.bag)
 hallway_replay_test(replay_aces_dropout aces replay_aces_dropout.yaml
                     --variants csm_linefit,csm_info --beam-dropout 0.5)
 hallway_replay_test(replay_intel_every4 intel replay_intel_every4.yaml

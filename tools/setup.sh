@@ -5,8 +5,12 @@
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 #   tools/setup.sh --lint      what tools/lint.sh needs: clang-format, clang-tidy-14 (with clang-14)
 set -euo pipefail
+# ROS 1's bag library and messages (replay --bag, harness/formats/ros_bag.h); the last five are headers
+# that rosbag_storage's headers include but librosbag-dev does not depend on (docs/replay.md).
 packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
-  nlohmann-json3-dev libcli11-dev parallel python3)
+  nlohmann-json3-dev libcli11-dev parallel python3
+  librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev libgeometry-msgs-dev
+  pluginlib-dev librcpputils-dev librcutils-dev libament-index-cpp-dev)
 case "${1:-}" in
   "") ;;
   --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;

@@ -88,6 +88,22 @@ void add_replay(CLI::App& app, CommandTexts& t) {
               "whole-map fix; scored from that fix on)")
       ->group("Localizer");
   c->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+  text(c, "--bag", t.bag,
+       "FILE.bag the log is this ROS 1 bag (sensor_msgs/LaserScan, nav_msgs/Odometry or /tf, the mount "
+       "from /tf_static); DATASET_DIR gives only the reference (keyframes, relations)",
+       "Input");
+  text(c, "--scan-topic", t.scan_topic, "TOPIC the bag's LaserScan topic (default /scan)", "Input");
+  text(c, "--odom-topic", t.odom_topic, "TOPIC the bag's nav_msgs/Odometry topic (default /odom)", "Input");
+  text(c, "--odom-frame", t.odom_frame,
+       "FRAME take the odometry from /tf as FRAME -> the base frame instead of an Odometry topic", "Input");
+  text(c, "--base-frame", t.base_frame,
+       "FRAME the robot's frame, where the mount starts (default: the odometry's child frame; base_link "
+       "with --odom-frame)",
+       "Input");
+  text(c, "--odom-sample", t.odom_sample,
+       "latest|interpolate the odometry at a scan: the latest reading at or before its stamp (default, as a "
+       "CARMEN log records it) or interpolated at its stamp (as tf2 gives it)",
+       "Input");
   const std::string f = "Faults (on the replayed scans; the map stays clean)";
   text(c, "--every", t.every, "N keep every N-th scan, [1, 1000]", f);
   text(c, "--beam-dropout", t.beam_dropout, "F each reading a no-return with probability F, [0, 1)", f);

@@ -9,9 +9,9 @@
 
 #include "config/config_error.h"
 #include "harness/app/cli.h"
-#include "harness/app/fault_options.h"
 #include "harness/app/option_values.h"
 #include "harness/app/path_checks.h"
+#include "harness/app/replay_options.h"
 #include "harness/bench/bench.h"
 #include "harness/bench/keyframe_bench.h"
 #include "harness/bench/pipeline_bench.h"
@@ -212,6 +212,7 @@ int cmd_replay(const CommandTexts& a) {
                              "'; replay that dataset alone, or give an --expect file without a dataset key");
   options.figures = wants_figures(a);
   options.skip_bad_lines = a.skip_bad_lines;
+  set_bag_source(a, folders, options);
   options.unknown_start = a.unknown_start;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   bool all_passed = true;

@@ -19,6 +19,8 @@ struct CommandTexts {
   // replay's faults
   std::string every, beam_dropout, range_max, odometry_bias, start_offset, fault_seed;
   std::string odometry_reverse, odometry_freeze, odometry_jump;
+  // replay --bag
+  std::string bag, scan_topic, odom_topic, odom_frame, base_frame, odom_sample;
 };
 
 // Runs the command `path` ("run"; "bench", "keyframes"; ...). Throws UsageError and the errors of

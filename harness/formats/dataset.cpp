@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -188,9 +189,18 @@ std::vector<Relation> resolve_relations(const std::vector<RelationLine>& lines, 
 // Keyframes must be in log order: strictly increasing scan_index (the replay starts at the first
 // keyframe's scan, so reversed or shuffled keyframes would replay only the log's last few scans).
 // Their stamps are not required to increase: they follow the log's, and a real log's stamps step
-// back in time (a keyframe may sit on such a step).
-void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path) {
-  for (std::size_t i = 1; i < keyframes.size(); ++i) {
+// back in time (a keyframe may sit on such a step). A log read in another order than the
+// keyframes' (a bag in time order; by_stamp) only needs one keyframe per scan: the replay still
+// starts at the first keyframe, and a held-out keyframe before it is not scored.
+void check_keyframes(const std::vector<Keyframe>& keyframes, const ScanStampIndex& stamps, const std::string& path,
+                     bool by_stamp) {
+  std::map<std::size_t, std::size_t> line_of_scan;
+  for (const Keyframe& k : keyframes)
+    if (by_stamp && !line_of_scan.emplace(k.scan_index, k.line).second)
+      fail_at(path, k.line,
+              "the stamp is that of scan " + std::to_string(k.scan_index) + ", as is the keyframe of line " +
+                  std::to_string(line_of_scan[k.scan_index]));
+  for (std::size_t i = 1; i < keyframes.size() && !by_stamp; ++i) {
     const Keyframe& prev = keyframes[i - 1];
     const Keyframe& k = keyframes[i];
     if (k.scan_index <= prev.scan_index)
@@ -310,6 +320,23 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
   return d;
 }
 
+Dataset load_dataset_with_log(const std::string& folder, CarmenLog log, const std::string& log_path,
+                              DatasetConfig config) {
+  const fs::path dir(folder);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw LogError(folder + ": no such dataset folder");
+  Dataset d;
+  d.folder = folder;
+  d.name = folder_name(dir);
+  d.log_path = log_path;
+  d.relations_path = find_one(dir, ".relations");
+  d.keyframes_path = find_one(dir, ".keyframes.txt");
+  d.log = std::move(log);
+  config.keyframe_index_from_stamp = true;
+  resolve_dataset(d, read_relations(d.relations_path), read_keyframes(d.keyframes_path), config);
+  return d;
+}
+
 void resolve_dataset(Dataset& d, const std::vector<RelationLine>& relations, std::vector<Keyframe> keyframes,
                      const DatasetConfig& config) {
   if (d.log.scans.empty())
@@ -324,7 +351,10 @@ void resolve_dataset(Dataset& d, const std::vector<RelationLine>& relations, std
   const ScanStampIndex stamps(d.log, config.stamp_tolerance_s);
   d.relations = resolve_relations(relations, stamps, d.relations_path);
   d.keyframes = std::move(keyframes);
-  check_keyframes(d.keyframes, stamps, d.keyframes_path);
+  if (config.keyframe_index_from_stamp)
+    for (Keyframe& k : d.keyframes)
+      k.scan_index = match_stamp(stamps, k.stamp_s, k.stamp_decimals, d.keyframes_path, k.line, "ipc_timestamp");
+  check_keyframes(d.keyframes, stamps, d.keyframes_path, config.keyframe_index_from_stamp);
 }
 
 KeyframeSplit split_keyframes(const std::vector<Keyframe>& keyframes) {

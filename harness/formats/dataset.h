@@ -78,6 +78,11 @@ struct DatasetConfig {
   // Fallback when no scan stamp equals a reference stamp exactly. Must stay below half the
   // closest spacing of two scans (Intel has a pair 6 µs apart); default 1 µs.
   double stamp_tolerance_s = 1e-6;
+  // A log that is not the folder's .clf (a ROS bag of the same recording, load_dataset_with_log):
+  // its scans need not be in the .clf's order, so a keyframe's scan_index (the .clf's order) is
+  // replaced by the index of the scan its stamp matches instead of being checked against it, and
+  // the keyframes need not follow the log's order (one per scan).
+  bool keyframe_index_from_stamp = false;
 };
 
 struct Dataset {
@@ -95,6 +100,12 @@ struct Dataset {
 // exactly one file of each kind, and naming file:line for a malformed line, a stamp that matches
 // no scan, or a keyframe whose scan_index disagrees with the scan its stamp matches.
 Dataset load_dataset(const std::string& folder, const DatasetConfig& config = {});
+// A dataset folder's reference (its *.relations and *.keyframes.txt) for a log read elsewhere (a
+// ROS bag of the same recording, formats/ros_bag.h): the folder's .clf, if any, is not read.
+// log_path names the log in messages and reports. Keyframes are matched by stamp alone
+// (DatasetConfig::keyframe_index_from_stamp is set).
+Dataset load_dataset_with_log(const std::string& folder, CarmenLog log, const std::string& log_path,
+                              DatasetConfig config = {});
 // load_dataset's checks once the files are read: d holds its paths and log; the relations are
 // matched to the log's scans and the keyframes checked against them (LogError naming file:line).
 void resolve_dataset(Dataset& d, const std::vector<RelationLine>& relations, std::vector<Keyframe> keyframes,

@@ -183,7 +183,9 @@ ReplayResult summary(const Dataset& d, const FaultedLog& replayed, const RunReco
 Dataset load_for_replay(const std::string& folder, const ReplayOptions& options) {
   DatasetConfig config;
   config.log.skip_bad_lines = options.skip_bad_lines;
-  Dataset d = load_dataset(folder, config);
+  Dataset d = options.bag.empty()
+                  ? load_dataset(folder, config)
+                  : load_dataset_with_log(folder, read_ros_bag(options.bag, options.bag_reader), options.bag, config);
   if (!options.expect.dataset.empty() && options.expect.dataset != d.name)
     throw config::ConfigError(options.expect.file + ": key 'dataset': the bounds are for '" + options.expect.dataset +
                               "', but the replayed folder is '" + d.name + "'");
@@ -217,6 +219,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   r.localizer = {options.map.resolution_m, options.localizer};
   r.faults = options.faults;
   r.unknown_start = options.unknown_start;
+  r.source = options.bag.empty() ? "carmen_log" : "ros_bag";
   r.odometry = check_odometry_consistency(d.log);
   const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
   const std::vector<Relation> relations = relations_in(d.relations, index);

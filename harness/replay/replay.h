@@ -21,6 +21,7 @@
 
 #include "harness/eval/replay_metrics.h"
 #include "harness/formats/carmen_log.h"
+#include "harness/formats/ros_bag.h"
 #include "harness/replay/keyframe_map.h"
 #include "harness/replay/log_faults.h"
 #include "harness/replay/replay_report.h"
@@ -35,7 +36,11 @@ struct ReplayOptions {
   std::filesystem::path out = "results";
   std::vector<std::string> variants;  // empty: every variant of localizer::variant_names()
   bool figures = true;
-  bool skip_bad_lines = false;           // skip malformed log lines (counted in metrics.json)
+  bool skip_bad_lines = false;  // skip malformed log lines (counted in metrics.json)
+  // --bag FILE.bag: the log is this ROS 1 bag (formats/ros_bag.h), read with `bag_reader`; the
+  // dataset folder gives only the reference (keyframes and relations). Empty: the folder's .clf.
+  std::string bag;
+  BagReaderConfig bag_reader;
   KeyframeMapConfig map;                 // resolution 0.05 m by default (--resolution)
   localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig, or --set
   LogFaults faults;                      // none by default; applied to the replayed scans, not the map

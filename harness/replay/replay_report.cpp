@@ -84,7 +84,7 @@ Json reference_json(const ReplayResult& r) {
 Json replay_metrics_json(const ReplayResult& r) {
   Json j = Json::object();
   j["dataset"] = r.dataset;
-  j["source"] = "carmen_log";
+  j["source"] = r.source;
   j["log"] = log_json(r);
   j["first_scan"] = r.first_scan;
   j["localizer_start"] = r.unknown_start ? "unknown" : "known";  // a scenario's key of the same name
@@ -130,14 +130,17 @@ std::string faults_markdown(const LogFaults& f) {
 
 std::string intro_markdown(const ReplayResult& r) {
   std::string md = "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
-                   std::to_string(r.replayed_scans) + " scans in file order from scan " + std::to_string(r.first_scan) +
+                   std::to_string(r.replayed_scans) +
+                   (r.source == "ros_bag" ? " scans in the bag's time order" : " scans in file order") + " from scan " +
+                   std::to_string(r.first_scan) +
                    (r.unknown_start ? " (the first keyframe), the variants started without a pose (--unknown-start: "
                                       "each localizes globally and is scored from its first fix)"
                                     : " (the first keyframe, at its corrected pose)");
   md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
   if (r.backward_stamps || r.repeated_stamps)
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
-          std::to_string(r.repeated_stamps) + " the same (file order is kept)";
+          std::to_string(r.repeated_stamps) + " the same (" +
+          (r.source == "ros_bag" ? "the bag's order" : "file order") + " is kept)";
   md += ".\n\n";
   md += "Odometry: " + odometry_consistency_text(r.odometry) + " (times from the log's first scan).\n\n";
   md += "Map: log-odds occupancy at " + format_number("%.3f m", r.map_resolution_m) + " from the scans of the " +

@@ -20,6 +20,7 @@ namespace hallway::harness {
 struct ReplayResult {
   std::string dataset;  // the folder's name
   std::string log_path;
+  std::string source = "carmen_log";  // metrics.json "source": carmen_log, or ros_bag (--bag)
   std::size_t log_scans = 0;
   std::size_t first_scan = 0;  // the first keyframe's scan, where the replay starts
   bool unknown_start = false;  // --unknown-start: the variants began without a pose

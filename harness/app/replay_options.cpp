@@ -1,4 +1,4 @@
-#include "harness/app/fault_options.h"
+#include "harness/app/replay_options.h"
 
 #include <sstream>
 #include <string>
@@ -75,6 +75,34 @@ LogFaults parse_faults(const CommandTexts& a) {
   if (!a.odometry_freeze.empty()) f.odometry_freeze = parse_window("--odometry-freeze", a.odometry_freeze);
   if (!a.odometry_jump.empty()) f.odometry_jump = parse_jump(a.odometry_jump);
   return f;
+}
+
+// --bag and its topic and frame options (replay.h ReplayOptions::bag).
+void set_bag_source(const CommandTexts& a, const std::vector<std::string>& folders, ReplayOptions& options) {
+  if (a.bag.empty()) {
+    for (const auto& [name, value] : {std::pair{"--scan-topic", &a.scan_topic},
+                                      {"--odom-topic", &a.odom_topic},
+                                      {"--odom-frame", &a.odom_frame},
+                                      {"--base-frame", &a.base_frame},
+                                      {"--odom-sample", &a.odom_sample}})
+      if (!value->empty()) throw config::UsageError(std::string(name) + " is an option of --bag; give --bag FILE.bag");
+    return;
+  }
+  if (folders.size() != 1)
+    throw config::UsageError(
+        "--bag: give exactly one DATASET_DIR, the folder of the bag's reference (keyframes and "
+        "relations)");
+  if (a.skip_bad_lines) throw config::UsageError("--skip-bad-lines is for CARMEN logs; a bag has no lines");
+  if (!a.odom_topic.empty() && !a.odom_frame.empty())
+    throw config::UsageError("--odom-topic and --odom-frame: give one (a topic of nav_msgs/Odometry, or /tf)");
+  options.bag = a.bag;
+  if (!a.scan_topic.empty()) options.bag_reader.scan_topic = a.scan_topic;
+  if (!a.odom_topic.empty()) options.bag_reader.odom_topic = a.odom_topic;
+  options.bag_reader.odom_frame = a.odom_frame;
+  options.bag_reader.base_frame = a.base_frame;
+  if (!a.odom_sample.empty() && a.odom_sample != "latest" && a.odom_sample != "interpolate")
+    throw config::UsageError("--odom-sample: '" + a.odom_sample + "'; expected latest or interpolate");
+  if (a.odom_sample == "interpolate") options.bag_reader.odometry_sample = OdometrySample::kInterpolate;
 }
 
 }  // namespace hallway::harness
