@@ -4,7 +4,9 @@
 // readings come from the simulator or a recorded log.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "laser_scan.h"
@@ -25,6 +27,9 @@ struct Estimate {
   TrackState state = TrackState::kTracking;
   bool odometry_suspect = false;  // the variant's odometry check distrusts the odometry (tracking.h)
   bool relocalized = false;       // this scan re-initialised the variant from a whole-map fix (tracking.h)
+  // The estimate's covariance (x, y, θ; m², m·rad, rad²) where the variant reports one: an external
+  // localizer of protocol 2 (harness/run/external_localizer.h). Scored as NEES (metrics.h).
+  std::optional<Eigen::Matrix3d> covariance;
 };
 
 class Localizer {

@@ -12,7 +12,11 @@ class OdometryLocalizer final : public Localizer {
  public:
   const std::string& name() const override { return name_; }
   void reset(const Pose2& T_map_base, const Pose2& odom) override { predictor_.reset(T_map_base, odom); }
-  Estimate update(const LaserScan&, const Pose2& odom) override { return {predictor_.predict(odom)}; }
+  Estimate update(const LaserScan&, const Pose2& odom) override {
+    Estimate e;
+    e.pose = predictor_.predict(odom);
+    return e;
+  }
 
  private:
   std::string name_ = "odometry";

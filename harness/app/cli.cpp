@@ -63,6 +63,11 @@ void add_externals(CLI::App* app, CommandTexts& t) {
       ->allow_extra_args(false);
   text(app, "--external-timeout-s", t.external_timeout_s,
        "S how long to wait for each answer of an external localizer, (0, 3600] (default 10)", "External localizers");
+  text(app, "--external-protocol", t.external_protocol,
+       "V the protocol version the externals speak, 1 or 2 (default 1; 2 adds `ready`, a state and a covariance)",
+       "External localizers");
+  text(app, "--external-startup-timeout-s", t.external_startup_timeout_s,
+       "S protocol 2: how long an external may take to answer `ready`, (0, 3600] (default 60)", "External localizers");
   text(app, "--junit", t.junit, "FILE.xml every expect bound as a JUnit test case (suite: the scenario or dataset)",
        "Output");
 }

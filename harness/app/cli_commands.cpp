@@ -49,8 +49,15 @@ bool wants_figures(const CommandTexts& a) {
   return false;
 }
 
-// --external NAME=COMMAND ... and --external-timeout-s S.
-std::vector<ExternalSpec> parse_externals(const CommandTexts& a, double& timeout_s) {
+// A timeout option's seconds, (0, 3600].
+double parse_timeout(const std::string& option, const std::string& text) {
+  const double s = config::parse_number(option, text, 0.0, 3600.0);
+  if (s <= 0.0) throw config::UsageError("option " + option + ": expected a number in (0, 3600], got '" + text + "'");
+  return s;
+}
+
+// --external NAME=COMMAND ..., --external-protocol, --external-timeout-s, --external-startup-timeout-s.
+std::vector<ExternalSpec> parse_externals(const CommandTexts& a, ExternalSettings& settings) {
   std::vector<ExternalSpec> specs;
   for (const auto& text : a.externals) {
     specs.push_back(parse_external(text));
@@ -58,12 +65,18 @@ std::vector<ExternalSpec> parse_externals(const CommandTexts& a, double& timeout
       if (specs[i].name == specs.back().name)
         throw config::UsageError("option --external: the name '" + specs.back().name + "' is given twice");
   }
-  if (!a.external_timeout_s.empty()) {
-    timeout_s = config::parse_number("--external-timeout-s", a.external_timeout_s, 0.0, 3600.0);
-    if (timeout_s <= 0.0)
-      throw config::UsageError("option --external-timeout-s: expected a number in (0, 3600], got '" +
-                               a.external_timeout_s + "'");
+  if (!a.external_timeout_s.empty()) settings.timeout_s = parse_timeout("--external-timeout-s", a.external_timeout_s);
+  if (!a.external_startup_timeout_s.empty())
+    settings.startup_timeout_s = parse_timeout("--external-startup-timeout-s", a.external_startup_timeout_s);
+  if (!a.external_protocol.empty()) {
+    if (a.external_protocol != "1" && a.external_protocol != "2")
+      throw config::UsageError("option --external-protocol: expected 1 or 2, got '" + a.external_protocol + "'");
+    settings.protocol = a.external_protocol == "2" ? 2 : 1;
   }
+  if (!a.external_startup_timeout_s.empty() && settings.protocol < 2)
+    throw config::UsageError(
+        "option --external-startup-timeout-s: the start-up is timed apart in protocol 2 only "
+        "(give --external-protocol 2)");
   return specs;
 }
 
@@ -74,7 +87,7 @@ void print_external_failures(const std::string& source, const std::map<std::stri
 
 int cmd_run(const CommandTexts& a) {
   RunOptions options;
-  options.externals = parse_externals(a, options.external_timeout_s);
+  options.externals = parse_externals(a, options.external);
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
   if (!a.seed.empty()) options.seed = std::uint64_t(config::parse_whole_number("--seed", a.seed, 0, 2147483647));
@@ -195,7 +208,7 @@ std::vector<std::string> dataset_folders(const CommandTexts& a) {
 int cmd_replay(const CommandTexts& a) {
   const std::vector<std::string> folders = dataset_folders(a);
   ReplayOptions options;
-  options.externals = parse_externals(a, options.external_timeout_s);
+  options.externals = parse_externals(a, options.external);
   options.jobs = parse_jobs(a.jobs);
   if (!a.out.empty()) options.out = a.out;
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);

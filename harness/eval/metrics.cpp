@@ -154,6 +154,7 @@ SeedMetrics score_scans(const RunRecord& run) {
     m.median_ms_per_scan = median(ms);
     m.matching_rate = mean(rate);
     m.long_straight_rate = track.scans.empty() ? 0.0 : double(straight) / double(track.scans.size());
+    m.startup_wall_s = track.startup_wall_s;
     m.tracking = tracking_health(run, track);
     out.variants[track.name] = m;
   }
@@ -173,6 +174,13 @@ SeedMetrics score_run(const RunRecord& run, const std::string& baseline) {
         std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
     m.rmse_translation_m = rmse(e.translation_m);
     m.rmse_rotation_deg = rmse(e.rotation_deg);
+    std::vector<std::optional<Eigen::Matrix3d>> covariance;
+    for (std::size_t i = std::min(from, poses.size()); i < track.scans.size(); ++i)
+      covariance.push_back(track.scans[i].estimate.covariance);
+    if (covariance.size() + std::min(from, poses.size()) == run.truth.size())
+      m.covariance = covariance_consistency(
+          std::vector<localizer::Pose2>(poses.begin() + std::ptrdiff_t(std::min(from, poses.size())), poses.end()),
+          covariance, std::vector<localizer::Pose2>(run.truth.begin() + std::ptrdiff_t(from), run.truth.end()));
     if (!run.kidnap_times_s.empty()) {
       m.kidnap = kidnap_metrics(run, track);
       std::vector<localizer::Pose2> tracked, truth;
@@ -207,6 +215,12 @@ void add_figures(const VariantMetrics& v, VariantMetrics& m) {
   m.median_ms_per_scan += v.median_ms_per_scan;
   m.matching_rate += v.matching_rate;
   m.long_straight_rate += v.long_straight_rate;
+  m.startup_wall_s += v.startup_wall_s;
+  if (v.covariance) {  // pooled: poses summed, NEES weighted by them
+    if (!m.covariance) m.covariance = CovarianceConsistency{};
+    m.covariance->nees_mean += v.covariance->nees_mean * double(v.covariance->poses);
+    m.covariance->poses += v.covariance->poses;
+  }
   m.tracking.rejected_scans += v.tracking.rejected_scans;
   m.tracking.lost_episodes += v.tracking.lost_episodes;
   m.tracking.lost_scans += v.tracking.lost_scans;
@@ -223,6 +237,8 @@ void divide_figures(double n, VariantMetrics& m) {
   m.median_ms_per_scan /= n;
   m.matching_rate /= n;
   m.long_straight_rate /= n;
+  m.startup_wall_s /= n;
+  if (m.covariance && m.covariance->poses) m.covariance->nees_mean /= double(m.covariance->poses);
   m.tracking.rejected_scans /= n;
   m.tracking.lost_episodes /= n;
   m.tracking.odometry_suspect_scans /= n;

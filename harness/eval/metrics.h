@@ -67,7 +67,10 @@ struct VariantMetrics {
   double median_ms_per_scan = 0.0;
   double matching_rate = 0.0;       // mean over scans
   double long_straight_rate = 0.0;  // fraction of scans judged long straight
+  double startup_wall_s = 0.0;      // the variant's start (an external's start-up), apart from the time per pose
   TrackingHealth tracking;
+  // Variants that report a covariance (an external of protocol 2): its NEES against the truth.
+  std::optional<CovarianceConsistency> covariance;
   // Kidnap runs only: the kidnap figures, and eqs 11-12 over the scans reported as tracking.
   std::optional<KidnapMetrics> kidnap;
   std::optional<double> rmse_tracking_translation_m;

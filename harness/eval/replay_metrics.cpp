@@ -27,6 +27,17 @@ std::pair<std::vector<Pose2>, std::vector<Pose2>> at_keyframes(const RunRecord& 
   return out;
 }
 
+// The covariances the track reported at the keyframes at_keyframes takes, in its order.
+std::vector<std::optional<Eigen::Matrix3d>> covariances_at_keyframes(const RunRecord& run, const VariantTrack& track,
+                                                                     const std::vector<Keyframe>& keyframes) {
+  std::vector<std::optional<Eigen::Matrix3d>> out;
+  const std::size_t from = run.first_scan + first_scored_scan(run, track);
+  for (const Keyframe& k : keyframes)
+    if (in_replay(run, k.scan_index) && k.scan_index >= from)
+      out.push_back(track.scans[k.scan_index - run.first_scan].estimate.covariance);
+  return out;
+}
+
 void add_eq13(std::map<std::string, ReplayVariantMetrics>& out, const std::map<std::string, PoseErrors>& errors,
               const std::string& baseline) {
   const auto base = errors.find(baseline);
@@ -67,6 +78,7 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
     score.held_out = std::max(score.held_out, reference.size());
     m.keyframes_scored = reference.size();
     m.ape = absolute_pose_error(estimate, reference);
+    m.covariance = covariance_consistency(estimate, covariances_at_keyframes(run, track, held_out), reference);
     errors[track.name] = pose_errors(estimate, reference);
     std::vector<Relation> mine;  // without a start pose: the relations from the first fix on
     const std::size_t from = run.first_scan + first_scored_scan(run, track);
@@ -80,6 +92,7 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
     m.median_ms_per_scan = v.median_ms_per_scan;
     m.matching_rate = v.matching_rate;
     m.long_straight_rate = v.long_straight_rate;
+    m.startup_wall_s = v.startup_wall_s;
     m.tracking = v.tracking;
     score.variants[track.name] = m;
   }

@@ -28,7 +28,9 @@ struct ReplayVariantMetrics {
   double median_ms_per_scan = 0.0;
   double matching_rate = 0.0;       // mean over the replayed scans
   double long_straight_rate = 0.0;  // fraction of the replayed scans judged long straight
+  double startup_wall_s = 0.0;      // the variant's start (an external's start-up)
   TrackingHealth tracking;
+  std::optional<CovarianceConsistency> covariance;  // NEES at the held-out keyframes, where reported
   std::size_t keyframes_scored = 0;  // held-out keyframes in its APE (from its first fix without a start pose)
 };
 

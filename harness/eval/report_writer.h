@@ -76,6 +76,8 @@ void add_cost_json(Json& j, const M& m) {
   j["median_ms_per_scan"] = m.median_ms_per_scan;
   j["matching_rate"] = m.matching_rate;
   j["long_straight_rate"] = m.long_straight_rate;
+  j["startup_wall_s"] = m.startup_wall_s;
+  if (m.covariance) j["covariance"] = Json{{"poses", m.covariance->poses}, {"nees_mean", m.covariance->nees_mean}};
   if (m.eq13_translation_percent) j["eq13"] = eq13_json(*m.eq13_translation_percent, m.eq13_rotation_percent);
   Json t = Json::object();
   t["rejected_scans"] = m.tracking.rejected_scans;

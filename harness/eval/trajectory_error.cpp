@@ -1,5 +1,6 @@
 #include "harness/eval/trajectory_error.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -53,6 +54,31 @@ Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline) 
   if (bt > 0.0) p.translation = 100.0 * sum(variant.translation_m) / bt;
   if (br > 0.0) p.rotation = 100.0 * sum(variant.rotation_deg) / br;
   return p;
+}
+
+std::optional<CovarianceConsistency> covariance_consistency(
+    const std::vector<localizer::Pose2>& estimate, const std::vector<std::optional<Eigen::Matrix3d>>& covariance,
+    const std::vector<localizer::Pose2>& truth) {
+  if (estimate.size() != truth.size() || covariance.size() != truth.size())
+    throw std::invalid_argument("covariance_consistency: " + std::to_string(estimate.size()) + " poses, " +
+                                std::to_string(covariance.size()) + " covariances, " + std::to_string(truth.size()) +
+                                " reference poses");
+  bool any = false;
+  CovarianceConsistency c;
+  double sum_nees = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!covariance[i]) continue;
+    any = true;
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(*covariance[i]);
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0.0) continue;
+    const Eigen::Vector3d e(estimate[i].x - truth[i].x, estimate[i].y - truth[i].y,
+                            localizer::wrap_angle(estimate[i].theta - truth[i].theta));
+    sum_nees += e.dot(ldlt.solve(e));
+    ++c.poses;
+  }
+  if (!any) return std::nullopt;
+  c.nees_mean = c.poses ? sum_nees / double(c.poses) : 0.0;
+  return c;
 }
 
 }  // namespace hallway::harness

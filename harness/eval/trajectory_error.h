@@ -3,6 +3,8 @@
 // (-180, 180]) per pose, their RMSE, and eq 13, a variant's summed errors over a baseline's (percent).
 #pragma once
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -28,5 +30,20 @@ struct Eq13Percent {
   std::optional<double> translation, rotation;
 };
 Eq13Percent eq13_percent(const PoseErrors& variant, const PoseErrors& baseline);
+
+// Whether a variant's reported covariance (localizer::Estimate::covariance) is honest: the normalised
+// estimation error squared NEES = eᵀ Σ⁻¹ e per pose, e = estimate − truth in x, y (m) and the wrapped
+// θ (rad), whose mean is 3 (the state's dimension) for a consistent estimator, above 3 for one
+// that is over-confident (Bar-Shalom, Li and Kirubarajan, Estimation with Applications to Tracking
+// and Navigation, 2001, sec. 5.4.2). Not a paper equation: the paper's CSM reports no covariance.
+struct CovarianceConsistency {
+  std::size_t poses = 0;  // poses with an invertible covariance, scored
+  double nees_mean = 0.0;
+};
+// Over the poses whose covariance is given (estimate i against truth i); a singular covariance is
+// skipped. nullopt when no pose has one.
+std::optional<CovarianceConsistency> covariance_consistency(
+    const std::vector<localizer::Pose2>& estimate, const std::vector<std::optional<Eigen::Matrix3d>>& covariance,
+    const std::vector<localizer::Pose2>& truth);
 
 }  // namespace hallway::harness

@@ -209,7 +209,7 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
 
   StagedDir dir(options.out / d.name);
   const auto global = make_recovery_search(grid, options.localizer);
-  const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
+  const ExternalRun external_run(options.externals, options.external, grid);
   const ExternalLocalizers& externals = external_run.externals;
   RunRecord run = replay_log(replayed.log, replay_start, variants, options.localizer, {field, global.get()},
                              options.unknown_start, options.progress, options.jobs, &externals);

@@ -50,7 +50,7 @@ struct ReplayOptions {
   int jobs = 1;  // --jobs: variants replayed at a time
   // --external NAME=COMMAND: more variants, each a child process, after the others.
   std::vector<ExternalSpec> externals;
-  double external_timeout_s = 10.0;  // --external-timeout-s
+  ExternalSettings external;  // --external-protocol, --external-timeout-s, --external-startup-timeout-s
 };
 
 // Where a replay starts: the scan of the first keyframe and its corrected pose.

@@ -7,12 +7,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "config/option_values.h"
 #include "harness/formats/carmen_log.h"
@@ -230,11 +233,83 @@ void ExternalLocalizer::start(const std::string& start_line, const localizer::Po
   last_odom_ = odom;
   first_scan_ = true;
   scans_ = 0;
-  std::string header =
-      "hallway-external 1\nmap " + std::filesystem::absolute(setup_.map_yaml).string() + "\n" + start_line + "\n";
+  const ExternalSettings& s = setup_.settings;
+  std::string header = "hallway-external " + std::to_string(s.protocol) + "\nmap " +
+                       std::filesystem::absolute(setup_.map_yaml).string() + "\n" + start_line + "\n";
   write_carmen_odom_line(header, odom, 0.0);  // the odometry at the start pose
-  if (const std::string why = process_->send(header, deadline_after(setup_.timeout_s)); !why.empty())
+  if (const std::string why = process_->send(header, deadline_after(s.timeout_s)); !why.empty())
     fail(why + " at the start");
+  if (s.protocol < 2) return;
+  // Version 2: the start-up (a map to load, a likelihood field to build) has its own timeout, and
+  // its time is the variant's startup_wall_s, not its first pose's.
+  std::string why;
+  const std::string answer = process_->read_line(deadline_after(s.startup_timeout_s), why);
+  if (why.rfind("gave no answer", 0) == 0) {
+    std::ostringstream limit;
+    limit << s.startup_timeout_s;
+    fail("was not ready within the start-up timeout (" + limit.str() + " s, --external-startup-timeout-s)");
+  }
+  if (!why.empty()) fail(why + " at the start");
+  if (answer != "ready" && answer != "ready\r")
+    fail("answered '" + answer.substr(0, 200) + "' at the start; expected 'ready' (protocol 2)");
+}
+
+namespace {
+
+// A number of an answer: the whole word, finite.
+bool parse_finite(const std::string& word, double& out) {
+  const char* begin = word.c_str();
+  char* end = nullptr;
+  out = std::strtod(begin, &end);
+  return end == begin + word.size() && !word.empty() && std::isfinite(out);
+}
+
+// Why the upper triangle c (XX XY XT YY YT TT) is not a covariance ("" when it is): symmetric
+// positive semi-definite, up to rounding.
+std::string covariance_problem(const Eigen::Matrix3d& c) {
+  if (c(0, 0) < 0.0 || c(1, 1) < 0.0 || c(2, 2) < 0.0) return "has a negative variance";
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c, Eigen::EigenvaluesOnly);
+  const double scale = std::max(1e-12, c.cwiseAbs().maxCoeff());
+  return eig.eigenvalues().minCoeff() < -1e-9 * scale ? "is not positive semi-definite" : "";
+}
+
+}  // namespace
+
+// "X Y THETA" in both versions; version 2 may add the state and then the covariance (docs/
+// external-protocol.md). The state is the variant's TrackState: `lost` counts as lost in the
+// tracking and kidnap figures exactly as a built-in variant's.
+localizer::Estimate ExternalLocalizer::parse_answer(const std::string& answer) const {
+  std::istringstream in(answer);
+  std::vector<std::string> w;
+  for (std::string word; in >> word;) w.push_back(word);
+  const bool v2 = setup_.settings.protocol >= 2;
+  const auto bad = [&](const std::string& why) {
+    fail("answered '" + answer.substr(0, 200) + "' at scan " + std::to_string(scans_) + "; " + why +
+         (v2 ? "expected one line 'X Y THETA [tracking|lost [XX XY XT YY YT TT]]'" : "expected one line 'X Y THETA'") +
+         " (m within ±1e6, m within ±1e6, rad within ±1e4)");
+  };
+  localizer::Estimate e;
+  if (!(w.size() == 3 || (v2 && (w.size() == 4 || w.size() == 10))) || !parse_finite(w[0], e.pose.x) ||
+      !parse_finite(w[1], e.pose.y) || !parse_finite(w[2], e.pose.theta) ||
+      !(std::abs(e.pose.x) <= kMaxLogPositionM && std::abs(e.pose.y) <= kMaxLogPositionM) ||
+      !(std::abs(e.pose.theta) <= kMaxLogHeadingRad))
+    bad("");
+  e.pose.theta = localizer::wrap_angle(e.pose.theta);
+  if (w.size() >= 4) {
+    if (w[3] != "tracking" && w[3] != "lost") bad("the state is '" + w[3].substr(0, 40) + "'; ");
+    e.state = w[3] == "lost" ? localizer::TrackState::kLost : localizer::TrackState::kTracking;
+  }
+  if (w.size() == 10) {
+    double c[6];
+    for (int k = 0; k < 6; ++k)
+      if (!parse_finite(w[4 + std::size_t(k)], c[k]))
+        bad("covariance entry " + std::to_string(k + 1) + " is not a finite number; ");
+    Eigen::Matrix3d m;
+    m << c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5];
+    if (const std::string problem = covariance_problem(m); !problem.empty()) bad("the covariance " + problem + "; ");
+    e.covariance = m;
+  }
+  return e;
 }
 
 void ExternalLocalizer::reset(const localizer::Pose2& T_map_base, const localizer::Pose2& odom) {
@@ -251,21 +326,13 @@ localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, 
   std::string lines;
   write_carmen_odom_line(lines, odom, scan.stamp_s, v.tv_mps, v.rv_radps);
   write_carmen_robotlaser1_line(lines, scan, odom);
-  const auto deadline = deadline_after(setup_.timeout_s);
+  const auto deadline = deadline_after(setup_.settings.timeout_s);
   if (const std::string why = process_->send(lines, deadline); !why.empty())
     fail(why + " at scan " + std::to_string(scans_));
   std::string why;
   const std::string answer = process_->read_line(deadline, why);
   if (!why.empty()) fail(why + " at scan " + std::to_string(scans_));
-  std::istringstream in(answer);
-  localizer::Estimate e;
-  std::string extra;
-  if (!(in >> e.pose.x >> e.pose.y >> e.pose.theta) || (in >> extra) ||
-      !(std::abs(e.pose.x) <= kMaxLogPositionM && std::abs(e.pose.y) <= kMaxLogPositionM) ||
-      !(std::abs(e.pose.theta) <= kMaxLogHeadingRad))
-    fail("answered '" + answer.substr(0, 200) + "' at scan " + std::to_string(scans_) +
-         "; expected one line 'X Y THETA' (m within ±1e6, m within ±1e6, rad within ±1e4)");
-  e.pose.theta = localizer::wrap_angle(e.pose.theta);
+  const localizer::Estimate e = parse_answer(answer);
   last_odom_ = odom;
   last_stamp_s_ = scan.stamp_s;
   first_scan_ = false;
@@ -275,7 +342,7 @@ localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, 
 
 void ExternalLocalizer::finish() {
   if (!process_) return;
-  const auto deadline = deadline_after(setup_.timeout_s);
+  const auto deadline = deadline_after(setup_.settings.timeout_s);
   if (const std::string why = process_->send("end\n", deadline); !why.empty()) fail(why + " at the end");
   if (const std::string why = process_->finish(deadline); !why.empty()) fail(why);
   process_.reset();

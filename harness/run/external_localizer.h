@@ -3,17 +3,20 @@
 // "External localizers"):
 //
 //   hallway -> child                                  child -> hallway
-//   hallway-external 1
+//   hallway-external V            (V: 1 or 2, --external-protocol)
 //   map /abs/path/map.yaml        (map_server YAML)
 //   start X Y THETA | start unknown
 //   ODOM x y theta 0 0 0 0 hallway 0                  (the odometry at the start pose)
+//                                                     ready       (version 2: start-up done)
 //   ODOM x y theta tv rv accel t host t               (per scan, CARMEN: the odometry at the scan)
 //   ROBOTLASER1 ...                                   X Y THETA   (T_map_base: m, m, rad)
-//   ...
+//                                     version 2 also: X Y THETA STATE [XX XY XT YY YT TT]
+//   ...                               (STATE tracking|lost; the upper triangle of the covariance)
 //   end                                               (the child exits, status 0)
 //
-// A child that exits early, stays silent past the timeout, or answers anything but three finite
-// numbers fails its own variant (ExternalFailure); the other variants are not affected.
+// A child that exits early, stays silent past the timeout (or, version 2, is not ready within the
+// start-up timeout), or answers anything else fails its own variant (ExternalFailure); the other
+// variants are not affected.
 #pragma once
 
 #include <filesystem>
@@ -31,10 +34,18 @@ struct ExternalSpec {
   std::string command;  // run by /bin/sh -c
 };
 
+// How hallway talks to the externals of a run: --external-protocol, --external-timeout-s,
+// --external-startup-timeout-s.
+struct ExternalSettings {
+  int protocol = 1;                 // 1 or 2 (docs/external-protocol.md); version 1 is what clients had
+  double timeout_s = 10.0;          // per answer (and for the exit after `end`)
+  double startup_timeout_s = 60.0;  // version 2: from the start lines until `ready`
+};
+
 // The external variants of a run and what every child gets.
 struct ExternalLocalizers {
   std::vector<ExternalSpec> specs;
-  double timeout_s = 10.0;         // per answer (and for the exit after `end`)
+  ExternalSettings settings;
   std::filesystem::path map_yaml;  // the localizer's map, map_server format
   const ExternalSpec* find(const std::string& name) const;
 };
@@ -49,9 +60,9 @@ class ExternalFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A localizer behind the protocol. reset() starts the child; update() sends one scan and waits for
-// its pose; finish() sends `end` and waits for a clean exit. Each throws ExternalFailure naming the
-// variant. The destructor kills a child that is still running.
+// A localizer behind the protocol. reset() starts the child (version 2: and waits for `ready`);
+// update() sends one scan and waits for its answer; finish() sends `end` and waits for a clean exit. Each throws
+// ExternalFailure naming the variant. The destructor kills a child that is still running.
 class ExternalLocalizer : public localizer::Localizer {
  public:
   ExternalLocalizer(const ExternalSpec& spec, const ExternalLocalizers& setup);
@@ -69,6 +80,7 @@ class ExternalLocalizer : public localizer::Localizer {
   class Process;
   void start(const std::string& start_line, const localizer::Pose2& odom);
   [[noreturn]] void fail(const std::string& what) const;
+  localizer::Estimate parse_answer(const std::string& answer) const;
 
   ExternalSpec spec_;
   const ExternalLocalizers& setup_;

@@ -28,13 +28,15 @@ VariantTrack track_variant(const std::string& name, const TrackInput& input) {
   const std::unique_ptr<localizer::Localizer> localizer =
       external ? std::make_unique<ExternalLocalizer>(*external, *input.externals)
                : localizer::make_localizer(name, input.config, input.map.field, input.map.global);
-  VariantTrack track{name, {}, {}};
+  VariantTrack track{name, {}, {}, 0.0};
   track.scans.reserve(input.odometry.size());
   try {
+    const auto t_start = Clock::now();
     if (input.unknown_start)
       localizer->reset_unknown(input.odom);
     else
       localizer->reset(input.T_map_base, input.odom);
+    track.startup_wall_s = ms_since(t_start) / 1000.0;
     for (std::size_t i = 0; i < input.odometry.size(); ++i) {
       const localizer::LaserScan& scan = input.scan_at(i);
       const auto t0 = Clock::now();
@@ -51,8 +53,9 @@ VariantTrack track_variant(const std::string& name, const TrackInput& input) {
   return track;
 }
 
-ExternalRun::ExternalRun(const std::vector<ExternalSpec>& specs, double timeout_s, const localizer::OccupancyGrid& grid)
-    : externals{specs, timeout_s, {}} {
+ExternalRun::ExternalRun(const std::vector<ExternalSpec>& specs, const ExternalSettings& settings,
+                         const localizer::OccupancyGrid& grid)
+    : externals{specs, settings, {}} {
   if (specs.empty()) return;
   scratch.emplace("hallway-external");
   write_map(scratch->path(), grid);

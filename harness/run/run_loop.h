@@ -59,7 +59,8 @@ VariantTrack track_variant(const std::string& name, const TrackInput& input);
 // The --external localizers of one source with the map they read (map_server files in a scratch
 // folder that lives, and is removed, with this object; none without externals).
 struct ExternalRun {
-  ExternalRun(const std::vector<ExternalSpec>& specs, double timeout_s, const localizer::OccupancyGrid& grid);
+  ExternalRun(const std::vector<ExternalSpec>& specs, const ExternalSettings& settings,
+              const localizer::OccupancyGrid& grid);
   ExternalRun(const ExternalRun&) = delete;
   ExternalRun& operator=(const ExternalRun&) = delete;
   std::optional<ScratchDir> scratch;

@@ -24,6 +24,7 @@ struct VariantTrack {
   // An external localizer that failed (external_localizer.h): why; its scans are then incomplete
   // and the variant is left out of the scores (take_failures in run_loop.h).
   std::string failure;
+  double startup_wall_s = 0.0;  // wall time of the start (reset): an external's until it is ready
 };
 
 struct RunRecord {

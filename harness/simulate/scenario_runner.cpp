@@ -253,7 +253,7 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, scenario.localizer.field);
   const auto global = make_recovery_search(grid, scenario.localizer);
   const RunMap map{field, global.get()};
-  const ExternalRun external_run(options.externals, options.external_timeout_s, grid);
+  const ExternalRun external_run(options.externals, options.external, grid);
   const auto t_start = Clock::now();
 
   StagedDir dir(options.out / scenario.name);

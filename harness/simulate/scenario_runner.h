@@ -24,7 +24,7 @@ struct RunOptions {
   std::function<void(const std::string&)> progress;
   // --external NAME=COMMAND: more variants, each a child process per (seed) run, after the others.
   std::vector<ExternalSpec> externals;
-  double external_timeout_s = 10.0;  // --external-timeout-s
+  ExternalSettings external;  // --external-protocol, --external-timeout-s, --external-startup-timeout-s
 };
 
 // The seeds and variants a scenario runs with under the options.

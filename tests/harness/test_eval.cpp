@@ -245,7 +245,7 @@ TEST_CASE("eq 11-13: RMSE with wrapped angles and the error-sum ratio against th
     run.stamps_s.push_back(i);
     run.truth.push_back({double(i), 0.0, localizer::kPi - 0.01});
   }
-  harness::VariantTrack a{"csm", {}, {}}, b{"better", {}, {}};
+  harness::VariantTrack a{"csm", {}, {}, 0.0}, b{"better", {}, {}, 0.0};
   for (int i = 0; i < 4; ++i) {
     harness::ScanRecord r;
     r.estimate.pose = {double(i) + 0.3, 0.4, -localizer::kPi + 0.01};  // 0.5 m off, 0.02 rad across ±pi

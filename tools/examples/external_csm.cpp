@@ -1,7 +1,9 @@
 // An external localizer for `hallway run|replay --external NAME=COMMAND`: one of hallway's own
 // variants (csm by default) behind the line protocol of docs/external-protocol.md, as a
 // starting point for wrapping your own. It reads the map once, the start pose, then per scan an
-// ODOM and a ROBOTLASER1 line, and answers each scan with "x y theta" (T_map_base).
+// ODOM and a ROBOTLASER1 line, and answers each scan with "x y theta" (T_map_base). It speaks
+// either version: under version 2 (`--external-protocol 2`) it answers `ready` once its map and
+// likelihood field are built, and adds its tracking state (`tracking` or `lost`) to each answer.
 //   external_csm [VARIANT]      VARIANT: one of hallway's variants, e.g. csm, csm_linefit
 // Diagnostics go to stderr; stdout carries only the answers.
 #include <cstdio>
@@ -29,7 +31,9 @@ int main(int argc, char** argv) {
   const std::string variant = argc > 1 ? argv[1] : "csm";
   if (!localizer::is_variant_name(variant)) return fail("unknown variant '" + variant + "'");
   std::string line, word;
-  if (!std::getline(std::cin, line) || line != "hallway-external 1") return fail("expected 'hallway-external 1'");
+  if (!std::getline(std::cin, line) || (line != "hallway-external 1" && line != "hallway-external 2"))
+    return fail("expected 'hallway-external 1' or 'hallway-external 2'");
+  const bool v2 = line == "hallway-external 2";
   if (!std::getline(std::cin, line) || line.rfind("map ", 0) != 0) return fail("expected 'map PATH'");
   const localizer::OccupancyGrid grid = sim::load_ros_map(line.substr(4));
   const localizer::LocalizerConfig config;
@@ -49,6 +53,10 @@ int main(int argc, char** argv) {
     tracker->reset(T_map_base, odom0);
   else
     return fail("bad start line '" + start + "'");
+  if (v2) {  // the start-up is done: from here on every answer is timed
+    std::printf("ready\n");
+    std::fflush(stdout);
+  }
   std::string odom_line;
   while (std::getline(std::cin, line)) {
     if (line == "end") return 0;
@@ -61,8 +69,13 @@ int main(int argc, char** argv) {
     const harness::CarmenLog log = harness::parse_carmen_log(odom_line + "\n" + line + "\n", "stdin");
     if (log.scans.size() != 1) return fail("expected one ROBOTLASER1 line per scan");
     const harness::CarmenScan& s = log.scans.front();
-    const localizer::Pose2 p = tracker->update(s.scan, s.odom).pose;
-    std::printf("%.9g %.9g %.9g\n", p.x, p.y, p.theta);
+    const localizer::Estimate e = tracker->update(s.scan, s.odom);
+    const localizer::Pose2& p = e.pose;
+    if (v2)
+      std::printf("%.9g %.9g %.9g %s\n", p.x, p.y, p.theta,
+                  e.state == localizer::TrackState::kLost ? "lost" : "tracking");
+    else
+      std::printf("%.9g %.9g %.9g\n", p.x, p.y, p.theta);
     std::fflush(stdout);
   }
   return fail("input ended without 'end'");
