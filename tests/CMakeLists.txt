@@ -8,7 +8,8 @@ target_link_libraries(hallway_test_main PUBLIC Catch2::Catch2)
 # share sit here. One test executable per library, plus the scenario tests of the harness. CTest labels: `unit`
 # (ctest -L unit: every Catch test but whole drives and real logs, the fuzz regressions, the docs,
 # the tools' scripts), `scenario` (whole simulated drives: [slow] Catch tests and every scenario's
-# bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds). SLOW / REAL: the
+# bounds), `replay` (the real logs: [real] Catch tests and the replays' bounds), `cluster` (a sweep on a
+# one-node Slurm, tests/cluster/). SLOW / REAL: the
 # executable has [slow] / [real] tests.
 # Each Catch test case is a CTest test that runs it by name; --warn NoTests makes a name that
 # matches no case fail instead of passing with nothing run (catch_discover_tests splits a name at
@@ -60,7 +61,7 @@ hallway_test(test_sim SLOW
 
 hallway_test(test_harness SLOW
   SOURCES harness/test_harness.cpp harness/test_scenario_input.cpp harness/test_external.cpp harness/test_eval.cpp
-          harness/test_route.cpp harness/test_input_limits.cpp
+          harness/test_route.cpp harness/test_input_limits.cpp harness/test_external_v2.cpp
   LIBS hallway::harness)
 # The example external localizer that test_external.cpp runs end to end.
 target_compile_definitions(test_harness PRIVATE HALLWAY_EXTERNAL_CSM="$<TARGET_FILE:external_csm>")
@@ -167,6 +168,11 @@ hallway_test(test_scaling SLOW
 # A sweep in 4 shards under GNU parallel, merged, equals the unsharded sweep byte for byte.
 add_test(NAME sweep_shards_parallel COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_shards.sh $<TARGET_FILE:hallway>)
 set_tests_properties(sweep_shards_parallel PROPERTIES TIMEOUT 900 COST 30 LABELS scenario)
+
+# The same sweep as a job array on a real one-node Slurm (daemons started and stopped by the
+# script; needs root and tools/setup.sh --cluster, else skipped with 77 outside tools/test.sh).
+add_test(NAME slurm_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cluster/slurm_sweep.sh $<TARGET_FILE:hallway>)
+set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 600 COST 25 LABELS cluster SKIP_RETURN_CODE 77)
 
 # --junit read by a real XML parser (Python's xml.etree), for a run and a short replay.
 add_test(NAME junit_xml

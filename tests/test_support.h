@@ -28,6 +28,21 @@ struct StringMaker<hallway::localizer::Pose2> {
 
 namespace hallway::test {
 
+// Built under AddressSanitizer (tools/build.sh --sanitize: clang; g++ defines __SANITIZE_ADDRESS__),
+// where a test runs some 10x slower: a test with many random cases may run fewer of them there,
+// since the Release build runs them all (tools/test.sh runs both).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 // Matches a pose within tol_m of the expected one in translation (Euclidean) and within tol_rad in
 // (wrapped) rotation: CHECK_THAT(estimate, test::pose_near(truth, 0.05, deg_to_rad(0.5))). Symmetric
 // in the two poses. match() alone answers the same question where a test counts hits.

@@ -4,6 +4,7 @@
 #   tools/setup.sh --sanitize  and clang-14 with its sanitizer and libFuzzer runtimes
 #                              (libclang-rt-14-dev holds ASan, UBSan and libFuzzer's libraries)
 #   tools/setup.sh --lint      what tools/lint.sh needs: clang-format, clang-tidy-14 (with clang-14)
+#   tools/setup.sh --cluster   and slurm-wlm and munge: the one-node Slurm of tests/cluster/slurm_sweep.sh
 set -euo pipefail
 # ROS 1's bag library and messages (replay --bag, harness/formats/ros_bag.h); the last five are headers
 # that rosbag_storage's headers include but librosbag-dev does not depend on (docs/replay.md).
@@ -14,9 +15,10 @@ packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev l
 case "${1:-}" in
   "") ;;
   --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
+  --cluster) packages+=(slurm-wlm munge) ;;
   --lint) packages=(cmake ninja-build python3 clang-14 clang-format clang-tidy-14) ;;
   *)
-    echo "usage: tools/setup.sh [--sanitize|--lint]" >&2
+    echo "usage: tools/setup.sh [--sanitize|--lint|--cluster]" >&2
     exit 2
     ;;
 esac

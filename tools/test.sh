@@ -5,7 +5,8 @@
 #                             its one source of its own compiled), the two parts below, then every
 #                             fuzz target for 10 s (tools/fuzz.sh all 10, two at a time)
 #   tools/test.sh --release   the Release build (g++, warnings as errors) and every CTest test:
-#                             unit tests, fuzz regressions, scenario bounds, real-log replays
+#                             unit tests, fuzz regressions, scenario bounds, real-log replays, and
+#                             a sweep on a one-node Slurm (installed here, so required to run)
 #   tools/test.sh --sanitize  the clang-14 build under AddressSanitizer and UBSan (every report
 #                             fatal, leaks included): the unit tests (but [slow] ones) and fuzz
 #                             regressions, a short scenario with its figures and a short replay
@@ -15,7 +16,8 @@ root="$PWD"
 phase() { echo "test.sh: $1 at $(date -u +%T)"; }  # CI's log shows where its time went
 
 release() {
-  bash tools/setup.sh
+  bash tools/setup.sh --cluster
+  export HALLWAY_REQUIRE_CLUSTER=1  # tests/cluster/slurm_sweep.sh fails instead of skipping
   bash tools/build.sh
   (cd build && ctest --output-on-failure -j "$(nproc)")
 }
@@ -45,7 +47,12 @@ sanitize() {
   # The unit tests but those tagged [slow] (whole drives or many of them, each also run by the
   # Release tests; the short scenario below runs the same paths under the sanitizers), two
   # executables at a time, and the fuzz regressions.
-  find build-sanitize/tests -maxdepth 1 -type f -name 'test_*' -perm -u+x | sort |
+  # The longest first (test_harness and test_tracking take two minutes each there), so that the
+  # two lanes end together.
+  {
+    printf 'build-sanitize/tests/%s\n' test_harness test_tracking test_outputs test_fusion test_global
+    find build-sanitize/tests -maxdepth 1 -type f -name 'test_*' -perm -u+x | sort
+  } | awk '!seen[$0]++ && system("test -x " $0) == 0' |
     xargs -P "$(nproc)" -I{} sh -c '{} "~[slow]" > {}.sanitize.log 2>&1 || { cat {}.sanitize.log; exit 255; }'
   (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -R "^fuzz_regression_")
   local out

@@ -204,8 +204,9 @@ TEST_CASE("bench csm refuses windows beyond the scenarios' search limit and an o
   CHECK_THAT(err2, Catch::Contains("--oracle-scans"));
 }
 
+// [slow]: four whole drives (44 s under the sanitizers); the Release build runs it.
 TEST_CASE("a world far from the origin is simulated as precisely as the same world at the origin",
-          "[harness][limits]") {
+          "[harness][limits][slow]") {
   test::TempDir dir("far_world");
   // Box2D keeps positions in float32: at +5000 m (0.5 mm steps) this corridor gave 2x the
   // odometry error and 25x csm's before the simulation ran about the robot's start.

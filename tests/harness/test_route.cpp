@@ -25,7 +25,8 @@ const std::string kIntoTheWall = "  speed_mps: 0.5\n  no_progress_s: 5\n  waypoi
 
 }  // namespace
 
-TEST_CASE("a route the robot cannot finish ends for lack of progress and fails the run", "[harness][route]") {
+// [slow]: a drive that waits out route.no_progress_s (60 s simulated); the Release build runs it.
+TEST_CASE("a route the robot cannot finish ends for lack of progress and fails the run", "[harness][route][slow]") {
   test::TempDir dir("route");
   const std::string bound = "max_duration_s: 300\nexpect:\n  csm: {max_rmse_translation_m: 1.0}\n";
   const std::string stuck = short_scenario(dir, "stuck", bound, kIntoTheWall);

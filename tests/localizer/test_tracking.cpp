@@ -83,7 +83,8 @@ TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (
       config.prior_cap_sigma = cap;
       std::mt19937_64 rng(7);
       std::uniform_real_distribution<double> dxy(-0.2, 0.2), dth(-0.07, 0.07), weight(0.2, 4.0);
-      for (int k = 0; k < 30; ++k) {
+      // Under the sanitizers 8 of the 30 cases per world and cap (97 s there for all 270).
+      for (int k = 0; k < (test::kSanitized ? 8 : 30); ++k) {
         config.prior_weight = weight(rng);
         const localizer::CorrelativeScanMatcher matcher(w.field, config);
         const Pose2 truth = corridor_pose(name, rng);
@@ -109,9 +110,12 @@ TEST_CASE("with eq 2's prior the branch and bound equals the exhaustive oracle (
         }
       }
     }
-  // The prior, and its cap, must change some answers, or the test would not exercise them.
-  CHECK(moved_by_prior >= 30);
-  CHECK(moved_by_cap >= 3);
+  // The prior, and its cap, must change some answers, or the test would not exercise them (counted
+  // over all cases: in the Release build).
+  if (!test::kSanitized) {
+    CHECK(moved_by_prior >= 30);
+    CHECK(moved_by_cap >= 3);
+  }
 }
 
 TEST_CASE("with eq 2's prior the branch and bound equals the oracle on ACES keyframe queries",
