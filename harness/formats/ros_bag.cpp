@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <new>
@@ -38,6 +40,78 @@ PlanarTf planar(const geometry_msgs::Transform& t) {
   const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
   return {{t.translation.x, t.translation.y, yaw}, std::max(std::abs(roll), std::abs(pitch))};
 }
+
+// A message's serialized bytes walked before rosbag deserializes it: ROS's deserializer sizes a
+// vector or string by its length field before it checks that the bytes are there, so a hostile
+// `ranges` length of 2^30 allocated 4.3 GB before "Buffer Overrun". Each length must fit in what
+// is left of the message (which is at most kMaxBagMessageBytes).
+class SerializedWalk {
+ public:
+  explicit SerializedWalk(const rosbag::MessageInstance& m) {
+    const std::uint32_t size = m.size();
+    if (size > kMaxBagMessageBytes) {
+      problem_ = std::to_string(size) + " bytes, more than a replay reads in one message";
+      return;
+    }
+    bytes_.resize(size);
+    ros::serialization::OStream out(bytes_.data(), size);
+    m.write(out);
+  }
+  // "" when every length of the message fits, else why not.
+  std::string laser_scan() {
+    header();
+    skip(7 * 4);  // angle_min, angle_max, angle_increment, time_increment, scan_time, range_min, range_max
+    array(4);     // ranges
+    array(4);     // intensities
+    return end();
+  }
+  std::string odometry() {
+    header();
+    string();            // child_frame_id
+    skip((7 + 36) * 8);  // pose, covariance
+    skip((6 + 36) * 8);  // twist, covariance
+    return end();
+  }
+  std::string tf_message() {
+    const std::uint32_t n = u32();
+    for (std::uint32_t i = 0; i < n && problem_.empty(); ++i) {
+      header();
+      string();     // child_frame_id
+      skip(7 * 8);  // translation, rotation
+    }
+    return end();
+  }
+
+ private:
+  std::uint32_t u32() {
+    std::uint32_t v = 0;
+    if (need(4)) std::memcpy(&v, bytes_.data() + at_, 4);
+    at_ += 4;
+    return v;
+  }
+  bool need(std::uint64_t n) {
+    if (problem_.empty() && at_ + n > bytes_.size())
+      problem_ = "a length field asks for more bytes than the message holds (" + std::to_string(bytes_.size()) + ")";
+    return problem_.empty();
+  }
+  void skip(std::uint64_t n) {
+    if (need(n)) at_ += n;
+  }
+  void string() { skip(u32()); }
+  void array(std::uint64_t element) { skip(std::uint64_t(u32()) * element); }
+  void header() {
+    skip(3 * 4);  // seq, stamp
+    string();     // frame_id
+  }
+  std::string end() const {
+    if (!problem_.empty()) return problem_;
+    return at_ == bytes_.size() ? "" : "the message has bytes its type does not account for";
+  }
+
+  std::vector<std::uint8_t> bytes_;
+  std::uint64_t at_ = 0;
+  std::string problem_;
+};
 
 struct OdometryReading {
   double stamp_s = 0.0;
@@ -69,6 +143,23 @@ class BagLoader {
     return topic + " message " + std::to_string(k + 1);
   }
 
+  // The message as type T, its serialized lengths checked first (SerializedWalk); a message of
+  // another type is an error naming the topic.
+  template <typename T>
+  boost::shared_ptr<T> checked(const rosbag::MessageInstance& m, const std::string& topic, const std::string& type,
+                               const std::string& where) const {
+    if (m.getDataType() != type) fail(topic, "is " + m.getDataType() + ", expected " + type);
+    SerializedWalk walk(m);
+    const std::string problem = type == "sensor_msgs/LaserScan" ? walk.laser_scan()
+                                : type == "nav_msgs/Odometry"   ? walk.odometry()
+                                                                : walk.tf_message();
+    if (!problem.empty()) fail(where.empty() ? topic : where, problem);
+    boost::shared_ptr<T> msg = m.instantiate<T>();
+    if (!msg)
+      fail(topic, "is " + m.getDataType() + " of another definition (MD5 " + m.getMD5Sum() + "), expected " + type);
+    return msg;
+  }
+
   void check_pose(const Pose2& p, const std::string& where) const {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) fail(where, "a pose that is not finite");
     if (std::abs(p.x) > kMaxLogPositionM || std::abs(p.y) > kMaxLogPositionM) fail(where, "a position beyond ±1e6 m");
@@ -77,8 +168,7 @@ class BagLoader {
   void read_static(rosbag::Bag& bag) {
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf_static"}));
     for (const rosbag::MessageInstance& m : view) {
-      const auto tf = m.instantiate<tf2_msgs::TFMessage>();
-      if (!tf) fail("/tf_static", "is " + m.getDataType() + ", expected tf2_msgs/TFMessage");
+      const auto tf = checked<tf2_msgs::TFMessage>(m, "/tf_static", "tf2_msgs/TFMessage", "");
       for (const auto& t : tf->transforms) static_[t.child_frame_id] = {t.header.frame_id, planar(t.transform)};
     }
   }
@@ -120,8 +210,7 @@ class BagLoader {
 
   void add_scan(const rosbag::MessageInstance& m) {
     const std::string where = nth(config_.scan_topic, scans_.size());
-    const auto msg = m.instantiate<sensor_msgs::LaserScan>();
-    if (!msg) fail(config_.scan_topic, "is " + m.getDataType() + ", expected sensor_msgs/LaserScan");
+    const auto msg = checked<sensor_msgs::LaserScan>(m, config_.scan_topic, "sensor_msgs/LaserScan", where);
     const std::size_t n = msg->ranges.size();
     if (n == 0) fail(where, "no readings");
     if (n > kMaxBagBeams) fail(where, std::to_string(n) + " readings, more than " + std::to_string(kMaxBagBeams));
@@ -162,8 +251,8 @@ class BagLoader {
   }
 
   void add_odometry(const rosbag::MessageInstance& m, std::size_t k) {
-    const auto msg = m.instantiate<nav_msgs::Odometry>();
-    if (!msg) fail(config_.odom_topic, "is " + m.getDataType() + ", expected nav_msgs/Odometry");
+    const auto msg =
+        checked<nav_msgs::Odometry>(m, config_.odom_topic, "nav_msgs/Odometry", nth(config_.odom_topic, k));
     if (odom_child_.empty()) odom_child_ = msg->child_frame_id.empty() ? "base_link" : msg->child_frame_id;
     geometry_msgs::Transform t;
     t.translation.x = msg->pose.pose.position.x;
@@ -175,8 +264,7 @@ class BagLoader {
   }
 
   void add_tf(const rosbag::MessageInstance& m, std::size_t k) {
-    const auto msg = m.instantiate<tf2_msgs::TFMessage>();
-    if (!msg) fail("/tf", "is " + m.getDataType() + ", expected tf2_msgs/TFMessage");
+    const auto msg = checked<tf2_msgs::TFMessage>(m, "/tf", "tf2_msgs/TFMessage", nth("/tf", k));
     for (const auto& t : msg->transforms)
       if (t.header.frame_id == config_.odom_frame && t.child_frame_id == base_frame())
         add_reading({t.header.stamp.toSec(), m.getTime().toSec(), planar(t.transform).pose, 0.0, 0.0}, nth("/tf", k));

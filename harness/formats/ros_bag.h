@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "harness/formats/carmen_log.h"
@@ -37,7 +38,10 @@ namespace hallway::harness {
 inline constexpr std::size_t kMaxBagReadings = 64'000'000;
 inline constexpr std::size_t kMaxBagBeams = 100'000;        // in one scan (0.0036 deg over 360 deg)
 inline constexpr std::size_t kMaxBagOdometry = 20'000'000;  // odometry readings
-inline constexpr double kMaxMountTiltRad = 0.0175;          // 1 deg of roll or pitch
+// One message's serialized size (a 100,000-beam scan with intensities is 0.8 MB); each length field
+// inside it is checked against its bytes before rosbag deserializes it.
+inline constexpr std::uint32_t kMaxBagMessageBytes = 64u << 20;
+inline constexpr double kMaxMountTiltRad = 0.0175;  // 1 deg of roll or pitch
 
 enum class OdometrySample { kLatest, kInterpolate };
 

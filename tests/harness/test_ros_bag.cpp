@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -233,6 +235,31 @@ TEST_CASE("a bag that cannot be replayed is refused, naming the bag, the topic a
   scan = scan_at(1.0, 5, "base_footprint");
   scan.range_max = NAN;
   CHECK_THROWS_WITH(read_ros_bag(one_scan_bag(scan, {})), Catch::Contains("need 0 <= range_min < range_max"));
+}
+
+TEST_CASE("a bag whose length fields lie is refused before anything that size is allocated", "[bag]") {
+  const TempDir dir("bag_lies");
+  const std::string path = (dir.path() / "lie.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    bag.write("/odom", ros::Time(1.0), odom_at(1.0, {}));
+    sensor_msgs::LaserScan scan = scan_at(1.0, 3, "base_footprint");
+    scan.ranges = {7.25f, 7.5f, 7.75f};
+    bag.write("/scan", ros::Time(1.0), scan);
+  }
+  std::string bytes = hallway::test::read_file(path);
+  // The serialized `ranges`: its length 3, then the three floats.
+  std::string ranges(16, '\0');
+  const std::uint32_t three = 3;
+  const float values[3] = {7.25f, 7.5f, 7.75f};
+  std::memcpy(ranges.data(), &three, 4);
+  std::memcpy(ranges.data() + 4, values, 12);
+  const std::size_t at = bytes.find(ranges);
+  REQUIRE(at != std::string::npos);
+  const std::uint32_t huge = 0x3fffffff;  // 4 GB of floats: rosbag alone allocated them (4.3 GB resident)
+  std::memcpy(bytes.data() + at, &huge, 4);
+  hallway::test::write_file(path, bytes);
+  CHECK_THROWS_WITH(read_ros_bag(path), Catch::Contains("/scan message 1: a length field asks for more bytes"));
 }
 
 TEST_CASE("replay --bag: its options need --bag, one dataset folder, one odometry source", "[bag]") {
