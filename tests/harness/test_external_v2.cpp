@@ -111,35 +111,18 @@ TEST_CASE("protocol 2: not ready, a bad state or covariance fail their own varia
           "[external]") {
   test::TempDir dir("external_v2_bad");
   const std::string scenario = test::short_scenario(dir, "bad");
-  const std::vector<std::string> args{"run",
-                                      scenario,
-                                      "--out",
-                                      dir.file("out"),
-                                      "--no-figures",
-                                      "--variants",
-                                      "odometry",
-                                      "--external-protocol",
-                                      "2",
-                                      "--external-startup-timeout-s",
-                                      "0.3",
-                                      "--external",
-                                      "asleep=exec sleep 30",
-                                      "--external",
-                                      "hello=echo hello; exec sleep 30",
-                                      "--external",
-                                      "maybe=" + client(dir, "", 1e9, "maybe"),
-                                      "--external",
-                                      "negative=" + client(dir, "-1 0 0 1 0 1"),
-                                      "--external",
-                                      "skew=" + client(dir, "1 2 0 1 0 1"),
-                                      "--external",
-                                      "nan=" + client(dir, "1 0 0 nan 0 1")};
+  const std::vector<std::string> args{
+      "run", scenario, "--out", dir.file("out"), "--no-figures", "--variants", "odometry", "--external-protocol", "2",
+      // 3 s: the Python clients of the same run must be ready within it under CI's load
+      "--external-startup-timeout-s", "3", "--external", "asleep=exec sleep 30", "--external",
+      "hello=echo hello; exec sleep 30", "--external", "maybe=" + client(dir, "", 1e9, "maybe"), "--external",
+      "negative=" + client(dir, "-1 0 0 1 0 1"), "--external", "skew=" + client(dir, "1 2 0 1 0 1"), "--external",
+      "nan=" + client(dir, "1 0 0 nan 0 1")};
   const auto [code, err] = test::cli(args);
   INFO(err);
   CHECK(code == 1);
   const std::string metrics = test::read_file(dir.file("out/bad/metrics.json"));
-  CHECK_THAT(metrics,
-             Catch::Contains("was not ready within the start-up timeout (0.3 s, --external-startup-timeout-s)"));
+  CHECK_THAT(metrics, Catch::Contains("was not ready within the start-up timeout (3 s, --external-startup-timeout-s)"));
   CHECK_THAT(metrics, Catch::Contains("answered 'hello' at the start; expected 'ready' (protocol 2)"));
   CHECK_THAT(metrics, Catch::Contains("the state is 'maybe'"));
   CHECK_THAT(metrics, Catch::Contains("the covariance has a negative variance"));
