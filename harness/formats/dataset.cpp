@@ -305,16 +305,26 @@ std::vector<Keyframe> parse_keyframes(std::string_view text, const std::string& 
   return out;
 }
 
-Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
+namespace {
+
+// The folder's name and files, the .clf too when with_clf (first, so its absence is named first).
+Dataset dataset_files(const std::string& folder, bool with_clf) {
   const fs::path dir(folder);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw LogError(folder + ": no such dataset folder");
   Dataset d;
   d.folder = folder;
   d.name = folder_name(dir);
-  d.log_path = find_one(dir, ".clf");
+  if (with_clf) d.log_path = find_one(dir, ".clf");
   d.relations_path = find_one(dir, ".relations");
   d.keyframes_path = find_one(dir, ".keyframes.txt");
+  return d;
+}
+
+}  // namespace
+
+Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
+  Dataset d = dataset_files(folder, true);
   d.log = read_carmen_log(d.log_path, config.log);
   resolve_dataset(d, read_relations(d.relations_path), read_keyframes(d.keyframes_path), config);
   return d;
@@ -322,15 +332,8 @@ Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
 
 Dataset load_dataset_with_log(const std::string& folder, CarmenLog log, const std::string& log_path,
                               DatasetConfig config) {
-  const fs::path dir(folder);
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw LogError(folder + ": no such dataset folder");
-  Dataset d;
-  d.folder = folder;
-  d.name = folder_name(dir);
+  Dataset d = dataset_files(folder, false);
   d.log_path = log_path;
-  d.relations_path = find_one(dir, ".relations");
-  d.keyframes_path = find_one(dir, ".keyframes.txt");
   d.log = std::move(log);
   config.keyframe_index_from_stamp = true;
   resolve_dataset(d, read_relations(d.relations_path), read_keyframes(d.keyframes_path), config);

@@ -9,6 +9,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <boost/make_shared.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -57,6 +58,16 @@ class SerializedWalk {
     ros::serialization::OStream out(bytes_.data(), size);
     m.write(out);
   }
+  // The walked bytes deserialized as T (call after the walk found no problem): the message is
+  // read from the bag once, not again by MessageInstance::instantiate.
+  template <typename T>
+  boost::shared_ptr<T> message() const {
+    auto msg = boost::make_shared<T>();
+    ros::serialization::IStream in(const_cast<std::uint8_t*>(bytes_.data()), std::uint32_t(bytes_.size()));
+    ros::serialization::deserialize(in, *msg);
+    return msg;
+  }
+
   // "" when every length of the message fits, else why not.
   std::string laser_scan() {
     header();
@@ -149,15 +160,16 @@ class BagLoader {
   boost::shared_ptr<T> checked(const rosbag::MessageInstance& m, const std::string& topic, const std::string& type,
                                const std::string& where) const {
     if (m.getDataType() != type) fail(topic, "is " + m.getDataType() + ", expected " + type);
+    // instantiate's own check: the definition's MD5, "*" for any.
+    const std::string md5 = m.getMD5Sum();
+    if (md5 != "*" && md5 != ros::message_traits::MD5Sum<T>::value())
+      fail(topic, "is " + m.getDataType() + " of another definition (MD5 " + md5 + "), expected " + type);
     SerializedWalk walk(m);
     const std::string problem = type == "sensor_msgs/LaserScan" ? walk.laser_scan()
                                 : type == "nav_msgs/Odometry"   ? walk.odometry()
                                                                 : walk.tf_message();
     if (!problem.empty()) fail(where.empty() ? topic : where, problem);
-    boost::shared_ptr<T> msg = m.instantiate<T>();
-    if (!msg)
-      fail(topic, "is " + m.getDataType() + " of another definition (MD5 " + m.getMD5Sum() + "), expected " + type);
-    return msg;
+    return walk.message<T>();
   }
 
   void check_pose(const Pose2& p, const std::string& where) const {
