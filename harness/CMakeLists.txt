@@ -6,10 +6,10 @@ set(HALLWAY_HARNESS_ROOMS
   formats/carmen_log.cpp formats/carmen_writer.cpp formats/csv.cpp formats/dataset.cpp formats/json.cpp formats/staged_dir.cpp formats/trajectory_io.cpp
   # run/: one localizer run over a stream of readings (the run loop, its record and its files, the
   # localizer block of a scenario, external localizers, --jobs)
-  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_check_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_files.cpp run/run_loop.cpp
+  run/external_localizer.cpp run/localizer_keys.cpp run/localizer_check_keys.cpp run/localizer_reader.cpp run/localizer_settings.cpp run/parallel.cpp run/run_bag.cpp run/run_files.cpp run/run_loop.cpp
   # eval/: scoring (eqs 11-13, the relation metric, APE), bounds and checks, the one report.md writer
   # and metrics.json's shared blocks, JUnit, kidnaps.csv
-  eval/bounds.cpp eval/junit.cpp eval/kidnaps_file.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
+  eval/agreement.cpp eval/bounds.cpp eval/junit.cpp eval/kidnaps_file.cpp eval/metrics.cpp eval/relation_metric.cpp eval/replay_expect.cpp eval/replay_metrics.cpp
   eval/report_writer.cpp eval/trajectory_error.cpp
   # simulate/: scenarios (YAML, key table, disturbances), the simulation as a source, `hallway run`
   # and its report, `hallway sweep`
@@ -26,7 +26,7 @@ set(HALLWAY_HARNESS_ROOMS
   # app/: the command line (CLI11) and its commands
   app/cli.cpp app/cli_commands.cpp app/replay_options.cpp app/option_values.cpp app/path_checks.cpp
 )
-# formats/ros_bag.cpp: ROS 1 bags, read with Debian's rosbag_storage (librosbag-dev and the message
+# formats/ros_bag.cpp, ros_bag_writer.cpp: ROS 1 bags, read and written with Debian's rosbag_storage (librosbag-dev and the message
 # packages of tools/setup.sh). Its own library: ROS's headers are not -Wpedantic/-Wshadow clean, so
 # they are SYSTEM includes of this one file, kept out of the harness's unity batches and its PCH.
 # rosbag_storage.pc requires a pluginlib.pc that Debian does not ship: the libraries are named here.
@@ -42,7 +42,7 @@ target_include_directories(hallway_ros SYSTEM INTERFACE ${HALLWAY_ROSBAG_INCLUDE
 foreach(lib IN LISTS HALLWAY_ROS_LIBRARIES)
   target_link_libraries(hallway_ros INTERFACE ${HALLWAY_ROS_${lib}})
 endforeach()
-add_library(hallway_rosbag STATIC formats/ros_bag.cpp)
+add_library(hallway_rosbag STATIC formats/ros_bag.cpp formats/ros_bag_writer.cpp)
 set_target_properties(hallway_rosbag PROPERTIES UNITY_BUILD OFF)
 target_include_directories(hallway_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_rosbag PUBLIC hallway::localizer PRIVATE hallway_ros)

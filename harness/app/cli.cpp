@@ -72,31 +72,18 @@ void add_externals(CLI::App* app, CommandTexts& t) {
        "Output");
 }
 
-void add_replay(CLI::App& app, CommandTexts& t) {
-  CLI::App* c = app.add_subcommand("replay",
-                                   "Replays a real log (a folder with one *.clf, *.relations and "
-                                   "*.keyframes.txt, e.g. ../shared/datasets/aces) against a map from "
-                                   "its even-numbered keyframes and writes <out>/<folder name>/. Scores: "
-                                   "APE at the odd-numbered keyframes, the benchmark relations, time per "
-                                   "pose, matching rate.");
-  c->add_option("DATASET_DIR", t.positional, "dataset folders, each replayed in turn")->type_name("");
-  text(c, "--out", t.out, "DIR results folder (default: results)", "Output");
-  c->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
-  text(c, "--expect", t.expect, "FILE.yaml bounds on the figures (exit 1 when one fails)", "Output");
-  text(c, "--variants", t.variants, "a,b,... localizer variants (default: all)", "Localizer");
-  text(c, "--resolution", t.resolution, "M map resolution, [0.01, 1] m (default 0.05)", "Localizer");
-  add_sets(c, t,
-           "a key of a scenario's localizer: block, e.g. localizer.csm.linear_window_m=0.4 (same names, "
-           "ranges and units; degrees for *_deg keys); repeatable");
-  c->add_flag("--unknown-start", t.unknown_start,
-              "start every variant without a pose (lost until its first "
-              "whole-map fix; scored from that fix on)")
-      ->group("Localizer");
-  c->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+// The ROS bag options of `replay`: the bag, its topics and frames, and a replay without a reference.
+void add_replay_bag(CLI::App* c, CommandTexts& t) {
   text(c, "--bag", t.bag,
        "FILE.bag the log is this ROS 1 bag (sensor_msgs/LaserScan, nav_msgs/Odometry or /tf, the mount "
        "from /tf_static); DATASET_DIR gives only the reference (keyframes, relations)",
        "Input");
+  text(c, "--map", t.map,
+       "MAP.yaml with --bag and no DATASET_DIR: replay the bag against this map_server map, without a "
+       "reference (scores what needs no truth: time per pose, matching rate, tracking health, agreement)",
+       "Input");
+  text(c, "--start", t.start,
+       "X,Y,THETA_DEG with --map: the robot's pose at the bag's first scan in the map's frame (m, m, deg)", "Input");
   text(c, "--scan-topic", t.scan_topic, "TOPIC the bag's LaserScan topic (default /scan)", "Input");
   text(c, "--odom-topic", t.odom_topic, "TOPIC the bag's nav_msgs/Odometry topic (default /odom)", "Input");
   text(c, "--odom-frame", t.odom_frame,
@@ -109,6 +96,34 @@ void add_replay(CLI::App& app, CommandTexts& t) {
        "latest|interpolate the odometry at a scan: the latest reading at or before its stamp (default, as a "
        "CARMEN log records it) or interpolated at its stamp (as tf2 gives it)",
        "Input");
+}
+
+void add_replay(CLI::App& app, CommandTexts& t) {
+  CLI::App* c = app.add_subcommand("replay",
+                                   "Replays a real log (a folder with one *.clf, *.relations and "
+                                   "*.keyframes.txt, e.g. ../shared/datasets/aces) against a map from "
+                                   "its even-numbered keyframes and writes <out>/<folder name>/. Scores: "
+                                   "APE at the odd-numbered keyframes, the benchmark relations, time per "
+                                   "pose, matching rate.");
+  c->add_option("DATASET_DIR", t.positional, "dataset folders, each replayed in turn")->type_name("");
+  text(c, "--out", t.out, "DIR results folder (default: results)", "Output");
+  c->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
+  c->add_flag("--write-bag", t.write_bag,
+              "also write replay.bag: the replayed /scan and /odom, the mount, /estimate/<variant> and "
+              "/reference (ROS 1)")
+      ->group("Output");
+  text(c, "--expect", t.expect, "FILE.yaml bounds on the figures (exit 1 when one fails)", "Output");
+  text(c, "--variants", t.variants, "a,b,... localizer variants (default: all)", "Localizer");
+  text(c, "--resolution", t.resolution, "M map resolution, [0.01, 1] m (default 0.05)", "Localizer");
+  add_sets(c, t,
+           "a key of a scenario's localizer: block, e.g. localizer.csm.linear_window_m=0.4 (same names, "
+           "ranges and units; degrees for *_deg keys); repeatable");
+  c->add_flag("--unknown-start", t.unknown_start,
+              "start every variant without a pose (lost until its first "
+              "whole-map fix; scored from that fix on)")
+      ->group("Localizer");
+  c->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
+  add_replay_bag(c, t);
   const std::string f = "Faults (on the replayed scans; the map stays clean)";
   text(c, "--every", t.every, "N keep every N-th scan, [1, 1000]", f);
   text(c, "--beam-dropout", t.beam_dropout, "F each reading a no-return with probability F, [0, 1)", f);
@@ -211,19 +226,26 @@ void add_benches(CLI::App& app, CommandTexts& t) {
   add_bench_twin(*bench, t);
 }
 
-void add_commands(CLI::App& app, CommandTexts& t) {
+void add_run(CLI::App& app, CommandTexts& t) {
   CLI::App* run = app.add_subcommand("run",
                                      "Simulates each scenario (every *.yaml of a DIR), runs the localizer "
                                      "variants on the same readings and writes <out>/<scenario>/.");
   run->add_option("SCENARIO", t.positional, "SCENARIO.yaml files or folders of them")->type_name("");
   text(run, "--out", t.out, "DIR results folder (default: results)", "Output");
   run->add_flag("--no-figures", t.no_figures, "skip the PNG figures")->group("Output");
+  run->add_flag("--write-bag", t.write_bag,
+                "also write run.bag: the first seed's /scan, /odom, mount, /ground_truth and "
+                "/estimate/<variant> (ROS 1)")
+      ->group("Output");
   text(run, "--seed", t.seed, "N run seed N (with --seeds K: seeds N..N+K-1), [0, 2147483647]", "Seeds");
   text(run, "--seeds", t.seeds, "K run K seeds from the scenario's seed (or --seed), [1, 1000]", "Seeds");
   text(run, "--variants", t.variants, "a,b,... localizer variants (default: the scenario's)", "Localizer");
   add_externals(run, t);
   add_jobs(run, t);
+}
 
+void add_commands(CLI::App& app, CommandTexts& t) {
+  add_run(app, t);
   add_replay(app, t);
 
   CLI::App* twin = app.add_subcommand("twin",

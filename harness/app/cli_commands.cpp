@@ -94,6 +94,7 @@ int cmd_run(const CommandTexts& a) {
   if (!a.seeds.empty()) options.seeds = int(config::parse_whole_number("--seeds", a.seeds, 1, 1000));
   if (!a.variants.empty()) options.variants = parse_variants(a.variants);
   options.figures = wants_figures(a);
+  options.write_bag = a.write_bag;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   // Load and check every scenario before anything is run or written.
   std::vector<Scenario> scenarios;
@@ -175,6 +176,15 @@ void print_replay(const ReplayResult& r, const fs::path& dir) {
   std::fprintf(stdout, "%-8s %s\n", r.dataset.c_str(), odometry_consistency_text(r.odometry).c_str());
   for (const auto& name : r.variants) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
+    if (!r.referenced) {  // no reference: what needs no truth
+      const std::optional<double> apart = replay_metric(m, "agreement_rms_translation_m");
+      std::fprintf(stdout,
+                   "%-8s %-12s no reference  %s  %.3f ms/scan (median %.3f)  matching %.1f %%  lost %.0f scans\n",
+                   r.dataset.c_str(), name.c_str(),
+                   apart ? format_number("farthest variant %.4f m RMS", *apart).c_str() : "no track to compare with",
+                   m.mean_ms_per_scan, m.median_ms_per_scan, 100.0 * m.matching_rate, m.tracking.lost_scans);
+      continue;
+    }
     std::fprintf(stdout,
                  "%-8s %-12s ape %.4f m %.3f deg  relations %.4f m %.3f deg  %.3f ms/scan (median %.3f)  "
                  "matching %.1f %%\n",
@@ -206,7 +216,8 @@ std::vector<std::string> dataset_folders(const CommandTexts& a) {
 }
 
 int cmd_replay(const CommandTexts& a) {
-  const std::vector<std::string> folders = dataset_folders(a);
+  // With --map, one replay of the bag and no folder (set_map_source checks there is none).
+  const std::vector<std::string> folders = a.map.empty() ? dataset_folders(a) : std::vector<std::string>{""};
   ReplayOptions options;
   options.externals = parse_externals(a, options.external);
   options.jobs = parse_jobs(a.jobs);
@@ -224,14 +235,16 @@ int cmd_replay(const CommandTexts& a) {
     throw config::UsageError(a.expect + ": its bounds are for dataset '" + options.expect.dataset +
                              "'; replay that dataset alone, or give an --expect file without a dataset key");
   options.figures = wants_figures(a);
+  options.write_bag = a.write_bag;
   options.skip_bad_lines = a.skip_bad_lines;
   set_bag_source(a, folders, options);
+  set_map_source(a, options);
   options.unknown_start = a.unknown_start;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   bool all_passed = true;
   std::vector<JunitSuite> suites;
   for (const auto& folder : folders) {
-    std::cerr << "replaying " << folder << "\n";
+    std::cerr << "replaying " << (folder.empty() ? options.bag : folder) << "\n";
     const ReplayResult r = run_replay(folder, options);
     print_external_failures(r.dataset, r.external_failures);
     print_replay(r, options.out / r.dataset);

@@ -15,12 +15,14 @@ struct CommandTexts {
       oracle_queries, lengths, beams, drive_m, scenario, scans, oracle_scans, linear_window_m, angular_window_deg,
       shard, figure, junit, external_timeout_s, external_startup_timeout_s, external_protocol, conditions, twin;
   std::vector<std::string> sets, externals;
-  bool no_figures = false, skip_bad_lines = false, unknown_start = false;
+  bool no_figures = false, skip_bad_lines = false, unknown_start = false, write_bag = false;
   // replay's faults
   std::string every, beam_dropout, range_max, odometry_bias, start_offset, fault_seed;
   std::string odometry_reverse, odometry_freeze, odometry_jump;
   // replay --bag
   std::string bag, scan_topic, odom_topic, odom_frame, base_frame, odom_sample;
+  // replay --bag --map (no reference)
+  std::string map, start;
 };
 
 // Runs the command `path` ("run"; "bench", "keyframes"; ...). Throws UsageError and the errors of

@@ -88,7 +88,7 @@ void set_bag_source(const CommandTexts& a, const std::vector<std::string>& folde
       if (!value->empty()) throw config::UsageError(std::string(name) + " is an option of --bag; give --bag FILE.bag");
     return;
   }
-  if (folders.size() != 1)
+  if (folders.size() != 1 && a.map.empty())
     throw config::UsageError(
         "--bag: give exactly one DATASET_DIR, the folder of the bag's reference (keyframes and "
         "relations)");
@@ -103,6 +103,31 @@ void set_bag_source(const CommandTexts& a, const std::vector<std::string>& folde
   if (!a.odom_sample.empty() && a.odom_sample != "latest" && a.odom_sample != "interpolate")
     throw config::UsageError("--odom-sample: '" + a.odom_sample + "'; expected latest or interpolate");
   if (a.odom_sample == "interpolate") options.bag_reader.odometry_sample = OdometrySample::kInterpolate;
+}
+
+// --map and --start: a bag replayed without a reference (replay.h ReplayOptions::map_yaml).
+void set_map_source(const CommandTexts& a, ReplayOptions& options) {
+  if (a.map.empty()) {
+    if (!a.start.empty())
+      throw config::UsageError("--start goes with --map (a replay of a dataset folder starts at its first keyframe)");
+    return;
+  }
+  if (a.bag.empty())
+    throw config::UsageError("--map: give --bag FILE.bag too (a CARMEN log replays from its dataset folder)");
+  if (!a.positional.empty())
+    throw config::UsageError("--map replays a bag without a reference: give --map or a DATASET_DIR, not both (got '" +
+                             a.positional.front() + "')");
+  if (!a.resolution.empty())
+    throw config::UsageError("--resolution sets the cells of a keyframe map; the map of --map has its own");
+  if (a.start.empty() == !a.unknown_start)
+    throw config::UsageError(
+        "--map: give --start X,Y,THETA_DEG (the robot's pose at the bag's first scan, in the map's frame) or "
+        "--unknown-start, one of them");
+  options.map_yaml = a.map;
+  if (a.start.empty()) return;
+  const auto f = option_fields("--start", a.start, 3, "X,Y,THETA_DEG (metres, metres, degrees)");
+  options.start = {config::parse_number("--start", f[0], -1e6, 1e6), config::parse_number("--start", f[1], -1e6, 1e6),
+                   localizer::deg_to_rad(config::parse_number("--start", f[2], -360.0, 360.0))};
 }
 
 }  // namespace hallway::harness

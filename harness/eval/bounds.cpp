@@ -115,7 +115,12 @@ std::vector<Check> check_replay(const ReplayExpectations& expect,
     const auto it = metrics.find(b.variant);
     const std::optional<double> value = it == metrics.end() ? std::nullopt : replay_metric(it->second, b.metric);
     Check c = check_bound(b.variant + " " + b.metric + (b.at_most ? " <=" : " >="), value, b.bound, b.at_most);
-    if (c.ran && it->second.keyframes_scored == 0) {  // no held-out keyframe scored: nothing measured
+    // No held-out keyframe scored: nothing measured, except, without a reference, what needs none.
+    const bool unmeasured = it != metrics.end() && it->second.keyframes_scored == 0 &&
+                            (it->second.referenced || replay_metric_needs_reference(b.metric));
+    // Without a reference, a figure of the reference is missing, not skipped: the variant ran.
+    if (unmeasured && (c.ran || !it->second.referenced)) {
+      c.ran = true;
       c.measured = false;
       c.passed = false;
     }

@@ -97,6 +97,7 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
     score.variants[track.name] = m;
   }
   add_eq13(score.variants, errors, baseline);
+  for (auto& [name, others] : track_agreement(run)) score.variants.at(name).agreement = others;
   return score;
 }
 
@@ -132,6 +133,13 @@ const std::vector<std::pair<std::string, Getter>>& metric_table() {
       {"tracking_odometry_suspect_episodes",
        [](const ReplayVariantMetrics& m) { return std::optional(m.tracking.odometry_suspect_episodes); }},
       {"ape_max_translation_m", [](const ReplayVariantMetrics& m) { return std::optional(m.ape.max_translation_m); }},
+      {"agreement_rms_translation_m",
+       [](const ReplayVariantMetrics& m) {
+         std::optional<double> worst;
+         for (const auto& [other, g] : m.agreement)
+           if (g.scans) worst = std::max(worst.value_or(0.0), g.rms_translation_m);
+         return worst;
+       }},
   };
   return table;
 }
@@ -147,7 +155,12 @@ const std::vector<std::string>& replay_metric_names() {
   return names;
 }
 
+bool replay_metric_needs_reference(const std::string& name) {
+  return name.rfind("ape_", 0) == 0 || name.rfind("relations_", 0) == 0 || name.rfind("eq13_", 0) == 0;
+}
+
 std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name) {
+  if (!m.referenced && replay_metric_needs_reference(name)) return std::nullopt;
   for (const auto& [key, get] : metric_table())
     if (key == name) return get(m);
   return std::nullopt;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/eval/agreement.h"
 #include "harness/eval/metrics.h"
 #include "harness/eval/relation_metric.h"
 #include "harness/formats/dataset.h"
@@ -32,6 +33,9 @@ struct ReplayVariantMetrics {
   TrackingHealth tracking;
   std::optional<CovarianceConsistency> covariance;  // NEES at the held-out keyframes, where reported
   std::size_t keyframes_scored = 0;  // held-out keyframes in its APE (from its first fix without a start pose)
+  // false in a replay without a reference (--map): APE, relations and eq 13 are not measured.
+  bool referenced = true;
+  std::map<std::string, TrackAgreement> agreement;  // against every other variant but odometry
 };
 
 struct ReplayScore {
@@ -56,9 +60,13 @@ ReplayScore score_replay(const RunRecord& run, const std::vector<Keyframe>& held
 // The figures a `--expect` bound can name (docs/replay.md): ape_rmse_translation_m, ape_rmse_rotation_deg,
 // relations_count, relations_translation_mean_m, relations_translation_std_m,
 // relations_rotation_mean_deg, relations_rotation_std_deg, matching_rate,
-// eq13_translation_percent, eq13_rotation_percent. Absent (nullopt) for an unknown name or an
-// eq 13 figure without a baseline.
+// eq13_translation_percent, eq13_rotation_percent, tracking_*, agreement_rms_translation_m (the
+// largest RMS distance to another variant's track). Absent (nullopt) for an unknown name, an eq 13
+// figure without a baseline, a figure of the reference in a replay without one, and agreement with
+// no other variant.
 const std::vector<std::string>& replay_metric_names();
 std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name);
+// Whether the figure is measured against the reference (APE, relations, eq 13).
+bool replay_metric_needs_reference(const std::string& name);
 
 }  // namespace hallway::harness

@@ -26,6 +26,7 @@ std::string paper_claim_markdown(const std::optional<double>& translation_percen
 namespace {
 
 std::string accuracy_markdown(const ReportContent& c) {
+  if (c.accuracy_heading.empty()) return "";  // a source without a reference
   std::string md = "## " + c.accuracy_heading + "\n\n";
   md += "| variant | " + c.translation_column + " | " + c.rotation_column +
         " | eq 13 translation vs csm | eq 13 rotation vs csm | judged long straight |\n";

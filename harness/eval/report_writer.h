@@ -38,7 +38,8 @@ struct ReportContent {
   std::string title;  // the "# " line
   std::string intro;  // the source's paragraphs: what ran, on what
   // Accuracy: the heading, the two RMSE columns' names, eq 13's printf format, the rows, rows the
-  // source adds in markdown (the paper's), and the note under the table.
+  // source adds in markdown (the paper's), and the note under the table. No heading: no section
+  // (a replay without a reference).
   std::string accuracy_heading;
   std::string translation_column, rotation_column;
   const char* eq13_format = "%.1f %%";

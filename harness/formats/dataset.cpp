@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "config/input_file.h"
+#include "harness/formats/ros_bag.h"
 
 namespace hallway::harness {
 namespace {
@@ -243,6 +244,17 @@ std::string find_one(const fs::path& folder, const std::string& suffix) {
   return found.front();
 }
 
+// How many files of one kind (suffix) the folder holds.
+std::size_t count_files(const fs::path& folder, const std::string& suffix) {
+  std::size_t n = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    n += e.is_regular_file() && name.size() > suffix.size() &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
+  return n;
+}
+
 std::string folder_name(const fs::path& folder) {
   const fs::path p = fs::absolute(folder).lexically_normal();
   return p.has_filename() ? p.filename().string() : p.parent_path().filename().string();
@@ -324,6 +336,17 @@ Dataset dataset_files(const std::string& folder, bool with_clf) {
 }  // namespace
 
 Dataset load_dataset(const std::string& folder, const DatasetConfig& config) {
+  // The folder's log is its one *.clf or, when it has none, its one *.bag (design: a dataset
+  // folder holds one log), read with the bag reader's defaults (ros_bag.h).
+  std::error_code ec;
+  if (fs::is_directory(folder, ec) && count_files(folder, ".bag") > 0) {
+    if (count_files(folder, ".clf") > 0)
+      throw LogError(folder +
+                     ": holds a *.clf and a *.bag; a dataset folder holds one log (replay a bag of the "
+                     "same recording with --bag FILE.bag)");
+    const std::string bag = find_one(folder, ".bag");
+    return load_dataset_with_log(folder, read_ros_bag(bag), bag, config);
+  }
   Dataset d = dataset_files(folder, true);
   d.log = read_carmen_log(d.log_path, config.log);
   resolve_dataset(d, read_relations(d.relations_path), read_keyframes(d.keyframes_path), config);

@@ -1,6 +1,7 @@
-// A real-log dataset folder (layout of ../shared/datasets/README.md): exactly one CARMEN log
-// `*.clf`, one benchmark relations file `*.relations` and one corrected-keyframes file
-// `*.keyframes.txt`. The folder's name is the dataset's name.
+// A real-log dataset folder (layout of ../shared/datasets/README.md): exactly one log, a CARMEN
+// `*.clf` or a ROS 1 `*.bag` (read as ros_bag.h reads it by default: /scan, /odom, /tf_static), one
+// benchmark relations file `*.relations` and one corrected-keyframes file `*.keyframes.txt`. The
+// folder's name is the dataset's name.
 //
 // Relations and keyframes refer to scans by ipc_timestamp. The stamps are usually the same decimal
 // strings as the FLASER stamps, so they are matched by exact equality of the parsed doubles.
@@ -97,8 +98,9 @@ struct Dataset {
 };
 
 // Loads a dataset folder. Throws LogError naming the folder if it is missing or does not hold
-// exactly one file of each kind, and naming file:line for a malformed line, a stamp that matches
-// no scan, or a keyframe whose scan_index disagrees with the scan its stamp matches.
+// exactly one file of each kind (one log: a .clf, or a .bag when there is no .clf), and naming file:line for a
+// malformed line, a stamp that matches no scan, or a keyframe whose scan_index disagrees with the scan its stamp
+// matches.
 Dataset load_dataset(const std::string& folder, const DatasetConfig& config = {});
 // A dataset folder's reference (its *.relations and *.keyframes.txt) for a log read elsewhere (a
 // ROS bag of the same recording, formats/ros_bag.h): the folder's .clf, if any, is not read.

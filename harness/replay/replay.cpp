@@ -8,9 +8,12 @@
 #include "harness/formats/dataset.h"
 #include "harness/formats/staged_dir.h"
 #include "harness/formats/trajectory_io.h"
+#include "harness/run/localizer_settings.h"
+#include "harness/run/run_bag.h"
 #include "harness/run/run_files.h"
 #include "harness/run/run_loop.h"
 #include "harness/run/stopwatch.h"
+#include "sim/map_server.h"
 
 namespace hallway::harness {
 
@@ -98,13 +101,36 @@ std::string with_source_index(const std::string& csv, const std::vector<std::siz
   return out;
 }
 
+// Dead reckoning in the map frame from the start (the `odometry` variant's track, written even
+// when that variant does not run).
+std::vector<localizer::Pose2> dead_reckoning_of(const RunRecord& run, const ReplayStart& start) {
+  std::vector<localizer::Pose2> out;
+  for (const auto& odom : run.odometry) out.push_back(start.T_map_base * between(run.odometry.front(), odom));
+  return out;
+}
+
+// replay.bag (run/run_bag.h): the replayed scans with the odometry the variants saw at each (in the
+// faulted log's order; a bag keeps them in stamp order), the mount of the first, the tracks and
+// the held-out keyframes as /reference.
+void write_replay_bag(const fs::path& path, const CarmenLog& replayed, const RunRecord& run, const ReplayStart& start,
+                      const std::vector<Keyframe>& held_out) {
+  BagWriter bag(path);
+  write_bag_mount(bag, run.stamps_s.front(), replayed.scans.at(run.first_scan).scan.T_base_laser);
+  for (std::size_t i = 0; i < run.stamps_s.size(); ++i) {
+    const OdomVelocity v =
+        i == 0 ? OdomVelocity{}
+               : odometry_velocity(run.odometry[i - 1], run.stamps_s[i - 1], run.odometry[i], run.stamps_s[i]);
+    write_bag_odometry(bag, run.stamps_s[i], run.odometry[i], v.tv_mps, v.rv_radps);
+    write_bag_scan(bag, replayed.scans[run.first_scan + i].scan);
+  }
+  write_bag_estimates(bag, run, dead_reckoning_of(run, start));
+  for (const Keyframe& k : held_out) bag.pose("/reference", k.stamp_s, k.pose, kBagMapFrame);
+  bag.close();
+}
+
 void write_tracks(const fs::path& dir, const Dataset& d, const FaultedLog& replayed, const RunRecord& run,
                   const ReplayStart& start) {
-  // Dead reckoning in the map frame from the start (the `odometry` variant's track, written even
-  // when that variant does not run).
-  std::vector<localizer::Pose2> dead_reckoning;
-  for (const auto& odom : run.odometry)
-    dead_reckoning.push_back(start.T_map_base * between(run.odometry.front(), odom));
+  const std::vector<localizer::Pose2> dead_reckoning = dead_reckoning_of(run, start);
   write_text_file(dir / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
   for (const VariantTrack& track : run.variants) {
     write_text_file(dir / (track.name + ".clf"), estimate_log(d, replayed.log, run, track));
@@ -180,7 +206,18 @@ ReplayResult summary(const Dataset& d, const FaultedLog& replayed, const RunReco
   return r;
 }
 
+// A bag without a reference (--map): the log alone, named after the bag's file.
+Dataset bag_alone(const ReplayOptions& options) {
+  Dataset d;
+  d.name = fs::path(options.bag).stem().string();
+  d.log_path = options.bag;
+  d.log = read_ros_bag(options.bag, options.bag_reader);
+  if (d.log.scans.empty()) throw LogError(options.bag + ": no scans to replay");
+  return d;
+}
+
 Dataset load_for_replay(const std::string& folder, const ReplayOptions& options) {
+  if (!options.map_yaml.empty()) return bag_alone(options);
   DatasetConfig config;
   config.log.skip_bad_lines = options.skip_bad_lines;
   Dataset d = options.bag.empty()
@@ -197,9 +234,13 @@ Dataset load_for_replay(const std::string& folder, const ReplayOptions& options)
 ReplayResult run_replay(const std::string& folder, const ReplayOptions& options) {
   const auto t_start = Clock::now();
   const Dataset d = load_for_replay(folder, options);
-  const ReplayStart start = start_of(d);
+  const bool referenced = options.map_yaml.empty();
+  const ReplayStart start = referenced ? start_of(d) : ReplayStart{0, options.start};
   const KeyframeSplit split = split_keyframes(d.keyframes);
-  const localizer::OccupancyGrid grid = keyframe_map(d.log, split.map, options.map, d.keyframes_path);
+  const localizer::OccupancyGrid grid =
+      referenced ? keyframe_map(d.log, split.map, options.map, d.keyframes_path) : sim::load_ros_map(options.map_yaml);
+  if (const std::string problem = search_work_problem(grid.resolution_m, options.localizer); !problem.empty())
+    throw config::ConfigError(options.map_yaml + ": key 'resolution': " + problem);
   const localizer::LikelihoodField field = localizer::make_likelihood_field(grid, options.localizer.field);
   std::vector<std::string> variants = options.variants.empty() ? localizer::variant_names() : options.variants;
   for (const auto& e : options.externals) variants.push_back(e.name);
@@ -216,21 +257,28 @@ ReplayResult run_replay(const std::string& folder, const ReplayOptions& options)
   const std::map<std::string, std::string> failures = take_failures(run);
   ReplayResult r = summary(d, replayed, run, grid, split);
   r.external_failures = failures;
-  r.localizer = {options.map.resolution_m, options.localizer};
+  r.localizer = {referenced ? options.map.resolution_m : grid.resolution_m, options.localizer};
   r.faults = options.faults;
   r.unknown_start = options.unknown_start;
-  r.source = options.bag.empty() ? "carmen_log" : "ros_bag";
+  const bool bag = !options.bag.empty() || fs::path(d.log_path).extension() == ".bag";  // --bag, or a folder's
+  r.source = bag ? "ros_bag" : "carmen_log";
   r.odometry = check_odometry_consistency(d.log);
   const std::vector<std::size_t> index = faulted_index(replayed, d.log.scans.size());
   const std::vector<Relation> relations = relations_in(d.relations, index);
   r.score = score_replay(run, keyframes_in(split.held_out, index), relations);
+  r.referenced = referenced;
+  r.map_path = options.map_yaml;
+  for (auto& [name, m] : r.score.variants) m.referenced = referenced;
   r.margin_note = options.expect.margin_note;
   r.checks = check_replay(options.expect, r.score.variants);
   r.passed = r.passed && outcome_passed(r.checks, r.external_failures);
   write_tracks(dir.path(), d, replayed, run, replay_start);
-  write_reference(dir.path(), d, split);
-  write_scored_relations(dir.path(), replayed.log, scored_relations(run, relations));
+  if (referenced) {
+    write_reference(dir.path(), d, split);
+    write_scored_relations(dir.path(), replayed.log, scored_relations(run, relations));
+  }
   write_map(dir.path(), grid);
+  if (options.write_bag) write_replay_bag(dir.path() / "replay.bag", replayed.log, run, replay_start, split.held_out);
   if (options.figures) r.figures = draw_results_figures(dir.path(), 1600, d.name);
   r.wall_s = ms_since(t_start) / 1000.0;
   write_text_file(dir.path() / "metrics.json", dump_json(replay_metrics_json(r)));

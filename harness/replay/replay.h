@@ -41,6 +41,11 @@ struct ReplayOptions {
   // dataset folder gives only the reference (keyframes and relations). Empty: the folder's .clf.
   std::string bag;
   BagReaderConfig bag_reader;
+  // --map MAP.yaml (with --bag, no dataset folder): a replay without a reference, against this
+  // map_server map, from `start` (--start) or without a pose (--unknown-start). It scores what
+  // needs no truth: time per pose, matching rate, tracking health, agreement between variants.
+  std::string map_yaml;
+  localizer::Pose2 start;
   KeyframeMapConfig map;                 // resolution 0.05 m by default (--resolution)
   localizer::LocalizerConfig localizer;  // the defaults of localizer::LocalizerConfig, or --set
   LogFaults faults;                      // none by default; applied to the replayed scans, not the map
@@ -51,6 +56,7 @@ struct ReplayOptions {
   // --external NAME=COMMAND: more variants, each a child process, after the others.
   std::vector<ExternalSpec> externals;
   ExternalSettings external;  // --external-protocol, --external-timeout-s, --external-startup-timeout-s
+  bool write_bag = false;     // --write-bag: the replayed readings and the tracks as replay.bag (run/run_bag.h)
 };
 
 // Where a replay starts: the scan of the first keyframe and its corrected pose.
@@ -70,7 +76,8 @@ RunRecord replay_log(const CarmenLog& log, const ReplayStart& start, const std::
                      const ExternalLocalizers* externals = nullptr);
 
 // Loads the dataset folder (LogError naming file and line on bad input), replays, scores and writes
-// <out>/<name>/ whole, or nothing when it throws.
+// <out>/<name>/ whole, or nothing when it throws. With options.map_yaml, folder is unused: the bag
+// is replayed without a reference and <name> is the bag's file name without `.bag`.
 ReplayResult run_replay(const std::string& folder, const ReplayOptions& options);
 
 }  // namespace hallway::harness

@@ -37,14 +37,31 @@ Json relations_json(const RelationMetric& m) {
   return j;
 }
 
+Json agreement_json(const std::map<std::string, TrackAgreement>& agreement) {
+  Json j = Json::object();
+  for (const auto& [other, g] : agreement) {
+    Json a = Json::object();
+    a["scans"] = g.scans;
+    a["rms_translation_m"] = g.scans ? Json(g.rms_translation_m) : Json();  // null: no scan to compare
+    a["max_translation_m"] = g.scans ? Json(g.max_translation_m) : Json();
+    a["rms_rotation_deg"] = g.scans ? Json(g.rms_rotation_deg) : Json();
+    j[other] = a;
+  }
+  return j;
+}
+
+// Without a reference the APE and relation keys are left out, not written as zeros.
 Json replay_variant_json(const ReplayVariantMetrics& m) {
   Json j = Json::object();
-  j["ape_rmse_translation_m"] = m.ape.rmse_translation_m;
-  j["ape_rmse_rotation_deg"] = m.ape.rmse_rotation_deg;
-  j["ape_count"] = m.ape.count;
-  j["ape_max_translation_m"] = m.ape.max_translation_m;
-  j["relations"] = relations_json(m.relations);
+  if (m.referenced) {
+    j["ape_rmse_translation_m"] = m.ape.rmse_translation_m;
+    j["ape_rmse_rotation_deg"] = m.ape.rmse_rotation_deg;
+    j["ape_count"] = m.ape.count;
+    j["ape_max_translation_m"] = m.ape.max_translation_m;
+    j["relations"] = relations_json(m.relations);
+  }
   add_cost_json(j, m);
+  j["agreement"] = agreement_json(m.agreement);
   return j;
 }
 
@@ -65,6 +82,8 @@ Json log_json(const ReplayResult& r) {
 
 Json reference_json(const ReplayResult& r) {
   Json j = Json::object();
+  j["source"] = r.referenced ? "keyframes" : "none";  // none: --map, nothing scored against a truth
+  if (!r.referenced) j["map_path"] = r.map_path;
   j["keyframes"] = r.keyframes;
   j["map_keyframes"] = r.map_keyframes;
   j["held_out_keyframes"] = r.score.held_out;
@@ -104,7 +123,7 @@ Json replay_metrics_json(const ReplayResult& r) {
 namespace {
 
 // One line on the injected faults (log_faults.h), so a faulted report is not read as a clean one.
-std::string faults_markdown(const LogFaults& f) {
+std::string faults_markdown(const LogFaults& f, bool keyframe_map = true) {
   std::string md = "Faults injected into the replayed scans (fault seed " + std::to_string(f.fault_seed) + "):";
   if (f.every > 1) md += " every " + std::to_string(f.every) + "th scan kept;";
   if (f.beam_dropout > 0.0) md += format_number(" beam dropout %.3g;", f.beam_dropout);
@@ -125,17 +144,33 @@ std::string faults_markdown(const LogFaults& f) {
     md += format_number(" odometry jump at t = %.6g s by (", jump.t_s) + format_number("%.3g m, ", jump.step.x) +
           format_number("%.3g m, ", jump.step.y) + format_number("%.3g deg);", localizer::rad_to_deg(jump.step.theta));
   md.back() = '.';
-  return md + " The map is the clean log's.\n\n";
+  return md + (keyframe_map ? " The map is the clean log's.\n\n" : "\n\n");
+}
+
+std::string start_text(const ReplayResult& r) {
+  const std::string where = r.referenced ? " (the first keyframe" : " (the bag's first scan";
+  if (r.unknown_start)
+    return where +
+           "), the variants started without a pose (--unknown-start: each localizes globally and is scored from "
+           "its first fix)";
+  return where + (r.referenced ? ", at its corrected pose)" : ", at --start)");
+}
+
+// The map and what a replay without a reference scores.
+std::string unreferenced_markdown(const ReplayResult& r) {
+  std::string md = "Map: `" + r.map_path + "` (" + std::to_string(r.map_width) + " x " + std::to_string(r.map_height) +
+                   " cells of " + format_number("%.3f m", r.map_resolution_m) +
+                   "). **No reference**: APE, the relation metric and eq 13 are not scored. What needs no truth is: "
+                   "time per pose, matching rate, tracking health and how far the variants' tracks are apart.\n\n";
+  if (r.faults.any()) md += faults_markdown(r.faults, false);
+  return md;
 }
 
 std::string intro_markdown(const ReplayResult& r) {
   std::string md = "Log `" + r.log_path + "`: " + std::to_string(r.log_scans) + " scans; replayed " +
                    std::to_string(r.replayed_scans) +
                    (r.source == "ros_bag" ? " scans in the bag's time order" : " scans in file order") + " from scan " +
-                   std::to_string(r.first_scan) +
-                   (r.unknown_start ? " (the first keyframe), the variants started without a pose (--unknown-start: "
-                                      "each localizes globally and is scored from its first fix)"
-                                    : " (the first keyframe, at its corrected pose)");
+                   std::to_string(r.first_scan) + start_text(r);
   md += r.skipped_lines ? "; " + std::to_string(r.skipped_lines) + " malformed lines skipped" : "";
   if (r.backward_stamps || r.repeated_stamps)
     md += "; " + std::to_string(r.backward_stamps) + " scans are stamped before the scan before them and " +
@@ -143,6 +178,7 @@ std::string intro_markdown(const ReplayResult& r) {
           (r.source == "ros_bag" ? "the bag's order" : "file order") + " is kept)";
   md += ".\n\n";
   md += "Odometry: " + odometry_consistency_text(r.odometry) + " (times from the log's first scan).\n\n";
+  if (!r.referenced) return md + unreferenced_markdown(r);
   md += "Map: log-odds occupancy at " + format_number("%.3f m", r.map_resolution_m) + " from the scans of the " +
         std::to_string(r.map_keyframes) + " even-numbered keyframes at their corrected poses. Scored at the " +
         std::to_string(r.score.held_out) + " odd-numbered keyframes (held out of the map) and on " +
@@ -170,6 +206,25 @@ std::string relations_markdown(const ReplayResult& r) {
   return md + "\n";
 }
 
+std::string agreement_markdown(const ReplayResult& r) {
+  std::string rows;
+  for (const auto& name : r.variants)
+    for (const auto& [other, g] : r.score.variants.at(name).agreement)
+      if (name < other)
+        rows +=
+            "| " + name + " | " + other + " | " + std::to_string(g.scans) + " | " +
+            (g.scans ? format_number("%.4f", g.rms_translation_m) + " | " + format_number("%.4f", g.max_translation_m) +
+                           " | " + format_number("%.3f", g.rms_rotation_deg)
+                     : std::string("- | - | -")) +
+            " |\n";
+  if (rows.empty()) return "";
+  return "## Agreement between variants (no truth needed)\n\n| variant | other | scans compared | RMS distance "
+         "[m] | largest distance [m] | RMS heading difference [deg] |\n|---|---|---:|---:|---:|---:|\n" +
+         rows +
+         "\nAt the scans where both hold a pose (neither lost; without a start pose, after both first fixes). "
+         "Agreement does not show that either is right; disagreement shows that one is wrong.\n\n";
+}
+
 void add_paper_rows(const ReplayResult& r, ReportContent& c) {
   const PaperFigures* p = paper_figures(r.dataset);
   if (!p) return;
@@ -190,7 +245,7 @@ std::string replay_report_markdown(const ReplayResult& r) {
   ReportContent c;
   c.title = r.dataset + " (hallway replay)";
   c.intro = intro_markdown(r);
-  c.accuracy_heading = "Accuracy at the held-out keyframes (eqs 11-13; the paper's Table 4)";
+  if (r.referenced) c.accuracy_heading = "Accuracy at the held-out keyframes (eqs 11-13; the paper's Table 4)";
   c.translation_column = "APE translation RMSE [m] (eq 11)";
   c.rotation_column = "APE rotation RMSE [deg] (eq 12)";
   c.eq13_format = "%.2f %%";
@@ -205,7 +260,7 @@ std::string replay_report_markdown(const ReplayResult& r) {
       "Eq 13: the sum of the variant's errors at the held-out keyframes over the sum of `csm`'s (100 % = no "
       "change). The paper's reference is its own loop-optimized trajectory at every output pose; ours the "
       "corrected keyframes.";
-  c.source_sections = relations_markdown(r);
+  c.source_sections = (r.referenced ? relations_markdown(r) : "") + agreement_markdown(r);
   c.cost_note =
       "Time per pose: wall time of the variant's update on one core (the paper's \"average output time of "
       "single pose\" is a mean). Matching rate: the share of scan endpoints within one cell of an occupied cell "

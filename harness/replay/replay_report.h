@@ -30,6 +30,9 @@ struct ReplayResult {
   std::size_t repeated_stamps = 0;  // scans stamped the same as the previous one
   std::vector<std::string> skipped_messages;
   double no_return_m = 0.0;
+  // false for a replay with --map: no keyframes, no relations; map_path names the map read.
+  bool referenced = true;
+  std::string map_path;
   std::size_t keyframes = 0;
   std::size_t map_keyframes = 0;
   std::size_t relations = 0;  // in the relations file

@@ -14,6 +14,7 @@
 #include "harness/formats/trajectory_io.h"
 #include "harness/run/localizer_settings.h"
 #include "harness/run/parallel.h"
+#include "harness/run/run_bag.h"
 #include "harness/run/run_files.h"
 #include "harness/run/run_loop.h"
 #include "harness/run/stopwatch.h"
@@ -92,15 +93,38 @@ class SensorLog {
   std::optional<OdomStamp> last_odom_;
 };
 
-// The files of the first seed's run, the ones that sit in the results folder.
+// run.bag's readings (run/run_bag.h), as they come: the mount first, then /odom and /scan.
+class BagReadings {
+ public:
+  BagReadings(BagWriter* bag, const localizer::Pose2& T_base_laser) : bag_(bag), mount_(T_base_laser) {}
+  void add(const sim::Reading& r) {
+    if (!bag_) return;
+    if (!mounted_) write_bag_mount(*bag_, r.stamp_s, mount_);
+    mounted_ = true;
+    if (r.kind == sim::Reading::Kind::kScan) return write_bag_scan(*bag_, *r.scan);
+    const OdomVelocity v = last_ ? odometry_velocity(last_->first, last_->second, r.odom, r.stamp_s) : OdomVelocity{};
+    write_bag_odometry(*bag_, r.stamp_s, r.odom, v.tv_mps, v.rv_radps);
+    last_ = std::pair{r.odom, r.stamp_s};
+  }
+
+ private:
+  BagWriter* bag_;
+  localizer::Pose2 mount_;
+  bool mounted_ = false;
+  std::optional<std::pair<localizer::Pose2, double>> last_;
+};
+
+// The files of the first seed's run, the ones that sit in the results folder (and its tracks in
+// run.bag, when there is one).
 void write_first_run(const fs::path& dir, const Scenario& scenario, const RunRecord& run,
-                     const localizer::OccupancyGrid& grid) {
+                     const localizer::OccupancyGrid& grid, BagWriter* bag) {
   write_text_file(dir / "ground_truth.tum", tum_text(run.stamps_s, run.truth));
   // Dead reckoning in the map frame (the `odometry` variant's track, written even when that
   // variant does not run).
   std::vector<localizer::Pose2> dead_reckoning;
   for (const auto& odom : run.odometry) dead_reckoning.push_back(scenario.sim.start * odom);
   write_text_file(dir / "odometry.tum", tum_text(run.stamps_s, dead_reckoning));
+  if (bag) write_bag_estimates(*bag, run, dead_reckoning);
   for (const auto& track : run.variants) {
     if (track.name == "odometry") continue;
     std::vector<localizer::Pose2> poses;
@@ -229,14 +253,14 @@ struct SeedSlots {
 // Seed i is tracked by every variant: it is scored (the first seed's files written) and its
 // readings freed.
 void finish_seed(std::size_t i, SeedSlots& slots, const Scenario& scenario, const fs::path& dir,
-                 const localizer::OccupancyGrid& grid, ScenarioResult& result) {
+                 const localizer::OccupancyGrid& grid, BagWriter* bag, ScenarioResult& result) {
   RunRecord run = std::move(slots.recorded[i].run);
   slots.recorded[i].scans = {};
   run.variants = std::move(slots.tracks[i]);
   for (const auto& [name, why] : take_failures(run))
     for (std::size_t v = 0; v < result.variants.size(); ++v)
       if (result.variants[v] == name) slots.failures[i][v] = why;
-  if (i == 0) write_first_run(dir, scenario, run, grid);
+  if (i == 0) write_first_run(dir, scenario, run, grid, bag);
   result.seeds[i] = score_run(run);
   run.variants.clear();  // the summaries stay; the per-scan tracks are written already
   result.runs[i] = std::move(run);
@@ -259,6 +283,8 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
   StagedDir dir(options.out / scenario.name);
   const fs::path clf_path = dir.path() / "sensors.clf";
   SensorLog clf(clf_path, scenario.sim.lidar);
+  const auto bag = options.write_bag ? std::make_unique<BagWriter>(dir.path() / "run.bag") : nullptr;
+  BagReadings bag_readings(bag.get(), scenario.sim.lidar.T_base_laser);
   std::mutex progress_mutex;
   const RunHooks hooks = progress_hooks(options, progress_mutex);
   // Each seed is simulated once, its readings kept for its variants; the last of them scores it.
@@ -270,7 +296,11 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
       options.jobs, seeds.size(), result.variants.size(),
       [&](std::size_t i) {
         RunHooks h = hooks;
-        if (i == 0) h.on_reading = [&clf](const sim::Reading& r) { clf.add(r); };
+        if (i == 0)
+          h.on_reading = [&](const sim::Reading& r) {
+            clf.add(r);
+            bag_readings.add(r);
+          };
         slots.recorded[i] = record_simulation(scenario, seeds[i], h);
         if (i == 0) clf.close(clf_path);
       },
@@ -279,7 +309,8 @@ ScenarioResult run_scenario(const Scenario& scenario, const RunOptions& options)
         input.externals = &external_run.externals;
         slots.tracks[i][v] = track_variant(result.variants[v], input);
       },
-      [&](std::size_t i) { finish_seed(i, slots, scenario, dir.path(), grid, result); });
+      [&](std::size_t i) { finish_seed(i, slots, scenario, dir.path(), grid, bag.get(), result); });
+  if (bag) bag->close();
   drop_failed_variants(seeds, slots.failures, result);
   result.wall_s = ms_since(t_start) / 1000.0;
   conclude(scenario, options, dir, result);

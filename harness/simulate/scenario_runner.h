@@ -25,6 +25,7 @@ struct RunOptions {
   // --external NAME=COMMAND: more variants, each a child process per (seed) run, after the others.
   std::vector<ExternalSpec> externals;
   ExternalSettings external;  // --external-protocol, --external-timeout-s, --external-startup-timeout-s
+  bool write_bag = false;     // --write-bag: the first seed's readings and tracks as run.bag (run/run_bag.h)
 };
 
 // The seeds and variants a scenario runs with under the options.
