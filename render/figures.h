@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -77,6 +78,10 @@ struct PlotFigure {
   std::string x_label;  // with units, e.g. "pose index"
   std::string y_label;  // with units, e.g. "translation error [m]"
   std::vector<Series> series;
+  // When finite and above the data's lower end: the top of the y axis, as given (no headroom), so
+  // that the strips of a small-multiples stack share one y axis. Values above it are clipped.
+  double y_max = NAN;
+  double aspect = 0.42;  // plot height over width, in [0.05, 2]
 };
 
 // One row per variant along the pose index: cell i is coloured when flags[i] is non-zero.

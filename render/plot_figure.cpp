@@ -1,6 +1,7 @@
-// Line plot of a value against the pose index (the paper's figs 10-13, 17-18). The y axis runs
-// from 0 (or the minimum, if negative) to the maximum plus 5 % headroom, so errors are read
-// against zero; the plot is about 0.42 x as tall as it is wide.
+// Line plot of a value against the pose index or the distance travelled (the paper's figs 10-13,
+// 17-18). The y axis runs from 0 (or the minimum, if negative) to the maximum plus 5 % headroom, or
+// to PlotFigure::y_max when given (small multiples share it), so errors are read against zero; the
+// plot is PlotFigure::aspect (0.42 by default) times as tall as it is wide.
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +18,6 @@ namespace hallway::render {
 namespace {
 
 constexpr double kHeadroom = 0.05;
-constexpr double kAspect = 0.42;
 
 double x_of(const Series& s, size_t i) { return s.x.empty() ? double(i) : s.x[i]; }
 // A series' points: y alone (x = 0, 1, ...), or x and y of one length. draw_plot refuses a series
@@ -45,9 +45,15 @@ struct Ranges {
   double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
 };
 
-Ranges value_ranges(const Extent& e) {
+Ranges value_ranges(const Extent& e, double y_max) {
   Ranges r;
   if (!e.valid()) return r;
+  if (std::isfinite(y_max) && y_max > std::min(0.0, e.y0)) {  // a shared axis, as given
+    r.x0 = e.x0, r.x1 = e.x1;
+    if (r.x1 == r.x0) r.x0 -= 1.0, r.x1 += 1.0;
+    r.y0 = std::min(0.0, e.y0), r.y1 = y_max;
+    return r;
+  }
   r.x0 = e.x0, r.x1 = e.x1;
   if (r.x1 == r.x0) r.x0 -= 1.0, r.x1 += 1.0;
   r.y0 = std::min(0.0, e.y0), r.y1 = std::max(0.0, e.y1);
@@ -68,7 +74,7 @@ std::vector<LegendEntry> plot_legend(const PlotFigure& fig, const Style& style) 
 
 PlotLayout layout_pass(const PlotFigure& fig, const Style& style, int width, int y_labels_w) {
   PlotLayout l;
-  const Ranges r = value_ranges(data_extent(fig));
+  const Ranges r = value_ranges(data_extent(fig), fig.y_max);
   l.min_x = r.x0, l.max_x = r.x1, l.min_y = r.y0, l.max_y = r.y1;
   BandSpec spec;
   spec.panel = {0, 0, width, 0};
@@ -77,7 +83,9 @@ PlotLayout layout_pass(const PlotFigure& fig, const Style& style, int width, int
   layout_columns(spec, style, l.bands);
   const PixelRect& p = l.bands.plot;
   spec.legend_h = layout_legend(plot_legend(fig, style), p.x, 0, p.w, style).height;
-  const int plot_h = std::max(8 * style.line(), int(std::lround(kAspect * p.w)));
+  const double aspect = std::isfinite(fig.aspect) ? std::clamp(fig.aspect, 0.05, 2.0) : 0.42;
+  const int min_lines = aspect >= 0.42 ? 8 : 4;  // a flat strip of small multiples may be lower
+  const int plot_h = std::max(min_lines * style.line(), int(std::lround(aspect * p.w)));
   l.height_px = layout_rows(spec, plot_h, style, l.bands);
   l.width_px = width;
   l.x_tick_step = x_tick_step(l.min_x, l.max_x, p.w / (l.max_x - l.min_x), style);

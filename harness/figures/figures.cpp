@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "harness/eval/metrics.h"
+#include "harness/eval/report_writer.h"
 #include "harness/formats/csv.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/staged_dir.h"
@@ -75,7 +76,7 @@ struct Reference {
   std::vector<render::PointSet> points;
 };
 
-// The error curves of the error figures: per variant, x (pose index or keyframe number) and the
+// The error curves of the error figures: per variant, x (the distance travelled, m) and the
 // errors there.
 struct ErrorCurves {
   std::string x_label;
@@ -95,28 +96,52 @@ render::TrajectoryFigure trajectory_figure(const std::string& title, const rende
   return fig;
 }
 
+// Small multiples: one strip per variant, stacked, every strip on the y axis of the largest value,
+// so that four variants drawn over each other no longer hide all but the last, and a strip that
+// looks flat next to another is flatter. The figure's title goes on the first strip, the x axis
+// title under the last.
+std::vector<render::PlotFigure> small_multiples(const std::string& title, const std::string& x_label,
+                                                const std::string& y_label, std::vector<render::Series> series) {
+  double top = 0.0;
+  for (const render::Series& s : series)
+    for (const double y : s.y)
+      if (std::isfinite(y)) top = std::max(top, y);
+  std::vector<render::PlotFigure> strips;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    render::PlotFigure f;
+    f.title = i == 0 ? title : "";
+    f.x_label = i + 1 == series.size() ? x_label : "";
+    f.y_label = y_label;
+    f.series = {series[i]};
+    f.y_max = top > 0.0 ? 1.05 * top : 1.0;
+    f.aspect = 0.11;
+    strips.push_back(f);
+  }
+  return strips;
+}
+
 void draw_error_figures(const fs::path& dir, const std::string& name, const ErrorCurves& curves,
                         const render::FigureOptions& opt, std::vector<std::string>& written) {
   // Dead reckoning drifts by metres and would flatten the localizers' centimetre curves to the
   // axis; its RMSE stays in report.md.
   const bool omit_odometry = curves.variants.size() > 1 && std::find(curves.variants.begin(), curves.variants.end(),
                                                                      "odometry") != curves.variants.end();
-  const std::string note = omit_odometry ? ", odometry omitted" : "";
-  render::PlotFigure trans, rot;
-  trans.title = name + ": translation error" + curves.where + " (eq 11 terms" + note + ")";
-  trans.x_label = curves.x_label;
-  trans.y_label = "translation error [m]";
-  rot.title = name + ": rotation error" + curves.where + " (eq 12 terms" + note + ")";
-  rot.x_label = curves.x_label;
-  rot.y_label = "rotation error [deg]";
+  const std::string note = omit_odometry ? "; odometry omitted" : "";
+  std::vector<render::Series> trans, rot;
   for (const auto& v : curves.variants) {
     if (omit_odometry && v == "odometry") continue;
     const PoseErrors& e = curves.errors.at(v);
-    trans.series.push_back({v, variant_color(v), curves.x.at(v), e.translation_m});
-    rot.series.push_back({v, variant_color(v), curves.x.at(v), e.rotation_deg});
+    trans.push_back({v + format_number(" (RMSE %.4f m)", rmse(e.translation_m)), variant_color(v), curves.x.at(v),
+                     e.translation_m});
+    rot.push_back({v + format_number(" (RMSE %.3f deg)", rmse(e.rotation_deg)), variant_color(v), curves.x.at(v),
+                   e.rotation_deg});
   }
-  check(render::write_plot_png(trans, opt, (dir / "translation_error.png").string()));
-  check(render::write_plot_png(rot, opt, (dir / "rotation_error.png").string()));
+  const std::string per = " (eq 11; shared y axis" + note + ")";
+  const auto t = small_multiples(name + ": translation error" + curves.where + per, curves.x_label, "error [m]", trans);
+  const auto r = small_multiples(name + ": rotation error" + curves.where + " (eq 12; shared y axis" + note + ")",
+                                 curves.x_label, "error [deg]", rot);
+  check(render::write_plot_stack_png(t, opt, (dir / "translation_error.png").string()));
+  check(render::write_plot_stack_png(r, opt, (dir / "rotation_error.png").string()));
   written.push_back("translation_error.png");
   written.push_back("rotation_error.png");
 }
@@ -161,7 +186,7 @@ std::vector<std::string> draw_figures(const fs::path& dir, const std::string& na
   }
   check(render::write_trajectory_png(traj, opt, (dir / "trajectory.png").string()));
   written.push_back("trajectory.png");
-  draw_error_figures(dir, name, curves, opt, written);
+  if (!curves.variants.empty()) draw_error_figures(dir, name, curves, opt, written);
   draw_environment_figure(dir, name, table, opt, written);
   draw_fusion_comparison(dir, map, reference, table, opt, written);
   return written;
@@ -224,6 +249,23 @@ void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std:
   written.push_back("kidnap.png");
 }
 
+// The distance travelled along a path at each of its poses (0 at the first). A step of more than
+// max_step_m is a jump, not travel, and adds nothing: a kidnap's, between a simulated run's poses
+// (kTeleportStepM; a scan period at 5 m/s is a few decimetres).
+constexpr double kTeleportStepM = 1.0;
+std::vector<double> distance_travelled(const std::vector<localizer::Pose2>& path, double max_step_m) {
+  std::vector<double> d;
+  double at = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) {
+      const double step = std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+      if (std::isfinite(step) && step <= max_step_m) at += step;
+    }
+    d.push_back(at);
+  }
+  return d;
+}
+
 // A simulated run: errors at every pose against ground_truth.tum.
 std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string& name, int width_px) {
   std::vector<double> stamps;
@@ -236,11 +278,12 @@ std::vector<std::string> draw_run_figures(const fs::path& dir, const std::string
   Reference reference;
   reference.lines.push_back(polyline("ground_truth", truth));
   ErrorCurves curves;
-  curves.x_label = "pose index";
+  curves.x_label = "distance travelled [m] (along the ground truth)";
   curves.variants = table.variants;
+  const std::vector<double> travelled = distance_travelled(truth, kTeleportStepM);
   for (const auto& v : table.variants) {
     curves.errors[v] = pose_errors(table.poses.at(v), truth);
-    for (std::size_t i = 0; i < curves.errors[v].translation_m.size(); ++i) curves.x[v].push_back(double(i));
+    curves.x[v].assign(travelled.begin(), travelled.begin() + long(curves.errors[v].translation_m.size()));
   }
   std::vector<std::string> written =
       draw_figures(dir, name, sim::load_ros_map((dir / "map.yaml").string()), reference, table, curves, width_px);
@@ -293,8 +336,11 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
   reference.points.push_back(
       keyframe_points("held-out keyframes", variant_color("ground_truth"), 2.5f, split.held_out));
   ErrorCurves curves;
-  curves.x_label = "keyframe number";
+  curves.x_label = "distance travelled [m] (along the keyframes)";
   curves.where = " at the held-out keyframes";
+  std::vector<localizer::Pose2> keyframe_path;
+  for (const Keyframe& k : keyframes) keyframe_path.push_back(k.pose);
+  const std::vector<double> travelled = distance_travelled(keyframe_path, INFINITY);  // a log has no jumps
   // Rows by scan index: a faulted replay (--every N) leaves gaps between the indices.
   const auto row_of = [&](std::size_t scan) -> std::optional<std::size_t> {
     const auto it = std::lower_bound(table.index.begin(), table.index.end(), scan);
@@ -310,7 +356,7 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
       const std::size_t row = *found;
       estimate.push_back(table.poses.at(v)[row]);
       reference_poses.push_back(split.held_out[k].pose);
-      curves.x[v].push_back(double(split.held_out_numbers[k]));
+      curves.x[v].push_back(travelled[split.held_out_numbers[k]]);
     }
     curves.errors[v] = pose_errors(estimate, reference_poses);
   }
@@ -318,12 +364,52 @@ std::vector<std::string> draw_replay_figures(const fs::path& dir, const std::str
   return draw_figures(dir, name, map, reference, table, curves, width_px);
 }
 
+// agreement.png of a replay without a reference: each variant's distance from the first localizer
+// (csm when it ran) at every scan, against the distance that one travelled; small multiples.
+void draw_agreement_figure(const fs::path& dir, const std::string& name, const PerScan& table, int width_px,
+                           std::vector<std::string>& written) {
+  std::vector<std::string> localizers;
+  for (const auto& v : table.variants)
+    if (v != "odometry") localizers.push_back(v);
+  if (localizers.size() < 2) return;
+  const auto csm = std::find(localizers.begin(), localizers.end(), "csm");
+  const std::string base = csm != localizers.end() ? *csm : localizers.front();
+  const std::vector<localizer::Pose2>& b = table.poses.at(base);
+  const std::vector<double> travelled = distance_travelled(b, kTeleportStepM);
+  std::vector<render::Series> series;
+  for (const auto& v : localizers) {
+    if (v == base) continue;
+    render::Series s{v, variant_color(v), travelled, {}};
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const localizer::Pose2& p = table.poses.at(v)[i];
+      s.y.push_back(std::hypot(p.x - b[i].x, p.y - b[i].y));
+    }
+    series.push_back(s);
+  }
+  render::FigureOptions opt;
+  opt.width_px = width_px;
+  const auto strips = small_multiples(name + ": distance from " + base + " at every scan (no reference; shared y axis)",
+                                      "distance travelled [m] (along " + base + ")", "distance [m]", series);
+  check(render::write_plot_stack_png(strips, opt, (dir / "agreement.png").string()));
+  written.push_back("agreement.png");
+}
+
+// A replay without a reference (--map): the tracks on the map, no error figures, and agreement.png.
+std::vector<std::string> draw_unreferenced_figures(const fs::path& dir, const std::string& name, int width_px) {
+  const PerScan table = read_per_scan(dir / "per_scan.csv");
+  const localizer::OccupancyGrid map = crop_to_occupied(sim::load_ros_map((dir / "map.yaml").string()), 2.0);
+  std::vector<std::string> written = draw_figures(dir, name, map, Reference{}, table, ErrorCurves{}, width_px);
+  draw_agreement_figure(dir, name, table, width_px, written);
+  return written;
+}
+
 }  // namespace
 
 std::vector<std::string> draw_results_figures(const fs::path& dir, int width_px, const std::string& title_name) {
   const std::string name = title_name.empty() ? dir.filename().string() : title_name;
   if (fs::exists(dir / "keyframes.csv")) return draw_replay_figures(dir, name, width_px);
-  return draw_run_figures(dir, name, width_px);
+  if (fs::exists(dir / "ground_truth.tum")) return draw_run_figures(dir, name, width_px);
+  return draw_unreferenced_figures(dir, name, width_px);
 }
 
 }  // namespace hallway::harness
@@ -346,7 +432,10 @@ std::string draw_world_figure(const std::string& world_yaml, const fs::path& out
 void write_line_plots_png(const std::vector<LinePlot>& plots, const std::string& png) {
   std::vector<render::PlotFigure> figures;
   for (const LinePlot& p : plots) {
-    render::PlotFigure f{p.title, p.x_label, p.y_label, {}};
+    render::PlotFigure f;
+    f.title = p.title;
+    f.x_label = p.x_label;
+    f.y_label = p.y_label;
     for (const LinePlot::Series& s : p.series) f.series.push_back({s.variant, variant_color(s.variant), s.x, s.y});
     figures.push_back(f);
   }

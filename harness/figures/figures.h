@@ -16,7 +16,10 @@ bool figures_built();
 // Draws trajectory.png, translation_error.png, rotation_error.png, environment.png and, where
 // both CSM- and ICP-based fusion ran, fusion_comparison.png. A run's errors are taken at every pose
 // against ground_truth.tum; a replay's (a folder with keyframes.csv) at the held-out keyframes,
-// and its trajectory figure shows the keyframes as dots. Returns the file names written.
+// and its trajectory figure shows the keyframes as dots. The error figures are small multiples (a
+// strip per variant, one y axis) against the distance travelled. A replay without a reference
+// (neither file) gets no error figures but agreement.png, each variant's distance from csm.
+// Returns the file names written.
 // Throws std::runtime_error naming the file when a saved file is missing or malformed.
 // title_name titles the figures (default: the folder's name).
 std::vector<std::string> draw_results_figures(const std::filesystem::path& dir, int width_px = 1600,

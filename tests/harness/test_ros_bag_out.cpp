@@ -8,6 +8,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 
 #include "cli_support.h"
 #include "harness/eval/agreement.h"
+#include "harness/figures/figures.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/ros_bag.h"
 #include "harness/formats/trajectory_io.h"
@@ -213,6 +215,13 @@ TEST_CASE("replay --bag --map: no reference, the figures that need none, tracks 
   REQUIRE(p_rep.size() == p_run.size());
   for (std::size_t i = 0; i < p_run.size(); ++i)
     CHECK(std::hypot(p_run[i].x - p_rep[i].x, p_run[i].y - p_rep[i].y) < 0.005);
+  // Figures without a reference: no error figures, agreement.png instead (they threw before).
+  if (hallway::harness::figures_built()) {
+    const auto drawn = hallway::harness::draw_results_figures(rep, 400);
+    CHECK(std::find(drawn.begin(), drawn.end(), "agreement.png") != drawn.end());
+    CHECK(std::find(drawn.begin(), drawn.end(), "translation_error.png") == drawn.end());
+    CHECK(fs::exists(rep / "agreement.png"));
+  }
   // replay.bag: the replayed readings and tracks, no /reference without one.
   CHECK(bag_messages<geometry_msgs::PoseStamped>((rep / "replay.bag").string(), "/estimate/csm").size() ==
         p_rep.size());

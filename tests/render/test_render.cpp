@@ -176,6 +176,29 @@ TEST_CASE("plots survive empty series, single points, NaN and all-zero data") {
   }
 }
 
+TEST_CASE("small multiples: a given y_max is the top of the axis, aspect the plot's height") {
+  PlotFigure fig;
+  fig.series.push_back({"csm", kRed, {0, 1, 2}, {0.01, 0.03, 0.02}});
+  const FigureOptions opt;
+  const PlotLayout own = plot_layout(fig, opt);
+  CHECK(own.max_y == Approx(0.03 * 1.05));
+  fig.y_max = 0.5;  // the largest of the other strips
+  fig.aspect = 0.11;
+  const PlotLayout shared = plot_layout(fig, opt);
+  CHECK(shared.min_y == 0.0);
+  CHECK(shared.max_y == 0.5);
+  CHECK(shared.bands.plot.h == Approx(0.11 * shared.bands.plot.w).margin(1.0));
+  CHECK(shared.bands.plot.h < own.bands.plot.h / 3);
+  fig.y_max = -1.0;  // below the data's lower end: ignored
+  CHECK(plot_layout(fig, opt).max_y == Approx(0.03 * 1.05));
+  // Stacked, the strips' pixels add up.
+  const TempDir dir("render");
+  PlotFigure other = fig;
+  other.y_max = 0.5;
+  REQUIRE(write_plot_stack_png({other, other}, opt, dir.file("stack.png")).ok);
+  CHECK(cv::imread(dir.file("stack.png"), cv::IMREAD_COLOR).rows == 2 * shared.height_px);
+}
+
 TEST_CASE("a single point of a plot is drawn as a dot") {
   const TempDir dir("render");
   PlotFigure fig;
