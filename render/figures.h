@@ -62,6 +62,10 @@ struct TrajectoryFigure {
   std::vector<int> compare_lines;
   ViewBox view;                   // when valid, the metres to show instead of the map's extent
   bool start_end_markers = true;  // the markers and their legend entries
+  // Index into `lines` of the reference (ground truth) that the zoom measures each compared
+  // estimate's along-route offset against, at the peak pose; -1: none (a replay's keyframes).
+  int reference_line = -1;
+  std::string x_title = "x [m]", y_title = "y [m]";  // the axes' titles
 };
 
 // Points (x[i], y[i]) for i below the shorter of the two; with x empty, x is the index of y.
@@ -191,11 +195,21 @@ std::vector<TrajectoryLayout> trajectory_panels_layout(const std::vector<Traject
 // short run of poses (a hundredth of the route, 1 to 25 poses) so that the window shows a stretch
 // where they differ rather than a single outlier. The window is centred on the estimates' mean at
 // the peak and sized so that the estimates' ±spread band spans about a quarter of its height.
+//
+// The window follows the route: its frame has x along the route's direction at the peak (the
+// estimates' mean a few poses before and after it), y across it to the left, and its origin at
+// their mean at the peak. In a corridor the estimates differ mostly along the route, which an
+// axis-aligned window on a diagonal corridor shows as a smear across it; in the route's frame the
+// along-route difference is the distance along the panel's x axis.
 struct ZoomWindow {
   // Compared estimates exist, differ, their median spread is under 3 line widths at the
   // overview's scale (they read as one line), and the zoom magnifies at least 2 times.
   bool shown = false;
-  ViewBox view;           // the metres of the zoom panel, kZoomAspect wide per unit high
+  std::array<double, 2> origin_m{0.0, 0.0};                             // the zoom frame's origin, map frame
+  double heading_rad = 0.0;                                             // its x axis, map frame
+  std::array<double, 2> to_zoom(double x_m, double y_m) const;          // map frame -> zoom frame
+  std::array<double, 2> to_map(double along_m, double across_m) const;  // zoom frame -> map frame
+  ViewBox view;           // the metres of the zoom panel in the zoom frame, kZoomAspect wide per unit high
   std::size_t peak = 0;   // pose index of the largest (averaged) spread
   std::size_t first = 0;  // the route through the window: poses first .. last
   std::size_t last = 0;

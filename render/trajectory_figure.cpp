@@ -4,6 +4,7 @@
 // (keyframes), and an estimate hidden under them could not be judged against them.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "render/axes.h"
 #include "render/drawing.h"
@@ -84,7 +85,7 @@ void draw_markers(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryF
   }
 }
 
-Axes trajectory_axes(const TrajectoryLayout& l) {
+Axes trajectory_axes(const TrajectoryLayout& l, const TrajectoryFigure& fig) {
   Axes a;
   a.bands = l.bands;
   const PixelRect& p = l.bands.plot;
@@ -92,8 +93,8 @@ Axes trajectory_axes(const TrajectoryLayout& l) {
   a.y = {l.min_y_m, l.max_y_m, double(p.y + p.h), double(p.y)};
   a.x_ticks = make_ticks(l.min_x_m, l.max_x_m, l.x_tick_step_m);
   a.y_ticks = make_ticks(l.min_y_m, l.max_y_m, l.y_tick_step_m);
-  a.x_title = "x [m]";
-  a.y_title = "y [m]";
+  a.x_title = fig.x_title;
+  a.y_title = fig.y_title;
   return a;
 }
 
@@ -114,7 +115,7 @@ void draw_panel(GlCanvas& canvas, const TrajectoryLayout& l, const TrajectoryFig
   draw_lines(canvas, l, fig);
   if (fig.start_end_markers) draw_markers(canvas, l, fig, style);
   canvas.reset_clip();
-  draw_axes(canvas, trajectory_axes(l), style, texts);
+  draw_axes(canvas, trajectory_axes(l, fig), style, texts);
   const PixelRect& leg = l.bands.legend;
   draw_legend(canvas, layout_legend(trajectory_legend(fig, l, style), leg.x, leg.y, leg.w, style), style, texts);
   add_title(fig.title, l.bands, style, texts);
@@ -134,15 +135,21 @@ std::string check_panels(const std::vector<TrajectoryFigure>& panels, const Figu
   return "";
 }
 
-// The zoom's window on the overview: a dark frame, at least about two fonts across, so that a
-// window of centimetres on a long route still shows, and is not lost in a start or end marker.
-void draw_zoom_box(GlCanvas& canvas, const TrajectoryLayout& l, const ViewBox& v, const Style& style) {
-  const auto a = l.to_pixel(v.x0_m, v.y1_m), b = l.to_pixel(v.x1_m, v.y0_m);
-  const double w = std::max(2.0, style.font / 8.0), min_half = std::max(1.5 * w + 2.0, 0.9 * style.font);
-  const double cx = (a[0] + b[0]) / 2, cy = (a[1] + b[1]) / 2;
-  const double hx = std::max(min_half, (b[0] - a[0]) / 2), hy = std::max(min_half, (b[1] - a[1]) / 2);
+// The zoom's window on the overview: a dark frame turned with the route, at least about two
+// fonts across, so that a window of centimetres on a long route still shows, and is not lost in a
+// start or end marker.
+void draw_zoom_box(GlCanvas& canvas, const TrajectoryLayout& l, const ZoomWindow& zoom, const Style& style) {
+  const ViewBox& v = zoom.view;
+  const double w = std::max(2.0, style.font / 8.0), min_half_m = std::max(1.5 * w + 2.0, 0.9 * style.font) / l.px_per_m;
+  const double cx = (v.x0_m + v.x1_m) / 2, cy = (v.y0_m + v.y1_m) / 2;
+  const double hx = std::max(min_half_m, (v.x1_m - v.x0_m) / 2), hy = std::max(min_half_m, (v.y1_m - v.y0_m) / 2);
+  std::vector<Vec2> corners;
+  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}}) {
+    const auto m = zoom.to_map(cx + sx * hx, cy + sy * hy);
+    corners.push_back(pixel(l, m));
+  }
   canvas.set_clip(l.bands.plot);
-  canvas.outline_rect({cx - hx, cy - hy, cx + hx, cy + hy}, style.marker_outline, w);
+  canvas.polyline(corners, style.marker_outline, w);
   canvas.reset_clip();
 }
 
@@ -154,7 +161,7 @@ Drawn draw_on_canvas(const std::vector<TrajectoryFigure>& figs, const std::vecto
   canvas.clear(opt.background);
   std::vector<TextItem> texts;
   for (size_t i = 0; i < figs.size(); ++i) draw_panel(canvas, layouts[i], figs[i], opt, texts);
-  if (zoom != nullptr) draw_zoom_box(canvas, layouts[0], zoom->view, Style(opt));
+  if (zoom != nullptr) draw_zoom_box(canvas, layouts[0], *zoom, Style(opt));
   Drawn d;
   d.bgr = canvas.to_bgr();
   draw_texts(d.bgr, texts);

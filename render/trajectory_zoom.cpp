@@ -124,7 +124,32 @@ std::string spread_text(double spread_m) {
   return buf;
 }
 
+// The route's direction at the peak: from the estimates' mean `half` poses before it to the mean
+// `half` poses after (at least one each way; further out where the robot stood still). 0 when
+// the route does not move at all.
+double route_heading(const std::vector<PoseSpread>& s, std::size_t peak, std::size_t half) {
+  const auto finite = [&](std::size_t i) { return std::isfinite(s[i].mean[0]) && std::isfinite(s[i].mean[1]); };
+  for (std::size_t k = std::max<std::size_t>(half, 1); k < s.size(); k *= 2) {
+    std::size_t a = peak > k ? peak - k : 0, b = std::min(s.size() - 1, peak + k);
+    while (a < peak && !finite(a)) ++a;
+    while (b > peak && !finite(b)) --b;
+    const double dx = s[b].mean[0] - s[a].mean[0], dy = s[b].mean[1] - s[a].mean[1];
+    if (finite(a) && finite(b) && std::hypot(dx, dy) > 1e-9) return std::atan2(dy, dx);
+  }
+  return 0.0;
+}
+
 }  // namespace
+
+std::array<double, 2> ZoomWindow::to_zoom(double x_m, double y_m) const {
+  const double dx = x_m - origin_m[0], dy = y_m - origin_m[1], c = std::cos(heading_rad), s = std::sin(heading_rad);
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+std::array<double, 2> ZoomWindow::to_map(double along_m, double across_m) const {
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+  return {origin_m[0] + c * along_m - s * across_m, origin_m[1] + s * along_m + c * across_m};
+}
 
 ZoomWindow choose_zoom_window(const TrajectoryFigure& fig, const TrajectoryLayout& overview) {
   ZoomWindow w;
@@ -132,7 +157,8 @@ ZoomWindow choose_zoom_window(const TrajectoryFigure& fig, const TrajectoryLayou
   if (c.n == 0) return w;
   std::vector<PoseSpread> s(c.n);
   for (std::size_t i = 0; i < c.n; ++i) s[i] = spread_at(c, i);
-  const std::vector<double> mean = running_mean(s, std::min<std::size_t>(c.n / 200, 12));
+  const std::size_t half = std::min<std::size_t>(c.n / 200, 12);
+  const std::vector<double> mean = running_mean(s, half);
   const std::size_t peak = peak_of(mean);
   if (peak == mean.size() || !(mean[peak] > 1e-9)) return w;  // identical: nothing to tell apart
   w.peak = peak;
@@ -142,36 +168,70 @@ ZoomWindow choose_zoom_window(const TrajectoryFigure& fig, const TrajectoryLayou
   // excursion still hides every estimate under the last drawn nearly everywhere.
   w.shown = median_spread_m(s) * overview.px_per_m < kOverlapLineWidths * c.width_px;
   const double h = std::max(kMinZoomHeightM, kHeightPerSpread * w.spread_m), half_w = kZoomAspect * h / 2;
-  const auto& m = s[peak].mean;
-  w.view = {m[0] - half_w, m[1] - h / 2, m[0] + half_w, m[1] + h / 2};
+  w.origin_m = s[peak].mean;
+  w.heading_rad = route_heading(s, peak, half);
+  w.view = {-half_w, -h / 2, half_w, h / 2};
+  const auto in_window = [&](std::size_t i) { return inside(w.view, w.to_zoom(s[i].mean[0], s[i].mean[1])); };
   w.first = w.last = peak;
-  while (w.first > 0 && inside(w.view, s[w.first - 1].mean)) --w.first;
-  while (w.last + 1 < c.n && inside(w.view, s[w.last + 1].mean)) ++w.last;
+  while (w.first > 0 && in_window(w.first - 1)) --w.first;
+  while (w.last + 1 < c.n && in_window(w.last + 1)) ++w.last;
   return w;
 }
 
-// The cells of `map` under `v` and one more around: the zoom draws at up to thousands of pixels per
-// metre, where the whole map would be drawn unpooled (300 MB for a 10^8-cell map).
-GridLayer cropped_map(const GridLayer& map, const ViewBox& v) {
+// The map resampled in the zoom's frame (nearest cell), over the window and one cell around, at
+// the map's resolution, or coarser when that would take more than kMaxZoomCells: the zoom draws
+// at up to thousands of pixels per metre, where the whole map would be drawn unpooled (300 MB for
+// a 10^8-cell map). Cells outside the map are unknown.
+constexpr double kMaxZoomCells = 4e6;
+GridLayer zoom_map(const GridLayer& map, const ZoomWindow& w) {
   GridLayer out;
   out.resolution_m = map.resolution_m;
   if (!has_map(map) || !check_map(map).empty()) return out;  // a broken map is reported by the overview
-  auto cell = [&](double m, double origin, int size) {
-    return int(std::clamp(std::floor((m - origin) / map.resolution_m), -1.0, double(size)));
-  };
-  const int c0 = std::max(0, cell(v.x0_m, map.origin_x_m, map.width) - 1);
-  const int c1 = std::min(map.width - 1, cell(v.x1_m, map.origin_x_m, map.width) + 1);
-  const int r0 = std::max(0, cell(v.y0_m, map.origin_y_m, map.height) - 1);
-  const int r1 = std::min(map.height - 1, cell(v.y1_m, map.origin_y_m, map.height) + 1);
-  if (c0 > c1 || r0 > r1) return out;
-  out.width = c1 - c0 + 1, out.height = r1 - r0 + 1;
-  out.origin_x_m = map.origin_x_m + c0 * map.resolution_m;
-  out.origin_y_m = map.origin_y_m + r0 * map.resolution_m;
-  for (int r = r0; r <= r1; ++r) {
-    const auto row = map.cells.begin() + long(r) * map.width;
-    out.cells.insert(out.cells.end(), row + c0, row + c1 + 1);
-  }
+  const ViewBox& v = w.view;
+  double res = map.resolution_m;
+  const double area = (v.x1_m - v.x0_m + 2 * res) * (v.y1_m - v.y0_m + 2 * res);
+  if (area / (res * res) > kMaxZoomCells) res = std::sqrt(area / kMaxZoomCells);
+  out.resolution_m = res;
+  out.origin_x_m = v.x0_m - res;
+  out.origin_y_m = v.y0_m - res;
+  out.width = int(std::ceil((v.x1_m - v.x0_m) / res)) + 2;
+  out.height = int(std::ceil((v.y1_m - v.y0_m) / res)) + 2;
+  out.cells.assign(std::size_t(out.width) * std::size_t(out.height), 255);
+  for (int r = 0; r < out.height; ++r)
+    for (int c = 0; c < out.width; ++c) {
+      const auto m = w.to_map(out.origin_x_m + (c + 0.5) * res, out.origin_y_m + (r + 0.5) * res);
+      const double fc = std::floor((m[0] - map.origin_x_m) / map.resolution_m);
+      const double fr = std::floor((m[1] - map.origin_y_m) / map.resolution_m);
+      if (fc >= 0 && fr >= 0 && fc < map.width && fr < map.height)
+        out.cells[std::size_t(r) * std::size_t(out.width) + std::size_t(c)] =
+            map.cells[std::size_t(fr) * std::size_t(map.width) + std::size_t(fc)];
+    }
   return out;
+}
+
+// Points in the zoom's frame (non-finite ones stay so: they break the line there too).
+std::vector<std::array<double, 2>> in_zoom_frame(const std::vector<std::array<double, 2>>& points,
+                                                 const ZoomWindow& w) {
+  std::vector<std::array<double, 2>> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(usable(p) ? w.to_zoom(p[0], p[1]) : p);
+  return out;
+}
+
+// Each line's offset along the route from the reference line at the peak (positive: ahead), as the
+// label of its dot: "v1: +1.2 cm along the route"; the reference's "v0 (the offsets' reference)".
+// Empty labels without a reference line sampled like the compared ones.
+std::string dot_label(const TrajectoryFigure& fig, const ZoomWindow& w, std::size_t n, const Polyline& line) {
+  const int ref = fig.reference_line;
+  if (ref < 0 || std::size_t(ref) >= fig.lines.size()) return "";
+  const Polyline& reference = fig.lines[std::size_t(ref)];
+  if (reference.points_m.size() != n || !usable(reference.points_m[w.peak])) return "";
+  if (&line == &reference) return line.label + " (the offsets' reference)";
+  const double along = w.to_zoom(line.points_m[w.peak][0], line.points_m[w.peak][1])[0] -
+                       w.to_zoom(reference.points_m[w.peak][0], reference.points_m[w.peak][1])[0];
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ": %+.1f cm along the route", 100.0 * along);
+  return line.label + buf;
 }
 
 // Where each line is at the peak pose, as a dot in its colour. In a corridor the estimates differ
@@ -179,8 +239,9 @@ GridLayer cropped_map(const GridLayer& map, const ViewBox& v) {
 // into separate lines; dots at one instant show that difference as distance. Each dot is 1.5 px
 // smaller than the one before, all rims go first, so dots at the same place nest as rings and
 // every colour still shows.
-void add_instant_dots(TrajectoryFigure& z, const TrajectoryFigure& fig, std::size_t n, std::size_t peak,
+void add_instant_dots(TrajectoryFigure& z, const TrajectoryFigure& fig, std::size_t n, const ZoomWindow& window,
                       const Style& style) {
+  const std::size_t peak = window.peak;
   std::vector<const Polyline*> dotted;
   for (const Polyline& line : fig.lines)
     if (line.points_m.size() == n && usable(line.points_m[peak])) dotted.push_back(&line);
@@ -188,25 +249,28 @@ void add_instant_dots(TrajectoryFigure& z, const TrajectoryFigure& fig, std::siz
   const double largest = std::max(0.4 * style.font, smallest + step * (double(dotted.size()) - 1));
   for (std::size_t k = 0; k < dotted.size(); ++k) {
     const float r = float(largest - step * double(k));
-    z.points.push_back({"", style.marker_outline, {dotted[k]->points_m[peak]}, r + 1.0f});
+    z.points.push_back({"", style.marker_outline, in_zoom_frame({dotted[k]->points_m[peak]}, window), r + 1.0f});
   }
   for (std::size_t k = 0; k < dotted.size(); ++k) {
     const float r = float(largest - step * double(k));
-    z.points.push_back({"", dotted[k]->color, {dotted[k]->points_m[peak]}, r});
+    z.points.push_back({dot_label(fig, window, n, *dotted[k]), dotted[k]->color,
+                        in_zoom_frame({dotted[k]->points_m[peak]}, window), r});
   }
 }
 
 TrajectoryFigure zoom_figure(const TrajectoryFigure& fig, const ZoomWindow& window, const Style& style) {
   TrajectoryFigure z;
-  z.title = "zoom on the box above: estimates up to " + spread_text(window.spread_m) + " from their mean (dots: pose " +
-            std::to_string(window.peak) + ")";
-  z.map = cropped_map(fig.map, window.view);
+  const std::size_t n = compared_lines(fig).n;
+  z.title = "zoom on the box, turned with the route: estimates within " + spread_text(window.spread_m) +
+            " of their mean (dots: pose " + std::to_string(window.peak) + ")";
+  z.map = zoom_map(fig.map, window);
   z.view = window.view;
   z.start_end_markers = false;
+  z.x_title = "along the route [m]";
+  z.y_title = "across [m]";
   // Lines sampled like the compared ones are cut to the route through the window (one pose more
   // on each side, so that they reach its edges): other passes of the same corridor would cross the
   // window too and could not be told from this one.
-  const std::size_t n = compared_lines(fig).n;
   const std::size_t lo = window.first > 0 ? window.first - 1 : 0, hi = std::min(n, window.last + 2);
   for (const Polyline& line : fig.lines) {
     Polyline cut = line;
@@ -214,10 +278,12 @@ TrajectoryFigure zoom_figure(const TrajectoryFigure& fig, const ZoomWindow& wind
     if (line.points_m.size() == n && lo < hi) {
       cut.points_m.assign(line.points_m.begin() + long(lo), line.points_m.begin() + long(hi));
     }
+    cut.points_m = in_zoom_frame(cut.points_m, window);
     z.lines.push_back(cut);
   }
-  for (const PointSet& p : fig.points) z.points.push_back({"", p.color, p.points_m, p.radius_px});
-  if (lo < hi) add_instant_dots(z, fig, n, window.peak, style);
+  for (const PointSet& p : fig.points)
+    z.points.push_back({"", p.color, in_zoom_frame(p.points_m, window), p.radius_px});
+  if (lo < hi) add_instant_dots(z, fig, n, window, style);
   return z;
 }
 

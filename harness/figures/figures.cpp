@@ -178,6 +178,7 @@ std::vector<std::string> draw_figures(const fs::path& dir, const std::string& na
   std::vector<std::string> written;
   const render::GridLayer map = grid_layer(grid);
   render::TrajectoryFigure traj = trajectory_figure(name + ": trajectories", map, reference);
+  if (!reference.lines.empty()) traj.reference_line = 0;  // ground truth: the zoom's along-route offsets
   for (const auto& v : table.variants) {
     // The localizers are the estimates to tell apart; dead reckoning's drift would always be
     // "where they differ most" (see render::TrajectoryFigure::compare_lines).

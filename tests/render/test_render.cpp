@@ -271,7 +271,8 @@ TEST_CASE("failures come back in the result, naming the path") {
 
 TEST_CASE("empty figures, zero-size maps and far-away points still render") {
   const TempDir dir("render");
-  CHECK(write_trajectory_png(TrajectoryFigure{}, FigureOptions{}, dir.file("empty.png")).ok);
+  const TrajectoryFigure empty;
+  CHECK(write_trajectory_png(empty, FigureOptions{}, dir.file("empty.png")).ok);
   CHECK(write_strip_png(StripFigure{}, FigureOptions{}, dir.file("strip.png")).ok);
 
   TrajectoryFigure far = office_figure();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/figures.h"
+#include "render/trajectory_parts.h"
 #include "render_support.h"
 
 using namespace hallway::render;
@@ -118,11 +119,16 @@ TEST_CASE("overlapping estimates get a zoom panel below the overview that shows 
   const int ox = int(overview.to_pixel(25.0, 2.0)[0]);
   CHECK_FALSE(column_has(img, ox, o.y, o.y + o.h, kRed, 30));
   const PixelRect& z = zoom.panel.bands.plot;
-  const int zx = int(zoom.panel.to_pixel(25.0, 2.0)[0]);
+  // The zoom is drawn in the route's frame (the route runs along +x here).
+  const auto zoomed = [&](double x, double y) {
+    const auto p = zoom.window.to_zoom(x, y);
+    return zoom.panel.to_pixel(p[0], p[1]);
+  };
+  const int zx = int(zoomed(25.0, 2.0)[0]);
   for (const Color c : {kRed, kBlue, kGreen}) CHECK(column_has(img, zx, z.y, z.y + z.h, c, 30));
   // The zoom draws the map where it is: the cell, and free space beside it.
-  CHECK(near_color(pixel_at(img, zoom.panel.to_pixel(25.125, 2.075)), opt.map_occupied, 2));
-  CHECK(near_color(pixel_at(img, zoom.panel.to_pixel(25.0, 2.075)), opt.map_free, 2));
+  CHECK(near_color(pixel_at(img, zoomed(25.125, 2.075)), opt.map_occupied, 2));
+  CHECK(near_color(pixel_at(img, zoomed(25.0, 2.075)), opt.map_free, 2));
   // The box on the overview marks the window.
   const auto at = overview.to_pixel(25.0, 2.0);
   const PixelRect around{int(at[0]) - 20, int(at[1]) - 20, 40, 40};
@@ -136,10 +142,12 @@ TEST_CASE("the zoom window is chosen where the estimates differ most") {
   const auto& peak = fig.lines[0].points_m[w.peak];
   CHECK(std::abs(peak[0] - 25.0) < 0.3);
   CHECK(w.spread_m == Approx(0.02).margin(0.004));
-  CHECK(w.view.x0_m < 25.0);
-  CHECK(w.view.x1_m > 25.0);
-  CHECK(w.view.y0_m < 2.0 - 0.02);
-  CHECK(w.view.y1_m > 2.0 + 0.02);
+  CHECK(w.heading_rad == Approx(0.0).margin(1e-6));  // the route runs along +x
+  const auto at = w.to_zoom(25.0, 2.0);
+  CHECK(w.view.x0_m < at[0]);
+  CHECK(w.view.x1_m > at[0]);
+  CHECK(w.view.y0_m < at[1] - 0.02);
+  CHECK(w.view.y1_m > at[1] + 0.02);
   CHECK((w.view.x1_m - w.view.x0_m) == Approx(kZoomAspect * (w.view.y1_m - w.view.y0_m)));
   CHECK(w.first < w.peak);
   CHECK(w.last > w.peak);
@@ -149,6 +157,49 @@ TEST_CASE("the zoom window is chosen where the estimates differ most") {
     for (auto& p : line.points_m) p = {42.0 - p[0], p[1]};
   const ZoomWindow m = trajectory_zoom_layout(moved, FigureOptions{}).window;
   CHECK(std::abs(moved.lines[0].points_m[m.peak][0] - 17.0) < 0.3);
+}
+
+TEST_CASE("the zoom turns with the route and states each estimate's offset along it") {
+  // The corridor of overlapping_estimates turned by 30 deg, one estimate 3 cm ahead of the
+  // reference at every pose, the other 1 cm behind.
+  const double a = 30.0 * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  TrajectoryFigure fig;
+  fig.title = "diagonal corridor";
+  const Color colors[] = {kRed, kBlue, kGreen};
+  const double ahead[] = {0.0, 0.03, -0.01};
+  for (int k = 0; k < 3; ++k) {
+    Polyline line{"v" + std::to_string(k), colors[k], {}, 1.8f};
+    for (int i = 0; i <= 400; ++i) {
+      const double along = 0.09 * i + ahead[k], across = (k - 1) * 0.002;
+      line.points_m.push_back({10.0 + c * along - s * across, 5.0 + s * along + c * across});
+    }
+    fig.lines.push_back(line);
+  }
+  fig.compare_lines = {1, 2};
+  fig.reference_line = 0;
+  const FigureOptions opt;
+  const TrajectoryZoom zoom = trajectory_zoom_layout(fig, opt);
+  REQUIRE(zoom.window.shown);
+  CHECK(zoom.window.heading_rad == Approx(a).margin(1e-3));
+  // In the zoom frame the estimates lie along x: their across-route offsets are millimetres.
+  const auto p1 =
+      zoom.window.to_zoom(fig.lines[1].points_m[zoom.window.peak][0], fig.lines[1].points_m[zoom.window.peak][1]);
+  const auto p2 =
+      zoom.window.to_zoom(fig.lines[2].points_m[zoom.window.peak][0], fig.lines[2].points_m[zoom.window.peak][1]);
+  CHECK(p1[0] - p2[0] == Approx(0.04).margin(1e-6));
+  CHECK(std::abs(p1[1] - p2[1]) == Approx(0.002).margin(1e-6));
+  const auto back = zoom.window.to_map(p1[0], p1[1]);
+  CHECK(back[0] == Approx(fig.lines[1].points_m[zoom.window.peak][0]));
+  CHECK(back[1] == Approx(fig.lines[1].points_m[zoom.window.peak][1]));
+  const TrajectoryFigure z = zoom_figure(fig, zoom.window, Style(opt));
+  CHECK(z.x_title == "along the route [m]");
+  std::vector<std::string> labels;
+  for (const PointSet& p : z.points)
+    if (!p.label.empty()) labels.push_back(p.label);
+  CHECK(labels == std::vector<std::string>{"v0 (the offsets' reference)", "v1: +3.0 cm along the route",
+                                           "v2: -1.0 cm along the route"});
+  const TempDir dir("render");
+  REQUIRE(write_trajectory_png(fig, opt, dir.file("diagonal.png")).ok);
 }
 
 TEST_CASE("estimates apart at the overview's scale, or not compared, get no zoom") {
