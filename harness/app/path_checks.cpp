@@ -84,6 +84,10 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
       const fs::path name = n.filename().empty() ? n.parent_path().filename() : n.filename();
       p.results.push_back({"the results folder of " + d, resolved((out_root / name).string())});
     }
+    input("--bag", a.bag);
+    input("--map", a.map);
+    if (!a.map.empty() && !a.bag.empty())  // a replay without a reference is named after its bag
+      p.results.push_back({"the results folder of " + a.bag, resolved((out_root / fs::path(a.bag).stem()).string())});
   } else if (cmd == "twin") {
     for (const std::string& d : a.positional) input("the dataset", d);
     if (!a.out.empty()) p.results.push_back({"the twin folder (--out)", resolved(a.out)});

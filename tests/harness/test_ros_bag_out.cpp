@@ -270,6 +270,15 @@ TEST_CASE("replay --map: its options go with --bag, no DATASET_DIR, and one star
   refused({"ds", "--bag", bag, "--map", "m.yaml", "--start", "0,0,0"}, "not both (got 'ds')");
   refused({"ds", "--start", "0,0,0"}, "--start goes with --map");
   refused({"--bag", bag, "--map", dir.file("none.yaml"), "--start", "0,0,0"}, "none.yaml");
+
+  // A bag and map inside the results folder the replay would replace (the bag's stem names it).
+  const std::string scenario = hallway::test::short_scenario(dir, "run");
+  REQUIRE(cli({"run", scenario, "--out", dir.file("res"), "--no-figures", "--write-bag"}).first == 0);
+  const auto [code, err] = cli({"replay", "--bag", dir.file("res/run/run.bag"), "--map", dir.file("res/run/map.yaml"),
+                                "--start", "2,2,0", "--out", dir.file("res")});
+  CHECK(code == 2);
+  CHECK(err.find("lies inside the results folder of") != std::string::npos);
+  CHECK(fs::exists(dir.file("res/run/run.bag")));  // untouched
 }
 
 TEST_CASE("agreement: distances at the scans where both variants hold a pose", "[bag_out]") {
