@@ -21,7 +21,7 @@ set(HALLWAY_HARNESS_ROOMS
   # simulated logs as dataset folders
   twin/twin_dataset.cpp twin/twin_fit.cpp twin/twin_odometry_fit.cpp twin/twin_sensor_fit.cpp twin/twin_writer.cpp
   # bench/: `hallway bench ...`
-  bench/bench.cpp bench/keyframe_bench.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
+  bench/bench.cpp bench/keyframe_bench.cpp bench/per_query.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp bench/twin_bench.cpp
   # app/: the command line (CLI11) and its commands
   app/cli.cpp app/cli_commands.cpp app/replay_options.cpp app/option_values.cpp app/path_checks.cpp

@@ -88,7 +88,7 @@ hallway_test(test_global SLOW
   LIBS hallway::localizer hallway::sim hallway::harness)
 
 hallway_test(test_replay
-  SOURCES harness/test_replay.cpp harness/test_replay_options.cpp
+  SOURCES harness/test_replay.cpp harness/test_replay_options.cpp harness/test_per_query.cpp
   LIBS hallway::harness)
 
 hallway_test(test_twin SLOW

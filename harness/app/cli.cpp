@@ -195,6 +195,9 @@ void add_benches(CLI::App& app, CommandTexts& t) {
   add_sets(kf, t, "a localizer key, as for replay (the protocol's CSM window is ±0.5 m, ±15 deg); repeatable");
   kf->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
   text(kf, "--out", t.out, "FILE.json the figures as JSON (records localizer_config)", "Output");
+  text(kf, "--per-query", t.per_query,
+       "FILE.csv one row per matcher and query: start offset, result, errors, score, verdict, farthest range, time",
+       "Output");
   CLI::App* rl = bench->add_subcommand("relocalize",
                                        "Global localization on the keyframe protocol's map and "
                                        "queries with no prediction: found, ambiguous, success and "
@@ -205,6 +208,8 @@ void add_benches(CLI::App& app, CommandTexts& t) {
   add_sets(rl, t, "a localizer key, as for replay; repeatable");
   rl->add_flag("--skip-bad-lines", t.skip_bad_lines, "skip and count malformed log lines")->group("Input");
   text(rl, "--out", t.out, "FILE.json the figures as JSON", "Output");
+  text(rl, "--per-query", t.per_query,
+       "FILE.csv one row per history and query: result, errors, score, verdict, farthest range, time", "Output");
   CLI::App* sc = bench->add_subcommand("scaling",
                                        "Time per scan of csm against corridor length (a 60 m drive each, "
                                        "doors every ~7 m) and beam count, with map size and simulation "

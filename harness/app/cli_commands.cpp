@@ -281,6 +281,7 @@ int cmd_bench_keyframes(const CommandTexts& a) {
   if (!a.oracle_queries.empty())
     config.oracle_queries = int(config::parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
   const KeyframeBenchResult r = run_keyframe_bench(dataset_for_bench(a, "bench keyframes"), config);
+  if (!a.per_query.empty()) write_text_file(a.per_query, per_query_csv(r.per_query));
   return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r));
 }
 
@@ -294,6 +295,7 @@ int cmd_bench_relocalize(const CommandTexts& a) {
     if (config.histories.empty()) throw config::UsageError("option --history: expected K or K1,K2,... in [0, 100]");
   }
   const RelocalizeBenchResult r = run_relocalize_bench(dataset_for_bench(a, "bench relocalize"), config);
+  if (!a.per_query.empty()) write_text_file(a.per_query, per_query_csv(r.per_query));
   return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r));
 }
 

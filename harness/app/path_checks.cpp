@@ -101,6 +101,7 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
   input("--scenario", a.scenario);
   output("--junit", a.junit);
   output("--figure", a.figure);
+  output("--per-query", a.per_query);
   return p;
 }
 

@@ -20,7 +20,13 @@ namespace {
 
 using localizer::Pose2;
 
-using MatchFn = std::function<Pose2(const KeyframeQuery&)>;
+// A match's pose and what --per-query reports of it: the matcher's score and whether it matched.
+struct MatchOutcome {
+  Pose2 pose;
+  double score = 0.0;
+  bool ok = false;
+};
+using MatchFn = std::function<MatchOutcome(const KeyframeQuery&)>;
 
 struct BenchMatcher {
   MatchFn match;
@@ -34,11 +40,17 @@ BenchMatcher make_bench_matcher(const std::string& name, const localizer::Likeli
   BenchMatcher b;
   if (name == "csm") {
     auto m = std::make_shared<const localizer::CorrelativeScanMatcher>(field, config.localizer.config.csm);
-    b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted, {&q.prior_covariance}).pose; };
+    b.match = [m](const KeyframeQuery& q) {
+      const localizer::CsmResult r = m->match(*q.scan, q.predicted, {&q.prior_covariance});
+      return MatchOutcome{r.pose, r.score, r.ok};
+    };
     b.csm = m;
   } else if (name == "icp") {
     auto m = std::make_shared<const localizer::IcpMatcher>(field, config.localizer.config.icp);
-    b.match = [m](const KeyframeQuery& q) { return m->match(*q.scan, q.predicted).pose; };
+    b.match = [m](const KeyframeQuery& q) {
+      const localizer::IcpResult r = m->match(*q.scan, q.predicted);
+      return MatchOutcome{r.pose, r.inlier_rate, r.ok};
+    };
   } else {
     throw std::invalid_argument("unknown bench matcher '" + name + "'");
   }
@@ -46,17 +58,17 @@ BenchMatcher make_bench_matcher(const std::string& name, const localizer::Likeli
   return b;
 }
 
-// Runs the timed loop config.repeat times; returns the poses of the last loop and the median of
-// the loops' medians and means.
+// Runs the timed loop config.repeat times; returns the outcomes and times of the last loop and the
+// median of the loops' medians and means.
 BenchRow time_matcher(const std::string& name, const BenchMatcher& matcher, const std::vector<KeyframeQuery>& queries,
-                      const KeyframeBenchConfig& config, std::vector<Pose2>& poses) {
+                      const KeyframeBenchConfig& config, std::vector<MatchOutcome>& outcomes, std::vector<double>& ms) {
   std::vector<double> medians, means;
   for (int rep = 0; rep < std::max(1, config.repeat); ++rep) {
-    std::vector<double> ms;
-    poses.clear();
+    ms.clear();
+    outcomes.clear();
     for (const KeyframeQuery& q : queries) {
       const auto t0 = Clock::now();
-      poses.push_back(matcher.match(q));
+      outcomes.push_back(matcher.match(q));
       ms.push_back(ms_since(t0));
     }
     medians.push_back(median(ms));
@@ -103,6 +115,34 @@ localizer::CsmTimings mean_breakdown(const localizer::CorrelativeScanMatcher& m,
   return timing.mean();
 }
 
+// The --per-query rows of one matcher: its last timed loop, query by query.
+void add_query_records(const std::string& name, const std::vector<KeyframeQuery>& queries,
+                       const std::vector<MatchOutcome>& outcomes, const std::vector<double>& ms,
+                       const KeyframeBenchConfig& config, std::vector<QueryRecord>& out) {
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const KeyframeQuery& q = queries[i];
+    QueryRecord rec;
+    rec.run = name;
+    rec.keyframe = q.keyframe;
+    rec.scan_index = q.scan_index;
+    rec.stamp_s = q.stamp_s;
+    rec.has_start = true;
+    rec.start = q.predicted;
+    rec.reference = q.reference;
+    rec.result = outcomes[i].pose;
+    rec.score = outcomes[i].score;
+    rec.verdict = outcomes[i].ok ? "ok" : "failed";
+    const Pose2& p = outcomes[i].pose;
+    const bool success = std::hypot(p.x - q.reference.x, p.y - q.reference.y) < config.success_translation_m &&
+                         localizer::rad_to_deg(std::abs(localizer::wrap_angle(p.theta - q.reference.theta))) <
+                             localizer::rad_to_deg(config.success_rotation_rad);
+    rec.outcome = success ? "success" : "miss";
+    rec.farthest_range_m = farthest_range_m(*q.scan);
+    rec.ms = ms[i];
+    out.push_back(rec);
+  }
+}
+
 }  // namespace
 
 LocalizerBlock keyframe_bench_localizer() {
@@ -127,7 +167,15 @@ std::vector<KeyframeQuery> keyframe_queries(const Dataset& d, const localizer::F
     const localizer::GaussianPose start{prev.pose, Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal()};
     const localizer::GaussianPose predicted =
         localizer::propagate(start, odometry, localizer::odometry_increment_covariance(odometry, fusion.odometry));
-    queries.push_back({k, &d.log.scans.at(cur.scan_index).scan, predicted.pose, cur.pose, predicted.covariance});
+    KeyframeQuery q;
+    q.keyframe = k;
+    q.scan = &d.log.scans.at(cur.scan_index).scan;
+    q.predicted = predicted.pose;
+    q.reference = cur.pose;
+    q.prior_covariance = predicted.covariance;
+    q.scan_index = cur.scan_index;
+    q.stamp_s = cur.stamp_s;
+    queries.push_back(q);
   }
   return queries;
 }
@@ -165,10 +213,14 @@ KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConf
   const double map_ms = ms_since(t0);
   for (const std::string& name : config.matchers) {
     const BenchMatcher matcher = make_bench_matcher(name, field, config);
-    std::vector<Pose2> poses;
-    BenchRow row = time_matcher(name, matcher, queries, config, poses);
+    std::vector<MatchOutcome> outcomes;
+    std::vector<double> ms;
+    BenchRow row = time_matcher(name, matcher, queries, config, outcomes, ms);
     row.precompute_ms = map_ms + matcher.build_ms;
+    std::vector<Pose2> poses;
+    for (const MatchOutcome& o : outcomes) poses.push_back(o.pose);
     row.score = score_matches(poses, queries, config);
+    add_query_records(name, queries, outcomes, ms, config, r.per_query);
     if (matcher.csm) {
       row.breakdown = mean_breakdown(*matcher.csm, queries);
       if (config.oracle_queries > 0) row.oracle = compare_with_oracle(*matcher.csm, queries, config.oracle_queries);

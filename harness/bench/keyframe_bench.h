@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/bench/per_query.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/json.h"
 #include "harness/run/localizer_settings.h"
@@ -37,6 +38,8 @@ struct KeyframeQuery {
   // Eq 2's prior of the match: the covariance of the prediction, C(k-1) with the fusion config's
   // initial uncertainty propagated through the odometry increment with the odometry noise model.
   Eigen::Matrix3d prior_covariance = Eigen::Matrix3d::Zero();
+  std::size_t scan_index = 0;  // the keyframe's scan in the log, and its stamp (--per-query)
+  double stamp_s = 0.0;
 };
 
 std::vector<KeyframeQuery> keyframe_queries(const Dataset& d, const localizer::FusionConfig& fusion = {});
@@ -95,7 +98,8 @@ struct KeyframeBenchResult {
   std::string dataset;
   LocalizerBlock localizer;  // the settings the matchers ran with
   std::size_t queries = 0;
-  std::vector<BenchRow> rows;  // the matchers in the order asked, then "prediction"
+  std::vector<BenchRow> rows;          // the matchers in the order asked, then "prediction"
+  std::vector<QueryRecord> per_query;  // every matcher's queries of its last timed loop, in order
 };
 
 KeyframeBenchResult run_keyframe_bench(const Dataset& d, const KeyframeBenchConfig& config);

@@ -10,6 +10,45 @@
 
 namespace hallway::harness {
 
+namespace {
+
+// Keyframe k's scan and the `history` scans before it, located over the whole map, scored.
+QueryRecord locate_query(const Dataset& d, std::size_t k, int history, const localizer::GlobalLocalizer& global,
+                         const RelocalizeBenchConfig& config) {
+  const Keyframe& kf = d.keyframes[k];
+  std::vector<const localizer::LaserScan*> scans;
+  std::vector<localizer::Pose2> odom;
+  const std::size_t first = kf.scan_index >= std::size_t(history) ? kf.scan_index - std::size_t(history) : 0;
+  for (std::size_t s = first; s <= kf.scan_index; ++s) {
+    scans.push_back(&d.log.scans[s].scan);
+    odom.push_back(d.log.scans[s].odom);
+  }
+  const auto q0 = Clock::now();
+  const localizer::GlobalResult g = global.locate(localizer::query_cloud(scans, odom, scans.size() - 1), scans.back());
+  QueryRecord rec;
+  rec.ms = ms_since(q0);
+  rec.run = "history " + std::to_string(history);
+  rec.keyframe = k;
+  rec.scan_index = kf.scan_index;
+  rec.stamp_s = kf.stamp_s;
+  rec.reference = kf.pose;
+  rec.result = g.pose;
+  rec.score = g.refined_score;
+  rec.verdict = localizer::global_verdict_name(g.verdict);
+  rec.farthest_range_m = farthest_range_m(*scans.back());
+  rec.outcome = "not_found";
+  if (g.verdict == localizer::GlobalVerdict::kFound) {
+    const double dt = std::hypot(g.pose.x - kf.pose.x, g.pose.y - kf.pose.y);
+    const double dr = std::abs(localizer::wrap_angle(g.pose.theta - kf.pose.theta));
+    const bool success = dt < config.success_translation_m && dr < config.success_rotation_rad;
+    const bool wrong = dt > config.wrong_translation_m || dr > config.wrong_rotation_rad;
+    rec.outcome = success ? "success" : wrong ? "wrong" : "off";
+  }
+  return rec;
+}
+
+}  // namespace
+
 RelocalizeBenchResult run_relocalize_bench(const Dataset& d, const RelocalizeBenchConfig& config) {
   RelocalizeBenchResult r;
   r.dataset = d.name;
@@ -30,25 +69,13 @@ RelocalizeBenchResult run_relocalize_bench(const Dataset& d, const RelocalizeBen
     std::vector<double> ms;
     std::size_t found = 0, ambiguous = 0, success = 0, wrong = 0;
     for (const std::size_t k : queries) {
-      const Keyframe& kf = d.keyframes[k];
-      std::vector<const localizer::LaserScan*> scans;
-      std::vector<localizer::Pose2> odom;
-      const std::size_t first = kf.scan_index >= std::size_t(history) ? kf.scan_index - std::size_t(history) : 0;
-      for (std::size_t s = first; s <= kf.scan_index; ++s) {
-        scans.push_back(&d.log.scans[s].scan);
-        odom.push_back(d.log.scans[s].odom);
-      }
-      const auto q0 = Clock::now();
-      const localizer::GlobalResult g =
-          global.locate(localizer::query_cloud(scans, odom, scans.size() - 1), scans.back());
-      ms.push_back(ms_since(q0));
-      if (g.verdict == localizer::GlobalVerdict::kAmbiguous) ++ambiguous;
-      if (g.verdict != localizer::GlobalVerdict::kFound) continue;
-      ++found;
-      const double dt = std::hypot(g.pose.x - kf.pose.x, g.pose.y - kf.pose.y);
-      const double dr = std::abs(localizer::wrap_angle(g.pose.theta - kf.pose.theta));
-      if (dt < config.success_translation_m && dr < config.success_rotation_rad) ++success;
-      if (dt > config.wrong_translation_m || dr > config.wrong_rotation_rad) ++wrong;
+      const QueryRecord rec = locate_query(d, k, history, global, config);
+      ms.push_back(rec.ms);
+      found += rec.verdict == "found";
+      ambiguous += rec.verdict == "ambiguous";
+      success += rec.outcome == "success";
+      wrong += rec.outcome == "wrong";
+      r.per_query.push_back(rec);
     }
     const double n = std::max<double>(1.0, double(queries.size()));
     run.found_rate = double(found) / n;

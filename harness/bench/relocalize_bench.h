@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/bench/per_query.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/json.h"
 #include "harness/run/localizer_settings.h"
@@ -45,6 +46,7 @@ struct RelocalizeBenchResult {
   std::size_t queries = 0;
   double precompute_ms = 0.0;
   std::vector<RelocalizeRun> runs;
+  std::vector<QueryRecord> per_query;  // run "history K", every query, in order (--per-query)
 };
 
 RelocalizeBenchResult run_relocalize_bench(const Dataset& d, const RelocalizeBenchConfig& config);
