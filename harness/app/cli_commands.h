@@ -13,7 +13,8 @@ struct CommandTexts {
   std::vector<std::string> positional;
   std::string out, seed, seeds, variants, jobs, world, width, resolution, expect, matchers, repeat, history,
       oracle_queries, lengths, beams, drive_m, scenario, scans, oracle_scans, linear_window_m, angular_window_deg,
-      shard, figure, junit, per_query, external_timeout_s, external_startup_timeout_s, external_protocol, conditions, twin;
+      shard, figure, junit, per_query, external_timeout_s, external_startup_timeout_s, external_protocol, conditions,
+      twin;
   std::vector<std::string> sets, externals;
   bool no_figures = false, skip_bad_lines = false, unknown_start = false, write_bag = false;
   // replay's faults
