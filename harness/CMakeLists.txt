@@ -24,7 +24,7 @@ set(HALLWAY_HARNESS_ROOMS
   bench/bench.cpp bench/keyframe_bench.cpp bench/per_query.cpp bench/pipeline_bench.cpp bench/relocalize_bench.cpp
   bench/scaling_bench.cpp bench/twin_bench.cpp
   # app/: the command line (CLI11) and its commands
-  app/cli.cpp app/cli_commands.cpp app/replay_options.cpp app/option_values.cpp app/path_checks.cpp
+  app/bench_commands.cpp app/cli.cpp app/cli_commands.cpp app/replay_options.cpp app/option_values.cpp app/path_checks.cpp
 )
 # formats/ros_bag.cpp, ros_bag_writer.cpp: ROS 1 bags, read and written with Debian's rosbag_storage (librosbag-dev and the message
 # packages of tools/setup.sh). Its own library: ROS's headers are not -Wpedantic/-Wshadow clean, so
@@ -52,7 +52,7 @@ add_library(hallway_harness ${HALLWAY_HARNESS_ROOMS})
 source_group(TREE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${HALLWAY_HARNESS_ROOMS})
 add_library(hallway::harness ALIAS hallway_harness)
 if(HALLWAY_BUILD_RENDER)
-  target_sources(hallway_harness PRIVATE figures/figures.cpp)
+  target_sources(hallway_harness PRIVATE figures/figures.cpp figures/plots.cpp)
   target_link_libraries(hallway_harness PUBLIC hallway::render)
 else()
   target_sources(hallway_harness PRIVATE figures/figures_off.cpp)
