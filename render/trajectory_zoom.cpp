@@ -220,15 +220,19 @@ std::vector<std::array<double, 2>> in_zoom_frame(const std::vector<std::array<do
 
 // Each line's offset along the route from the reference line at the peak (positive: ahead), as the
 // label of its dot: "v1: +1.2 cm along the route"; the reference's "v0 (the offsets' reference)".
-// Empty labels without a reference line sampled like the compared ones.
+// Without a reference line sampled like the compared ones, or with it outside the window, the
+// lines' names alone (empty for the reference).
 std::string dot_label(const TrajectoryFigure& fig, const ZoomWindow& w, std::size_t n, const Polyline& line) {
   const int ref = fig.reference_line;
   if (ref < 0 || std::size_t(ref) >= fig.lines.size()) return "";
   const Polyline& reference = fig.lines[std::size_t(ref)];
   if (reference.points_m.size() != n || !usable(reference.points_m[w.peak])) return "";
+  // A reference outside the window (a kidnap's jump at the peak) gives offsets of metres that say
+  // nothing about the estimates' agreement: no offsets then.
+  const auto r = w.to_zoom(reference.points_m[w.peak][0], reference.points_m[w.peak][1]);
+  if (!inside(w.view, r)) return &line == &reference ? "" : line.label;
   if (&line == &reference) return line.label + " (the offsets' reference)";
-  const double along = w.to_zoom(line.points_m[w.peak][0], line.points_m[w.peak][1])[0] -
-                       w.to_zoom(reference.points_m[w.peak][0], reference.points_m[w.peak][1])[0];
+  const double along = w.to_zoom(line.points_m[w.peak][0], line.points_m[w.peak][1])[0] - r[0];
   char buf[32];
   std::snprintf(buf, sizeof buf, ": %+.1f cm along the route", 100.0 * along);
   return line.label + buf;

@@ -200,6 +200,14 @@ TEST_CASE("the zoom turns with the route and states each estimate's offset along
                                            "v2: -1.0 cm along the route"});
   const TempDir dir("render");
   REQUIRE(write_trajectory_png(fig, opt, dir.file("diagonal.png")).ok);
+  // A reference outside the window (a kidnap's jump) gives no offsets, only the names.
+  for (auto& p : fig.lines[0].points_m) p[1] += 5.0;
+  const TrajectoryZoom away = trajectory_zoom_layout(fig, opt);
+  REQUIRE(away.window.shown);
+  labels.clear();
+  for (const PointSet& p : zoom_figure(fig, away.window, Style(opt)).points)
+    if (!p.label.empty()) labels.push_back(p.label);
+  CHECK(labels == std::vector<std::string>{"v1", "v2"});
 }
 
 TEST_CASE("estimates apart at the overview's scale, or not compared, get no zoom") {
