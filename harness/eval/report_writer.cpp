@@ -47,10 +47,13 @@ std::string accuracy_markdown(const ReportContent& c) {
 
 std::string cost_markdown(const ReportContent& c) {
   std::string md = "## Cost (the paper's Table 5)\n\n";
-  md += "| variant | mean time per pose | median time per pose | average matching rate |\n|---|---:|---:|---:|\n";
+  md +=
+      "| variant | mean time per pose | median time per pose | average matching rate | start-up |\n"
+      "|---|---:|---:|---:|---:|\n";
   for (const CostRow& r : c.cost)
     md += "| " + r.variant + " | " + format_number("%.3f ms", r.mean_ms) + " | " +
-          format_number("%.3f ms", r.median_ms) + " | " + format_number("%.2f %%", 100.0 * r.matching_rate) + " |\n";
+          format_number("%.3f ms", r.median_ms) + " | " + format_number("%.2f %%", 100.0 * r.matching_rate) + " | " +
+          format_number("%.3f s", r.startup_s) + " |\n";
   return md + c.cost_extra_rows + "\n" + c.cost_note + "\n\n";
 }
 

@@ -32,6 +32,7 @@ struct CostRow {
   std::string variant;
   double mean_ms = 0.0, median_ms = 0.0;  // time per pose
   double matching_rate = 0.0;             // average over the scans, 0..1
+  double startup_s = 0.0;                 // the variant's start (an external's until ready), not in the above
 };
 
 struct ReportContent {

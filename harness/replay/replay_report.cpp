@@ -234,9 +234,9 @@ void add_paper_rows(const ReplayResult& r, ReportContent& c) {
                           format_number("%.2f %%", 100.0 - p->rotation_decrease_percent) + " (" +
                           format_number("-%.2f %%", p->rotation_decrease_percent) + ") | |\n";
   c.cost_extra_rows = std::string("| paper, ") + p->name + ", ICP-based | " + format_number("%.3f ms", p->icp_ms) +
-                      " | | " + format_number("%.2f %%", p->icp_matching_percent) + " |\n";
+                      " | | " + format_number("%.2f %%", p->icp_matching_percent) + " | |\n";
   c.cost_extra_rows += std::string("| paper, ") + p->name + ", CSM-based | " + format_number("%.3f ms", p->csm_ms) +
-                       " | | " + format_number("%.2f %%", p->csm_matching_percent) + " |\n";
+                       " | | " + format_number("%.2f %%", p->csm_matching_percent) + " | |\n";
 }
 
 }  // namespace
@@ -253,7 +253,7 @@ std::string replay_report_markdown(const ReplayResult& r) {
     const ReplayVariantMetrics& m = r.score.variants.at(name);
     c.accuracy.push_back({name, m.ape.rmse_translation_m, m.ape.rmse_rotation_deg, m.eq13_translation_percent,
                           m.eq13_rotation_percent, m.long_straight_rate});
-    c.cost.push_back({name, m.mean_ms_per_scan, m.median_ms_per_scan, m.matching_rate});
+    c.cost.push_back({name, m.mean_ms_per_scan, m.median_ms_per_scan, m.matching_rate, m.startup_wall_s});
   }
   add_paper_rows(r, c);
   c.accuracy_note =
@@ -264,7 +264,8 @@ std::string replay_report_markdown(const ReplayResult& r) {
   c.cost_note =
       "Time per pose: wall time of the variant's update on one core (the paper's \"average output time of "
       "single pose\" is a mean). Matching rate: the share of scan endpoints within one cell of an occupied cell "
-      "at the estimate, averaged over the replayed scans.";
+      "at the estimate, averaged over the replayed scans. Start-up: the variant's start before its first scan (an "
+      "external's until it answers `ready`), counted apart from the time per pose.";
   c.margin_note = r.margin_note;
   c.checks = r.checks;
   c.passed = r.passed;

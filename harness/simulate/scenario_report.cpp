@@ -128,14 +128,15 @@ std::string report_markdown(const ScenarioResult& r, const Expectations& expect)
     const VariantMetrics& m = it->second;
     c.accuracy.push_back({name, m.rmse_translation_m, m.rmse_rotation_deg, m.eq13_translation_percent,
                           m.eq13_rotation_percent, m.long_straight_rate});
-    c.cost.push_back({name, m.mean_ms_per_scan, m.median_ms_per_scan, m.matching_rate});
+    c.cost.push_back({name, m.mean_ms_per_scan, m.median_ms_per_scan, m.matching_rate, m.startup_wall_s});
   }
   c.accuracy_note =
       "Eq 13 is the sum of the variant's per-pose errors over the sum of `csm`'s (100 % = no change; the "
       "paper's Table 4 reports a 27.29 % / 25.82 % decrease, i.e. 72.7 % / 74.2 %).";
   c.cost_note =
       "Time per pose is the wall time of the variant's update on one core; the matching rate is the share of "
-      "scan endpoints within one cell of an occupied cell at the estimate.";
+      "scan endpoints within one cell of an occupied cell at the estimate. Start-up: the variant's start before its "
+      "first scan (an external's until it answers `ready`), counted apart from the time per pose.";
   c.margin_note = expect.margin_note;
   c.checks = r.checks;
   c.passed = r.passed;

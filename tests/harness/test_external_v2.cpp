@@ -57,6 +57,14 @@ TEST_CASE("protocol 2: a 2 s start-up passes a 0.5 s answer timeout and is not a
   CHECK(ext["mean_ms_per_scan"].get<double>() < 400.0);
   CHECK(m["variants"]["csm"]["startup_wall_s"].get<double>() < 1.0);
   CHECK(ext["tracking"]["lost_scans"].get<double>() == 0.0);  // it says `tracking` while csm tracks
+  // report.md's cost table states the start-up in its own column: ext's row ends with "| 2.xxx s |".
+  const std::string report = test::read_file(dir.file("out/slow/report.md"));
+  const auto cost = report.find("## Cost");
+  REQUIRE(cost != std::string::npos);
+  const auto row = report.find("| ext | ", cost);
+  REQUIRE(row != std::string::npos);
+  const std::string line = report.substr(row, report.find('\n', row) - row);
+  CHECK_THAT(line, Catch::Matches(R"(.* \| [2-9]\.\d{3} s \|)"));
   // Version 1 has no `ready`: the same start-up is the first answer's, and 0.5 s fails it.
   std::tie(code, err) = test::cli({"run", scenario, "--out", dir.file("out1"), "--no-figures", "--variants", "csm",
                                    "--external-timeout-s", "0.5", "--external", slow});
