@@ -45,6 +45,18 @@ std_msgs::Header header(double stamp_s, const std::string& frame_id) {
   return h;
 }
 
+// LaserScan's range_max must be finite (REP 117; hallway's reader and RViz refuse +Inf), but a log
+// that states no no-return value has range_max_m = +inf: then just above the scan's farthest
+// reading (at least range_min), so that every reading stays a return when read back.
+float finite_range_max(const localizer::LaserScan& scan) {
+  const float stated = float(scan.range_max_m);
+  if (std::isfinite(stated)) return stated;
+  float farthest = float(scan.range_min_m);
+  for (const float r : scan.ranges_m)
+    if (std::isfinite(r)) farthest = std::max(farthest, r);
+  return std::nextafter(farthest, std::numeric_limits<float>::infinity());
+}
+
 }  // namespace
 
 struct BagWriter::Impl {
@@ -94,12 +106,13 @@ void BagWriter::scan(const std::string& topic, const localizer::LaserScan& scan,
   m.angle_increment = float(scan.angle_increment_rad);
   m.angle_max = float(scan.angle_min_rad + scan.angle_increment_rad * double(n == 0 ? 0 : n - 1));
   m.range_min = float(scan.range_min_m);
-  m.range_max = float(scan.range_max_m);
+  m.range_max = finite_range_max(scan);
   m.ranges.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const float r = scan.ranges_m[i];
-    const bool no_return = !std::isfinite(r) || double(r) >= scan.range_max_m;
-    m.ranges[i] = no_return && !std::isnan(r) ? std::numeric_limits<float>::infinity() : r;
+    // REP 117: a no-return is +Inf; -Inf (too close) and NaN (an error) stay as they are.
+    const bool no_return = r > 0.0f && (std::isinf(r) || double(r) >= scan.range_max_m);
+    m.ranges[i] = no_return ? std::numeric_limits<float>::infinity() : r;
   }
   impl_->guarded([&] { impl_->bag.write(topic, bag_time(scan.stamp_s), m); });
 }

@@ -4,9 +4,11 @@
 //
 // Readings chosen where ROS leaves them open (each what ROS's own drivers and REP 105/117 do):
 // - Poses are planar: z 0, the heading as a rotation about z. Covariances are zero (unknown).
-// - A scan's beams keep their geometry and range limits. A no-return (a reading that is not finite,
-//   or at or above range_max) is written +Inf (REP 117), so that RViz and AMCL skip it; the other
-//   readings are written as they are. hallway's own reader (ros_bag.h) reads +Inf as a no-return.
+// - A scan's beams keep their geometry and range limits. A no-return (+Inf, or a positive reading
+//   at or above range_max) is written +Inf (REP 117), so that RViz and AMCL skip it; the other
+//   readings (-Inf "too close" and NaN included) are written as they are. hallway's own reader
+//   (ros_bag.h) reads +Inf as a no-return. range_max must be finite: a log that states no
+//   no-return value (range_max +inf) gets one just above the scan's farthest reading.
 // - Every message's bag time is its header stamp; a bag cannot hold times before 1 ns, so a
 //   stamp of 0 s (a simulation's first reading) is filed at 1 ns and keeps stamp 0 in its header.
 // - The static transforms go to /tf_static, latched, as tf2's static broadcaster publishes them.

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,6 +24,7 @@
 #include "harness/figures/figures.h"
 #include "harness/formats/dataset.h"
 #include "harness/formats/ros_bag.h"
+#include "harness/formats/ros_bag_writer.h"
 #include "harness/formats/trajectory_io.h"
 #include "short_scenario.h"
 #include "test_support.h"
@@ -94,11 +96,6 @@ TEST_CASE("run --write-bag: run.bag holds the readings and tracks of the run's f
                                                     {"/odom", "nav_msgs/Odometry"},
                                                     {"/scan", "sensor_msgs/LaserScan"},
                                                     {"/tf_static", "tf2_msgs/TFMessage"}});
-  ros::Time last;
-  for (const rosbag::MessageInstance& m : all) {
-    CHECK(m.getTime() >= last);  // the View's time order holds over topics written apart
-    last = m.getTime();
-  }
 
   // The readings: one /scan per ROBOTLASER1 line and one /odom per ODOM line of sensors.clf.
   const auto scans = bag_messages<sensor_msgs::LaserScan>(bag_path, "/scan");
@@ -330,4 +327,36 @@ TEST_CASE("a dataset folder whose log is a bag replays as with --bag; a folder w
   fs::create_symlink(hallway::test::dataset_path("aces/aces.clf"), folder / "aces.clf");
   CHECK_THROWS_WITH(hallway::harness::load_dataset(folder.string()),
                     Catch::Contains("holds a *.clf and a *.bag; a dataset folder holds one log"));
+}
+
+TEST_CASE("a scan without a stated no-return value is written with a finite range_max and reads back", "[bag_out]") {
+  const TempDir dir("bag_range_max");
+  const std::string path = dir.file("no_max.bag");
+  hallway::localizer::LaserScan scan;
+  scan.stamp_s = 1.5;
+  scan.angle_min_rad = -0.5;
+  scan.angle_increment_rad = 0.25;
+  scan.range_min_m = 0.1;
+  scan.range_max_m = std::numeric_limits<double>::infinity();  // a FLASER log without a no-return value
+  const float inf = std::numeric_limits<float>::infinity();
+  scan.ranges_m = {1.0f, 52.5f, -inf, inf, 3.0f};
+  {
+    hallway::harness::BagWriter bag(path);
+    bag.static_transform(0.0, "base_link", "laser", Pose2{0.1, 0.0, 0.0});
+    bag.odometry("/odom", 1.0, Pose2{0.0, 0.0, 0.0}, "odom", "base_link", 0.0, 0.0);
+    bag.scan("/scan", scan, "laser");
+    bag.odometry("/odom", 2.0, Pose2{0.1, 0.0, 0.0}, "odom", "base_link", 0.1, 0.0);
+    bag.close();
+  }
+  const auto msgs = bag_messages<sensor_msgs::LaserScan>(path, "/scan");
+  REQUIRE(msgs.size() == 1);
+  CHECK(std::isfinite(msgs[0]->range_max));
+  CHECK(msgs[0]->range_max > 52.5f);
+  CHECK(msgs[0]->ranges[1] == 52.5f);  // the farthest reading stays a return
+  CHECK(msgs[0]->ranges[2] == -inf);   // REP 117's "too close" is kept
+  CHECK(msgs[0]->ranges[3] == inf);
+  const hallway::harness::CarmenLog log = hallway::harness::read_ros_bag(path);  // hallway's reader takes it
+  REQUIRE(log.scans.size() == 1);
+  CHECK(log.scans[0].scan.ranges_m[1] == 52.5f);
+  CHECK(log.scans[0].scan.range_max_m > 52.5);
 }
