@@ -95,13 +95,24 @@ TEST_CASE("a scenario's and a replay's bounds are checked alike", "[eval]") {
 
   std::map<std::string, harness::ReplayVariantMetrics> replay;
   replay["csm"].relations.count = 1276;
+  replay["csm"].keyframes_scored = 10;
   harness::ReplayExpectations rexpect;
-  rexpect.bounds = {{"csm", "relations_count", false, 1277.0}, {"csm", "eq13_translation_percent", true, 90.0}};
+  rexpect.bounds = {{"csm", "relations_count", false, 1277.0},
+                    {"csm", "eq13_translation_percent", true, 90.0},
+                    {"csm", "agreement_rms_translation_m", true, 0.05},
+                    {"csm", "tracking_first_fix_s", true, 1.0}};
   const std::vector<Check> rchecks = harness::check_replay(rexpect, replay);
-  REQUIRE(rchecks.size() == 2);
+  REQUIRE(rchecks.size() == 4);
   CHECK(rchecks[0].what == "csm relations_count >=");
   CHECK_FALSE(rchecks[0].passed);
   CHECK_FALSE(rchecks[1].ran);  // csm has no eq 13 against itself
+  // csm ran, but no other variant shared a scan with it and it never had a fix: not measured, failed.
+  for (std::size_t i : {2u, 3u}) {
+    INFO(rchecks[i].what);
+    CHECK(rchecks[i].ran);
+    CHECK_FALSE(rchecks[i].measured);
+    CHECK_FALSE(rchecks[i].passed);
+  }
 }
 
 TEST_CASE("the report writer lays out the sections a source has, in one order", "[eval]") {
