@@ -51,11 +51,12 @@ void read_variant_bounds(YamlMap y, const std::string& variant, ReplayExpectatio
 
 const config::KeyBlock& replay_expect_keys() {
   static const config::KeyBlock b = [] {
-    config::KeyBlock k{
-        "replay expect",
-        "The bounds file of hallway replay --expect FILE.yaml",
-        {config::KeySpec::text("dataset", "").about("the replayed folder must have this name").eg("aces"),
-         config::KeySpec::text("margin", "").about("how the bounds were set").eg("measured x 1.25")}};
+    config::KeyBlock k{"replay expect",
+                       "The bounds file of hallway replay --expect FILE.yaml",
+                       {config::KeySpec::text("dataset", "")
+                            .about("the replayed folder (with --map, the bag file without .bag) must have this name")
+                            .eg("aces"),
+                        config::KeySpec::text("margin", "").about("how the bounds were set").eg("measured x 1.25")}};
     for (const std::string& name : localizer::variant_names())
       k.keys.push_back(config::KeySpec::map(name, replay_variant_bound_keys())
                            .about("bounds of " + name)

@@ -216,16 +216,22 @@ Dataset bag_alone(const ReplayOptions& options) {
   return d;
 }
 
-Dataset load_for_replay(const std::string& folder, const ReplayOptions& options) {
-  if (!options.map_yaml.empty()) return bag_alone(options);
+Dataset load_dataset_for_replay(const std::string& folder, const ReplayOptions& options) {
   DatasetConfig config;
   config.log.skip_bad_lines = options.skip_bad_lines;
-  Dataset d = options.bag.empty()
-                  ? load_dataset(folder, config)
-                  : load_dataset_with_log(folder, read_ros_bag(options.bag, options.bag_reader), options.bag, config);
+  return options.bag.empty()
+             ? load_dataset(folder, config)
+             : load_dataset_with_log(folder, read_ros_bag(options.bag, options.bag_reader), options.bag, config);
+}
+
+// The dataset (or, with --map, the bag alone), and the --expect file's `dataset:` checked against
+// its name: the folder's, or the bag's file name without .bag.
+Dataset load_for_replay(const std::string& folder, const ReplayOptions& options) {
+  const bool alone = !options.map_yaml.empty();
+  Dataset d = alone ? bag_alone(options) : load_dataset_for_replay(folder, options);
   if (!options.expect.dataset.empty() && options.expect.dataset != d.name)
     throw config::ConfigError(options.expect.file + ": key 'dataset': the bounds are for '" + options.expect.dataset +
-                              "', but the replayed folder is '" + d.name + "'");
+                              "', but the replayed " + (alone ? "bag" : "folder") + " is '" + d.name + "'");
   return d;
 }
 

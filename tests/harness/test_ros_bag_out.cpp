@@ -245,6 +245,9 @@ TEST_CASE("replay --bag --map: a bound that needs a reference is not measured, o
   REQUIRE(m["expect"]["checks"].size() == 1);
   CHECK(m["expect"]["checks"][0]["measured"] == false);
   CHECK(m["expect"]["checks"][0]["passed"] == false);
+  // The bounds' `dataset:` names the bag (its file name without .bag), as it names a folder.
+  CHECK(replay("dataset: run\ncsm:\n  min_matching_rate: 0.9\n") == 0);
+  CHECK(replay("dataset: aces\ncsm:\n  min_matching_rate: 0.9\n") == 2);
 }
 
 TEST_CASE("replay --map: its options go with --bag, no DATASET_DIR, and one start", "[bag][bag_out]") {
