@@ -41,11 +41,13 @@ Dataset dataset_for_bench(const CommandTexts& a, const std::string& command) {
   return d;
 }
 
-// A bench's table on stdout, its JSON with --out.
-int finish_bench(const CommandTexts& a, const std::string& table, const Json& json) {
+// A bench's table on stdout, its JSON with --out, then (bench keyframes, relocalize) the CSV of
+// --per-query: a failed JSON write leaves no CSV behind.
+int finish_bench(const CommandTexts& a, const std::string& table, const Json& json, const std::string& per_query = "") {
   std::fputs(table.c_str(), stdout);
   std::fflush(stdout);
   if (!a.out.empty()) write_text_file(a.out, dump_json(json));
+  if (!a.per_query.empty()) write_text_file(a.per_query, per_query);
   return kExitOk;
 }
 
@@ -57,8 +59,7 @@ int cmd_bench_keyframes(const CommandTexts& a) {
   if (!a.oracle_queries.empty())
     config.oracle_queries = int(config::parse_whole_number("--oracle-queries", a.oracle_queries, 0, 100000));
   const KeyframeBenchResult r = run_keyframe_bench(dataset_for_bench(a, "bench keyframes"), config);
-  if (!a.per_query.empty()) write_text_file(a.per_query, per_query_csv(r.per_query));
-  return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r));
+  return finish_bench(a, keyframe_bench_table(r), keyframe_bench_json(r), per_query_csv(r.per_query));
 }
 
 int cmd_bench_relocalize(const CommandTexts& a) {
@@ -71,8 +72,7 @@ int cmd_bench_relocalize(const CommandTexts& a) {
     if (config.histories.empty()) throw config::UsageError("option --history: expected K or K1,K2,... in [0, 100]");
   }
   const RelocalizeBenchResult r = run_relocalize_bench(dataset_for_bench(a, "bench relocalize"), config);
-  if (!a.per_query.empty()) write_text_file(a.per_query, per_query_csv(r.per_query));
-  return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r));
+  return finish_bench(a, relocalize_bench_table(r), relocalize_bench_json(r), per_query_csv(r.per_query));
 }
 
 int cmd_bench_scaling(const CommandTexts& a) {

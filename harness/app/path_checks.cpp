@@ -110,6 +110,10 @@ Paths paths_of(const std::string& cmd, const CommandTexts& a) {
 void check_output_paths(const std::string& cmd, const CommandTexts& a) {
   const Paths p = paths_of(cmd, a);
   std::error_code ec;
+  for (std::size_t k = 0; k < p.outputs.size(); ++k)
+    for (std::size_t l = k + 1; l < p.outputs.size(); ++l)
+      if (p.outputs[k].path == p.outputs[l].path)
+        clash(p.outputs[k].what + " and " + p.outputs[l].what + " are both " + p.outputs[k].path.string());
   for (const Named& o : p.outputs)
     for (const Named& i : p.inputs) {
       if (o.path == i.path) clash(o.what + " " + o.path.string() + " is also " + i.what);

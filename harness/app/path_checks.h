@@ -1,5 +1,5 @@
 // The paths a command reads and writes, checked before it runs: an output never names one of its
-// inputs, and nothing it reads or writes lies inside a results folder it is about to replace.
+// inputs or another output, and nothing it reads or writes lies inside a results folder it is about to replace.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // --per-query of bench keyframes and bench relocalize (harness/bench/per_query.h): one row per
 // query and run, whose outcomes add up to the bench's own rates.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ TEST_CASE("bench keyframes --per-query: a row per matcher and query, adding up t
       hallway::test::cli({"bench", "keyframes", room.folder, "--per-query", room.folder + "/room.clf"});
   CHECK(code == 2);
   CHECK(err.find("--per-query") != std::string::npos);
+  // Two outputs on one path would keep only the one written last.
+  const auto [same, same_err] =
+      hallway::test::cli({"bench", "keyframes", room.folder, "--out", csv, "--per-query", csv});
+  CHECK(same == 2);
+  CHECK(same_err.find("are both") != std::string::npos);
 }
 
 TEST_CASE("bench relocalize --per-query: a row per history and query, verdicts as the rates count them", "[bench]") {
@@ -95,6 +101,16 @@ TEST_CASE("bench relocalize --per-query: a row per history and query, verdicts a
     CHECK(double(found) / double(r.queries) == Approx(run.found_rate));
     CHECK(double(count_rows(r.per_query, name, "success")) / double(r.queries) == Approx(run.success_rate));
     CHECK(double(count_rows(r.per_query, name, "wrong")) / double(r.queries) == Approx(run.wrong_rate));
+  }
+  // Each row's outcome from its own errors, by the bench's limits (the rates above are sums of these).
+  for (const auto& q : r.per_query) {
+    const double dt = std::hypot(q.result.x - q.reference.x, q.result.y - q.reference.y);
+    const double dr = std::abs(std::remainder(q.result.theta - q.reference.theta, 2.0 * M_PI));
+    const std::string expected = q.verdict != "found"                                                    ? "not_found"
+                                 : dt < config.success_translation_m && dr < config.success_rotation_rad ? "success"
+                                 : dt > config.wrong_translation_m || dr > config.wrong_rotation_rad     ? "wrong"
+                                                                                                         : "off";
+    CHECK(q.outcome == expected);
   }
   const std::vector<std::vector<std::string>> rows = csv_rows(hallway::harness::per_query_csv(r.per_query));
   CHECK(rows[1][0] == "history 0");
