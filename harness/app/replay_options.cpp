@@ -119,6 +119,11 @@ void set_map_source(const CommandTexts& a, ReplayOptions& options) {
                              a.positional.front() + "')");
   if (!a.resolution.empty())
     throw config::UsageError("--resolution sets the cells of a keyframe map; the map of --map has its own");
+  for (const std::string& set : a.sets)
+    if (set.substr(0, set.find('=')) == "localizer.map_resolution_m")
+      throw config::UsageError("option --set " + set +
+                               ": localizer.map_resolution_m sets the cells of a keyframe map; the map of --map has "
+                               "its own");
   if (a.start.empty() == !a.unknown_start)
     throw config::UsageError(
         "--map: give --start X,Y,THETA_DEG (the robot's pose at the bag's first scan, in the map's frame) or "

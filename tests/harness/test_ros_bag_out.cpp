@@ -267,6 +267,8 @@ TEST_CASE("replay --map: its options go with --bag, no DATASET_DIR, and one star
   refused({"--bag", bag, "--map", "m.yaml", "--start", "0,0,0", "--unknown-start"}, "one of them");
   refused({"--bag", bag, "--map", "m.yaml", "--start", "0,0"}, "option --start: expected X,Y,THETA_DEG");
   refused({"--bag", bag, "--map", "m.yaml", "--start", "0,0,0", "--resolution", "0.1"}, "--map has its own");
+  refused({"--bag", bag, "--map", "m.yaml", "--start", "0,0,0", "--set", "localizer.map_resolution_m=0.1"},
+          "--map has its own");
   refused({"ds", "--bag", bag, "--map", "m.yaml", "--start", "0,0,0"}, "not both (got 'ds')");
   refused({"ds", "--start", "0,0,0"}, "--start goes with --map");
   refused({"--bag", bag, "--map", dir.file("none.yaml"), "--start", "0,0,0"}, "none.yaml");
