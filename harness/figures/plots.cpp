@@ -159,7 +159,10 @@ void draw_kidnap_figure(const fs::path& dir, const std::string& name, const std:
 }
 
 // agreement.png of a replay without a reference: each variant's distance from the first localizer
-// (csm when it ran) at every scan, against the distance that one travelled; small multiples.
+// (csm when it ran) at the scans where both hold a pose, against the distance that one travelled;
+// small multiples. Scans where either is lost (an unknown start's scans before its first fix
+// among them) are gaps, as the agreement metric leaves them out: a lost pose's metres would set
+// the shared y axis and flatten every strip.
 void draw_agreement_figure(const fs::path& dir, const std::string& name, const PerScan& table, int width_px,
                            std::vector<std::string>& written) {
   std::vector<std::string> localizers;
@@ -176,7 +179,8 @@ void draw_agreement_figure(const fs::path& dir, const std::string& name, const P
     render::Series s{v, variant_color(v), travelled, {}};
     for (std::size_t i = 0; i < b.size(); ++i) {
       const localizer::Pose2& p = table.poses.at(v)[i];
-      s.y.push_back(std::hypot(p.x - b[i].x, p.y - b[i].y));
+      const bool held = !table.lost.at(v)[i] && !table.lost.at(base)[i];
+      s.y.push_back(held ? std::hypot(p.x - b[i].x, p.y - b[i].y) : NAN);
     }
     series.push_back(s);
   }

@@ -95,7 +95,8 @@ PerScan read_per_scan(const std::filesystem::path& path) {
     }
     table.variants.push_back(name);
   }
-  const std::size_t x = per_scan_field("x"), straight = per_scan_field("long_straight");
+  const std::size_t x = per_scan_field("x"), straight = per_scan_field("long_straight"),
+                    state = per_scan_field("state");
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double index = csv_number(t, r, 0);
     if (index < 0.0 || index != std::floor(index))
@@ -107,6 +108,12 @@ PerScan read_per_scan(const std::filesystem::path& path) {
       table.poses[table.variants[k]].push_back(
           {csv_number(t, r, c + x), csv_number(t, r, c + x + 1), csv_number(t, r, c + x + 2)});
       table.long_straight[table.variants[k]].push_back(csv_number(t, r, c + straight) != 0.0 ? 1 : 0);
+      const std::string& st = t.rows[r][c + state];
+      if (st != "tracking" && st != "odometry_suspect" && st != "rejected" && st != "lost")
+        throw std::runtime_error(path.string() + ":" + std::to_string(t.line_of(r)) + ": column " +
+                                 std::to_string(c + state + 1) + " (" + t.columns[c + state] +
+                                 "): expected tracking, odometry_suspect, rejected or lost, got '" + st + "'");
+      table.lost[table.variants[k]].push_back(st == "lost" ? 1 : 0);
     }
   }
   return table;

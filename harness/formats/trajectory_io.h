@@ -41,6 +41,7 @@ struct PerScan {
   std::vector<std::string> variants;
   std::map<std::string, std::vector<localizer::Pose2>> poses;
   std::map<std::string, std::vector<std::uint8_t>> long_straight;
+  std::map<std::string, std::vector<std::uint8_t>> lost;  // state "lost" (before a first fix too)
 };
 PerScan read_per_scan(const std::filesystem::path& path);
 

@@ -242,10 +242,15 @@ TEST_CASE("the readers of per_scan.csv, TUM and keyframes.csv name the file, lin
   test::write_file(dir.file("per_scan.csv"), swapped + good);
   CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")),
                     Catch::Contains("column 5 is 'csm.thetq', expected 'csm.theta'"));
-  test::write_file(dir.file("per_scan.csv"), header + good);
+  test::write_file(dir.file("per_scan.csv"), header + good + "1,0.1,1.0,2.0,0.1,0.9,0,0.1,0.2,lst\n");
+  CHECK_THROWS_WITH(harness::read_per_scan(dir.file("per_scan.csv")),
+                    Catch::Contains("per_scan.csv:3: column 10 (csm.state): expected tracking, odometry_suspect, "
+                                    "rejected or lost, got 'lst'"));
+  test::write_file(dir.file("per_scan.csv"), header + good + "1,0.1,1.0,2.0,0.1,0.9,0,0.1,0.2,lost\n");
   const harness::PerScan table = harness::read_per_scan(dir.file("per_scan.csv"));
   REQUIRE(table.variants == std::vector<std::string>{"csm"});
   CHECK_THAT(table.poses.at("csm").at(0), test::pose_near({1.0, 2.0, 0.1}, 0.0, 0.0));
+  CHECK(table.lost.at("csm") == std::vector<std::uint8_t>{0, 1});  // agreement.png's gaps
 
   std::vector<double> stamps;
   std::vector<localizer::Pose2> poses;
