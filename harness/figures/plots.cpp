@@ -186,8 +186,9 @@ void draw_agreement_figure(const fs::path& dir, const std::string& name, const P
   }
   render::FigureOptions opt;
   opt.width_px = width_px;
-  const auto strips = small_multiples(name + ": distance from " + base + " at every scan (no reference; shared y axis)",
-                                      "distance travelled [m] (along " + base + ")", "distance [m]", series);
+  const auto strips =
+      small_multiples(name + ": distance from " + base + " where both hold a pose (no reference; shared y axis)",
+                      "distance travelled [m] (along " + base + ")", "distance [m]", series);
   check(render::write_plot_stack_png(strips, opt, (dir / "agreement.png").string()));
   written.push_back("agreement.png");
 }
