@@ -1,7 +1,7 @@
 # fuzz/: one libFuzzer target per parser (fuzz_<name>.cpp), their seeds and dictionaries, and the
 # regression corpus of inputs that once crashed. `tools/fuzz.sh` builds and runs the fuzzers
 # (clang, HALLWAY_FUZZ=ON); every build replays seeds/ and regressions/ through CTest.
-set(HALLWAY_FUZZ_TARGETS scenario world map_server carmen_log relations keyframes)
+set(HALLWAY_FUZZ_TARGETS scenario world map_server carmen_log relations keyframes ros_bag)
 
 foreach(name IN LISTS HALLWAY_FUZZ_TARGETS)
   add_executable(fuzz_${name}_replay fuzz_${name}.cpp replay_main.cpp)

@@ -32,7 +32,8 @@ set(HALLWAY_HARNESS_ROOMS
 # rosbag_storage.pc requires a pluginlib.pc that Debian does not ship: the libraries are named here.
 set(HALLWAY_ROS_INCLUDES /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
   /usr/include/ament_index_cpp)
-set(HALLWAY_ROS_LIBRARIES rosbag_storage roscpp_serialization rostime cpp_common class_loader console_bridge boost_filesystem)
+set(HALLWAY_ROS_LIBRARIES rosbag_storage roscpp_serialization rostime cpp_common class_loader console_bridge boost_filesystem
+  roslz4 bz2)  # roslz4, bz2: a bag's chunks decompressed for the record check (formats/ros_bag_records.h)
 foreach(lib IN LISTS HALLWAY_ROS_LIBRARIES)
   find_library(HALLWAY_ROS_${lib} ${lib} REQUIRED)
 endforeach()
@@ -42,7 +43,7 @@ target_include_directories(hallway_ros SYSTEM INTERFACE ${HALLWAY_ROSBAG_INCLUDE
 foreach(lib IN LISTS HALLWAY_ROS_LIBRARIES)
   target_link_libraries(hallway_ros INTERFACE ${HALLWAY_ROS_${lib}})
 endforeach()
-add_library(hallway_rosbag STATIC formats/ros_bag.cpp formats/ros_bag_writer.cpp)
+add_library(hallway_rosbag STATIC formats/ros_bag.cpp formats/ros_bag_records.cpp formats/ros_bag_writer.cpp)
 set_target_properties(hallway_rosbag PROPERTIES UNITY_BUILD OFF)
 target_include_directories(hallway_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(hallway_rosbag PUBLIC hallway::localizer PRIVATE hallway_ros)

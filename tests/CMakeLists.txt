@@ -52,7 +52,7 @@ hallway_test(test_logs REAL
   LIBS hallway::harness)
 
 hallway_test(test_ros_bag REAL
-  SOURCES harness/test_ros_bag.cpp harness/test_ros_bag_out.cpp
+  SOURCES harness/test_ros_bag.cpp harness/test_ros_bag_out.cpp harness/test_ros_bag_records.cpp
   LIBS hallway::harness hallway_ros)
 
 hallway_test(test_sim SLOW

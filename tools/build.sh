@@ -38,7 +38,7 @@ case "${1:-}" in
       -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=undefined -fuse-ld=lld"
     targets=()
-    for t in scenario world map_server carmen_log relations keyframes; do targets+=("fuzz_$t"); done
+    for t in scenario world map_server carmen_log relations keyframes ros_bag; do targets+=("fuzz_$t"); done
     cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
     ;;
   *)

@@ -5,7 +5,7 @@
 # --campaign: the long run, in build-fuzz/ (tools/build.sh --fuzz-campaign: UBSan, no ASan, -O2);
 # RUNS defaults to 10,000,000 executions and SECONDS to 0 (no limit); each target's executions,
 # coverage and seconds go to build-fuzz/fuzz/campaign.txt.
-# TARGET: scenario world map_server carmen_log relations keyframes, or all (default). Each target
+# TARGET: scenario world map_server carmen_log relations keyframes ros_bag, or all (default). Each target
 # runs for SECONDS (default 30) or RUNS executions, whichever ends first (RUNS 0, the default, is
 # no limit); `all` runs nproc targets at a time. Builds build-sanitize/ first (tools/build.sh
 # --sanitize) unless HALLWAY_FUZZ_NO_BUILD=1.
@@ -16,7 +16,7 @@
 # TARGET/: add it to fuzz/regressions/TARGET/ with the fix, and CTest replays it from then on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(scenario world map_server carmen_log relations keyframes)
+targets=(scenario world map_server carmen_log relations keyframes ros_bag)
 campaign=0
 if [ "${1:-}" = --campaign ]; then
   campaign=1
@@ -47,6 +47,7 @@ dict_of() {
   case "$1" in
     scenario | world | map_server) echo "$root/fuzz/dict/yaml.dict" ;;
     carmen_log) echo "$root/fuzz/dict/carmen.dict" ;;
+    ros_bag) echo "$root/fuzz/dict/ros_bag.dict" ;;
     *) echo "$root/fuzz/dict/dataset.dict" ;;
   esac
 }
@@ -67,6 +68,14 @@ dataset_seeds() {
   echo "$dir"
 }
 
+# Inputs up to 16 KB, but a bag: its message definitions alone take ~40 KB (fuzz/seeds/ros_bag).
+max_len_of() {
+  case "$1" in
+    ros_bag) echo 131072 ;;
+    *) echo 16384 ;;
+  esac
+}
+
 fuzz_one() {
   local t="$1" extra=()
   mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
@@ -84,7 +93,7 @@ fuzz_one() {
   if TMPDIR="$out/tmp" ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0" UBSAN_OPTIONS="print_stacktrace=1" \
     "$out/fuzz_$t" "$out/corpus/$t" "$root/fuzz/seeds/$t" "$root/fuzz/regressions/$t" "${extra[@]}" \
     -dict="$(dict_of "$t")" -max_total_time="$seconds" -runs="$([ "$runs" = 0 ] && echo -1 || echo "$runs")" \
-    -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
+    -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len="$(max_len_of "$t")" -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/$t/" > "$out/$t.log" 2>&1; then
     grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov: " "$out/$t.log" | tail -3 | sed "s/^/fuzz: $t: /"
     if [ "$campaign" = 1 ]; then
@@ -101,7 +110,7 @@ fuzz_one() {
 }
 
 if [ "$which" = all ]; then
-  export -f fuzz_one dict_of dataset_seeds
+  export -f fuzz_one dict_of dataset_seeds max_len_of
   export root out datasets seconds runs campaign
   printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'fuzz_one {}'
 else

@@ -6,12 +6,14 @@
 #   tools/setup.sh --lint      what tools/lint.sh needs: clang-format, clang-tidy-14 (with clang-14)
 #   tools/setup.sh --cluster   and slurm-wlm and munge: the one-node Slurm of tests/cluster/slurm_sweep.sh
 set -euo pipefail
-# ROS 1's bag library and messages (replay --bag, harness/formats/ros_bag.h); the last five are headers
-# that rosbag_storage's headers include but librosbag-dev does not depend on (docs/replay.md).
+# ROS 1's bag library and messages (replay --bag, harness/formats/ros_bag.h); pluginlib-dev to
+# libament-index-cpp-dev are headers that rosbag_storage's headers include but librosbag-dev does not
+# depend on (docs/replay.md); libroslz4-dev and libbz2-dev decompress a bag's chunks for hallway's own
+# check of its records (harness/formats/ros_bag_records.h).
 packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
   nlohmann-json3-dev libcli11-dev parallel python3
   librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev libgeometry-msgs-dev
-  pluginlib-dev librcpputils-dev librcutils-dev libament-index-cpp-dev)
+  pluginlib-dev librcpputils-dev librcutils-dev libament-index-cpp-dev libroslz4-dev libbz2-dev)
 case "${1:-}" in
   "") ;;
   --sanitize) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/formats/ros_bag_records.h"
 #include "localizer/pose2.h"
 
 namespace hallway::harness {
@@ -137,6 +138,7 @@ class BagLoader {
   BagLoader(std::string path, BagReaderConfig config) : path_(std::move(path)), config_(std::move(config)) {}
 
   CarmenLog load() {
+    check_bag_records(path_);  // rosbag trusts the bag's lengths and positions (ros_bag_records.h)
     rosbag::Bag bag;
     bag.open(path_, rosbag::bagmode::Read);
     read_static(bag);
