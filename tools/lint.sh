@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The source lint (CI runs it first): clang-format over every tracked .cpp and .h (no difference
 # allowed), the layout's one-way dependencies and the 400-line file limit (tools/check_layout.py),
+# Catch test names without ';' (CTest would not find them),
 # then the clang-tidy checks of .clang-tidy (a declaration and its definition name their parameters
 # alike; no function over 60 lines) over every source of the project, any finding an error.
 #   tools/lint.sh [REV_RANGE]   with a range (e.g. origin/main..HEAD), also its commit messages
@@ -19,6 +20,14 @@ git ls-files -z '*.cpp' '*.h' | xargs -0 clang-format --dry-run -Werror
 
 echo "lint: layout (dependencies point one way, no file over 400 lines)"
 python3 tools/check_layout.py
+
+# catch_discover_tests splits a test's name at ';' (a CMake list), so such a Catch test is not run
+# by CTest ("No test cases matched"): names never hold one. Names may span two source lines.
+echo "lint: Catch test names without ';'"
+if git ls-files -z 'tests/*.cpp' | xargs -0 grep -nA1 -E 'TEST_CASE\(' | grep -E 'TEST_CASE\("[^"]*;|-[0-9]+- +"[^"]*;[^"]*",'; then
+  echo "lint: a Catch test name above holds ';'"
+  exit 1
+fi
 
 if [ $# -gt 0 ]; then
   echo "lint: commit messages of $1 (subject at most 72 characters, a body)"

@@ -309,7 +309,7 @@ TEST_CASE("agreement: distances at the scans where both variants hold a pose", "
   CHECK(g.at("a").at("c").rms_translation_m == 0.0);
 }
 
-TEST_CASE("a dataset folder whose log is a bag replays as with --bag; a folder with two logs is refused",
+TEST_CASE("a dataset folder whose log is a bag replays as with --bag, and one with two logs is refused",
           "[real][bag]") {
   TempDir dir("bag_folder");
   const fs::path folder = dir.file("aces");
