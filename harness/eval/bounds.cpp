@@ -119,9 +119,8 @@ std::vector<Check> check_replay(const ReplayExpectations& expect,
     const bool unmeasured = it != metrics.end() && it->second.keyframes_scored == 0 &&
                             (it->second.referenced || replay_metric_needs_reference(b.metric));
     // A figure the variant ran without (never a fix, no other variant to agree with) is not
-    // measured; only eq 13's percentages are absent by rule (csm, their baseline, or the variant
-    // itself did not run against it) and skip as an unrun variant's bound does.
-    const bool missing = it != metrics.end() && !value && b.metric.rfind("eq13_", 0) != 0;
+    // measured; one absent by rule (eq 13's) skips as an unrun variant's bound does.
+    const bool missing = it != metrics.end() && !value && !replay_metric_absent_by_rule(b.metric);
     // Without a reference, a figure of the reference is missing, not skipped: the variant ran.
     if ((unmeasured && (c.ran || !it->second.referenced)) || missing) {
       c.ran = true;

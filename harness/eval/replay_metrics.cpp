@@ -159,6 +159,8 @@ bool replay_metric_needs_reference(const std::string& name) {
   return name.rfind("ape_", 0) == 0 || name.rfind("relations_", 0) == 0 || name.rfind("eq13_", 0) == 0;
 }
 
+bool replay_metric_absent_by_rule(const std::string& name) { return name.rfind("eq13_", 0) == 0; }
+
 std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name) {
   if (!m.referenced && replay_metric_needs_reference(name)) return std::nullopt;
   for (const auto& [key, get] : metric_table())

@@ -68,5 +68,8 @@ const std::vector<std::string>& replay_metric_names();
 std::optional<double> replay_metric(const ReplayVariantMetrics& m, const std::string& name);
 // Whether the figure is measured against the reference (APE, relations, eq 13).
 bool replay_metric_needs_reference(const std::string& name);
+// Whether the figure may be absent from a variant that ran (eq 13's percentages: csm, their
+// baseline, did not run, or the variant is csm); any other absent figure was not measured.
+bool replay_metric_absent_by_rule(const std::string& name);
 
 }  // namespace hallway::harness
