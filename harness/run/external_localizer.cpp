@@ -109,6 +109,12 @@ class ExternalLocalizer::Process {
         if (poll(&p, 1, remaining_ms(deadline)) == 0) return "did not read its input within the timeout";
         continue;
       }
+      // A child that has exited closed the socket both ways: whether the write or the read meets
+      // that first is timing, so both say the same (the read's words) when nothing is left to read.
+      char c = 0;
+      if ((errno == EPIPE || errno == ECONNRESET) && buffer_.empty() &&
+          ::recv(fd_, &c, 1, MSG_PEEK | MSG_DONTWAIT) == 0)
+        return "closed its output before answering (" + exit_text() + ")";
       return "stopped reading its input (" + exit_text() + ")";
     }
     return "";
@@ -237,9 +243,14 @@ void ExternalLocalizer::start(const std::string& start_line, const localizer::Po
   std::string header = "hallway-external " + std::to_string(s.protocol) + "\nmap " +
                        std::filesystem::absolute(setup_.map_yaml).string() + "\n" + start_line + "\n";
   write_carmen_odom_line(header, odom, 0.0);  // the odometry at the start pose
+  // Version 1 has no answer at the start, so a client that fails there shows it at scan 0 (or at
+  // the end): the header goes with scan 0's lines, and where a failure is reported is not timing.
+  if (s.protocol < 2) {
+    pending_ = header;
+    return;
+  }
   if (const std::string why = process_->send(header, deadline_after(s.timeout_s)); !why.empty())
     fail(why + " at the start");
-  if (s.protocol < 2) return;
   // Version 2: the start-up (a map to load, a likelihood field to build) has its own timeout, and
   // its time is the variant's startup_wall_s, not its first pose's.
   std::string why;
@@ -323,7 +334,8 @@ localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, 
   // tv and rv of the ODOM line as in sensors.clf; 0 at the first scan.
   const OdomVelocity v =
       first_scan_ ? OdomVelocity{} : odometry_velocity(last_odom_, last_stamp_s_, odom, scan.stamp_s);
-  std::string lines;
+  std::string lines = std::move(pending_);
+  pending_.clear();
   write_carmen_odom_line(lines, odom, scan.stamp_s, v.tv_mps, v.rv_radps);
   write_carmen_robotlaser1_line(lines, scan, odom);
   const auto deadline = deadline_after(setup_.settings.timeout_s);
@@ -343,7 +355,8 @@ localizer::Estimate ExternalLocalizer::update(const localizer::LaserScan& scan, 
 void ExternalLocalizer::finish() {
   if (!process_) return;
   const auto deadline = deadline_after(setup_.settings.timeout_s);
-  if (const std::string why = process_->send("end\n", deadline); !why.empty()) fail(why + " at the end");
+  if (const std::string why = process_->send(pending_ + "end\n", deadline); !why.empty()) fail(why + " at the end");
+  pending_.clear();
   if (const std::string why = process_->finish(deadline); !why.empty()) fail(why);
   process_.reset();
 }

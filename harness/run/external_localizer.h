@@ -88,6 +88,7 @@ class ExternalLocalizer : public localizer::Localizer {
   localizer::Pose2 last_odom_;
   double last_stamp_s_ = 0.0;
   bool first_scan_ = true;
+  std::string pending_;  // version 1: the start's lines, sent with the first scan's (or with `end`)
   std::size_t scans_ = 0;
 };
 
