@@ -43,6 +43,7 @@ find_package(box2d CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)  # every JSON file (harness/formats/json.h)
 find_package(CLI11 2.1 CONFIG REQUIRED)          # the command line (harness/app/cli.cpp)
+find_package(Boost 1.74 REQUIRED)                 # Boost.Random's normal generator (sim/lidar.h), headers
 if(HALLWAY_BUILD_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

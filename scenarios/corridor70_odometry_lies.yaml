@@ -22,15 +22,17 @@ faults:
 variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Measured on 2026-12-20 over seeds 1-3 (prior_cap_sigma 4, the odometry check with its fit test):
-    csm 0.0131 m / 0.017 deg, csm_linefit 0.149 m / 0.021 deg, icp_ransac 0.0317 m / 0.021 deg,
-    csm_info 0.111 m / 0.020 deg; bounded at the measurement plus 30 %. Before the fit test (the
-    check judged by distance alone) csm ended 2.90 m and csm_linefit and csm_info 10.6 m behind: the
-    prior held the match where the reversed odometry put it. Now the scan's worse fit there, and its
-    usual fit where the robot is, make the odometry suspect at once. csm_linefit and csm_info,
-    which fuse the match with the prediction, keep 0.11-0.15 m (not yet traced; csm's 0.013 m says
-    the scan can tell).
-  csm: {max_rmse_translation_m: 0.017, max_rmse_rotation_deg: 0.0223, max_ended_lost: 0}
-  csm_linefit: {max_rmse_translation_m: 0.195, max_rmse_rotation_deg: 0.0279, max_ended_lost: 0}
-  icp_ransac: {max_rmse_translation_m: 0.0413, max_rmse_rotation_deg: 0.0277, max_ended_lost: 0}
-  csm_info: {max_rmse_translation_m: 0.145, max_rmse_rotation_deg: 0.026, max_ended_lost: 0}
+    Measured on 2026-12-21 over seeds 1-3, after the simulator's noise generator and ray caster
+    changed every reading (issue 27 item 6): csm 0.0739 m / 0.021 deg, csm_linefit 0.316 m /
+    0.026 deg, icp_ransac 0.0132 m / 0.021 deg, csm_info 0.110 m / 0.020 deg; bounded at the
+    measurement plus 30 %. Seed by seed csm is 0.196 / 0.013 / 0.013 m: with seed 1's draws the
+    freeze (80-85 s) leaves csm 0.64 m behind for 30 s, because the fit falls a little per scan and
+    check 3's running norm follows it down. A norm that also follows slowly (judging a drop against
+    the higher of the two) brings every variant to 0.012-0.013 m on all three seeds, but moves
+    csm_linefit on ACES under --range-max 8 from 0.07 to 0.18 m, so it is not taken. On the old
+    draws (2026-12-20) csm was 0.0131 m; csm_linefit and csm_info, which fuse the match with the
+    prediction, kept 0.11-0.15 m then too.
+  csm: {max_rmse_translation_m: 0.096, max_rmse_rotation_deg: 0.0273, max_ended_lost: 0}
+  csm_linefit: {max_rmse_translation_m: 0.41, max_rmse_rotation_deg: 0.034, max_ended_lost: 0}
+  icp_ransac: {max_rmse_translation_m: 0.0172, max_rmse_rotation_deg: 0.027, max_ended_lost: 0}
+  csm_info: {max_rmse_translation_m: 0.143, max_rmse_rotation_deg: 0.0263, max_ended_lost: 0}

@@ -8,17 +8,23 @@
 namespace hallway::sim {
 namespace {
 
-class ClosestHit final : public b2RayCastCallback {
- public:
-  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2& normal, float fraction) override {
-    if (fixture->GetFilterData().categoryBits & kRobotCategory) return -1.0f;  // ignore, continue
-    fraction_ = fraction;
-    normal_ = normal;
-    return fraction;  // clip the ray here: only closer hits are reported after this
+// cos and sin of a bearing error ε_β: Taylor polynomials where |ε| < 0.01 rad (their remainders,
+// ε⁸/8! and ε⁷/7!, are below 1e-20), libm beyond.
+void sincos_small(double e, double& s, double& c) {
+  if (std::abs(e) >= 0.01) {
+    s = std::sin(e);
+    c = std::cos(e);
+    return;
   }
-  float fraction_ = -1.0f;
-  b2Vec2 normal_{0.0f, 0.0f};
-};
+  const double e2 = e * e;
+  s = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0)));
+  c = 1.0 - e2 / 2.0 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0));
+}
+
+// The beams' nominal directions are rotated from one to the next by the angular step (a rotation
+// recurrence instead of a sincos per beam); every kAnchorBeams beams the direction is computed
+// afresh, so the recurrence's rounding (an ulp or two per step) never accumulates.
+constexpr int kAnchorBeams = 64;
 
 }  // namespace
 
@@ -28,19 +34,6 @@ double BeamModel::dropout_probability(double r, double range_max, double cos_inc
   return std::clamp(p, 0.0, 1.0);
 }
 
-double cast_ray(const b2World& world, const Eigen::Vector2d& from, double angle_rad, double max_m,
-                Eigen::Vector2d* normal) {
-  const b2Vec2 p1(float(from.x()), float(from.y()));
-  const b2Vec2 p2(float(from.x() + max_m * std::cos(angle_rad)), float(from.y() + max_m * std::sin(angle_rad)));
-  ClosestHit hit;
-  world.RayCast(&hit, p1, p2);
-  if (hit.fraction_ < 0.0f) return -1.0;
-  if (normal) *normal = Eigen::Vector2d(double(hit.normal_.x), double(hit.normal_.y));
-  // Measure the distance in double from the float end points Box2D used.
-  const double dx = double(p2.x) - double(p1.x), dy = double(p2.y) - double(p1.y);
-  return double(hit.fraction_) * std::sqrt(dx * dx + dy * dy);
-}
-
 Lidar::Lidar(const LidarDef& def, std::mt19937_64& rng) : def_(def), rng_(rng) {
   std::uniform_real_distribution<double> u(-def_.systematic_m, def_.systematic_m);
   bias_.assign(std::size_t(def_.beams()), 0.0);
@@ -48,7 +41,7 @@ Lidar::Lidar(const LidarDef& def, std::mt19937_64& rng) : def_(def), rng_(rng) {
     for (auto& b : bias_) b = u(rng_);
 }
 
-localizer::LaserScan Lidar::scan(const b2World& world, const localizer::Pose2& T_world_base, double stamp_s) {
+localizer::LaserScan Lidar::scan(RayCaster& caster, const localizer::Pose2& T_world_base, double stamp_s) {
   localizer::LaserScan s;
   s.stamp_s = stamp_s;
   s.angle_min_rad = def_.angle_min_rad();
@@ -59,20 +52,29 @@ localizer::LaserScan Lidar::scan(const b2World& world, const localizer::Pose2& T
   const localizer::Pose2 T_world_laser = T_world_base * def_.T_base_laser;
   const int n = def_.beams();
   s.ranges_m.resize(std::size_t(n));
-  std::normal_distribution<double> n01(0.0, 1.0);
   // Casting a little beyond the maximum lets noise push a far return either way of the limit.
   const double sigma_max = def_.range_sigma_m + def_.beam_model.range_sigma_per_m * def_.range_max_m;
   const double cast_m = def_.range_max_m + 5.0 * sigma_max + 0.1;
   const bool incidence = def_.beam_model.dropout_per_incidence > 0.0;
+  const double step_c = std::cos(def_.resolution_rad), step_s = std::sin(def_.resolution_rad);
+  double c = 0.0, sn = 0.0;  // the nominal direction of beam i
   for (int i = 0; i < n; ++i) {
-    const double bearing = s.angle_min_rad + i * def_.resolution_rad;
-    const double e_beta = def_.bearing_sigma_rad * n01(rng_);
-    const double z = n01(rng_);
-    const double angle = T_world_laser.theta + bearing + e_beta;
+    if (i % kAnchorBeams == 0) {
+      const double nominal = T_world_laser.theta + (s.angle_min_rad + i * def_.resolution_rad);
+      c = std::cos(nominal);
+      sn = std::sin(nominal);
+    }
+    const double e_beta = def_.bearing_sigma_rad * n01_(rng_);
+    const double z = n01_(rng_);
+    double se = 0.0, ce = 1.0;
+    sincos_small(e_beta, se, ce);
+    const Eigen::Vector2d direction(c * ce - sn * se, sn * ce + c * se);  // the beam leaves at β_i + ε_β
     Eigen::Vector2d normal(0.0, 0.0);
-    const double hit = cast_ray(world, T_world_laser.translation(), angle, cast_m, incidence ? &normal : nullptr);
-    const double cos_incidence = std::cos(angle) * normal.x() + std::sin(angle) * normal.y();
-    s.ranges_m[std::size_t(i)] = float(reading(i, hit, cos_incidence, z));
+    const double hit = caster.cast(T_world_laser.translation(), direction, cast_m, incidence ? &normal : nullptr);
+    s.ranges_m[std::size_t(i)] = float(reading(i, hit, direction.dot(normal), z));
+    const double c_next = c * step_c - sn * step_s;
+    sn = sn * step_c + c * step_s;
+    c = c_next;
   }
   return s;
 }

@@ -1,4 +1,4 @@
-// The laser scanner by ray casting: one Box2D ray cast per beam, closest hit. The defaults are a
+// The laser scanner by ray casting: one ray cast per beam (sim/ray_caster.h), closest hit. The defaults are a
 // SICK LMS111; any planar scanner is a LidarDef too (beam count from the field of view and the
 // resolution, the first beam's angle, range limits, rate).
 //
@@ -14,14 +14,14 @@
 // robot moves 2.8 cm during a sweep, which this model ignores.
 #pragma once
 
-#include <box2d/box2d.h>
-
+#include <boost/random/normal_distribution.hpp>
 #include <optional>
 #include <random>
 #include <vector>
 
 #include "localizer/laser_scan.h"
 #include "localizer/pose2.h"
+#include "sim/ray_caster.h"
 
 namespace hallway::sim {
 
@@ -80,22 +80,20 @@ class Lidar {
   Lidar(const LidarDef& def, std::mt19937_64& rng);
   // Casts every beam from the laser at T_world_base; every fixture but the robot's (walls, clutter,
   // people) is seen.
-  localizer::LaserScan scan(const b2World& world, const localizer::Pose2& T_world_base, double stamp_s);
+  localizer::LaserScan scan(RayCaster& caster, const localizer::Pose2& T_world_base, double stamp_s);
   const LidarDef& def() const { return def_; }
 
  private:
   LidarDef def_;
   std::mt19937_64& rng_;
   std::vector<double> bias_;
+  // N(0, 1) by Boost's ziggurat (Marsaglia and Tsang 2000): twice as fast as libstdc++'s polar
+  // method, which spends a log and a sqrt per pair, and the same draws with any standard library.
+  boost::random::normal_distribution<double> n01_{0.0, 1.0};
 
   // One reading of beam i whose noiseless ray hit at `hit` m (negative: nothing) at incidence
   // cos_incidence; z is the beam's N(0, 1) range draw.
   double reading(int i, double hit, double cos_incidence, double z);
 };
-
-// The closest hit along a ray of any fixture but the robot's, or a negative value when nothing is
-// within max_m. normal (when given) receives the surface normal at the hit.
-double cast_ray(const b2World& world, const Eigen::Vector2d& from, double angle_rad, double max_m,
-                Eigen::Vector2d* normal = nullptr);
 
 }  // namespace hallway::sim

@@ -1,5 +1,6 @@
 #include "sim/mapping_drive.h"
 
+#include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <random>
 
@@ -20,7 +21,7 @@ localizer::OccupancyGrid map_from_mapping_drive(const WorldDef& world, const Sim
   c.tracker.cruise_speed_mps = drive.speed_mps;
   Simulation sim(world, c, drive.seed);
   std::mt19937_64 rng(drive.seed ^ 0x5eed5eed5eedULL);
-  std::normal_distribution<double> n01(0.0, 1.0);
+  boost::random::normal_distribution<double> n01(0.0, 1.0);  // the lidar's generator (sim/lidar.h)
 
   std::vector<localizer::LaserScan> scans;
   std::vector<localizer::Pose2> poses;

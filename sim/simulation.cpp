@@ -69,6 +69,7 @@ Simulation::Simulation(const WorldDef& world, const SimConfig& config, std::uint
   odometry_ = std::make_unique<WheelOdometry>(config_.robot, config_.encoders, config_.gyro, config_.heading, rng_);
   liar_ = std::make_unique<LyingOdometry>(config_.faults);
   lidar_ = std::make_unique<Lidar>(config_.lidar, rng_);
+  caster_ = std::make_unique<RayCaster>(world_);
   odom_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.odometry_rate_hz)));
   scan_every_ = std::max(1, int(std::lround(config_.physics_rate_hz / config_.lidar.rate_hz)));
 }
@@ -124,7 +125,7 @@ void Simulation::step() {
     r.stamp_s = stamp;
     r.odom = liar_->report(odometry_->pose(), stamp);
     r.truth = truth();
-    r.scan = lidar_->scan(world_, robot_->pose(), stamp);
+    r.scan = lidar_->scan(*caster_, robot_->pose(), stamp);
     if (config_.faults.any_scan_fault()) apply_scan_faults(config_.faults, stamp, *r.scan, fault_rng_);
     queue_.push_back(std::move(r));
   }

@@ -117,6 +117,7 @@ class Simulation {
   std::unique_ptr<Kobuki> robot_;
   std::unique_ptr<WheelOdometry> odometry_;
   std::unique_ptr<Lidar> lidar_;
+  std::unique_ptr<RayCaster> caster_;    // made after every body: it copies the static ones
   std::unique_ptr<Crowd> crowd_;         // null without people
   std::mt19937_64 fault_rng_;            // the faults' own draws, so the sensor noise stays the same
   std::unique_ptr<LyingOdometry> liar_;  // the odometry's lies (Faults::odometry_lie, odometry_jump)

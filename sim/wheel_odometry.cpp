@@ -1,5 +1,6 @@
 #include "sim/wheel_odometry.h"
 
+#include <boost/random/normal_distribution.hpp>
 #include <cmath>
 
 namespace hallway::sim {
@@ -7,14 +8,14 @@ namespace hallway::sim {
 WheelOdometry::WheelOdometry(const KobukiDef& robot, const EncoderDef& encoders, const GyroDef& gyro,
                              HeadingSource heading, std::mt19937_64& rng)
     : robot_(robot), encoders_(encoders), gyro_(gyro), heading_(heading), rng_(rng) {
-  std::normal_distribution<double> n01(0.0, 1.0);
+  boost::random::normal_distribution<double> n01(0.0, 1.0);  // the lidar's generator (sim/lidar.h)
   scale_[0] = 1.0 + encoders_.scale_sigma * n01(rng_);
   scale_[1] = 1.0 + encoders_.scale_sigma * n01(rng_);
   bias_ = gyro_.bias_rad_s + gyro_.bias_sigma_rad_s * n01(rng_);
 }
 
 void WheelOdometry::step(const WheelSpeeds& wheels, double true_yaw_rate_rad_s, double dt_s) {
-  std::normal_distribution<double> n01(0.0, 1.0);
+  boost::random::normal_distribution<double> n01(0.0, 1.0);
   const double speed[2] = {wheels.left_mps, wheels.right_mps};
   const double ticks_per_rad = encoders_.ticks_per_revolution / (2.0 * localizer::kPi);
   for (int i = 0; i < 2; ++i) {
@@ -32,7 +33,7 @@ void WheelOdometry::perturb(double& ds, double& dtheta) {
   const double s = std::abs(ds), a = std::abs(dtheta);
   ds *= 1.0 + e.slip;
   if (!e.increment_noise()) return;  // no draw: runs without these terms keep their noise
-  std::normal_distribution<double> n01(0.0, 1.0);
+  boost::random::normal_distribution<double> n01(0.0, 1.0);
   ds += std::sqrt(e.trans_var_per_m * s + e.trans_var_per_rad * a) * n01(rng_);
   dtheta += std::sqrt(e.rot_var_per_rad * a + e.rot_var_per_m * s) * n01(rng_);
 }

@@ -56,7 +56,7 @@ hallway_test(test_ros_bag REAL
   LIBS hallway::harness hallway_ros)
 
 hallway_test(test_sim SLOW
-  SOURCES sim/test_sim.cpp sim/test_sim_input.cpp sim/test_sim_faults.cpp
+  SOURCES sim/test_sim.cpp sim/test_sim_input.cpp sim/test_sim_faults.cpp sim/test_ray_caster.cpp
   LIBS hallway::sim hallway::harness)
 
 hallway_test(test_harness SLOW

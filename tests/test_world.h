@@ -1,6 +1,7 @@
 // A world with its map, field, Box2D copy and lidar, for the matching tests of several executables.
 #pragma once
 
+#include <optional>
 #include <random>
 #include <string>
 
@@ -32,6 +33,7 @@ struct Bench {
   b2World physics{b2Vec2(0.0f, 0.0f)};
   std::mt19937_64 rng{11};
   sim::Lidar lidar;
+  std::optional<sim::RayCaster> caster;
 
   explicit Bench(const std::string& world_file, const sim::LidarDef& def = {})
       : world(sim::load_world(test::source_path(world_file))),
@@ -39,8 +41,9 @@ struct Bench {
         field(localizer::make_likelihood_field(grid, {})),
         lidar(def, rng) {
     sim::add_static_geometry(physics, world.geometry);
+    caster.emplace(physics);
   }
-  localizer::LaserScan scan(const localizer::Pose2& pose) { return lidar.scan(physics, pose, 0.0); }
+  localizer::LaserScan scan(const localizer::Pose2& pose) { return lidar.scan(*caster, pose, 0.0); }
 };
 
 }  // namespace hallway::test

@@ -9,8 +9,9 @@ set -euo pipefail
 # ROS 1's bag library and messages (replay --bag, harness/formats/ros_bag.h); pluginlib-dev to
 # libament-index-cpp-dev are headers that rosbag_storage's headers include but librosbag-dev does not
 # depend on (docs/replay.md); libroslz4-dev and libbz2-dev decompress a bag's chunks for hallway's own
-# check of its records (harness/formats/ros_bag_records.h).
-packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2
+# check of its records (harness/formats/ros_bag_records.h). libboost-dev: Boost.Random's ziggurat
+# normal generator for the simulator's noise (sim/lidar.h), header only (rosbag pulls it in too).
+packages=(cmake ninja-build lld g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev catch2 libboost-dev
   nlohmann-json3-dev libcli11-dev parallel python3
   librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev libgeometry-msgs-dev
   pluginlib-dev librcpputils-dev librcutils-dev libament-index-cpp-dev libroslz4-dev libbz2-dev)

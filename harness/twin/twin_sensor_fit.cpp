@@ -112,6 +112,7 @@ std::vector<std::vector<Cast>> cast_scans(const Dataset& dataset, const std::vec
                                           const localizer::OccupancyGrid& world) {
   b2World b2(b2Vec2(0.0f, 0.0f));
   sim::add_static_geometry(b2, sim::geometry_from_grid(world));
+  sim::RayCaster caster(b2);
   std::vector<std::vector<Cast>> out;
   for (const Keyframe& k : fitting) {
     const localizer::LaserScan& scan = dataset.log.scans[k.scan_index].scan;
@@ -120,11 +121,12 @@ std::vector<std::vector<Cast>> cast_scans(const Dataset& dataset, const std::vec
     std::vector<Cast> beams(scan.ranges_m.size());
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
       const double angle = laser.theta + scan.angle_min_rad + double(i) * scan.angle_increment_rad;
+      const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
       Eigen::Vector2d normal(0.0, 0.0);
-      const double hit = sim::cast_ray(b2, laser.translation(), angle, r_max, &normal);
+      const double hit = caster.cast(laser.translation(), direction, r_max, &normal);
       beams[i].reading = scan.valid(i) ? scan.ranges_m[i] : -1.0f;
       beams[i].expected = hit >= 0.0 && hit < r_max ? float(hit) : -1.0f;
-      beams[i].cos_incidence = float(std::abs(std::cos(angle) * normal.x() + std::sin(angle) * normal.y()));
+      beams[i].cos_incidence = float(std::abs(direction.dot(normal)));
     }
     out.push_back(std::move(beams));
   }

@@ -189,7 +189,8 @@ TEST_CASE("twin: a generic lidar of 180 beams over 180 deg casts the beams it sa
   def.T_base_laser = {};
   std::mt19937_64 rng(1);
   sim::Lidar lidar(def, rng);
-  const localizer::LaserScan s = lidar.scan(world, {0.0, 0.0, 0.0}, 1.0);
+  sim::RayCaster caster(world);
+  const localizer::LaserScan s = lidar.scan(caster, {0.0, 0.0, 0.0}, 1.0);
   REQUIRE(s.ranges_m.size() == 180);
   CHECK(s.angle_min_rad == Approx(deg_to_rad(-90.0)));
   CHECK(s.angle_increment_rad == Approx(deg_to_rad(1.0)));

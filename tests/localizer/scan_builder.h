@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -246,7 +247,7 @@ inline localizer::LaserScan lms111_scan(const Geometry& g, const localizer::Pose
   s.T_base_laser = def.T_base_laser;
   const localizer::Pose2 T_world_laser = T_world_base * def.T_base_laser;
   s.ranges_m.resize(std::size_t(def.beams));
-  std::normal_distribution<double> n01(0.0, 1.0);
+  boost::random::normal_distribution<double> n01(0.0, 1.0);               // the simulator's generator
   const double cast_m = def.range_max_m + 5.0 * def.range_sigma_m + 0.1;  // noise may push a far hit either way
   for (int i = 0; i < def.beams; ++i) {
     const double bearing = s.angle_min_rad + i * def.angle_increment_rad;

@@ -70,11 +70,12 @@ struct CorridorDrive {
     for (double x = 69.0; x >= def.back_to_x_m; x -= 0.25) poses.push_back({x, 0.0, localizer::kPi});
     b2World physics(b2Vec2(0.0f, 0.0f));
     sim::add_static_geometry(physics, world.geometry);
+    sim::RayCaster caster(physics);
     std::mt19937_64 rng(7);
     sim::Lidar lidar(lidar_def, rng);
     std::normal_distribution<double> n(0.0, 1.0);
     for (const Pose2& pose : poses) {
-      scans.push_back(lidar.scan(physics, pose, 0.0));
+      scans.push_back(lidar.scan(caster, pose, 0.0));
       map_poses.push_back({pose.x + def.pose_sigma_m * n(rng), pose.y + def.pose_sigma_m * n(rng),
                            pose.theta + def.pose_sigma_rad * n(rng)});
     }

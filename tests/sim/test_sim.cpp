@@ -7,6 +7,7 @@
 #include <cstring>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "harness/simulate/scenario.h"
@@ -58,7 +59,11 @@ std::pair<double, double> mean_and_std(const std::vector<double>& v) {
 struct Rig {
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::mt19937_64 rng{1};
-  explicit Rig(const sim::WorldDef& w) { sim::add_static_geometry(world, w.geometry); }
+  std::optional<sim::RayCaster> caster;
+  explicit Rig(const sim::WorldDef& w) {
+    sim::add_static_geometry(world, w.geometry);
+    caster.emplace(world);
+  }
 };
 
 // Runs a simulation to its end; returns the last ground truth and odometry.
@@ -84,7 +89,7 @@ TEST_CASE("noise-free lidar ranges equal the analytic distance to the walls with
   def.range_max_m = 20.0;
   sim::Lidar lidar(def, rig.rng);
   for (const Pose2& pose : {Pose2{0.3, -0.2, deg_to_rad(20.0)}, Pose2{-4.0, 2.5, deg_to_rad(-135.0)}}) {
-    const localizer::LaserScan scan = lidar.scan(rig.world, pose, 0.0);
+    const localizer::LaserScan scan = lidar.scan(*rig.caster, pose, 0.0);
     REQUIRE(scan.ranges_m.size() == 541);
     const Pose2 laser = pose * def.T_base_laser;
     double worst = 0.0;
@@ -109,7 +114,7 @@ TEST_CASE("lidar range and bearing noise have the configured standard deviations
     sim::Lidar lidar(def, rig.rng);
     std::vector<double> err;
     for (int k = 0; k < 50; ++k) {
-      const auto scan = lidar.scan(rig.world, pose, 0.0);
+      const auto scan = lidar.scan(*rig.caster, pose, 0.0);
       for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
         const double b = scan.bearing(i);
         if (std::abs(b) > deg_to_rad(60.0)) continue;
@@ -130,7 +135,7 @@ TEST_CASE("lidar range and bearing noise have the configured standard deviations
     sim::Lidar lidar(def, rig.rng);
     std::vector<double> err;
     for (int k = 0; k < 120; ++k) {
-      const auto scan = lidar.scan(rig.world, pose, 0.0);
+      const auto scan = lidar.scan(*rig.caster, pose, 0.0);
       for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
         const double b = scan.bearing(i);
         if (b < deg_to_rad(20.0) || b > deg_to_rad(70.0)) continue;
@@ -152,7 +157,7 @@ TEST_CASE("lidar reports no-return beyond 20 m and below 0.5 m", "[sim][lidar]")
   sim::LidarDef def;
   def.T_base_laser = {};
   sim::Lidar lidar(def, rig.rng);
-  const auto scan = lidar.scan(rig.world, {0.0, 0.0, 0.0}, 0.0);
+  const auto scan = lidar.scan(*rig.caster, {0.0, 0.0, 0.0}, 0.0);
   const std::size_t ahead = 270, left = 450;  // bearings 0 and +90 deg
   CHECK(scan.bearing(ahead) == Approx(0.0).margin(1e-12));
   CHECK(scan.bearing(left) == Approx(deg_to_rad(90.0)));
@@ -307,7 +312,7 @@ TEST_CASE("the flagship's first 1000 lidar readings hash to the committed golden
     std::uint64_t hash;
   };
   std::vector<std::uint64_t> hashes;
-  for (const Golden& g : {Golden{1, 0xd18b81b7217e1b36ull}, Golden{2, 0x10a9f2973b96cf5dull}}) {
+  for (const Golden& g : {Golden{1, 0x4b281dbce31db5b8ull}, Golden{2, 0x41538c707a770ddbull}}) {
     const std::uint64_t hash = flagship_readings_hash(g.seed, kScans);
     hashes.push_back(hash);
     char hex[32];
@@ -334,7 +339,7 @@ TEST_CASE("a map_server world becomes static geometry the lidar sees where the m
   sim::Lidar lidar(def, rig.rng);
   // In the south corridor (centre line y = 2, walls at y = 1 and y = 3) every beam straight to the
   // side ends on a wall cell: 0.975 m to the right edge of the cells holding y = 1, 0.975 m left.
-  const auto scan = lidar.scan(rig.world, {20.0, 2.0, 0.0}, 0.0);
+  const auto scan = lidar.scan(*rig.caster, {20.0, 2.0, 0.0}, 0.0);
   CHECK(scan.ranges_m[90] == Approx(0.975).margin(1e-3));   // bearing -90 deg
   CHECK(scan.ranges_m[450] == Approx(0.975).margin(1e-3));  // bearing +90 deg
 }
