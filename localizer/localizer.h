@@ -27,6 +27,9 @@ struct Estimate {
   TrackState state = TrackState::kTracking;
   bool odometry_suspect = false;  // the variant's odometry check distrusts the odometry (tracking.h)
   bool relocalized = false;       // this scan re-initialised the variant from a whole-map fix (tracking.h)
+  // This scan's whole-map search answered *ambiguous*: the scan fits places it cannot tell apart
+  // (twin corridors), so the variant waits for a longer history (tracking.h, Recovery).
+  bool ambiguous = false;
   // The estimate's covariance (x, y, θ; m², m·rad, rad²) where the variant reports one: an external
   // localizer of protocol 2 (harness/run/external_localizer.h). Scored as NEES (metrics.h).
   std::optional<Eigen::Matrix3d> covariance;

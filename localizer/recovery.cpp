@@ -7,6 +7,7 @@
 namespace hallway::localizer {
 
 bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) {
+  ambiguous_ = false;
   if (global_ == nullptr || !config_.enabled) return false;
   scans_.push_back(scan);
   odom_.push_back(odom);
@@ -17,10 +18,12 @@ bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) 
   return tracker.lost() ? search_while_lost(odom, tracker) : challenge(odom, tracker);
 }
 
-GlobalResult Recovery::search() const {
+GlobalResult Recovery::search() {
   std::vector<const LaserScan*> scans;
   for (const LaserScan& s : scans_) scans.push_back(&s);
-  return global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  GlobalResult g = global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  ambiguous_ = g.verdict == GlobalVerdict::kAmbiguous;
+  return g;
 }
 
 void Recovery::relocalize(const Pose2& pose, const Pose2& odom, Tracker& tracker) {
@@ -95,6 +98,7 @@ void Recovery::clear() {
   tracking_scans_ = 0;
   has_challenger_ = false;
   relocalizations_ = 0;
+  ambiguous_ = false;
 }
 
 }  // namespace hallway::localizer

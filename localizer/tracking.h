@@ -331,12 +331,13 @@ class Recovery {
   bool step(const LaserScan& scan, const Pose2& odom, Tracker& tracker);
   void clear();
   int relocalizations() const { return relocalizations_; }
+  bool ambiguous() const { return ambiguous_; }  // the last step's search answered ambiguous
 
  private:
   // The two jobs of step(), one per state of the tracker.
   bool search_while_lost(const Pose2& odom, Tracker& tracker);
   bool challenge(const Pose2& odom, Tracker& tracker);
-  GlobalResult search() const;  // the current scan and its history, joined by the odometry
+  GlobalResult search();  // the current scan and its history, joined by the odometry (notes an ambiguous verdict)
   void relocalize(const Pose2& pose, const Pose2& odom, Tracker& tracker);
 
   const GlobalLocalizer* global_;
@@ -350,6 +351,7 @@ class Recovery {
   Pose2 candidate_, candidate_odom_;
   Pose2 challenger_, challenger_odom_;
   int relocalizations_ = 0;
+  bool ambiguous_ = false;
 };
 
 // Largest σ of a covariance's translation block.

@@ -111,6 +111,7 @@ class TrackingLocalizer : public Localizer {
       e = step(scan, odom);
     }
     e.relocalized = fixed;
+    e.ambiguous = recovery_.ambiguous();
     return e;
   }
 

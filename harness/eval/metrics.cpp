@@ -58,6 +58,9 @@ std::optional<double> KidnapMetrics::median_detection_s() const {
 std::optional<double> KidnapMetrics::median_recovery_s() const {
   return recovery_s.empty() ? std::nullopt : std::optional<double>(median(recovery_s));
 }
+std::optional<double> KidnapMetrics::median_ambiguous_s() const {
+  return ambiguous_s.empty() ? std::nullopt : std::optional<double>(median(ambiguous_s));
+}
 
 namespace {
 
@@ -102,6 +105,29 @@ void score_kidnap(const RunRecord& run, const VariantTrack& track, std::size_t e
   }
 }
 
+// Kidnap e's time spent ambiguous (metrics.h): from the search's first ambiguous answer in the
+// event to the event's first relocalization, or to its last scan without one. Answers after the
+// fix (the challenge of a variant tracking in one of twin corridors) are not the kidnap's.
+void score_ambiguous(const RunRecord& run, const VariantTrack& track, std::size_t e, KidnapMetrics& k) {
+  const double t0 = run.kidnap_times_s[e];
+  const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+  double since = -1.0, last = t0;  // the first ambiguous answer (< 0: none yet); the event's last scan
+  for (std::size_t i = 0; i < track.scans.size(); ++i) {
+    const double t = run.stamps_s[i];
+    if (t < t0 || t >= t1) continue;
+    last = t;
+    const localizer::Estimate& est = track.scans[i].estimate;
+    if (since < 0.0 && est.ambiguous) since = t;
+    if (est.relocalized) {
+      k.ambiguous_events += since >= 0.0 ? 1.0 : 0.0;
+      k.ambiguous_s.push_back(since >= 0.0 ? t - since : 0.0);
+      return;
+    }
+  }
+  k.ambiguous_events += since >= 0.0 ? 1.0 : 0.0;
+  k.ambiguous_s.push_back(since >= 0.0 ? last - since : 0.0);
+}
+
 // The longest stretches of a confident wrong pose (tracking, but 0.5 m or 5 deg off), over the run
 // and among those a relocalization began.
 void score_confident_wrong(const RunRecord& run, const VariantTrack& track, KidnapMetrics& k) {
@@ -132,7 +158,10 @@ KidnapMetrics kidnap_metrics(const RunRecord& run, const VariantTrack& track) {
     throw std::invalid_argument("kidnap_metrics: " + track.name + " has " + std::to_string(n) + " scans, the run " +
                                 std::to_string(run.truth.size()) + " true poses and " +
                                 std::to_string(run.stamps_s.size()) + " stamps");
-  for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) score_kidnap(run, track, e, k);
+  for (std::size_t e = 0; e < run.kidnap_times_s.size(); ++e) {
+    score_kidnap(run, track, e, k);
+    score_ambiguous(run, track, e, k);
+  }
   score_confident_wrong(run, track, k);
   return k;
 }
@@ -258,6 +287,8 @@ void pool_kidnap(const KidnapMetrics& v, KidnapMetrics& k) {
   k.recovery_s.insert(k.recovery_s.end(), v.recovery_s.begin(), v.recovery_s.end());
   k.longest_confident_wrong_s = std::max(k.longest_confident_wrong_s, v.longest_confident_wrong_s);
   k.longest_wrong_fix_s = std::max(k.longest_wrong_fix_s, v.longest_wrong_fix_s);
+  k.ambiguous_events += v.ambiguous_events;
+  k.ambiguous_s.insert(k.ambiguous_s.end(), v.ambiguous_s.begin(), v.ambiguous_s.end());
 }
 
 // The mean over the seeds that ran the variant (none: nullopt); optional figures are means over

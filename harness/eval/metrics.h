@@ -48,16 +48,23 @@ std::size_t first_scored_scan(const RunRecord& run, const VariantTrack& track);
 //     tracking while more than 0.5 m or 5 deg off the truth (a confident wrong pose);
 //   longest_wrong_fix_s: the same for stretches that begin with a relocalization (a fix to a
 //     wrong place), so an undetected kidnap does not count here.
+//   ambiguous: the whole-map search answered ambiguous within the event before its first
+//     relocalization (twin places); time spent ambiguous = from that first answer to the
+//     relocalization (the place told apart), or to the event's last scan without one; 0 for an
+//     event not ambiguous.
 struct KidnapMetrics {
   double events = 0.0, detected = 0.0, recovered = 0.0;
   double recovered_in_2s = 0.0;                 // recovered with recovery time ≤ 2 s
   std::vector<double> detection_s, recovery_s;  // per detected / recovered event
   double longest_confident_wrong_s = 0.0;
   double longest_wrong_fix_s = 0.0;
+  double ambiguous_events = 0.0;
+  std::vector<double> ambiguous_s;  // per event
   // Per event, in order: when it was detected and recovered (stamp, s), NaN when it was not.
   std::vector<double> event_detected_at_s, event_recovered_at_s;
   std::optional<double> median_detection_s() const;
   std::optional<double> median_recovery_s() const;
+  std::optional<double> median_ambiguous_s() const;
 };
 
 struct VariantMetrics {

@@ -24,6 +24,8 @@ Json variant_json(const VariantMetrics& m) {
     kj["median_recovery_s"] = opt(k.median_recovery_s());
     kj["longest_confident_wrong_s"] = k.longest_confident_wrong_s;
     kj["longest_wrong_fix_s"] = k.longest_wrong_fix_s;
+    kj["ambiguous_events"] = k.ambiguous_events;
+    kj["median_ambiguous_s"] = opt(k.median_ambiguous_s());
     kj["rmse_tracking_translation_m"] = opt(m.rmse_tracking_translation_m);
     kj["rmse_tracking_rotation_deg"] = opt(m.rmse_tracking_rotation_deg);
     j["kidnap"] = kj;

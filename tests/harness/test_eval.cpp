@@ -180,6 +180,34 @@ TEST_CASE("kidnap scoring refuses a track and a truth of different lengths", "[e
   CHECK(harness::kidnap_metrics(run, track).events == 1.0);
 }
 
+TEST_CASE("kidnap scoring times the whole-map search's ambiguity from its first answer to the fix", "[eval]") {
+  // Scans every 0.1 s for 8 s, kidnaps at 1 s and 5 s; the truth and the track stay at the origin.
+  harness::RunRecord run;
+  harness::VariantTrack track;
+  track.name = "csm";
+  for (int i = 0; i < 80; ++i) run.stamps_s.push_back(0.1 * i);
+  run.truth.resize(80);
+  track.scans.resize(80);
+  run.kidnap_times_s = {1.0, 5.0};
+  auto at = [&](double t) -> localizer::Estimate& { return track.scans[std::size_t(std::lround(t / 0.1))].estimate; };
+  at(0.5).ambiguous = true;  // before the first kidnap: not counted
+  at(1.5).ambiguous = true;  // first event: ambiguous from 1.5 s, told apart by the fix at 2.3 s
+  at(1.9).ambiguous = true;
+  at(2.3).relocalized = true;
+  at(3.0).ambiguous = true;  // after the fix: the challenge of a variant tracking in a twin corridor
+  at(6.0).ambiguous = true;  // second event: ambiguous from 6.0 s to its last scan (7.9 s), no fix
+  harness::KidnapMetrics k = harness::kidnap_metrics(run, track);
+  REQUIRE(k.ambiguous_s.size() == 2);
+  CHECK(k.ambiguous_events == 2.0);
+  CHECK(k.ambiguous_s[0] == Approx(0.8));
+  CHECK(k.ambiguous_s[1] == Approx(1.9));
+  at(6.0).ambiguous = false;  // never ambiguous: 0 s, not an ambiguous event
+  k = harness::kidnap_metrics(run, track);
+  CHECK(k.ambiguous_events == 1.0);
+  CHECK(k.ambiguous_s[1] == 0.0);
+  CHECK(*k.median_ambiguous_s() == Approx(0.4));
+}
+
 TEST_CASE("relation metric returns a constant per-step error", "[metric]") {
   // Truth: a wiggly path. Estimate: every relative step of the truth composed with a fixed
   // error e. Relations between consecutive scans then each err by exactly e.
