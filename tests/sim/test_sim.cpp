@@ -297,13 +297,13 @@ std::uint64_t flagship_readings_hash(std::uint64_t seed, std::size_t scans) {
 
 // Golden values, as Box2D's determinism test keeps them: the simulator's readings must not change
 // unnoticed. They are the hashes of the Release build (the flags of CMakeLists.txt, x86-64) with
-// Debian 12's Box2D 2.4.1 and glibc's libm, the same with g++ 12.2 and with clang 14.0.6 (checked
-// on 2026-12-17). Other flags (-ffast-math, -march=native with FMA contraction), another libm or
-// another compiler may round differently: where __GNUC__ is not defined (neither g++ nor clang)
-// the test only checks that two runs in one process hash equal.
-// To update them deliberately: a change to sim/ (or to the flagship scenario or its world) that
-// changes readings updates these constants in the same commit, saying why in its message; the new
-// values are in this test's failure message (`tests/test_sim "[golden]"` in a Release build).
+// Debian 12's Box2D 2.4.1, Boost 1.74's normal generator and glibc's libm, the same with g++ 12.2
+// and with clang 14.0.6 (re-recorded on 2026-12-21 for sim/ray_caster.h). Other flags (-ffast-math, -march=native with
+// FMA contraction), another libm or another compiler may round differently: where __GNUC__ is not defined (neither g++
+// nor clang) the test only checks that two runs in one process hash equal. To update them deliberately: a change to
+// sim/ (or to the flagship scenario or its world) that changes readings updates these constants in the same commit,
+// saying why in its message; the new values are in this test's failure message (`tests/test_sim "[golden]"` in a
+// Release build).
 TEST_CASE("the flagship's first 1000 lidar readings hash to the committed golden values per seed",
           "[sim][determinism][golden]") {
   constexpr std::size_t kScans = 1000;
