@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/kobuki.h"
-
 namespace hallway::sim {
 namespace {
 

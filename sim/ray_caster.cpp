@@ -23,23 +23,28 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() 
 
 Eigen::Vector2d to_eigen(const b2Vec2& v) { return {double(v.x), double(v.y)}; }
 
-// Whether segment a-b meets the box [lo, hi] (Liang-Barsky clipping of the segment to the box).
-bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
-                       const Eigen::Vector2d& hi) {
-  double t0 = 0.0, t1 = 1.0;
-  const Eigen::Vector2d d = b - a;
+// Clips the part [t0, t1] of the line p + t·d to the box [lo, hi] (Liang-Barsky); false when
+// none of it is inside.
+bool clip_to_box(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const Eigen::Vector2d& lo,
+                 const Eigen::Vector2d& hi, double& t0, double& t1) {
   for (int k = 0; k < 2; ++k) {
     if (d[k] == 0.0) {
-      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      if (p[k] < lo[k] || p[k] > hi[k]) return false;
       continue;
     }
-    double ta = (lo[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
+    double ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
     if (t0 > t1) return false;
   }
   return true;
+}
+
+bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+                       const Eigen::Vector2d& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  return clip_to_box(a, b - a, lo, hi, t0, t1);
 }
 
 }  // namespace
@@ -137,19 +142,8 @@ double RayCaster::cast_static(const Eigen::Vector2d& from, const Eigen::Vector2d
                               Eigen::Vector2d* normal) {
   if (begin_.empty()) return -1.0;
   // The part of the ray inside the grid.
-  const Eigen::Vector2d lo = origin_, hi = origin_ + cell_m_ * Eigen::Vector2d(nx_, ny_);
   double t0 = 0.0, t1 = max_m;
-  for (int k = 0; k < 2; ++k) {
-    if (d[k] == 0.0) {
-      if (from[k] < lo[k] || from[k] > hi[k]) return -1.0;
-      continue;
-    }
-    double ta = (lo[k] - from[k]) / d[k], tb = (hi[k] - from[k]) / d[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  if (t0 > t1) return -1.0;
+  if (!clip_to_box(from, d, origin_, origin_ + cell_m_ * Eigen::Vector2d(nx_, ny_), t0, t1)) return -1.0;
   const Eigen::Vector2d p = from + t0 * d;
   int ix = std::clamp(int(std::floor((p.x() - origin_.x()) / cell_m_)), 0, nx_ - 1);
   int iy = std::clamp(int(std::floor((p.y() - origin_.y()) / cell_m_)), 0, ny_ - 1);

@@ -32,8 +32,6 @@ class RayCaster {
   double cast(const Eigen::Vector2d& from, const Eigen::Vector2d& direction, double max_m,
               Eigen::Vector2d* normal = nullptr);
 
-  double cell_m() const { return cell_m_; }
-
  private:
   struct Edge {
     Eigen::Vector2d a, b, outward;

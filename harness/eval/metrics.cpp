@@ -70,11 +70,16 @@ bool close_to(const localizer::Pose2& a, const localizer::Pose2& b, double m, do
 
 constexpr double kHoldS = 2.0;  // a recovery holds the pose this long
 
+// Kidnap e's event lasts from its time to the next kidnap's (or for ever).
+double event_end_s(const RunRecord& run, std::size_t e) {
+  return e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+}
+
 // Kidnap e (from its time to the next's): when the variant noticed (lost, or relocalized) and when
 // it was back within 0.1 m and 1 deg for kHoldS.
 void score_kidnap(const RunRecord& run, const VariantTrack& track, std::size_t e, KidnapMetrics& k) {
   const double t0 = run.kidnap_times_s[e];
-  const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+  const double t1 = event_end_s(run, e);
   k.events += 1.0;
   k.event_detected_at_s.push_back(NAN);
   k.event_recovered_at_s.push_back(NAN);
@@ -110,7 +115,7 @@ void score_kidnap(const RunRecord& run, const VariantTrack& track, std::size_t e
 // fix (the challenge of a variant tracking in one of twin corridors) are not the kidnap's.
 void score_ambiguous(const RunRecord& run, const VariantTrack& track, std::size_t e, KidnapMetrics& k) {
   const double t0 = run.kidnap_times_s[e];
-  const double t1 = e + 1 < run.kidnap_times_s.size() ? run.kidnap_times_s[e + 1] : INFINITY;
+  const double t1 = event_end_s(run, e);
   double since = -1.0, last = t0;  // the first ambiguous answer (< 0: none yet); the event's last scan
   for (std::size_t i = 0; i < track.scans.size(); ++i) {
     const double t = run.stamps_s[i];
