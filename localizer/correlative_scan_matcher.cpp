@@ -156,8 +156,8 @@ void refine_lattice_pose(const LikelihoodField& field, const CsmConfig& config,
     problem.prior_information(2, 2) = w * prior->theta;
     if (config.prior_cap_sigma > 0.0) problem.prior_cap = w * config.prior_cap_sigma * config.prior_cap_sigma;
   }
-  problem.half_cell_m = 0.5 * field.resolution_m;
-  problem.half_step_rad = 0.5 * step_rad;
+  problem.reach_m = config.refinement_reach_cells * field.resolution_m;
+  problem.reach_rad = config.refinement_reach_steps * step_rad;
   const RefinementResult refined = refine_pose(field, points, problem);
   result.pose = refined.pose;
   result.refined = refined.improved;

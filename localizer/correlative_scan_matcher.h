@@ -31,7 +31,7 @@ struct CsmConfig {
   double angular_window_rad = deg_to_rad(6.0);  // ± around the predicted heading
   // The heading lattice. Automatic: one cell at the farthest endpoint, but no finer than
   // min_angular_step_rad: the headings between lattice steps are the continuous refinement's
-  // (pose_refinement.h, within ± half a step), so the discrete search does not grow with the
+  // (pose_refinement.h, within ± refinement_reach_steps), so the discrete search does not grow with the
   // longest reading (docs/measured-notes.md has the figures behind 0.15 deg).
   double angular_step_rad = 0.0;                   // 0: resolution / farthest endpoint range, clamped
   double min_angular_step_rad = deg_to_rad(0.15);  // clamp of the automatic step
@@ -53,6 +53,10 @@ struct CsmConfig {
   // both the exact penalty and the block bound, so the search stays exact.
   double prior_cap_sigma = 4.0;
   bool refine = true;  // sub-cell refinement of the lattice winner (pose_refinement.h)
+  // How far the refinement may move from the lattice winner, in cells per axis and heading steps
+  // (pose_refinement.h: the refinement's sharper field may peak in the neighbouring cell or step).
+  double refinement_reach_cells = 1.0;
+  double refinement_reach_steps = 1.5;
 };
 
 // The poses of a window's finest level (what the exhaustive oracle scores), with the smallest
@@ -70,7 +74,7 @@ struct MatchOptions {
   const Eigen::Matrix3d* prior_covariance = nullptr;  // (x, y, θ) around the prediction; null: no prior (eq 4)
   double linear_window_m = 0.0;                       // > 0 replaces CsmConfig::linear_window_m
   double angular_window_rad = 0.0;                    // > 0 replaces CsmConfig::angular_window_rad
-  // false: the refinement maximises the likelihood alone inside the winning cell, so the result can
+  // false: the refinement maximises the likelihood alone within its reach, so the result can
   // be fused with the prior by a filter without counting the prior twice (csm_info).
   bool prior_in_refinement = true;
   // Fill CsmResult::timings (benches): a few clock reads per call, and two per rotation computed.

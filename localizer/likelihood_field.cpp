@@ -31,7 +31,10 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
   const std::size_t n = std::size_t(grid.width) * grid.height;
   field.distance_m.resize(n);
   field.likelihood.resize(n);
+  field.refinement.resize(n);
   const double inv_two_sigma2 = 1.0 / (2.0 * config.sigma_m * config.sigma_m);
+  const double sharp_m = config.refinement_sigma_m > 0.0 ? config.refinement_sigma_m : grid.resolution_m;
+  const double inv_two_sharp2 = 1.0 / (2.0 * sharp_m * sharp_m);
   const bool any_occupied = grid.occupied_count() > 0;
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
@@ -39,6 +42,7 @@ LikelihoodField make_likelihood_field(const OccupancyGrid& grid, const Likelihoo
       const double d = any_occupied ? dist[i] * grid.resolution_m : std::numeric_limits<double>::infinity();
       field.distance_m[i] = float(d);
       field.likelihood[i] = float(std::exp(-d * d * inv_two_sigma2));
+      field.refinement[i] = float(std::exp(-d * d * inv_two_sharp2));
     }
   }
   return field;

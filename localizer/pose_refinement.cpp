@@ -14,8 +14,8 @@ double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector
   if (!(u >= 0.0 && v >= 0.0 && u < field.width - 1 && v < field.height - 1)) return 0.0;
   const int ix = int(u), iy = int(v);
   const double fx = u - ix, fy = v - iy;
-  const double f00 = field.likelihood_at(ix, iy), f10 = field.likelihood_at(ix + 1, iy);
-  const double f01 = field.likelihood_at(ix, iy + 1), f11 = field.likelihood_at(ix + 1, iy + 1);
+  const double f00 = field.refinement_at(ix, iy), f10 = field.refinement_at(ix + 1, iy);
+  const double f01 = field.refinement_at(ix, iy + 1), f11 = field.refinement_at(ix + 1, iy + 1);
   if (gradient) {
     gradient->x() = ((1.0 - fy) * (f10 - f00) + fy * (f11 - f01)) / field.resolution_m;
     gradient->y() = ((1.0 - fx) * (f01 - f00) + fx * (f11 - f10)) / field.resolution_m;
@@ -61,13 +61,12 @@ Eigen::Vector3d gauss_newton_step(const LikelihoodField& field, const std::vecto
   return -H.ldlt().solve(g);
 }
 
-// x moved by step, held within the lattice pose's cell and heading step.
+// x moved by step, held within the reach around the lattice pose.
 Pose2 within_cell(const Pose2& x, const Eigen::Vector3d& step, const RefinementProblem& p) {
   const Pose2& l = p.lattice_pose;
-  return {
-      std::clamp(x.x + step.x(), l.x - p.half_cell_m, l.x + p.half_cell_m),
-      std::clamp(x.y + step.y(), l.y - p.half_cell_m, l.y + p.half_cell_m),
-      wrap_angle(l.theta + std::clamp(wrap_angle(x.theta + step.z() - l.theta), -p.half_step_rad, p.half_step_rad))};
+  return {std::clamp(x.x + step.x(), l.x - p.reach_m, l.x + p.reach_m),
+          std::clamp(x.y + step.y(), l.y - p.reach_m, l.y + p.reach_m),
+          wrap_angle(l.theta + std::clamp(wrap_angle(x.theta + step.z() - l.theta), -p.reach_rad, p.reach_rad))};
 }
 
 }  // namespace

@@ -2,16 +2,20 @@
 // prediction, rotations in whole steps. The lattice winner is refined continuously, as Cartographer
 // refines its correlative answer with Ceres: Gauss-Newton on
 //   E(x) = ½ (1/n) Σ_i (1 − f(T(x) p_i))² + ½ c (w / β) (x − x_pred)ᵀ Λ (x − x_pred),
-// f the likelihood field interpolated bilinearly between cell centres, Λ the block-diagonal
+// f the field's refinement smear (likelihood_field.h: σ of one cell, sharper than the search's)
+// interpolated bilinearly between cell centres, Λ the block-diagonal
 // information of the motion prior (eq 2, as in the search; w = prior_weight, β =
 // score_to_log_likelihood) or zero without a prior, and c = mean(1 − f) at the lattice pose: E's
 // data gradient is about c times that of the search's objective (mean f − prior), so c keeps the
-// prior's weight against the data as in the search. Each step is clamped to the winning cell and
-// step (within ± half a cell and ± half a rotation step of the lattice pose): the search has
-// already decided which cell holds the answer, the refinement only places it inside.
-// The refined pose is kept only when it does not lower the search's own objective (mean bilinear
-// likelihood minus the prior penalty) against the lattice pose, so refinement never makes a
-// match worse by the measure that chose it.
+// prior's weight against the data as in the search. Each step is clamped to a reach around the
+// lattice pose (CsmConfig: ± one cell and ± 1.5 rotation steps): the search has decided where the
+// answer is to within its lattice, but its smear is two cells wide and rounds endpoints to cells,
+// so the sharper field's optimum can lie in the neighbouring cell or step. On Intel's keyframe
+// protocol the winner's own cell and step (± half of each) succeed on 90.8 %, ± 1.5 steps on
+// 93.6 %, and ± one cell as well on 94.1 % (docs/benchmarks.md).
+// The refined pose is kept only when it does not lower the refinement's objective (mean bilinear
+// likelihood of the sharp field minus the prior penalty) against the lattice pose, so refinement
+// never makes a match worse by the measure it optimises.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,8 +34,8 @@ struct RefinementProblem {
   // The robust prior's cap (CsmConfig::prior_cap_sigma) on (x − x_pred)ᵀ Λ (x − x_pred): beyond it
   // the prior is flat, adds nothing to E's gradient and a constant to the objective.
   double prior_cap = 1e300;
-  double half_cell_m = 0.025;    // translation bound around lattice_pose, per axis
-  double half_step_rad = 0.001;  // rotation bound around lattice_pose
+  double reach_m = 0.05;      // translation bound around lattice_pose, per axis
+  double reach_rad = 0.0015;  // rotation bound around lattice_pose
   int max_iterations = 8;
 };
 
@@ -39,11 +43,12 @@ struct RefinementResult {
   Pose2 pose;  // refined (or lattice_pose when refinement did not help)
   bool improved = false;
   int iterations = 0;
-  double objective_lattice = 0.0;  // mean bilinear likelihood − prior penalty, at lattice_pose
+  double objective_lattice = 0.0;  // mean bilinear refinement smear − prior penalty, at lattice_pose
   double objective = 0.0;          // ... at pose
 };
 
-// Bilinear likelihood at a map point and its gradient (per metre); 0 outside the grid.
+// The refinement smear at a map point, bilinear between cell centres, and its gradient (per
+// metre); 0 outside the grid.
 double interpolated_likelihood(const LikelihoodField& field, const Eigen::Vector2d& q_map, Eigen::Vector2d* gradient);
 
 RefinementResult refine_pose(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points_base,

@@ -22,17 +22,16 @@ faults:
 variants: [odometry, csm, csm_linefit, icp_ransac, csm_info]
 expect:
   margin: >
-    Measured on 2026-12-21 over seeds 1-3, after the simulator's noise generator and ray caster
-    changed every reading (issue 27 item 6): csm 0.0739 m / 0.021 deg, csm_linefit 0.316 m /
-    0.026 deg, icp_ransac 0.0132 m / 0.021 deg, csm_info 0.110 m / 0.020 deg; bounded at the
-    measurement plus 30 %. Seed by seed csm is 0.196 / 0.013 / 0.013 m: with seed 1's draws the
-    freeze (80-85 s) leaves csm 0.64 m behind for 30 s, because the fit falls a little per scan and
-    check 3's running norm follows it down. A norm that also follows slowly (judging a drop against
-    the higher of the two) brings every variant to 0.012-0.013 m on all three seeds, but moves
-    csm_linefit on ACES under --range-max 8 from 0.07 to 0.18 m, so it is not taken. On the old
-    draws (2026-12-20) csm was 0.0131 m; csm_linefit and csm_info, which fuse the match with the
-    prediction, kept 0.11-0.15 m then too.
-  csm: {max_rmse_translation_m: 0.096, max_rmse_rotation_deg: 0.0273, max_ended_lost: 0}
-  csm_linefit: {max_rmse_translation_m: 0.41, max_rmse_rotation_deg: 0.034, max_ended_lost: 0}
-  icp_ransac: {max_rmse_translation_m: 0.0172, max_rmse_rotation_deg: 0.027, max_ended_lost: 0}
-  csm_info: {max_rmse_translation_m: 0.143, max_rmse_rotation_deg: 0.0263, max_ended_lost: 0}
+    Measured on 2026-12-21 over seeds 1-3, after the refinement's sharper smear and wider reach
+    (issue 27 item 1): csm 0.0101 m / 0.0140 deg, csm_linefit 0.0112 m / 0.0132 deg, icp_ransac
+    0.0193 m / 0.0208 deg, csm_info 0.0350 m / 0.0129 deg; bounded at the measurement plus 30 %.
+    Seed by seed csm is 0.0101 / 0.0102 / 0.0101 m: the freeze (80-85 s) that left csm 0.64 m
+    behind on seed 1 with the search's smear (csm 0.0739 m, csm_linefit 0.316 m, csm_info 0.110 m
+    then) no longer happens on any seed (not traced scan by scan: the refined poses of the frozen
+    stretch change, and with them what check 3 sees).
+    icp_ransac, whose CSM runs only while lost or suspect, is 0.0124 / 0.0137 / 0.0320 m (it was
+    0.0132 m over the three).
+  csm: {max_rmse_translation_m: 0.0132, max_rmse_rotation_deg: 0.0182, max_ended_lost: 0}
+  csm_linefit: {max_rmse_translation_m: 0.0146, max_rmse_rotation_deg: 0.0172, max_ended_lost: 0}
+  icp_ransac: {max_rmse_translation_m: 0.0251, max_rmse_rotation_deg: 0.0271, max_ended_lost: 0}
+  csm_info: {max_rmse_translation_m: 0.0455, max_rmse_rotation_deg: 0.0168, max_ended_lost: 0}

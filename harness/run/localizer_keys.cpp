@@ -41,6 +41,10 @@ std::vector<LocalizerKey> top_rows() {
                "σ of the likelihood field's Gaussian smear; at most 0.5 m, since a flatter field leaves the branch and "
                "bound nothing to prune"),
            &C::field, &LikelihoodFieldConfig::sigma_m),
+      bind("refinement_sigma_m", "0.05",
+           num("m", 0.0, 0.5,
+               "σ of the sharper smear that the sub-cell refinement reads (csm.refine); 0: one cell of the map"),
+           &C::field, &LikelihoodFieldConfig::refinement_sigma_m),
   };
 }
 

@@ -14,6 +14,7 @@
 #include "localizer/geometry.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
+#include "localizer/pose_refinement.h"
 #include "test_support.h"
 #include "tests/localizer/scan_builder.h"
 
@@ -169,6 +170,38 @@ TEST_CASE("the likelihood field is the Gaussian smear of the distance to the nea
   CHECK(field.likelihood_at(10, 10) == Approx(1.0));
   CHECK(field.distance_at(13, 14) == Approx(0.25).margin(1e-4));
   CHECK(field.likelihood_at(13, 14) == Approx(std::exp(-0.25 * 0.25 / (2 * 0.01))).margin(1e-4));
+  // The refinement's smear: σ of one cell unless set.
+  CHECK(field.refinement_at(10, 10) == Approx(1.0));
+  CHECK(field.refinement_at(11, 10) == Approx(std::exp(-0.5)).margin(1e-4));
+  CHECK(field.refinement_at(13, 14) == Approx(std::exp(-0.25 * 0.25 / (2 * 0.0025))).margin(1e-6));
+  const auto wider = localizer::make_likelihood_field(grid, {0.1, 0.08});
+  CHECK(wider.refinement_at(13, 14) == Approx(std::exp(-0.25 * 0.25 / (2 * 0.0064))).margin(1e-4));
+}
+
+TEST_CASE("the refinement crosses into the neighbouring cell and heading step when its reach allows",
+          "[localizer][csm][refinement]") {
+  Bench b("office_loop");
+  const Pose2 truth{36.5, 2.2, deg_to_rad(30.0)};
+  const auto points = localizer::scan_points_in_base(b.scan(truth));
+  const double step = deg_to_rad(0.5);
+  // A lattice winner 0.04 m and 0.03 m off, and 1.2 heading steps: outside its own cell and step.
+  localizer::RefinementProblem problem;
+  problem.lattice_pose = {truth.x + 0.04, truth.y - 0.03, truth.theta + 1.2 * step};
+  problem.predicted = problem.lattice_pose;
+  localizer::CsmConfig defaults;
+  problem.reach_m = defaults.refinement_reach_cells * 0.05;
+  problem.reach_rad = defaults.refinement_reach_steps * step;
+  const auto wide = localizer::refine_pose(b.field, points, problem);
+  INFO("wide " << wide.pose.x << "," << wide.pose.y << "," << wide.pose.theta);
+  CHECK(wide.improved);
+  CHECK_THAT(wide.pose, test::pose_near(truth, 0.015, deg_to_rad(0.15)));
+  // Held to half a cell and half a step, it stops at the bound, short of the truth.
+  problem.reach_m = 0.025;
+  problem.reach_rad = 0.5 * step;
+  const auto narrow = localizer::refine_pose(b.field, points, problem);
+  INFO("narrow " << narrow.pose.x << "," << narrow.pose.y << "," << narrow.pose.theta);
+  CHECK(std::abs(localizer::wrap_angle(narrow.pose.theta - truth.theta)) >= 0.7 * step - 1e-9);
+  CHECK(narrow.objective < wide.objective);
 }
 
 TEST_CASE("the search equals the oracle for every rotation group and block size, at the coarse heading step",
