@@ -11,17 +11,25 @@ bool Recovery::step(const LaserScan& scan, const Pose2& odom, Tracker& tracker) 
   if (global_ == nullptr || !config_.enabled) return false;
   scans_.push_back(scan);
   odom_.push_back(odom);
+  doubted_.push_back(tracker.odometry_suspect() ? 1 : 0);
   if (int(scans_.size()) > config_.history_scans + 1) {
     scans_.erase(scans_.begin());
     odom_.erase(odom_.begin());
+    doubted_.erase(doubted_.begin());
   }
   return tracker.lost() ? search_while_lost(odom, tracker) : challenge(odom, tracker);
 }
 
 GlobalResult Recovery::search() {
+  // The trusted history: the scans after the last one that arrived with the odometry suspect (the
+  // current scan always; alone when it arrived so).
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < scans_.size(); ++i)
+    if (doubted_[i]) first = std::min(i + 1, scans_.size() - 1);
   std::vector<const LaserScan*> scans;
-  for (const LaserScan& s : scans_) scans.push_back(&s);
-  GlobalResult g = global_->locate(query_cloud(scans, odom_, scans.size() - 1), &scans_.back());
+  const std::vector<Pose2> odom(odom_.begin() + std::ptrdiff_t(first), odom_.end());
+  for (std::size_t i = first; i < scans_.size(); ++i) scans.push_back(&scans_[i]);
+  GlobalResult g = global_->locate(query_cloud(scans, odom, scans.size() - 1), &scans_.back());
   ambiguous_ = g.verdict == GlobalVerdict::kAmbiguous;
   return g;
 }
@@ -94,6 +102,7 @@ void Recovery::clear() {
   has_candidate_ = false;
   scans_.clear();
   odom_.clear();
+  doubted_.clear();
   lost_scans_ = 0;
   tracking_scans_ = 0;
   has_challenger_ = false;

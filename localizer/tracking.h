@@ -170,6 +170,11 @@ struct GateConfig {
 // fix far from the prediction that the next check confirms through the odometry re-initialises it
 // (two agreeing found fixes: one wrong verdict, which the search gives now and then, does not move
 // a variant that tracks correctly).
+// The history is joined by the odometry only as far back as the odometry was trusted: a scan that
+// arrived while the tracker held the odometry suspect ends it (that scan and the ones before are
+// left out), so the search never fits a cloud that a frozen or lying odometry has smeared. On
+// Intel with --odometry-freeze 900,910 a lost csm otherwise fitted eleven scans stacked at one
+// frozen pose and took a fix 14 m off.
 struct RecoveryConfig {
   bool enabled = true;     // a lost variant asks the whole-map search (when it has one)
   int history_scans = 10;  // scans before the current one joined into the query
@@ -344,6 +349,7 @@ class Recovery {
   RecoveryConfig config_;
   std::vector<LaserScan> scans_;  // the last history_scans + 1 scans, oldest first
   std::vector<Pose2> odom_;
+  std::vector<char> doubted_;  // per scan: the tracker held the odometry suspect when it arrived
   int lost_scans_ = 0;
   int tracking_scans_ = 0;
   bool has_challenger_ = false;  // a distinct found fix awaiting confirmation by the next check

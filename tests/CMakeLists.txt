@@ -144,6 +144,8 @@ hallway_replay_test(replay_aces_odometry_reverse aces replay_aces_odometry_rever
                     --variants csm,csm_linefit,csm_info --odometry-reverse 300,330)
 hallway_replay_test(replay_intel_odometry_reverse intel replay_intel_odometry_reverse.yaml
                     --variants csm,csm_linefit,csm_info --odometry-reverse 600,630)
+hallway_replay_test(replay_intel_odometry_freeze intel replay_intel_odometry_freeze.yaml
+                    --variants csm,csm_linefit,csm_info --odometry-freeze 900,910)
 
 # Scenario tests: each scenario's expect bounds, asserted through the command line (exit 0), one
 # job each (see the replay tests above), the longest first.
