@@ -6,8 +6,7 @@
 // smear of about two cells, so that its lattice and its bounds see a surface from the neighbouring
 // cells, but interpolated between cell centres that smear is nearly flat within a cell, and a short
 // scan's heading is then placed by the smear, not by the walls. With σ of one cell the refinement
-// sees the surface within the cell: on the keyframe protocol (docs/benchmarks.md) Intel's success
-// rises from 90.1 % to 94.1 %.
+// sees the surface within the cell (the keyframe protocol's figures: docs/benchmarks.md).
 #pragma once
 
 #include <Eigen/Core>

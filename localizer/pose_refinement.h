@@ -10,9 +10,8 @@
 // prior's weight against the data as in the search. Each step is clamped to a reach around the
 // lattice pose (CsmConfig: ± one cell and ± 1.5 rotation steps): the search has decided where the
 // answer is to within its lattice, but its smear is two cells wide and rounds endpoints to cells,
-// so the sharper field's optimum can lie in the neighbouring cell or step. On Intel's keyframe
-// protocol the winner's own cell and step (± half of each) succeed on 90.8 %, ± 1.5 steps on
-// 93.6 %, and ± one cell as well on 94.1 % (docs/benchmarks.md).
+// so the sharper field's optimum can lie in the neighbouring cell or step (the reach was chosen on
+// Intel's keyframe protocol against the winner's own cell and step: docs/benchmarks.md).
 // The refined pose is kept only when it does not lower the refinement's objective (mean bilinear
 // likelihood of the sharp field minus the prior penalty) against the lattice pose, so refinement
 // never makes a match worse by the measure it optimises.

@@ -172,9 +172,8 @@ struct GateConfig {
 // a variant that tracks correctly).
 // The history is joined by the odometry only as far back as the odometry was trusted: a scan that
 // arrived while the tracker held the odometry suspect ends it (that scan and the ones before are
-// left out), so the search never fits a cloud that a frozen or lying odometry has smeared. On
-// Intel with --odometry-freeze 900,910 a lost csm otherwise fitted eleven scans stacked at one
-// frozen pose and took a fix 14 m off.
+// left out), so the search never fits a cloud that a frozen or lying odometry has smeared (the
+// replay test replay_intel_odometry_freeze holds the case that showed it).
 struct RecoveryConfig {
   bool enabled = true;     // a lost variant asks the whole-map search (when it has one)
   int history_scans = 10;  // scans before the current one joined into the query
