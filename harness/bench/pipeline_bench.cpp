@@ -21,10 +21,12 @@ std::string read_all(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Times in metrics.json ("..._ms_per_scan": 0.237, "wall_s": 12.5) and report.md ("0.237 ms").
+// Times in metrics.json ("..._ms_per_scan": 0.237, "wall_s": 12.5) and report.md ("0.237 ms", and
+// the cost table's last column, the start-up: "| 0.001 s |", which a loaded machine moves).
 std::string masked(const std::string& text) {
   const std::string json = std::regex_replace(text, std::regex("(_ms_per_scan|wall_s)\": [-0-9.e+]+"), "$1\": X");
-  return std::regex_replace(json, std::regex("[0-9.]+ ms"), "X ms");
+  const std::string ms = std::regex_replace(json, std::regex("[0-9.]+ ms"), "X ms");
+  return std::regex_replace(ms, std::regex("\\| [0-9.]+ s \\|\n"), "| X s |\n");
 }
 
 PipelineRun timed_run(const Scenario& sc, const std::vector<std::string>& variants, int jobs, const fs::path& out) {

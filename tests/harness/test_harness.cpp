@@ -339,7 +339,14 @@ TEST_CASE("one job or three write the same files, times aside: runs, unknown sta
     INFO(name);
     CHECK(harness::first_output_difference(dir.file("jobs1/" + name), dir.file("jobs3/" + name)).empty());
   }
-  // The function itself notices a difference.
+  // The function itself notices a difference, but not in a wall-clock figure of report.md: the
+  // cost table's times and its last column, the start-up (a loaded machine moved 0.000 to 0.001 s).
+  test::write_file(dir.file("jobs1/known/report.md"), "| csm | 0.210 ms | 0.2 ms | 99.00 % | 0.000 s |\n");
+  test::write_file(dir.file("jobs3/known/report.md"), "| csm | 0.305 ms | 0.3 ms | 99.00 % | 0.001 s |\n");
+  CHECK(harness::first_output_difference(dir.file("jobs1/known"), dir.file("jobs3/known")).empty());
+  test::write_file(dir.file("jobs3/known/report.md"), "| csm | 0.305 ms | 0.3 ms | 98.00 % | 0.001 s |\n");
+  CHECK(harness::first_output_difference(dir.file("jobs1/known"), dir.file("jobs3/known")) == "report.md");
+  test::write_file(dir.file("jobs3/known/report.md"), "| csm | 0.210 ms | 0.2 ms | 99.00 % | 0.000 s |\n");
   test::write_file(dir.file("jobs3/known/csm.tum"), "0 0 0 0 0 0 0 1\n");
   CHECK(harness::first_output_difference(dir.file("jobs1/known"), dir.file("jobs3/known")) == "csm.tum");
 
