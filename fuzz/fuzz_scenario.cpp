@@ -1,7 +1,8 @@
 // Fuzz target: a scenario YAML, loaded as `hallway run` loads it (harness::scenario_from_yaml over
 // config::load_yaml_text, the checks of load_scenario without the file), named as a file in the
 // work folder beside the repository's worlds, so `world: ../worlds/NAME.yaml` resolves as in
-// scenarios/.
+// scenarios/. Each world file is read once (harness::WorldMemo): the world target fuzzes worlds,
+// and reading the map_server worlds' images took 60 % of this target's time.
 #include <filesystem>
 #include <string>
 
@@ -18,6 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fs::create_directory_symlink(fuzz::source_dir() / "worlds", fuzz::work_dir().path() / "worlds");
     return (dir / "fuzz.yaml").string();
   }();
+  static harness::WorldMemo worlds(64);
   const std::string text(reinterpret_cast<const char*>(data), size);
-  return fuzz::run_one([&] { harness::scenario_from_yaml(config::load_yaml_text(text, scenario), scenario); });
+  return fuzz::run_one(
+      [&] { harness::scenario_from_yaml(config::load_yaml_text(text, scenario), scenario, std::ref(worlds)); });
 }

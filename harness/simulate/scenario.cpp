@@ -228,8 +228,7 @@ Scenario load_scenario(const std::string& path) { return scenario_from_yaml(conf
 // The start and the waypoints must lie in the world (its geometry's bounding box), and the start
 // must not put the robot into an obstacle: a start inside a wall would have Box2D push the body
 // out on the first step, and a waypoint at 1e300 makes a run that drives off for ever.
-static void check_route_in_world(YamlMap& y, const Scenario& sc) {
-  const WorldExtent extent(sc.world);
+static void check_route_in_world(YamlMap& y, const Scenario& sc, const WorldExtent& extent) {
   // The robot's whole body clear of the world (Box2D would shove it out at t = 0, and the
   // odometry would lie by the push).
   check_body_position(y, "start", sc.sim.start.translation(), sc.world, extent, sc.sim.robot.body_radius_m);
@@ -244,8 +243,8 @@ static void check_route_in_world(YamlMap& y, const Scenario& sc) {
 // agree, and its image was bounded when it was read.
 constexpr double kMaxMapCells = 1e8;
 
-static void check_map_size(YamlMap& y, const Scenario& sc) {
-  const localizer::Bounds b = localizer::bounds_of(sc.world.geometry);
+static void check_map_size(YamlMap& y, const Scenario& sc, const WorldExtent& world) {
+  const localizer::Bounds& b = world.b;
   if (b.empty || (sc.world.grid && std::abs(sc.world.grid->resolution_m - sc.map_resolution_m) < 1e-12)) return;
   const Eigen::Vector2d extent = (b.max - b.min).array() + 2.0;
   const double cells = std::ceil(extent.x() / sc.map_resolution_m) * std::ceil(extent.y() / sc.map_resolution_m);
@@ -262,8 +261,7 @@ static void check_map_size(YamlMap& y, const Scenario& sc) {
 
 // `kidnap:` a list of {at_s, pose: [x, y, deg], resume_waypoint: N (1-based, optional)}, in
 // increasing time, each pose inside the world and clear of its obstacles.
-static void read_kidnaps(YamlMap& y, Scenario& sc) {
-  const WorldExtent extent(sc.world);
+static void read_kidnaps(YamlMap& y, Scenario& sc, const WorldExtent& extent) {
   double last = -1.0;
   for (auto& k : y.maps("kidnap")) {
     sim::Kidnap kidnap;
@@ -284,7 +282,26 @@ static void read_kidnaps(YamlMap& y, Scenario& sc) {
   }
 }
 
-Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
+sim::WorldDef WorldMemo::operator()(const std::string& path) {
+  auto it = entries_.find(path);
+  if (it == entries_.end()) {
+    Entry e;
+    try {
+      e.world = sim::load_world(path);
+    } catch (const config::ConfigError& error) {
+      e.refusal = error.what();
+    }
+    if (entries_.size() >= capacity_) {
+      if (e.world) return *std::move(e.world);
+      throw config::ConfigError(e.refusal);
+    }
+    it = entries_.emplace(path, std::move(e)).first;
+  }
+  if (!it->second.world) throw config::ConfigError(it->second.refusal);
+  return *it->second.world;
+}
+
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path, const WorldSource& world_source) {
   YamlMap y(root, path, "", &scenario_keys());
   Scenario sc;
   sc.file = path;
@@ -293,7 +310,7 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   const std::string world = y.required_string("world");
   const fs::path world_path = fs::path(path).parent_path() / world;
   try {
-    sc.world = sim::load_world(world_path.lexically_normal().string());
+    sc.world = world_source(world_path.lexically_normal().string());
   } catch (const config::ConfigError& e) {
     // Keep the world's own message (its file and line) and say which scenario referred to it.
     y.fail("world", std::string(e.what()));
@@ -308,14 +325,15 @@ Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path) {
   sc.sim.heading = heading == "gyro" ? sim::HeadingSource::kGyro : sim::HeadingSource::kWheels;
   if (auto m = y.optional_map("lidar")) read_lidar(*m, sc.sim.lidar);
   sc.sim.start = y.pose("start", sim::kMaxExtent);
-  read_route(y.map("route"), sc.sim, path, WorldExtent(sc.world));
-  check_route_in_world(y, sc);
+  const WorldExtent extent(sc.world);  // the world's bounding box, for every check below
+  read_route(y.map("route"), sc.sim, path, extent);
+  check_route_in_world(y, sc, extent);
   sc.sim.max_duration_s = y.number("max_duration_s", sc.sim.max_duration_s);
   sc.unknown_start = y.choice("localizer_start") == "unknown";
-  read_kidnaps(y, sc);
-  read_disturbances(y, sc);
+  read_kidnaps(y, sc, extent);
+  read_disturbances(y, sc, extent);
   if (auto m = y.optional_map("localizer")) read_localizer(*m, sc.map_resolution_m, sc.localizer);
-  check_map_size(y, sc);
+  check_map_size(y, sc, extent);
   if (const YAML::Node variants = y.node("variants")) {  // absent: Scenario's own default
     if (!variants.IsSequence() || variants.size() == 0) y.fail("variants", "expected a list of variant names");
     sc.variants.clear();

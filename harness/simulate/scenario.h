@@ -5,6 +5,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "sim/mapping_drive.h"
 #include "sim/simulation.h"
 #include "sim/world.h"
+#include "sim/world_loader.h"
 
 namespace hallway::harness {
 
@@ -41,8 +44,29 @@ localizer::OccupancyGrid scenario_map(const Scenario& scenario);
 // Throws config::ConfigError naming file, line and key on any bad input. Paths in the file (the
 // world) are relative to the scenario's folder.
 Scenario load_scenario(const std::string& path);
+// How a scenario gets its world from the world file's path: sim::load_world, or a WorldMemo.
+using WorldSource = std::function<sim::WorldDef(const std::string& path)>;
+
+// Reads each world file once and hands out copies: a sweep's combinations and the fuzz target's
+// inputs name the same few worlds. A refusal is remembered too (its message, thrown again as the
+// same config::ConfigError). At most `capacity` files are kept; past that it reads afresh.
+class WorldMemo {
+ public:
+  explicit WorldMemo(std::size_t capacity = 16) : capacity_(capacity) {}
+  sim::WorldDef operator()(const std::string& path);
+
+ private:
+  struct Entry {
+    std::optional<sim::WorldDef> world;
+    std::string refusal;  // the ConfigError's message when world is empty
+  };
+  std::size_t capacity_;
+  std::map<std::string, Entry> entries_;
+};
+
 // The same from an already parsed document (e.g. a sweep's modified copy); path names the file
-// in messages and anchors relative paths.
-Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path);
+// in messages and anchors relative paths; worlds come from `world`.
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path,
+                            const WorldSource& world = sim::load_world);
 
 }  // namespace hallway::harness

@@ -165,8 +165,7 @@ void read_mapping_drive(YamlMap y, Scenario& sc, const WorldExtent& extent) {
 
 }  // namespace
 
-void read_disturbances(YamlMap& y, Scenario& sc) {
-  const WorldExtent extent(sc.world);
+void read_disturbances(YamlMap& y, Scenario& sc, const WorldExtent& extent) {
   if (auto m = y.optional_map("clutter")) {
     sim::read_primitives(*m, sc.sim.clutter);
     m->finish();

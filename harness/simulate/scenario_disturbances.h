@@ -35,7 +35,7 @@ void check_body_position(config::YamlMap& y, const std::string& key, const Eigen
                          const localizer::Geometry* clutter = nullptr);
 
 // Reads people, faults, clutter and map (each optional) into the scenario; call after the
-// world, the robot and the route are read.
-void read_disturbances(config::YamlMap& y, Scenario& sc);
+// world, the robot and the route are read; extent is the world's.
+void read_disturbances(config::YamlMap& y, Scenario& sc, const WorldExtent& extent);
 
 }  // namespace hallway::harness

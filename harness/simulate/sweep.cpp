@@ -61,11 +61,12 @@ std::vector<Scenario> load_grid(const SweepOptions& o, Grid& g) {
     throw config::UsageError("sweep: " + std::to_string(g.combinations.size()) + " combinations x their seeds make " +
                              config::number_text(base_runs) + " runs; at most " + std::to_string(kMaxSweepTasks));
   std::vector<Scenario> scenarios;
+  WorldMemo worlds;  // every combination reads the same world file, unless an axis sets `world`
   for (const auto& c : g.combinations) {
     // Loaded afresh, not YAML::Clone'd: a clone drops the marks, so messages would say line 1.
     YAML::Node root = config::load_yaml_file(o.scenario);
     for (std::size_t i = 0; i < o.axes.size(); ++i) set_path(root, o.axes[i].key, c[i]);
-    scenarios.push_back(scenario_from_yaml(root, o.scenario));
+    scenarios.push_back(scenario_from_yaml(root, o.scenario, std::ref(worlds)));
     g.first_seed.push_back(scenarios.back().seeds.front());
     g.seed_count.push_back(std::size_t(o.seeds > 0 ? o.seeds : int(scenarios.back().seeds.size())));
   }

@@ -239,3 +239,33 @@ TEST_CASE("a start, kidnap or drive yaw past 360 deg and a mount off the robot a
   }
   CHECK(load_error(mount).find("<= 2 m") != std::string::npos);
 }
+
+TEST_CASE("a world memo reads each world once, gives what load_world gives and repeats a refusal",
+          "[harness][loader]") {
+  test::TempDir dir("world_memo");
+  const std::string world = dir.file("w.yaml");
+  const std::string wall = "  - {from: [0, 0], to: [4, 0], thickness: 0.2}\n";
+  test::write_file(world, "name: w\nwalls:\n" + wall + wall);
+  harness::WorldMemo memo(1);
+  const sim::WorldDef first = memo(world);
+  REQUIRE(first.geometry.polygons.size() == sim::load_world(world).geometry.polygons.size());
+  // Read once: the file changed on disk is not read again for the remembered path.
+  test::write_file(world, "name: w\nwalls:\n" + wall);
+  REQUIRE(sim::load_world(world).geometry.polygons.size() != first.geometry.polygons.size());
+  CHECK(memo(world).geometry.polygons.size() == first.geometry.polygons.size());
+  // Past its capacity it reads afresh, and a refusal is the loader's own message, each time.
+  const std::string bad = dir.file("bad.yaml");
+  test::write_file(bad, "name: w\nwalls: 3\n");
+  const std::string expected = [&] {
+    try {
+      sim::load_world(bad);
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  }();
+  REQUIRE(expected != "no error");
+  for (int i = 0; i < 2; ++i) CHECK_THROWS_WITH(memo(bad), expected);
+  harness::WorldMemo roomy;
+  for (int i = 0; i < 2; ++i) CHECK_THROWS_WITH(roomy(bad), expected);
+}
