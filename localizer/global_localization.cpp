@@ -190,6 +190,23 @@ bool GlobalLocalizer::clearly_better(double best, double rival, double points) c
          (1.0 - rival >= config_.found_misfit_ratio * (1.0 - best) && gap * points >= config_.found_misfit_beams);
 }
 
+// The search (the query cloud, on the coarse smeared field) and the refinement (the scan alone, at
+// full resolution) are two readings of the same places; a fix needs both to point at it:
+// - no rival the search ranked clearly (found_margin) above the refined winner: the refinement
+//   reversed a clear order of the search (typically a corridor turned 90 or 180 deg, which the scan
+//   alone fits nearly as well). Within the margin the search's lattice cannot tell them apart,
+//   and the sharper refinement decides;
+// - the winner's scan, refined alone, scores at most found_max_refined_drop below what the search
+//   gave the cloud there (a history cloud bent by its odometry can fit a place the scan does not).
+// docs/measured-notes.md lists the shared logs' queries behind each.
+bool GlobalLocalizer::evidence_conflicts(const std::vector<Hypothesis>& hypotheses) const {
+  if (hypotheses.empty()) return false;
+  const Hypothesis& best = hypotheses.front();
+  if (best.refined_score < best.score - config_.found_max_refined_drop) return true;
+  return std::any_of(hypotheses.begin() + 1, hypotheses.end(),
+                     [&](const Hypothesis& h) { return h.score - best.score >= config_.found_margin; });
+}
+
 MatchOptions GlobalLocalizer::refine_options() const {
   MatchOptions options;
   options.linear_window_m = config_.refine_window_m;
@@ -260,8 +277,9 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   // Distinct when the gap reaches found_margin, or (a near-perfect fit, as in simulation, where
   // every score crowds below 1) when the rival misfits found_misfit_ratio times as much as the
   // best and the gap is worth found_misfit_beams endpoints.
-  const bool rival =
-      hypotheses.size() > 1 && !clearly_better(result.refined_score, result.runner_up_score, result.decision_points);
+  const bool rival = (hypotheses.size() > 1 &&
+                      !clearly_better(result.refined_score, result.runner_up_score, result.decision_points)) ||
+                     (refine_scan != nullptr && evidence_conflicts(hypotheses));
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
   result.verdict = found.best < min_sum ? GlobalVerdict::kNone
                    : rival              ? GlobalVerdict::kAmbiguous

@@ -13,8 +13,9 @@
 // distinct_rad apart. With a scan, each is refined by the tracking matcher on the full-resolution
 // field, with the scan alone (a history cloud is rigid only as far as its odometry is right) and
 // no prior, and they are re-ranked there, where the map is sharpest. *found* when the best clearly
-// beats every rival (found_margin, or found_misfit_ratio where the best fits almost perfectly),
-// *ambiguous* when one rival is close, *none* below min_score.
+// beats every rival (found_margin, or found_misfit_ratio where the best fits almost perfectly) and
+// the search agrees (no rival clearly above it there, and the scan confirms the cloud's score),
+// *ambiguous* when one rival is close or the two readings conflict, *none* below min_score.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,6 +44,7 @@ struct GlobalSearchConfig {
   double found_margin = 0.015;                   // (refined) score margin of the best over every distinct rival
   double found_misfit_ratio = 3.0;               // ... or: the rival's misfit (1 − score) this many times the best's
   double found_misfit_beams = 3.0;               // ... and the gap worth this many endpoints
+  double found_max_refined_drop = 0.10;          // ... and the scan refined scores at most this below the search
   double min_score = 0.35;                       // a best below this is no fix at all
   double distinct_m = 1.0;                       // hypotheses farther apart than this ...
   double distinct_rad = deg_to_rad(15.0);        // ... or than this are distinct
@@ -107,6 +109,9 @@ class GlobalLocalizer {
   // The verdict's rule: a score of best is clearly better than one of rival for a scan of points
   // endpoints (the found margin, or the misfit ratio with enough endpoints).
   bool clearly_better(double best, double rival, double points) const;
+  // The refined hypotheses (best first) contradict the search: a rival found_margin above the best
+  // there, or the best's refined score found_max_refined_drop below its search score.
+  bool evidence_conflicts(const std::vector<Hypothesis>& hypotheses) const;
   // The refinement's score of scan near pose (the tracking matcher in the refinement window).
   double refined_score_at(const LaserScan& scan, const Pose2& pose) const;
   // The cloud actually searched: voxel filter, range limit and max_points applied.

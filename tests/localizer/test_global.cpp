@@ -86,6 +86,24 @@ TEST_CASE("a scan at a known place of office_loop is found there from any headin
   }
 }
 
+TEST_CASE("a refinement that reverses a clear search order, or a scan that does not confirm the cloud, conflicts",
+          "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  const localizer::GlobalLocalizer global(bench.grid, {}, {});
+  const double margin = global.config().found_margin, drop = global.config().found_max_refined_drop;
+  // {pose, search score, refined pose, refined score}, best (by refined score) first.
+  auto hyp = [](double search, double refined) { return localizer::Hypothesis{{}, search, {}, refined}; };
+  CHECK_FALSE(global.evidence_conflicts({}));
+  CHECK_FALSE(global.evidence_conflicts({hyp(0.90, 0.93), hyp(0.88, 0.89)}));
+  // A rival the search put clearly ahead: the refinement reversed the search's order.
+  CHECK(global.evidence_conflicts({hyp(0.90, 0.93), hyp(0.90 + margin + 0.005, 0.89)}));
+  // Within the margin the lattice cannot tell them apart: the refinement decides.
+  CHECK_FALSE(global.evidence_conflicts({hyp(0.90, 0.93), hyp(0.90 + margin - 0.005, 0.89)}));
+  // The best's scan, refined alone, scores far below the search's score of the cloud there.
+  CHECK(global.evidence_conflicts({hyp(0.82, 0.82 - drop - 0.01)}));
+  CHECK_FALSE(global.evidence_conflicts({hyp(0.82, 0.82 - drop + 0.01)}));
+}
+
 TEST_CASE("a scan in the bare corridor is ambiguous, with hypotheses along its axis", "[global]") {
   sim::LidarDef def = noiseless();
   def.range_max_m = 8.0;  // the ends of the 70 m corridor out of reach: only the two walls are seen
