@@ -226,7 +226,7 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   }
   // 4. The covariance.
   const ScopedTimer timer(profiled(timings.covariance_ms));
-  result.covariance = covariance(points, predicted, s, best);
+  result.covariance = covariance(s, best);
   return result;
 }
 
@@ -332,22 +332,15 @@ void CorrelativeScanMatcher::refine(const Search& s, const Candidate& block, int
 // over the rotations at the best offset; each floored by the lattice's quantization variance. The
 // scores are those of an evenly spaced subsample of at most covariance_points endpoints, which
 // keeps the cost of the ~(2w+1)² + (2nk+1) evaluations small; its best is taken as the reference.
-Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
-                                                   const Search& full, const Candidate& best) const {
-  const std::size_t stride = std::max<std::size_t>(1, (points.size() + std::size_t(config_.covariance_points) - 1) /
-                                                          std::size_t(std::max(1, config_.covariance_points)));
-  std::vector<Eigen::Vector2d> sample;
-  for (std::size_t q = 0; q < points.size(); q += stride) sample.push_back(points[q]);
-  Search s(sample, predicted, field_);
-  s.half_window_cells = full.half_window_cells;
-  s.half_window_steps = full.half_window_steps;
-  s.step_rad = full.step_rad;
-  s.margin_cells = full.margin_cells;
-  s.allocate();
-  for (int k = -s.half_window_steps; k <= s.half_window_steps; ++k) s.ensure(k);
+// The subsample's cells are the search's own where it computed them (Search::strided_sum).
+Eigen::Matrix3d CorrelativeScanMatcher::covariance(const Search& s, const Candidate& best) const {
+  const int limit = std::max(1, config_.covariance_points);
+  const int stride = std::max(1, (s.endpoints + limit - 1) / limit);
+  const int sampled = (s.endpoints + stride - 1) / stride;
+  const ScoreTable& table = pyramid_.level(0);
   const double res = field_.resolution_m;
-  const double to_score = 1.0 / (kScoreScale * s.endpoints), beta = config_.score_to_log_likelihood;
-  const std::int64_t ref = s.sum(pyramid_.level(0), best.k, best.i, best.j);
+  const double to_score = 1.0 / (kScoreScale * sampled), beta = config_.score_to_log_likelihood;
+  const std::int64_t ref = s.strided_sum(table, best.k, best.i, best.j, stride);
   auto weight = [&](std::int64_t sum) { return std::exp(beta * double(sum - ref) * to_score); };
   Eigen::Vector2d mean_xy = Eigen::Vector2d::Zero();
   Eigen::Matrix2d second_xy = Eigen::Matrix2d::Zero();
@@ -355,7 +348,7 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
   const int half = s.half_window_cells;
   for (int jj = -half; jj <= half; ++jj) {
     for (int ii = -half; ii <= half; ++ii) {
-      const double w = weight(s.sum(pyramid_.level(0), best.k, ii, jj));
+      const double w = weight(s.strided_sum(table, best.k, ii, jj, stride));
       const Eigen::Vector2d d((ii - best.i) * res, (jj - best.j) * res);
       mean_xy += w * d;
       second_xy += w * d * d.transpose();
@@ -364,7 +357,7 @@ Eigen::Matrix3d CorrelativeScanMatcher::covariance(const std::vector<Eigen::Vect
   }
   double mean_t = 0.0, second_t = 0.0, weight_t = 0.0;
   for (int kk = -s.half_window_steps; kk <= s.half_window_steps; ++kk) {
-    const double w = weight(s.sum(pyramid_.level(0), kk, best.i, best.j));
+    const double w = weight(s.strided_sum(table, kk, best.i, best.j, stride));
     const double d = (kk - best.k) * s.step_rad;
     mean_t += w * d;
     second_t += w * d * d;

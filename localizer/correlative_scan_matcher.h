@@ -142,8 +142,7 @@ class CorrelativeScanMatcher {
   template <typename Consider>
   void refine(const Search& s, const Candidate& block, int level, Consider& consider, const Candidate& best,
               CsmResult& result) const;
-  Eigen::Matrix3d covariance(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, const Search& full,
-                             const Candidate& best) const;
+  Eigen::Matrix3d covariance(const Search& s, const Candidate& best) const;
 
   const LikelihoodField& field_;
   CsmConfig config_;

@@ -126,13 +126,8 @@ struct CorrelativeScanMatcher::Search {
     int* xr = cell_x(base);
     int* yr = cell_y(base);
     int* fr = flat(base);
-    // floor(v) as the truncation of v + kShift: exact for |v| < kShift, and a loop that vectorizes.
-    constexpr double kShift = 1 << 24;
-    constexpr int kShiftInt = 1 << 24;
     for (int q = 0; q < endpoints; ++q) {
-      const std::size_t p = std::size_t(q);
-      const int x = int(predicted_x + kShift + c * x_cells[p] - sn * y_cells[p]) - kShiftInt;
-      const int y = int(predicted_y + kShift + sn * x_cells[p] + c * y_cells[p]) - kShiftInt;
+      const int x = rotated_x(c, sn, q), y = rotated_y(c, sn, q);
       xr[q] = x;
       yr[q] = y;
       fr[q] = y * width + x;
@@ -171,6 +166,28 @@ struct CorrelativeScanMatcher::Search {
     return s;
   }
 
+  // The sum of every stride-th endpoint (0, stride, 2 stride, ...): the covariance's subsample,
+  // read from rotation k's cells when computed, else rotated here by the same arithmetic as
+  // ensure, so the cells and the sum are those of a search over the subsample itself.
+  std::int64_t strided_sum(const ScoreTable& table, int k, int i, int j, int stride) const {
+    const std::size_t r = std::size_t(k + half_window_steps), base = r * std::size_t(endpoints);
+    const std::uint16_t* t = table.data();
+    std::int64_t s = 0;
+    if (ready_[r] && inside_[r]) {
+      const std::ptrdiff_t off = std::ptrdiff_t(j) * width + i;
+      const int* l = flat(base);
+      for (int p = 0; p < endpoints; p += stride) s += t[l[p] + off];
+      return s;
+    }
+    const double th = predicted_heading + k * step_rad, c = std::cos(th), sn = std::sin(th);
+    for (int p = 0; p < endpoints; p += stride) {
+      const int x = (ready_[r] ? cell_x(base)[p] : rotated_x(c, sn, p)) + i;
+      const int y = (ready_[r] ? cell_y(base)[p] : rotated_y(c, sn, p)) + j;
+      if (x >= 0 && y >= 0 && x < width && y < height) s += t[std::size_t(y) * width + x];
+    }
+    return s;
+  }
+
   // Upper bound of the top-level bound of every rotation of a group (centre kc) for the block at
   // (i, j): each endpoint reads the max over a window that holds every cell it reaches.
   std::int64_t group_sum(int kc, int i, int j) const {
@@ -185,6 +202,19 @@ struct CorrelativeScanMatcher::Search {
   }
 
  private:
+  // The cell of endpoint q rotated by (c, sn) = (cos, sin) of a heading, at offset (0, 0).
+  // floor(v) as the truncation of v + kShift: exact for |v| < kShift, and a loop that vectorizes.
+  static constexpr double kShift = 1 << 24;
+  static constexpr int kShiftInt = 1 << 24;
+  int rotated_x(double c, double sn, int q) const {
+    const std::size_t p = std::size_t(q);
+    return int(predicted_x + kShift + c * x_cells[p] - sn * y_cells[p]) - kShiftInt;
+  }
+  int rotated_y(double c, double sn, int q) const {
+    const std::size_t p = std::size_t(q);
+    return int(predicted_y + kShift + sn * x_cells[p] + c * y_cells[p]) - kShiftInt;
+  }
+
   int* cell_x(std::size_t base) const { return cells_.get() + base; }
   int* cell_y(std::size_t base) const { return cells_.get() + stride_ + base; }
   int* flat(std::size_t base) const { return cells_.get() + 2 * stride_ + base; }
