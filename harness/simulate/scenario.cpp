@@ -301,16 +301,15 @@ sim::WorldDef WorldMemo::operator()(const std::string& path) {
   return *it->second.world;
 }
 
-Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path, const WorldSource& world_source) {
+Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path, const WorldSource& world) {
   YamlMap y(root, path, "", &scenario_keys());
   Scenario sc;
   sc.file = path;
   sc.name = fs::path(path).stem().string();
   sc.description = y.string("description", "");
-  const std::string world = y.required_string("world");
-  const fs::path world_path = fs::path(path).parent_path() / world;
+  const fs::path world_path = fs::path(path).parent_path() / y.required_string("world");
   try {
-    sc.world = world_source(world_path.lexically_normal().string());
+    sc.world = world(world_path.lexically_normal().string());
   } catch (const config::ConfigError& e) {
     // Keep the world's own message (its file and line) and say which scenario referred to it.
     y.fail("world", std::string(e.what()));
