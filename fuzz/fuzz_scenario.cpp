@@ -2,7 +2,7 @@
 // config::load_yaml_text, the checks of load_scenario without the file), named as a file in the
 // work folder beside the repository's worlds, so `world: ../worlds/NAME.yaml` resolves as in
 // scenarios/. Each world file is read once (harness::WorldMemo): the world target fuzzes worlds,
-// and reading the map_server worlds' images took 60 % of this target's time.
+// and reading the map_server worlds' images took more than half of this target's time.
 #include <filesystem>
 #include <string>
 

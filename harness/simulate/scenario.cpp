@@ -243,8 +243,8 @@ static void check_route_in_world(YamlMap& y, const Scenario& sc, const WorldExte
 // agree, and its image was bounded when it was read.
 constexpr double kMaxMapCells = 1e8;
 
-static void check_map_size(YamlMap& y, const Scenario& sc, const WorldExtent& world) {
-  const localizer::Bounds& b = world.b;
+static void check_map_size(YamlMap& y, const Scenario& sc, const WorldExtent& world_extent) {
+  const localizer::Bounds& b = world_extent.b;
   if (b.empty || (sc.world.grid && std::abs(sc.world.grid->resolution_m - sc.map_resolution_m) < 1e-12)) return;
   const Eigen::Vector2d extent = (b.max - b.min).array() + 2.0;
   const double cells = std::ceil(extent.x() / sc.map_resolution_m) * std::ceil(extent.y() / sc.map_resolution_m);
@@ -291,14 +291,15 @@ sim::WorldDef WorldMemo::operator()(const std::string& path) {
     } catch (const config::ConfigError& error) {
       e.refusal = error.what();
     }
-    if (entries_.size() >= capacity_) {
-      if (e.world) return *std::move(e.world);
-      throw config::ConfigError(e.refusal);
-    }
+    if (entries_.size() >= capacity_) return world_of(std::move(e));
     it = entries_.emplace(path, std::move(e)).first;
   }
-  if (!it->second.world) throw config::ConfigError(it->second.refusal);
-  return *it->second.world;
+  return world_of(it->second);
+}
+
+sim::WorldDef WorldMemo::world_of(Entry entry) {
+  if (!entry.world) throw config::ConfigError(entry.refusal);
+  return *std::move(entry.world);
 }
 
 Scenario scenario_from_yaml(const YAML::Node& root, const std::string& path, const WorldSource& world) {

@@ -60,6 +60,7 @@ class WorldMemo {
     std::optional<sim::WorldDef> world;
     std::string refusal;  // the ConfigError's message when world is empty
   };
+  static sim::WorldDef world_of(Entry entry);  // the world, or its refusal thrown again
   std::size_t capacity_;
   std::map<std::string, Entry> entries_;
 };
