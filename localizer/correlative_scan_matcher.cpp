@@ -163,6 +163,17 @@ void refine_lattice_pose(const LikelihoodField& field, const CsmConfig& config,
   result.refined = refined.improved;
 }
 
+// The mean likelihood of every endpoint at the search's winner, when the search scored a voxel
+// filter's subset: the rotation and the cells by the search's own arithmetic (Search::strided_sum).
+double score_every_endpoint(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                            const CorrelativeScanMatcher::Search& searched, const LikelihoodField& field,
+                            const ScoreTable& table, int k, int i, int j) {
+  CorrelativeScanMatcher::Search all(points, predicted, field);
+  all.half_window_steps = searched.half_window_steps;
+  all.step_rad = searched.step_rad;
+  return double(all.strided_sum(table, k, i, j, 1)) / (kScoreScale * all.endpoints);
+}
+
 // Step 1 of a match: the window, eq 2's prior, the rotation-group bounds (or, for the oracle,
 // every rotation of the window).
 std::optional<PriorInformation> prepare(CorrelativeScanMatcher::Search& s, const std::vector<Eigen::Vector2d>& points,
@@ -193,8 +204,15 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   CsmTimings& timings = result.timings;
   auto profiled = [&](double& into) { return options.profile ? &into : nullptr; };
 
-  // 1. The window, eq 2's prior, and the rotation-group bounds.
-  Search s(points, predicted, field_);
+  // 1. The endpoints searched (CsmConfig::search_voxel_cells), the window (its heading step from
+  // every endpoint), eq 2's prior, and the rotation-group bounds.
+  const bool filtered = config_.search_voxel_cells > 0.0;
+  std::vector<Eigen::Vector2d> voxels;
+  if (filtered) {
+    const ScopedTimer timer(profiled(timings.setup_ms));
+    voxels = voxel_filter(points, config_.search_voxel_cells * res);
+  }
+  Search s(filtered ? voxels : points, predicted, field_);
   std::optional<PriorInformation> prior;
   {
     const ScopedTimer timer(profiled(timings.setup_ms), &timings.rotation_ms);
@@ -210,9 +228,12 @@ CsmResult CorrelativeScanMatcher::run(const std::vector<Eigen::Vector2d>& points
   s.rotation_ms = nullptr;
   const double to_score = 1.0 / (kScoreScale * s.endpoints);
   result.ok = true;
-  result.points = s.endpoints;
+  result.points = int(points.size());
+  result.searched_points = s.endpoints;
   result.angular_step_rad = s.step_rad;
-  result.score = double(s.sum(pyramid_.level(0), best.k, best.i, best.j)) * to_score;
+  result.score = filtered
+                     ? score_every_endpoint(points, predicted, s, field_, pyramid_.level(0), best.k, best.i, best.j)
+                     : double(s.sum(pyramid_.level(0), best.k, best.i, best.j)) * to_score;
   result.objective = double(best.sum) * to_score;
   result.prior_penalty = double(s.prior.at(best.k, best.i, best.j)) * to_score;
   result.lattice_pose = {predicted.x + best.i * res, predicted.y + best.j * res,

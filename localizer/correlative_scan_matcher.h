@@ -42,6 +42,12 @@ struct CsmConfig {
   int rotation_group = 16;
   double score_to_log_likelihood = 50.0;  // covariance: log p = this · (mean score − best)
   int covariance_points = 96;             // endpoints (evenly spaced) scored for the covariance
+  // The search scores one endpoint per square voxel of this edge (in cells of the field, in the
+  // base frame; the first in scan order); 0: every endpoint. The heading step, the refinement and
+  // the reported score keep every endpoint. Near walls a scan holds many endpoints per cell that
+  // move together, so the filter cuts the search's work; it is off by default because it moves
+  // tracking results past CI bounds (docs/algorithm.md, "Measurements behind the defaults").
+  double search_voxel_cells = 0.0;
   // Eq 2: weight of the motion prior's log-density against β · score; 0 gives eq 4 (likelihood only).
   // β = score_to_log_likelihood reads a score difference as a log-likelihood, so the two terms are
   // in one currency. The prior is block-diagonal (translation 2x2, rotation 1x1): the cross terms
@@ -97,17 +103,20 @@ struct CsmTimings {
 // update, the same way for CSM, ICP and external localizers (harness/run/run_loop.cpp).
 
 struct CsmResult {
-  bool ok = false;             // false when the scan has no valid endpoint
-  Pose2 pose;                  // best pose, T_map_base (refined when config.refine)
-  Pose2 lattice_pose;          // the discrete search's winner (cell lattice, rotation step)
-  double score = 0.0;          // mean likelihood of the endpoints at lattice_pose, in [0, 1]
-  double objective = 0.0;      // score − prior penalty at lattice_pose (eq 2); = score without prior
-  double prior_penalty = 0.0;  // the prior's part of objective, in score units
-  bool refined = false;        // pose moved off the lattice by the refinement
+  bool ok = false;     // false when the scan has no valid endpoint
+  Pose2 pose;          // best pose, T_map_base (refined when config.refine)
+  Pose2 lattice_pose;  // the discrete search's winner (cell lattice, rotation step)
+  double score = 0.0;  // mean likelihood of every endpoint at lattice_pose, in [0, 1]
+  // What the search maximised at lattice_pose (eq 2): the searched endpoints' mean likelihood less
+  // the prior penalty; = score when no endpoint is filtered (search_voxel_cells) and no prior.
+  double objective = 0.0;
+  double prior_penalty = 0.0;                            // the prior's part of objective, in score units
+  bool refined = false;                                  // pose moved off the lattice by the refinement
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, θ), m² and rad²
   std::int64_t candidates = 0;                           // poses scored at the finest resolution
   std::int64_t bounds = 0;                               // low-resolution blocks scored
   int points = 0;                                        // endpoints used
+  int searched_points = 0;                               // ... of which the search scored (search_voxel_cells)
   double angular_step_rad = 0.0;
   CsmTimings timings;  // zero unless MatchOptions::profile
 };

@@ -173,7 +173,8 @@ struct CorrelativeScanMatcher::Search {
     const std::size_t r = std::size_t(k + half_window_steps), base = r * std::size_t(endpoints);
     const std::uint16_t* t = table.data();
     std::int64_t s = 0;
-    if (ready_[r] && inside_[r]) {
+    const bool cached = r < ready_.size() && ready_[r];  // a search never allocated has none
+    if (cached && inside_[r]) {
       const std::ptrdiff_t off = std::ptrdiff_t(j) * width + i;
       const int* l = flat(base);
       for (int p = 0; p < endpoints; p += stride) s += t[l[p] + off];
@@ -181,8 +182,8 @@ struct CorrelativeScanMatcher::Search {
     }
     const double th = predicted_heading + k * step_rad, c = std::cos(th), sn = std::sin(th);
     for (int p = 0; p < endpoints; p += stride) {
-      const int x = (ready_[r] ? cell_x(base)[p] : rotated_x(c, sn, p)) + i;
-      const int y = (ready_[r] ? cell_y(base)[p] : rotated_y(c, sn, p)) + j;
+      const int x = (cached ? cell_x(base)[p] : rotated_x(c, sn, p)) + i;
+      const int y = (cached ? cell_y(base)[p] : rotated_y(c, sn, p)) + j;
       if (x >= 0 && y >= 0 && x < width && y < height) s += t[std::size_t(y) * width + x];
     }
     return s;

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <unordered_set>
 
 #include "localizer/global_search.h"
+#include "localizer/laser_scan.h"
 
 namespace hallway::localizer {
 
@@ -144,6 +144,9 @@ CsmConfig refinement_config(const CsmConfig& fine_csm, const GlobalSearchConfig&
   CsmConfig refine_csm = fine_csm;
   refine_csm.min_angular_step_rad = std::max(refine_csm.min_angular_step_rad, config.refine_min_step_rad);
   refine_csm.max_angular_step_rad = std::max(refine_csm.max_angular_step_rad, refine_csm.min_angular_step_rad);
+  // Every endpoint: the verdict weighs the refined scores of rival places, where the voxel filter
+  // cost success (docs/algorithm.md, "Measurements behind the defaults").
+  refine_csm.search_voxel_cells = 0.0;
   return refine_csm;
 }
 
@@ -167,16 +170,10 @@ GlobalLocalizer::GlobalLocalizer(const OccupancyGrid& map, const LikelihoodField
 GlobalLocalizer::~GlobalLocalizer() = default;
 
 std::vector<Eigen::Vector2d> GlobalLocalizer::search_points(const std::vector<Eigen::Vector2d>& cloud) const {
-  std::vector<Eigen::Vector2d> kept;
-  std::unordered_set<std::uint64_t> voxels;
-  const double v = std::max(config_.voxel_m, 1e-6);
-  for (const Eigen::Vector2d& p : cloud) {
-    if (!p.allFinite() || p.norm() > config_.max_range_m) continue;
-    // The two cell indices packed into one key, shifted as unsigned (a negative int64 may not be).
-    const auto cell = [v](double c) { return std::uint64_t(std::int64_t(std::floor(c / v))); };
-    const std::uint64_t key = (cell(p.x()) << 32) ^ (cell(p.y()) & 0xffffffffu);
-    if (voxels.insert(key).second) kept.push_back(p);
-  }
+  std::vector<Eigen::Vector2d> near;
+  for (const Eigen::Vector2d& p : cloud)
+    if (p.allFinite() && p.norm() <= config_.max_range_m) near.push_back(p);
+  const std::vector<Eigen::Vector2d> kept = voxel_filter(near, std::max(config_.voxel_m, 1e-6));
   const std::size_t m = std::size_t(config_.max_points);
   if (kept.size() <= m) return kept;
   std::vector<Eigen::Vector2d> sample;

@@ -28,4 +28,9 @@ struct LaserScan {
 // Endpoints of the valid beams in the robot base frame, ordered by beam index.
 std::vector<Eigen::Vector2d> scan_points_in_base(const LaserScan& scan);
 
+// One point per square voxel of edge edge_m (axis-aligned in the points' frame): the first of each
+// voxel in the given order, so the order of what is kept is theirs. Points that are not finite are
+// dropped. edge_m <= 0 keeps every finite point.
+std::vector<Eigen::Vector2d> voxel_filter(const std::vector<Eigen::Vector2d>& points, double edge_m);
+
 }  // namespace hallway::localizer

@@ -74,6 +74,11 @@ std::vector<LocalizerKey> csm_rows() {
            &C::csm, &CsmConfig::score_to_log_likelihood),
       bind("csm.covariance_points", "48", whole(1, 65536, "endpoints (evenly spaced) scored for the covariance"),
            &C::csm, &CsmConfig::covariance_points),
+      bind("csm.search_voxel_cells", "2",
+           num("cells", 0.0, 64.0,
+               "the search scores one endpoint per voxel of this edge (cells of the map); the refinement and the score "
+               "keep every endpoint; 0: every endpoint"),
+           &C::csm, &CsmConfig::search_voxel_cells),
       bind("csm.prior_weight", "0", num("", 0.0, 1e4, "weight of the motion prior (eq 2) in the match score; 0: none"),
            &C::csm, &CsmConfig::prior_weight),
       bind(

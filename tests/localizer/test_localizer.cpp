@@ -12,6 +12,7 @@
 #include "localizer/branch_and_bound.h"
 #include "localizer/correlative_scan_matcher.h"
 #include "localizer/geometry.h"
+#include "localizer/laser_scan.h"
 #include "localizer/likelihood_field.h"
 #include "localizer/occupancy_grid.h"
 #include "localizer/pose_refinement.h"
@@ -258,4 +259,49 @@ TEST_CASE("a profiled match gives the same answer, and its phases add up to at m
   CHECK(t.setup_ms + t.rotation_ms + t.search_ms + t.refinement_ms + t.covariance_ms <= outside_ms + 1e-9);
   CHECK(plain.timings.search_ms == 0.0);
   CHECK(plain.timings.rotation_ms == 0.0);
+}
+
+TEST_CASE("the voxel filter keeps the first point of each voxel, in order, and drops what is not finite",
+          "[localizer][csm]") {
+  const double nan = std::nan("");
+  const std::vector<Eigen::Vector2d> points{{0.01, 0.01}, {0.12, 0.02}, {0.09, 0.09}, {0.01, 0.0},  {nan, 0.0},
+                                            {1e30, 0.0},  {1e30, 1.0},  {-0.01, 0.0}, {0.02, 0.03}, {-1e30, -1e30}};
+  const auto kept = localizer::voxel_filter(points, 0.1);
+  // Voxels of 0.1 m: (0,0) first at 0.01, (1,0) at 0.12; 1e30 in x clamps to one column that
+  // 0.0 and 1.0 in y split in two voxels; (-1,0) at -0.01; the far corner its own.
+  const std::vector<Eigen::Vector2d> expected{{0.01, 0.01}, {0.12, 0.02}, {1e30, 0.0},
+                                              {1e30, 1.0},  {-0.01, 0.0}, {-1e30, -1e30}};
+  REQUIRE(kept.size() == expected.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) CHECK(kept[i] == expected[i]);
+  CHECK(localizer::voxel_filter(points, 0.0).size() == points.size() - 1);  // all finite ones
+}
+
+TEST_CASE("a voxel-filtered search scores fewer endpoints and reports the score of every endpoint",
+          "[localizer][csm]") {
+  Bench b("office_loop");
+  localizer::CsmConfig filtered;
+  filtered.search_voxel_cells = 3.0;
+  localizer::CsmConfig every = filtered;
+  every.search_voxel_cells = 0.0;
+  every.refine = false;
+  const localizer::CorrelativeScanMatcher matcher(b.field, filtered), plain(b.field, every);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 10; ++k) {
+    const Pose2 truth = random_pose("office_loop", rng);
+    const auto scan = b.scan(truth);
+    const auto r = matcher.match(scan, {truth.x + 0.08, truth.y - 0.06, truth.theta + 0.02});
+    REQUIRE(r.ok);
+    CHECK(r.points == int(localizer::scan_points_in_base(scan).size()));
+    CHECK(r.searched_points < r.points);
+    CHECK(r.searched_points ==
+          int(localizer::voxel_filter(localizer::scan_points_in_base(scan), 3.0 * b.field.resolution_m).size()));
+    // Every endpoint's mean likelihood at the lattice winner: what an unfiltered match with no
+    // window from that pose scores (that pose's own rounding may move an endpoint or two a cell).
+    localizer::MatchOptions at;
+    at.linear_window_m = 1e-12;  // ± 0 cells and steps
+    at.angular_window_rad = 1e-12;
+    const auto there = plain.match(scan, r.lattice_pose, at);
+    CHECK(there.lattice_pose.x == r.lattice_pose.x);
+    CHECK(std::abs(there.score - r.score) <= 2.0 / r.points);
+  }
 }
