@@ -264,6 +264,9 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   std::vector<Hypothesis> hypotheses = hypotheses_of(t, found, config_, to_score);
   result.unlisted_bound =
       int(hypotheses.size()) >= config_.max_hypotheses ? hypotheses.back().score : double(found.threshold) * to_score;
+  // A search the work limit stopped: the poses it left score at most their bound.
+  const double unsearched = double(found.unsearched_bound) * to_score;
+  if (!result.search_complete) result.unlisted_bound = std::max(result.unlisted_bound, unsearched);
   if (hypotheses.empty()) return result;
   result.lattice_pose = result.pose = hypotheses.front().pose;
   result.score = hypotheses.front().score;
@@ -274,9 +277,11 @@ GlobalResult GlobalLocalizer::run(const std::vector<Eigen::Vector2d>& cloud, con
   // Distinct when the gap reaches found_margin, or (a near-perfect fit, as in simulation, where
   // every score crowds below 1) when the rival misfits found_misfit_ratio times as much as the
   // best and the gap is worth found_misfit_beams endpoints.
+  // A stopped search (max_search_nodes) adds the places it left as a rival, at their bound.
   const bool rival = (hypotheses.size() > 1 &&
                       !clearly_better(result.refined_score, result.runner_up_score, result.decision_points)) ||
-                     (refine_scan != nullptr && evidence_conflicts(hypotheses));
+                     (refine_scan != nullptr && evidence_conflicts(hypotheses)) ||
+                     (!result.search_complete && unsearched > result.score - config_.found_margin);
   const auto min_sum = std::int64_t(std::ceil(config_.min_score * scale));
   result.verdict = found.best < min_sum ? GlobalVerdict::kNone
                    : rival              ? GlobalVerdict::kAmbiguous

@@ -53,6 +53,10 @@ struct GlobalSearchConfig {
   double refine_window_m = 0.30;                 // refinement window around the lattice winner, ± in x and y
   double refine_window_rad = deg_to_rad(10.0);   // ±; 0: two heading steps of the search
   double refine_min_step_rad = deg_to_rad(0.2);  // the refinement's heading step is at least this
+  // The work of one query, past the top level: bounds and lattice poses scored at most. A search
+  // stopped there counts the best bound it left as a rival place (GlobalResult::search_complete),
+  // so a query on a map that prunes badly ends ambiguous, not slow; the runs are deterministic.
+  int max_search_nodes = 2000000;
   std::int64_t max_table_bytes = std::int64_t(1) << 30;  // precomputed tables larger than this are refused
 };
 
@@ -80,6 +84,8 @@ struct GlobalResult {
   int rotations = 0;                   // headings of the lattice
   std::int64_t nodes = 0;              // bounds computed
   std::int64_t leaves = 0;             // lattice poses scored
+  // false: max_search_nodes stopped the search; unlisted_bound then covers the places it left.
+  bool search_complete = true;
 };
 
 // The query's points in the base frame of scans[query]: every scan's endpoints moved by the

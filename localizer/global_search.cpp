@@ -116,10 +116,12 @@ void push_top_level(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud,
 }
 
 // Best first: a group splits into its headings, a block into its four sub-blocks, a level-1 block
-// into its leaves; a node whose bound fell below the threshold ends the search.
+// into its leaves; a node whose bound fell below the threshold ends the search, and so does the
+// work limit (max_search_nodes), which leaves that node's bound as the unsearched places' bound.
 void branch_and_bound(const GlobalLocalizer::Tables& t, const RotatedCloud& cloud, const GlobalSearchConfig& config,
                       Collector& collect, NodeQueue& queue, GlobalResult& result) {
   const int top = config.top_level, G = config.rotation_group;
+  const std::int64_t work_limit = result.nodes + result.leaves + std::max(0, config.max_search_nodes);
   auto push = [&](const ScoreTable& table, int k, int i, int j, int level) {
     const std::int64_t b = cloud.read(t, table, k, i, j);
     ++result.nodes;
@@ -129,6 +131,11 @@ void branch_and_bound(const GlobalLocalizer::Tables& t, const RotatedCloud& clou
     const Node node = queue.top();
     queue.pop();
     if (node.bound < collect.found.threshold) break;
+    if (result.nodes + result.leaves >= work_limit) {
+      collect.found.unsearched_bound = node.bound;
+      result.search_complete = false;
+      break;
+    }
     if (node.group) {
       for (int k = node.k; k < std::min(node.k + G, t.rotations); ++k)
         push(t.scores.level(top), k, node.i, node.j, top);

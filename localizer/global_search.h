@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "branch_and_bound.h"
@@ -48,6 +49,9 @@ struct LeafSearch {
   std::vector<Leaf> leaves;
   std::int64_t best = 0;
   std::int64_t threshold = 0;
+  // When GlobalSearchConfig::max_search_nodes stopped the search: the largest bound it left, an
+  // upper bound of every pose not scored. The lowest int64 when the search ran to its end.
+  std::int64_t unsearched_bound = std::numeric_limits<std::int64_t>::min();
 };
 
 // Every heading and free position of the grid (exhaustive), or the branch and bound that finds the

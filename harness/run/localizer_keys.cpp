@@ -147,6 +147,11 @@ std::vector<LocalizerKey> recovery_rows() {
            &GlobalSearchConfig::found_margin),
       bind("recovery.min_score", "0.5", num("", 0.0, 1.0, "a best place below this score is no fix"), &C::global,
            &GlobalSearchConfig::min_score),
+      bind("recovery.max_search_nodes", "500000",
+           whole(1000, 1e9,
+                 "work of one whole-map search past its top level (bounds and poses scored); a search stopped there "
+                 "counts the places it left as a rival"),
+           &C::global, &GlobalSearchConfig::max_search_nodes),
   };
 }
 

@@ -220,3 +220,38 @@ TEST_CASE("the voxel filter keeps one point per cell on both sides of the axes (
   CHECK(kept[2] == cloud[4]);
   CHECK(kept[3] == cloud[6]);
 }
+
+TEST_CASE("a whole-map search stopped by its work limit says so and does not claim a fix", "[global]") {
+  test::Bench bench("worlds/office_loop.yaml", noiseless());
+  const Pose2 truth{10.5, 4.0, deg_to_rad(30.0)};
+  const localizer::LaserScan scan = bench.scan(truth);
+  const localizer::GlobalResult full = localizer::GlobalLocalizer(bench.grid, {}, {}).locate(cloud_of(scan), &scan);
+  REQUIRE(full.search_complete);
+  REQUIRE(full.verdict == GlobalVerdict::kFound);
+  // Limits below the full search's work: each search stops with places left unscored. With no
+  // place in hand there is no fix; the places left are a rival unless their bound is clearly below
+  // the best, and then the fix is the full search's.
+  int left_rival = 0;
+  for (const double share : {0.05, 0.5, 0.8, 0.95}) {
+    localizer::GlobalSearchConfig limited;
+    limited.max_search_nodes = int(std::max(1.0, share * double(full.nodes + full.leaves)));
+    const localizer::GlobalResult cut =
+        localizer::GlobalLocalizer(bench.grid, {}, {}, limited).locate(cloud_of(scan), &scan);
+    INFO("limit " << limited.max_search_nodes << " of " << full.nodes + full.leaves << ", places "
+                  << cut.hypotheses.size() << ", left below " << cut.unlisted_bound << ", best " << cut.score);
+    CHECK_FALSE(cut.search_complete);
+    CHECK(cut.nodes + cut.leaves < full.nodes + full.leaves);
+    if (cut.hypotheses.empty()) {
+      CHECK(cut.verdict == GlobalVerdict::kNone);
+    } else if (cut.unlisted_bound > cut.score - limited.found_margin) {
+      ++left_rival;
+      CHECK(cut.verdict == GlobalVerdict::kAmbiguous);
+    } else {
+      CHECK(cut.verdict == full.verdict);
+      CHECK(translation_error(cut.pose, full.pose) < 1e-9);
+    }
+  }
+  CHECK(left_rival >= 1);
+  // The default limit leaves the full search alone.
+  CHECK(full.nodes + full.leaves < localizer::GlobalSearchConfig{}.max_search_nodes);
+}
