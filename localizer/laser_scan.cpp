@@ -26,8 +26,8 @@ std::vector<Eigen::Vector2d> voxel_filter(const std::vector<Eigen::Vector2d>& po
                  [](const Eigen::Vector2d& p) { return p.allFinite(); });
     return kept;
   }
-  // An open-addressing set of the voxels seen, at most half full: a match filters every scan, and
-  // a node-based set cost as much as a tenth of the search.
+  // An open-addressing set of the voxels seen, at most half full, in one allocation: a match may
+  // filter every scan, so no node-based set with an allocation per voxel.
   struct Slot {
     std::int64_t x = 0, y = 0;
     bool used = false;
